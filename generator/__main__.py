@@ -1,0 +1,7 @@
+"""`python -m generator` is the same as the `mulinex-gen` console script."""
+
+import sys
+
+from generator.cli import main
+
+sys.exit(main())

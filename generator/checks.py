@@ -1,0 +1,245 @@
+"""Stage 2b — semantic checks of a schema-valid description against its URDF.
+
+Each check is a small generator of diagnostics; `check` runs all of them and never stops
+at the first problem. Data passed in already carries the schema's defaults.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from generator import naming
+from generator.diagnostics import Diagnostic, Severity
+from generator.load import PathKey, SourceDoc, dotted
+from generator.model import wheels_from
+from generator.urdf import JointFact, UrdfFacts
+
+
+@dataclass(frozen=True)
+class Context:
+    doc: SourceDoc
+    data: dict[str, Any]  # schema-valid, defaults filled
+    facts: UrdfFacts
+
+    def error(self, path: PathKey, message: str, key: bool = False) -> Diagnostic:
+        return self._diag(path, message, Severity.ERROR, key)
+
+    def warning(self, path: PathKey, message: str, key: bool = False) -> Diagnostic:
+        return self._diag(path, message, Severity.WARNING, key)
+
+    def _diag(self, path: PathKey, message: str, severity: Severity, key: bool) -> Diagnostic:
+        mark = self.doc.key_mark(path) if key else self.doc.mark(path)
+        return Diagnostic(self.doc.file, mark, dotted(path), message, severity)
+
+
+Check = Callable[[Context], Iterator[Diagnostic]]
+
+
+def _suggest(name: str, options: list[str]) -> str:
+    near = difflib.get_close_matches(name, options, n=1, cutoff=0.6)
+    return f"; did you mean {near[0]!r}?" if near else ""
+
+
+def _joint_paths(ctx: Context) -> Iterator[tuple[PathKey, str, str]]:
+    """(path, joint name, role) of every joint the description commands."""
+    joints = ctx.data["wheels"].get("joints") or {}
+    for position, names in joints.items():
+        if isinstance(names, str):
+            yield ("wheels", "joints", position), names, "wheel"
+        else:
+            for i, name in enumerate(names):
+                yield ("wheels", "joints", position, i), name, "wheel"
+    for i, name in enumerate(ctx.data["joints"]):
+        yield ("joints", i), name, "joint"
+
+
+def check_base_link(ctx: Context) -> Iterator[Diagnostic]:
+    base = ctx.data["urdf"]["base_link"]
+    if base not in ctx.facts.links:
+        links = sorted(ctx.facts.links)
+        yield ctx.error(("urdf", "base_link"), f"link {base!r} is not in the URDF"
+                        f"{_suggest(base, links) or '; its root link is ' + repr(ctx.facts.root_link)}")
+
+
+def _lookup(ctx: Context, path: PathKey, name: str) -> JointFact | None:
+    fact = ctx.facts.joints.get(name)
+    return fact
+
+
+def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
+    movable = sorted(n for n, j in ctx.facts.joints.items() if j.movable)
+    for path, name, role in _joint_paths(ctx):
+        fact = _lookup(ctx, path, name)
+        if fact is None:
+            yield ctx.error(path, f"joint {name!r} is not in the URDF{_suggest(name, movable)}")
+        elif not fact.movable:
+            yield ctx.error(path, f"joint {name!r} is {fact.type} in the URDF; a {role} must "
+                            "be revolute, continuous or prismatic")
+        elif fact.mimic:
+            yield ctx.error(path, f"joint {name!r} mimics {fact.mimic!r} in the URDF and cannot "
+                            "be commanded; list the joint it mimics instead")
+        elif role == "wheel" and fact.bounded:
+            lim = fact.limits
+            assert lim is not None
+            yield ctx.error(path, f"wheel joint {name!r} is {fact.type} with limits "
+                            f"[{lim.lower:g}, {lim.upper:g}]; a wheel must spin freely: make it "
+                            "continuous in the URDF")
+        elif role == "wheel" and fact.type == "prismatic":
+            yield ctx.error(path, f"wheel joint {name!r} is prismatic; a wheel must be continuous")
+
+
+def check_roles(ctx: Context) -> Iterator[Diagnostic]:
+    seen: dict[str, PathKey] = {}
+    for path, name, _ in _joint_paths(ctx):
+        if name in seen:
+            yield ctx.error(path, f"joint {name!r} is already used at {dotted(seen[name])}; a "
+                            "joint has one role: remove one of them")
+        else:
+            seen[name] = path
+
+
+def check_names(ctx: Context) -> Iterator[Diagnostic]:
+    problem = naming.robot_name_problem(ctx.data["name"])
+    if problem:
+        yield ctx.error(("name",), f"{ctx.data['name']!r} {problem}")
+    for path, name, _ in _joint_paths(ctx):
+        problem = naming.identifier_problem(name)
+        if problem:
+            yield ctx.error(path, f"joint name {name!r} {problem}; rename the joint in the URDF")
+    for i, name in enumerate(ctx.data["distributors"]):
+        problem = naming.identifier_problem(name)
+        if problem:
+            yield ctx.error(("distributors", i), f"distributor name {name!r} {problem}")
+    joints = {name for _, name, _ in _joint_paths(ctx)}
+    for i, name in enumerate(ctx.data["distributors"]):
+        if name in joints:
+            yield ctx.error(("distributors", i), f"distributor {name!r} has the name of a joint; "
+                            "their interfaces would collide: rename it")
+    system = ctx.data["hardware"]["system_name"]
+    if system in joints or system in ctx.data["distributors"]:
+        yield ctx.error(("hardware", "system_name"), f"system name {system!r} is also a joint "
+                        "or distributor name; their interfaces would collide: rename it")
+    package = naming.controller_package(ctx.data["name"])
+    if package == ctx.data["ros"]["messages"]["package"]:
+        yield ctx.error(("ros", "messages", "package"), f"the message package must not be named "
+                        f"like the controller package {package!r}; rename it")
+
+
+def check_homing(ctx: Context) -> Iterator[Diagnostic]:
+    homing = ctx.data["homing"]
+    joints = list(ctx.data["joints"])
+    for name in homing["joints"]:
+        if name not in joints:
+            yield ctx.error(("homing", "joints", name), f"{name!r} is not in joints; homing "
+                            f"applies to the joints listed under `joints`{_suggest(name, joints)}",
+                            key=True)
+    phases = homing["phases"]
+    if phases and not joints:
+        yield ctx.error(("homing", "phases"), "homing phases are set but the robot has no "
+                        "joints to home; remove homing or list the joints")
+    for name, cfg in homing["joints"].items():
+        if "qm" in cfg and len(phases) != 2:
+            yield ctx.warning(("homing", "joints", name, "qm"), "qm is only used with two "
+                              "homing phases; it is ignored")
+    if len(phases) == 2:
+        for name in joints:
+            if "qm" not in homing["joints"].get(name, {}):
+                yield ctx.warning(("homing", "phases"), f"two-phase homing without qm for "
+                                  f"{name!r}: its mid position is 0.0")
+    yield from _homing_limits(ctx, phases)
+
+
+def _homing_limits(ctx: Context, phases: list[float]) -> Iterator[Diagnostic]:
+    homing = ctx.data["homing"]["joints"]
+    keys = ["qi", "qf"] + (["qm"] if len(phases) == 2 else [])
+    for name in ctx.data["joints"] if phases else []:
+        fact = ctx.facts.joints.get(name)
+        if fact is None or not fact.bounded or fact.limits is None:
+            continue
+        lo, hi = fact.limits.lower, fact.limits.upper
+        assert lo is not None and hi is not None
+        cfg = homing.get(name, {})
+        for key in keys:
+            value = cfg.get(key, None if key == "qi" else 0.0)
+            if value is not None and not lo <= value <= hi:
+                path: PathKey = ("homing", "joints", name, key) if key in cfg else ("homing",)
+                given = "" if key in cfg else f" (the default {key} = 0)"
+                yield ctx.error(path, f"{value:g}{given} is outside the URDF limits "
+                                f"[{lo:g}, {hi:g}] of joint {name}; choose a value inside them")
+
+
+def check_second_encoders(ctx: Context) -> Iterator[Diagnostic]:
+    motors = [name for _, name, _ in _joint_paths(ctx)]
+    for i, name in enumerate(ctx.data["second_encoder_joints"]):
+        if name not in motors:
+            yield ctx.error(("second_encoder_joints", i), f"{name!r} is not a motor joint (a "
+                            f"wheel or an entry of joints){_suggest(name, motors)}")
+
+
+def check_nominal_posture(ctx: Context) -> Iterator[Diagnostic]:
+    posture = ctx.data["wheels"].get("nominal_posture") or {}
+    for name, q in posture.items():
+        path: PathKey = ("wheels", "nominal_posture", name)
+        fact = ctx.facts.joints.get(name)
+        if fact is None or not fact.movable:
+            yield ctx.error(path, f"{name!r} is not a movable URDF joint", key=True)
+        elif fact.bounded and fact.limits is not None:
+            lo, hi = fact.limits.lower, fact.limits.upper
+            assert lo is not None and hi is not None
+            if not lo <= q <= hi:
+                yield ctx.error(path, f"{q:g} is outside the URDF limits [{lo:g}, {hi:g}] of "
+                                f"joint {name}")
+
+
+def check_differential_sides(ctx: Context) -> Iterator[Diagnostic]:
+    wheels = ctx.data["wheels"]
+    if wheels["drive"] == "mecanum" and "track_width" in wheels:
+        return  # already a schema error
+    if ctx.data["hardware"]["mode"] == "sim" and not ctx.data["publish"]["performance"]:
+        return
+    if ctx.data["hardware"]["mode"] == "sim" and "performance" in (ctx.data.get("publish") or {}):
+        yield ctx.warning(("publish", "performance"), "performance statistics come from the "
+                          "pi3hat hardware; in sim mode ~/performance is not published")
+
+
+def check_packages(ctx: Context) -> Iterator[Diagnostic]:
+    base = ctx.doc.file.parent
+    for name, rel in ctx.data["urdf"]["packages"].items():
+        if not (base / rel).is_dir():
+            yield ctx.error(("urdf", "packages", name), f"directory {rel!r} of package {name!r} "
+                            "does not exist (paths are relative to this file)")
+
+
+CHECKS: tuple[Check, ...] = (
+    check_base_link,
+    check_joints_exist,
+    check_roles,
+    check_names,
+    check_homing,
+    check_second_encoders,
+    check_nominal_posture,
+    check_differential_sides,
+)
+
+
+def check(doc: SourceDoc, data: dict[str, Any], facts: UrdfFacts) -> list[Diagnostic]:
+    ctx = Context(doc, data, facts)
+    return [d for c in CHECKS for d in c(ctx)]
+
+
+def check_before_urdf(doc: SourceDoc, data: dict[str, Any]) -> list[Diagnostic]:
+    """Checks that need no URDF (run even when the URDF cannot be loaded)."""
+    ctx = Context(doc, data, UrdfFacts("", "", {}, {}, ""))
+    return list(check_packages(ctx))
+
+
+def wheel_count(data: dict[str, Any]) -> int:
+    return len(wheels_from(data["wheels"]))
+
+
+def resolve(doc: SourceDoc, rel: str) -> Path:
+    return doc.file.parent / rel

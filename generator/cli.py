@@ -1,0 +1,111 @@
+"""The `mulinex-gen` command line: parse arguments, run the pipeline, map results to exit codes.
+
+Exit codes: 0 success, 1 a description is invalid (or generated files are out of date),
+2 the tool was called wrongly (bad arguments, missing files).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from generator import __version__, schema
+from generator.diagnostics import Severity, sort_key
+from generator.load import UsageError
+from generator.pipeline import Described, describe, discover
+
+EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="mulinex-gen",
+        description="Validate Mulinex robot descriptions and generate their tailored "
+        "ros2_control controller packages.",
+        epilog="Exit codes: 0 ok, 1 invalid description or out-of-date output, 2 usage error.",
+    )
+    parser.add_argument("--version", action="version", version=f"mulinex-gen {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    validate = sub.add_parser("validate", help="check descriptions against the schema and URDF",
+                              description="Check robot descriptions: the schema, then the "
+                              "URDF. Prints every problem as file:line:col: path: message.")
+    _add_paths(validate)
+    validate.add_argument("--dump-model", action="store_true",
+                          help="print the typed model of each valid robot as JSON")
+    validate.add_argument("-v", "--verbose", action="store_true",
+                          help="also print informational notes")
+
+    sub.add_parser("schema", help="print the JSON Schema of robot.yaml",
+                   description="Print the JSON Schema (draft 2020-12) of the description format.")
+    return parser
+
+
+def _add_paths(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("paths", nargs="*", type=Path, metavar="PATH",
+                        help="robot directory or robot.yaml (default: every robots/*/robot.yaml)")
+
+
+def _targets(paths: list[Path]) -> list[Path]:
+    if paths:
+        return paths
+    found = discover(Path("robots"))
+    if not found:
+        raise UsageError("no robots/*/robot.yaml below the current directory; pass PATH")
+    return found
+
+
+def _print_diagnostics(results: Sequence[Described], verbose: bool) -> None:
+    for result in results:
+        for d in sorted(result.diagnostics, key=sort_key):
+            if d.severity is Severity.INFO and not verbose:
+                continue
+            print(d.format(), file=sys.stderr)
+
+
+def _summary(result: Described) -> str:
+    robot = result.robot
+    assert robot is not None
+    wheels = robot.wheels
+    drive = f"{len(wheels.wheels)} wheels {wheels.drive}" if wheels.wheels else "no wheels"
+    where = result.source.parent
+    try:
+        where = where.relative_to(Path.cwd())
+    except ValueError:
+        pass
+    return f"ok: {where} ({drive}, {len(robot.joints)} joints)"
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    results = [describe(p) for p in _targets(args.paths)]
+    _print_diagnostics(results, args.verbose)
+    if args.dump_model:
+        models = {r.robot.name: r.robot.to_json() for r in results if r.robot is not None}
+        print(json.dumps(models, indent=2, sort_keys=False))
+    else:
+        for result in results:
+            if result.ok:
+                print(_summary(result))
+    return EXIT_OK if all(r.ok for r in results) else EXIT_INVALID
+
+
+def cmd_schema(args: argparse.Namespace) -> int:
+    print(json.dumps(schema.schema(), indent=2))
+    return EXIT_OK
+
+
+COMMANDS = {"validate": cmd_validate, "schema": cmd_schema}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return COMMANDS[args.command](args)
+    except UsageError as exc:
+        print(f"mulinex-gen: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        return 130

@@ -1,0 +1,252 @@
+"""Stage 3 — model: one frozen, typed description of a robot, the only input of later stages.
+
+Built from schema-valid, defaulted data that passed the semantic checks, plus the facts
+read from the URDF. Nothing here validates; everything here is already known to be valid.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from generator.load import SourceDoc
+from generator.urdf import JointFact, UrdfFacts
+
+MECANUM_POSITIONS = ("LF", "LH", "RF", "RH")
+DIFFERENTIAL_SIDES = ("LEFT", "RIGHT")
+DEFAULT_MECANUM_ANGLE = 135.0
+
+
+@dataclass(frozen=True)
+class UrdfSource:
+    file: Path
+    args: Mapping[str, str]
+    packages: Mapping[str, Path]
+    base_link: str
+
+
+@dataclass(frozen=True)
+class Ros:
+    distro: str
+    controller_name: str
+    update_rate: int
+    messages_package: str
+
+
+@dataclass(frozen=True)
+class Hardware:
+    mode: str  # hardware | sim
+    system_name: str
+    plugin: str
+    parameters: Mapping[str, str]
+    sim_kp: float
+    sim_kd: float
+
+    @property
+    def sim(self) -> bool:
+        return self.mode == "sim"
+
+
+@dataclass(frozen=True)
+class Wheel:
+    position: str  # LF | LH | RF | RH | LEFT | RIGHT
+    joint: str
+    left: bool  # on the +y side of the base
+
+
+@dataclass(frozen=True)
+class TwistLimits:
+    x: float
+    y: float
+    z: float
+
+
+@dataclass(frozen=True)
+class Wheels:
+    drive: str  # mecanum | differential | none
+    wheels: tuple[Wheel, ...]  # description order: LF, LH, RF, RH or LEFT group then RIGHT
+    radius: float | None  # declared; None = derive from the URDF
+    driveshaft: tuple[float, float] | None  # declared (x, y)
+    mecanum_angle: float  # degrees
+    track_width: float | None  # declared
+    twist_limits: TwistLimits
+    nominal_posture: Mapping[str, float]
+    geometry_tolerance: float
+
+    @property
+    def has_ik(self) -> bool:
+        return self.drive in ("mecanum", "differential")
+
+    @property
+    def joints(self) -> tuple[str, ...]:
+        return tuple(w.joint for w in self.wheels)
+
+
+@dataclass(frozen=True)
+class HomingTarget:
+    joint: str
+    qi: float | None  # documentation only: phase 1 starts from the measured position
+    qm: float
+    qf: float
+
+
+@dataclass(frozen=True)
+class Homing:
+    phases: tuple[float, ...]  # 0, 1 or 2 durations [s]
+    targets: tuple[HomingTarget, ...]  # one per joint, in joint order
+
+    @property
+    def enabled(self) -> bool:
+        return bool(self.phases) and bool(self.targets)
+
+
+@dataclass(frozen=True)
+class Command:
+    input_frequency: float
+    best_effort_qos: bool
+    deadline_misses_to_inactive: int
+
+
+@dataclass(frozen=True)
+class Publish:
+    odometry: bool
+    performance: bool
+
+
+@dataclass(frozen=True)
+class MotorJoint:
+    """A joint the controller commands: every wheel, then every joint, in description order."""
+
+    name: str
+    role: str  # wheel | joint
+    urdf: JointFact
+    second_encoder: bool
+
+
+@dataclass(frozen=True)
+class Robot:
+    name: str
+    description: str
+    source: Path  # absolute path of robot.yaml
+    source_label: str  # stable, machine-independent label, e.g. robots/omnicar/robot.yaml
+    urdf: UrdfSource
+    ros: Ros
+    hardware: Hardware
+    wheels: Wheels
+    joints: tuple[str, ...]
+    second_encoder_joints: tuple[str, ...]
+    distributors: tuple[str, ...]
+    homing: Homing
+    command: Command
+    publish: Publish
+    motors: tuple[MotorJoint, ...]
+    facts: UrdfFacts = field(repr=False)
+    doc: SourceDoc = field(repr=False, compare=False)
+
+    def to_json(self) -> dict[str, Any]:
+        """Plain JSON-able data (for `validate --dump-model`)."""
+        out = _plain(self)
+        out.pop("doc")
+        facts = out.pop("facts")
+        out["urdf_facts"] = {"root_link": facts["root_link"], "robot_name": facts["robot_name"],
+                             "xml_sha256": facts["xml_sha256"],
+                             "joints": {m.name: _plain(m.urdf) for m in self.motors}}
+        for motor in out["motors"]:
+            motor.pop("urdf")
+        return out
+
+
+def _plain(value: Any) -> Any:
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if isinstance(value, Mapping):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, tuple | list):
+        return [_plain(v) for v in value]
+    if isinstance(value, Path):
+        return str(value)
+    return value
+
+
+def wheels_from(data: Mapping[str, Any]) -> tuple[Wheel, ...]:
+    """The wheel list in IK row order from a schema-valid `wheels.joints` mapping."""
+    joints = data.get("joints") or {}
+    order = MECANUM_POSITIONS if data.get("drive") == "mecanum" else (
+        *DIFFERENTIAL_SIDES, *MECANUM_POSITIONS)
+    out: list[Wheel] = []
+    for position in order:
+        names = joints.get(position)
+        if names is None:
+            continue
+        for name in [names] if isinstance(names, str) else names:
+            out.append(Wheel(position, name, position in ("LF", "LH", "LEFT")))
+    return tuple(out)
+
+
+def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Path) -> Robot:
+    """The model of schema-valid, defaulted, semantically checked `data`."""
+    base = source.parent
+    u, r, h, w = data["urdf"], data["ros"], data["hardware"], data["wheels"]
+    joints = tuple(data["joints"])
+    wheels = wheels_from(w)
+    homing_cfg = data["homing"]["joints"]
+    targets = tuple(
+        HomingTarget(j, homing_cfg.get(j, {}).get("qi"), float(homing_cfg.get(j, {}).get("qm", 0.0)),
+                     float(homing_cfg.get(j, {}).get("qf", 0.0)))
+        for j in joints
+    )
+    second = set(data["second_encoder_joints"])
+    motors = tuple(
+        MotorJoint(name, role, facts.joints[name], name in second)
+        for role, names in (("wheel", [x.joint for x in wheels]), ("joint", joints))
+        for name in names
+    )
+    shaft = w.get("driveshaft")
+    return Robot(
+        name=data["name"],
+        description=data["description"],
+        source=source,
+        source_label="/".join(source.parts[-3:]),
+        urdf=UrdfSource(base / u["file"], dict(u["args"]),
+                        {k: base / v for k, v in u["packages"].items()}, u["base_link"]),
+        ros=Ros(r["distro"], r["controller_name"], int(r["update_rate"]),
+                r["messages"]["package"]),
+        hardware=Hardware(h["mode"], h["system_name"], h["plugin"],
+                          {k: _param_text(v) for k, v in h["parameters"].items()},
+                          float(h["sim_gains"]["kp"]), float(h["sim_gains"]["kd"])),
+        wheels=Wheels(
+            drive=w["drive"],
+            wheels=wheels,
+            radius=_opt(w.get("radius")),
+            driveshaft=(float(shaft["x"]), float(shaft["y"])) if shaft else None,
+            mecanum_angle=float(w.get("mecanum_angle", DEFAULT_MECANUM_ANGLE)),
+            track_width=_opt(w.get("track_width")),
+            twist_limits=TwistLimits(*(float(w["twist_limits"][k]) for k in "xyz")),
+            nominal_posture={k: float(v) for k, v in (w.get("nominal_posture") or {}).items()},
+            geometry_tolerance=float(w["geometry_tolerance"]),
+        ),
+        joints=joints,
+        second_encoder_joints=tuple(data["second_encoder_joints"]),
+        distributors=tuple(data["distributors"]),
+        homing=Homing(tuple(float(p) for p in data["homing"]["phases"]), targets),
+        command=Command(float(data["command"]["input_frequency"]),
+                        bool(data["command"]["best_effort_qos"]),
+                        int(data["command"]["deadline_misses_to_inactive"])),
+        publish=Publish(bool(data["publish"]["odometry"]), bool(data["publish"]["performance"])),
+        motors=motors,
+        facts=facts,
+        doc=doc,
+    )
+
+
+def _opt(value: Any) -> float | None:
+    return None if value is None else float(value)
+
+
+def _param_text(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)

@@ -1,0 +1,79 @@
+"""The pipeline in one direction: load -> validate (schema, URDF semantics) -> model.
+
+`describe(path)` is what every command starts from; it returns the model (or None) and
+every diagnostic found on the way, never raising for a problem in the user's files.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from generator import checks, schema
+from generator.diagnostics import Diagnostic, has_errors
+from generator.load import SourceDoc, UrdfLoadError, UsageError, expand_urdf, load_yaml
+from generator.model import Robot, build
+from generator.urdf import UrdfFacts, UrdfParseError, parse_urdf
+
+DESCRIPTION_FILE = "robot.yaml"
+
+
+@dataclass(frozen=True)
+class Described:
+    source: Path
+    robot: Robot | None
+    diagnostics: tuple[Diagnostic, ...]
+
+    @property
+    def ok(self) -> bool:
+        return self.robot is not None and not has_errors(list(self.diagnostics))
+
+
+def resolve_description(path: Path) -> Path:
+    """A robot directory or its robot.yaml -> the robot.yaml; UsageError when absent."""
+    candidate = path / DESCRIPTION_FILE if path.is_dir() else path
+    if not candidate.is_file():
+        raise UsageError(f"no robot description at {path} (expected a directory containing "
+                         f"{DESCRIPTION_FILE}, or the file itself)")
+    return candidate
+
+
+def discover(robots_dir: Path) -> list[Path]:
+    """Every robots/*/robot.yaml, sorted by name."""
+    return sorted(robots_dir.glob(f"*/{DESCRIPTION_FILE}"))
+
+
+def describe(path: Path) -> Described:
+    source = resolve_description(path).resolve()
+    doc, diagnostics = load_yaml(source)
+    if diagnostics:
+        return Described(source, None, tuple(diagnostics))
+    schema_errors = schema.validate(doc)
+    if schema_errors:
+        return Described(source, None, tuple(schema_errors))
+    data = schema.with_defaults(doc.data)
+    found = checks.check_before_urdf(doc, data)
+    facts = _urdf_facts(doc, data, found)
+    if facts is None:
+        return Described(source, None, tuple(found))
+    found += checks.check(doc, data, facts)
+    if has_errors(found):
+        return Described(source, None, tuple(found))
+    return Described(source, build(data, doc, facts, source), tuple(found))
+
+
+def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]) \
+        -> UrdfFacts | None:
+    urdf = data["urdf"]
+    assert isinstance(urdf, dict)
+    if found:
+        return None
+    base = doc.file.parent
+    file = base / urdf["file"]
+    packages = {name: (base / rel).resolve() for name, rel in urdf["packages"].items()}
+    try:
+        return parse_urdf(expand_urdf(file, urdf["args"], packages))
+    except (UrdfLoadError, UrdfParseError) as exc:
+        found.append(Diagnostic(doc.file, doc.mark(("urdf", "file")), "urdf.file",
+                                f"cannot load {urdf['file']!r}: {exc}"))
+        return None

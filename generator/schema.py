@@ -1,0 +1,218 @@
+"""Stage 2a — schema validation: JSON Schema (draft 2020-12) errors as line-precise diagnostics.
+
+`schemas/robot.schema.json` is the single source of truth for the format: types, enums,
+bounds, conditionals and defaults. This module turns jsonschema's errors into messages a
+robot integrator can act on, and fills the schema's defaults into validated data.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import json
+from collections.abc import Iterator
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+
+from generator.diagnostics import Diagnostic, Mark
+from generator.load import PathKey, SourceDoc, dotted
+
+SCHEMA_FILE = Path(__file__).resolve().parent.parent / "schemas" / "robot.schema.json"
+
+_JSON_TYPES = {
+    dict: "a mapping",
+    list: "a list",
+    str: "a string",
+    bool: "a boolean",
+    int: "an integer",
+    float: "a number",
+    type(None): "empty (null)",
+}
+_PATTERN_HINTS = {
+    "^[a-z][a-z0-9]*(_[a-z0-9]+)*$": "must be lower snake_case (letters, digits, single underscores), "
+    "starting with a letter, e.g. my_robot",
+    "^[A-Za-z][A-Za-z0-9_]*$": "must start with a letter and contain only letters, digits and "
+    "underscores",
+    "^[A-Za-z_][A-Za-z0-9_]*$": "must be an identifier (letters, digits, underscores)",
+    "^[a-z][a-z0-9_]*$": "must be a ROS package name (lower case letters, digits, underscores)",
+}
+
+
+@cache
+def schema() -> dict[str, Any]:
+    with SCHEMA_FILE.open(encoding="utf-8") as f:
+        loaded: dict[str, Any] = json.load(f)
+    return loaded
+
+
+@cache
+def _validator() -> jsonschema.Draft202012Validator:
+    jsonschema.Draft202012Validator.check_schema(schema())
+    return jsonschema.Draft202012Validator(schema())
+
+
+def validate(doc: SourceDoc) -> list[Diagnostic]:
+    """All schema violations of `doc`, one diagnostic each, in source order."""
+    if not isinstance(doc.data, dict):
+        got = _describe(doc.data)
+        return [Diagnostic(doc.file, doc.mark(()), "", f"the description must be a mapping of "
+                           f"keys (schema_version, name, urdf, ...), got {got}; "
+                           "start from an example in robots/")]
+    found: dict[tuple[PathKey, str], Diagnostic] = {}
+    for error in _validator().iter_errors(doc.data):
+        for diag in _translate(doc, error):
+            found.setdefault((_path_of(diag), diag.message), diag)
+    return sorted(found.values(), key=lambda d: (d.mark, d.path))
+
+
+def _path_of(d: Diagnostic) -> PathKey:
+    return (d.path,)
+
+
+def _describe(value: Any) -> str:
+    kind = _JSON_TYPES.get(type(value), type(value).__name__)
+    if isinstance(value, dict | list) or value is None:
+        return kind
+    shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:37] + "..."
+    return f"{kind} {shown}"
+
+
+def _translate(doc: SourceDoc, error: jsonschema.ValidationError) -> Iterator[Diagnostic]:
+    path: PathKey = tuple(error.absolute_path)
+    where = dotted(path)
+    kind = error.validator
+    value = error.validator_value
+    inst = error.instance
+
+    def diag(message: str, mark: Mark | None = None, at: PathKey = path) -> Diagnostic:
+        return Diagnostic(doc.file, mark or doc.mark(at), dotted(at), message)
+
+    if kind == "additionalProperties" and isinstance(inst, dict):
+        allowed = sorted(error.schema.get("properties", {}))
+        for key in sorted(set(inst) - set(allowed), key=lambda k: doc.key_mark((*path, k))):
+            at = (*path, key)
+            yield diag(_unknown_key(key, allowed, where), doc.key_mark(at), at)
+    elif kind == "required" and isinstance(inst, dict):
+        for key in value:
+            if key not in inst:
+                mark = doc.key_mark(path) if path else doc.mark(path)
+                yield diag(f"missing required key {key!r}; add `{key}:` "
+                           f"({_prop_description(error.schema, key)})", mark)
+    elif kind == "propertyNames":
+        at = (*path, str(inst))
+        hint = _property_names_hint(error)
+        yield diag(f"{inst!r} is not allowed as a key here; {hint}", doc.key_mark(at), at)
+    elif kind == "type":
+        expected = value if isinstance(value, list) else [value]
+        words = " or ".join(_type_word(t) for t in expected)
+        fix = "; quote it" if "string" in expected and isinstance(inst, bool | int | float) else ""
+        yield diag(f"expected {words}, got {_describe(inst)}{fix}")
+    elif kind == "enum":
+        options = ", ".join(json.dumps(o) for o in value)
+        near = _close(inst, [str(o) for o in value])
+        yield diag(f"{json.dumps(inst)} is not one of {options}{near}")
+    elif kind == "const":
+        yield diag(f"must be {json.dumps(value)}, got {json.dumps(inst)}")
+    elif kind == "not" and value == {}:
+        drive = doc.get(("wheels", "drive"), "none")
+        yield diag(f"{path[-1]!r} does not apply when wheels.drive is {drive!r}; remove it")
+    elif kind in _BOUNDS:
+        yield diag(f"{inst} {_BOUNDS[kind]} {value}; use a value in range")
+    elif kind == "uniqueItems" and isinstance(inst, list):
+        index = _first_duplicate(inst)
+        at = (*path, index)
+        yield diag(f"{inst[index]!r} is listed more than once; remove the repetition",
+                   doc.mark(at), at)
+    elif kind in _SIZES:
+        yield diag(_SIZES[kind](inst, value))
+    elif kind == "pattern":
+        hint = _PATTERN_HINTS.get(value, f"must match the pattern {value}")
+        yield diag(f"{json.dumps(inst)} {hint}")
+    elif kind == "anyOf" and path[:2] == ("wheels", "joints"):
+        yield diag(f"expected a joint name or a non-empty list of joint names, "
+                   f"got {_describe(inst)}")
+    else:
+        yield diag(f"{error.message}; see the schema ({kind})")
+
+
+def _type_word(t: str) -> str:
+    return {"object": "a mapping", "array": "a list", "string": "a string",
+            "number": "a number", "integer": "an integer", "boolean": "true or false",
+            "null": "nothing"}.get(t, t)
+
+
+def _unknown_key(key: str, allowed: list[str], parent: str) -> str:
+    near = _close(key, allowed)
+    where = f"under {parent}" if parent else "at the top level"
+    if near:
+        return f"unknown key {key!r} {where}{near}"
+    return f"unknown key {key!r} {where}; allowed keys: {', '.join(allowed)}"
+
+
+def _close(word: Any, options: list[str]) -> str:
+    if not isinstance(word, str):
+        return ""
+    lowered = {o.lower(): o for o in options}
+    match = difflib.get_close_matches(word.lower(), list(lowered), n=1, cutoff=0.6)
+    return f"; did you mean {lowered[match[0]]!r}?" if match else ""
+
+
+def _prop_description(subschema: dict[str, Any], key: str) -> str:
+    text: str = subschema.get("properties", {}).get(key, {}).get("description", "")
+    first = text.split(". ")[0].rstrip(".")
+    return first[:1].lower() + first[1:] if first else "see the schema"
+
+
+def _property_names_hint(error: jsonschema.ValidationError) -> str:
+    names = error.validator_value
+    if isinstance(names, dict) and "enum" in names:
+        near = _close(error.instance, names["enum"])
+        return f"use one of {', '.join(names['enum'])}{near}"
+    if isinstance(names, dict) and "pattern" in names:
+        return _PATTERN_HINTS.get(names["pattern"], f"names must match {names['pattern']}")
+    return "see the schema"
+
+
+_BOUNDS = {
+    "minimum": "is below the minimum",
+    "maximum": "is above the maximum",
+    "exclusiveMinimum": "must be greater than",
+    "exclusiveMaximum": "must be less than",
+}
+_SIZES: dict[str, Any] = {
+    "minItems": lambda inst, v: f"needs at least {v} entr{'y' if v == 1 else 'ies'}, has {len(inst)}",
+    "maxItems": lambda inst, v: f"allows at most {v} entr{'y' if v == 1 else 'ies'}, has {len(inst)}",
+    "minLength": lambda inst, v: "must not be empty" if v == 1 else f"needs at least {v} characters",
+    "maxLength": lambda inst, v: f"is {len(inst)} characters long; at most {v} are allowed",
+}
+
+
+def _first_duplicate(items: list[Any]) -> int:
+    """Index of the first item that repeats an earlier one."""
+    for i, item in enumerate(items):
+        if item in items[:i]:
+            return i
+    return 0
+
+
+def with_defaults(data: dict[str, Any]) -> dict[str, Any]:
+    """A copy of schema-valid `data` with every schema default filled in (recursively)."""
+    out = copy.deepcopy(data)
+    _fill(out, schema())
+    return out
+
+
+def _fill(node: dict[str, Any], subschema: dict[str, Any]) -> None:
+    for key, prop in subschema.get("properties", {}).items():
+        if key not in node and "default" in prop:
+            node[key] = copy.deepcopy(prop["default"])
+        if isinstance(node.get(key), dict) and prop.get("type") == "object":
+            _fill(node[key], prop)
+    extra = subschema.get("additionalProperties")
+    if isinstance(extra, dict) and extra.get("type") == "object":
+        for value in node.values():
+            if isinstance(value, dict):
+                _fill(value, extra)

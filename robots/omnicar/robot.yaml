@@ -1,0 +1,23 @@
+# yaml-language-server: $schema=../../schemas/robot.schema.json
+schema_version: 1
+name: omnicar
+description: Mulinex mecanum car (modelled rollers, right wheels mirrored)
+urdf:
+  file: urdf/omnicar.urdf.xacro
+ros:
+  distro: jazzy
+  controller_name: omni_controller
+hardware:
+  mode: hardware
+  system_name: Pi3Hat
+wheels:
+  drive: mecanum
+  joints: {LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT, RH: RH_WHEEL_JNT}
+  radius: 0.05
+  driveshaft: {x: 0.235, y: 0.188}
+  mecanum_angle: 135.0
+  twist_limits: {x: 1.0, y: 0.8, z: 1.5}
+distributors: [dist_main]
+publish:
+  odometry: true
+  performance: true
