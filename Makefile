@@ -1,0 +1,26 @@
+# Two commands on a fresh machine:  `make generate`  and  `make test`.
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed-$(shell cat pyproject.toml | cksum | cut -d' ' -f1)
+
+.PHONY: generate check validate test lint bench clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --disable-pip-version-check -e '.[dev]'
+	rm -f $(VENV)/.installed-* && touch $(STAMP)
+
+generate: $(STAMP)  ## validate and generate every example robot into generated/
+	$(VENV)/bin/mulinex-gen validate
+
+validate: $(STAMP)
+	$(VENV)/bin/mulinex-gen validate
+
+test: $(STAMP)  ## the whole test suite (lint and types included)
+	$(VENV)/bin/ruff check generator tests
+	$(VENV)/bin/mypy
+	$(PY) -m pytest
+
+clean:
+	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache
