@@ -12,8 +12,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from generator import __version__, schema
-from generator.diagnostics import Severity, sort_key
+from generator import __version__, plot, report, schema
+from generator.diagnostics import Severity, display_path, sort_key
 from generator.load import UsageError
 from generator.pipeline import Described, describe, discover
 
@@ -38,6 +38,15 @@ def _parser() -> argparse.ArgumentParser:
                           help="print the typed model of each valid robot as JSON")
     validate.add_argument("-v", "--verbose", action="store_true",
                           help="also print informational notes")
+
+    kin = sub.add_parser("kinematics", help="wheel geometry, IK/FK and their checks",
+                         description="Derive the wheel kinematics from the URDF (Pinocchio), "
+                         "build the closed-form IK/FK (CasADi) and check them against each "
+                         "other. Exit 1 when a check fails or a declared value disagrees.")
+    kin.add_argument("path", type=Path, metavar="PATH", help="robot directory or robot.yaml")
+    kin.add_argument("--json", action="store_true", help="print one JSON object")
+    kin.add_argument("--plot", type=Path, metavar="FILE.svg",
+                     help="write a top view of the wheel layout as SVG")
 
     sub.add_parser("schema", help="print the JSON Schema of robot.yaml",
                    description="Print the JSON Schema (draft 2020-12) of the description format.")
@@ -71,12 +80,7 @@ def _summary(result: Described) -> str:
     assert robot is not None
     wheels = robot.wheels
     drive = f"{len(wheels.wheels)} wheels {wheels.drive}" if wheels.wheels else "no wheels"
-    where = result.source.parent
-    try:
-        where = where.relative_to(Path.cwd())
-    except ValueError:
-        pass
-    return f"ok: {where} ({drive}, {len(robot.joints)} joints)"
+    return f"ok: {display_path(result.source.parent)} ({drive}, {len(robot.joints)} joints)"
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -97,7 +101,26 @@ def cmd_schema(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-COMMANDS = {"validate": cmd_validate, "schema": cmd_schema}
+def cmd_kinematics(args: argparse.Namespace) -> int:
+    result = describe(args.path)
+    robot, kin = result.robot, result.kinematics
+    if robot is None or kin is None:
+        _print_diagnostics([result], verbose=False)
+        return EXIT_INVALID
+    if args.json:
+        print(json.dumps(report.kinematics_json(robot, kin, result.diagnostics), indent=2))
+    else:
+        _print_diagnostics([result], verbose=True)
+        print(report.kinematics_text(robot, kin))
+    if args.plot is not None:
+        if not kin.geometry:
+            raise UsageError(f"{robot.name} has no wheel kinematics to plot (drive: "
+                             f"{kin.drive})")
+        report.write_text(args.plot, plot.wheel_layout_svg(robot, kin))
+    return EXIT_OK if result.ok else EXIT_INVALID
+
+
+COMMANDS = {"validate": cmd_validate, "kinematics": cmd_kinematics, "schema": cmd_schema}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -148,7 +148,7 @@ class Robot:
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON-able data (for `validate --dump-model`)."""
-        out = _plain(self)
+        out: dict[str, Any] = _plain(self)
         out.pop("doc")
         facts = out.pop("facts")
         out["urdf_facts"] = {"root_link": facts["root_link"], "robot_name": facts["robot_name"],
@@ -194,8 +194,8 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
     wheels = wheels_from(w)
     homing_cfg = data["homing"]["joints"]
     targets = tuple(
-        HomingTarget(j, homing_cfg.get(j, {}).get("qi"), float(homing_cfg.get(j, {}).get("qm", 0.0)),
-                     float(homing_cfg.get(j, {}).get("qf", 0.0)))
+        HomingTarget(j, (c := homing_cfg.get(j, {})).get("qi"), float(c.get("qm", 0.0)),
+                     float(c.get("qf", 0.0)))
         for j in joints
     )
     second = set(data["second_encoder_joints"])

@@ -23,7 +23,7 @@ CPP_KEYWORDS = frozenset(
     register reinterpret_cast requires return short signed sizeof static static_assert
     static_cast struct switch template this thread_local throw true try typedef typeid
     typename union unsigned using virtual void volatile wchar_t while xor xor_eq
-    final override import module NULL EOF assert errno std""".split()
+    final override import module NULL EOF assert errno std""".split()  # noqa: SIM905
 )
 # Names used by the generated code itself; a user name equal to one would shadow it.
 RESERVED = frozenset({"kNumWheels", "kNumJoints", "kNumMotors", "Core", "State", "Params"})

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from generator import checks, schema
 from generator.diagnostics import Diagnostic, has_errors
+from generator.kinematics import Kinematics, derive
 from generator.load import SourceDoc, UrdfLoadError, UsageError, expand_urdf, load_yaml
 from generator.model import Robot, build
 from generator.urdf import UrdfFacts, UrdfParseError, parse_urdf
@@ -23,6 +24,7 @@ class Described:
     source: Path
     robot: Robot | None
     diagnostics: tuple[Diagnostic, ...]
+    kinematics: Kinematics | None = None
 
     @property
     def ok(self) -> bool:
@@ -59,7 +61,10 @@ def describe(path: Path) -> Described:
     found += checks.check(doc, data, facts)
     if has_errors(found):
         return Described(source, None, tuple(found))
-    return Described(source, build(data, doc, facts, source), tuple(found))
+    robot = build(data, doc, facts, source)
+    kinematics = derive(robot)
+    found += kinematics.diagnostics
+    return Described(source, robot, tuple(found), kinematics)
 
 
 def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]) \

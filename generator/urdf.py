@@ -10,7 +10,7 @@ from __future__ import annotations
 import hashlib
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any
 
@@ -82,6 +82,7 @@ class UrdfFacts:
     joints: Mapping[str, JointFact]
     links: Mapping[str, LinkFact]
     xml_sha256: str
+    xml: str = field(default="", repr=False, compare=False)
 
     def child_joints(self, link: str) -> list[JointFact]:
         return [j for j in self.joints.values() if j.parent == link]
@@ -189,7 +190,7 @@ def parse_urdf(xml: str) -> UrdfFacts:
     if len(roots) != 1:
         raise UrdfParseError(f"the URDF must have exactly one root link, found {roots}")
     return UrdfFacts(root.get("name", ""), roots[0], joints, links,
-                     hashlib.sha256(xml.encode()).hexdigest())
+                     hashlib.sha256(xml.encode()).hexdigest(), xml)
 
 
 @lru_cache(maxsize=64)

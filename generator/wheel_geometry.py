@@ -1,0 +1,269 @@
+"""Wheel geometry read from the URDF with Pinocchio, in the base_link frame.
+
+For every wheel: centre, ground contact point, signed spin axis, rolling direction, radius
+(from a cylinder/sphere, from modelled rollers, or declared) and — for mecanum wheels with
+modelled rollers — the axis of the roller touching the ground. Legged robots are evaluated
+at their nominal posture. Joints are looked up by name; Pinocchio's joint order and its
+nq = 2 encoding of continuous joints never leak out of this module.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from generator.model import Robot, Wheel
+from generator.urdf import JointFact, Shape, UrdfFacts, pinocchio_model
+
+Vec3 = tuple[float, float, float]
+ALIGNED = 0.99  # |cos| above which a cylinder counts as coaxial with a joint axis
+
+
+@dataclass(frozen=True)
+class Rollers:
+    count: int
+    contact_joint: str  # the roller touching the ground at the evaluated wheel angle
+    contact_axis: Vec3  # its axis, projected on the ground plane and normalised
+    radius: float | None  # outer wheel radius from roller centre distance + roller radius
+
+
+@dataclass(frozen=True)
+class WheelGeometry:
+    wheel: Wheel
+    center: Vec3
+    contact: Vec3
+    axis: Vec3  # signed spin axis of the joint
+    rolling: Vec3  # contact velocity direction for a positive joint rate: axis x up
+    radius: float | None  # from the URDF, None when it has no usable shape
+    radius_source: str  # "cylinder collision", "rollers", ... or "none"
+    rollers: Rollers | None
+
+    @property
+    def sign(self) -> int:
+        """+1 when a positive joint rate drives the wheel forward (+x), else -1."""
+        return 1 if self.rolling[0] >= 0.0 else -1
+
+
+class GeometryError(Exception):
+    """The URDF cannot give the wheel geometry (e.g. a vertical wheel axis)."""
+
+
+def _vec(a: Any) -> Vec3:
+    return (float(a[0]), float(a[1]), float(a[2]))
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    n = float(np.linalg.norm(v))
+    if n < 1e-12:
+        raise GeometryError("a zero-length direction")
+    return np.asarray(v / n)
+
+
+def nominal_posture(robot: Robot) -> dict[str, float]:
+    """Joint positions for the geometry: homing qf where configured, then nominal_posture."""
+    cfg = robot.doc.get(("homing", "joints"), {}) or {}
+    posture = {t.joint: t.qf for t in robot.homing.targets if "qf" in cfg.get(t.joint, {})}
+    posture.update(robot.wheels.nominal_posture)
+    return posture
+
+
+class _Evaluator:
+    """Pinocchio model + data at one configuration, answering questions in base_link."""
+
+    def __init__(self, facts: UrdfFacts, base_link: str, posture: Mapping[str, float]) -> None:
+        import pinocchio as pin
+
+        self.pin = pin
+        self.facts = facts
+        self.model = pinocchio_model(facts.xml)
+        self.base_frame = self.model.getFrameId(base_link, pin.FrameType.BODY)
+        self.q = pin.neutral(self.model)
+        for name, value in posture.items():
+            self.set(name, value)
+        self.update()
+
+    def set(self, joint: str, value: float) -> None:
+        jid = self.model.getJointId(joint)
+        if jid >= self.model.njoints:
+            return  # fixed joints are frames, not configuration
+        jmodel = self.model.joints[jid]
+        if jmodel.nq == 2:  # continuous: (cos, sin)
+            self.q[jmodel.idx_q] = math.cos(value)
+            self.q[jmodel.idx_q + 1] = math.sin(value)
+        else:
+            self.q[jmodel.idx_q] = value
+
+    def update(self) -> None:
+        self.data = self.model.createData()
+        self.pin.forwardKinematics(self.model, self.data, self.q)
+        self.pin.updateFramePlacements(self.model, self.data)
+        self.oMb = self.data.oMf[self.base_frame]
+
+    def link(self, name: str) -> Any:
+        """Placement of a link frame in base_link."""
+        fid = self.model.getFrameId(name, self.pin.FrameType.BODY)
+        return self.oMb.actInv(self.data.oMf[fid])
+
+    def point(self, link: str, local: Any) -> np.ndarray:
+        return np.asarray(self.link(link).act(np.asarray(local, dtype=float)))
+
+    def direction(self, link: str, local: Any) -> np.ndarray:
+        return np.asarray(self.link(link).rotation @ np.asarray(local, dtype=float))
+
+
+def _shape_axis(shape: Shape) -> np.ndarray:
+    import pinocchio as pin
+
+    return np.asarray(pin.rpy.rpyToMatrix(*shape.rpy) @ np.array([0.0, 0.0, 1.0]))
+
+
+def _round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tuple[str, Shape]]:
+    """(link, shape) of spheres and cylinders coaxial with `axis_local` on `link` and on links
+    fixed to it; collision shapes before visual ones."""
+    found: list[tuple[str, Shape]] = []
+    for name in [link, *(j.child for j in _fixed_descendants(facts, link))]:
+        for shape in facts.links[name].shapes:
+            if shape.radius is None or shape.radius <= 0:
+                continue
+            coaxial = shape.kind == "cylinder" and name == link and \
+                abs(float(_shape_axis(shape) @ axis_local)) > ALIGNED
+            if shape.kind == "sphere" or coaxial:
+                found.append((name, shape))
+    found.sort(key=lambda item: (item[1].role != "collision", -(item[1].radius or 0.0)))
+    return found
+
+
+def _fixed_descendants(facts: UrdfFacts, link: str) -> list[JointFact]:
+    out: list[JointFact] = []
+    for joint in facts.child_joints(link):
+        if joint.type == "fixed":
+            out.append(joint)
+            out.extend(_fixed_descendants(facts, joint.child))
+    return out
+
+
+def _roller_joints(facts: UrdfFacts, wheel_link: str, motors: set[str]) -> list[JointFact]:
+    """Passive movable joints below the wheel link: modelled mecanum/omni rollers."""
+    return [j for j in facts.subtree_joints(wheel_link) if j.movable and j.name not in motors]
+
+
+def _up(axis: np.ndarray) -> np.ndarray:
+    """The base's up direction made perpendicular to the spin axis."""
+    z = np.array([0.0, 0.0, 1.0])
+    perpendicular = z - float(z @ axis) * axis
+    if float(np.linalg.norm(perpendicular)) < 0.1:
+        raise GeometryError("the wheel axis is (almost) vertical in base_link")
+    return _unit(perpendicular)
+
+
+def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
+                     origin: np.ndarray, axis: np.ndarray) -> tuple[Rollers, np.ndarray]:
+    """Turn the wheel so that its lowest roller is straight below the axis, then read it."""
+    def centre(r: JointFact) -> np.ndarray:
+        shapes = _round_shapes(ev.facts, r.child, np.asarray(r.axis))
+        local = shapes[0][1].xyz if shapes else (0.0, 0.0, 0.0)
+        return ev.point(shapes[0][0] if shapes else r.child, local)
+
+    down = -_up(axis)
+    lowest = max(rollers, key=lambda r: float(centre(r) @ down))
+    u = centre(lowest) - origin
+    u = u - float(u @ axis) * axis
+    angle = math.atan2(float(np.cross(down, u) @ axis), float(down @ u))
+    ev.set(joint.name, -angle)
+    ev.update()
+    c = ev.direction(lowest.child, lowest.axis)
+    c = c - float(c @ np.array([0.0, 0.0, 1.0])) * np.array([0.0, 0.0, 1.0])
+    radii = []
+    for roller in rollers:
+        shapes = _round_shapes(ev.facts, roller.child, np.asarray(roller.axis))
+        if shapes:
+            offset = centre(roller) - origin
+            distance = float(np.linalg.norm(offset - float(offset @ axis) * axis))
+            radii.append(distance + (shapes[0][1].radius or 0.0))
+    info = Rollers(len(rollers), lowest.name, _vec(_unit(c)), max(radii) if radii else None)
+    return info, np.asarray(
+        origin + axis * float(np.mean([float((centre(r) - origin) @ axis) for r in rollers])))
+
+
+def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
+    """Geometry of every wheel of `robot`, in its description order."""
+    facts = robot.facts
+    posture = nominal_posture(robot)
+    motors = {m.name for m in robot.motors}
+    out = []
+    for wheel in robot.wheels.wheels:
+        ev = _Evaluator(facts, robot.urdf.base_link, posture)
+        joint = facts.joints[wheel.joint]
+        axis = _unit(ev.direction(joint.child, joint.axis))
+        origin = ev.point(joint.child, (0.0, 0.0, 0.0))
+        rollers = _roller_joints(facts, joint.child, motors)
+        roller_info: Rollers | None = None
+        shapes = _round_shapes(facts, joint.child, np.asarray(joint.axis))
+        if rollers:
+            roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis)
+            radius, source = roller_info.radius, "rollers"
+        elif shapes:
+            link, shape = shapes[0]
+            c = ev.point(link, shape.xyz)
+            center = origin + axis * float((c - origin) @ axis)
+            radius, source = shape.radius, f"{shape.kind} {shape.role}"
+        else:
+            center, radius, source = origin, None, "none"
+        up = _up(axis)
+        contact = center - up * (radius if radius is not None else 0.0)
+        rolling = np.cross(axis, up)
+        out.append(WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling),
+                                 radius, source if radius is not None else "none", roller_info))
+    return out
+
+
+def contact_slip(robot: Robot, geometry: list[WheelGeometry], directions: list[Vec3],
+                 twist: tuple[float, float, float], rates: list[float]) -> list[float]:
+    """Pinocchio's own velocity [m/s] of each wheel's contact material point along the
+    direction that must not slip (rolling direction; contact roller axis for mecanum), for
+    the base moving with `twist` (vx, vy, wz in base_link) and the wheels at `rates`."""
+    import pinocchio as pin
+
+    model = pin.buildModelFromXML(robot.facts.xml, pin.JointModelFreeFlyer())
+    posture = nominal_posture(robot)
+    ids = []
+    for g in geometry:
+        joint = robot.facts.joints[g.wheel.joint]
+        jid = model.getJointId(joint.name)
+        ids.append((jid, model.addFrame(pin.Frame(f"{joint.name}_contact", jid, pin.SE3.Identity(),
+                                                  pin.FrameType.OP_FRAME))))
+    data = model.createData()
+    q = pin.neutral(model)
+    for name, value in posture.items():
+        jid = model.getJointId(name)
+        if jid < model.njoints:
+            jm = model.joints[jid]
+            if jm.nq == 2:
+                q[jm.idx_q], q[jm.idx_q + 1] = math.cos(value), math.sin(value)
+            else:
+                q[jm.idx_q] = value
+    pin.forwardKinematics(model, data, q)
+    pin.updateFramePlacements(model, data)
+    base = data.oMf[model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)]
+    # Place each contact frame at its contact point (expressed in the wheel joint frame).
+    for (jid, fid), g in zip(ids, geometry, strict=True):
+        world = base.act(np.asarray(g.contact))
+        model.frames[fid].placement = pin.SE3(np.eye(3), data.oMi[jid].actInv(world))
+    data = model.createData()
+    # The free-flyer velocity is the root link's, in its own frame (the world at q neutral):
+    # express the base twist there.
+    v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]), np.array([0.0, 0.0, twist[2]]))
+    v = np.zeros(model.nv)
+    v[:6] = base.act(v_base).vector
+    for (jid, _), rate in zip(ids, rates, strict=True):
+        v[model.joints[jid].idx_v] = rate
+    errors = []
+    for (_, fid), direction in zip(ids, directions, strict=True):
+        jac = pin.computeFrameJacobian(model, data, q, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        velocity = base.rotation.T @ (jac @ v)[:3]
+        errors.append(float(np.asarray(direction) @ velocity))
+    return errors
