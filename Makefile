@@ -12,7 +12,10 @@ $(STAMP): pyproject.toml
 	rm -f $(VENV)/.installed-* && touch $(STAMP)
 
 generate: $(STAMP)  ## validate and generate every example robot into generated/
-	$(VENV)/bin/mulinex-gen validate
+	$(VENV)/bin/mulinex-gen generate
+
+check: $(STAMP)  ## exit 1 with a diff when generated/ is out of date
+	$(VENV)/bin/mulinex-gen check
 
 validate: $(STAMP)
 	$(VENV)/bin/mulinex-gen validate

@@ -60,9 +60,9 @@ def _joint_paths(ctx: Context) -> Iterator[tuple[PathKey, str, str]]:
 def check_base_link(ctx: Context) -> Iterator[Diagnostic]:
     base = ctx.data["urdf"]["base_link"]
     if base not in ctx.facts.links:
-        links = sorted(ctx.facts.links)
-        yield ctx.error(("urdf", "base_link"), f"link {base!r} is not in the URDF"
-                        f"{_suggest(base, links) or '; its root link is ' + repr(ctx.facts.root_link)}")
+        root = ctx.facts.root_link
+        hint = _suggest(base, sorted(ctx.facts.links)) or f"; its root link is {root!r}"
+        yield ctx.error(("urdf", "base_link"), f"link {base!r} is not in the URDF{hint}")
 
 
 def _lookup(ctx: Context, path: PathKey, name: str) -> JointFact | None:
@@ -77,8 +77,9 @@ def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
         if fact is None:
             yield ctx.error(path, f"joint {name!r} is not in the URDF{_suggest(name, movable)}")
         elif not fact.movable:
+            kinds = "continuous" if role == "wheel" else "revolute, continuous or prismatic"
             yield ctx.error(path, f"joint {name!r} is {fact.type} in the URDF; a {role} must "
-                            "be revolute, continuous or prismatic")
+                            f"be {kinds}")
         elif fact.mimic:
             yield ctx.error(path, f"joint {name!r} mimics {fact.mimic!r} in the URDF and cannot "
                             "be commanded; list the joint it mimics instead")
@@ -120,9 +121,18 @@ def check_names(ctx: Context) -> Iterator[Diagnostic]:
             yield ctx.error(("distributors", i), f"distributor {name!r} has the name of a joint; "
                             "their interfaces would collide: rename it")
     system = ctx.data["hardware"]["system_name"]
-    if system in joints or system in ctx.data["distributors"]:
-        yield ctx.error(("hardware", "system_name"), f"system name {system!r} is also a joint "
-                        "or distributor name; their interfaces would collide: rename it")
+    if ctx.doc.get(("hardware", "system_name")) is not None:
+        if system in joints or system in ctx.data["distributors"]:
+            yield ctx.error(("hardware", "system_name"), f"system name {system!r} is also a "
+                            "joint or distributor name; their interfaces would collide: rename it")
+    else:  # the default name: the user's own name is the one to change
+        clashes = [(p, n) for p, n, _ in _joint_paths(ctx)] + [
+            (("distributors", i), n) for i, n in enumerate(ctx.data["distributors"])]
+        for path, name in clashes:
+            if name == system:
+                yield ctx.error(path, f"{name!r} is the name of the ros2_control system "
+                                "(hardware.system_name defaults to it); their interfaces would "
+                                "collide: rename it or set hardware.system_name")
     package = naming.controller_package(ctx.data["name"])
     if package == ctx.data["ros"]["messages"]["package"]:
         yield ctx.error(("ros", "messages", "package"), f"the message package must not be named "
@@ -135,12 +145,18 @@ def check_homing(ctx: Context) -> Iterator[Diagnostic]:
     for name in homing["joints"]:
         if name not in joints:
             yield ctx.error(("homing", "joints", name), f"{name!r} is not in joints; homing "
-                            f"applies to the joints listed under `joints`{_suggest(name, joints)}",
-                            key=True)
+                            f"applies to the joints listed under `joints`"
+                            f"{_not_listed_hint(ctx, name, joints)}", key=True)
     phases = homing["phases"]
     if phases and not joints:
         yield ctx.error(("homing", "phases"), "homing phases are set but the robot has no "
                         "joints to home; remove homing or list the joints")
+    if homing["joints"] and not phases:
+        given = "phases" in (ctx.doc.get(("homing",)) or {})
+        path: PathKey = ("homing", "phases") if given else ("homing", "joints")
+        yield ctx.error(path, "homing targets are set but homing.phases is empty, so no homing "
+                        "runs; give one or two phase durations (e.g. `phases: [2.0]`)",
+                        key=not given)
     for name, cfg in homing["joints"].items():
         if "qm" in cfg and len(phases) != 2:
             yield ctx.warning(("homing", "joints", name, "qm"), "qm is only used with two "
@@ -166,10 +182,31 @@ def _homing_limits(ctx: Context, phases: list[float]) -> Iterator[Diagnostic]:
         for key in keys:
             value = cfg.get(key, None if key == "qi" else 0.0)
             if value is not None and not lo <= value <= hi:
-                path: PathKey = ("homing", "joints", name, key) if key in cfg else ("homing",)
-                given = "" if key in cfg else f" (the default {key} = 0)"
-                yield ctx.error(path, f"{value:g}{given} is outside the URDF limits "
-                                f"[{lo:g}, {hi:g}] of joint {name}; choose a value inside them")
+                what = f"{value:g}" if key in cfg else f"the default {key} = 0"
+                fix = "choose a value inside them" if key in cfg else f"set {key}"
+                at, key_mark = _homing_place(ctx, name, key)
+                yield ctx.error(at, f"{what} is outside the URDF limits [{lo:g}, {hi:g}] of "
+                                f"joint {name}; {fix}", key=key_mark)
+
+
+def _homing_place(ctx: Context, name: str, key: str) -> tuple[PathKey, bool]:
+    """(path, at the key?) of homing value `key` of joint `name`, or of where it belongs."""
+    given = ctx.doc.get(("homing", "joints", name))
+    if isinstance(given, dict) and key in given:
+        return ("homing", "joints", name, key), False
+    if given is not None:
+        return ("homing", "joints", name), True
+    if isinstance(ctx.doc.get(("homing", "joints")), dict):
+        return ("homing", "joints"), True
+    return ("homing",), True
+
+
+def _not_listed_hint(ctx: Context, name: str, listed: list[str]) -> str:
+    """`name` is missing from a list: add it (a real joint) or a typo of a listed name."""
+    fact = ctx.facts.joints.get(name)
+    if fact is not None and fact.movable:
+        return f"; add {name!r} to joints"
+    return _suggest(name, listed)
 
 
 def check_second_encoders(ctx: Context) -> Iterator[Diagnostic]:
@@ -177,7 +214,7 @@ def check_second_encoders(ctx: Context) -> Iterator[Diagnostic]:
     for i, name in enumerate(ctx.data["second_encoder_joints"]):
         if name not in motors:
             yield ctx.error(("second_encoder_joints", i), f"{name!r} is not a motor joint (a "
-                            f"wheel or an entry of joints){_suggest(name, motors)}")
+                            f"wheel or an entry of joints){_not_listed_hint(ctx, name, motors)}")
 
 
 def check_nominal_posture(ctx: Context) -> Iterator[Diagnostic]:
@@ -185,14 +222,19 @@ def check_nominal_posture(ctx: Context) -> Iterator[Diagnostic]:
     for name, q in posture.items():
         path: PathKey = ("wheels", "nominal_posture", name)
         fact = ctx.facts.joints.get(name)
-        if fact is None or not fact.movable:
-            yield ctx.error(path, f"{name!r} is not a movable URDF joint", key=True)
+        if fact is None:
+            movable = sorted(n for n, j in ctx.facts.joints.items() if j.movable)
+            yield ctx.error(path, f"joint {name!r} is not in the URDF{_suggest(name, movable)}",
+                            key=True)
+        elif not fact.movable:
+            yield ctx.error(path, f"joint {name!r} is {fact.type} in the URDF; a posture lists "
+                            "movable joints only", key=True)
         elif fact.bounded and fact.limits is not None:
             lo, hi = fact.limits.lower, fact.limits.upper
             assert lo is not None and hi is not None
             if not lo <= q <= hi:
                 yield ctx.error(path, f"{q:g} is outside the URDF limits [{lo:g}, {hi:g}] of "
-                                f"joint {name}")
+                                f"joint {name}; choose a value inside them")
 
 
 def check_differential_sides(ctx: Context) -> Iterator[Diagnostic]:

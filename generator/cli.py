@@ -12,7 +12,9 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from generator import __version__, plot, report, schema
+from generator import __version__, output, plot, report, schema
+from generator.assemble import outputs
+from generator.output import OutputError, OutputSet
 from generator.diagnostics import Severity, display_path, sort_key
 from generator.load import UsageError
 from generator.pipeline import Described, describe, discover
@@ -47,6 +49,20 @@ def _parser() -> argparse.ArgumentParser:
     kin.add_argument("--json", action="store_true", help="print one JSON object")
     kin.add_argument("--plot", type=Path, metavar="FILE.svg",
                      help="write a top view of the wheel layout as SVG")
+
+    gen = sub.add_parser("generate", help="write the controller and message packages",
+                         description="Validate, then render everything in memory and write "
+                         "only the files whose bytes changed (atomically). Writes nothing when "
+                         "any description is invalid.")
+    _add_paths(gen)
+    gen.add_argument("--out", type=Path, default=Path("generated"), metavar="DIR",
+                     help="output directory (default: generated)")
+    chk = sub.add_parser("check", help="exit 1 with a diff when generated files are out of date",
+                         description="Render in memory and compare with --out: exit 0 when up "
+                         "to date, 1 with a unified diff when not, 2 on usage errors.")
+    _add_paths(chk)
+    chk.add_argument("--out", type=Path, default=Path("generated"), metavar="DIR",
+                     help="output directory (default: generated)")
 
     sub.add_parser("schema", help="print the JSON Schema of robot.yaml",
                    description="Print the JSON Schema (draft 2020-12) of the description format.")
@@ -120,14 +136,55 @@ def cmd_kinematics(args: argparse.Namespace) -> int:
     return EXIT_OK if result.ok else EXIT_INVALID
 
 
-COMMANDS = {"validate": cmd_validate, "kinematics": cmd_kinematics, "schema": cmd_schema}
+def _render_all(paths: list[Path]) -> list[OutputSet] | None:
+    results = [describe(p) for p in _targets(paths)]
+    _print_diagnostics(results, verbose=False)
+    if not all(r.ok for r in results):
+        return None
+    valid = [(r.robot, r.kinematics) for r in results
+             if r.robot is not None and r.kinematics is not None]
+    return outputs(valid)
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    sets = _render_all(args.paths)
+    if sets is None:
+        print("mulinex-gen: nothing written (fix the errors above)", file=sys.stderr)
+        return EXIT_INVALID
+    result = output.write(args.out, sets)
+    for path in result.kept:
+        print(f"kept: {args.out / path} (obsolete, but modified by hand)", file=sys.stderr)
+    print(f"{args.out}: {len(result.written)} written, {len(result.unchanged)} unchanged, "
+          f"{len(result.removed)} removed")
+    return EXIT_OK
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    sets = _render_all(args.paths)
+    if sets is None:
+        return EXIT_INVALID
+    differences = output.check(args.out, sets)
+    for d in differences:
+        sys.stdout.write(d.diff)
+    if differences:
+        print(f"mulinex-gen: {len(differences)} generated file(s) out of date in {args.out}; "
+              f"run `mulinex-gen generate{''.join(' ' + str(p) for p in args.paths)}"
+              f"{'' if args.out == Path('generated') else ' --out ' + str(args.out)}`",
+              file=sys.stderr)
+        return EXIT_INVALID
+    print(f"{args.out}: up to date")
+    return EXIT_OK
+
+
+COMMANDS = {"validate": cmd_validate, "kinematics": cmd_kinematics, "generate": cmd_generate,
+            "check": cmd_check, "schema": cmd_schema}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return COMMANDS[args.command](args)
-    except UsageError as exc:
+    except (UsageError, OutputError) as exc:
         print(f"mulinex-gen: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:

@@ -10,9 +10,11 @@ the description's `urdf.packages`, so no ROS installation is needed.
 from __future__ import annotations
 
 import contextlib
+import difflib
 import io
 import math
 import os
+import re
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,7 +22,7 @@ from typing import Any
 
 import yaml
 
-from generator.diagnostics import Diagnostic, Mark
+from generator.diagnostics import Diagnostic, Mark, display_path
 
 PathKey = tuple[str | int, ...]
 
@@ -69,12 +71,11 @@ class SourceDoc:
     def get(self, path: PathKey, default: Any = None) -> Any:
         node = self.data
         for part in path:
-            if isinstance(part, int) and isinstance(node, list) and -len(node) <= part < len(node):
-                node = node[part]
-            elif isinstance(part, str) and isinstance(node, dict) and part in node:
-                node = node[part]
-            else:
+            in_list = (isinstance(part, int) and isinstance(node, list)
+                       and -len(node) <= part < len(node))
+            if not (in_list or (isinstance(node, dict) and part in node)):
                 return default
+            node = node[part]
         return node
 
 
@@ -93,6 +94,20 @@ def _mark(node: yaml.Node) -> Mark:
     return Mark(node.start_mark.line + 1, node.start_mark.column + 1)
 
 
+def _where(first: Mark, again: Mark) -> str:
+    """`line 2, again at line 5`; with columns when both are on one line (flow mappings)."""
+    if first.line == again.line:
+        return (f"line {first.line}, column {first.column}, again at line {again.line}, "
+                f"column {again.column}")
+    return f"line {first.line}, again at line {again.line}"
+
+
+def _is_empty(node: yaml.Node) -> bool:
+    """An implicit null: nothing written after `key:`."""
+    return (isinstance(node, yaml.ScalarNode) and node.tag == f"{_TAG}null" and node.value == ""
+            and not node.style)
+
+
 class _Converter:
     """Turns a composed node graph into plain values, recording marks and problems."""
 
@@ -107,19 +122,28 @@ class _Converter:
     def error(self, node: yaml.Node, path: PathKey, message: str) -> None:
         self.diagnostics.append(Diagnostic(self.file, _mark(node), dotted(path), message))
 
+    def stop(self, path: PathKey, message: str) -> None:
+        """Give up on an alias expansion that is too large or too deep.
+
+        The node's own mark is where its anchor was defined, which can be far from the
+        aliases that blow it up; the top-level key that reaches it is where to look.
+        """
+        self.stopped = True
+        mark = self.key_marks.get(path[:1]) or Mark(1, 1)
+        self.diagnostics.append(Diagnostic(self.file, mark, dotted(path), message))
+
     def convert(self, node: yaml.Node, path: PathKey, depth: int) -> Any:
         self.nodes += 1
         if self.stopped:
             return None
         if self.nodes > MAX_NODES:
-            self.stopped = True
-            self.error(node, path, f"the document expands to more than {MAX_NODES} values "
-                       "(anchors/aliases); write the values out or simplify the aliases")
+            self.stop(path, f"the document expands to more than {MAX_NODES} values "
+                      "(anchors/aliases); write the values out or simplify the aliases")
             return None
         if depth > MAX_DEPTH:
-            self.stopped = True
-            self.error(node, path, f"nesting is deeper than {MAX_DEPTH} levels; "
-                       "a robot description is never this deep")
+            # Text nested this deep is refused before composing: this is nesting via aliases.
+            self.stop(path, f"nesting is deeper than {MAX_DEPTH} levels (anchors/aliases); "
+                      "a robot description is never this deep")
             return None
         self.marks.setdefault(path, _mark(node))
         if isinstance(node, yaml.MappingNode):
@@ -131,15 +155,16 @@ class _Converter:
     def _tag_ok(self, node: yaml.Node, path: PathKey, expected: str) -> bool:
         if node.tag == f"{_TAG}{expected}":
             return True
-        self.error(node, path, f"the YAML tag {node.tag!r} is not allowed; "
-                   "remove it (only plain YAML values are accepted)")
+        tag = "!!" + node.tag.removeprefix(_TAG) if node.tag.startswith(_TAG) else node.tag
+        self.error(node, path, f"the YAML tag {tag} is not allowed; remove it (only plain "
+                   "YAML values are accepted)")
         return False
 
     def _mapping(self, node: yaml.MappingNode, path: PathKey, depth: int) -> Any:
         if not self._tag_ok(node, path, "map"):
             return None
         out: dict[str, Any] = {}
-        first_line: dict[str, int] = {}
+        first: dict[str, Mark] = {}
         for key_node, value_node in self._merged_pairs(node, path):
             if not isinstance(key_node, yaml.ScalarNode):
                 self.error(key_node, path, "a key must be a plain name, not a list or mapping")
@@ -147,13 +172,14 @@ class _Converter:
             # Keys are names: take their text, so `1:` or `on:` stay the names they look like.
             key = str(key_node.value)
             child = (*path, key)
-            if key in first_line:
-                self.error(key_node, child, f"duplicate key {key!r} (first defined at line "
-                           f"{first_line[key]}, again at line {_mark(key_node).line}); "
-                           "keep one of them")
+            if key in first:
+                self.error(key_node, child, f"duplicate key {key!r} (first defined at "
+                           f"{_where(first[key], _mark(key_node))}); keep one of them")
                 continue
-            first_line[key] = _mark(key_node).line
-            self.key_marks[child] = _mark(key_node)
+            first[key] = self.key_marks[child] = _mark(key_node)
+            if _is_empty(value_node):
+                # `key:` with nothing after it: the key is where a human looks for the value.
+                self.marks.setdefault(child, _mark(key_node))
             out[key] = self.convert(value_node, child, depth + 1)
         return out
 
@@ -166,7 +192,8 @@ class _Converter:
         for key_node, value_node in node.value:
             if key_node.tag != f"{_TAG}merge":
                 continue
-            sources = value_node.value if isinstance(value_node, yaml.SequenceNode) else [value_node]
+            several = isinstance(value_node, yaml.SequenceNode)
+            sources = value_node.value if several else [value_node]
             for source in sources:
                 if not isinstance(source, yaml.MappingNode):
                     self.error(source, path, "a merge key `<<` needs a mapping (or a list of them)")
@@ -187,6 +214,10 @@ class _Converter:
         if node.tag not in _SCALAR_TAGS:
             self._tag_ok(node, path, "str")
             return None
+        plain = not getattr(node, "style", None)
+        if node.tag.endswith("str") and plain and _EXPONENT.match(node.value):
+            # YAML 1.1 (PyYAML) reads 5e-2 as text; YAML 1.2 and every human read a number.
+            return float(node.value)
         if node.tag.endswith(("str", "timestamp")):
             return str(node.value)
         try:
@@ -201,6 +232,7 @@ class _Converter:
 
 
 _CONSTRUCTOR = yaml.SafeLoader("")
+_EXPONENT = re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)[eE][-+]?[0-9]+$")
 
 
 def load_yaml(file: Path) -> tuple[SourceDoc, list[Diagnostic]]:
@@ -223,14 +255,22 @@ def parse_yaml(raw: bytes, file: Path) -> tuple[SourceDoc, list[Diagnostic]]:
         col = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
         return _fail(file, Mark(line, col), "the file is not valid UTF-8 text; save it as UTF-8")
     try:
+        deep = _too_deep(text)
+        if deep is not None:
+            return _fail(file, deep, f"nesting is deeper than {MAX_DEPTH} levels; a robot "
+                         "description is never this deep")
         node = yaml.compose(text, Loader=_Loader)
     except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = Mark(mark.line + 1, mark.column + 1) if mark else Mark(1, 1)
-        problem = exc.problem or exc.context or "invalid YAML"
-        return _fail(file, where, f"YAML syntax error: {problem}; fix the YAML syntax")
+        where, message = _syntax_error(exc, text)
+        return _fail(file, where, f"YAML syntax error: {message}")
+    except yaml.reader.ReaderError as exc:
+        before = text[: exc.position]
+        where = Mark(before.count("\n") + 1, exc.position - (before.rfind("\n") + 1) + 1)
+        return _fail(file, where, f"the file contains the character #x{exc.character:02x}, which "
+                     f"YAML does not allow ({exc.reason}); remove it")
     except yaml.YAMLError as exc:
-        return _fail(file, Mark(1, 1), f"YAML error: {exc}; fix the YAML syntax")
+        detail = " ".join(str(exc).split())
+        return _fail(file, Mark(1, 1), f"YAML error: {detail}; fix the YAML syntax")
     except RecursionError:
         return _fail(file, Mark(1, 1), "nesting is too deep to read; simplify the file")
     if node is None:
@@ -238,6 +278,60 @@ def parse_yaml(raw: bytes, file: Path) -> tuple[SourceDoc, list[Diagnostic]]:
     converter = _Converter(file)
     data = converter.convert(node, (), 0)
     return SourceDoc(file, data, converter.marks, converter.key_marks), converter.diagnostics
+
+
+def _too_deep(text: str) -> Mark | None:
+    """Where the text nests deeper than MAX_DEPTH, found from the event stream.
+
+    The C composer recurses once per level without a limit: a few hundred thousand `[`
+    would overflow the C stack (a crash, not an exception), so nesting is measured first.
+    """
+    depth = 0
+    for event in yaml.parse(text, Loader=_Loader):
+        if isinstance(event, yaml.CollectionStartEvent):
+            depth += 1
+            if depth > MAX_DEPTH:
+                at = event.start_mark
+                return Mark(at.line + 1, at.column + 1) if at is not None else Mark(1, 1)
+        elif isinstance(event, yaml.CollectionEndEvent):
+            depth -= 1
+    return None
+
+
+def _syntax_error(exc: yaml.MarkedYAMLError, text: str) -> tuple[Mark, str]:
+    """Where a human should look, and PyYAML's problem with the construct and a likely fix."""
+    problem = (exc.problem or exc.context or "invalid YAML").removeprefix("but ")
+    context, start = exc.context, exc.context_mark
+    at = exc.problem_mark or start
+    if at is None:
+        return Mark(1, 1), f"{problem}; fix the YAML syntax"
+    lines = text.splitlines()
+    line = lines[at.line] if at.line < len(lines) else ""
+    char = line[at.column] if at.column < len(line) else ""
+    where = Mark(at.line + 1, at.column + 1)
+    if context and exc.problem and start is not None and "end of stream" in problem:
+        # The end of the file is no place to look: point at what was left open.
+        opened = context.removeprefix("while scanning ").removeprefix("while parsing ")
+        return Mark(start.line + 1, start.column + 1), \
+            f"{opened} that starts here is not closed before the end of the file; close it"
+    if context and exc.problem and start is not None and (
+            (start.line, start.column) != (at.line, at.column)):
+        problem += f" ({context} at line {start.line + 1}, column {start.column + 1})"
+    if char == "\t":
+        return where, f"{problem}: a tab; indent YAML with spaces"
+    if "cannot start any token" in problem and char:
+        return where, f"{problem}: {char!r}; quote the value"
+    if problem.startswith("mapping values are not allowed"):
+        # PyYAML points at the colon; the mistake is the key (or value) it belongs to.
+        begin = at.column
+        while begin > 0 and not line[begin - 1].isspace():
+            begin -= 1
+        return Mark(at.line + 1, begin + 1), \
+            f"{problem}; check the indentation, or quote a value that contains ': '"
+    if problem == "found undefined alias" and char == "*":
+        name = line[at.column:].split()[0].rstrip(",]}")
+        return where, f"{problem} {name}; define the anchor &{name[1:]} before using it"
+    return where, f"{problem}; fix the YAML syntax"
 
 
 def _fail(file: Path, mark: Mark, message: str) -> tuple[SourceDoc, list[Diagnostic]]:
@@ -264,9 +358,11 @@ def _xacro_find(packages: Mapping[str, Path]) -> Iterator[None]:
         try:
             return str(original(pkg))
         except Exception as exc:  # ament_index missing, or package unknown to it
+            near = difflib.get_close_matches(pkg, list(packages), n=1, cutoff=0.6)
+            known = f" (did you mean {near[0]!r}?)" if near else ""
             raise sa.SubstitutionException(
-                f"package {pkg!r} is not known; map it to its directory in urdf.packages "
-                f"(e.g. `packages: {{{pkg}: ../{pkg}}}`)"
+                f"$(find {pkg}): package {pkg!r} is not in urdf.packages{known}; map it to its "
+                f"directory there (e.g. `packages: {{{pkg}: ../{pkg}}}`)"
             ) from exc
 
     sa._eval_find = find
@@ -281,7 +377,8 @@ def _xacro_find(packages: Mapping[str, Path]) -> Iterator[None]:
 def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]) -> str:
     """The URDF XML text of `file`; `.xacro` files are expanded with `args`."""
     if not file.is_file():
-        raise UrdfLoadError(f"file {file} does not exist")
+        raise UrdfLoadError(f"there is no file {display_path(file)} (urdf.file is relative to "
+                            "the description)")
     if file.suffix != ".xacro":
         try:
             return file.read_text(encoding="utf-8")
@@ -299,8 +396,31 @@ def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path
         where = ""
         stack = [f for f in (xacro.filestack or []) if f]
         if stack and Path(stack[-1]) != file:
-            where = f" (in {stack[-1]})"
-        detail = " ".join(str(exc).split()) or type(exc).__name__
-        raise UrdfLoadError(f"xacro failed: {detail}{where}") from exc
+            where = f" (in {display_path(Path(stack[-1]))})"
+        raise UrdfLoadError(f"xacro failed: {_xacro_detail(exc)}{where}") from exc
     finally:
         os.chdir(cwd)
+
+
+def _xacro_detail(exc: BaseException) -> str:
+    """The cause of a xacro failure on one line, without the text xacro's wrappers repeat."""
+    from xacro import XacroException
+
+    if not isinstance(exc, XacroException):
+        return " ".join(str(exc).split()) or type(exc).__name__
+    msg = str(exc.args[0]) if exc.args and exc.args[0] is not None else ""
+    inner = exc.exc
+    parts = []
+    # `$(...)` failures are wrapped as "<class ...>: <inner message>"; the inner one suffices.
+    if msg and not (inner is not None and msg.startswith("<class ")):
+        parts.append(msg)
+    if isinstance(inner, OSError) and inner.filename:
+        # A missing include: xacro's message repeats the error with an absolute path.
+        parts = [f"{inner.strerror}: {display_path(Path(inner.filename))}"]
+    elif inner is not None:
+        parts.append(_xacro_detail(inner))
+    # "when evaluating expression '...'" locates a Python error; after xacro.fatal it only
+    # repeats the expression whose message was already given.
+    if exc.suffix and not isinstance(inner, XacroException):
+        parts.append(str(exc.suffix))
+    return " ".join(" ".join(parts).split()) or type(exc).__name__

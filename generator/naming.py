@@ -59,3 +59,20 @@ def controller_package(robot: str) -> str:
 def class_name(robot: str) -> str:
     """`omni_quad` -> `OmniQuadController`."""
     return "".join(part.capitalize() for part in robot.split("_")) + "Controller"
+
+
+def header_guard(package: str, file: str) -> str:
+    """`omniquad_controller`, `core.hpp` -> `OMNIQUAD_CONTROLLER__CORE_HPP_` (ROS 2 style)."""
+    stem = file.replace(".", "_").replace("/", "__")
+    return f"{package}__{stem}_".upper()
+
+
+def message_header(message: str) -> str:
+    """rosidl's C++ header name of a message: `JointsStates` -> `joints_states.hpp`."""
+    snake = "".join(f"_{c.lower()}" if c.isupper() else c for c in message).lstrip("_")
+    return f"{snake}.hpp"
+
+
+def plugin_type(robot: str) -> str:
+    """The pluginlib class name used as `type:` in the controller_manager YAML."""
+    return f"{controller_package(robot)}/{class_name(robot)}"

@@ -10,7 +10,8 @@ from __future__ import annotations
 import copy
 import difflib
 import json
-from collections.abc import Iterator
+import math
+from collections.abc import Iterator, Mapping
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -29,11 +30,10 @@ _JSON_TYPES = {
     bool: "a boolean",
     int: "an integer",
     float: "a number",
-    type(None): "empty (null)",
 }
 _PATTERN_HINTS = {
-    "^[a-z][a-z0-9]*(_[a-z0-9]+)*$": "must be lower snake_case (letters, digits, single underscores), "
-    "starting with a letter, e.g. my_robot",
+    "^[a-z][a-z0-9]*(_[a-z0-9]+)*$": "must be lower snake_case (letters, digits, single "
+    "underscores), starting with a letter, e.g. my_robot",
     "^[A-Za-z][A-Za-z0-9_]*$": "must start with a letter and contain only letters, digits and "
     "underscores",
     "^[A-Za-z_][A-Za-z0-9_]*$": "must be an identifier (letters, digits, underscores)",
@@ -57,41 +57,76 @@ def _validator() -> jsonschema.Draft202012Validator:
 def validate(doc: SourceDoc) -> list[Diagnostic]:
     """All schema violations of `doc`, one diagnostic each, in source order."""
     if not isinstance(doc.data, dict):
-        got = _describe(doc.data)
+        got = "an empty file" if doc.data is None else _describe(doc.data)
         return [Diagnostic(doc.file, doc.mark(()), "", f"the description must be a mapping of "
                            f"keys (schema_version, name, urdf, ...), got {got}; "
                            "start from an example in robots/")]
-    found: dict[tuple[PathKey, str], Diagnostic] = {}
+    found: dict[tuple[str, str], tuple[str, Diagnostic]] = {}
     for error in _validator().iter_errors(doc.data):
-        for diag in _translate(doc, error):
-            found.setdefault((_path_of(diag), diag.message), diag)
-    return sorted(found.values(), key=lambda d: (d.mark, d.path))
+        for kind, diag in _translate(doc, error):
+            found.setdefault((diag.path, diag.message), (kind, diag))
+    return sorted(_prune(list(found.values())), key=lambda d: (d.mark, d.path))
 
 
-def _path_of(d: Diagnostic) -> PathKey:
-    return (d.path,)
+def _prune(found: list[tuple[str, Diagnostic]]) -> list[Diagnostic]:
+    """Drop errors that only follow from a more direct one, so each mistake is reported once.
+
+    - A value of the wrong type also fails its bounds: keep only the type error.
+    - Below a key that does not apply (`not`), nothing else matters: it is to be removed.
+    - When wheels.drive is itself invalid, which keys apply to the drive is unknown.
+    """
+    typed = {d.path for kind, d in found if kind == "type"}
+    removed = {d.path for kind, d in found if kind == "not"}
+    bad_drive = any(d.path == "wheels.drive" for _, d in found)
+
+    def below(path: str, parents: set[str]) -> bool:
+        return any(path.startswith((p + ".", p + "[")) for p in parents)
+
+    out = []
+    for kind, d in found:
+        if kind == "not" and bad_drive:
+            continue
+        if kind != "type" and d.path in typed:
+            continue
+        if kind != "not" and (d.path in removed or below(d.path, removed)):
+            continue
+        out.append(d)
+    return out
 
 
 def _describe(value: Any) -> str:
+    if value is None:
+        return "nothing (an empty value)"
+    if isinstance(value, bool):
+        return "true" if value else "false"
     kind = _JSON_TYPES.get(type(value), type(value).__name__)
-    if isinstance(value, dict | list) or value is None:
-        return kind
+    if isinstance(value, dict | list):
+        return kind if value else f"an empty {kind.removeprefix('a ')}"
     shown = repr(value) if len(repr(value)) <= 40 else repr(value)[:37] + "..."
     return f"{kind} {shown}"
 
 
-def _translate(doc: SourceDoc, error: jsonschema.ValidationError) -> Iterator[Diagnostic]:
+def _translate(
+    doc: SourceDoc, error: jsonschema.ValidationError
+) -> Iterator[tuple[str, Diagnostic]]:
+    """(validator kind, diagnostic) pairs for one jsonschema error."""
     path: PathKey = tuple(error.absolute_path)
     where = dotted(path)
-    kind = error.validator
-    value = error.validator_value
-    inst = error.instance
+    kind = str(error.validator)
+    value: Any = error.validator_value
+    inst: Any = error.instance
+    sub: dict[str, Any] = dict(error.schema) if isinstance(error.schema, Mapping) else {}
 
-    def diag(message: str, mark: Mark | None = None, at: PathKey = path) -> Diagnostic:
-        return Diagnostic(doc.file, mark or doc.mark(at), dotted(at), message)
+    def diag(message: str, mark: Mark | None = None, at: PathKey = path) -> tuple[str, Diagnostic]:
+        return kind, Diagnostic(doc.file, mark or doc.mark(at), dotted(at), message)
 
-    if kind == "additionalProperties" and isinstance(inst, dict):
-        allowed = sorted(error.schema.get("properties", {}))
+    if "propertyNames" in error.relative_schema_path and isinstance(inst, str):
+        # jsonschema reports a bad key as an error of the key's own schema, at the parent.
+        at = (*path, inst)
+        yield diag(f"{inst!r} is not allowed as a key here; {_key_hint(kind, value, inst)}",
+                   doc.key_mark(at), at)
+    elif kind == "additionalProperties" and isinstance(inst, dict):
+        allowed = sorted(sub.get("properties", {}))
         for key in sorted(set(inst) - set(allowed), key=lambda k: doc.key_mark((*path, k))):
             at = (*path, key)
             yield diag(_unknown_key(key, allowed, where), doc.key_mark(at), at)
@@ -100,16 +135,11 @@ def _translate(doc: SourceDoc, error: jsonschema.ValidationError) -> Iterator[Di
             if key not in inst:
                 mark = doc.key_mark(path) if path else doc.mark(path)
                 yield diag(f"missing required key {key!r}; add `{key}:` "
-                           f"({_prop_description(error.schema, key)})", mark)
-    elif kind == "propertyNames":
-        at = (*path, str(inst))
-        hint = _property_names_hint(error)
-        yield diag(f"{inst!r} is not allowed as a key here; {hint}", doc.key_mark(at), at)
+                           f"({_required_hint(doc, path, key, sub)})", mark)
     elif kind == "type":
         expected = value if isinstance(value, list) else [value]
         words = " or ".join(_type_word(t) for t in expected)
-        fix = "; quote it" if "string" in expected and isinstance(inst, bool | int | float) else ""
-        yield diag(f"expected {words}, got {_describe(inst)}{fix}")
+        yield diag(f"expected {words}, got {_describe(inst)}{_type_fix(expected, inst)}")
     elif kind == "enum":
         options = ", ".join(json.dumps(o) for o in value)
         near = _close(inst, [str(o) for o in value])
@@ -118,7 +148,8 @@ def _translate(doc: SourceDoc, error: jsonschema.ValidationError) -> Iterator[Di
         yield diag(f"must be {json.dumps(value)}, got {json.dumps(inst)}")
     elif kind == "not" and value == {}:
         drive = doc.get(("wheels", "drive"), "none")
-        yield diag(f"{path[-1]!r} does not apply when wheels.drive is {drive!r}; remove it")
+        yield diag(f"{path[-1]!r} does not apply when wheels.drive is {drive!r}; remove it",
+                   doc.key_mark(path))
     elif kind in _BOUNDS:
         yield diag(f"{inst} {_BOUNDS[kind]} {value}; use a value in range")
     elif kind == "uniqueItems" and isinstance(inst, list):
@@ -136,6 +167,65 @@ def _translate(doc: SourceDoc, error: jsonschema.ValidationError) -> Iterator[Di
                    f"got {_describe(inst)}")
     else:
         yield diag(f"{error.message}; see the schema ({kind})")
+
+
+def _type_fix(expected: list[str], inst: Any) -> str:
+    """How to turn a value of the wrong type into the right one, when that is obvious."""
+    if "string" in expected and isinstance(inst, bool | int | float):
+        return "; quote it"
+    if isinstance(inst, str) and "boolean" in expected and inst.lower() in ("true", "false"):
+        return "; remove the quotes"
+    if isinstance(inst, str) and {"number", "integer"} & set(expected):
+        try:
+            number = float(inst)
+        except ValueError:
+            return ""
+        return "; remove the quotes" if math.isfinite(number) else ""
+    return ""
+
+
+def _required_hint(doc: SourceDoc, path: PathKey, key: str, sub: dict[str, Any]) -> str:
+    """What the missing key is for: its schema description, or what the drive needs."""
+    text = _prop_description(sub, key)
+    if text != "see the schema":
+        return text
+    if path in (("wheels",), ("wheels", "joints")):
+        drive = doc.get(("wheels", "drive"))
+        if drive in _DRIVE_NEEDS:
+            return f"a {drive} drive needs {_DRIVE_NEEDS[drive]}"
+    return _prop_description(_subschema_at(path), key)
+
+
+_DRIVE_NEEDS = {
+    "mecanum": "the wheel joints LF, LH, RF and RH, one joint each",
+    "differential": "the wheel joints LEFT and RIGHT, a list of joints each",
+}
+
+
+def _subschema_at(path: PathKey) -> dict[str, Any]:
+    """The (unconditional) schema of the value at `path`, or {} when there is none."""
+    node: dict[str, Any] = schema()
+    for part in path:
+        props = node.get("properties", {})
+        if isinstance(part, str) and part in props:
+            node = props[part]
+        elif isinstance(node.get("additionalProperties"), dict) and isinstance(part, str):
+            node = node["additionalProperties"]
+        elif isinstance(node.get("items"), dict) and isinstance(part, int):
+            node = node["items"]
+        else:
+            return {}
+    return node
+
+
+def _key_hint(kind: str, value: Any, key: str) -> str:
+    if kind == "enum":
+        return f"use one of {', '.join(value)}{_close(key, list(value))}"
+    if kind == "pattern":
+        return _PATTERN_HINTS.get(value, f"names must match {value}")
+    if kind == "minLength":
+        return "a name must not be empty"
+    return "see the schema"
 
 
 def _type_word(t: str) -> str:
@@ -156,24 +246,20 @@ def _close(word: Any, options: list[str]) -> str:
     if not isinstance(word, str):
         return ""
     lowered = {o.lower(): o for o in options}
-    match = difflib.get_close_matches(word.lower(), list(lowered), n=1, cutoff=0.6)
+    low = word.lower()
+    match = difflib.get_close_matches(low, list(lowered), n=1, cutoff=0.6)
+    if not match and len(low) >= 3:
+        # An abbreviation or its expansion (sim / simulation) is as likely as a typo.
+        match = [o for o in lowered if len(o) >= 3 and (low.startswith(o) or o.startswith(low))]
     return f"; did you mean {lowered[match[0]]!r}?" if match else ""
 
 
 def _prop_description(subschema: dict[str, Any], key: str) -> str:
     text: str = subschema.get("properties", {}).get(key, {}).get("description", "")
     first = text.split(". ")[0].rstrip(".")
+    if first[1:2].isupper():  # an acronym: URDF (.urdf) ...
+        return first
     return first[:1].lower() + first[1:] if first else "see the schema"
-
-
-def _property_names_hint(error: jsonschema.ValidationError) -> str:
-    names = error.validator_value
-    if isinstance(names, dict) and "enum" in names:
-        near = _close(error.instance, names["enum"])
-        return f"use one of {', '.join(names['enum'])}{near}"
-    if isinstance(names, dict) and "pattern" in names:
-        return _PATTERN_HINTS.get(names["pattern"], f"names must match {names['pattern']}")
-    return "see the schema"
 
 
 _BOUNDS = {
@@ -182,10 +268,16 @@ _BOUNDS = {
     "exclusiveMinimum": "must be greater than",
     "exclusiveMaximum": "must be less than",
 }
+
+
+def _entries(n: int) -> str:
+    return f"{n} entr{'y' if n == 1 else 'ies'}"
+
+
 _SIZES: dict[str, Any] = {
-    "minItems": lambda inst, v: f"needs at least {v} entr{'y' if v == 1 else 'ies'}, has {len(inst)}",
-    "maxItems": lambda inst, v: f"allows at most {v} entr{'y' if v == 1 else 'ies'}, has {len(inst)}",
-    "minLength": lambda inst, v: "must not be empty" if v == 1 else f"needs at least {v} characters",
+    "minItems": lambda inst, v: f"needs at least {_entries(v)}, has {len(inst)}",
+    "maxItems": lambda inst, v: f"allows at most {_entries(v)}, has {len(inst)}",
+    "minLength": lambda inst, v: "must not be empty" if v == 1 else f"needs {v} characters or more",
     "maxLength": lambda inst, v: f"is {len(inst)} characters long; at most {v} are allowed",
 }
 

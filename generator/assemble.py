@@ -1,0 +1,45 @@
+"""Render everything a set of valid robots produces into memory: one OutputSet per robot
+folder and one per message package. Nothing is written here (see output.py).
+"""
+
+from __future__ import annotations
+
+from generator import plan, plot
+from generator.kinematics import Kinematics
+from generator.model import Robot
+from generator.output import OutputSet
+from generator.render import format_cpp, render
+from generator.view import controller_view, messages_view
+
+
+def _with_provenance_comment(svg: str, line: str) -> str:
+    """Put the provenance comment right after the XML declaration of the SVG."""
+    head, sep, rest = svg.partition("?>\n")
+    comment = "<!-- " + line.replace("--", "- -") + " -->\n"
+    return head + sep + comment + rest if sep else comment + svg
+
+
+def robot_output(robot: Robot, kin: Kinematics) -> OutputSet:
+    view = controller_view(robot, kin)
+    texts = {path: render(entry.template, v=view)
+             for entry, path in plan.controller_entries(view)}
+    texts = format_cpp(texts)
+    files = {path: text.encode("utf-8") for path, text in texts.items()}
+    if view.has_layout_svg:
+        svg = _with_provenance_comment(plot.wheel_layout_svg(robot, kin), view.provenance.line)
+        files[plan.LAYOUT_SVG] = svg.encode("utf-8")
+    return OutputSet(robot.name, files)
+
+
+def messages_output(package: str) -> OutputSet:
+    view = messages_view(package)
+    files = {path: render(entry.template, v=view).encode("utf-8")
+             for entry, path in plan.message_entries(package)}
+    return OutputSet(package, files)
+
+
+def outputs(robots: list[tuple[Robot, Kinematics]]) -> list[OutputSet]:
+    """All output sets, robots in name order, then each distinct message package."""
+    sets = [robot_output(robot, kin) for robot, kin in sorted(robots, key=lambda r: r[0].name)]
+    packages = sorted({robot.ros.messages_package for robot, _ in robots})
+    return sets + [messages_output(p) for p in packages]

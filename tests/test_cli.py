@@ -1,0 +1,181 @@
+"""The `mulinex-gen` command line: exit codes, what goes to stdout and stderr.
+
+Commands run in-process through generator.cli.main (fast); a subprocess is used only where
+the contract is about the process itself (no traceback, the exit status of the program).
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from generator import __version__, cli
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES_OK = [
+    "ok: robots/omnicar (4 wheels mecanum, 0 joints)",
+    "ok: robots/omniquad (4 wheels mecanum, 8 joints)",
+    "ok: robots/quadruped (no wheels, 12 joints)",
+    "ok: robots/skidsteer (4 wheels differential, 0 joints)",
+]
+INVALID = "tests/invalid/homing_qf_outside_limits.yaml"
+
+
+@pytest.fixture(autouse=True)
+def in_repo_root(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)
+
+
+def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    """(exit code, stdout, stderr) of `mulinex-gen argv...`, argparse exits included."""
+    try:
+        code = cli.main(list(argv))
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else 2
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_version(capsys: pytest.CaptureFixture[str]) -> None:
+    assert run(capsys, "--version") == (0, f"mulinex-gen {__version__}\n", "")
+
+
+def test_help(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "--help")
+    assert (code, err) == (0, "")
+    assert out.startswith("usage: mulinex-gen [-h] [--version] COMMAND ...")
+    for command in cli.COMMANDS:
+        assert f"    {command}" in out
+
+
+@pytest.mark.parametrize("command", sorted(cli.COMMANDS))
+def test_help_of_each_subcommand(capsys: pytest.CaptureFixture[str], command: str) -> None:
+    code, out, err = run(capsys, command, "--help")
+    assert (code, err) == (0, "")
+    assert out.startswith(f"usage: mulinex-gen {command} [-h]")
+
+
+def test_schema_prints_the_schema_file(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "schema")
+    assert (code, err) == (0, "")
+    expected = json.loads((ROOT / "schemas/robot.schema.json").read_text(encoding="utf-8"))
+    assert json.loads(out) == expected
+
+
+def test_validate_all_examples_by_default(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "validate")
+    assert (code, err) == (0, "")
+    assert out.splitlines() == EXAMPLES_OK
+
+
+def test_validate_given_paths(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "validate", "robots/skidsteer", "robots/omnicar/robot.yaml")
+    assert (code, err) == (0, "")
+    assert out.splitlines() == [EXAMPLES_OK[3], EXAMPLES_OK[0]]
+
+
+def test_validate_verbose_prints_notes(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "validate", "-v", "robots/omnicar")
+    assert (code, out) == (0, EXAMPLES_OK[0] + "\n")
+    assert all(": info: " in line for line in err.splitlines())
+    assert err.startswith("robots/omnicar/robot.yaml:15:52: wheels.joints.RF: info: ")
+
+
+def test_validate_an_invalid_description(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "validate", INVALID)
+    assert (code, out) == (1, "")
+    assert err == (f"{INVALID}:12:18: homing.joints.LF_HFE.qf: 2.5 is outside the URDF limits "
+                   "[-2.1, 2.1] of joint LF_HFE; choose a value inside them\n")
+
+
+def test_validate_valid_and_invalid_together(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "validate", "robots/quadruped", INVALID)
+    assert code == 1
+    assert out.splitlines() == [EXAMPLES_OK[2]]
+    assert len(err.splitlines()) == 1 and err.startswith(f"{INVALID}:12:18: ")
+
+
+def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "validate", "--dump-model", "robots/omniquad")
+    assert (code, err) == (0, "")
+    models = json.loads(out)
+    assert list(models) == ["omniquad"]
+    m = models["omniquad"]
+    assert m["name"] == "omniquad"
+    assert m["source"] == str(ROOT / "robots/omniquad/robot.yaml")
+    assert m["source_label"] == "robots/omniquad/robot.yaml"
+    assert m["urdf"]["args"] == {"feet": "mecanum"}
+    assert m["wheels"]["drive"] == "mecanum"
+    assert [w["joint"] for w in m["wheels"]["wheels"]] == [
+        "LF_WHEEL_JNT", "LH_WHEEL_JNT", "RF_WHEEL_JNT", "RH_WHEEL_JNT"]
+    assert [w["left"] for w in m["wheels"]["wheels"]] == [True, True, False, False]
+    assert m["joints"] == ["LF_HFE", "LF_KFE", "LH_HFE", "LH_KFE",
+                           "RF_HFE", "RF_KFE", "RH_HFE", "RH_KFE"]
+    assert m["second_encoder_joints"] == ["LF_KFE", "LH_KFE", "RF_KFE", "RH_KFE"]
+    assert m["distributors"] == ["dist_front", "dist_rear"]
+    assert m["homing"]["phases"] == [2.0, 3.0]
+    assert m["homing"]["targets"][0] == {"joint": "LF_HFE", "qi": None, "qm": 0.3, "qf": 0.5}
+    assert m["ros"] == {"distro": "jazzy", "controller_name": "omni_controller",
+                        "update_rate": 500, "messages_package": "pi3hat_moteus_int_msgs"}
+    assert m["hardware"]["mode"] == "hardware"
+    assert m["command"] == {"input_frequency": 100.0, "best_effort_qos": True,
+                            "deadline_misses_to_inactive": 10}
+    assert [(x["name"], x["role"], x["second_encoder"]) for x in m["motors"]][3:6] == [
+        ("RH_WHEEL_JNT", "wheel", False), ("LF_HFE", "joint", False),
+        ("LF_KFE", "joint", True)]
+    facts = m["urdf_facts"]
+    assert facts["root_link"] == "base_link"
+    assert facts["joints"]["LF_HFE"]["limits"] == {
+        "lower": -2.1, "upper": 2.1, "effort": 20.0, "velocity": 20.0}
+    assert facts["joints"]["LF_WHEEL_JNT"]["axis"] == [0.0, -1.0, 0.0]
+    assert len(facts["xml_sha256"]) == 64
+
+
+def test_dump_model_of_an_invalid_description(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "validate", "--dump-model", INVALID)
+    assert (code, json.loads(out)) == (1, {})
+    assert err.startswith(f"{INVALID}:12:18: ")
+
+
+def test_missing_path_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
+    assert run(capsys, "validate", "robots/nothing") == (
+        2, "", "mulinex-gen: error: no robot description at robots/nothing (expected a "
+        "directory containing robot.yaml, or the file itself)\n")
+
+
+def test_no_robots_below_the_working_directory(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    assert run(capsys, "validate") == (
+        2, "", "mulinex-gen: error: no robots/*/robot.yaml below the current directory; "
+        "pass PATH\n")
+
+
+def test_unknown_subcommand(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys, "frobnicate")
+    assert (code, out) == (2, "")
+    assert err.splitlines()[-1].startswith(
+        "mulinex-gen: error: argument COMMAND: invalid choice: 'frobnicate'")
+
+
+def test_no_subcommand(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(capsys)
+    assert (code, out) == (2, "")
+    assert err.splitlines()[-1] == (
+        "mulinex-gen: error: the following arguments are required: COMMAND")
+
+
+def test_usage_error_process_contract() -> None:
+    """The program itself: exit status 2, one line on stderr, no traceback."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "generator", "validate", "robots/nothing", "robots/omnicar"],
+        cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert (proc.returncode, proc.stdout) == (2, "")
+    assert proc.stderr.splitlines() == [
+        "mulinex-gen: error: no robot description at robots/nothing (expected a directory "
+        "containing robot.yaml, or the file itself)"]

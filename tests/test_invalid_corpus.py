@@ -1,0 +1,156 @@
+"""The invalid corpus: every tests/invalid/*.yaml is refused with exactly the diagnostics
+its leading `# expect:` lines list, and never with a traceback.
+
+An expectation line is `# expect: LINE:COL PATH: FRAGMENT` (PATH `-` for a diagnostic of
+the whole file): the tool must report an error at exactly that line and column with exactly
+that dotted path, and a message containing FRAGMENT. The set of error diagnostics must equal
+the expected set (same count); warnings are not compared.
+
+The real command line (`python -m generator validate`) runs in a few subprocesses, each
+validating a share of the cases: one process per case would cost an interpreter start and
+the pinocchio import each time.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+CORPUS = ROOT / "tests" / "invalid"
+CASES = sorted(CORPUS.glob("*.yaml"))
+EXAMPLES = ("omnicar", "omniquad", "quadruped", "skidsteer")
+
+EXPECT = re.compile(r"^# expect: (?P<line>\d+):(?P<col>\d+) (?P<path>\S+): (?P<fragment>.+)$")
+DIAGNOSTIC = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<rest>.+)$")
+
+
+@dataclass(frozen=True)
+class Expected:
+    line: int
+    col: int
+    path: str
+    fragment: str
+
+    def __str__(self) -> str:
+        return f"{self.line}:{self.col} {self.path or '-'}: ...{self.fragment}..."
+
+
+@dataclass(frozen=True)
+class Reported:
+    line: int
+    col: int
+    path: str
+    message: str
+    severity: str
+
+    def __str__(self) -> str:
+        return f"{self.line}:{self.col} {self.path or '-'}: {self.message}"
+
+
+@dataclass(frozen=True)
+class Run:
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def label(case: Path) -> str:
+    """How the tool names the case file when run from the repository root."""
+    return case.relative_to(ROOT).as_posix()
+
+
+def expectations(case: Path) -> list[Expected]:
+    found = []
+    for line in case.read_text(encoding="utf-8").splitlines():
+        if not line.startswith("#"):
+            break
+        if line.startswith("# expect:"):
+            m = EXPECT.match(line)
+            assert m, f"{case.name}: malformed expectation {line!r}"
+            path = "" if m["path"] == "-" else m["path"]
+            found.append(Expected(int(m["line"]), int(m["col"]), path, m["fragment"]))
+    return found
+
+
+def parse(line: str) -> tuple[str, Reported]:
+    """`file:line:col: [path:] [warning: ]message` -> (file, diagnostic)."""
+    m = DIAGNOSTIC.match(line)
+    assert m, f"not a diagnostic: {line!r}"
+    path, message = "", m["rest"]
+    head, sep, tail = message.partition(": ")
+    if sep and " " not in head:  # dotted paths never contain spaces; messages always do
+        path, message = head, tail
+    severity = "error"
+    for level in ("warning", "info"):
+        if message.startswith(f"{level}: "):
+            severity, message = level, message.removeprefix(f"{level}: ")
+    return m["file"], Reported(int(m["line"]), int(m["col"]), path, message, severity)
+
+
+@cache
+def runs() -> dict[Path, Run]:
+    """The result of the process that validated each case (cases share processes)."""
+    workers = max(1, min(4, os.cpu_count() or 1))
+    shares = [CASES[i::workers] for i in range(workers)]
+    procs = [
+        (share, subprocess.Popen(
+            [sys.executable, "-m", "generator", "validate", *(label(c) for c in share)],
+            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        ))
+        for share in shares if share
+    ]
+    out: dict[Path, Run] = {}
+    for share, proc in procs:
+        stdout, stderr = proc.communicate(timeout=120)
+        for case in share:
+            out[case] = Run(proc.returncode, stdout, stderr)
+    return out
+
+
+def reported(case: Path) -> list[Reported]:
+    prefix = f"{label(case)}:"
+    return [parse(line)[1] for line in runs()[case].stderr.splitlines()
+            if line.startswith(prefix)]
+
+
+def test_corpus_is_complete() -> None:
+    assert len(CASES) >= 30
+    for robot in EXAMPLES:
+        assert CORPUS / f"broken_{robot}.yaml" in CASES
+    for case in CASES:
+        assert expectations(case), f"{case.name} has no `# expect:` line"
+
+
+def test_only_diagnostics_are_printed() -> None:
+    """Nothing validates (stdout is empty) and every stderr line is a case's diagnostic."""
+    labels = {label(c) for c in CASES}
+    for run in set(runs().values()):
+        assert run.returncode == 1
+        assert run.stdout == ""
+        for line in run.stderr.splitlines():
+            assert parse(line)[0] in labels, line
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.stem for c in CASES])
+def test_invalid_case(case: Path) -> None:
+    run = runs()[case]
+    assert "Traceback" not in run.stderr
+    assert run.returncode == 1
+    errors = [d for d in reported(case) if d.severity == "error"]
+    expected = expectations(case)
+    listing = "\n".join(f"  {d}" for d in errors)
+    assert len(errors) == len(expected), f"{case.name} reported:\n{listing}"
+    unmatched = list(errors)
+    for want in expected:
+        match = next((d for d in unmatched if (d.line, d.col, d.path) ==
+                      (want.line, want.col, want.path) and want.fragment in d.message), None)
+        assert match is not None, f"{case.name}: no diagnostic {want}; reported:\n{listing}"
+        unmatched.remove(match)

@@ -1,0 +1,182 @@
+"""The four example robots validate, and their models hold exactly the described values."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from generator.diagnostics import Severity
+from generator.model import HomingTarget, Robot, TwistLimits, Wheel
+from generator.pipeline import describe
+
+ROOT = Path(__file__).resolve().parents[2]
+ROBOTS = ROOT / "robots"
+MECANUM_WHEELS = (
+    Wheel("LF", "LF_WHEEL_JNT", True),
+    Wheel("LH", "LH_WHEEL_JNT", True),
+    Wheel("RF", "RF_WHEEL_JNT", False),
+    Wheel("RH", "RH_WHEEL_JNT", False),
+)
+LEGS = ("LF", "LH", "RF", "RH")
+
+
+def model(name: str) -> Robot:
+    result = describe(ROBOTS / name)
+    problems = [d.format(ROOT) for d in result.diagnostics
+                if d.severity in (Severity.ERROR, Severity.WARNING)]
+    assert problems == []
+    assert result.ok and result.robot is not None
+    return result.robot
+
+
+@pytest.mark.parametrize("name", ["omnicar", "omniquad", "quadruped", "skidsteer"])
+def test_example_validates(name: str) -> None:
+    robot = model(name)
+    assert robot.name == name
+    assert robot.source == ROBOTS / name / "robot.yaml"
+    assert robot.source_label == f"robots/{name}/robot.yaml"
+    assert robot.facts.root_link == "base_link"
+    assert robot.facts.robot_name == name
+    # motors: every wheel, then every joint, each with its own URDF fact
+    assert [m.name for m in robot.motors] == [*robot.wheels.joints, *robot.joints]
+    assert [m.role for m in robot.motors] == (
+        ["wheel"] * len(robot.wheels.wheels) + ["joint"] * len(robot.joints))
+    assert all(m.urdf.name == m.name for m in robot.motors)
+    assert [m.name for m in robot.motors if m.second_encoder] == list(
+        robot.second_encoder_joints)
+
+
+def test_omnicar() -> None:
+    r = model("omnicar")
+    assert r.description == "Mulinex mecanum car (modelled rollers, right wheels mirrored)"
+    assert r.urdf.file == ROBOTS / "omnicar/urdf/omnicar.urdf.xacro"
+    assert dict(r.urdf.args) == {}
+    assert dict(r.urdf.packages) == {}
+    assert r.urdf.base_link == "base_link"
+    assert (r.ros.distro, r.ros.controller_name, r.ros.update_rate, r.ros.messages_package) == (
+        "jazzy", "omni_controller", 500, "pi3hat_moteus_int_msgs")
+    assert (r.hardware.mode, r.hardware.system_name, r.hardware.sim) == (
+        "hardware", "Pi3Hat", False)
+    w = r.wheels
+    assert w.drive == "mecanum"
+    assert w.has_ik
+    assert w.wheels == MECANUM_WHEELS
+    assert w.joints == ("LF_WHEEL_JNT", "LH_WHEEL_JNT", "RF_WHEEL_JNT", "RH_WHEEL_JNT")
+    assert w.radius == 0.05
+    assert w.driveshaft == (0.235, 0.188)
+    assert w.mecanum_angle == 135.0
+    assert w.track_width is None
+    assert w.twist_limits == TwistLimits(1.0, 0.8, 1.5)
+    assert w.geometry_tolerance == 0.001
+    assert r.joints == ()
+    assert r.second_encoder_joints == ()
+    assert r.distributors == ("dist_main",)
+    assert r.homing.phases == ()
+    assert r.homing.targets == ()
+    assert not r.homing.enabled
+    assert (r.command.input_frequency, r.command.best_effort_qos,
+            r.command.deadline_misses_to_inactive) == (100.0, True, 10)
+    assert (r.publish.odometry, r.publish.performance) == (True, True)
+    # URDF facts: left wheels spin about +y, the mirrored right wheels about -y
+    facts = r.facts.joints
+    assert {j: facts[j].axis for j in w.joints} == {
+        "LF_WHEEL_JNT": (0.0, 1.0, 0.0), "LH_WHEEL_JNT": (0.0, 1.0, 0.0),
+        "RF_WHEEL_JNT": (0.0, -1.0, 0.0), "RH_WHEEL_JNT": (0.0, -1.0, 0.0)}
+    assert facts["RH_WHEEL_JNT"].xyz == (-0.235, -0.188, -0.03)
+    assert all(facts[j].type == "continuous" and not facts[j].bounded for j in w.joints)
+
+
+def test_omniquad() -> None:
+    r = model("omniquad")
+    assert r.urdf.file == ROBOTS / "omniquad/urdf/omniquad.urdf.xacro"
+    assert dict(r.urdf.args) == {"feet": "mecanum"}
+    assert dict(r.urdf.packages) == {
+        "mulinex_description": ROBOTS / "omniquad/urdf/mulinex_description"}
+    assert (r.ros.distro, r.ros.controller_name, r.ros.messages_package) == (
+        "jazzy", "omni_controller", "pi3hat_moteus_int_msgs")
+    assert (r.hardware.mode, r.hardware.system_name, r.hardware.plugin) == (
+        "hardware", "Pi3Hat", "pi3hat_hw_interface/Pi3HatHardwareInterface")
+    w = r.wheels
+    assert w.drive == "mecanum"
+    assert w.wheels == MECANUM_WHEELS
+    assert (w.radius, w.driveshaft, w.track_width) == (None, None, None)  # from the URDF
+    assert w.mecanum_angle == 135.0
+    assert w.twist_limits == TwistLimits(0.5, 0.5, 1.0)
+    assert r.joints == ("LF_HFE", "LF_KFE", "LH_HFE", "LH_KFE",
+                        "RF_HFE", "RF_KFE", "RH_HFE", "RH_KFE")
+    assert r.second_encoder_joints == ("LF_KFE", "LH_KFE", "RF_KFE", "RH_KFE")
+    assert r.distributors == ("dist_front", "dist_rear")
+    assert r.homing.phases == (2.0, 3.0)
+    assert r.homing.enabled
+    assert r.homing.targets == (
+        HomingTarget("LF_HFE", None, 0.3, 0.5), HomingTarget("LF_KFE", None, -0.6, -1.1),
+        HomingTarget("LH_HFE", None, -0.3, -0.5), HomingTarget("LH_KFE", None, 0.6, 1.1),
+        HomingTarget("RF_HFE", None, 0.3, 0.5), HomingTarget("RF_KFE", None, -0.6, -1.1),
+        HomingTarget("RH_HFE", None, -0.3, -0.5), HomingTarget("RH_KFE", None, 0.6, 1.1),
+    )
+    assert (r.command.input_frequency, r.command.best_effort_qos,
+            r.command.deadline_misses_to_inactive) == (100.0, True, 10)
+    assert (r.publish.odometry, r.publish.performance) == (False, True)
+    facts = r.facts.joints
+    lf_hfe = facts["LF_HFE"].limits
+    assert lf_hfe is not None
+    assert [lf_hfe.lower, lf_hfe.upper, lf_hfe.effort, lf_hfe.velocity] == [-2.1, 2.1, 20.0, 20.0]
+    kfe = facts["RH_KFE"].limits
+    assert kfe is not None and [kfe.lower, kfe.upper] == [-2.6, 2.6]
+    # the real Mulinex mirrors the other way round: left wheels about -y
+    assert {j: facts[j].axis for j in w.joints} == {
+        "LF_WHEEL_JNT": (0.0, -1.0, 0.0), "LH_WHEEL_JNT": (0.0, -1.0, 0.0),
+        "RF_WHEEL_JNT": (0.0, 1.0, 0.0), "RH_WHEEL_JNT": (0.0, 1.0, 0.0)}
+    assert facts["LF_WHEEL_JNT"].parent == "LF_LOWER_LEG"
+    assert [m.name for m in r.motors if m.second_encoder] == list(r.second_encoder_joints)
+
+
+def test_quadruped() -> None:
+    r = model("quadruped")
+    assert r.wheels.drive == "none"
+    assert not r.wheels.has_ik
+    assert r.wheels.wheels == ()
+    assert r.joints == tuple(f"{leg}_{j}" for leg in LEGS for j in ("HAA", "HFE", "KFE"))
+    assert r.second_encoder_joints == ("LF_KFE", "LH_KFE", "RF_KFE", "RH_KFE")
+    assert r.distributors == ("dist_left", "dist_right")
+    assert r.homing.phases == (3.0,)
+    qf = {"HAA": 0.0, "HFE": 0.6, "KFE": -1.2}
+    sign = {"LF": 1, "LH": -1, "RF": 1, "RH": -1}
+    # joints without a homing entry home to 0; qm is 0 with a single phase
+    assert r.homing.targets == tuple(
+        HomingTarget(f"{leg}_{j}", None, 0.0, sign[leg] * qf[j])
+        for leg in LEGS for j in ("HAA", "HFE", "KFE"))
+    assert (r.ros.distro, r.ros.controller_name) == ("jazzy", "omni_controller")
+    assert (r.hardware.mode, r.hardware.system_name) == ("hardware", "Pi3Hat")
+    assert (r.publish.odometry, r.publish.performance) == (False, True)
+    haa = r.facts.joints["RH_HAA"]
+    assert haa.axis == (1.0, 0.0, 0.0)
+    assert haa.limits is not None and (haa.limits.lower, haa.limits.upper) == (-0.8, 0.8)
+    assert haa.xyz == (-0.235, -0.15, 0.0)
+    assert r.facts.joints["LF_FOOT_JNT"].type == "fixed"
+
+
+def test_skidsteer() -> None:
+    r = model("skidsteer")
+    assert (r.ros.distro, r.ros.controller_name, r.ros.update_rate) == (
+        "humble", "skid_controller", 500)
+    assert (r.hardware.mode, r.hardware.sim, r.hardware.sim_kp, r.hardware.sim_kd) == (
+        "sim", True, 40.0, 0.8)
+    w = r.wheels
+    assert w.drive == "differential"
+    assert w.wheels == (
+        Wheel("LEFT", "left_front_wheel_joint", True),
+        Wheel("LEFT", "left_rear_wheel_joint", True),
+        Wheel("RIGHT", "right_front_wheel_joint", False),
+        Wheel("RIGHT", "right_rear_wheel_joint", False),
+    )
+    assert (w.radius, w.driveshaft, w.track_width) == (None, None, None)
+    assert w.twist_limits == TwistLimits(1.2, 0.5, 2.0)  # y from the default
+    assert r.joints == ()
+    assert r.distributors == ()
+    assert r.second_encoder_joints == ()
+    assert (r.publish.odometry, r.publish.performance) == (True, False)
+    facts = r.facts.joints
+    assert all(facts[j].axis == (0.0, 1.0, 0.0) for j in w.joints)
+    assert facts["right_rear_wheel_joint"].xyz == (-0.235, -0.175, -0.04)
