@@ -12,7 +12,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from generator import __version__, output, plot, report, schema
+from generator import __version__, output, plot, report, schema, schema_doc
 from generator.assemble import outputs
 from generator.output import OutputError, OutputSet
 from generator.diagnostics import Severity, display_path, sort_key
@@ -64,8 +64,11 @@ def _parser() -> argparse.ArgumentParser:
     chk.add_argument("--out", type=Path, default=Path("generated"), metavar="DIR",
                      help="output directory (default: generated)")
 
-    sub.add_parser("schema", help="print the JSON Schema of robot.yaml",
-                   description="Print the JSON Schema (draft 2020-12) of the description format.")
+    sch = sub.add_parser("schema", help="print the JSON Schema of robot.yaml",
+                         description="Print the JSON Schema (draft 2020-12) of the description "
+                         "format, or with --markdown the format reference included in README.")
+    sch.add_argument("--markdown", action="store_true",
+                     help="print the format reference as a Markdown table")
     return parser
 
 
@@ -113,7 +116,10 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def cmd_schema(args: argparse.Namespace) -> int:
-    print(json.dumps(schema.schema(), indent=2))
+    if args.markdown:
+        sys.stdout.write(schema_doc.markdown(schema.schema()))
+    else:
+        print(json.dumps(schema.schema(), indent=2))
     return EXIT_OK
 
 
