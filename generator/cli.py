@@ -8,15 +8,16 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 from generator import __version__, output, plot, report, schema, schema_doc
 from generator.assemble import outputs
-from generator.output import OutputError, OutputSet
 from generator.diagnostics import Severity, display_path, sort_key
 from generator.load import UsageError
+from generator.output import OutputError, OutputSet
 from generator.pipeline import Described, describe, discover
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
@@ -195,3 +196,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # e.g. `mulinex-gen schema | head`
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_OK

@@ -77,7 +77,8 @@ def _safe_file(folder: Path, rel: str) -> Path:
     for part in parts[:-1]:
         probe = probe / part
         if probe.is_symlink():
-            raise OutputError(f"{probe} is a symbolic link; mulinex-gen does not write through links")
+            raise OutputError(f"{probe} is a symbolic link; mulinex-gen does not write "
+                              "through links")
     return path
 
 

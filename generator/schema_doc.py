@@ -23,12 +23,12 @@ def _type(node: dict[str, Any]) -> str:
         return " or ".join(_type(n) for n in node["anyOf"])
     kind = node.get("type", "")
     if isinstance(kind, list):
-        return " or ".join(kind)
+        return " or ".join(str(k) for k in kind)
     if kind == "array":
         return f"list of {_type(node.get('items', {})) or 'values'}"
     if kind == "object" and isinstance(node.get("additionalProperties"), dict):
         return f"map of {_type(node['additionalProperties'])}"
-    return {"object": "mapping"}.get(kind, kind)
+    return {"object": "mapping"}.get(str(kind), str(kind))
 
 
 def _bounds(node: dict[str, Any]) -> str:

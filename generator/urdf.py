@@ -7,9 +7,13 @@ link shapes — are read from the same XML. Joints are always looked up by name.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
+import os
+import sys
+import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Any
@@ -193,12 +197,35 @@ def parse_urdf(xml: str) -> UrdfFacts:
                      hashlib.sha256(xml.encode()).hexdigest(), xml)
 
 
+@contextlib.contextmanager
+def _captured_stderr_fd() -> Iterator[list[str]]:
+    """Collect what C++ code (urdfdom) writes to file descriptor 2 while inside."""
+    lines: list[str] = []
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile(mode="w+b") as sink:
+        os.dup2(sink.fileno(), 2)
+        try:
+            yield lines
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            sink.seek(0)
+            text = sink.read().decode("utf-8", "replace")
+            lines.extend(line.strip() for line in text.splitlines() if line.strip())
+
+
 @lru_cache(maxsize=64)
 def pinocchio_model(xml: str) -> Any:
-    """The Pinocchio model of `xml`, cached per text (loading is the expensive part)."""
+    """The Pinocchio model of `xml`, cached per text (loading is the expensive part).
+    urdfdom's own error lines are quoted in the exception instead of leaking to stderr."""
     import pinocchio as pin
 
-    try:
-        return pin.buildModelFromXML(xml)
-    except (RuntimeError, ValueError) as exc:
-        raise UrdfParseError(f"Pinocchio cannot load the URDF: {exc}") from exc
+    with _captured_stderr_fd() as printed:
+        try:
+            return pin.buildModelFromXML(xml)
+        except (RuntimeError, ValueError) as exc:
+            failure: Exception = exc
+    causes = "; ".join(line.removeprefix("Error:").strip() for line in printed
+                       if "rror" in line)
+    raise UrdfParseError(f"Pinocchio cannot load the URDF: {causes or failure}") from failure

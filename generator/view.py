@@ -217,12 +217,9 @@ def _motors(robot: Robot) -> tuple[MotorView, ...]:
 
 def _interfaces(robot: Robot, motors: tuple[MotorView, ...]) \
         -> tuple[tuple[InterfaceView, ...], tuple[InterfaceView, ...]]:
-    sim = robot.hardware.sim
-    if sim:
-        commands = tuple(InterfaceView(m.name, "velocity" if m.wheel else "effort")
-                         for m in motors)
-        states = tuple(InterfaceView(m.name, s) for m in motors for s in SIM_MOTOR_STATES)
-        return commands, states
+    if robot.hardware.sim:
+        return (tuple(InterfaceView(m.name, "velocity" if m.wheel else "effort") for m in motors),
+                tuple(InterfaceView(m.name, s) for m in motors for s in SIM_MOTOR_STATES))
     commands = tuple(InterfaceView(m.name, c) for m in motors for c in HW_COMMANDS)
     states = [InterfaceView(m.name, s) for m in motors for s in HW_MOTOR_STATES]
     states += [InterfaceView(f"{m.name}_second_encoder", s) for m in motors

@@ -30,8 +30,9 @@ from typing import Any
 
 HERE = Path(__file__).resolve().parent
 REPO_ROOT = HERE.parents[1]
-FIXTURES = HERE / "fixtures"
-FIXTURE_MSG_PACKAGE = FIXTURES / "pi3hat_moteus_int_msgs"
+GENERATED = REPO_ROOT / "generated"
+#: The message package mulinex-gen generates for the example robots (committed golden output).
+FIXTURE_MSG_PACKAGE = GENERATED / "pi3hat_moteus_int_msgs"
 CPP_TEST_DIR = HERE / "cpp"
 RCLPY_LOOPBACK_SCRIPT = HERE / "rclpy_loopback.py"
 
@@ -57,12 +58,17 @@ MSG_PACKAGES_ENV_VAR = "MULINEX_ROS2_MSG_PACKAGES"
 def msg_package_dirs() -> list[Path]:
     """Interface package folders the parametrised tests run on.
 
-    The fixture package, unless ``MULINEX_ROS2_MSG_PACKAGES`` lists folders
-    (separated by ``:``), e.g. packages mulinex-gen generated.
+    Every message package mulinex-gen generated into generated/ (a folder whose package.xml
+    is a member of rosidl_interface_packages), unless ``MULINEX_ROS2_MSG_PACKAGES`` lists
+    folders (separated by ``:``).
     """
     configured = os.environ.get(MSG_PACKAGES_ENV_VAR, "")
     dirs = [Path(p).resolve() for p in configured.split(os.pathsep) if p.strip()]
-    return dirs or [FIXTURE_MSG_PACKAGE]
+    generated = sorted(
+        p.parent for p in GENERATED.glob("*/package.xml")
+        if "rosidl_interface_packages" in p.read_text(encoding="utf-8")
+    )
+    return dirs or generated
 
 
 def package_id(path: Path) -> str:

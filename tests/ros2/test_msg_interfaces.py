@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 
@@ -128,6 +129,8 @@ def test_broken_package_xml_is_reported_by_catkin_pkg(ros2_venv: Path, tmp_path:
     pkg = tmp_path / "pi3hat_moteus_int_msgs"
     shutil.copytree(FIXTURE_MSG_PACKAGE, pkg)
     xml = pkg / "package.xml"
-    xml.write_text(xml.read_text().replace("<version>0.1.0</version>", "<version>one</version>"))
+    text = xml.read_text()
+    assert text.count("<version>") == 1
+    xml.write_text(re.sub(r"<version>[^<]*</version>", "<version>one</version>", text))
     with pytest.raises(InterfaceError, match="version"):
         validate_package_xml(xml, venv=ros2_venv)
