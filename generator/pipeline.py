@@ -82,3 +82,21 @@ def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]
         found.append(Diagnostic(doc.file, doc.mark(("urdf", "file")), "urdf.file",
                                 f"cannot load {urdf['file']!r}: {exc}"))
         return None
+
+
+def robots_for_files(files: list[Path], robots_dir: Path) -> list[Path]:
+    """The robot descriptions affected by a list of changed files (pre-commit passes them):
+    a file below robots/<name>/ or generated/<name>/ belongs to robot <name>; anything else
+    (schema, templates, a message package) may affect every robot."""
+    everyone = discover(robots_dir)
+    names = {p.parent.name: p for p in everyone}
+    found: dict[str, Path] = {}
+    for file in files:
+        parts = file.as_posix().split("/")
+        owner = next((parts[i + 1] for i in range(len(parts) - 1)
+                      if parts[i] in (robots_dir.name, "generated") and parts[i + 1] in names),
+                     None)
+        if owner is None:
+            return everyone
+        found[owner] = names[owner]
+    return sorted(found.values())

@@ -71,6 +71,19 @@ def nominal_posture(robot: Robot) -> dict[str, float]:
     return posture
 
 
+def set_joint(model: Any, q: np.ndarray, joint: str, value: float) -> None:
+    """Put joint `joint` of a Pinocchio model at `value` in configuration `q` (by name)."""
+    jid = model.getJointId(joint)
+    if jid >= model.njoints:
+        return  # fixed joints are frames, not configuration
+    jmodel = model.joints[jid]
+    if jmodel.nq == 2:  # continuous joints are (cos, sin)
+        q[jmodel.idx_q] = math.cos(value)
+        q[jmodel.idx_q + 1] = math.sin(value)
+    else:
+        q[jmodel.idx_q] = value
+
+
 class _Evaluator:
     """Pinocchio model + data at one configuration, answering questions in base_link."""
 
@@ -87,15 +100,7 @@ class _Evaluator:
         self.update()
 
     def set(self, joint: str, value: float) -> None:
-        jid = self.model.getJointId(joint)
-        if jid >= self.model.njoints:
-            return  # fixed joints are frames, not configuration
-        jmodel = self.model.joints[jid]
-        if jmodel.nq == 2:  # continuous: (cos, sin)
-            self.q[jmodel.idx_q] = math.cos(value)
-            self.q[jmodel.idx_q + 1] = math.sin(value)
-        else:
-            self.q[jmodel.idx_q] = value
+        set_joint(self.model, self.q, joint, value)
 
     def update(self) -> None:
         self.data = self.model.createData()
@@ -121,7 +126,7 @@ def _shape_axis(shape: Shape) -> np.ndarray:
     return np.asarray(pin.rpy.rpyToMatrix(*shape.rpy) @ np.array([0.0, 0.0, 1.0]))
 
 
-def _round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tuple[str, Shape]]:
+def round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tuple[str, Shape]]:
     """(link, shape) of spheres and cylinders coaxial with `axis_local` on `link` and on links
     fixed to it; collision shapes before visual ones."""
     found: list[tuple[str, Shape]] = []
@@ -164,7 +169,7 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
                      origin: np.ndarray, axis: np.ndarray) -> tuple[Rollers, np.ndarray]:
     """Turn the wheel so that its lowest roller is straight below the axis, then read it."""
     def centre(r: JointFact) -> np.ndarray:
-        shapes = _round_shapes(ev.facts, r.child, np.asarray(r.axis))
+        shapes = round_shapes(ev.facts, r.child, np.asarray(r.axis))
         local = shapes[0][1].xyz if shapes else (0.0, 0.0, 0.0)
         return ev.point(shapes[0][0] if shapes else r.child, local)
 
@@ -179,7 +184,7 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
     c = c - float(c @ np.array([0.0, 0.0, 1.0])) * np.array([0.0, 0.0, 1.0])
     radii = []
     for roller in rollers:
-        shapes = _round_shapes(ev.facts, roller.child, np.asarray(roller.axis))
+        shapes = round_shapes(ev.facts, roller.child, np.asarray(roller.axis))
         if shapes:
             offset = centre(roller) - origin
             distance = float(np.linalg.norm(offset - float(offset @ axis) * axis))
@@ -189,36 +194,40 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
         origin + axis * float(np.mean([float((centre(r) - origin) @ axis) for r in rollers])))
 
 
+def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],
+                  motors: set[str]) -> WheelGeometry:
+    """Geometry of one wheel joint in `base_link` at `posture`; joints in `motors` are never
+    taken for rollers."""
+    ev = _Evaluator(facts, base_link, posture)
+    joint = facts.joints[wheel.joint]
+    axis = _unit(ev.direction(joint.child, joint.axis))
+    origin = ev.point(joint.child, (0.0, 0.0, 0.0))
+    rollers = _roller_joints(facts, joint.child, motors)
+    roller_info: Rollers | None = None
+    shapes = round_shapes(facts, joint.child, np.asarray(joint.axis))
+    if rollers:
+        roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis)
+        radius, source = roller_info.radius, "rollers"
+    elif shapes:
+        link, shape = shapes[0]
+        c = ev.point(link, shape.xyz)
+        center = origin + axis * float((c - origin) @ axis)
+        radius, source = shape.radius, f"{shape.kind} {shape.role}"
+    else:
+        center, radius, source = origin, None, "none"
+    up = _up(axis)
+    contact = center - up * (radius if radius is not None else 0.0)
+    rolling = np.cross(axis, up)
+    return WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling), radius,
+                         source if radius is not None else "none", roller_info)
+
+
 def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
     """Geometry of every wheel of `robot`, in its description order."""
-    facts = robot.facts
     posture = nominal_posture(robot)
     motors = {m.name for m in robot.motors}
-    out = []
-    for wheel in robot.wheels.wheels:
-        ev = _Evaluator(facts, robot.urdf.base_link, posture)
-        joint = facts.joints[wheel.joint]
-        axis = _unit(ev.direction(joint.child, joint.axis))
-        origin = ev.point(joint.child, (0.0, 0.0, 0.0))
-        rollers = _roller_joints(facts, joint.child, motors)
-        roller_info: Rollers | None = None
-        shapes = _round_shapes(facts, joint.child, np.asarray(joint.axis))
-        if rollers:
-            roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis)
-            radius, source = roller_info.radius, "rollers"
-        elif shapes:
-            link, shape = shapes[0]
-            c = ev.point(link, shape.xyz)
-            center = origin + axis * float((c - origin) @ axis)
-            radius, source = shape.radius, f"{shape.kind} {shape.role}"
-        else:
-            center, radius, source = origin, None, "none"
-        up = _up(axis)
-        contact = center - up * (radius if radius is not None else 0.0)
-        rolling = np.cross(axis, up)
-        out.append(WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling),
-                                 radius, source if radius is not None else "none", roller_info))
-    return out
+    return [measure_wheel(robot.facts, robot.urdf.base_link, wheel, posture, motors)
+            for wheel in robot.wheels.wheels]
 
 
 def contact_slip(robot: Robot, geometry: list[WheelGeometry], directions: list[Vec3],
@@ -239,13 +248,7 @@ def contact_slip(robot: Robot, geometry: list[WheelGeometry], directions: list[V
     data = model.createData()
     q = pin.neutral(model)
     for name, value in posture.items():
-        jid = model.getJointId(name)
-        if jid < model.njoints:
-            jm = model.joints[jid]
-            if jm.nq == 2:
-                q[jm.idx_q], q[jm.idx_q + 1] = math.cos(value), math.sin(value)
-            else:
-                q[jm.idx_q] = value
+        set_joint(model, q, name, value)
     pin.forwardKinematics(model, data, q)
     pin.updateFramePlacements(model, data)
     base = data.oMf[model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)]

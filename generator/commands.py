@@ -1,0 +1,213 @@
+"""The CLI's commands: each runs pipeline stages and maps the outcome to an exit code.
+
+Exit codes: 0 success, 1 an invalid description (or out-of-date output), 2 a usage error.
+UsageError / OutputError raised here are turned into exit code 2 by cli.main.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from generator import migrate, naming, output, plot, report, schema, schema_doc
+from generator.assemble import outputs
+from generator.console import Console
+from generator.description_view import DescriptionView
+from generator.diagnostics import display_path
+from generator.load import UrdfLoadError, UsageError, load_yaml
+from generator.output import OutputSet
+from generator.pipeline import DESCRIPTION_FILE, Described, describe, discover, robots_for_files
+from generator.render import render
+from generator.scaffold import scaffold
+from generator.urdf import UrdfParseError
+
+EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
+DEFAULT_ROBOTS = Path("robots")
+
+
+def _targets(paths: list[Path]) -> list[Path]:
+    if paths:
+        return paths
+    found = discover(DEFAULT_ROBOTS)
+    if not found:
+        raise UsageError("no robots/*/robot.yaml below the current directory; pass PATH")
+    return found
+
+
+def _summary(result: Described) -> str:
+    robot = result.robot
+    assert robot is not None
+    wheels = robot.wheels
+    drive = f"{len(wheels.wheels)} wheels {wheels.drive}" if wheels.wheels else "no wheels"
+    return f"{display_path(result.source.parent)} ({drive}, {len(robot.joints)} joints)"
+
+
+def _describe_all(con: Console, paths: list[Path], show_info: bool = False) -> list[Described]:
+    results = [describe(p) for p in _targets(paths)]
+    con.diagnostics([d for r in results for d in r.diagnostics], show_info)
+    return results
+
+
+def validate(con: Console, args: argparse.Namespace) -> int:
+    results = _describe_all(con, args.paths)
+    if args.dump_model:
+        models = {r.robot.name: r.robot.to_json() for r in results if r.robot is not None}
+        print(json.dumps(models, indent=2))
+    else:
+        for result in results:
+            if result.ok:
+                con.ok(_summary(result))
+    return EXIT_OK if all(r.ok for r in results) else EXIT_INVALID
+
+
+def kinematics(con: Console, args: argparse.Namespace) -> int:
+    result = describe(args.path)
+    robot, kin = result.robot, result.kinematics
+    if robot is None or kin is None:
+        con.diagnostics(result.diagnostics)
+        return EXIT_INVALID
+    if args.json:
+        print(json.dumps(report.kinematics_json(robot, kin, result.diagnostics), indent=2))
+    else:
+        con.diagnostics(result.diagnostics, show_info=True)
+        con.say(report.kinematics_text(robot, kin))
+    if args.plot is not None:
+        if not kin.geometry:
+            raise UsageError(f"{robot.name} has no wheel kinematics to plot (drive: "
+                             f"{kin.drive})")
+        report.write_text(args.plot, plot.wheel_layout_svg(robot, kin))
+    return EXIT_OK if result.ok else EXIT_INVALID
+
+
+def _render_all(con: Console, paths: list[Path]) -> list[OutputSet] | None:
+    results = _describe_all(con, paths)
+    if not all(r.ok for r in results):
+        return None
+    return outputs([(r.robot, r.kinematics) for r in results
+                    if r.robot is not None and r.kinematics is not None])
+
+
+def _folders(items: list[str]) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for path in items:
+        folder = path.split("/", 1)[0]
+        counts[folder] = counts.get(folder, 0) + 1
+    return counts
+
+
+def generate(con: Console, args: argparse.Namespace) -> int:
+    sets = _render_all(con, args.paths)
+    if sets is None:
+        con.problem("mulinex-gen: nothing written (fix the errors above)")
+        return EXIT_INVALID
+    result = output.write(args.out, sets)
+    for path in result.kept:
+        con.problem(f"kept: {args.out / path} (no longer generated, but modified by hand)")
+    written, unchanged, removed = (_folders(x) for x in (result.written, result.unchanged,
+                                                         result.removed))
+    con.table([[f"{args.out}/{s.folder}", f"{len(s.files)} files",
+                f"{written.get(s.folder, 0)} written", f"{unchanged.get(s.folder, 0)} unchanged",
+                f"{removed.get(s.folder, 0)} removed"] for s in sets])
+    con.say(f"{args.out}: {len(result.written)} written, {len(result.unchanged)} unchanged, "
+            f"{len(result.removed)} removed")
+    for path in result.written:
+        con.detail(f"  wrote {args.out / path}")
+    return EXIT_OK
+
+
+def check(con: Console, args: argparse.Namespace) -> int:
+    paths = list(args.paths)
+    if args.changed_files:
+        paths = robots_for_files(paths, DEFAULT_ROBOTS)
+        if not paths:
+            con.say("no robot descriptions among the changed files")
+            return EXIT_OK
+    sets = _render_all(con, paths)
+    if sets is None:
+        return EXIT_INVALID
+    differences = output.check(args.out, sets)
+    for d in differences:
+        sys.stdout.write(d.diff)
+    if differences:
+        where = "" if args.out == Path("generated") else f" --out {args.out}"
+        names = "".join(f" {p}" for p in paths) if args.paths else ""
+        con.problem(f"mulinex-gen: {len(differences)} generated file(s) out of date in "
+                    f"{args.out}; run `mulinex-gen generate{names}{where}`")
+        return EXIT_INVALID
+    con.say(f"{args.out}: up to date ({sum(len(s.files) for s in sets)} files)")
+    return EXIT_OK
+
+
+def _pairs(items: list[str], what: str) -> dict[str, str]:
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise UsageError(f"{what} {item!r} is not KEY=VALUE")
+        out[key] = value
+    return out
+
+
+def _new_target(robots_dir: Path, name: str, force: bool) -> Path:
+    problem = naming.robot_name_problem(name)
+    if problem:
+        raise UsageError(f"robot name {name!r} {problem}")
+    target = robots_dir / name / DESCRIPTION_FILE
+    if target.exists() and not force:
+        raise UsageError(f"{target} exists; pass --force to overwrite it")
+    return target
+
+
+def _write_description(con: Console, target: Path, view: DescriptionView) -> Described:
+    output.atomic_write(target, render("description/robot.yaml.j2", v=view).encode("utf-8"))
+    con.say(f"wrote {display_path(target)}")
+    result = describe(target)
+    con.diagnostics(result.diagnostics)
+    if result.ok:
+        con.ok(_summary(result))
+    return result
+
+
+def new(con: Console, args: argparse.Namespace) -> int:
+    target = _new_target(args.robots_dir, args.name, args.force)
+    if not args.urdf.is_file():
+        raise UsageError(f"no URDF/xacro at {args.urdf}")
+    packages = {k: Path(v).resolve() for k, v in _pairs(args.package, "--package").items()}
+    try:
+        made = scaffold(args.name, args.urdf, _pairs(args.xacro_arg, "--xacro-arg"), packages,
+                        args.drive, target)
+    except (UrdfLoadError, UrdfParseError) as exc:
+        con.problem(f"{display_path(args.urdf)}: cannot load: {exc}")
+        return EXIT_INVALID
+    result = _write_description(con, target, made.view)
+    for guess in made.guesses:
+        con.problem(f"needs you: {guess}")
+    return EXIT_OK if result.ok and not made.guesses else EXIT_INVALID
+
+
+def import_params(con: Console, args: argparse.Namespace) -> int:
+    target = _new_target(args.robots_dir, args.name, args.force)
+    doc, problems = load_yaml(args.config)
+    if problems:
+        con.diagnostics(problems)
+        return EXIT_INVALID
+    packages = {k: Path(v).resolve() for k, v in _pairs(args.package, "--package").items()}
+    try:
+        made = migrate.import_params(doc, args.controller, args.name, args.urdf, packages, target)
+    except migrate.ImportError_ as exc:
+        con.problem(f"{display_path(args.config)}:1:1: {exc}")
+        return EXIT_INVALID
+    for name in made.unknown:
+        con.problem(f"not imported: {name} (no description key; listed at the end of the file)")
+    result = _write_description(con, target, made.view)
+    return EXIT_OK if result.ok else EXIT_INVALID
+
+
+def schema_cmd(con: Console, args: argparse.Namespace) -> int:
+    if args.markdown:
+        sys.stdout.write(schema_doc.markdown(schema.schema()))
+    else:
+        print(json.dumps(schema.schema(), indent=2))
+    return EXIT_OK
