@@ -19,9 +19,10 @@ from typing import Any
 
 import jinja2
 
-ROOT = Path(__file__).resolve().parent.parent
-TEMPLATES = ROOT / "templates"
-CLANG_FORMAT_STYLE = ROOT / ".clang-format"
+from generator.resources import resource
+
+TEMPLATES = resource("templates")
+CLANG_FORMAT_STYLE = TEMPLATES / "style.clang-format"
 CPP_SUFFIXES = (".hpp", ".cpp", ".h")
 
 

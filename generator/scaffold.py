@@ -162,9 +162,12 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
     positions, problems = _positions(candidates, drive) if candidates else ({}, [])
     wheel_names = {n for names in positions.values() for n in names}
     rollers = {j.name for c in candidates for j in facts.subtree_joints(c.joint.child)}
+    passive = {j.name for j in facts.joints.values() if _is_wheel_like(facts, j)} - wheel_names
     joints = [j for j in facts.joints.values() if j.movable and not j.mimic
-              and j.name not in wheel_names and j.name not in rollers
-              and j.type != "continuous"]
+              and j.name not in wheel_names | rollers | passive]
+    if passive - rollers:
+        notes.append(f"left out wheel-like joints that are not drive wheels: "
+                     f"{', '.join(sorted(passive - rollers))}")
     skipped = [j.name for j in facts.joints.values() if j.mimic]
     if skipped:
         notes.append(f"left out {len(skipped)} mimic joint(s) (not commandable): "

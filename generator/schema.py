@@ -13,15 +13,15 @@ import json
 import math
 from collections.abc import Iterator, Mapping
 from functools import cache
-from pathlib import Path
 from typing import Any
 
 import jsonschema
 
 from generator.diagnostics import Diagnostic, Mark
 from generator.load import PathKey, SourceDoc, dotted
+from generator.resources import resource
 
-SCHEMA_FILE = Path(__file__).resolve().parent.parent / "schemas" / "robot.schema.json"
+SCHEMA_FILE = resource("schemas") / "robot.schema.json"
 
 _JSON_TYPES = {
     dict: "a mapping",

@@ -186,6 +186,10 @@ def parse_urdf(xml: str) -> UrdfFacts:
         raise UrdfParseError(f"the URDF is not well-formed XML: {exc}") from exc
     if root.tag != "robot":
         raise UrdfParseError(f"the root element is <{root.tag}>, expected <robot>")
+    # Comments (xacro's banner names the input path) and whitespace are not the model: the
+    # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
+    ET.indent(root, space="")
+    xml = ET.tostring(root, encoding="unicode")
     pinocchio_model(xml)  # the authoritative parse: refuses what Pinocchio cannot model
     links = {e.get("name", ""): LinkFact(e.get("name", ""), _shapes(e)) for e in root.iter("link")}
     joints = {j.name: j for j in (_joint(e) for e in root.findall("joint"))}

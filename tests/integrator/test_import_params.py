@@ -1,0 +1,115 @@
+"""`mulinex-gen import-params`: a robot running the hand-written controller migrates."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from generator.cli import main
+from generator.pipeline import describe
+
+REPO = Path(__file__).resolve().parents[2]
+IGNORED = {"description", "source", "source_label", "urdf"}
+
+SEED_CONFIG = """\
+controller_manager:
+  ros__parameters:
+    update_rate: 250
+    omni_controller:
+      type: omni_controller/OmniController
+omni_controller:
+  ros__parameters:
+    wheel_joints:
+      LF: LF_WHEEL_JNT
+      LH: LH_WHEEL_JNT
+      RF: RF_WHEEL_JNT
+      RH: RH_WHEEL_JNT
+    joints: [LF_HFE, LF_KFE, LH_HFE, LH_KFE, RF_HFE, RF_KFE, RH_HFE, RH_KFE]
+    distributor_names: [dist_front]
+    second_encoder_joints: [LF_KFE]
+    feet_type: mecanum
+    wheel_rad: 0.05
+    mecanum_angle: 135.0
+    input_frequency: 50
+    BestEffort_QOS: false
+    sim: false
+    pub_odom: true
+    pub_performance: false
+    homing_phases: [1.5]
+    homing_config:
+      LF_HFE: {qi: 0.0, qf: 0.5}
+      LF_KFE: {qi: 0.0, qf: -1.1}
+      LH_HFE: {qf: -0.5}
+      LH_KFE: {qf: 1.1}
+      RF_HFE: {qf: 0.5}
+      RF_KFE: {qf: -1.1}
+      RH_HFE: {qf: -0.5}
+      RH_KFE: {qf: 1.1}
+    wheel_mode: ik
+    safety:
+      enabled: true
+      battery_min_voltage: 20.0
+"""
+
+
+def _model(path: Path) -> dict[str, Any]:
+    result = describe(path)
+    assert result.ok, [d.format() for d in result.diagnostics]
+    assert result.robot is not None
+    data = result.robot.to_json()
+    return {k: v for k, v in data.items() if k not in IGNORED}
+
+
+def test_generated_omnicar_config_imports_back_to_an_equivalent_description(
+        tmp_path: Path) -> None:
+    config = REPO / "generated/omnicar/omnicar_controller/config/omnicar_controllers.yaml"
+    urdf = REPO / "robots/omnicar/urdf/omnicar.urdf.xacro"
+    code = main(["import-params", str(config), "--name", "omnicar", "--urdf", str(urdf),
+                 "--robots-dir", str(tmp_path)])
+    assert code == 0
+    assert _model(tmp_path / "omnicar") == _model(REPO / "robots/omnicar")
+
+
+def test_a_seed_parameter_file_migrates_and_unknown_parameters_are_reported(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    config = tmp_path / "omni.yaml"
+    config.write_text(SEED_CONFIG)
+    robots = REPO / "robots/omniquad/urdf"
+    code = main(["import-params", str(config), "--name", "mulinex", "--urdf",
+                 str(robots / "omniquad.urdf.xacro"), "--package",
+                 f"mulinex_description={robots / 'mulinex_description'}",
+                 "--robots-dir", str(tmp_path / "robots")])
+    err = capsys.readouterr().err
+    assert "not imported: wheel_mode" in err
+    assert "not imported: safety.enabled" in err
+    assert "not imported: safety.battery_min_voltage" in err
+    # omniquad's xacro has a default for `feet`, so the import validates as written
+    assert code == 0, err
+    model = _model(tmp_path / "robots/mulinex")
+    assert model["ros"]["update_rate"] == 250
+    assert model["wheels"]["drive"] == "mecanum"
+    assert model["wheels"]["radius"] == 0.05
+    assert model["command"] == {"input_frequency": 50.0, "best_effort_qos": False,
+                                "deadline_misses_to_inactive": 10}
+    assert model["publish"] == {"odometry": True, "performance": False}
+    assert model["homing"]["phases"] == [1.5]
+    assert model["homing"]["targets"][1] == {"joint": "LF_KFE", "qi": 0.0, "qm": 0.0,
+                                             "qf": -1.1}
+    assert model["second_encoder_joints"] == ["LF_KFE"]
+    text = (tmp_path / "robots/mulinex/robot.yaml").read_text()
+    assert "# not imported (no description key): safety.enabled" in text
+    assert "radius: 0.05  # wheel_rad" in text
+
+
+def test_missing_controller_section_is_reported(tmp_path: Path,
+                                                capsys: pytest.CaptureFixture[str]) -> None:
+    config = tmp_path / "other.yaml"
+    config.write_text("arm_controller:\n  ros__parameters: {joints: [a]}\n")
+    code = main(["import-params", str(config), "--name", "x", "--urdf",
+                 str(REPO / "robots/omnicar/urdf/omnicar.urdf.xacro"),
+                 "--robots-dir", str(tmp_path / "robots")])
+    assert code == 1
+    assert "no `omni_controller: ros__parameters:` section (top-level keys: " \
+        "arm_controller)" in capsys.readouterr().err

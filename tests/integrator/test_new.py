@@ -1,0 +1,128 @@
+"""`mulinex-gen new`: descriptions scaffolded from URDFs validate as written."""
+
+from __future__ import annotations
+
+import sysconfig
+from pathlib import Path
+
+import pytest
+import yaml
+
+from generator.cli import main
+from generator.pipeline import describe
+
+REPO = Path(__file__).resolve().parents[2]
+ROBOTS = REPO / "robots"
+ERD = Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix/share/example-robot-data/robots"
+
+EXAMPLES = {
+    # robot: (extra args, expected drive, expected wheel positions, number of joints)
+    "omnicar": ([], "mecanum", {"LF": "LF_WHEEL_JNT", "LH": "LH_WHEEL_JNT",
+                                 "RF": "RF_WHEEL_JNT", "RH": "RH_WHEEL_JNT"}, 0),
+    "omniquad": (["--xacro-arg", "feet=mecanum", "--package",
+                  f"mulinex_description={ROBOTS / 'omniquad/urdf/mulinex_description'}",
+                  "--drive", "mecanum"], "mecanum",
+                 {"LF": "LF_WHEEL_JNT", "LH": "LH_WHEEL_JNT", "RF": "RF_WHEEL_JNT",
+                  "RH": "RH_WHEEL_JNT"}, 8),
+    "skidsteer": ([], "differential",
+                  {"LEFT": ["left_front_wheel_joint", "left_rear_wheel_joint"],
+                   "RIGHT": ["right_front_wheel_joint", "right_rear_wheel_joint"]}, 0),
+    "quadruped": ([], "none", None, 12),
+}
+
+
+def _new(tmp_path: Path, name: str, urdf: Path, extra: list[str]) -> tuple[int, dict[str, object]]:
+    code = main(["new", name, "--urdf", str(urdf), "--robots-dir", str(tmp_path), *extra])
+    written = tmp_path / name / "robot.yaml"
+    return code, yaml.safe_load(written.read_text())
+
+
+@pytest.mark.parametrize("robot", sorted(EXAMPLES))
+def test_new_on_every_example_urdf_validates(robot: str, tmp_path: Path,
+                                              capsys: pytest.CaptureFixture[str]) -> None:
+    extra, drive, positions, n_joints = EXAMPLES[robot]
+    urdf = ROBOTS / robot / "urdf" / f"{robot}.urdf.xacro"
+    code, data = _new(tmp_path, f"{robot}_new", urdf, extra)
+    out = capsys.readouterr()
+    assert code == 0, out.err
+    assert "Traceback" not in out.err
+    wheels = data["wheels"]
+    assert isinstance(wheels, dict)
+    assert wheels["drive"] == drive
+    assert wheels.get("joints") == positions
+    assert len(data["joints"]) == n_joints  # type: ignore[arg-type]
+    result = describe(tmp_path / f"{robot}_new")
+    assert result.ok, [d.format() for d in result.diagnostics]
+
+
+def test_new_writes_the_schema_modeline_and_comments_every_guess(tmp_path: Path) -> None:
+    urdf = ROBOTS / "omnicar/urdf/omnicar.urdf.xacro"
+    target = tmp_path / "robots"
+    assert main(["new", "car", "--urdf", str(urdf), "--robots-dir", str(target)]) == 0
+    text = (target / "car/robot.yaml").read_text()
+    first = text.splitlines()[0]
+    assert first.startswith("# yaml-language-server: $schema=")
+    schema = (target / "car" / first.split("$schema=", 1)[1]).resolve()
+    assert schema == REPO / "schemas/robot.schema.json"
+    assert "drive: \"mecanum\"  # guess: four wheels built of rollers" in text
+    assert text.count("# guess: contact at") == 4
+    assert "8 modelled rollers recognised" in text
+
+
+def test_new_refuses_to_overwrite_without_force(tmp_path: Path,
+                                                capsys: pytest.CaptureFixture[str]) -> None:
+    urdf = ROBOTS / "skidsteer/urdf/skidsteer.urdf.xacro"
+    assert main(["new", "car", "--urdf", str(urdf), "--robots-dir", str(tmp_path)]) == 0
+    assert main(["new", "car", "--urdf", str(urdf), "--robots-dir", str(tmp_path)]) == 2
+    assert "pass --force" in capsys.readouterr().err
+    assert main(["new", "car", "--urdf", str(urdf), "--robots-dir", str(tmp_path),
+                 "--force"]) == 0
+
+
+def test_new_rejects_a_bad_robot_name(tmp_path: Path) -> None:
+    urdf = ROBOTS / "skidsteer/urdf/skidsteer.urdf.xacro"
+    assert main(["new", "Bad-Name", "--urdf", str(urdf), "--robots-dir", str(tmp_path)]) == 2
+
+
+@pytest.mark.skipif(not ERD.is_dir(), reason="example-robot-data is a dev dependency")
+def test_new_on_tiago_a_differential_base_with_an_arm(tmp_path: Path) -> None:
+    urdf = ERD / "tiago_description/robots/tiago.urdf"
+    code, data = _new(tmp_path, "tiago", urdf, [])
+    assert code == 0
+    wheels = data["wheels"]
+    assert isinstance(wheels, dict)
+    assert wheels["drive"] == "differential"
+    assert wheels["joints"] == {"LEFT": ["wheel_left_joint"], "RIGHT": ["wheel_right_joint"]}
+    joints = data["joints"]
+    assert isinstance(joints, list)
+    assert joints[:3] == ["torso_lift_joint", "head_1_joint", "head_2_joint"]
+    assert [f"arm_{i}_joint" for i in range(1, 8)] == joints[3:10]
+    result = describe(tmp_path / "tiago")
+    assert result.ok
+    kin = result.kinematics
+    assert kin is not None and kin.params is not None
+    assert kin.params.track_width == pytest.approx(0.4044, abs=1e-3)
+    assert kin.params.radius == pytest.approx(0.0985, abs=1e-3)
+
+
+@pytest.mark.skipif(not ERD.is_dir(), reason="example-robot-data is a dev dependency")
+def test_new_on_centauro_wheels_on_legged_feet(tmp_path: Path) -> None:
+    urdf = ERD / "centauro_description/urdf/centauro.urdf"
+    code, data = _new(tmp_path, "centauro", urdf, [])
+    assert code == 0
+    wheels = data["wheels"]
+    assert isinstance(wheels, dict)
+    assert wheels["joints"] == {"LEFT": ["j_wheel_1", "j_wheel_3"],
+                                "RIGHT": ["j_wheel_2", "j_wheel_4"]}
+    assert describe(tmp_path / "centauro").ok
+
+
+@pytest.mark.skipif(not ERD.is_dir(), reason="example-robot-data is a dev dependency")
+def test_new_leaves_out_mimic_joints(tmp_path: Path) -> None:
+    code, data = _new(tmp_path, "pr2", ERD / "pr2_description/urdf/pr2.urdf", [])
+    assert code == 0
+    joints = data["joints"]
+    assert isinstance(joints, list)
+    assert "r_gripper_r_finger_joint" not in joints  # mimics r_gripper_l_finger_joint
+    assert "r_gripper_l_finger_joint" in joints
+    assert "left out 10 mimic joint(s)" in (tmp_path / "pr2/robot.yaml").read_text()

@@ -1,0 +1,59 @@
+"""The pre-commit hook `mulinex-gen-check`, run by the real pre-commit in a scratch repo."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+PRE_COMMIT = Path(sys.executable).with_name("pre-commit")
+# pre-commit builds the hook's venv once (pip install of this repository); keep it.
+CACHE = Path(os.environ.get("MULINEX_PRE_COMMIT_HOME",
+                            Path.home() / ".cache" / "mulinex-gen" / "pre-commit"))
+
+
+def _git(cwd: Path, *args: str) -> None:
+    subprocess.run(["git", *args], cwd=cwd, check=True, capture_output=True)
+
+
+def _hook(cwd: Path, *files: str) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "PRE_COMMIT_HOME": str(CACHE), "NO_COLOR": "1"}
+    return subprocess.run([str(PRE_COMMIT), "try-repo", str(REPO), "mulinex-gen-check",
+                           "--files", *files], cwd=cwd, env=env, capture_output=True,
+                          text=True, timeout=900, check=False)
+
+
+@pytest.mark.skipif(not PRE_COMMIT.exists(), reason="pre-commit is a dev dependency")
+def test_hook_fails_on_drift_and_passes_after_generate(tmp_path: Path) -> None:
+    work = tmp_path / "robots_repo"
+    shutil.copytree(REPO / "robots", work / "robots")
+    shutil.copytree(REPO / "generated", work / "generated")
+    _git(work, "init", "-q")
+    _git(work, "-c", "user.name=t", "-c", "user.email=t@example.com", "add", "-A")
+    _git(work, "-c", "user.name=t", "-c", "user.email=t@example.com", "commit", "-qm", "init")
+
+    clean = _hook(work, "robots/omnicar/robot.yaml")
+    assert clean.returncode == 0, clean.stdout + clean.stderr
+    assert "Passed" in clean.stdout
+
+    description = work / "robots/omnicar/robot.yaml"
+    description.write_text(description.read_text().replace("x: 1.0, y: 0.8", "x: 1.25, y: 0.8"))
+    drift = _hook(work, "robots/omnicar/robot.yaml")
+    assert drift.returncode == 1, drift.stdout + drift.stderr
+    assert "Failed" in drift.stdout
+    assert "+    double twist_limit_x = 1.25;" in drift.stdout  # the diff is shown
+    assert "run `mulinex-gen generate" in drift.stdout
+
+    # Only the robots whose files changed are checked: skidsteer is untouched and up to date.
+    other = _hook(work, "robots/skidsteer/robot.yaml")
+    assert other.returncode == 0, other.stdout + other.stderr
+
+    subprocess.run([sys.executable, "-m", "generator", "generate"], cwd=work, check=True,
+                   capture_output=True)
+    fixed = _hook(work, "robots/omnicar/robot.yaml", "generated/omnicar/.mulinex-gen-manifest.json")
+    assert fixed.returncode == 0, fixed.stdout + fixed.stderr
