@@ -358,7 +358,7 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
     twist_qos.reliable();
   }
   twist_qos.deadline(rclcpp::Duration::from_seconds(config.input_period));
-  auto on_twist = [this](const geometry_msgs::msg::Twist::SharedPtr msg) {
+  auto on_twist = [this](const geometry_msgs::msg::Twist::ConstSharedPtr msg) {
     TwistInput input;
     input.sequence = ++twist_sequence_;
     input.twist = {msg->linear.x, msg->linear.y, msg->angular.z};
@@ -385,7 +385,8 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
 
   // ~/joints_reference: matched by name here, applied by index in update().
   reference_subscription_ = node->create_subscription<JointsCommand>(
-    "~/joints_reference", rclcpp::SystemDefaultsQoS(), [this](const JointsCommand::SharedPtr msg) {
+    "~/joints_reference", rclcpp::SystemDefaultsQoS(),
+    [this](const JointsCommand::ConstSharedPtr msg) {
       if (
         applied_reference_sequence_.load(std::memory_order_acquire) ==
         pending_reference_.sequence) {

@@ -313,7 +313,8 @@ CallbackReturn QuadrupedController::on_configure(const rclcpp_lifecycle::State &
 
   // ~/joints_reference: matched by name here, applied by index in update().
   reference_subscription_ = node->create_subscription<JointsCommand>(
-    "~/joints_reference", rclcpp::SystemDefaultsQoS(), [this](const JointsCommand::SharedPtr msg) {
+    "~/joints_reference", rclcpp::SystemDefaultsQoS(),
+    [this](const JointsCommand::ConstSharedPtr msg) {
       if (
         applied_reference_sequence_.load(std::memory_order_acquire) ==
         pending_reference_.sequence) {

@@ -186,7 +186,7 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
     twist_qos.reliable();
   }
   twist_qos.deadline(rclcpp::Duration::from_seconds(config.input_period));
-  auto on_twist = [this](const geometry_msgs::msg::Twist::SharedPtr msg) {
+  auto on_twist = [this](const geometry_msgs::msg::Twist::ConstSharedPtr msg) {
     TwistInput input;
     input.sequence = ++twist_sequence_;
     input.twist = {msg->linear.x, msg->linear.y, msg->angular.z};
