@@ -10,17 +10,19 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra -Wpedantic)
 endif()
 
+# Interfaces first, then the client library, then ros2_control: a missing dependency is then
+# reported at the first layer that is not installed.
 set(THIS_PACKAGE_DEPENDS
-  controller_interface
-  generate_parameter_library
   geometry_msgs
-  hardware_interface
+  std_srvs
   pi3hat_moteus_int_msgs
-  pluginlib
   rclcpp
   rclcpp_lifecycle
   realtime_tools
-  std_srvs
+  hardware_interface
+  controller_interface
+  pluginlib
+  generate_parameter_library
 )
 
 find_package(ament_cmake REQUIRED)

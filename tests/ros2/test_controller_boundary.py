@@ -1,0 +1,40 @@
+"""How far the generated controller package builds with the ROS 2 core from PyPI.
+
+rclcpp and ros2_control are not published on PyPI. The generated CMakeLists finds its
+dependencies layer by layer (interfaces, client library, ros2_control), so configuring it
+against the PyPI prefix plus the built message package must find every interface package
+and stop, with CMake's own message, exactly at the first missing layer: rclcpp.
+Nothing is stubbed.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+from ros2build import GENERATED, REPO_ROOT, prefix_env, ros2env, run_step
+
+pytestmark = pytest.mark.ros2
+
+ROBOTS = sorted(p.parent.name for p in (REPO_ROOT / "robots").glob("*/robot.yaml"))
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_controller_configures_up_to_rclcpp(robot: str, ros2_venv: Path, tmp_path: Path,
+                                            msg_prefix: Callable[[Path], Path]) -> None:
+    prefix = msg_prefix(GENERATED / "pi3hat_moteus_int_msgs")
+    env = prefix_env(prefix, venv=ros2_venv)
+    source = GENERATED / robot / f"{robot}_controller"
+    step = run_step("configure", ["cmake", "-S", str(source), "-B", str(tmp_path / "build"),
+                                  *ros2env.cmake_args(ros2_venv),
+                                  f"-DCMAKE_PREFIX_PATH={prefix};{ros2env.ament_prefix(ros2_venv)}"],
+                    env, timeout=300)
+    out = step.output
+    assert not step.ok, "rclcpp was found: this environment can build more than expected"
+    found = set(re.findall(r"Found (\w+): ", out))
+    assert {"ament_cmake", "geometry_msgs", "std_srvs", "pi3hat_moteus_int_msgs"} <= found, out
+    missing = sorted(set(re.findall(r"provided by \"(\w+)\"", out)))
+    assert missing == ["rclcpp"], out
+    print(f"{robot}_controller: found {sorted(found)}; stops at {missing[0]} (not on PyPI)")
