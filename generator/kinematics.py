@@ -568,9 +568,11 @@ def derive(robot: Robot) -> Kinematics:
             diags.add(_wheel_path(g.wheel, robot), f"joint {g.wheel.joint} spins about "
                       f"{_axis_name(g.axis)}; its IK row is negated (handled automatically)",
                       Severity.INFO)
+    before = len(diags.items)
     _check_layout(robot, geometry, rows, diags)
-    params = _parameters(robot, geometry, rows, diags)
-    if params is None or (diags.failed and _layout_broken(diags)):
+    # A wheel at the wrong position makes every derived parameter meaningless: stop here.
+    params = None if len(diags.items) > before else _parameters(robot, geometry, rows, diags)
+    if params is None:
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
                           tuple(diags.items))
     directions = _slip_directions(rows, geometry, params, drive)
@@ -588,10 +590,6 @@ def derive(robot: Robot) -> Kinematics:
     return Kinematics(drive, tuple(geometry), rows, params, _tuples(ik), _tuples(fk),
                       _tuples(phys), tuple(checks), tuple(ik_vectors), tuple(fk_vectors),
                       tuple(diags.items))
-
-
-def _layout_broken(diags: _Diags) -> bool:
-    return any("is not the" in d.message for d in diags.items if d.is_error)
 
 
 def _axis_name(axis: Vec3) -> str:

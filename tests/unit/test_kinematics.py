@@ -1,0 +1,224 @@
+"""Wheel kinematics: exact numbers for textbook cases, the URDF-derived examples, and the
+diagnostics when a description disagrees with its URDF."""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from generator.cli import main
+from generator.kinematics import (
+    Parameters,
+    WheelRow,
+    _jacobian,
+    closed_form_fk,
+    closed_form_rates,
+    symbolic_identity,
+)
+from generator.pipeline import describe
+
+REPO = Path(__file__).resolve().parents[2]
+ROBOTS = REPO / "robots"
+MECANUM = (WheelRow("LF", "lf", 1, 1, 1, 1), WheelRow("LH", "lh", 1, -1, 1, -1),
+           WheelRow("RF", "rf", 1, 1, -1, -1), WheelRow("RH", "rh", 1, -1, -1, 1))
+
+
+def _ik(rows: tuple[WheelRow, ...], params: Parameters, drive: str) -> np.ndarray:
+    return _jacobian(closed_form_rates(rows, params, drive))
+
+
+def test_textbook_mecanum_rates() -> None:
+    # r = 0.5, lx + ly = 1, rollers at 45 deg (mecanum_angle 135: X pattern), axes aligned
+    params = Parameters(0.5, 0.6, 0.4, 135.0, None)
+    ik = _ik(MECANUM, params, "mecanum")
+    rates = ik @ np.array([10.0, 5.0, 3.0])
+    lf, lh, rf, rh = rates
+    assert (lf, rf, rh, lh) == pytest.approx((4.0, 36.0, 16.0, 24.0), abs=1e-12)
+    assert ik @ np.array([1.5, 0.0, 0.0]) == pytest.approx([3.0] * 4, abs=1e-12)
+
+
+def test_roller_factor_reduces_to_the_seed_term_at_135_degrees() -> None:
+    params = Parameters(0.05, 0.235, 0.188, 135.0, None)
+    assert params.kappa == pytest.approx(1.0, abs=1e-15)
+    seed = 0.235 - 0.188 / math.tan(math.radians(135.0))  # driveshaft_x - driveshaft_y cot(a)
+    assert params.yaw_arm == pytest.approx(seed, abs=1e-15)
+
+
+def test_textbook_differential_rates() -> None:
+    rows = (WheelRow("LEFT", "l", 1, 0, 1, 0), WheelRow("RIGHT", "r", 1, 0, -1, 0))
+    params = Parameters(0.1, None, None, None, 0.5)
+    ik = _ik(rows, params, "differential")
+    assert ik @ np.array([1.0, 0.0, 0.0]) == pytest.approx([10.0, 10.0])
+    assert ik @ np.array([0.0, 0.0, 2.0]) == pytest.approx([-5.0, 5.0])
+
+
+def test_two_wheels_per_side_get_their_side_rate_sign_corrected() -> None:
+    rows = (WheelRow("LEFT", "lf", 1, 0, 1, 0), WheelRow("LEFT", "lr", -1, 0, 1, 0),
+            WheelRow("RIGHT", "rf", 1, 0, -1, 0), WheelRow("RIGHT", "rr", -1, 0, -1, 0))
+    params = Parameters(0.1, None, None, None, 0.5)
+    rates = _ik(rows, params, "differential") @ np.array([1.0, 0.0, 2.0])
+    assert rates == pytest.approx([5.0, -5.0, 15.0, -15.0])
+    fk = closed_form_fk(rows, params, "differential")
+    assert fk @ rates == pytest.approx([1.0, 0.0, 2.0])
+
+
+@pytest.mark.parametrize("drive", ["mecanum", "differential"])
+def test_closed_form_is_symbolically_the_physics(drive: str) -> None:
+    check = symbolic_identity(drive)
+    assert check.ok, check.detail
+
+
+def test_omnicar_right_wheels_are_negated_and_the_physics_agrees() -> None:
+    result = describe(ROBOTS / "omnicar")
+    kin = result.kinematics
+    assert kin is not None and kin.params is not None
+    assert [r.sign for r in kin.rows] == [1, 1, -1, -1]  # RF, RH spin about -y in the URDF
+    textbook = _ik(MECANUM, kin.params, "mecanum")
+    ik = np.array(kin.ik)
+    assert ik[:2] == pytest.approx(textbook[:2], abs=1e-12)
+    assert ik[2:] == pytest.approx(-textbook[2:], abs=1e-12)
+    assert all(c.ok for c in kin.checks), kin.checks
+    notes = [d for d in result.diagnostics if d.path in ("wheels.joints.RF", "wheels.joints.RH")]
+    assert [d.message for d in notes] == [
+        "joint RF_WHEEL_JNT spins about -y; its IK row is negated (handled automatically)",
+        "joint RH_WHEEL_JNT spins about -y; its IK row is negated (handled automatically)"]
+
+
+def test_omnicar_geometry_comes_from_the_modelled_rollers() -> None:
+    kin = describe(ROBOTS / "omnicar").kinematics
+    assert kin is not None
+    for g in kin.geometry:
+        assert g.radius_source == "rollers"
+        assert g.radius == pytest.approx(0.05, abs=1e-12)  # 0.038 + 0.012, not the 0.03 hub
+        assert g.rollers is not None and g.rollers.count == 8
+    axes = {g.wheel.position: g.rollers.contact_axis for g in kin.geometry if g.rollers}
+    s = math.sqrt(0.5)
+    assert axes["LF"] == pytest.approx((s, -s, 0.0)) and axes["RH"] == pytest.approx((s, -s, 0.0))
+    assert axes["LH"] == pytest.approx((s, s, 0.0)) and axes["RF"] == pytest.approx((s, s, 0.0))
+
+
+def test_omniquad_nominal_posture_moves_the_contact_points(tmp_path: Path) -> None:
+    kin = describe(ROBOTS / "omniquad").kinematics
+    assert kin is not None and kin.params is not None
+    # legs bent (homing qf: HFE 0.5, KFE -1.1 front, mirrored hind): |x| grows from 0.235
+    assert kin.params.driveshaft_x == pytest.approx(0.252043386958, abs=1e-9)
+    assert kin.params.driveshaft_x != pytest.approx(0.235, abs=1e-3)
+    assert kin.params.driveshaft_y == pytest.approx(0.188, abs=1e-12)
+    assert all(c.ok for c in kin.checks)
+    # the straight-leg posture gives the hip positions back
+    straight = tmp_path / "omniquad"
+    shutil.copytree(ROBOTS / "omniquad", straight)
+    text = (straight / "robot.yaml").read_text()
+    posture = "  nominal_posture: {LF_HFE: 0.0, LF_KFE: 0.0, LH_HFE: 0.0, LH_KFE: 0.0, " \
+        "RF_HFE: 0.0, RF_KFE: 0.0, RH_HFE: 0.0, RH_KFE: 0.0}\n"
+    (straight / "robot.yaml").write_text(text.replace("  mecanum_angle: 135.0\n",
+                                                      "  mecanum_angle: 135.0\n" + posture))
+    kin0 = describe(straight).kinematics
+    assert kin0 is not None and kin0.params is not None
+    assert kin0.params.driveshaft_x == pytest.approx(0.235, abs=1e-12)
+
+
+def test_omniquad_bent_contact_x_matches_the_leg_geometry() -> None:
+    kin = describe(ROBOTS / "omniquad").kinematics
+    assert kin is not None
+    lf = next(g for g in kin.geometry if g.wheel.position == "LF")
+    # hip at x = 0.235; thigh 0.2 m at HFE = 0.5, shank 0.2 m at HFE + KFE = -0.6 (about +y:
+    # a positive angle moves the foot towards -x... measured from straight down)
+    expected = 0.235 - 0.2 * math.sin(0.5) - 0.2 * math.sin(0.5 - 1.1)
+    assert lf.contact[0] == pytest.approx(expected, abs=1e-12)
+
+
+@pytest.mark.parametrize("robot", ["omnicar", "omniquad", "skidsteer"])
+def test_fk_times_ik_is_identity_and_round_trip(robot: str) -> None:
+    kin = describe(ROBOTS / robot).kinematics
+    assert kin is not None
+    ik, fk = np.array(kin.ik), np.array(kin.fk)
+    target = np.eye(3) if kin.drive == "mecanum" else np.diag([1.0, 0.0, 1.0])
+    assert np.max(np.abs(fk @ ik - target)) <= 1e-12
+    for v in kin.ik_vectors:
+        twist = np.array(v.twist)
+        assert np.max(np.abs(fk @ (ik @ twist) - target @ twist)) <= 1e-12
+    assert len(kin.ik_vectors) >= 8 and len(kin.fk_vectors) >= 8
+
+
+def test_driveshaft_disagreeing_with_the_urdf_is_an_error_at_its_line(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    robot = tmp_path / "omnicar"
+    shutil.copytree(ROBOTS / "omnicar", robot)
+    text = (robot / "robot.yaml").read_text()
+    (robot / "robot.yaml").write_text(text.replace("driveshaft: {x: 0.235, y: 0.188}",
+                                                   "driveshaft: {x: 0.235, y: 0.149}"))
+    line = next(i for i, t in enumerate((robot / "robot.yaml").read_text().splitlines(), 1)
+                if "driveshaft" in t)
+    assert main(["kinematics", str(robot), "--json"]) == 1
+    report = json.loads(capsys.readouterr().out)
+    errors = [d for d in report["diagnostics"] if d["severity"] == "error"]
+    assert len(errors) == 1
+    error = errors[0]
+    assert (error["line"], error["column"], error["path"]) == (line, 29, "wheels.driveshaft.y")
+    assert error["message"] == (
+        "0.149 differs from the URDF contact point y = 0.188 by 39.0 mm; the yaw column of "
+        "the IK is 9.2 % off. Remove the key to use the URDF value, or fix the URDF.")
+
+
+def test_kinematics_json_has_the_documented_shape(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["kinematics", str(ROBOTS / "omnicar"), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["robot"] == "omnicar" and report["drive"] == "mecanum"
+    wheel = report["wheels"][0]
+    assert {"position", "joint", "center", "contact", "axis", "radius", "sign"} <= set(wheel)
+    assert wheel["position"] == "LF" and wheel["sign"] == 1
+    assert wheel["contact"] == [0.235, 0.188, -0.08]
+    assert report["parameters"] == {"radius": 0.05, "driveshaft_x": 0.235, "driveshaft_y": 0.188,
+                                    "mecanum_angle": 135.0, "track_width": None,
+                                    "sources": {"driveshaft_x": "description",
+                                                "driveshaft_y": "description",
+                                                "mecanum_angle": "description",
+                                                "radius": "description"}}
+    assert report["ik"][0] == [20.0, -20.0, -8.46]
+    assert {c["name"] for c in report["checks"]} >= {"closed_form_equals_physical",
+                                                      "pinocchio_no_slip",
+                                                      "fk_times_ik_is_identity"}
+    assert all(c["ok"] for c in report["checks"])
+
+
+def test_plot_writes_an_svg(tmp_path: Path) -> None:
+    out = tmp_path / "layout.svg"
+    assert main(["kinematics", str(ROBOTS / "skidsteer"), "--plot", str(out), "-q"]) == 0
+    svg = out.read_text()
+    assert svg.startswith("<?xml") and "<svg" in svg
+    for joint in ("left_front_wheel_joint", "right_rear_wheel_joint"):
+        assert joint in svg
+
+
+def test_a_wrong_track_width_is_an_error(tmp_path: Path) -> None:
+    robot = tmp_path / "skidsteer"
+    shutil.copytree(ROBOTS / "skidsteer", robot)
+    (robot / "robot.yaml").write_text((robot / "robot.yaml").read_text().replace(
+        "  twist_limits:", "  track_width: 0.5\n  twist_limits:"))
+    result = describe(robot)
+    errors = [d for d in result.diagnostics if d.is_error]
+    assert [d.path for d in errors] == ["wheels.track_width"]
+    assert errors[0].message.startswith("0.5 differs from the URDF track width (left to right "
+                                        "contact lines) = 0.35 by 150.0 mm; the yaw column of "
+                                        "the IK is 43 % off.")
+
+
+def test_swapped_wheel_positions_are_named(tmp_path: Path) -> None:
+    robot = tmp_path / "omnicar"
+    shutil.copytree(ROBOTS / "omnicar", robot)
+    text = (robot / "robot.yaml").read_text()
+    (robot / "robot.yaml").write_text(text.replace(
+        "{LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT",
+        "{LF: RF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: LF_WHEEL_JNT"))
+    result = describe(robot)
+    errors = {d.path: d.message for d in result.diagnostics if d.is_error}
+    assert set(errors) == {"wheels.joints.LF", "wheels.joints.RF"}
+    assert errors["wheels.joints.LF"] == (
+        "joint RF_WHEEL_JNT touches the ground at (0.235, -0.188) in base_link, which is not "
+        "the front left position LF; assign the joints to the right positions")
