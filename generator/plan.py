@@ -39,6 +39,7 @@ CONTROLLER: tuple[Entry, ...] = (
     Entry("controller/__pkg__/src/__pkg___parameters.yaml.j2"),
     Entry("controller/__pkg__/config/__robot___controllers.yaml.j2"),
     Entry("controller/__pkg__/urdf/__robot__.ros2_control.xacro.j2"),
+    Entry("controller/__pkg__/urdf/__robot___mock.urdf.j2"),
     Entry("controller/__pkg__/launch/__robot___control.launch.py.j2"),
     Entry("controller/__pkg__/test/test_core.cpp.j2"),
     Entry("controller/__pkg__/README.md.j2"),

@@ -58,6 +58,11 @@ def xml_text(text: str) -> str:
             .replace('"', "&quot;").replace("'", "&apos;"))
 
 
+def xacro_text(text: str) -> str:
+    """XML text inside a xacro file: `$` is doubled so `${...}`/`$(...)` stay literal."""
+    return xml_text(text).replace("$", "$$")
+
+
 def xml_comment(text: str) -> str:
     """Text safe inside <!-- -->: no `--`, no control characters."""
     cleaned = " ".join(xml_text(text).split())
@@ -111,6 +116,7 @@ def environment() -> jinja2.Environment:
         autoescape=False,
     )
     env.filters.update(cpp_string=cpp_string, cpp_comment=cpp_comment, xml=xml_text,
+                       xacro=xacro_text,
                        xml_comment=xml_comment, yaml_str=yaml_string, py_str=py_string,
                        hash_comment=hash_comment, cpp_bool=cpp_bool, cpp_num=cpp_num,
                        yaml_bool=yaml_bool)

@@ -6,7 +6,9 @@ here, so templates only read values (betterproto style) and never compute.
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from generator import __version__, naming
@@ -172,6 +174,8 @@ class ControllerView:
     source_of: dict[str, str]  # kinematic parameter -> URDF | description | default
     parameter_table: tuple[ParamRow, ...]
     has_layout_svg: bool
+    urdf_robot_name: str
+    urdf_body: str  # the robot's links and joints (canonical XML), for the mock URDF
 
     @property
     def n_motors(self) -> int:
@@ -304,6 +308,33 @@ def _homing(robot: Robot, target: HomingTarget, cfg: dict[str, Any]) -> HomingVi
                       yaml_double(hi) if bounded else "")
 
 
+def _portable_path(path: str, robot: Robot) -> str:
+    """Mesh paths that $(find) made absolute go back to package:// (machine independent)."""
+    if not path.startswith("/"):
+        return path
+    for name, directory in sorted(robot.urdf.packages.items()):
+        root = directory.resolve()
+        if Path(path).is_relative_to(root):
+            return f"package://{name}/{Path(path).relative_to(root).as_posix()}"
+    here = robot.source.parent
+    if Path(path).is_relative_to(here):
+        return Path(path).relative_to(here).as_posix()
+    return path
+
+
+def _urdf_body(robot: Robot) -> str:
+    """The links, joints (and any other elements but ros2_control) of the robot's URDF."""
+    root = ET.fromstring(robot.facts.xml)
+    for old in root.findall("ros2_control"):
+        root.remove(old)
+    for mesh in root.iter("mesh"):
+        if mesh.get("filename"):
+            mesh.set("filename", _portable_path(mesh.get("filename", ""), robot))
+    ET.indent(root, space="  ", level=0)
+    return "\n".join("  " + ET.tostring(child, encoding="unicode").rstrip()
+                     for child in root)
+
+
 def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     motors = _motors(robot)
     commands, states = _interfaces(robot, motors)
@@ -376,6 +407,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         source_of=dict(p.sources) if p else {},
         parameter_table=_parameter_table(robot, p, positions, homing),
         has_layout_svg=bool(kin.geometry),
+        urdf_robot_name=robot.facts.robot_name or robot.name,
+        urdf_body=_urdf_body(robot),
     )
 
 

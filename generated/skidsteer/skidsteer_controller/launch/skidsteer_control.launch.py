@@ -2,11 +2,14 @@
 """Spawn the skidsteer controller (skid_controller).
 
 By default this expects a running controller_manager (the robot's bringup) that was given
-config/skidsteer_controllers.yaml. With start_controller_manager:=true it also starts
-robot_state_publisher and ros2_control_node for the URDF in robot_description_file (which
-must contain the <ros2_control> tag of urdf/skidsteer.ros2_control.xacro, e.g. with
-use_mock_hardware="true" to run on mock_components/GenericSystem).
+config/skidsteer_controllers.yaml. With use_mock_hardware:=true it starts
+robot_state_publisher and ros2_control_node itself on urdf/skidsteer_mock.urdf (the robot
+on mock_components/GenericSystem), so the controller runs without hardware; with
+start_controller_manager:=true robot_description_file:=<urdf> it does the same for any URDF
+that contains the <ros2_control> tag of urdf/skidsteer.ros2_control.xacro.
 """
+
+import os
 
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, OpaqueFunction
@@ -17,15 +20,23 @@ from launch_ros.substitutions import FindPackageShare
 PACKAGE = "skidsteer_controller"
 CONTROLLER = "skid_controller"
 CONFIG = "config/skidsteer_controllers.yaml"
+MOCK_URDF = "urdf/skidsteer_mock.urdf"
+
+
+def _flag(context, name):
+    return LaunchConfiguration(name).perform(context).lower() in ("true", "1", "yes")
 
 
 def _controller_manager(context, config):
-    """robot_state_publisher + ros2_control_node for the given URDF file."""
-    if LaunchConfiguration("start_controller_manager").perform(context).lower() != "true":
+    """robot_state_publisher + ros2_control_node, when asked to start them."""
+    mock = _flag(context, "use_mock_hardware")
+    if not (mock or _flag(context, "start_controller_manager")):
         return []
     path = LaunchConfiguration("robot_description_file").perform(context)
     if not path:
-        raise RuntimeError("start_controller_manager:=true needs robot_description_file:=<urdf>")
+        if not mock:
+            raise RuntimeError("start_controller_manager:=true needs robot_description_file:=<urdf>")
+        path = os.path.join(FindPackageShare(PACKAGE).perform(context), MOCK_URDF)
     with open(path, encoding="utf-8") as f:
         description = {"robot_description": f.read()}
     return [
@@ -50,6 +61,9 @@ def generate_launch_description():
     return LaunchDescription([
         DeclareLaunchArgument("controller_manager", default_value="/controller_manager",
                               description="The controller_manager node to load the controller into."),
+        DeclareLaunchArgument("use_mock_hardware", default_value="false",
+                              description="Start a controller_manager on mock hardware "
+                              "(urdf/" + MOCK_URDF.split("/")[-1] + " unless robot_description_file)."),
         DeclareLaunchArgument("start_controller_manager", default_value="false",
                               description="Also start robot_state_publisher and ros2_control_node."),
         DeclareLaunchArgument("robot_description_file", default_value="",
