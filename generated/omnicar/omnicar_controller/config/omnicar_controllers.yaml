@@ -13,9 +13,7 @@ omni_controller:
       LH: "LH_WHEEL_JNT"
       RF: "RF_WHEEL_JNT"
       RH: "RH_WHEEL_JNT"
-    joints: []
     distributor_names: ["dist_main"]
-    second_encoder_joints: []
     feet_type: "mecanum"
     sim: false
     wheel_rad: 0.05  # [m] (description)

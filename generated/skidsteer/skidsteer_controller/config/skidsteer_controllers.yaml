@@ -13,9 +13,6 @@ skid_controller:
     wheel_joints:
       LEFT: ["left_front_wheel_joint", "left_rear_wheel_joint"]
       RIGHT: ["right_front_wheel_joint", "right_rear_wheel_joint"]
-    joints: []
-    distributor_names: []
-    second_encoder_joints: []
     feet_type: "differential"
     sim: true
     wheel_rad: 0.05  # [m] (URDF)
