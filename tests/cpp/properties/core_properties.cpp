@@ -115,9 +115,10 @@ struct Options
   std::uint64_t first = 0;
   std::uint64_t max_failures = 10;
   bool trace = false;
-  bool explore_homing_velocity = false;    // short homing phases: trajectory faster than the URDF
-  bool explore_twist_limits = false;       // wheel bound against the limits of the CURRENT config
-  bool explore_deadline_overflow = false;  // deadline miss counts near 2^32
+  // Inputs that once exposed core bugs (now fixed); drawn in every run.
+  bool explore_homing_velocity = true;    // short homing phases: refused by make_config
+  bool explore_twist_limits = true;       // wheel bound against the limits of the CURRENT config
+  bool explore_deadline_overflow = true;  // deadline miss counts near 2^32
 };
 
 struct Stats
@@ -566,6 +567,13 @@ private:
         m.config = m.pending;
         m.has_pending = false;
         cause.config_applied = true;
+        if constexpr (kIk) {  // the held twist obeys the new limits at once
+          const auto & p = m.config.params;
+          m.twist = {limit(m.twist[0], -p.twist_limit_x, p.twist_limit_x),
+                     limit(m.twist[1], -p.twist_limit_y, p.twist_limit_y),
+                     limit(m.twist[2], -p.twist_limit_z, p.twist_limit_z)};
+          m.twist_limits = {p.twist_limit_x, p.twist_limit_y, p.twist_limit_z};
+        }
       }
     }
     // Requests: emergency beats everything; activate acts from INACTIVE only; homing from
@@ -618,6 +626,7 @@ private:
         }
         m.twist = {};
         m.last_twist_time = -kInf;
+        m.consecutive_misses = 0;  // misses while homing do not count
       }
     }
     return cause;
@@ -666,7 +675,9 @@ private:
       }
       if (in.deadline_misses > 0U) {
         m.total_misses += in.deadline_misses;
-        m.consecutive_misses += in.deadline_misses;
+        // the core's counter is 32 bits and saturates
+        m.consecutive_misses = std::min<std::uint64_t>(m.consecutive_misses + in.deadline_misses,
+                                                       0xFFFFFFFFULL);
         if (m.mode == Mode::kActive && m.consecutive_misses >= p.deadline_misses_to_inactive) {
           cause.deadline = true;
           m.mode = Mode::kInactive;

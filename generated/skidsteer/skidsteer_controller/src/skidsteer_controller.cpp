@@ -195,9 +195,15 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
   rclcpp::SubscriptionOptions twist_options;
   twist_options.event_callbacks.deadline_callback =
     [this](rclcpp::QOSDeadlineRequestedInfo & info) {
-      deadline_misses_.fetch_add(
-        static_cast<std::uint32_t>(std::max(0, static_cast<int>(info.total_count_change))),
-        std::memory_order_relaxed);
+      // Saturating add: update() takes the count each cycle, so it never nears the limit in
+      // practice, but a wrapped counter would read as "no misses".
+      const auto change =
+        static_cast<std::uint32_t>(std::max(0, static_cast<int>(info.total_count_change)));
+      std::uint32_t seen = deadline_misses_.load(std::memory_order_relaxed);
+      while (!deadline_misses_.compare_exchange_weak(
+        seen, seen + std::min(change, std::numeric_limits<std::uint32_t>::max() - seen),
+        std::memory_order_relaxed)) {
+      }
     };
   try {
     twist_subscription_ = node->create_subscription<geometry_msgs::msg::Twist>(

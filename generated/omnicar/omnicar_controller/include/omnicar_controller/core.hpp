@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string_view>
 
 namespace omnicar_controller::core
 {
@@ -239,6 +240,9 @@ inline bool make_config(const Params & params, Config & config, const char ** er
     return fail("mecanum_angle must be a finite angle in degrees, away from 0 and 180");
   }
   const double k = -std::cos(angle) / std::sin(angle);  // roller factor -cot(angle): 1 at 135 deg
+  if (std::abs(k) < 0.1) {  // rollers (almost) along the rolling direction: vy is unobservable
+    return fail("mecanum_angle must be at least 6 degrees away from 90");
+  }
   const double arm = p.driveshaft_y + k * p.driveshaft_x;  // yaw arm: lx + ly at 135 deg
   if (std::abs(arm) < 1e-9) {
     return fail("driveshaft_y + (-cot(mecanum_angle)) * driveshaft_x is 0: no yaw authority");
@@ -300,6 +304,7 @@ public:
     if (has_pending_config_ && mode_ != Mode::kHoming) {  // never change a running trajectory
       config_ = pending_config_;
       has_pending_config_ = false;
+      twist_ = clamped(twist_);  // new limits apply to the twist being held, too
     }
     apply_requests(now, in.requests);
     apply_twist(now, in);
@@ -396,16 +401,21 @@ private:
     (void)now;
   }
 
+  Twist clamped(const Twist & t) const
+  {
+    const Params & p = config_.params;
+    return {
+      clamp(t.vx, -p.twist_limit_x, p.twist_limit_x),
+      clamp(t.vy, -p.twist_limit_y, p.twist_limit_y),
+      clamp(t.wz, -p.twist_limit_z, p.twist_limit_z)};
+  }
+
   void apply_twist(double now, const Inputs & in)
   {
     if (in.has_twist) {
       const Twist & t = in.twist;
       if (std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.wz)) {
-        const Params & p = config_.params;
-        twist_ = {
-          clamp(t.vx, -p.twist_limit_x, p.twist_limit_x),
-          clamp(t.vy, -p.twist_limit_y, p.twist_limit_y),
-          clamp(t.wz, -p.twist_limit_z, p.twist_limit_z)};
+        twist_ = clamped(t);
         last_twist_time_ = now;
         counters_.consecutive_deadline_misses = 0;
       } else {
@@ -414,7 +424,9 @@ private:
     }
     if (in.deadline_misses > 0U) {
       counters_.deadline_misses += in.deadline_misses;
-      counters_.consecutive_deadline_misses += in.deadline_misses;
+      const std::uint32_t room =
+        std::numeric_limits<std::uint32_t>::max() - counters_.consecutive_deadline_misses;
+      counters_.consecutive_deadline_misses += std::min(room, in.deadline_misses);  // saturates
       if (
         mode_ == Mode::kActive &&
         counters_.consecutive_deadline_misses >= config_.params.deadline_misses_to_inactive) {

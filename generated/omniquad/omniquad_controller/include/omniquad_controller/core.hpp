@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string_view>
 
 namespace omniquad_controller::core
 {
@@ -249,7 +250,7 @@ std::size_t merge_reference(
   for (std::size_t i = 0; i < names.size(); ++i) {
     std::size_t joint = kNumJoints;
     for (std::size_t j = 0; j < kNumJoints; ++j) {
-      if (names[i] == kMotorNames[kNumWheels + j]) {
+      if (std::string_view(names[i]) == kMotorNames[kNumWheels + j]) {
         joint = j;
         break;
       }
@@ -372,6 +373,9 @@ inline bool make_config(const Params & params, Config & config, const char ** er
     return fail("mecanum_angle must be a finite angle in degrees, away from 0 and 180");
   }
   const double k = -std::cos(angle) / std::sin(angle);  // roller factor -cot(angle): 1 at 135 deg
+  if (std::abs(k) < 0.1) {  // rollers (almost) along the rolling direction: vy is unobservable
+    return fail("mecanum_angle must be at least 6 degrees away from 90");
+  }
   const double arm = p.driveshaft_y + k * p.driveshaft_x;  // yaw arm: lx + ly at 135 deg
   if (std::abs(arm) < 1e-9) {
     return fail("driveshaft_y + (-cot(mecanum_angle)) * driveshaft_x is 0: no yaw authority");
@@ -396,10 +400,26 @@ inline bool make_config(const Params & params, Config & config, const char ** er
     if (!(p.homing_qf[j] >= kLowerLimit[j] && p.homing_qf[j] <= kUpperLimit[j])) {
       return fail("a homing_config qf is outside the URDF limits of its joint");
     }
-    if (
-      p.homing_phase_count == 2U &&
-      !(p.homing_qm[j] >= kLowerLimit[j] && p.homing_qm[j] <= kUpperLimit[j])) {
+    const bool two = p.homing_phase_count == 2U;
+    if (two && !(p.homing_qm[j] >= kLowerLimit[j] && p.homing_qm[j] <= kUpperLimit[j])) {
       return fail("a homing_config qm is outside the URDF limits of its joint");
+    }
+    // The quintic blend peaks at 1.875 x the mean speed. Phase 1 starts anywhere within the
+    // limits, so its worst travel is from the farther limit; phase 2 travels qm -> qf.
+    const double first_target = two ? p.homing_qm[j] : p.homing_qf[j];
+    const double first_travel =
+      std::max(first_target - kLowerLimit[j], kUpperLimit[j] - first_target);
+    if (1.875 * first_travel > kVelocityLimit[j] * p.homing_phases[0]) {
+      return fail(
+        "homing_phases[0] is too short for a joint to reach its target within its URDF velocity "
+        "limit");
+    }
+    if (
+      two &&
+      1.875 * std::abs(p.homing_qf[j] - p.homing_qm[j]) > kVelocityLimit[j] * p.homing_phases[1]) {
+      return fail(
+        "homing_phases[1] is too short for a joint to go from qm to qf within its URDF velocity "
+        "limit");
     }
   }
   config.params = p;
@@ -453,6 +473,7 @@ public:
     if (has_pending_config_ && mode_ != Mode::kHoming) {  // never change a running trajectory
       config_ = pending_config_;
       has_pending_config_ = false;
+      twist_ = clamped(twist_);  // new limits apply to the twist being held, too
     }
     apply_requests(now, in.requests);
     apply_twist(now, in);
@@ -561,16 +582,21 @@ private:
     }
   }
 
+  Twist clamped(const Twist & t) const
+  {
+    const Params & p = config_.params;
+    return {
+      clamp(t.vx, -p.twist_limit_x, p.twist_limit_x),
+      clamp(t.vy, -p.twist_limit_y, p.twist_limit_y),
+      clamp(t.wz, -p.twist_limit_z, p.twist_limit_z)};
+  }
+
   void apply_twist(double now, const Inputs & in)
   {
     if (in.has_twist) {
       const Twist & t = in.twist;
       if (std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.wz)) {
-        const Params & p = config_.params;
-        twist_ = {
-          clamp(t.vx, -p.twist_limit_x, p.twist_limit_x),
-          clamp(t.vy, -p.twist_limit_y, p.twist_limit_y),
-          clamp(t.wz, -p.twist_limit_z, p.twist_limit_z)};
+        twist_ = clamped(t);
         last_twist_time_ = now;
         counters_.consecutive_deadline_misses = 0;
       } else {
@@ -579,7 +605,9 @@ private:
     }
     if (in.deadline_misses > 0U) {
       counters_.deadline_misses += in.deadline_misses;
-      counters_.consecutive_deadline_misses += in.deadline_misses;
+      const std::uint32_t room =
+        std::numeric_limits<std::uint32_t>::max() - counters_.consecutive_deadline_misses;
+      counters_.consecutive_deadline_misses += std::min(room, in.deadline_misses);  // saturates
       if (
         mode_ == Mode::kActive &&
         counters_.consecutive_deadline_misses >= config_.params.deadline_misses_to_inactive) {
@@ -708,7 +736,8 @@ private:
       const std::size_t m = kNumWheels + j;
       out.position[m] = done ? p.homing_qf[j]
                              : clamp(from + (to - from) * blend(s), kLowerLimit[j], kUpperLimit[j]);
-      out.velocity[m] = done ? 0.0 : (to - from) * blend_rate(s) / duration;
+      const double rate = (to - from) * blend_rate(s) / duration;  // feasible: see make_config
+      out.velocity[m] = done ? 0.0 : clamp(rate, -kVelocityLimit[j], kVelocityLimit[j]);
       out.effort[m] = 0.0;
       out.kp_scale[m] = 1.0;
       out.kd_scale[m] = 1.0;
@@ -724,6 +753,7 @@ private:
       }
       twist_ = Twist{};
       last_twist_time_ = -std::numeric_limits<double>::infinity();
+      counters_.consecutive_deadline_misses = 0;  // misses while homing do not count
     }
   }
 

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string_view>
 
 namespace quadruped_controller::core
 {
@@ -224,7 +225,7 @@ std::size_t merge_reference(
   for (std::size_t i = 0; i < names.size(); ++i) {
     std::size_t joint = kNumJoints;
     for (std::size_t j = 0; j < kNumJoints; ++j) {
-      if (names[i] == kMotorNames[kNumWheels + j]) {
+      if (std::string_view(names[i]) == kMotorNames[kNumWheels + j]) {
         joint = j;
         break;
       }
@@ -338,10 +339,26 @@ inline bool make_config(const Params & params, Config & config, const char ** er
     if (!(p.homing_qf[j] >= kLowerLimit[j] && p.homing_qf[j] <= kUpperLimit[j])) {
       return fail("a homing_config qf is outside the URDF limits of its joint");
     }
-    if (
-      p.homing_phase_count == 2U &&
-      !(p.homing_qm[j] >= kLowerLimit[j] && p.homing_qm[j] <= kUpperLimit[j])) {
+    const bool two = p.homing_phase_count == 2U;
+    if (two && !(p.homing_qm[j] >= kLowerLimit[j] && p.homing_qm[j] <= kUpperLimit[j])) {
       return fail("a homing_config qm is outside the URDF limits of its joint");
+    }
+    // The quintic blend peaks at 1.875 x the mean speed. Phase 1 starts anywhere within the
+    // limits, so its worst travel is from the farther limit; phase 2 travels qm -> qf.
+    const double first_target = two ? p.homing_qm[j] : p.homing_qf[j];
+    const double first_travel =
+      std::max(first_target - kLowerLimit[j], kUpperLimit[j] - first_target);
+    if (1.875 * first_travel > kVelocityLimit[j] * p.homing_phases[0]) {
+      return fail(
+        "homing_phases[0] is too short for a joint to reach its target within its URDF velocity "
+        "limit");
+    }
+    if (
+      two &&
+      1.875 * std::abs(p.homing_qf[j] - p.homing_qm[j]) > kVelocityLimit[j] * p.homing_phases[1]) {
+      return fail(
+        "homing_phases[1] is too short for a joint to go from qm to qf within its URDF velocity "
+        "limit");
     }
   }
   config.params = p;
@@ -561,7 +578,8 @@ private:
       const std::size_t m = kNumWheels + j;
       out.position[m] = done ? p.homing_qf[j]
                              : clamp(from + (to - from) * blend(s), kLowerLimit[j], kUpperLimit[j]);
-      out.velocity[m] = done ? 0.0 : (to - from) * blend_rate(s) / duration;
+      const double rate = (to - from) * blend_rate(s) / duration;  // feasible: see make_config
+      out.velocity[m] = done ? 0.0 : clamp(rate, -kVelocityLimit[j], kVelocityLimit[j]);
       out.effort[m] = 0.0;
       out.kp_scale[m] = 1.0;
       out.kd_scale[m] = 1.0;
