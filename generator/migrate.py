@@ -21,7 +21,8 @@ KNOWN = frozenset({
     "wheel_joints", "joints", "distributor_names", "second_encoder_joints", "feet_type",
     "wheel_rad", "driveshaft_x", "driveshaft_y", "mecanum_angle", "track_width",
     "input_frequency", "BestEffort_QOS", "sim", "pub_odom", "pub_performance", "homing_phases",
-    "homing_config", "twist_limits", "deadline_misses_to_inactive", "sim_kp", "sim_kd",
+    "homing_config", "twist_limits", "deadline_misses_to_inactive", "deadline_qos", "sim_kp",
+    "sim_kd",
 })
 IK_DRIVES = ("mecanum", "differential")
 
@@ -171,7 +172,8 @@ def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
         command=_items(params, [("input_frequency", "input_frequency", "input_frequency"),
                                 ("BestEffort_QOS", "best_effort_qos", "BestEffort_QOS"),
                                 ("deadline_misses_to_inactive", "deadline_misses_to_inactive",
-                                 "deadline_misses_to_inactive")]),
+                                 "deadline_misses_to_inactive"),
+                                ("deadline_qos", "deadline_qos", "deadline_qos")]),
         publish=_items(params, [("pub_odom", "odometry", "pub_odom"),
                                 ("pub_performance", "performance", "pub_performance")]),
         notes=tuple(f"not imported (no description key): {n}" for n in unknown) + tuple(notes),

@@ -108,6 +108,7 @@ class Command:
     input_frequency: float
     best_effort_qos: bool
     deadline_misses_to_inactive: int
+    deadline_qos: bool = True
 
 
 @dataclass(frozen=True)
@@ -234,7 +235,8 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
         homing=Homing(tuple(float(p) for p in data["homing"]["phases"]), targets),
         command=Command(float(data["command"]["input_frequency"]),
                         bool(data["command"]["best_effort_qos"]),
-                        int(data["command"]["deadline_misses_to_inactive"])),
+                        int(data["command"]["deadline_misses_to_inactive"]),
+                        bool(data["command"]["deadline_qos"])),
         publish=Publish(bool(data["publish"]["odometry"]), bool(data["publish"]["performance"])),
         motors=motors,
         facts=facts,

@@ -158,6 +158,7 @@ class ControllerView:
     input_frequency: str
     input_frequency_int: int
     best_effort_qos: bool
+    deadline_qos: bool
     deadline_misses_to_inactive: int
     sim_kp: str
     sim_kd: str
@@ -280,6 +281,8 @@ def _parameter_table(robot: Robot, p: Parameters | None, positions: dict[str, li
                  "expected twist rate [Hz] (read on configure)"),
         ParamRow("BestEffort_QOS", str(c.best_effort_qos).lower(), True,
                  "twist QoS reliability (read on configure)"),
+        ParamRow("deadline_qos", str(c.deadline_qos).lower(), True,
+                 "DDS deadline on the twist (read on configure)"),
         ParamRow("deadline_misses_to_inactive", str(c.deadline_misses_to_inactive), True,
                  "misses before INACTIVE; stale twist age in periods"),
         ParamRow("pub_odom", str(robot.publish.odometry and w.has_ik).lower(), True,
@@ -391,6 +394,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         input_frequency=yaml_double(robot.command.input_frequency),
         input_frequency_int=int(robot.command.input_frequency),
         best_effort_qos=robot.command.best_effort_qos,
+        deadline_qos=robot.command.deadline_qos,
         deadline_misses_to_inactive=robot.command.deadline_misses_to_inactive,
         sim_kp=yaml_double(robot.hardware.sim_kp),
         sim_kd=yaml_double(robot.hardware.sim_kd),

@@ -28,6 +28,7 @@ omni_controller:
       z: 1.0  # [rad/s]
     input_frequency: 100  # [Hz]
     BestEffort_QOS: true
+    deadline_qos: true
     deadline_misses_to_inactive: 10
     pub_odom: false
     pub_performance: true

@@ -42,6 +42,10 @@ quadruped_controller:
     type: bool
     default_value: true
     description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS (read on configure)."
+  deadline_qos:
+    type: bool
+    default_value: true
+    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses (read on configure); the publisher must offer a deadline no longer than that."
   deadline_misses_to_inactive:
     type: int
     default_value: 10

@@ -22,6 +22,7 @@ skid_controller:
       z: 2.0  # [rad/s]
     input_frequency: 100  # [Hz]
     BestEffort_QOS: true
+    deadline_qos: true
     deadline_misses_to_inactive: 10
     pub_odom: true
     pub_performance: false

@@ -185,7 +185,9 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
   } else {
     twist_qos.reliable();
   }
-  twist_qos.deadline(rclcpp::Duration::from_seconds(config.input_period));
+  if (params_.deadline_qos) {
+    twist_qos.deadline(rclcpp::Duration::from_seconds(config.input_period));
+  }
   auto on_twist = [this](const geometry_msgs::msg::Twist::ConstSharedPtr msg) {
     TwistInput input;
     input.sequence = ++twist_sequence_;
@@ -206,8 +208,11 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
       }
     };
   try {
-    twist_subscription_ = node->create_subscription<geometry_msgs::msg::Twist>(
-      "~/twist_cmd", twist_qos, on_twist, twist_options);
+    twist_subscription_ =
+      params_.deadline_qos
+        ? node->create_subscription<geometry_msgs::msg::Twist>(
+            "~/twist_cmd", twist_qos, on_twist, twist_options)
+        : node->create_subscription<geometry_msgs::msg::Twist>("~/twist_cmd", twist_qos, on_twist);
   } catch (const std::exception & e) {
     // The middleware has no deadline events: the core's staleness check still stops the wheels.
     RCLCPP_WARN(
