@@ -324,6 +324,7 @@ CallbackReturn QuadrupedController::on_configure(const rclcpp_lifecycle::State &
         pending_reference_, msg->name, msg->position, msg->velocity, msg->effort, msg->kp_scale,
         msg->kd_scale);
       reference_buffer_.writeFromNonRT(pending_reference_);
+      reference_published_.store(pending_reference_.sequence, std::memory_order_release);
       if (unknown > 0) {
         unknown_reference_names_.fetch_add(unknown, std::memory_order_relaxed);
         RCLCPP_WARN_THROTTLE(
@@ -474,11 +475,12 @@ CallbackReturn QuadrupedController::on_activate(const rclcpp_lifecycle::State & 
     return CallbackReturn::ERROR;
   }
   const double now = get_node()->now().seconds();
-  read_state(state_);
-  core_.reset(now, state_);
+  read_state();
+  const core::State measured = core_.input();
+  core_.reset(now, measured);
   requests_.store(0);
   published_mode_.store(core::Mode::kInactive);
-  core_.update(now, state_, core::Inputs{}, commands_);  // INACTIVE: motors released
+  core_.step(now, core::Inputs{}, commands_);  // INACTIVE: motors released
   write_commands(commands_);
   active_.store(true, std::memory_order_release);
   RCLCPP_INFO(get_node()->get_logger(), "active in INACTIVE mode: call ~/activate_srv to drive");
@@ -491,7 +493,7 @@ CallbackReturn QuadrupedController::on_deactivate(
   active_.store(false, std::memory_order_release);
   core::Inputs stop;
   stop.requests = core::kRequestEmergency;
-  core_.update(get_node()->now().seconds(), state_, stop, commands_);
+  core_.step(get_node()->now().seconds(), stop, commands_);
   write_commands(commands_);  // leave the motors released
   published_mode_.store(core::Mode::kInactive);
   return CallbackReturn::SUCCESS;
@@ -500,32 +502,44 @@ CallbackReturn QuadrupedController::on_deactivate(
 controller_interface::return_type QuadrupedController::update(
   const rclcpp::Time & time, const rclcpp::Duration & /*period*/)
 {
-  read_state(state_);
+  read_state();
+  // Hand-over from the callbacks: each buffer is only touched when its sequence moved, and
+  // each atomic is only exchanged when it holds something (most cycles carry nothing new).
   core::Inputs in;
-  in.requests = requests_.exchange(0, std::memory_order_acq_rel);
-  in.reference = reference_buffer_.readFromRT();
-  if (in.reference != nullptr) {
-    applied_reference_sequence_.store(in.reference->sequence, std::memory_order_release);
+  if (requests_.load(std::memory_order_acquire) != 0U) {
+    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
   }
-  const ConfigInput * config = config_buffer_.readFromRT();
-  if (config != nullptr && config->sequence != applied_config_sequence_) {
-    applied_config_sequence_ = config->sequence;
-    in.config = &config->config;
+  if (
+    reference_published_.load(std::memory_order_acquire) !=
+    applied_reference_sequence_.load(std::memory_order_relaxed)) {
+    in.reference = reference_buffer_.readFromRT();
+    if (in.reference != nullptr) {
+      applied_reference_sequence_.store(in.reference->sequence, std::memory_order_release);
+    }
   }
-  core_.update(time.seconds(), state_, in, commands_);
+  if (config_sequence_.load(std::memory_order_acquire) != applied_config_sequence_) {
+    const ConfigInput * config = config_buffer_.readFromRT();
+    if (config != nullptr && config->sequence != applied_config_sequence_) {
+      applied_config_sequence_ = config->sequence;
+      in.config = &config->config;
+    }
+  }
+  core_.step(time.seconds(), in, commands_);
   write_commands(commands_);
-  publish(time, state_, commands_);
+  publish(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
   return controller_interface::return_type::OK;
 }
 
-void QuadrupedController::read_state(core::State & s)
+void QuadrupedController::read_state()
 {
-  auto get = [this](std::size_t index, double & value) {
+  core::State & s = core_.input();
+  std::uint64_t invalid = 0;
+  auto get = [this, &invalid](std::size_t index, double & value) {
     const std::optional<double> read = compat::read(state_interfaces_[index]);
-    if (read.has_value()) {
-      value = *read;  // otherwise keep the previous value
-    }
+    const bool ok = read.has_value() && std::isfinite(*read);
+    value = ok ? *read : value;  // a failed or non-finite read keeps the previous value
+    invalid += ok ? 0U : 1U;
   };
   for (std::size_t i = 0; i < core::kNumMotors; ++i) {
     const std::size_t base = i * kMotorStates;
@@ -547,6 +561,7 @@ void QuadrupedController::read_state(core::State & s)
   }
   get(kSystemBase, s.validity_loss);
   get(kSystemBase + 1, s.cycle_duration);
+  core_.add_invalid(invalid);
 }
 
 void QuadrupedController::write_commands(const core::Commands & c)

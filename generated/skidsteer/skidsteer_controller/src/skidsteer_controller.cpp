@@ -193,6 +193,7 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
     input.sequence = ++twist_sequence_;
     input.twist = {msg->linear.x, msg->linear.y, msg->angular.z};
     twist_buffer_.writeFromNonRT(input);
+    twist_published_.store(input.sequence, std::memory_order_release);
   };
   rclcpp::SubscriptionOptions twist_options;
   twist_options.event_callbacks.deadline_callback =
@@ -341,12 +342,13 @@ CallbackReturn SkidsteerController::on_activate(const rclcpp_lifecycle::State & 
     return CallbackReturn::ERROR;
   }
   const double now = get_node()->now().seconds();
-  read_state(state_);
-  core_.reset(now, state_);
+  read_state();
+  const core::State measured = core_.input();
+  core_.reset(now, measured);
   requests_.store(0);
   deadline_misses_.store(0);
   published_mode_.store(core::Mode::kInactive);
-  core_.update(now, state_, core::Inputs{}, commands_);  // INACTIVE: motors released
+  core_.step(now, core::Inputs{}, commands_);  // INACTIVE: motors released
   write_commands(commands_);
   active_.store(true, std::memory_order_release);
   RCLCPP_INFO(get_node()->get_logger(), "active in INACTIVE mode: call ~/activate_srv to drive");
@@ -359,7 +361,7 @@ CallbackReturn SkidsteerController::on_deactivate(
   active_.store(false, std::memory_order_release);
   core::Inputs stop;
   stop.requests = core::kRequestEmergency;
-  core_.update(get_node()->now().seconds(), state_, stop, commands_);
+  core_.step(get_node()->now().seconds(), stop, commands_);
   write_commands(commands_);  // leave the motors released
   published_mode_.store(core::Mode::kInactive);
   return CallbackReturn::SUCCESS;
@@ -368,35 +370,47 @@ CallbackReturn SkidsteerController::on_deactivate(
 controller_interface::return_type SkidsteerController::update(
   const rclcpp::Time & time, const rclcpp::Duration & /*period*/)
 {
-  read_state(state_);
+  read_state();
+  // Hand-over from the callbacks: each buffer is only touched when its sequence moved, and
+  // each atomic is only exchanged when it holds something (most cycles carry nothing new).
   core::Inputs in;
-  in.requests = requests_.exchange(0, std::memory_order_acq_rel);
-  const TwistInput * twist = twist_buffer_.readFromRT();
-  if (twist != nullptr && twist->sequence != applied_twist_sequence_) {
-    applied_twist_sequence_ = twist->sequence;
-    in.has_twist = true;
-    in.twist = twist->twist;
+  if (requests_.load(std::memory_order_acquire) != 0U) {
+    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
   }
-  in.deadline_misses = deadline_misses_.exchange(0, std::memory_order_acq_rel);
-  const ConfigInput * config = config_buffer_.readFromRT();
-  if (config != nullptr && config->sequence != applied_config_sequence_) {
-    applied_config_sequence_ = config->sequence;
-    in.config = &config->config;
+  if (twist_published_.load(std::memory_order_acquire) != applied_twist_sequence_) {
+    const TwistInput * twist = twist_buffer_.readFromRT();
+    if (twist != nullptr && twist->sequence != applied_twist_sequence_) {
+      applied_twist_sequence_ = twist->sequence;
+      in.has_twist = true;
+      in.twist = twist->twist;
+    }
   }
-  core_.update(time.seconds(), state_, in, commands_);
+  if (deadline_misses_.load(std::memory_order_acquire) != 0U) {
+    in.deadline_misses = deadline_misses_.exchange(0, std::memory_order_acq_rel);
+  }
+  if (config_sequence_.load(std::memory_order_acquire) != applied_config_sequence_) {
+    const ConfigInput * config = config_buffer_.readFromRT();
+    if (config != nullptr && config->sequence != applied_config_sequence_) {
+      applied_config_sequence_ = config->sequence;
+      in.config = &config->config;
+    }
+  }
+  core_.step(time.seconds(), in, commands_);
   write_commands(commands_);
-  publish(time, state_, commands_);
+  publish(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
   return controller_interface::return_type::OK;
 }
 
-void SkidsteerController::read_state(core::State & s)
+void SkidsteerController::read_state()
 {
-  auto get = [this](std::size_t index, double & value) {
+  core::State & s = core_.input();
+  std::uint64_t invalid = 0;
+  auto get = [this, &invalid](std::size_t index, double & value) {
     const std::optional<double> read = compat::read(state_interfaces_[index]);
-    if (read.has_value()) {
-      value = *read;  // otherwise keep the previous value
-    }
+    const bool ok = read.has_value() && std::isfinite(*read);
+    value = ok ? *read : value;  // a failed or non-finite read keeps the previous value
+    invalid += ok ? 0U : 1U;
   };
   for (std::size_t i = 0; i < core::kNumMotors; ++i) {
     const std::size_t base = i * kMotorStates;
@@ -404,6 +418,7 @@ void SkidsteerController::read_state(core::State & s)
     get(base + 1, s.velocity[i]);
     get(base + 2, s.effort[i]);
   }
+  core_.add_invalid(invalid);
 }
 
 void SkidsteerController::write_commands(const core::Commands & c)

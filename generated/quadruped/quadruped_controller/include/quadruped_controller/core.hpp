@@ -401,6 +401,18 @@ public:
   void update(double now, const State & measured, const Inputs & in, Commands & out)
   {
     sanitize(measured);
+    step(now, in, out);
+  }
+
+  /// The measured state the next step() works on. The adapter copies the state interfaces
+  /// straight into it (one copy, no intermediate State), keeping the previous value of
+  /// anything it could not read or that is not finite, and reports those with add_invalid().
+  State & input() { return last_; }
+  void add_invalid(std::uint64_t count) { counters_.invalid_state_values += count; }
+
+  /// update() without the copy-in: the state is what input() holds.
+  void step(double now, const Inputs & in, Commands & out)
+  {
     if (in.config != nullptr) {
       pending_config_ = *in.config;
       has_pending_config_ = true;
@@ -446,21 +458,27 @@ private:
     keep_finite(in.distributor_voltage, last_.distributor_voltage);
     keep_finite(in.distributor_current, last_.distributor_current);
     keep_finite(in.distributor_temperature, last_.distributor_temperature);
-    last_.validity_loss = std::isfinite(in.validity_loss) ? in.validity_loss : last_.validity_loss;
-    last_.cycle_duration =
-      std::isfinite(in.cycle_duration) ? in.cycle_duration : last_.cycle_duration;
+    keep_finite(in.validity_loss, last_.validity_loss);
+    keep_finite(in.cycle_duration, last_.cycle_duration);
+  }
+
+  void keep_finite(double in, double & last)
+  {
+    const bool ok = std::isfinite(in);
+    last = ok ? in : last;
+    counters_.invalid_state_values += ok ? 0U : 1U;
   }
 
   template <std::size_t N>
   void keep_finite(const std::array<double, N> & in, std::array<double, N> & last)
   {
+    std::uint64_t invalid = 0;  // branchless: the loop vectorises
     for (std::size_t i = 0; i < N; ++i) {
-      if (std::isfinite(in[i])) {
-        last[i] = in[i];
-      } else {
-        ++counters_.invalid_state_values;
-      }
+      const bool ok = std::isfinite(in[i]);
+      last[i] = ok ? in[i] : last[i];
+      invalid += ok ? 0U : 1U;
     }
+    counters_.invalid_state_values += invalid;
   }
 
   void apply_requests(double now, std::uint8_t requests)

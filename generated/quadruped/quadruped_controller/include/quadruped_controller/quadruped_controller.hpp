@@ -65,7 +65,7 @@ private:
   /// ROS parameters -> core parameters (no validation; make_config validates).
   static core::Params to_core(const Params & params);
   void watch_parameters();
-  void read_state(core::State & state);
+  void read_state();
   void write_commands(const core::Commands & commands);
   void publish(
     const rclcpp::Time & time, const core::State & state, const core::Commands & commands);
@@ -75,7 +75,6 @@ private:
   std::shared_ptr<ParamListener> param_listener_;
   Params params_;
   core::Core core_;
-  core::State state_{};
   core::Commands commands_{};
 
   // Non-RT -> RT hand-over.
@@ -93,6 +92,7 @@ private:
   realtime_tools::RealtimeBuffer<core::ReferenceUpdate> reference_buffer_;
   core::ReferenceUpdate pending_reference_{};  // owned by the subscription callback
   std::atomic<std::uint64_t> applied_reference_sequence_{0};
+  std::atomic<std::uint64_t> reference_published_{0};
   std::atomic<std::uint64_t> unknown_reference_names_{0};
   rclcpp::Subscription<JointsCommand>::SharedPtr reference_subscription_;
 
