@@ -154,6 +154,18 @@ def _rows(robot: Robot, geometry: Sequence[WheelGeometry]) -> tuple[WheelRow, ..
     return tuple(rows)
 
 
+def _mean(values: Sequence[float]) -> float:
+    """Left-to-right mean, rounded: generated files must not depend on the CPU's SIMD path
+    (numpy dispatches its reductions at run time), so derived values drop float noise."""
+    return _exact(sum(values) / len(values))
+
+
+def _exact(x: float) -> float:
+    """Round to 1e-12 (a picometre, or 1e-12 rad): far below any tolerance, far above the
+    last-bit differences of different floating-point summation orders."""
+    return round(x, 12) + 0.0
+
+
 def _mm(x: float) -> str:
     return f"{x * 1000:.1f} mm"
 
@@ -183,7 +195,7 @@ def _urdf_radius(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags)
     radii = [g.radius for g in geometry if g.radius is not None]
     if len(radii) != len(geometry):
         return None
-    mean = float(np.mean(radii))
+    mean = _mean(radii)
     for g in geometry:
         assert g.radius is not None
         if abs(g.radius - mean) > robot.wheels.geometry_tolerance:
@@ -194,7 +206,7 @@ def _urdf_radius(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags)
 
 
 def _mean_abs(values: Sequence[float]) -> float:
-    return float(np.mean([abs(v) for v in values]))
+    return _mean([abs(v) for v in values])
 
 
 def _symmetric(robot: Robot, geometry: Sequence[WheelGeometry], axis: int, diags: _Diags) -> float:
@@ -223,7 +235,7 @@ def _roller_angle(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequenc
                       "parallel to the wheel axis; it cannot drive the wheel")
             return None
         angles.append(math.degrees(math.atan2(1.0, row.rho * cy / cx)))
-    mean = float(np.mean(angles))
+    mean = _mean(angles)
     for g, angle in zip(geometry, angles, strict=True):
         if abs(angle - mean) > ANGLE_TOLERANCE:
             diags.add(_wheel_path(g.wheel, robot),
@@ -268,13 +280,13 @@ def _parameters(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[
     rights = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy < 0]
     for side, ys in (("LEFT", lefts), ("RIGHT", rights)):
         for g in geometry:
-            if g.wheel.position == side and abs(g.contact[1] - float(np.mean(ys))) > \
+            if g.wheel.position == side and abs(g.contact[1] - _mean(ys)) > \
                     w.geometry_tolerance:
                 diags.add(_wheel_path(g.wheel, robot),
                           f"the contact of {g.wheel.joint} is at y = {g.contact[1]:.4f}, the "
-                          f"{side} side averages {float(np.mean(ys)):.4f}; all wheels of a side "
+                          f"{side} side averages {_mean(ys):.4f}; all wheels of a side "
                           "must be on one line")
-    t_urdf = float(np.mean(lefts) - np.mean(rights))
+    t_urdf = _exact(_mean(lefts) - _mean(rights))
     effect_t = "the yaw column of the IK is " + (
         _pct(abs((w.track_width or t_urdf) / t_urdf - 1)) + " off")
     track, t_src = _choose(robot, diags, ("wheels", "track_width"), w.track_width, t_urdf,
@@ -467,6 +479,12 @@ def _twists(robot: Robot, n: int, seed: int) -> list[Twist]:
             for _ in range(n)]
 
 
+def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
+    """matrix @ vector summed left to right in Python floats (reproducible bit for bit)."""
+    return tuple(sum((float(a) * float(b) for a, b in zip(row, vector, strict=True)), 0.0)
+                 for row in matrix)
+
+
 def _ik_at(ik: np.ndarray, twist: Twist) -> np.ndarray:
     return np.asarray(ik @ np.asarray(twist))
 
@@ -483,12 +501,10 @@ def _checks(robot: Robot, rows: Sequence[WheelRow], geometry: Sequence[WheelGeom
     worst = max(float(np.max(np.abs(_ik_at(ik, t) - _ik_at(phys, t)))) for t in samples)
     scale = max(float(np.max(np.abs(_ik_at(phys, t)))) for t in samples)
     out.append(CheckResult("closed_form_equals_physical_20_twists", worst <= EXACT * scale,
-                           worst, EXACT * scale, "20 random twists within twist_limits"))
-    slip = 0.0
-    for t in _twists(robot, 5, seed=2):
-        rates = [float(x) for x in _ik_at(ik, t)]
-        slip = max(slip, *(abs(e) for e in contact_slip(robot, list(geometry), directions,
-                                                        t, rates)))
+                           worst / scale, EXACT, "20 random twists within twist_limits, "
+                           "relative to the largest wheel rate"))
+    motions = [(t, [float(x) for x in _ik_at(ik, t)]) for t in _twists(robot, 5, seed=2)]
+    slip = max(abs(e) for e in contact_slip(robot, list(geometry), directions, motions))
     out.append(CheckResult("pinocchio_no_slip", slip <= NO_SLIP, slip, NO_SLIP,
                            "contact-point velocity along the no-slip direction, Pinocchio frame "
                            "Jacobians, 5 random twists"))
@@ -535,14 +551,14 @@ def _vectors(robot: Robot, ik: np.ndarray, fk: np.ndarray) -> tuple[list[Vector]
     twists: list[Twist] = [(0.0, 0.0, 0.0), (lim.x, 0.0, 0.0), (0.0, vy, 0.0), (0.0, 0.0, lim.z),
                            (-0.5 * lim.x, 0.0, 0.5 * lim.z)]
     twists += [(x, y if lateral else 0.0, z) for x, y, z in _twists(robot, 5, seed=3)]
-    ik_vectors = [Vector(t, tuple(float(v) for v in _ik_at(ik, t))) for t in twists]
+    ik_vectors = [Vector(t, _dot(ik, t)) for t in twists]
     n = ik.shape[0]
     unit_rates = [tuple(1.0 if j == i else 0.0 for j in range(n)) for i in range(n)]
     rates = [*unit_rates, *(v.rates for v in ik_vectors[1:6])]
     fk_vectors = []
     for r in rates:
-        tw = fk @ np.asarray(r)
-        fk_vectors.append(Vector((float(tw[0]), float(tw[1]), float(tw[2])), tuple(r)))
+        vx, vy, wz = _dot(fk, r)
+        fk_vectors.append(Vector((vx, vy, wz), tuple(r)))
     return ik_vectors, fk_vectors
 
 

@@ -406,7 +406,9 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         fk_vectors=_vectors(kin.fk_vectors),
         ik_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.ik),
         fk_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.fk),
-        kinematic_checks=tuple((c.name, c.ok, f"{c.max_abs_error:.1e}") for c in kin.checks),
+        # tolerances, not the measured errors: those are float noise that varies by machine
+        kinematic_checks=tuple((c.name, c.ok, f"{c.tolerance:.0e}" if c.tolerance else "exact")
+                               for c in kin.checks),
         parameter_sources=tuple(sorted(p.sources.items())) if p else (),
         source_of=dict(p.sources) if p else {},
         parameter_table=_parameter_table(robot, p, positions, homing),

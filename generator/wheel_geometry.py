@@ -53,7 +53,9 @@ class GeometryError(Exception):
 
 
 def _vec(a: Any) -> Vec3:
-    return (float(a[0]), float(a[1]), float(a[2]))
+    """Rounded to 1e-12: generated files must not carry last-bit noise of the computation."""
+    return (round(float(a[0]), 12) + 0.0, round(float(a[1]), 12) + 0.0,
+            round(float(a[2]), 12) + 0.0)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -189,7 +191,8 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
             offset = centre(roller) - origin
             distance = float(np.linalg.norm(offset - float(offset @ axis) * axis))
             radii.append(distance + (shapes[0][1].radius or 0.0))
-    info = Rollers(len(rollers), lowest.name, _vec(_unit(c)), max(radii) if radii else None)
+    info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
+                   round(max(radii), 12) if radii else None)
     return info, np.asarray(
         origin + axis * float(np.mean([float((centre(r) - origin) @ axis) for r in rollers])))
 
@@ -231,23 +234,22 @@ def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
 
 
 def contact_slip(robot: Robot, geometry: list[WheelGeometry], directions: list[Vec3],
-                 twist: tuple[float, float, float], rates: list[float]) -> list[float]:
+                 motions: list[tuple[tuple[float, float, float], list[float]]]) -> list[float]:
     """Pinocchio's own velocity [m/s] of each wheel's contact material point along the
     direction that must not slip (rolling direction; contact roller axis for mecanum), for
-    the base moving with `twist` (vx, vy, wz in base_link) and the wheels at `rates`."""
+    each (twist, rates) in `motions`: the base moving with twist (vx, vy, wz in base_link),
+    the wheels at rates. The frame Jacobians are computed once for all motions."""
     import pinocchio as pin
 
     model = pin.buildModelFromXML(robot.facts.xml, pin.JointModelFreeFlyer())
-    posture = nominal_posture(robot)
     ids = []
     for g in geometry:
-        joint = robot.facts.joints[g.wheel.joint]
-        jid = model.getJointId(joint.name)
-        ids.append((jid, model.addFrame(pin.Frame(f"{joint.name}_contact", jid, pin.SE3.Identity(),
-                                                  pin.FrameType.OP_FRAME))))
+        jid = model.getJointId(g.wheel.joint)
+        ids.append((jid, model.addFrame(pin.Frame(f"{g.wheel.joint}_contact", jid,
+                                                  pin.SE3.Identity(), pin.FrameType.OP_FRAME))))
     data = model.createData()
     q = pin.neutral(model)
-    for name, value in posture.items():
+    for name, value in nominal_posture(robot).items():
         set_joint(model, q, name, value)
     pin.forwardKinematics(model, data, q)
     pin.updateFramePlacements(model, data)
@@ -257,16 +259,18 @@ def contact_slip(robot: Robot, geometry: list[WheelGeometry], directions: list[V
         world = base.act(np.asarray(g.contact))
         model.frames[fid].placement = pin.SE3(np.eye(3), data.oMi[jid].actInv(world))
     data = model.createData()
-    # The free-flyer velocity is the root link's, in its own frame (the world at q neutral):
-    # express the base twist there.
-    v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]), np.array([0.0, 0.0, twist[2]]))
-    v = np.zeros(model.nv)
-    v[:6] = base.act(v_base).vector
-    for (jid, _), rate in zip(ids, rates, strict=True):
-        v[model.joints[jid].idx_v] = rate
-    errors = []
+    rows = []  # per wheel: no-slip direction (base frame) times the linear frame Jacobian
     for (_, fid), direction in zip(ids, directions, strict=True):
         jac = pin.computeFrameJacobian(model, data, q, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        velocity = base.rotation.T @ (jac @ v)[:3]
-        errors.append(float(np.asarray(direction) @ velocity))
+        rows.append(np.asarray(direction) @ (base.rotation.T @ jac[:3]))
+    errors: list[float] = []
+    for twist, rates in motions:
+        # The free-flyer velocity is the root link's, in its own frame (the world at q
+        # neutral): express the base twist there.
+        v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]), np.array([0.0, 0.0, twist[2]]))
+        v = np.zeros(model.nv)
+        v[:6] = base.act(v_base).vector
+        for (jid, _), rate in zip(ids, rates, strict=True):
+            v[model.joints[jid].idx_v] = rate
+        errors.extend(float(row @ v) for row in rows)
     return errors

@@ -135,8 +135,8 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     const auto rates = c.wheel_rates({-0.5, 0.0, 0.75});
     EXPECT_NEAR(rates[0], -16.345, kTol);
     EXPECT_NEAR(rates[1], -16.345, kTol);
-    EXPECT_NEAR(rates[2], 3.6550000000000007, kTol);
-    EXPECT_NEAR(rates[3], 3.6550000000000007, kTol);
+    EXPECT_NEAR(rates[2], 3.655000000000001, kTol);
+    EXPECT_NEAR(rates[3], 3.655000000000001, kTol);
   }
   {
     const auto rates =
@@ -151,14 +151,14 @@ TEST(Kinematics, TwistToWheelRatesVectors)
       c.wheel_rates({0.20784007719238895, 0.20115248657288642, -1.3034134222805607});
     EXPECT_NEAR(rates[0], 11.160629364883594, kTol);
     EXPECT_NEAR(rates[1], 19.206728827799047, kTol);
-    EXPECT_NEAR(rates[2], 2.8470262771880366, kTol);
-    EXPECT_NEAR(rates[3], 10.89312574010349, kTol);
+    EXPECT_NEAR(rates[2], 2.8470262771880357, kTol);
+    EXPECT_NEAR(rates[3], 10.893125740103489, kTol);
   }
   {
     const auto rates = c.wheel_rates({-0.9736640168902517, 0.539950531354336, -0.7219379570159771});
     EXPECT_NEAR(rates[0], -24.16469584853659, kTol);
-    EXPECT_NEAR(rates[1], -2.5666745943631515, kTol);
-    EXPECT_NEAR(rates[2], 14.781864827073482, kTol);
+    EXPECT_NEAR(rates[1], -2.5666745943631533, kTol);
+    EXPECT_NEAR(rates[2], 14.781864827073484, kTol);
     EXPECT_NEAR(rates[3], 36.379886081246916, kTol);
   }
   {
@@ -172,9 +172,9 @@ TEST(Kinematics, TwistToWheelRatesVectors)
   {
     const auto rates =
       c.wheel_rates({0.6729229025487775, -0.03783486608106412, 0.4172044216324857});
-    EXPECT_NEAR(rates[0], 10.685605965586005, kTol);
+    EXPECT_NEAR(rates[0], 10.685605965586003, kTol);
     EXPECT_NEAR(rates[1], 9.17221132234344, kTol);
-    EXPECT_NEAR(rates[2], -16.231310136365096, kTol);
+    EXPECT_NEAR(rates[2], -16.2313101363651, kTol);
     EXPECT_NEAR(rates[3], -17.744704779607662, kTol);
   }
 }
@@ -227,18 +227,17 @@ TEST(Kinematics, WheelRatesToTwistVectors)
     EXPECT_NEAR(t.wz, 1.5000000000000002, kTol);
   }
   {
-    const core::Twist t =
-      c.base_twist({{-16.345, -16.345, 3.6550000000000007, 3.6550000000000007}});
+    const core::Twist t = c.base_twist({{-16.345, -16.345, 3.655000000000001, 3.655000000000001}});
     EXPECT_NEAR(t.vx, -0.5, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
-    EXPECT_NEAR(t.wz, 0.7500000000000001, kTol);
+    EXPECT_NEAR(t.wz, 0.75, kTol);
   }
   {
     const core::Twist t = c.base_twist(
       {{-8.596212252785055, -5.765541833844138, 12.366617579863636, 15.197287998804551}});
     EXPECT_NEAR(t.vx, -0.5240707458162173, kTol);
     EXPECT_NEAR(t.vy, 0.07076676047352293, kTol);
-    EXPECT_NEAR(t.wz, -0.39013450035576225, kTol);
+    EXPECT_NEAR(t.wz, -0.3901345003557623, kTol);
   }
 }
 

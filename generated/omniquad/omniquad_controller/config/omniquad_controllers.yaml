@@ -19,7 +19,7 @@ omni_controller:
     feet_type: "mecanum"
     sim: false
     wheel_rad: 0.05  # [m] (URDF)
-    driveshaft_x: 0.25204338695816647  # [m] (URDF)
+    driveshaft_x: 0.252043386958  # [m] (URDF)
     driveshaft_y: 0.188  # [m] (URDF)
     mecanum_angle: 135.0  # [deg] (description)
     twist_limits:

@@ -61,7 +61,7 @@ omniquad_controller:
       gt<>: [0.0]
   driveshaft_x:
     type: double
-    default_value: 0.25204338695816647
+    default_value: 0.252043386958
     description: "Longitudinal offset of the wheel contact points from the base centre [m]."
     validation:
       gt<>: [0.0]

@@ -78,16 +78,16 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   const auto & ik = c.config().ik;
   EXPECT_NEAR(ik[0][0], -20.0, kTol);
   EXPECT_NEAR(ik[0][1], 19.999999999999996, kTol);
-  EXPECT_NEAR(ik[0][2], 8.800867739163328, kTol);
+  EXPECT_NEAR(ik[0][2], 8.80086773916, kTol);
   EXPECT_NEAR(ik[1][0], -20.0, kTol);
   EXPECT_NEAR(ik[1][1], -19.999999999999996, kTol);
-  EXPECT_NEAR(ik[1][2], 8.800867739163328, kTol);
+  EXPECT_NEAR(ik[1][2], 8.80086773916, kTol);
   EXPECT_NEAR(ik[2][0], 20.0, kTol);
   EXPECT_NEAR(ik[2][1], 19.999999999999996, kTol);
-  EXPECT_NEAR(ik[2][2], 8.800867739163328, kTol);
+  EXPECT_NEAR(ik[2][2], 8.80086773916, kTol);
   EXPECT_NEAR(ik[3][0], 20.0, kTol);
   EXPECT_NEAR(ik[3][1], -19.999999999999996, kTol);
-  EXPECT_NEAR(ik[3][2], 8.800867739163328, kTol);
+  EXPECT_NEAR(ik[3][2], 8.80086773916, kTol);
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
@@ -102,10 +102,10 @@ TEST(Kinematics, FkMatrixMatchesCasadi)
   EXPECT_NEAR(fk[1][1], -0.012500000000000004, kTol);
   EXPECT_NEAR(fk[1][2], 0.012500000000000004, kTol);
   EXPECT_NEAR(fk[1][3], -0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[2][0], 0.028406289857932435, kTol);
-  EXPECT_NEAR(fk[2][1], 0.028406289857932435, kTol);
-  EXPECT_NEAR(fk[2][2], 0.028406289857932435, kTol);
-  EXPECT_NEAR(fk[2][3], 0.028406289857932435, kTol);
+  EXPECT_NEAR(fk[2][0], 0.028406289857943183, kTol);
+  EXPECT_NEAR(fk[2][1], 0.028406289857943183, kTol);
+  EXPECT_NEAR(fk[2][2], 0.028406289857943183, kTol);
+  EXPECT_NEAR(fk[2][3], 0.028406289857943183, kTol);
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
@@ -134,56 +134,56 @@ TEST(Kinematics, TwistToWheelRatesVectors)
   }
   {
     const auto rates = c.wheel_rates({0.0, 0.0, 1.0});
-    EXPECT_NEAR(rates[0], 8.800867739163328, kTol);
-    EXPECT_NEAR(rates[1], 8.800867739163328, kTol);
-    EXPECT_NEAR(rates[2], 8.800867739163328, kTol);
-    EXPECT_NEAR(rates[3], 8.800867739163328, kTol);
+    EXPECT_NEAR(rates[0], 8.80086773916, kTol);
+    EXPECT_NEAR(rates[1], 8.80086773916, kTol);
+    EXPECT_NEAR(rates[2], 8.80086773916, kTol);
+    EXPECT_NEAR(rates[3], 8.80086773916, kTol);
   }
   {
     const auto rates = c.wheel_rates({-0.25, 0.0, 0.5});
-    EXPECT_NEAR(rates[0], 9.400433869581665, kTol);
-    EXPECT_NEAR(rates[1], 9.400433869581665, kTol);
-    EXPECT_NEAR(rates[2], -0.599566130418336, kTol);
-    EXPECT_NEAR(rates[3], -0.599566130418336, kTol);
+    EXPECT_NEAR(rates[0], 9.400433869579999, kTol);
+    EXPECT_NEAR(rates[1], 9.400433869579999, kTol);
+    EXPECT_NEAR(rates[2], -0.5995661304200004, kTol);
+    EXPECT_NEAR(rates[3], -0.5995661304200004, kTol);
   }
   {
     const auto rates =
       c.wheel_rates({-0.26203537290810863, 0.04422922529595186, -0.2600896669038415});
-    EXPECT_NEAR(rates[0], 3.8362772053374545, kTol);
-    EXPECT_NEAR(rates[1], 2.067108193499381, kTol);
-    EXPECT_NEAR(rates[2], -6.645137710986891, kTol);
-    EXPECT_NEAR(rates[3], -8.414306722824964, kTol);
+    EXPECT_NEAR(rates[0], 3.8362772053383205, kTol);
+    EXPECT_NEAR(rates[1], 2.067108193500247, kTol);
+    EXPECT_NEAR(rates[2], -6.645137710986025, kTol);
+    EXPECT_NEAR(rates[3], -8.414306722824097, kTol);
   }
   {
     const auto rates =
       c.wheel_rates({0.10392003859619448, 0.12572030410805402, -0.8689422815203738});
-    EXPECT_NEAR(rates[0], -7.211440782390445, kTol);
-    EXPECT_NEAR(rates[1], -12.240252946712605, kTol);
-    EXPECT_NEAR(rates[2], -3.054639238542667, kTol);
-    EXPECT_NEAR(rates[3], -8.083451402864826, kTol);
+    EXPECT_NEAR(rates[0], -7.2114407823875535, kTol);
+    EXPECT_NEAR(rates[1], -12.240252946709713, kTol);
+    EXPECT_NEAR(rates[2], -3.0546392385397745, kTol);
+    EXPECT_NEAR(rates[3], -8.083451402861934, kTol);
   }
   {
     const auto rates = c.wheel_rates({-0.48683200844512586, 0.33746908209646, -0.4812919713439847});
-    EXPECT_NEAR(rates[0], 12.25023482711212, kTol);
-    EXPECT_NEAR(rates[1], -1.248528456746277, kTol);
-    EXPECT_NEAR(rates[2], -7.223045510692915, kTol);
-    EXPECT_NEAR(rates[3], -20.72180879455131, kTol);
+    EXPECT_NEAR(rates[0], 12.250234827113722, kTol);
+    EXPECT_NEAR(rates[1], -1.2485284567446744, kTol);
+    EXPECT_NEAR(rates[2], -7.223045510691314, kTol);
+    EXPECT_NEAR(rates[3], -20.72180879454971, kTol);
   }
   {
     const auto rates =
       c.wheel_rates({-0.2656690389533036, 0.4956448355104628, -0.05947298495510411});
-    EXPECT_NEAR(rates[0], 14.702863614632205, kTol);
-    EXPECT_NEAR(rates[1], -5.122929805786304, kTol);
-    EXPECT_NEAR(rates[2], 4.07610205650006, kTol);
-    EXPECT_NEAR(rates[3], -15.74969136391845, kTol);
+    EXPECT_NEAR(rates[0], 14.702863614632404, kTol);
+    EXPECT_NEAR(rates[1], -5.122929805786106, kTol);
+    EXPECT_NEAR(rates[2], 4.076102056500258, kTol);
+    EXPECT_NEAR(rates[3], -15.74969136391825, kTol);
   }
   {
     const auto rates =
       c.wheel_rates({0.33646145127438876, -0.02364679130066505, 0.2781362810883239});
-    EXPECT_NEAR(rates[0], -4.754324228179983, kTol);
-    EXPECT_NEAR(rates[1], -3.8084525761533814, kTol);
-    EXPECT_NEAR(rates[2], 8.704133822795567, kTol);
-    EXPECT_NEAR(rates[3], 9.65000547482217, kTol);
+    EXPECT_NEAR(rates[0], -4.754324228180909, kTol);
+    EXPECT_NEAR(rates[1], -3.8084525761543073, kTol);
+    EXPECT_NEAR(rates[2], 8.704133822794642, kTol);
+    EXPECT_NEAR(rates[3], 9.650005474821244, kTol);
   }
 }
 
@@ -194,25 +194,25 @@ TEST(Kinematics, WheelRatesToTwistVectors)
     const core::Twist t = c.base_twist({{1.0, 0.0, 0.0, 0.0}});
     EXPECT_NEAR(t.vx, -0.0125, kTol);
     EXPECT_NEAR(t.vy, 0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, 0.028406289857932435, kTol);
+    EXPECT_NEAR(t.wz, 0.028406289857943183, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 1.0, 0.0, 0.0}});
     EXPECT_NEAR(t.vx, -0.0125, kTol);
     EXPECT_NEAR(t.vy, -0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, 0.028406289857932435, kTol);
+    EXPECT_NEAR(t.wz, 0.028406289857943183, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 0.0, 1.0, 0.0}});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
     EXPECT_NEAR(t.vy, 0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, 0.028406289857932435, kTol);
+    EXPECT_NEAR(t.wz, 0.028406289857943183, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 1.0}});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
     EXPECT_NEAR(t.vy, -0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, 0.028406289857932435, kTol);
+    EXPECT_NEAR(t.wz, 0.028406289857943183, kTol);
   }
   {
     const core::Twist t = c.base_twist({{-10.0, -10.0, 10.0, 10.0}});
@@ -229,23 +229,23 @@ TEST(Kinematics, WheelRatesToTwistVectors)
   }
   {
     const core::Twist t =
-      c.base_twist({{8.800867739163328, 8.800867739163328, 8.800867739163328, 8.800867739163328}});
+      c.base_twist({{8.80086773916, 8.80086773916, 8.80086773916, 8.80086773916}});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
-    EXPECT_NEAR(t.wz, 1.0, kTol);
+    EXPECT_NEAR(t.wz, 1.0000000000000002, kTol);
   }
   {
     const core::Twist t = c.base_twist(
-      {{9.400433869581665, 9.400433869581665, -0.599566130418336, -0.599566130418336}});
-    EXPECT_NEAR(t.vx, -0.25000000000000006, kTol);
+      {{9.400433869579999, 9.400433869579999, -0.5995661304200004, -0.5995661304200004}});
+    EXPECT_NEAR(t.vx, -0.24999999999999997, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
-    EXPECT_NEAR(t.wz, 0.5000000000000001, kTol);
+    EXPECT_NEAR(t.wz, 0.5, kTol);
   }
   {
     const core::Twist t = c.base_twist(
-      {{3.8362772053374545, 2.067108193499381, -6.645137710986891, -8.414306722824964}});
+      {{3.8362772053383205, 2.067108193500247, -6.645137710986025, -8.414306722824097}});
     EXPECT_NEAR(t.vx, -0.26203537290810863, kTol);
-    EXPECT_NEAR(t.vy, 0.04422922529595186, kTol);
+    EXPECT_NEAR(t.vy, 0.04422922529595184, kTol);
     EXPECT_NEAR(t.wz, -0.2600896669038415, kTol);
   }
 }

@@ -138,7 +138,7 @@ struct Reply
 struct Params
 {
   double wheel_rad = 0.05;
-  double driveshaft_x = 0.25204338695816647;
+  double driveshaft_x = 0.252043386958;
   double driveshaft_y = 0.188;
   double mecanum_angle = 135.0;  // degrees
   double twist_limit_x = 0.5;
