@@ -8,14 +8,14 @@ from generator import plan, plot
 from generator.kinematics import Kinematics
 from generator.model import Robot
 from generator.output import OutputSet
-from generator.render import format_cpp, render
+from generator.render import format_cpp, render, xml_comment
 from generator.view import controller_view, messages_view
 
 
 def _with_provenance_comment(svg: str, line: str) -> str:
     """Put the provenance comment right after the XML declaration of the SVG."""
     head, sep, rest = svg.partition("?>\n")
-    comment = "<!-- " + line.replace("--", "- -") + " -->\n"
+    comment = "<!-- " + xml_comment(line) + " -->\n"
     return head + sep + comment + rest if sep else comment + svg
 
 

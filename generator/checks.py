@@ -7,6 +7,7 @@ at the first problem. Data passed in already carries the schema's defaults.
 from __future__ import annotations
 
 import difflib
+import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,6 +17,7 @@ from generator import naming
 from generator.diagnostics import Diagnostic, Severity
 from generator.load import PathKey, SourceDoc, dotted
 from generator.model import wheels_from
+from generator.render import XACRO_UNSAFE
 from generator.urdf import JointFact, UrdfFacts
 
 
@@ -137,6 +139,10 @@ def check_names(ctx: Context) -> Iterator[Diagnostic]:
     if package == ctx.data["ros"]["messages"]["package"]:
         yield ctx.error(("ros", "messages", "package"), f"the message package must not be named "
                         f"like the controller package {package!r}; rename it")
+    if ctx.data["name"] == ctx.data["ros"]["messages"]["package"]:
+        yield ctx.error(("ros", "messages", "package"), f"the message package must not be named "
+                        f"like the robot: both are folders {ctx.data['name']!r} of the output; "
+                        "rename it")
 
 
 def check_homing(ctx: Context) -> Iterator[Diagnostic]:
@@ -248,10 +254,51 @@ def check_differential_sides(ctx: Context) -> Iterator[Diagnostic]:
                           "pi3hat hardware; in sim mode ~/performance is not published")
 
 
+def check_hardware_parameters(ctx: Context) -> Iterator[Diagnostic]:
+    """Values go into the generated xacro, where `$`-runs are xacro syntax (render.xacro_text
+    escapes `${`/`$(`; two or more `$` before anything else have no literal form)."""
+    for name, value in ctx.data["hardware"]["parameters"].items():
+        if isinstance(value, str) and XACRO_UNSAFE.search(value):
+            yield ctx.error(("hardware", "parameters", name), f"{value!r} contains `$$` not "
+                            "followed by `{` or `(`, which xacro cannot read in the generated "
+                            "<ros2_control> xacro; use a single `$`")
+
+
+# Declared lengths the kinematics divides by: below this they are no wheel geometry at all
+# (and 1/r overflows for subnormal numbers). Checked before the kinematics runs.
+MIN_LENGTH = 1e-4  # [m]
+
+
+def check_geometry_scale(ctx: Context) -> Iterator[Diagnostic]:
+    wheels = ctx.data["wheels"]
+    values: list[tuple[PathKey, Any]] = [(("wheels", "radius"), wheels.get("radius")),
+                                         (("wheels", "track_width"), wheels.get("track_width"))]
+    shaft = wheels.get("driveshaft")
+    if isinstance(shaft, dict):
+        values += [(("wheels", "driveshaft", k), shaft.get(k)) for k in ("x", "y")]
+    for path, value in values:
+        if isinstance(value, int | float) and 0 < value < MIN_LENGTH:
+            yield ctx.error(path, f"{value:g} m is below {MIN_LENGTH * 1000:g} mm, too small "
+                            "for a wheel geometry value; give it in metres, or remove the key "
+                            "to use the URDF value")
+    angle = wheels.get("mecanum_angle")
+    if isinstance(angle, int | float) and abs(math.sin(math.radians(angle))) < 0.1:
+        # The kinematics refuses these too, but only after dividing by tan(angle), which is
+        # 0.0 for subnormal angles: decide here, before it runs.
+        yield ctx.error(("wheels", "mecanum_angle"), f"{angle:g} deg puts the rollers (almost) "
+                        "parallel to the wheel axis; mecanum angles are typically 45 or 135")
+
+
 def check_packages(ctx: Context) -> Iterator[Diagnostic]:
     base = ctx.doc.file.parent
     for name, rel in ctx.data["urdf"]["packages"].items():
-        if not (base / rel).is_dir():
+        try:
+            exists = (base / rel).is_dir()
+        except OSError as exc:  # e.g. a name longer than the file system allows
+            yield ctx.error(("urdf", "packages", name), f"directory {rel[:100]!r} of package "
+                            f"{name!r} cannot be used: {exc.strerror}")
+            continue
+        if not exists:
             yield ctx.error(("urdf", "packages", name), f"directory {rel!r} of package {name!r} "
                             "does not exist (paths are relative to this file)")
 
@@ -265,6 +312,8 @@ CHECKS: tuple[Check, ...] = (
     check_second_encoders,
     check_nominal_posture,
     check_differential_sides,
+    check_hardware_parameters,
+    check_geometry_scale,
 )
 
 

@@ -10,6 +10,7 @@ import argparse
 import os
 import sys
 from collections.abc import Callable, Sequence
+from functools import cache
 from pathlib import Path
 
 from generator import __version__, commands
@@ -18,6 +19,7 @@ from generator.load import UsageError
 from generator.output import OutputError
 
 
+@cache
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="mulinex-gen",

@@ -105,6 +105,8 @@ def generate(con: Console, args: argparse.Namespace) -> int:
     result = output.write(args.out, sets)
     for path in result.kept:
         con.problem(f"kept: {args.out / path} (no longer generated, but modified by hand)")
+    for path in result.cleaned:
+        con.detail(f"  removed {args.out / path} (temporary file of an interrupted run)")
     written, unchanged, removed = (_folders(x) for x in (result.written, result.unchanged,
                                                          result.removed))
     con.table([[f"{args.out}/{s.folder}", f"{len(s.files)} files",

@@ -171,6 +171,8 @@ def _mm(x: float) -> str:
 
 
 def _pct(x: float) -> str:
+    if not abs(x) < 10.0:  # absurd mismatches (or inf/nan): no 300-digit percentages
+        return "more than 1000 %"
     return f"{x * 100:.0f} %" if abs(x) >= 0.095 else f"{x * 100:.1f} %"
 
 
@@ -297,7 +299,7 @@ def _parameters(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[
 
 def _mecanum_parameters(robot: Robot, geometry: Sequence[WheelGeometry],
                         rows: Sequence[WheelRow], diags: _Diags, radius: float,
-                        sources: dict[str, str]) -> Parameters:
+                        sources: dict[str, str]) -> Parameters | None:
     w = robot.wheels
     lx_urdf = _symmetric(robot, geometry, 0, diags)
     ly_urdf = _symmetric(robot, geometry, 1, diags)
@@ -312,7 +314,13 @@ def _mecanum_parameters(robot: Robot, geometry: Sequence[WheelGeometry],
     if abs(math.sin(math.radians(angle))) < 0.1:
         diags.add(("wheels", "mecanum_angle"), f"{angle:g} deg puts the rollers (almost) "
                   "parallel to the wheel axis; mecanum angles are typically 45 or 135")
+        return None
     kappa = -1.0 / math.tan(math.radians(angle))
+    if abs(kappa) < 0.1:  # the controller's make_config refuses these too
+        diags.add(("wheels", "mecanum_angle"), f"{angle:g} deg puts the contact rollers "
+                  "(almost) along the rolling direction: the base cannot move sideways and its "
+                  "lateral velocity is unobservable; use an angle at least 6 deg from 90")
+        return None
     decl_x, decl_y = w.driveshaft if w.driveshaft else (None, None)
 
     def yaw_effect(x: float, y: float) -> str:

@@ -30,6 +30,10 @@ PathKey = tuple[str | int, ...]
 MAX_NODES = 50_000
 MAX_DEPTH = 64
 MAX_FILE_BYTES = 1_000_000
+# Characters of all keys and scalars after alias expansion: an alias of a long string
+# repeated many times stays under MAX_NODES but would make every later stage (and the
+# reprs in error messages) handle gigabytes.
+MAX_CHARS = 2 * MAX_FILE_BYTES
 
 _TAG = "tag:yaml.org,2002:"
 _SCALAR_TAGS = {
@@ -86,7 +90,7 @@ def dotted(path: PathKey) -> str:
         if isinstance(part, int):
             out += f"[{part}]"
         else:
-            out += ("." if out else "") + part
+            out += ("." if out else "") + printable(part)
     return out
 
 
@@ -100,6 +104,14 @@ def _where(first: Mark, again: Mark) -> str:
         return (f"line {first.line}, column {first.column}, again at line {again.line}, "
                 f"column {again.column}")
     return f"line {first.line}, again at line {again.line}"
+
+
+def printable(text: str) -> str:
+    """`text` on one line for a message: control, format and separator characters (newline,
+    NUL, bidi overrides, ...) escaped as Python does in a repr, everything else kept."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else ascii(c)[1:-1] for c in text)
 
 
 def _is_empty(node: yaml.Node) -> bool:
@@ -117,6 +129,7 @@ class _Converter:
         self.key_marks: dict[PathKey, Mark] = {}
         self.diagnostics: list[Diagnostic] = []
         self.nodes = 0
+        self.chars = 0
         self.stopped = False
 
     def error(self, node: yaml.Node, path: PathKey, message: str) -> None:
@@ -145,6 +158,13 @@ class _Converter:
             self.stop(path, f"nesting is deeper than {MAX_DEPTH} levels (anchors/aliases); "
                       "a robot description is never this deep")
             return None
+        if isinstance(node, yaml.ScalarNode):
+            self.chars += len(node.value)
+            if self.chars > MAX_CHARS:
+                self.stop(path, f"the document expands to more than {MAX_CHARS} characters "
+                          "(anchors/aliases of long text); write the values out or simplify "
+                          "the aliases")
+                return None
         self.marks.setdefault(path, _mark(node))
         if isinstance(node, yaml.MappingNode):
             return self._mapping(node, path, depth)
@@ -167,8 +187,16 @@ class _Converter:
         first: dict[str, Mark] = {}
         for key_node, value_node in self._merged_pairs(node, path):
             if not isinstance(key_node, yaml.ScalarNode):
-                self.error(key_node, path, "a key must be a plain name, not a list or mapping")
+                if key_node.tag in (f"{_TAG}seq", f"{_TAG}map"):
+                    self.error(key_node, path, "a key must be a plain name, not a list or "
+                               "mapping")
+                else:
+                    self._tag_ok(key_node, path, "str")
                 continue
+            if key_node.tag not in _SCALAR_TAGS:
+                self._tag_ok(key_node, path, "str")
+                continue
+            self.chars += len(key_node.value)
             # Keys are names: take their text, so `1:` or `on:` stay the names they look like.
             key = str(key_node.value)
             child = (*path, key)
@@ -184,26 +212,45 @@ class _Converter:
         return out
 
     def _merged_pairs(
-        self, node: yaml.MappingNode, path: PathKey
-    ) -> Iterator[tuple[yaml.Node, yaml.Node]]:
-        """Expand YAML merge keys (`<<: *defaults`), explicit keys winning over merged ones."""
-        explicit = [(k, v) for k, v in node.value if k.tag != f"{_TAG}merge"]
+        self, node: yaml.MappingNode, path: PathKey, inside: frozenset[int] = frozenset()
+    ) -> list[tuple[yaml.Node, yaml.Node]]:
+        """The pairs of `node` with YAML merge keys (`<<: *defaults`) expanded, recursively
+        as PyYAML does: explicit keys win over merged ones, earlier sources over later ones.
+        `inside` holds the mappings being expanded, so a mapping merging itself stops."""
+        merge = f"{_TAG}merge"
+        explicit = [(k, v) for k, v in node.value if k.tag != merge]
         names = {k.value for k, _ in explicit if isinstance(k, yaml.ScalarNode)}
+        merged: list[tuple[yaml.Node, yaml.Node]] = []
+        inside = inside | {id(node)}
         for key_node, value_node in node.value:
-            if key_node.tag != f"{_TAG}merge":
+            if key_node.tag != merge:
                 continue
             several = isinstance(value_node, yaml.SequenceNode)
+            if several and not self._tag_ok(value_node, path, "seq"):
+                continue
             sources = value_node.value if several else [value_node]
             for source in sources:
                 if not isinstance(source, yaml.MappingNode):
-                    self.error(source, path, "a merge key `<<` needs a mapping (or a list of them)")
+                    if source.tag in _SCALAR_TAGS or source.tag == f"{_TAG}seq":
+                        self.error(source, path, "a merge key `<<` needs a mapping (or a list "
+                                   "of them)")
+                    else:
+                        self._tag_ok(source, path, "map")
                     continue
-                for k, v in source.value:
+                if not self._tag_ok(source, path, "map"):
+                    continue
+                if id(source) in inside or len(inside) > MAX_DEPTH:
+                    self.error(key_node, path, "a merge key `<<` merges a mapping into itself; "
+                               "remove it")
+                    continue
+                for k, v in self._merged_pairs(source, path, inside):
                     self.nodes += 1
+                    if self.nodes > MAX_NODES:
+                        return merged + explicit  # convert() reports the bound
                     if isinstance(k, yaml.ScalarNode) and k.value not in names:
                         names.add(k.value)
-                        yield k, v
-        yield from explicit
+                        merged.append((k, v))
+        return merged + explicit
 
     def _sequence(self, node: yaml.SequenceNode, path: PathKey, depth: int) -> Any:
         if not self._tag_ok(node, path, "seq"):
@@ -215,20 +262,49 @@ class _Converter:
             self._tag_ok(node, path, "str")
             return None
         plain = not getattr(node, "style", None)
-        if node.tag.endswith("str") and plain and _EXPONENT.match(node.value):
+        text = str(node.value)
+        if not (text.isascii() or _encodable(text)):
+            self.error(node, path, "the text contains a lone surrogate (an escape such as "
+                       "\\ud800), which is not a Unicode character; remove it")
+            return None
+        if node.tag.endswith("str") and plain and _EXPONENT.fullmatch(text):
             # YAML 1.1 (PyYAML) reads 5e-2 as text; YAML 1.2 and every human read a number.
-            return float(node.value)
+            return self._finite(node, path, float(text))
         if node.tag.endswith(("str", "timestamp")):
-            return str(node.value)
+            return text
         try:
             value = _CONSTRUCTOR.construct_object(node)
             _CONSTRUCTOR.constructed_objects.clear()
         except (yaml.YAMLError, ValueError, OverflowError):
-            return str(node.value)
-        if isinstance(value, float) and not math.isfinite(value):
-            self.error(node, path, f"{node.value} is not a finite number; write a real value")
-            return None
+            return text
+        if isinstance(value, int) and not isinstance(value, bool):
+            try:
+                float(value)
+            except OverflowError:
+                shown = printable(text)
+                shown = shown if len(shown) <= 40 else shown[:37] + "..."
+                self.error(node, path, f"{shown} is too large to be a number (beyond 1.8e308); "
+                           "write a real value")
+                return None
+        if isinstance(value, float):
+            return self._finite(node, path, value)
         return value
+
+    def _finite(self, node: yaml.Node, path: PathKey, value: float) -> float | None:
+        if math.isfinite(value):
+            return value
+        self.error(node, path, f"{printable(str(node.value))} is not a finite number; write a "
+                   "real value")
+        return None
+
+
+def _encodable(text: str) -> bool:
+    """False when `text` holds a lone surrogate (it could not be written as UTF-8)."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
 
 
 _CONSTRUCTOR = yaml.SafeLoader("")
@@ -376,14 +452,20 @@ def _xacro_find(packages: Mapping[str, Path]) -> Iterator[None]:
 
 def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]) -> str:
     """The URDF XML text of `file`; `.xacro` files are expanded with `args`."""
-    if not file.is_file():
-        raise UrdfLoadError(f"there is no file {display_path(file)} (urdf.file is relative to "
-                            "the description)")
+    try:
+        exists = file.is_file()
+    except OSError as exc:  # e.g. a name longer than the file system allows
+        raise UrdfLoadError(f"cannot use {printable(display_path(file))[:200]}: "
+                            f"{exc.strerror}") from exc
+    if not exists:
+        raise UrdfLoadError(f"there is no file {printable(display_path(file))} (urdf.file is "
+                            "relative to the description)")
     if file.suffix != ".xacro":
         try:
             return file.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
-            raise UrdfLoadError(f"cannot read {file}: {exc}") from exc
+            raise UrdfLoadError(f"cannot read {printable(str(file))}: "
+                                f"{printable(str(exc))}") from exc
     import xacro
 
     stderr = io.StringIO()
@@ -391,15 +473,28 @@ def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path
     try:
         with _xacro_find(packages), contextlib.redirect_stderr(stderr):
             doc = xacro.process_file(str(file), mappings=dict(args))
+            _drop_comments(doc)
             return str(doc.toxml())
     except Exception as exc:  # xacro raises many types (XacroException, ExpatError, NameError...)
         where = ""
         stack = [f for f in (xacro.filestack or []) if f]
         if stack and Path(stack[-1]) != file:
             where = f" (in {display_path(Path(stack[-1]))})"
-        raise UrdfLoadError(f"xacro failed: {_xacro_detail(exc)}{where}") from exc
+        raise UrdfLoadError(f"xacro failed: {printable(_xacro_detail(exc))}"
+                            f"{printable(where)}") from exc
     finally:
         os.chdir(cwd)
+
+
+def _drop_comments(node: Any) -> None:
+    """Remove the comments of a DOM tree. They mean nothing in a URDF, and xacro adds one
+    quoting the file's path, which minidom writes out verbatim even when the path holds
+    characters XML cannot carry (a directory named with a control character)."""
+    for child in list(node.childNodes):
+        if child.nodeType == child.COMMENT_NODE:
+            node.removeChild(child)
+        else:
+            _drop_comments(child)
 
 
 def _xacro_detail(exc: BaseException) -> str:

@@ -33,7 +33,7 @@ def identifier_problem(name: str) -> str | None:
     """Why `name` cannot be used as a joint/distributor name, or None if it can."""
     if len(name) > MAX_NAME:
         return f"is longer than {MAX_NAME} characters"
-    if not IDENTIFIER.match(name):
+    if not IDENTIFIER.fullmatch(name):  # fullmatch: `$` would accept a final newline
         return ("must start with a letter and contain only letters, digits and underscores "
                 "(it becomes a ROS interface name and a C++ identifier)")
     if "__" in name:
@@ -45,7 +45,7 @@ def identifier_problem(name: str) -> str | None:
 
 def robot_name_problem(name: str) -> str | None:
     """Why `name` cannot name a robot (package `<name>_controller`), or None."""
-    if not SNAKE.match(name):
+    if not SNAKE.fullmatch(name):
         return "must be lower snake_case, e.g. my_robot"
     if name in CPP_KEYWORDS or keyword.iskeyword(name) or keyword.issoftkeyword(name):
         return "is a C++ or Python keyword; it becomes a C++ namespace and a Python module"

@@ -5,7 +5,13 @@ manifest of the files the tool wrote there. A file is rewritten only when its by
 change (colcon then rebuilds only what changed), always through a temporary file and a
 rename (a reader or a crash never sees half a file). Files that an earlier run generated
 and this run no longer produces are removed — only if they still hold what was generated.
-Nothing outside the folder, and nothing the tool did not write, is ever touched.
+Nothing outside the folder, and nothing the tool did not write, is ever touched: every
+target is checked before the first write (links, files in the way that no manifest lists),
+and a refused location writes nothing at all.
+
+Crash safety (SIGKILL at any point): every file is its old or its new version; the manifest
+lists a file before it is first written, so the next run still knows it; temporary files
+left by a killed run are removed by the next one.
 """
 
 from __future__ import annotations
@@ -15,6 +21,7 @@ import difflib
 import hashlib
 import json
 import os
+import re
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,13 +41,8 @@ class OutputSet:
     files: dict[str, bytes]  # path below the folder -> content (manifest excluded)
 
     def with_manifest(self) -> dict[str, bytes]:
-        manifest = {
-            "generator": "mulinex-gen",
-            "version": __version__,
-            "files": {p: hashlib.sha256(c).hexdigest() for p, c in sorted(self.files.items())},
-        }
-        text = json.dumps(manifest, indent=2, sort_keys=True) + "\n"
-        return {**self.files, MANIFEST: text.encode()}
+        entries = {p: _sha256(c) for p, c in self.files.items()}
+        return {**self.files, MANIFEST: _manifest_bytes(entries)}
 
 
 @dataclass
@@ -49,6 +51,7 @@ class Report:
     unchanged: list[str] = field(default_factory=list)
     removed: list[str] = field(default_factory=list)
     kept: list[str] = field(default_factory=list)  # obsolete but modified by hand: left alone
+    cleaned: list[str] = field(default_factory=list)  # temporary files of a killed run
 
 
 @dataclass(frozen=True)
@@ -59,18 +62,27 @@ class Difference:
 
 
 def _safe_folder(out: Path, folder: str) -> Path:
-    if not folder or folder in (".", "..") or "/" in folder or "\\" in folder:
+    if not folder or folder in (".", "..") or "/" in folder or "\\" in folder \
+            or not folder.isprintable():
         raise OutputError(f"unsafe output folder name {folder!r}")
-    root = out.resolve()
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"{out} is not a directory")
     target = out / folder
-    if target.is_symlink() or not target.resolve().is_relative_to(root):
+    try:
+        root = out.resolve()
+        inside = target.resolve().is_relative_to(root)
+    except (OSError, RuntimeError) as exc:  # a loop of symbolic links
+        raise OutputError(f"cannot resolve {target}: {exc}") from exc
+    if target.is_symlink() or not inside:
         raise OutputError(f"{target} leads outside {out}; remove the link")
+    if target.exists() and not target.is_dir():
+        raise OutputError(f"{target} is not a directory; move it away")
     return target
 
 
 def _safe_file(folder: Path, rel: str) -> Path:
     parts = Path(rel).parts
-    if Path(rel).is_absolute() or ".." in parts or not parts:
+    if Path(rel).is_absolute() or ".." in parts or not parts or "\0" in rel:
         raise OutputError(f"unsafe generated path {rel!r}")
     path = folder / rel
     probe = folder
@@ -79,17 +91,41 @@ def _safe_file(folder: Path, rel: str) -> Path:
         if probe.is_symlink():
             raise OutputError(f"{probe} is a symbolic link; mulinex-gen does not write "
                               "through links")
+        if probe.exists() and not probe.is_dir():
+            raise OutputError(f"{probe} is not a directory; move it away")
     return path
 
 
 def read_manifest(folder: Path) -> dict[str, str]:
-    """path -> sha256 of what the last run generated here ({} when absent or unreadable)."""
+    """path -> sha256 of what the last run generated here ({} when absent or unreadable).
+
+    The manifest is the tool's own data but lives in the user's tree: whatever it says, no
+    entry leaves the folder (`_safe_file`), and only files whose bytes still have the listed
+    hash are ever removed. A file inside the folder whose hash matches an entry cannot be
+    told apart from a generated one: editing the manifest to list a file is a way to hand it
+    to mulinex-gen. A manifest that is a symbolic link is not read.
+    """
+    path = folder / MANIFEST
     try:
-        data = json.loads((folder / MANIFEST).read_text(encoding="utf-8"))
-        files = data.get("files", {}) if isinstance(data, dict) else {}
-        return {str(k): str(v) for k, v in files.items()} if isinstance(files, dict) else {}
-    except (OSError, ValueError):
+        if path.is_symlink():
+            return {}
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError, RecursionError):
         return {}
+    files = data.get("files", {}) if isinstance(data, dict) else {}
+    if not isinstance(files, dict):
+        return {}
+    return {k: v for k, v in files.items() if isinstance(k, str) and isinstance(v, str)}
+
+
+def _manifest_bytes(entries: dict[str, str]) -> bytes:
+    manifest = {"generator": "mulinex-gen", "version": __version__,
+                "files": dict(sorted(entries.items()))}
+    return (json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()
+
+
+def _sha256(content: bytes) -> str:
+    return hashlib.sha256(content).hexdigest()
 
 
 def _current(path: Path) -> bytes | None:
@@ -115,31 +151,108 @@ def atomic_write(path: Path, content: bytes) -> None:
         raise
 
 
+# atomic_write's temporary files: `.<name>.<8 characters of mkstemp>.tmp`
+_TEMP = re.compile(r"\.(?P<name>.+)\.[a-z0-9_]{8}\.tmp")
+
+
+@dataclass(frozen=True)
+class _Folder:
+    """One output set, checked: where each file goes, before anything is written."""
+
+    name: str
+    folder: Path
+    files: dict[str, bytes]  # manifest excluded
+    paths: dict[str, Path]
+    old: dict[str, str]
+
+
+def _prepare(out: Path, output: OutputSet) -> _Folder:
+    folder = _safe_folder(out, output.folder)
+    old = read_manifest(folder)
+    paths = {rel: _safe_file(folder, rel) for rel in [*output.files, MANIFEST]}
+    for rel, path in paths.items():
+        if path.is_symlink():
+            raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
+                              "through links")
+        if path.exists() and not path.is_file():
+            raise OutputError(f"{path} is in the way of a generated file; move it away")
+        if rel == MANIFEST or rel in old:
+            continue
+        current = _current(path)
+        if current is not None and current != output.files[rel]:
+            raise OutputError(f"{path} exists but mulinex-gen did not generate it (it is not "
+                              f"in {folder / MANIFEST}); move it away to generate it")
+    return _Folder(output.folder, folder, dict(output.files), paths, old)
+
+
 def write(out: Path, sets: list[OutputSet]) -> Report:
+    """Write every output set below `out`.
+
+    Every target is checked first (folders and paths inside `out`, no symbolic link on the
+    way, no file in the way that the tool did not generate), so a refused location writes
+    nothing at all. Then per folder: a manifest that already lists the files this run adds
+    (a run killed half-way leaves no file the next run does not know), stale temporary
+    files of killed runs removed, changed files replaced atomically, obsolete ones removed,
+    the final manifest. Runs writing into the same folder at the same time are not supported.
+    """
+    folders = [output.folder for output in sets]
+    twice = sorted({f for f in folders if folders.count(f) > 1})
+    if twice:
+        raise OutputError(f"several descriptions generate {', '.join(twice)} below {out} "
+                          "(robots with the same name); give each robot its own name")
+    prepared = [_prepare(out, output) for output in sets]
     report = Report()
-    for output in sets:
-        folder = _safe_folder(out, output.folder)
-        old = read_manifest(folder)
-        files = output.with_manifest()
-        manifest = files.pop(MANIFEST)
-        for rel, content in sorted(files.items()):
-            path = _safe_file(folder, rel)
-            shown = f"{output.folder}/{rel}"
-            if _current(path) == content:
-                report.unchanged.append(shown)
-            else:
-                atomic_write(path, content)
-                report.written.append(shown)
-        _remove_obsolete(folder, output.folder, old, set(files), report)
-        path = folder / MANIFEST
-        if _current(path) != manifest:
-            atomic_write(path, manifest)
+    try:
+        for item in prepared:
+            _write_folder(item, report)
+    except OSError as exc:
+        raise OutputError(f"cannot write {exc.filename or out}: {exc.strerror or exc}") from exc
     return report
+
+
+def _write_folder(item: _Folder, report: Report) -> None:
+    entries = {rel: _sha256(content) for rel, content in item.files.items()}
+    manifest_path = item.paths[MANIFEST]
+    added = {rel: h for rel, h in entries.items() if rel not in item.old}
+    if added:
+        atomic_write(manifest_path, _manifest_bytes({**item.old, **added}))
+    _remove_stale_temporaries(item, report)
+    for rel, content in sorted(item.files.items()):
+        path = item.paths[rel]
+        shown = f"{item.name}/{rel}"
+        if _current(path) == content:
+            report.unchanged.append(shown)
+        else:
+            atomic_write(path, content)
+            report.written.append(shown)
+    _remove_obsolete(item.folder, item.name, item.old, set(item.files), report)
+    final = _manifest_bytes(entries)
+    if _current(manifest_path) != final:
+        atomic_write(manifest_path, final)
+
+
+def _remove_stale_temporaries(item: _Folder, report: Report) -> None:
+    """Temporary files a killed run left next to the files it was writing."""
+    names: dict[Path, set[str]] = {}
+    for rel in [*item.paths, *item.old]:
+        try:
+            path = _safe_file(item.folder, rel)
+        except OutputError:
+            continue
+        names.setdefault(path.parent, set()).add(path.name)
+    for directory, generated in sorted(names.items()):
+        if not directory.is_dir() or directory.is_symlink():
+            continue
+        for entry in sorted(directory.iterdir()):
+            m = _TEMP.fullmatch(entry.name)
+            if m and m["name"] in generated and entry.is_file() and not entry.is_symlink():
+                entry.unlink()
+                report.cleaned.append(entry.relative_to(item.folder.parent).as_posix())
 
 
 def _remove_obsolete(folder: Path, name: str, old: dict[str, str], new: set[str],
                      report: Report) -> None:
-    for rel in sorted(set(old) - new):
+    for rel in sorted(set(old) - new - {MANIFEST}):
         try:
             path = _safe_file(folder, rel)
         except OutputError:
@@ -147,7 +260,7 @@ def _remove_obsolete(folder: Path, name: str, old: dict[str, str], new: set[str]
         content = _current(path)
         if content is None:
             continue
-        if hashlib.sha256(content).hexdigest() != old[rel]:
+        if _sha256(content) != old[rel]:
             report.kept.append(f"{name}/{rel}")
             continue
         path.unlink()
@@ -174,9 +287,11 @@ def check(out: Path, sets: list[OutputSet]) -> list[Difference]:
                 found.append(Difference(shown, "changed", _diff(shown, current, content)))
         old = read_manifest(folder)
         for rel in sorted(set(old) - set(files)):
-            path = folder / rel
-            if _current(path) is not None and hashlib.sha256(path.read_bytes()).hexdigest() \
-                    == old[rel]:
+            try:
+                current = _current(_safe_file(folder, rel))
+            except OutputError:
+                continue  # never looked at: write() would not act on it either
+            if current is not None and _sha256(current) == old[rel]:
                 shown = f"{output.folder}/{rel}"
                 found.append(Difference(shown, "obsolete", f"obsolete: {shown} "
                                         "(generated before, no longer produced)\n"))

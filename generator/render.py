@@ -8,11 +8,12 @@ wheel and the committed `.clang-format`, so the bytes do not depend on the machi
 
 from __future__ import annotations
 
-import json
 import math
 import os
+import re
 import subprocess
 import tempfile
+import unicodedata
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -46,44 +47,115 @@ def cpp_string(text: str) -> str:
     return "".join(out)
 
 
+def cpp_format(text: str) -> str:
+    """Contents of a C++ string literal used as a printf format (RCLCPP_*): `%` doubled."""
+    return cpp_string(text).replace("%", "%%")
+
+
+# Invisible or line-breaking characters: controls, format characters (bidi overrides of
+# "Trojan Source", zero-width joiners), surrogates, line and paragraph separators.
+_INVISIBLE = frozenset(("Cc", "Cf", "Cs", "Zl", "Zp"))
+
+
+def _visible(text: str) -> str:
+    """`text` with invisible characters shown as <U+XXXX> (comments stay what they look),
+    and U+FFFE/U+FFFF, which neither YAML nor XML allow anywhere in a file."""
+    return "".join(f"<U+{ord(c):04X}>" if unicodedata.category(c) in _INVISIBLE
+                   or c in "\ufffe\uffff" else c for c in text)
+
+
+def _one_line(text: str) -> str:
+    return _visible(" ".join(text.split()))
+
+
 def cpp_comment(text: str) -> str:
     """Text safe inside a // comment: one line, no trigraphs or line splices."""
-    return " ".join(text.replace("\\", "/").replace("??", "?").split())
+    text = text.replace("\\", "/")
+    while "??" in text:
+        text = text.replace("??", "?")
+    return _one_line(text)
+
+
+def _xml_char(c: str) -> bool:
+    """A character XML 1.0 can carry (not even a character reference can hold the others)."""
+    code = ord(c)
+    return (code >= 0x20 or c in "\t\n\r") and not 0xD800 <= code <= 0xDFFF \
+        and code not in (0xFFFE, 0xFFFF)
+
+
+_XML_ESCAPES = {"&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;", "'": "&apos;",
+                "\t": "&#9;", "\n": "&#10;", "\r": "&#13;"}
 
 
 def xml_text(text: str) -> str:
-    """XML character data / attribute value (quotes escaped too); drops control characters."""
-    cleaned = "".join(c for c in text if c in "\t\n" or ord(c) >= 32)
-    return (cleaned.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
-            .replace('"', "&quot;").replace("'", "&apos;"))
+    """XML character data / attribute value: markup and quotes escaped, tab/newline/CR as
+    character references (attribute normalisation and CRLF handling keep them), characters
+    XML cannot hold (NUL and other C0 controls, U+FFFE/U+FFFF) dropped."""
+    return "".join(_XML_ESCAPES.get(c, c) for c in text if _xml_char(c))
+
+
+_XACRO_SUBSTITUTION = re.compile(r"(\$+)(?=[{(])")
+XACRO_UNSAFE = re.compile(r"\$\$+(?![$({])")  # `$$x`, `$$` at the end: xacro cannot read them
 
 
 def xacro_text(text: str) -> str:
-    """XML text inside a xacro file: `$` is doubled so `${...}`/`$(...)` stay literal."""
-    return xml_text(text).replace("$", "$$")
+    """XML text inside a xacro file, taken literally by xacro: a run of `$` before `{` or
+    `(` gets one more `$` (xacro reads `$${` as `${` and `$$(` as `$(`); a lone `$` before
+    anything else is already literal. Runs of two or more `$` before anything else cannot be
+    written at all (xacro refuses them); checks.py rejects such values."""
+    return xml_text(_XACRO_SUBSTITUTION.sub(r"$\1", text))
 
 
 def xml_comment(text: str) -> str:
-    """Text safe inside <!-- -->: no `--`, no control characters."""
-    cleaned = " ".join(xml_text(text).split())
+    """Text safe inside <!-- -->: one line, no `--`, only characters XML can hold."""
+    cleaned = _one_line("".join(c for c in text if _xml_char(c)))
+    cleaned = cleaned.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
     while "--" in cleaned:
         cleaned = cleaned.replace("--", "- -")
     return cleaned
 
 
+def xacro_comment(text: str) -> str:
+    """xml_comment that cannot switch on xacro's comment evaluation (xacro:eval-comments)."""
+    return xml_comment(text).replace("xacro:", "xacro :")
+
+
+_SHORT_ESCAPES = {'"': '\\"', "\\": "\\\\", "\n": "\\n", "\r": "\\r", "\t": "\\t",
+                  "\b": "\\b", "\f": "\\f"}
+
+
+def _double_quoted(text: str) -> str:
+    """A double-quoted ASCII literal valid in YAML and Python (JSON escapes for the BMP, as
+    json.dumps writes them, and \\UXXXXXXXX above it: JSON's surrogate pairs are two lone
+    surrogates for YAML and Python)."""
+    out = ['"']
+    for c in text:
+        code = ord(c)
+        if c in _SHORT_ESCAPES:
+            out.append(_SHORT_ESCAPES[c])
+        elif 0x20 <= code < 0x7F:
+            out.append(c)
+        elif code < 0x10000:
+            out.append(f"\\u{code:04x}")
+        else:
+            out.append(f"\\U{code:08x}")
+    out.append('"')
+    return "".join(out)
+
+
 def yaml_string(text: str) -> str:
-    """A double-quoted YAML scalar (JSON strings are valid YAML)."""
-    return json.dumps(text, ensure_ascii=True)
+    """A double-quoted YAML scalar."""
+    return _double_quoted(text)
 
 
 def py_string(text: str) -> str:
     """A Python string literal."""
-    return json.dumps(text, ensure_ascii=True)
+    return _double_quoted(text)
 
 
 def hash_comment(text: str) -> str:
     """Text safe after `#` in YAML, CMake, Python and .msg files: one line."""
-    return " ".join(text.split())
+    return _one_line(text)
 
 
 def cpp_bool(value: bool) -> str:
@@ -115,8 +187,8 @@ def environment() -> jinja2.Environment:
         keep_trailing_newline=True,
         autoescape=False,
     )
-    env.filters.update(cpp_string=cpp_string, cpp_comment=cpp_comment, xml=xml_text,
-                       xacro=xacro_text,
+    env.filters.update(cpp_string=cpp_string, cpp_format=cpp_format, cpp_comment=cpp_comment,
+                       xml=xml_text, xacro=xacro_text, xacro_comment=xacro_comment,
                        xml_comment=xml_comment, yaml_str=yaml_string, py_str=py_string,
                        hash_comment=hash_comment, cpp_bool=cpp_bool, cpp_num=cpp_num,
                        yaml_bool=yaml_bool)

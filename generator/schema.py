@@ -11,7 +11,8 @@ import copy
 import difflib
 import json
 import math
-from collections.abc import Iterator, Mapping
+import re
+from collections.abc import Hashable, Iterator, Mapping
 from functools import cache
 from typing import Any
 
@@ -49,9 +50,68 @@ def schema() -> dict[str, Any]:
 
 
 @cache
-def _validator() -> jsonschema.Draft202012Validator:
+def _ecma_regex(pattern: str) -> re.Pattern[str]:
+    """`pattern` with ECMA-262 semantics of `$` (JSON Schema's regex dialect).
+
+    Python's `$` also matches before a final newline, so `re.search("^[a-z]+$", "abc\\n")`
+    succeeds and a name with a trailing newline would pass every pattern of the schema.
+    An unescaped `$` outside a character class becomes `\\Z` (the very end).
+    """
+    out, i, in_class = [], 0, False
+    while i < len(pattern):
+        char = pattern[i]
+        if char == "\\":
+            out.append(pattern[i:i + 2])
+            i += 2
+            continue
+        if in_class:
+            in_class = char != "]"
+        elif char == "[":
+            in_class = True
+        elif char == "$":
+            char = r"\Z"
+        out.append(char)
+        i += 1
+    return re.compile("".join(out))
+
+
+def _pattern(validator: Any, pattern: str, instance: Any, _schema: Any) \
+        -> Iterator[jsonschema.ValidationError]:
+    if validator.is_type(instance, "string") and not _ecma_regex(pattern).search(instance):
+        yield jsonschema.ValidationError(f"{instance!r} does not match {pattern!r}")
+
+
+def _canonical(value: Any) -> Hashable:
+    """A hashable key equal for JSON-equal values (1 == 1.0, but true != 1)."""
+    if isinstance(value, bool) or value is None:
+        return ("literal", value)
+    if isinstance(value, int | float):
+        return ("number", value)
+    if isinstance(value, str):
+        return ("string", value)
+    if isinstance(value, list):
+        return ("list", tuple(_canonical(v) for v in value))
+    if isinstance(value, dict):
+        return ("map", frozenset((k, _canonical(v)) for k, v in value.items()))
+    return ("other", repr(value))
+
+
+def _unique_items(validator: Any, unique: bool, instance: Any, _schema: Any) \
+        -> Iterator[jsonschema.ValidationError]:
+    """uniqueItems in linear time (jsonschema falls back to comparing every pair when the
+    items do not sort, e.g. numbers mixed with strings: minutes for a long list)."""
+    if unique and validator.is_type(instance, "array") and _first_duplicate(instance) >= 0:
+        yield jsonschema.ValidationError("has non-unique elements")
+
+
+_Validator = jsonschema.validators.extend(  # type: ignore[no-untyped-call]
+    jsonschema.Draft202012Validator, {"pattern": _pattern, "uniqueItems": _unique_items})
+
+
+@cache
+def _validator() -> Any:
     jsonschema.Draft202012Validator.check_schema(schema())
-    return jsonschema.Draft202012Validator(schema())
+    return _Validator(schema())
 
 
 def validate(doc: SourceDoc) -> list[Diagnostic]:
@@ -153,7 +213,7 @@ def _translate(
     elif kind in _BOUNDS:
         yield diag(f"{inst} {_BOUNDS[kind]} {value}; use a value in range")
     elif kind == "uniqueItems" and isinstance(inst, list):
-        index = _first_duplicate(inst)
+        index = max(_first_duplicate(inst), 0)
         at = (*path, index)
         yield diag(f"{inst[index]!r} is listed more than once; remove the repetition",
                    doc.mark(at), at)
@@ -283,11 +343,14 @@ _SIZES: dict[str, Any] = {
 
 
 def _first_duplicate(items: list[Any]) -> int:
-    """Index of the first item that repeats an earlier one."""
+    """Index of the first item that repeats an earlier one, -1 when all are distinct."""
+    seen: set[Hashable] = set()
     for i, item in enumerate(items):
-        if item in items[:i]:
+        key = _canonical(item)
+        if key in seen:
             return i
-    return 0
+        seen.add(key)
+    return -1
 
 
 def with_defaults(data: dict[str, Any]) -> dict[str, Any]:

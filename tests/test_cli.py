@@ -123,7 +123,7 @@ def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
                         "update_rate": 500, "messages_package": "pi3hat_moteus_int_msgs"}
     assert m["hardware"]["mode"] == "hardware"
     assert m["command"] == {"input_frequency": 100.0, "best_effort_qos": True,
-                            "deadline_misses_to_inactive": 10}
+                            "deadline_misses_to_inactive": 10, "deadline_qos": True}
     assert [(x["name"], x["role"], x["second_encoder"]) for x in m["motors"]][3:6] == [
         ("RH_WHEEL_JNT", "wheel", False), ("LF_HFE", "joint", False),
         ("LF_KFE", "joint", True)]

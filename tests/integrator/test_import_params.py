@@ -92,7 +92,7 @@ def test_a_seed_parameter_file_migrates_and_unknown_parameters_are_reported(
     assert model["wheels"]["drive"] == "mecanum"
     assert model["wheels"]["radius"] == 0.05
     assert model["command"] == {"input_frequency": 50.0, "best_effort_qos": False,
-                                "deadline_misses_to_inactive": 10}
+                                "deadline_misses_to_inactive": 10, "deadline_qos": True}
     assert model["publish"] == {"odometry": True, "performance": False}
     assert model["homing"]["phases"] == [1.5]
     assert model["homing"]["targets"][1] == {"joint": "LF_KFE", "qi": 0.0, "qm": 0.0,

@@ -86,7 +86,7 @@ def test_defaults_of_a_minimal_description() -> None:
         "second_encoder_joints": [],
         "distributors": [],
         "homing": {"phases": [], "joints": {}},
-        "command": {"input_frequency": 100, "best_effort_qos": True,
+        "command": {"input_frequency": 100, "best_effort_qos": True, "deadline_qos": True,
                     "deadline_misses_to_inactive": 10},
         "publish": {"odometry": False, "performance": True},
     }
