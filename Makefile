@@ -27,3 +27,6 @@ test: $(STAMP)  ## the whole test suite (lint and types included)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache
+
+bench: $(STAMP)  ## control-loop + generation benchmarks -> benchmarks/results.json (~15 min)
+	$(PY) benchmarks/run.py

@@ -4,10 +4,13 @@ folder and one per message package. Nothing is written here (see output.py).
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from generator import plan, plot
 from generator.kinematics import Kinematics
 from generator.model import Robot
 from generator.output import OutputSet
+from generator.pipeline import Described, describe
 from generator.render import format_cpp, render, xml_comment
 from generator.view import controller_view, messages_view
 
@@ -40,6 +43,19 @@ def messages_output(package: str) -> OutputSet:
 
 def outputs(robots: list[tuple[Robot, Kinematics]]) -> list[OutputSet]:
     """All output sets, robots in name order, then each distinct message package."""
-    sets = [robot_output(robot, kin) for robot, kin in sorted(robots, key=lambda r: r[0].name)]
-    packages = sorted({robot.ros.messages_package for robot, _ in robots})
-    return sets + [messages_output(p) for p in packages]
+    sets = [robot_output(robot, kin) for robot, kin in robots]
+    return combine(sets, [robot.ros.messages_package for robot, _ in robots])
+
+
+def combine(robot_sets: list[OutputSet], packages: list[str]) -> list[OutputSet]:
+    """Robot output sets in name order, then one set per distinct message package."""
+    return sorted(robot_sets, key=lambda s: s.folder) + [messages_output(p)
+                                                          for p in sorted(set(packages))]
+
+
+def describe_and_render(path: Path) -> tuple[Described, OutputSet | None]:
+    """One robot from description to rendered files (a unit of work for a process pool)."""
+    result = describe(path)
+    if not result.ok or result.robot is None or result.kinematics is None:
+        return result, None
+    return result, robot_output(result.robot, result.kinematics)

@@ -82,6 +82,8 @@ def _parser() -> argparse.ArgumentParser:
         "any description is invalid.",
     )
     _add_paths(gen)
+    gen.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
+                     help="describe and render robots in N processes (0: one per CPU)")
     gen.add_argument(
         "--out",
         type=Path,
@@ -97,6 +99,8 @@ def _parser() -> argparse.ArgumentParser:
         "to date, 1 with a unified diff when not, 2 on usage errors.",
     )
     _add_paths(chk)
+    chk.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
+                     help="describe and render robots in N processes (0: one per CPU)")
     chk.add_argument(
         "--changed-files",
         action="store_true",

@@ -8,11 +8,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
+import os
 import sys
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from generator import migrate, naming, output, plot, report, schema, schema_doc
-from generator.assemble import outputs
+from generator.assemble import combine, describe_and_render
 from generator.console import Console
 from generator.description_view import DescriptionView
 from generator.diagnostics import display_path
@@ -81,12 +84,24 @@ def kinematics(con: Console, args: argparse.Namespace) -> int:
     return EXIT_OK if result.ok else EXIT_INVALID
 
 
-def _render_all(con: Console, paths: list[Path]) -> list[OutputSet] | None:
-    results = _describe_all(con, paths)
-    if not all(r.ok for r in results):
+def _render_all(con: Console, paths: list[Path], jobs: int = 1) -> list[OutputSet] | None:
+    """Describe and render every robot, in `jobs` processes (0: one per CPU). Nothing is
+    returned when any description is invalid (so nothing gets written)."""
+    targets = _targets(paths)
+    workers = (os.cpu_count() or 1) if jobs == 0 else jobs
+    if workers > 1 and len(targets) > 1:
+        context = multiprocessing.get_context("fork")
+        with ProcessPoolExecutor(max_workers=min(workers, len(targets)),
+                                 mp_context=context) as pool:
+            done = list(pool.map(describe_and_render, targets,
+                                 chunksize=max(1, len(targets) // (4 * workers))))
+    else:
+        done = [describe_and_render(t) for t in targets]
+    con.diagnostics([d for result, _ in done for d in result.diagnostics])
+    if not all(result.ok for result, _ in done):
         return None
-    return outputs([(r.robot, r.kinematics) for r in results
-                    if r.robot is not None and r.kinematics is not None])
+    sets = [s for _, s in done if s is not None]
+    return combine(sets, [r.robot.ros.messages_package for r, _ in done if r.robot is not None])
 
 
 def _folders(items: list[str]) -> dict[str, int]:
@@ -98,7 +113,7 @@ def _folders(items: list[str]) -> dict[str, int]:
 
 
 def generate(con: Console, args: argparse.Namespace) -> int:
-    sets = _render_all(con, args.paths)
+    sets = _render_all(con, args.paths, args.jobs)
     if sets is None:
         con.problem("mulinex-gen: nothing written (fix the errors above)")
         return EXIT_INVALID
@@ -126,7 +141,7 @@ def check(con: Console, args: argparse.Namespace) -> int:
         if not paths:
             con.say("no robot descriptions among the changed files")
             return EXIT_OK
-    sets = _render_all(con, paths)
+    sets = _render_all(con, paths, args.jobs)
     if sets is None:
         return EXIT_INVALID
     differences = output.check(args.out, sets)

@@ -474,7 +474,9 @@ def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path
         with _xacro_find(packages), contextlib.redirect_stderr(stderr):
             doc = xacro.process_file(str(file), mappings=dict(args))
             _drop_comments(doc)
-            return str(doc.toxml())
+            text = str(doc.toxml())
+            doc.unlink()  # minidom trees are cyclic: free them now, not at the next GC pass
+            return text
     except Exception as exc:  # xacro raises many types (XacroException, ExpatError, NameError...)
         where = ""
         stack = [f for f in (xacro.filestack or []) if f]

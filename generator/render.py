@@ -8,6 +8,8 @@ wheel and the committed `.clang-format`, so the bytes do not depend on the machi
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import math
 import os
 import re
@@ -20,7 +22,7 @@ from typing import Any
 
 import jinja2
 
-from generator.resources import resource
+from generator.resources import cache_dir, resource
 
 TEMPLATES = resource("templates")
 CLANG_FORMAT_STYLE = TEMPLATES / "style.clang-format"
@@ -179,8 +181,11 @@ def yaml_bool(value: bool) -> str:
 
 @cache
 def environment() -> jinja2.Environment:
+    bytecode = cache_dir("jinja")
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        # compiled templates are cached per user (keyed by template source by Jinja itself)
+        bytecode_cache=jinja2.FileSystemBytecodeCache(str(bytecode)) if bytecode else None,
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
         lstrip_blocks=True,
@@ -215,11 +220,67 @@ def _clang_format_binary() -> str:
     return str(clang_format.get_executable("clang-format"))
 
 
+@cache
+def _format_key() -> str:
+    """What formatting depends on besides the text: the style and the formatter's version."""
+    import clang_format
+
+    binary = Path(_clang_format_binary())
+    version = getattr(clang_format, "__version__", "") or str(binary.stat().st_size)
+    return hashlib.sha256((clang_format_style() + "\0" + version).encode()).hexdigest()
+
+
+def _cached_formats(targets: dict[str, str]) -> tuple[dict[str, str], Path | None]:
+    """Already formatted texts, from the cache keyed by the sha256 of style, version, text."""
+    directory = cache_dir("clang-format")
+    found: dict[str, str] = {}
+    if directory is None:
+        return found, None
+    for path, text in targets.items():
+        entry = directory / hashlib.sha256((_format_key() + text).encode()).hexdigest()
+        with contextlib.suppress(OSError, UnicodeDecodeError):
+            found[path] = entry.read_text(encoding="utf-8")
+    return found, directory
+
+
+CACHE_ENTRIES = 4000  # about 200 MB at most; beyond it new texts are formatted, not kept
+
+
+@cache
+def _cache_has_room(directory: Path) -> bool:
+    try:
+        return sum(1 for _ in os.scandir(directory)) < CACHE_ENTRIES
+    except OSError:
+        return False
+
+
+def _remember(directory: Path | None, text: str, formatted: str) -> None:
+    if directory is None or not _cache_has_room(directory):
+        return
+    entry = directory / hashlib.sha256((_format_key() + text).encode()).hexdigest()
+    try:  # write-then-rename: a concurrent reader never sees half an entry
+        tmp = entry.with_name(f".{entry.name}.{os.getpid()}.tmp")
+        tmp.write_text(formatted, encoding="utf-8")
+        os.replace(tmp, entry)
+    except OSError:
+        pass
+
+
 def format_cpp(files: dict[str, str]) -> dict[str, str]:
-    """clang-format every C++ file of `files` (path -> text) in one process."""
+    """clang-format every C++ file of `files` (path -> text), one process for all of them;
+    texts formatted before come from the cache (`check` and unchanged robots skip it)."""
     targets = {p: t for p, t in files.items() if p.endswith(CPP_SUFFIXES)}
-    if not targets:
-        return files
+    cached, directory = _cached_formats(targets)
+    todo = {p: t for p, t in targets.items() if p not in cached}
+    if not todo:
+        return {p: cached.get(p, t) for p, t in files.items()}
+    formatted = {**cached, **_run_clang_format(todo)}
+    for path, text in todo.items():
+        _remember(directory, text, formatted[path])
+    return {p: formatted.get(p, t) for p, t in files.items()}
+
+
+def _run_clang_format(targets: dict[str, str]) -> dict[str, str]:
     with tempfile.TemporaryDirectory(prefix="mulinex-gen-fmt-") as tmp:
         paths = []
         for i, (path, text) in enumerate(sorted(targets.items())):
@@ -232,5 +293,4 @@ def format_cpp(files: dict[str, str]) -> dict[str, str]:
                                 env={**os.environ, "LC_ALL": "C"})
         if result.returncode != 0:
             raise RenderError(f"clang-format failed: {result.stderr.strip()}")
-        formatted = {path: local.read_text(encoding="utf-8") for path, local in paths}
-    return {p: formatted.get(p, t) for p, t in files.items()}
+        return {path: local.read_text(encoding="utf-8") for path, local in paths}

@@ -1,0 +1,359 @@
+#!/usr/bin/env python3
+"""Write the benchmark translation unit of one generated robot: bench_<robot>.cpp.
+
+It pastes, verbatim, from the generated package
+  * the adapter's interface tables and layout constants (kCommandInterfaces, kStateInterfaces,
+    kMotorStates, ...) from src/<robot>_controller.cpp,
+  * the adapter's real-time methods read_state(), write_commands() and update() from the
+    same file, and its hand-over members (RealtimeBuffers, atomics, core_, state_,
+    commands_) from include/<robot>_controller/<robot>_controller.hpp,
+into a ROS-free `Adapter` class compiled against ros_fakes.hpp, so that the benchmark times
+exactly the adapter code the generator emits around the core. The runtime-configured
+(generic) controller is configured from the generated config/<robot>_controllers.yaml, the
+parameter file such a controller is given.
+
+Fails with a message naming the construct it could not find (the templates changed): then
+update this script, not the generated code.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+import textwrap
+from pathlib import Path
+
+import yaml
+
+
+class ExtractError(Exception):
+    pass
+
+
+def _matching_brace(text: str, open_at: int) -> int:
+    """Index just past the brace that closes the one at `open_at` (strings/comments skipped)."""
+    depth, i, n = 0, open_at, len(text)
+    while i < n:
+        c = text[i]
+        if c == "/" and text.startswith("//", i):
+            i = text.index("\n", i)
+            continue
+        if c == "/" and text.startswith("/*", i):
+            i = text.index("*/", i) + 2
+            continue
+        if c in "\"'":
+            j = i + 1
+            while text[j] != c:
+                j += 2 if text[j] == "\\" else 1
+            i = j + 1
+            continue
+        if c == "{":
+            depth += 1
+        elif c == "}":
+            depth -= 1
+            if depth == 0:
+                return i + 1
+        i += 1
+    raise ExtractError("unbalanced braces")
+
+
+def method(source: str, cls: str, name: str) -> str:
+    """The definition of Class::name(...) { ... }, with the `Class::` qualifier removed."""
+    m = re.search(rf"^([^\n;{{}}]*?)\b{cls}::{name}\(", source, re.M)
+    if m is None:
+        raise ExtractError(f"{cls}::{name}() not found")
+    body_open = source.index("{", m.end())
+    end = _matching_brace(source, body_open)
+    return source[m.start():end].replace(f"{cls}::{name}(", f"{name}(", 1)
+
+
+def layout_block(source: str) -> str:
+    """Interface tables and layout constants: from kCommandInterfaces to the first helper."""
+    start = re.search(r"^constexpr std::array<const char \*, \d+> kCommandInterfaces", source, re.M)
+    end = re.search(r"^template <std::size_t N>", source, re.M)
+    if start is None or end is None or end.start() < start.start():
+        raise ExtractError("interface tables (kCommandInterfaces ... template <std::size_t N>) "
+                           "not found")
+    return source[start.start():end.start()].rstrip() + "\n"
+
+
+def string_table(source: str, name: str) -> list[str]:
+    m = re.search(rf"{name}\{{\{{(.*?)\}}\}};", source, re.S)
+    if m is None:
+        raise ExtractError(f"{name} not found")
+    return re.findall(r'"([^"]*)"', m.group(1))
+
+
+_DROP = ("SharedPtr", "unique_ptr", "shared_ptr", "rclcpp::", "RealtimePublisher", "services_")
+
+
+def members(header: str, cls: str) -> str:
+    """The hand-over members of the adapter class, from `core::Core core_;` to the class end."""
+    cm = re.search(rf"^class {cls}\b[^{{]*\{{", header, re.M)
+    if cm is None:
+        raise ExtractError(f"class {cls} not found in the header")
+    class_end = _matching_brace(header, cm.end() - 1)
+    body = header[cm.end():class_end - 1]
+    start = re.search(r"^\s*core::Core core_;", body, re.M)
+    if start is None:
+        raise ExtractError("member `core::Core core_;` not found")
+    kept = [line for line in body[start.start():].splitlines()
+            if not any(d in line for d in _DROP)]
+    return textwrap.dedent("\n".join(kept)) + "\n"
+
+
+def cpp_str(s: str) -> str:
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def cpp_num(x: object) -> str:
+    if isinstance(x, bool):
+        raise ExtractError("number expected")
+    return repr(float(x))  # type: ignore[arg-type]
+
+
+def cpp_strings(items: list[str]) -> str:
+    return "{" + ", ".join(cpp_str(s) for s in items) + "}"
+
+
+def controller_parameters(config: Path) -> dict[str, object]:
+    data = yaml.safe_load(config.read_text(encoding="utf-8"))
+    for key, value in data.items():
+        if key != "controller_manager" and isinstance(value, dict) and "ros__parameters" in value:
+            return dict(value["ros__parameters"])
+    raise ExtractError(f"{config}: no controller ros__parameters")
+
+
+def generic_parameters(p: dict[str, object], system_name: str) -> str:
+    """C++ statements filling `generic::Parameters p` from the controller parameters."""
+    out = [f"p.feet_type = {cpp_str(str(p['feet_type']))};"]
+    wheels = p.get("wheel_joints") or {}
+    assert isinstance(wheels, dict)
+    for slot, joints in wheels.items():
+        names = joints if isinstance(joints, list) else [joints]
+        out.append(f"p.wheel_joints[{cpp_str(slot)}] = {cpp_strings(names)};")
+    for key in ("joints", "distributor_names", "second_encoder_joints"):
+        out.append(f"p.{key} = {cpp_strings(list(p.get(key) or []))};")  # type: ignore[arg-type]
+    out.append(f"p.system_name = {cpp_str(system_name)};")
+    out.append(f"p.sim = {'true' if p.get('sim') else 'false'};")
+    for key in ("wheel_rad", "driveshaft_x", "driveshaft_y", "mecanum_angle", "track_width",
+                "sim_kp", "sim_kd"):
+        if key in p:
+            out.append(f"p.{key} = {cpp_num(p[key])};")
+    limits = p.get("twist_limits") or {}
+    assert isinstance(limits, dict)
+    for axis in "xyz":
+        out.append(f"p.twist_limit_{axis} = {cpp_num(limits.get(axis, 0.0))};")
+    out.append(f"p.input_frequency = {int(p['input_frequency'])};")  # type: ignore[call-overload]
+    out.append(f"p.deadline_misses_to_inactive = {int(p['deadline_misses_to_inactive'])};")  # type: ignore[call-overload]
+    phases = list(p.get("homing_phases") or [])  # type: ignore[call-overload]
+    out.append("p.homing_phases = {" + ", ".join(cpp_num(x) for x in phases) + "};")
+    homing = p.get("homing_config") or {}
+    assert isinstance(homing, dict)
+    for joint, cfg in homing.items():
+        out.append(f"p.homing_config[{cpp_str(joint)}] = {{{cpp_num(cfg.get('qi', 0.0))}, "
+                   f"{cpp_num(cfg.get('qm', 0.0))}, {cpp_num(cfg.get('qf', 0.0))}}};")
+    return "\n    ".join(out)
+
+
+TEMPLATE = r"""// Written by benchmarks/control_loop/extract_adapter.py from {generated}.
+// The adapter code below (tables, members, read_state/write_commands/update) is pasted
+// verbatim from the generated package; only the class around it is the benchmark's.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness.hpp"
+#include "ros_fakes.hpp"
+#include "{robot}_controller/core.hpp"
+
+namespace {robot}_controller
+{{
+namespace compat
+{{
+inline std::optional<double> read(const bench::StateHandle & interface)
+{{
+  return *interface.value;
+}}
+inline bool write(bench::CommandHandle & interface, double value)
+{{
+  *interface.value = value;
+  return true;
+}}
+}}  // namespace compat
+
+namespace bench_adapter
+{{
+// ---- from src/{robot}_controller.cpp -----------------------------------------------------
+{layout}
+// -------------------------------------------------------------------------------------------
+
+struct Adapter
+{{
+  std::vector<bench::StateHandle> state_interfaces_;
+  std::vector<bench::CommandHandle> command_interfaces_;
+  void publish(const rclcpp::Time &, const core::State &, const core::Commands &) {{}}
+
+  // ---- members, from include/{robot}_controller/{robot}_controller.hpp ---------------------
+{members}
+  // ---- methods, from src/{robot}_controller.cpp --------------------------------------------
+{read_state}
+
+{write_commands}
+
+{update}
+}};
+
+struct Traits
+{{
+  using Adapter = bench_adapter::Adapter;
+  using Core = core::Core;
+  using Config = core::Config;
+  using Params = core::Params;
+  using Inputs = core::Inputs;
+  using Mode = core::Mode;
+  static constexpr const char * kName = "{robot}";
+  static constexpr bool kHasTwist = {has_twist};
+  static constexpr bool kHasReference = {has_reference};
+  static constexpr bool kHasHoming = {has_homing};
+  static constexpr bool kSim = core::kSimMode;
+  static constexpr std::uint8_t kActivateBit = core::kRequestActivate;
+  static constexpr std::uint8_t kEmergencyBit = core::kRequestEmergency;
+  static constexpr std::uint8_t kHomingBit = core::kRequestHoming;
+  static constexpr std::size_t kNumWheels = core::kNumWheels;
+  static constexpr std::size_t kNumJoints = core::kNumJoints;
+
+  static std::vector<std::string> state_names()
+  {{
+    return {{kStateInterfaces.begin(), kStateInterfaces.end()}};
+  }}
+  static std::vector<std::string> command_names()
+  {{
+    return {{kCommandInterfaces.begin(), kCommandInterfaces.end()}};
+  }}
+  static std::vector<std::string> joint_names()
+  {{
+    return {{core::kMotorNames.begin() + core::kNumWheels, core::kMotorNames.end()}};
+  }}
+
+  static core::Params core_params(const bench::ConfigVariant & v)
+  {{
+    core::Params p{{}};
+    p.input_frequency = p.input_frequency * v.frequency_scale;
+    p.deadline_misses_to_inactive =
+      static_cast<std::uint32_t>(
+        static_cast<double>(p.deadline_misses_to_inactive) * v.misses_scale);
+    {core_variant}
+    return p;
+  }}
+
+  /// The runtime controller's parameters: config/{robot}_controllers.yaml, plus the URDF facts it
+  /// would read from robot_description (joint limits, wheel axis signs; here taken from the
+  /// generated core, which has them from the same URDF).
+  static generic::Parameters generic_params(const bench::ConfigVariant & v)
+  {{
+    generic::Parameters p;
+    {generic}
+    {urdf_facts}
+    p.input_frequency =
+      static_cast<int>(static_cast<double>(p.input_frequency) * v.frequency_scale);
+    p.deadline_misses_to_inactive =
+      static_cast<int>(static_cast<double>(p.deadline_misses_to_inactive) * v.misses_scale);
+    {generic_variant}
+    return p;
+  }}
+}};
+}}  // namespace bench_adapter
+}}  // namespace {robot}_controller
+
+void register_{robot}() {{ bench::register_robot<{robot}_controller::bench_adapter::Traits>(); }}
+"""
+
+
+def build(generated: Path, robot: str) -> str:
+    pkg = generated / robot / f"{robot}_controller"
+    cls = "".join(part.capitalize() for part in robot.split("_")) + "Controller"
+    source = (pkg / "src" / f"{robot}_controller.cpp").read_text(encoding="utf-8")
+    header = (pkg / "include" / f"{robot}_controller" / f"{robot}_controller.hpp").read_text(
+        encoding="utf-8")
+    core = (pkg / "include" / f"{robot}_controller" / "core.hpp").read_text(encoding="utf-8")
+    params = controller_parameters(pkg / "config" / f"{robot}_controllers.yaml")
+
+    update = method(source, cls, "update")
+    has_twist = "twist_buffer_" in update
+    has_reference = "reference_buffer_" in update
+    has_homing = "start_homing(" in core
+    states = string_table(source, "kStateInterfaces")
+    system = next((s.split("/")[0] for s in states if s.endswith("/validity_loss")), "Pi3Hat")
+
+    core_variant, generic_variant, urdf = [], [], []
+    if "wheel_rad" in params:
+        core_variant += ["p.wheel_rad = p.wheel_rad * v.wheel_rad_scale;",
+                         "p.twist_limit_x = p.twist_limit_x * v.limit_scale;",
+                         "p.twist_limit_y = p.twist_limit_y * v.limit_scale;",
+                         "p.twist_limit_z = p.twist_limit_z * v.limit_scale;"]
+        generic_variant += ["p.wheel_rad = p.wheel_rad * v.wheel_rad_scale;",
+                            "p.twist_limit_x = p.twist_limit_x * v.limit_scale;",
+                            "p.twist_limit_y = p.twist_limit_y * v.limit_scale;",
+                            "p.twist_limit_z = p.twist_limit_z * v.limit_scale;"]
+        urdf.append("for (std::size_t i = 0; i < core::kNumWheels; ++i) "
+                    "p.wheel_signs[core::kMotorNames[i]] = core::kWheelRows[i].sign;")
+    if has_homing:
+        core_variant.append("for (std::size_t i = 0; i < p.homing_phase_count; ++i) "
+                            "p.homing_phases[i] = p.homing_phases[i] * v.phase_scale;")
+        generic_variant.append("for (double & t : p.homing_phases) t = t * v.phase_scale;")
+    if params.get("joints"):
+        urdf.append("for (std::size_t j = 0; j < core::kNumJoints; ++j) "
+                    "p.joint_limits[core::kMotorNames[core::kNumWheels + j]] = "
+                    "{core::kLowerLimit[j], core::kUpperLimit[j], core::kVelocityLimit[j], "
+                    "core::kEffortLimit[j]};")
+    if "sim_kp" in params:
+        core_variant += ["p.sim_kp = p.sim_kp * v.gain_scale;",
+                         "p.sim_kd = p.sim_kd * v.gain_scale;"]
+        generic_variant += ["p.sim_kp = p.sim_kp * v.gain_scale;",
+                            "p.sim_kd = p.sim_kd * v.gain_scale;"]
+
+    def indent(text: str) -> str:
+        return "\n".join(("  " + line) if line.strip() else "" for line in text.splitlines())
+
+    return TEMPLATE.format(
+        generated=f"generated/{robot}/{robot}_controller",
+        robot=robot,
+        layout=layout_block(source),
+        members=indent(members(header, cls)),
+        read_state=indent(method(source, cls, "read_state")),
+        write_commands=indent(method(source, cls, "write_commands")),
+        update=indent(update),
+        has_twist="true" if has_twist else "false",
+        has_reference="true" if has_reference else "false",
+        has_homing="true" if has_homing else "false",
+        core_variant="\n    ".join(core_variant),
+        generic=generic_parameters(params, system),
+        urdf_facts="\n    ".join(urdf),
+        generic_variant="\n    ".join(generic_variant),
+    )
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--generated", type=Path, required=True)
+    parser.add_argument("--robot", required=True)
+    parser.add_argument("--out", type=Path, required=True)
+    args = parser.parse_args()
+    try:
+        text = build(args.generated, args.robot)
+    except (ExtractError, OSError, KeyError) as exc:
+        print(f"extract_adapter.py: {args.robot}: {exc} — the generated adapter no longer has "
+              "the shape this benchmark models; update benchmarks/control_loop/"
+              "extract_adapter.py", file=sys.stderr)
+        return 1
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    if not args.out.exists() or args.out.read_text(encoding="utf-8") != text:
+        args.out.write_text(text, encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

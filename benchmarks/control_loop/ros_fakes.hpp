@@ -1,0 +1,107 @@
+// Stand-ins for the few ROS 2 types the generated adapter's update path touches, so that the
+// adapter's own read_state() / write_commands() / update() (extracted verbatim from the
+// generated .cpp by extract_adapter.py) compile and run without ROS.
+//
+// Hardware interfaces are modelled as flat arrays of doubles: a loaned interface is a handle
+// holding a pointer into that array (ros2_control's LoanedStateInterface -> Handle -> double*),
+// so every variant pays the same one indirection per access. Real Jazzy handles additionally
+// take a shared try-lock per access; that cost is the same for every variant and left out.
+#ifndef MULINEX_BENCH__ROS_FAKES_HPP_
+#define MULINEX_BENCH__ROS_FAKES_HPP_
+
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <utility>
+
+namespace bench
+{
+struct StateHandle
+{
+  std::string prefix;     // joint / component name ("LF_HFE"), as get_prefix_name()
+  std::string interface;  // interface name ("position"), as get_interface_name()
+  const double * value = nullptr;
+  double get_value() const { return *value; }
+};
+
+struct CommandHandle
+{
+  std::string prefix;
+  std::string interface;
+  double * value = nullptr;
+  void set_value(double v) { *value = v; }
+};
+
+/// "joint/interface" -> (prefix, interface), split at the last '/'.
+inline std::pair<std::string, std::string> split_name(const std::string & full)
+{
+  const std::size_t slash = full.rfind('/');
+  return {full.substr(0, slash), full.substr(slash + 1)};
+}
+}  // namespace bench
+
+namespace rclcpp
+{
+/// Seconds as a double: every variant is handed exactly the same `now`.
+class Time
+{
+public:
+  explicit Time(double seconds = 0.0) : seconds_(seconds) {}
+  double seconds() const { return seconds_; }
+
+private:
+  double seconds_;
+};
+class Duration
+{
+};
+}  // namespace rclcpp
+
+namespace controller_interface
+{
+enum class return_type : std::uint8_t { OK = 0, ERROR = 1 };
+}  // namespace controller_interface
+
+namespace realtime_tools
+{
+/// The algorithm of realtime_tools::RealtimeBuffer (Humble/Jazzy): two heap buffers swapped
+/// under a try-lock in readFromRT(), a locked copy in writeFromNonRT().
+template <class T>
+class RealtimeBuffer
+{
+public:
+  RealtimeBuffer() : non_rt_(new T()), rt_(new T()) {}
+  ~RealtimeBuffer()
+  {
+    delete non_rt_;
+    delete rt_;
+  }
+  RealtimeBuffer(const RealtimeBuffer &) = delete;
+  RealtimeBuffer & operator=(const RealtimeBuffer &) = delete;
+
+  void writeFromNonRT(const T & data)
+  {
+    std::lock_guard<std::mutex> guard(mutex_);
+    *non_rt_ = data;
+    new_data_ = true;
+  }
+
+  T * readFromRT()
+  {
+    std::unique_lock<std::mutex> guard(mutex_, std::try_to_lock);
+    if (guard.owns_lock() && new_data_) {
+      std::swap(non_rt_, rt_);
+      new_data_ = false;
+    }
+    return rt_;
+  }
+
+private:
+  std::mutex mutex_;
+  T * non_rt_;
+  T * rt_;
+  bool new_data_ = false;
+};
+}  // namespace realtime_tools
+
+#endif  // MULINEX_BENCH__ROS_FAKES_HPP_
