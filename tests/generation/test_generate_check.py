@@ -28,9 +28,7 @@ from generation_support import (
 
 import generator
 from generator import cli, commands
-from generator.assemble import outputs
-from generator.kinematics import Kinematics
-from generator.model import Robot
+from generator.assemble import describe_and_render, outputs
 from generator.output import MANIFEST, OutputSet
 from generator.pipeline import Described, describe, resolve_description
 
@@ -136,31 +134,22 @@ def diff_headers(out: str) -> list[str]:
     return re.findall(r"^--- (.+) \(on disk\)$", out, flags=re.MULTILINE)
 
 
-_DESCRIBED: dict[tuple[tuple[str, ...], bytes], Described] = {}
-_OUTPUTS: dict[tuple[int, ...], list[OutputSet]] = {}
+_RENDERED: dict[tuple[tuple[str, ...], bytes], tuple[Described, OutputSet | None]] = {}
 
 
-def _memo_describe(path: Path) -> Described:
+def _memo_describe_and_render(path: Path) -> tuple[Described, OutputSet | None]:
     source = resolve_description(path).resolve()
     key = (source.parts[-3:], source.read_bytes())  # what the rendering depends on here
-    if key not in _DESCRIBED:
-        _DESCRIBED[key] = describe(path)
-    return _DESCRIBED[key]
-
-
-def _memo_outputs(pairs: list[tuple[Robot, Kinematics]]) -> list[OutputSet]:
-    key = tuple(id(robot) for robot, _ in pairs)  # robots from _DESCRIBED: alive, unique
-    if key not in _OUTPUTS:
-        _OUTPUTS[key] = outputs(pairs)
-    return _OUTPUTS[key]
+    if key not in _RENDERED:
+        _RENDERED[key] = describe_and_render(path)
+    return _RENDERED[key]
 
 
 @pytest.fixture
 def memo_render(monkeypatch: pytest.MonkeyPatch) -> None:
     """Render each unchanged description once per session (the CLI, output.write and
     output.check still run for real). Only for tests that never change robots/ or URDFs."""
-    monkeypatch.setattr(commands, "describe", _memo_describe)
-    monkeypatch.setattr(commands, "outputs", _memo_outputs)
+    monkeypatch.setattr(commands, "describe_and_render", _memo_describe_and_render)
 
 
 @pytest.fixture(scope="module")

@@ -409,6 +409,40 @@ TEST(Deadline, FreshTwistResetsTheCount)
   EXPECT_EQ(c.mode(), core::Mode::kActive);
 }
 
+TEST(Config, NewLimitsApplyToTheHeldTwist)
+{
+  core::Commands out;
+  core::Core c = active_core(out);
+  core::Inputs in;
+  in.has_twist = true;
+  in.twist = {1e3, 0.0, 0.0};
+  c.update(0.02, measured(), in, out);
+  EXPECT_DOUBLE_EQ(c.twist().vx, 1.0);
+  core::Params p;
+  p.twist_limit_x = 0.1;
+  core::Config slower;
+  const char * error = nullptr;
+  ASSERT_TRUE(core::make_config(p, slower, &error)) << error;
+  core::Inputs change;
+  change.config = &slower;
+  c.update(0.021, measured(), change, out);
+  EXPECT_DOUBLE_EQ(c.twist().vx, 0.1);
+  EXPECT_NEAR(out.velocity[0], slower.ik[0][0] * 0.1, kTol);
+}
+
+TEST(Config, RejectsRollerAnglesThatLoseTheLateralAxis)
+{
+  core::Config config;
+  const char * error = nullptr;
+  core::Params p;
+  p.mecanum_angle = 90.0;  // rollers along the rolling direction: vy is unobservable
+  EXPECT_FALSE(core::make_config(p, config, &error));
+  p.mecanum_angle = 179.9;  // rollers along the wheel axis: no traction
+  EXPECT_FALSE(core::make_config(p, config, &error));
+  p.mecanum_angle = 45.0;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+}
+
 TEST(Config, RejectsInvalidParameters)
 {
   core::Config config;

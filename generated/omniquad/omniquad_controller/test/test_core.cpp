@@ -579,6 +579,60 @@ TEST(Homing, EmergencyAbortsHoming)
   expect_inactive(out);
 }
 
+TEST(Config, NewLimitsApplyToTheHeldTwist)
+{
+  core::Commands out;
+  core::Core c = active_core(out);
+  core::Inputs in;
+  in.has_twist = true;
+  in.twist = {1e3, 0.0, 0.0};
+  c.update(0.02, measured(), in, out);
+  EXPECT_DOUBLE_EQ(c.twist().vx, 0.5);
+  core::Params p;
+  p.twist_limit_x = 0.1;
+  core::Config slower;
+  const char * error = nullptr;
+  ASSERT_TRUE(core::make_config(p, slower, &error)) << error;
+  core::Inputs change;
+  change.config = &slower;
+  c.update(0.021, measured(), change, out);
+  EXPECT_DOUBLE_EQ(c.twist().vx, 0.1);
+  EXPECT_NEAR(out.velocity[0], slower.ik[0][0] * 0.1, kTol);
+}
+
+TEST(Config, RejectsRollerAnglesThatLoseTheLateralAxis)
+{
+  core::Config config;
+  const char * error = nullptr;
+  core::Params p;
+  p.mecanum_angle = 90.0;  // rollers along the rolling direction: vy is unobservable
+  EXPECT_FALSE(core::make_config(p, config, &error));
+  p.mecanum_angle = 179.9;  // rollers along the wheel axis: no traction
+  EXPECT_FALSE(core::make_config(p, config, &error));
+  p.mecanum_angle = 45.0;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+}
+
+TEST(Config, RejectsHomingFasterThanTheUrdfVelocityLimits)
+{
+  core::Config config;
+  const char * error = nullptr;
+  core::Params p;
+  double needed = 0.0;  // the quintic blend peaks at 1.875 x the mean speed
+  for (std::size_t j = 0; j < core::kNumJoints; ++j) {
+    const double target = p.homing_phase_count == 2U ? p.homing_qm[j] : p.homing_qf[j];
+    const double travel = std::max(target - core::kLowerLimit[j], core::kUpperLimit[j] - target);
+    needed = std::max(needed, 1.875 * travel / core::kVelocityLimit[j]);
+  }
+  if (!(needed > 0.0 && std::isfinite(needed))) {
+    GTEST_SKIP() << "the URDF sets no velocity limits on these joints";
+  }
+  p.homing_phases[0] = 0.9 * needed;
+  EXPECT_FALSE(core::make_config(p, config, &error));
+  p.homing_phases[0] = 1.1 * needed;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+}
+
 TEST(Config, RejectsInvalidParameters)
 {
   core::Config config;

@@ -263,6 +263,26 @@ TEST(Homing, EmergencyAbortsHoming)
   expect_inactive(out);
 }
 
+TEST(Config, RejectsHomingFasterThanTheUrdfVelocityLimits)
+{
+  core::Config config;
+  const char * error = nullptr;
+  core::Params p;
+  double needed = 0.0;  // the quintic blend peaks at 1.875 x the mean speed
+  for (std::size_t j = 0; j < core::kNumJoints; ++j) {
+    const double target = p.homing_phase_count == 2U ? p.homing_qm[j] : p.homing_qf[j];
+    const double travel = std::max(target - core::kLowerLimit[j], core::kUpperLimit[j] - target);
+    needed = std::max(needed, 1.875 * travel / core::kVelocityLimit[j]);
+  }
+  if (!(needed > 0.0 && std::isfinite(needed))) {
+    GTEST_SKIP() << "the URDF sets no velocity limits on these joints";
+  }
+  p.homing_phases[0] = 0.9 * needed;
+  EXPECT_FALSE(core::make_config(p, config, &error));
+  p.homing_phases[0] = 1.1 * needed;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+}
+
 TEST(Config, RejectsInvalidParameters)
 {
   core::Config config;
