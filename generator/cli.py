@@ -132,23 +132,9 @@ def _parser() -> argparse.ArgumentParser:
         help="xacro argument (repeatable)",
     )
     new.add_argument(
-        "--package",
-        action="append",
-        default=[],
-        metavar="PKG=DIR",
-        help="resolve $(find PKG) to DIR (repeatable)",
-    )
-    new.add_argument(
         "--drive", choices=("mecanum", "differential", "none"), help="drive type (default: guessed)"
     )
-    new.add_argument(
-        "--robots-dir",
-        type=Path,
-        default=Path("robots"),
-        metavar="DIR",
-        help="where robots/NAME/ is created (default: robots)",
-    )
-    new.add_argument("--force", action="store_true", help="overwrite an existing robot.yaml")
+    _add_writer_options(new)
 
     imp = sub.add_parser(
         "import-params",
@@ -162,25 +148,11 @@ def _parser() -> argparse.ArgumentParser:
     imp.add_argument("--name", required=True, help="robot name (lower snake_case)")
     imp.add_argument("--urdf", type=Path, required=True, metavar="FILE", help="URDF or xacro")
     imp.add_argument(
-        "--package",
-        action="append",
-        default=[],
-        metavar="PKG=DIR",
-        help="resolve $(find PKG) to DIR (repeatable)",
-    )
-    imp.add_argument(
         "--controller",
         default="omni_controller",
         help="section of the controller in CONFIG (default: omni_controller)",
     )
-    imp.add_argument(
-        "--robots-dir",
-        type=Path,
-        default=Path("robots"),
-        metavar="DIR",
-        help="where robots/NAME/ is created (default: robots)",
-    )
-    imp.add_argument("--force", action="store_true", help="overwrite an existing robot.yaml")
+    _add_writer_options(imp)
 
     sch = sub.add_parser(
         "schema",
@@ -193,6 +165,15 @@ def _parser() -> argparse.ArgumentParser:
         "--markdown", action="store_true", help="print the format reference as a Markdown table"
     )
     return parser
+
+
+def _add_writer_options(parser: argparse.ArgumentParser) -> None:
+    """Options of the commands that write a description (new, import-params)."""
+    parser.add_argument("--package", action="append", default=[], metavar="PKG=DIR",
+                        help="resolve $(find PKG) to DIR (repeatable)")
+    parser.add_argument("--robots-dir", type=Path, default=Path("robots"), metavar="DIR",
+                        help="where robots/NAME/ is created (default: robots)")
+    parser.add_argument("--force", action="store_true", help="overwrite an existing robot.yaml")
 
 
 def _add_paths(parser: argparse.ArgumentParser) -> None:

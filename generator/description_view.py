@@ -11,14 +11,14 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from generator.literals import yaml_double
 from generator.schema import SCHEMA_FILE
 
 
 def yaml_value(value: object) -> str:
     """A YAML flow literal: JSON is valid YAML, and quotes every string (no `on`/`no` traps)."""
     if isinstance(value, float):
-        text = repr(value)
-        return text if any(c in text for c in ".en") else text + ".0"
+        return yaml_double(value)
     return json.dumps(value, ensure_ascii=True)
 
 

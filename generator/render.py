@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
-import math
 import os
 import re
 import subprocess
@@ -22,6 +21,7 @@ from typing import Any
 
 import jinja2
 
+from generator.literals import cpp_double
 from generator.resources import cache_dir, resource
 
 TEMPLATES = resource("templates")
@@ -167,12 +167,7 @@ def cpp_bool(value: bool) -> str:
 def cpp_num(value: float | int) -> str:
     if isinstance(value, bool):
         raise RenderError("cpp_num got a bool")
-    if isinstance(value, int):
-        return f"{value}.0"
-    if math.isinf(value):
-        return ("-" if value < 0 else "") + "std::numeric_limits<double>::infinity()"
-    text = repr(float(value))
-    return text if any(c in text for c in ".en") else text + ".0"
+    return cpp_double(float(value))
 
 
 def yaml_bool(value: bool) -> str:

@@ -13,6 +13,7 @@ from typing import Any
 
 from generator import __version__, naming
 from generator.kinematics import Kinematics, Parameters, Vector
+from generator.literals import cpp_double, yaml_double
 from generator.model import HomingTarget, Robot
 
 MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState")
@@ -22,19 +23,6 @@ SIM_MOTOR_STATES = ("position", "velocity", "effort")
 SECOND_ENCODER_STATES = ("position", "velocity")
 DISTRIBUTOR_STATES = ("voltage", "current", "temperature")
 SYSTEM_STATES = ("validity_loss", "cycle_duration")
-
-
-def cpp_double(x: float) -> str:
-    """A C++ double literal that round-trips (`repr` is the shortest exact decimal)."""
-    if math.isinf(x):
-        return ("-" if x < 0 else "") + "std::numeric_limits<double>::infinity()"
-    text = repr(float(x))
-    return text if any(c in text for c in ".en") else text + ".0"
-
-
-def yaml_double(x: float) -> str:
-    text = repr(float(x))
-    return text if any(c in text for c in ".en") else text + ".0"
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,19 @@
+"""Number literals of the generated languages, written once: shortest round-tripping decimal
+(`repr`), always with a decimal point or exponent so that C++ and YAML read a double."""
+
+from __future__ import annotations
+
+import math
+
+
+def yaml_double(x: float) -> str:
+    """A YAML (and Python) float literal: `1` would be an int, which rclcpp rejects."""
+    text = repr(float(x))
+    return text if any(c in text for c in ".en") else text + ".0"
+
+
+def cpp_double(x: float) -> str:
+    """A C++ double literal; infinities as std::numeric_limits."""
+    if math.isinf(x):
+        return ("-" if x < 0 else "") + "std::numeric_limits<double>::infinity()"
+    return yaml_double(x)
