@@ -27,7 +27,13 @@
 #include "pi3hat_moteus_int_msgs/msg/distributors_state.hpp"
 
 #include "quadruped_controller/core.hpp"
+// generate_parameter_library >= 0.4 puts its header below the package name; older releases
+// (still found on some Humble installs) write it at the top level.
+#if __has_include("quadruped_controller/quadruped_controller_parameters.hpp")
 #include "quadruped_controller/quadruped_controller_parameters.hpp"
+#else
+#include "quadruped_controller_parameters.hpp"
+#endif
 
 namespace quadruped_controller
 {

@@ -27,7 +27,13 @@
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
 
 #include "skidsteer_controller/core.hpp"
+// generate_parameter_library >= 0.4 puts its header below the package name; older releases
+// (still found on some Humble installs) write it at the top level.
+#if __has_include("skidsteer_controller/skidsteer_controller_parameters.hpp")
 #include "skidsteer_controller/skidsteer_controller_parameters.hpp"
+#else
+#include "skidsteer_controller_parameters.hpp"
+#endif
 
 namespace skidsteer_controller
 {
