@@ -150,7 +150,9 @@ def test_sigkill_leaves_old_or_new_files_and_the_next_run_recovers(
             time.sleep(delay)
             how = f"at {delay:.3f} s"
         else:  # in the write phase
-            extra = rng.uniform(0.0, 0.015)  # the write phase lasts tens of ms
+            # the write phase lasts from a few ms (fast disks) to tens of ms: half the kills
+            # land the moment the first temporary file appears, the rest a little later
+            extra = rng.choice((0.0, 0.0, rng.uniform(0.0, 0.003), rng.uniform(0.0, 0.015)))
             while proc.poll() is None and not _temp_files(out) \
                     and time.perf_counter() - t0 < 10 * duration:
                 time.sleep(0.0005)
