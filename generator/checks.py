@@ -10,15 +10,13 @@ import difflib
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 from generator import naming
 from generator.diagnostics import Diagnostic, Severity
 from generator.load import PathKey, SourceDoc, dotted
-from generator.model import wheels_from
 from generator.render import XACRO_UNSAFE
-from generator.urdf import JointFact, UrdfFacts
+from generator.urdf import UrdfFacts
 
 
 @dataclass(frozen=True)
@@ -67,15 +65,10 @@ def check_base_link(ctx: Context) -> Iterator[Diagnostic]:
         yield ctx.error(("urdf", "base_link"), f"link {base!r} is not in the URDF{hint}")
 
 
-def _lookup(ctx: Context, path: PathKey, name: str) -> JointFact | None:
-    fact = ctx.facts.joints.get(name)
-    return fact
-
-
 def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
     movable = sorted(n for n, j in ctx.facts.joints.items() if j.movable)
     for path, name, role in _joint_paths(ctx):
-        fact = _lookup(ctx, path, name)
+        fact = ctx.facts.joints.get(name)
         if fact is None:
             yield ctx.error(path, f"joint {name!r} is not in the URDF{_suggest(name, movable)}")
         elif not fact.movable:
@@ -243,13 +236,8 @@ def check_nominal_posture(ctx: Context) -> Iterator[Diagnostic]:
                                 f"joint {name}; choose a value inside them")
 
 
-def check_differential_sides(ctx: Context) -> Iterator[Diagnostic]:
-    wheels = ctx.data["wheels"]
-    if wheels["drive"] == "mecanum" and "track_width" in wheels:
-        return  # already a schema error
-    if ctx.data["hardware"]["mode"] == "sim" and not ctx.data["publish"]["performance"]:
-        return
-    if ctx.data["hardware"]["mode"] == "sim" and "performance" in (ctx.data.get("publish") or {}):
+def check_sim_performance(ctx: Context) -> Iterator[Diagnostic]:
+    if ctx.data["hardware"]["mode"] == "sim" and ctx.data["publish"]["performance"]:
         yield ctx.warning(("publish", "performance"), "performance statistics come from the "
                           "pi3hat hardware; in sim mode ~/performance is not published")
 
@@ -311,7 +299,7 @@ CHECKS: tuple[Check, ...] = (
     check_homing,
     check_second_encoders,
     check_nominal_posture,
-    check_differential_sides,
+    check_sim_performance,
     check_hardware_parameters,
     check_geometry_scale,
 )
@@ -327,10 +315,3 @@ def check_before_urdf(doc: SourceDoc, data: dict[str, Any]) -> list[Diagnostic]:
     ctx = Context(doc, data, UrdfFacts("", "", {}, {}, ""))
     return list(check_packages(ctx))
 
-
-def wheel_count(data: dict[str, Any]) -> int:
-    return len(wheels_from(data["wheels"]))
-
-
-def resolve(doc: SourceDoc, rel: str) -> Path:
-    return doc.file.parent / rel

@@ -136,10 +136,6 @@ def _wheel_path(wheel: Wheel, robot: Robot) -> PathKey:
     return ("wheels", "joints", wheel.position)
 
 
-def _declared_path(robot: Robot, *path: str) -> PathKey:
-    return ("wheels", *path)
-
-
 # --------------------------------------------------------------------------- parameters
 
 

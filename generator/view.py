@@ -40,15 +40,11 @@ class MotorView:
     index: int
     name: str
     wheel: bool
-    role_index: int  # index among wheels or among joints
     second_encoder: int  # index among second encoders, -1 if none
     lower: str  # C++ literals of the URDF limits (infinity when unbounded)
     upper: str
     velocity_limit: str
     effort_limit: str
-    lower_value: float
-    upper_value: float
-    urdf_type: str
     initial_state: dict[str, str]  # state interface -> initial value for mock hardware
     limits_text: str
 
@@ -159,16 +155,13 @@ class ControllerView:
     ik_matrix: tuple[tuple[str, ...], ...]
     fk_matrix: tuple[tuple[str, ...], ...]
     kinematic_checks: tuple[tuple[str, bool, str], ...]
-    parameter_sources: tuple[tuple[str, str], ...]
     source_of: dict[str, str]  # kinematic parameter -> URDF | description | default
     parameter_table: tuple[ParamRow, ...]
     has_layout_svg: bool
     urdf_robot_name: str
     urdf_body: str  # the robot's links and joints (canonical XML), for the mock URDF
-
-    @property
-    def n_motors(self) -> int:
-        return len(self.motors)
+    macro: str  # prefix of the package's own preprocessor macros
+    guards: dict[str, str]  # header file name -> include guard
 
 
 @dataclass(frozen=True)
@@ -193,18 +186,16 @@ def _limits(robot: Robot, name: str) -> tuple[float, float, float, float]:
 def _motors(robot: Robot) -> tuple[MotorView, ...]:
     encoders = [m.name for m in robot.motors if m.second_encoder]
     out = []
-    counts = {"wheel": 0, "joint": 0}
     for i, m in enumerate(robot.motors):
         lo, hi, vel, eff = _limits(robot, m.name)
         start = yaml_double(min(max(0.0, lo), hi))
         initial = {s: "0.0" for s in HW_MOTOR_STATES} | {"position": start,
                                                          "temperature": "25.0"}
         limits = f"[{lo:g}, {hi:g}]" if math.isfinite(lo) and math.isfinite(hi) else m.urdf.type
-        out.append(MotorView(i, m.name, m.role == "wheel", counts[m.role],
+        out.append(MotorView(i, m.name, m.role == "wheel",
                              encoders.index(m.name) if m.second_encoder else -1,
                              cpp_double(lo), cpp_double(hi), cpp_double(vel), cpp_double(eff),
-                             lo, hi, m.urdf.type, initial, limits))
-        counts[m.role] += 1
+                             initial, limits))
     return tuple(out)
 
 
@@ -336,13 +327,14 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     positions: dict[str, list[str]] = {}
     for wheel in w.wheels:
         positions.setdefault(wheel.position, []).append(wheel.joint)
+    package = naming.controller_package(robot.name)
     return ControllerView(
         provenance=Provenance(__version__, robot.source_label),
         robot=robot.name,
         description=robot.description or f"{robot.name} robot",
-        package=naming.controller_package(robot.name),
+        package=package,
         class_name=naming.class_name(robot.name),
-        namespace=naming.controller_package(robot.name),
+        namespace=package,
         plugin_type=naming.plugin_type(robot.name),
         distro=robot.ros.distro,
         controller_name=robot.ros.controller_name,
@@ -397,12 +389,14 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         # tolerances, not the measured errors: those are float noise that varies by machine
         kinematic_checks=tuple((c.name, c.ok, f"{c.tolerance:.0e}" if c.tolerance else "exact")
                                for c in kin.checks),
-        parameter_sources=tuple(sorted(p.sources.items())) if p else (),
         source_of=dict(p.sources) if p else {},
         parameter_table=_parameter_table(robot, p, positions, homing),
         has_layout_svg=bool(kin.geometry),
         urdf_robot_name=robot.facts.robot_name or robot.name,
         urdf_body=_urdf_body(robot),
+        macro=package.upper(),
+        guards={name: naming.header_guard(package, name) for name in
+                ("core.hpp", "ros2_compat.hpp", f"{package}.hpp")},
     )
 
 
