@@ -490,7 +490,7 @@ def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
 
 
 def _ik_at(ik: np.ndarray, twist: Twist) -> np.ndarray:
-    return np.asarray(ik @ np.asarray(twist))
+    return np.asarray(_dot(ik, twist))
 
 
 def _checks(robot: Robot, rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
