@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from generator.view import MESSAGES, ControllerView
+from generator.view import CORE_CONCEPTS, CORE_TESTS, MESSAGES, ControllerView
 
 Condition = Callable[[ControllerView], bool]
 
@@ -27,12 +27,22 @@ class Entry:
         return path
 
 
+def _concept(name: str) -> Condition:
+    return lambda v: name in v.core_concepts
+
+
+def _test(name: str) -> Condition:
+    return lambda v: name in v.core_tests
+
+
 CONTROLLER: tuple[Entry, ...] = (
     Entry("controller/__pkg__/package.xml.j2"),
     Entry("controller/__pkg__/CMakeLists.txt.j2"),
     Entry("controller/__pkg__/__pkg__.xml.j2"),
     Entry("controller/__pkg__/.clang-format.j2"),
     Entry("controller/__pkg__/include/__pkg__/core.hpp.j2"),
+    *(Entry(f"controller/__pkg__/include/__pkg__/core/{c}.hpp.j2", _concept(c))
+      for c in CORE_CONCEPTS),
     Entry("controller/__pkg__/include/__pkg__/ros2_compat.hpp.j2"),
     Entry("controller/__pkg__/include/__pkg__/__pkg__.hpp.j2"),
     Entry("controller/__pkg__/src/__pkg__.cpp.j2"),
@@ -41,7 +51,8 @@ CONTROLLER: tuple[Entry, ...] = (
     Entry("controller/__pkg__/urdf/__robot__.ros2_control.xacro.j2"),
     Entry("controller/__pkg__/urdf/__robot___mock.urdf.j2"),
     Entry("controller/__pkg__/launch/__robot___control.launch.py.j2"),
-    Entry("controller/__pkg__/test/test_core.cpp.j2"),
+    Entry("controller/__pkg__/test/core_test_support.hpp.j2"),
+    *(Entry(f"controller/__pkg__/test/test_{t}.cpp.j2", _test(t)) for t in CORE_TESTS),
     Entry("controller/__pkg__/README.md.j2"),
 )
 

@@ -23,6 +23,11 @@ SIM_MOTOR_STATES = ("position", "velocity", "effort")
 SECOND_ENCODER_STATES = ("position", "velocity")
 DISTRIBUTOR_STATES = ("voltage", "current", "temperature")
 SYSTEM_STATES = ("validity_loss", "cycle_duration")
+# The core's concept headers (include/<pkg>/core/<concept>.hpp, composed by core.hpp) and
+# GoogleTests (test/test_<name>.cpp); which of them a robot has is decided in _core_parts().
+CORE_CONCEPTS = ("robot", "params", "kinematics", "references", "state_machine", "homing",
+                 "config")
+CORE_TESTS = ("state_machine", "config", "kinematics", "twist", "references", "homing")
 
 
 @dataclass(frozen=True)
@@ -158,6 +163,8 @@ class ControllerView:
     source_of: dict[str, str]  # kinematic parameter -> URDF | description | default
     parameter_table: tuple[ParamRow, ...]
     has_layout_svg: bool
+    core_concepts: tuple[str, ...]  # the core/<concept>.hpp headers this robot has
+    core_tests: tuple[str, ...]  # its test/test_<name>.cpp files
     urdf_robot_name: str
     urdf_body: str  # the robot's links and joints (canonical XML), for the mock URDF
     macro: str  # prefix of the package's own preprocessor macros
@@ -317,6 +324,13 @@ def _urdf_body(robot: Robot) -> str:
                      for child in root)
 
 
+def _core_parts(robot: Robot, names: tuple[str, ...]) -> tuple[str, ...]:
+    """The concept headers or tests of `names` this robot's core has."""
+    present = {"kinematics": robot.wheels.has_ik, "twist": robot.wheels.has_ik,
+               "references": bool(robot.joints), "homing": robot.homing.enabled}
+    return tuple(n for n in names if present.get(n, True))
+
+
 def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     motors = _motors(robot)
     commands, states = _interfaces(robot, motors)
@@ -392,11 +406,15 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         source_of=dict(p.sources) if p else {},
         parameter_table=_parameter_table(robot, p, positions, homing),
         has_layout_svg=bool(kin.geometry),
+        core_concepts=_core_parts(robot, CORE_CONCEPTS),
+        core_tests=_core_parts(robot, CORE_TESTS),
         urdf_robot_name=robot.facts.robot_name or robot.name,
         urdf_body=_urdf_body(robot),
         macro=package.upper(),
         guards={name: naming.header_guard(package, name) for name in
-                ("core.hpp", "ros2_compat.hpp", f"{package}.hpp")},
+                ("core.hpp", "ros2_compat.hpp", f"{package}.hpp",
+                 "test/core_test_support.hpp",
+                 *(f"core/{concept}.hpp" for concept in CORE_CONCEPTS))},
     )
 
 

@@ -1,12 +1,13 @@
 """The generated GoogleTest of every robot's ROS-free core compiles warning-free and passes,
 also under AddressSanitizer + UndefinedBehaviorSanitizer.
 
-generated/<robot>/<robot>_controller/test/test_core.cpp is built against the package's
+generated/<robot>/<robot>_controller/test/test_*.cpp (one file per core concept) are built into
+one binary against the package's
 include/ with tests/cpp/core_tests/CMakeLists.txt (C++17, -Wall -Wextra -Wpedantic -Werror
 -Wconversion -Wshadow, GTest::gtest_main), once plain and once sanitized, in
 tmp_path_factory folders. All builds run up front, two at a time (the machines have 2 cores),
 and every test binary reports through --gtest_output=json: the run must exit 0 with zero
-failures and run exactly the TEST()s of test_core.cpp, so a test cannot silently vanish.
+failures and run exactly the TEST()s of those files, so a test cannot silently vanish.
 """
 
 from __future__ import annotations
@@ -49,10 +50,11 @@ class Build:
 
 
 def expected_tests(robot: str) -> list[str]:
-    """`Suite.Name` of every TEST()/TEST_F() in the robot's test_core.cpp, in file order."""
-    text = (package_dir(robot) / "test" / "test_core.cpp").read_text(encoding="utf-8")
+    """`Suite.Name` of every TEST()/TEST_F() in the robot's test/test_*.cpp, in file order."""
+    files = sorted((package_dir(robot) / "test").glob("test_*.cpp"))
+    text = "\n".join(f.read_text(encoding="utf-8") for f in files)
     assert not OTHER_MACROS.search(text), (
-        "test_core.cpp uses parametrised/typed tests; count their instances here")
+        "the core tests use parametrised/typed tests; count their instances here")
     names = [f"{suite}.{name}" for _, suite, name in TEST_MACRO.findall(text)]
     assert len(names) == len(re.findall(r"\bTEST(?:_F)?\s*\(", text)), (
         "a TEST( macro this test cannot parse")
@@ -112,7 +114,7 @@ def meta_package(root: Path, name: str, source: str) -> Path:
     package = root / name
     (package / "include").mkdir(parents=True)
     (package / "test").mkdir()
-    (package / "test" / "test_core.cpp").write_text(source, encoding="utf-8")
+    (package / "test" / "test_meta.cpp").write_text(source, encoding="utf-8")
     return package
 
 

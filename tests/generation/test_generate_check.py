@@ -35,8 +35,12 @@ from generator.pipeline import Described, describe, resolve_description
 ROBOT = "omnicar"
 MSGS = MESSAGE_PACKAGES[0]
 CONFIG = f"{ROBOT}/{ROBOT}_controller/config/{ROBOT}_controllers.yaml"
-CORE = f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core.hpp"
+CORE = f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/params.hpp"
 SVG = f"{ROBOT}/docs/wheel_layout.svg"
+# What the robot no longer produces once remove_wheels() took its wheels away.
+WITHOUT_WHEELS = (SVG, f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/kinematics.hpp",
+                  f"{ROBOT}/{ROBOT}_controller/test/test_kinematics.cpp",
+                  f"{ROBOT}/{ROBOT}_controller/test/test_twist.cpp")
 
 
 def _golden_files(folder: str) -> list[str]:
@@ -284,11 +288,12 @@ def test_hand_written_files_survive_and_are_ignored(
     remove_wheels(generated_repo / "robots" / ROBOT / "robot.yaml")
     code, out, err = run(capsys, "generate", f"robots/{ROBOT}")
     assert (code, err) == (0, "")
-    assert generate_report(out)[1][3] == 1  # docs/wheel_layout.svg
+    obsolete = len(WITHOUT_WHEELS)
+    assert generate_report(out)[1][3] == obsolete
     assert {p: snapshot(p.parent)[p.name] for p in mine} == before
     assert sorted(os.listdir(out_dir / ROBOT / "docs")) == ["mine.txt"]
     assert run(capsys, "check", f"robots/{ROBOT}") == (
-        0, up_to_date("generated", files - 1), "")
+        0, up_to_date("generated", files - obsolete), "")
 
 
 def test_obsolete_file_is_reported_and_removed(
@@ -296,11 +301,12 @@ def test_obsolete_file_is_reported_and_removed(
     remove_wheels(generated_repo / "robots" / ROBOT / "robot.yaml")
     code, out, _ = run(capsys, "check", f"robots/{ROBOT}")
     assert code == 1
-    assert f"obsolete: {SVG} (generated before, no longer produced)\n" in out
+    for path in WITHOUT_WHEELS:
+        assert f"obsolete: {path} (generated before, no longer produced)\n" in out
 
     code, out, err = run(capsys, "generate", f"robots/{ROBOT}")
     assert (code, err) == (0, "")
-    assert generate_report(out)[0][f"generated/{ROBOT}"][3] == 1
+    assert generate_report(out)[0][f"generated/{ROBOT}"][3] == len(WITHOUT_WHEELS)
     assert not (generated_repo / "generated" / ROBOT / "docs").exists()  # emptied dir removed
     manifest = json.loads((generated_repo / "generated" / ROBOT / MANIFEST).read_text())
     assert "docs/wheel_layout.svg" not in manifest["files"]
@@ -320,11 +326,11 @@ def test_obsolete_file_edited_by_hand_is_kept(
     code, out, err = run(capsys, "generate", f"robots/{ROBOT}")
     assert code == 0
     assert err == kept(f"generated/{SVG}")
-    assert generate_report(out)[1][3] == 0
+    assert generate_report(out)[1][3] == len(WITHOUT_WHEELS) - 1  # all but the edited one
     assert svg.read_bytes() == edited
     # From now on it is a hand-written file: check ignores it.
     assert run(capsys, "check", f"robots/{ROBOT}") == (
-        0, up_to_date("generated", files - 1), "")
+        0, up_to_date("generated", files - len(WITHOUT_WHEELS)), "")
 
 
 def test_kept_file_is_not_overwritten_when_generated_again(

@@ -10,7 +10,7 @@ allocation check (alloc_count.cpp). Here they are built with CMake (C++17, -O2, 
 * deliberately broken copies of the cores ("mutants"): the harness must fail, name the broken
   invariant, and its printed replay command must reproduce the failure;
 * the known core bugs (--explore): expected failures until the template is fixed;
-* the harness and each generated test/test_core.cpp under ASan + UBSan;
+* the harness and each generated core GoogleTest (test/test_*.cpp) under ASan + UBSan;
 * the allocation check: 0 allocations in 10,000 update() cycles per robot.
 
 See README.md in this directory for longer runs.
@@ -133,45 +133,46 @@ def run_parallel(commands: dict[str, tuple[list[str], dict[str, str] | None]]) -
 
 
 # ---------------------------------------------------------------------------------------------
-# Deliberately broken cores: (robot, [(anchor, old, new)], the invariant that must fail).
-# Each `old` must occur after its `anchor` in the generated core (the first occurrence is
-# replaced), so a template change that moves the code fails here loudly instead of testing
-# nothing.
+# Deliberately broken cores: (robot, [(file, anchor, old, new)], the invariant that must fail).
+# `file` is a header of the generated core (include/<pkg>/...); each `old` must occur after its
+# `anchor` in it (the first occurrence is replaced), so a template change that moves the code
+# fails here loudly instead of testing nothing.
 @dataclass(frozen=True)
 class Mutant:
     robot: str
-    edits: tuple[tuple[str, str, str], ...]
+    edits: tuple[tuple[str, str, str, str], ...]
     invariant: str
 
 
 MUTANTS: dict[str, Mutant] = {
     "inactive_kd_scale_0": Mutant(
         "omniquad",
-        (("static void write_inactive(", "out.kd_scale[i] = 1.0;", "out.kd_scale[i] = 0.0;"),),
+        (("core.hpp", "static void write_inactive(", "out.kd_scale[i] = 1.0;",
+          "out.kd_scale[i] = 0.0;"),),
         "inactive_released",
     ),
     "emergency_ignored_in_homing": Mutant(
         "omniquad",
-        (("void apply_requests(", "if (decide_emergency(true, mode_).success) {",
+        (("core.hpp", "void apply_requests(", "if (decide_emergency(true, mode_).success) {",
           "if (mode_ != Mode::kHoming && decide_emergency(true, mode_).success) {"),),
         "emergency_stops",
     ),
     "homing_ends_at_qm": Mutant(
         "quadruped",
-        (("void write_homing(", "out.position[m] = done ? p.homing_qf[j]",
-          "out.position[m] = done ? p.homing_qm[j]"),),
+        (("core/homing.hpp", "bool sample(", "position[j] = done ? p.homing_qf[j]",
+          "position[j] = done ? p.homing_qm[j]"),),
         "homing_ends_at_qf",
     ),
     "deadline_off_by_one": Mutant(
         "skidsteer",
-        (("void apply_twist(",
+        (("core.hpp", "void apply_twist(",
           "counters_.consecutive_deadline_misses >= config_.params.deadline_misses_to_inactive",
           "counters_.consecutive_deadline_misses > config_.params.deadline_misses_to_inactive"),),
         "model_mode",
     ),
     "activate_interrupts_homing": Mutant(
         "omniquad",
-        (("void apply_requests(",
+        (("core.hpp", "void apply_requests(",
           "(requests & kRequestActivate) != 0U && decide_activate(true, mode_).success",
           "(requests & kRequestActivate) != 0U &&\n"
           "        (mode_ == Mode::kHoming || decide_activate(true, mode_).success)"),),
@@ -179,20 +180,21 @@ MUTANTS: dict[str, Mutant] = {
     ),
     "stale_ignores_clock_jump_back": Mutant(
         "skidsteer",
-        (("bool twist_is_stale(", "return !(age >= 0.0 && age <= limit);",
+        (("core.hpp", "bool twist_is_stale(", "return !(age >= 0.0 && age <= limit);",
           "return !(age <= limit);"),),
         "stale_twist_stops_wheels|counters",  # the stale-cycle counter may notice first
     ),
     "twist_unclamped": Mutant(
         "omnicar",
-        (("Twist clamped(const Twist & t) const", "clamp(t.vx, -p.twist_limit_x, p.twist_limit_x)",
+        (("core.hpp", "Twist clamped(const Twist & t) const",
+          "clamp(t.vx, -p.twist_limit_x, p.twist_limit_x)",
           "t.vx"),),
         "wheel_rate_bound",
     ),
     "alloc_in_update": Mutant(
         "quadruped",
-        (("#define ", "#include <array>", "#include <array>\n#include <vector>"),
-         ("void update(double now,", "sanitize(measured);",
+        (("core.hpp", "#define ", "#include <array>", "#include <array>\n#include <vector>"),
+         ("core.hpp", "void update(double now,", "sanitize(measured);",
           "sanitize(measured);\n    std::vector<double> scratch(kNumMotors, 0.0);\n"
           "    last_.position[0] += scratch[kNumMotors - 1];")),
         "alloc",
@@ -203,16 +205,16 @@ MUTANTS: dict[str, Mutant] = {
 def write_mutant(name: str, mutant: Mutant, root: Path) -> str:
     """The mutated copy of a core's include/ tree; returns the CMake MUTANTS entry."""
     package = f"{mutant.robot}_controller"
-    text = core_text(mutant.robot)
-    for anchor, old, new in mutant.edits:
-        at = text.find(anchor)
-        assert at >= 0, f"{name}: anchor {anchor!r} not in {package}/core.hpp"
-        where = text.find(old, at)
-        assert where >= 0, f"{name}: {old!r} not after {anchor!r} in {package}/core.hpp"
-        text = text[:where] + new + text[where + len(old):]
     include = root / name / "include"
-    (include / package).mkdir(parents=True)
-    (include / package / "core.hpp").write_text(text, encoding="utf-8")
+    shutil.copytree(CORES[mutant.robot].parents[1], include)
+    for file, anchor, old, new in mutant.edits:
+        path = include / package / file
+        text = path.read_text(encoding="utf-8")
+        at = text.find(anchor)
+        assert at >= 0, f"{name}: anchor {anchor!r} not in {package}/{file}"
+        where = text.find(old, at)
+        assert where >= 0, f"{name}: {old!r} not after {anchor!r} in {package}/{file}"
+        path.write_text(text[:where] + new + text[where + len(old):], encoding="utf-8")
     return f"{name}|{package}|{include}"
 
 
@@ -229,7 +231,7 @@ def plain_build(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture(scope="module")
 def sanitized_build(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """Every robot's harness and generated test/test_core.cpp under ASan + UBSan."""
+    """Every robot's harness and generated core GoogleTests under ASan + UBSan."""
     return cmake_build(tmp_path_factory.mktemp("build-sanitized"),
                        ["-DSANITIZE=ON", "-DCORE_TESTS=ON"], "core properties: sanitized build")
 

@@ -11,7 +11,7 @@ baseline generation without the payload:
 
 * C++: the token stream outside comments and string literals is identical (trigraphs and
   line splices applied first, as a pessimistic compiler would), core.hpp compiles
-  (g++ -fsyntax-only), test_core.cpp compiles once with all path payloads at once, and the
+  (g++ -fsyntax-only), the core tests compile once with all path payloads at once, and the
   printf format string that carries the provenance decodes back to it (`%` doubled);
 * XML (package.xml, plugin description, xacro, mock URDF, SVG): parses, has the baseline's
   element/attribute structure, the payload round-trips as text (minus the characters XML
@@ -477,9 +477,10 @@ def test_the_robot_directory_is_inert(tmp_path: Path, path_baseline: dict[str, b
     assert fmt.replace("%%", "%").endswith(f"from robots/{name}/robot.yaml")
     assert "%" not in fmt.replace("%%", "").replace("%s;", "", 1)  # only its own %s
     if shutil.which("g++"):
-        core = out / "skidsteer/skidsteer_controller/include/skidsteer_controller/core.hpp"
+        include = out / "skidsteer/skidsteer_controller/include"
+        core = include / "skidsteer_controller/core.hpp"
         done = subprocess.run(["g++", "-std=c++17", "-fsyntax-only", "-Wall", "-Werror",
-                               "-Wno-pragma-once-outside-header", str(core)],
+                               "-Wno-pragma-once-outside-header", f"-I{include}", str(core)],
                               capture_output=True, text=True, check=False)
         assert done.returncode == 0, done.stderr[-3000:]
 
@@ -508,7 +509,7 @@ def test_all_directory_payloads_at_once_compile_with_the_core_tests(tmp_path: Pa
     _generate(target, out)
     pkg = out / "skidsteer/skidsteer_controller"
     done = subprocess.run(["g++", "-std=c++17", "-fsyntax-only", f"-I{pkg / 'include'}",
-                           str(pkg / "test/test_core.cpp")],
+                           f"-I{pkg / 'test'}", *map(str, sorted(pkg.glob("test/test_*.cpp")))],
                           capture_output=True, text=True, check=False)
     assert done.returncode == 0, done.stderr[-3000:]
 

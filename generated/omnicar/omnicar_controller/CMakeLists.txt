@@ -66,9 +66,14 @@ install(
 
 if(BUILD_TESTING)
   find_package(ament_cmake_gtest REQUIRED)
-  # The ROS-free core with the kinematic test vectors of this robot.
-  ament_add_gtest(test_omnicar_core test/test_core.cpp)
-  target_include_directories(test_omnicar_core PRIVATE include)
+  # The ROS-free core, one test file per concept (with the kinematic test vectors of this robot).
+  ament_add_gtest(test_omnicar_core
+    test/test_state_machine.cpp
+    test/test_config.cpp
+    test/test_kinematics.cpp
+    test/test_twist.cpp
+  )
+  target_include_directories(test_omnicar_core PRIVATE include test)
   target_compile_features(test_omnicar_core PRIVATE cxx_std_17)
 endif()
 

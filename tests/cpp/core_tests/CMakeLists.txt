@@ -1,4 +1,4 @@
-# Builds the GoogleTest of one generated controller core (test/test_core.cpp) against the
+# Builds the GoogleTests of one generated controller core (test/test_*.cpp) against the
 # package's include/ directory, without ROS. Used by tests/generation/test_core_cpp.py:
 #
 #   cmake -S tests/cpp/core_tests -B BUILD -DPACKAGE_DIR=generated/<robot>/<robot>_controller
@@ -11,8 +11,9 @@ if(NOT DEFINED PACKAGE_DIR)
   message(FATAL_ERROR "pass -DPACKAGE_DIR=<generated/<robot>/<robot>_controller>")
 endif()
 get_filename_component(PACKAGE_DIR "${PACKAGE_DIR}" ABSOLUTE)
-if(NOT EXISTS "${PACKAGE_DIR}/test/test_core.cpp" OR NOT IS_DIRECTORY "${PACKAGE_DIR}/include")
-  message(FATAL_ERROR "${PACKAGE_DIR} has no test/test_core.cpp and include/")
+file(GLOB CORE_TEST_SOURCES "${PACKAGE_DIR}/test/test_*.cpp")
+if(NOT CORE_TEST_SOURCES OR NOT IS_DIRECTORY "${PACKAGE_DIR}/include")
+  message(FATAL_ERROR "${PACKAGE_DIR} has no test/test_*.cpp and include/")
 endif()
 option(SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -22,8 +23,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(GTest REQUIRED)
 
-add_executable(test_core "${PACKAGE_DIR}/test/test_core.cpp")
-target_include_directories(test_core PRIVATE "${PACKAGE_DIR}/include")
+add_executable(test_core ${CORE_TEST_SOURCES})
+target_include_directories(test_core PRIVATE "${PACKAGE_DIR}/include" "${PACKAGE_DIR}/test")
 target_compile_options(test_core PRIVATE
   -Wall -Wextra -Wpedantic -Werror -Wconversion -Wshadow)
 target_link_libraries(test_core PRIVATE GTest::gtest_main)

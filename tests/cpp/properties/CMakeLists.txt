@@ -7,7 +7,7 @@
 #
 # Targets per robot: core_properties_<robot> (the harness compiled against that robot's
 # core.hpp), alloc_count_<robot> (not with SANITIZE: it interposes malloc) and, with
-# CORE_TESTS=ON, test_core_<robot> (the package's generated GoogleTest test/test_core.cpp).
+# CORE_TESTS=ON, test_core_<robot> (the package's generated GoogleTests test/test_*.cpp).
 # MUTANTS builds core_properties_mutant_<name> (alloc_count_mutant_<name> for names starting
 # with alloc_) against a modified copy of a core: tests/properties proves with them that the
 # checks can fail.
@@ -19,7 +19,7 @@ set(GENERATED_DIR "${_default_generated}" CACHE PATH "the generated/ tree")
 set(ROBOTS "" CACHE STRING "robots to build (default: every generated/<r>/<r>_controller)")
 set(MUTANTS "" CACHE STRING "name|package|include_dir entries: harness builds against modified cores")
 option(SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(CORE_TESTS "also build each robot's generated test/test_core.cpp (GoogleTest)" OFF)
+option(CORE_TESTS "also build each robot's generated test/test_*.cpp (GoogleTest)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -89,8 +89,9 @@ foreach(robot IN LISTS ROBOTS)
     mulinex_alloc(alloc_count_${robot} ${robot} ${_pkg} "${_dir}/include")
   endif()
   if(CORE_TESTS)
-    add_executable(test_core_${robot} "${_dir}/test/test_core.cpp")
-    target_include_directories(test_core_${robot} PRIVATE "${_dir}/include")
+    file(GLOB _tests "${_dir}/test/test_*.cpp")
+    add_executable(test_core_${robot} ${_tests})
+    target_include_directories(test_core_${robot} PRIVATE "${_dir}/include" "${_dir}/test")
     target_link_libraries(test_core_${robot} PRIVATE GTest::gtest_main)
     mulinex_flags(test_core_${robot} -O0)
   endif()

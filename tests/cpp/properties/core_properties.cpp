@@ -1000,7 +1000,7 @@ private:
   void check_wheels(const C & core, const CommandsT & out, Mode mode, bool homing_done)
   {
     if constexpr (kIk) {
-      const auto & ik = core.config().ik;
+      const auto & ik = core.config().kinematics.ik;
       const auto & p = core.config().params;
       const Model & m = model_;
       // Limits the held twist was clamped to. The strict form (--explore twist-limits) uses the
