@@ -138,66 +138,93 @@ def check_names(ctx: Context) -> Iterator[Diagnostic]:
                         "rename it")
 
 
-def check_homing(ctx: Context) -> Iterator[Diagnostic]:
-    homing = ctx.data["homing"]
+RESERVED_SERVICES = ("activate_srv", "emergency_srv", "set_wheel_mode")
+
+
+def check_postures(ctx: Context) -> Iterator[Diagnostic]:
     joints = list(ctx.data["joints"])
-    for name in homing["joints"]:
-        if name not in joints:
-            yield ctx.error(("homing", "joints", name), f"{name!r} is not in joints; homing "
-                            f"applies to the joints listed under `joints`"
-                            f"{_not_listed_hint(ctx, name, joints)}", key=True)
-    phases = homing["phases"]
-    if phases and not joints:
-        yield ctx.error(("homing", "phases"), "homing phases are set but the robot has no "
-                        "joints to home; remove homing or list the joints")
-    if homing["joints"] and not phases:
-        given = "phases" in (ctx.doc.get(("homing",)) or {})
-        path: PathKey = ("homing", "phases") if given else ("homing", "joints")
-        yield ctx.error(path, "homing targets are set but homing.phases is empty, so no homing "
-                        "runs; give one or two phase durations (e.g. `phases: [2.0]`)",
-                        key=not given)
-    for name, cfg in homing["joints"].items():
-        if "qm" in cfg and len(phases) != 2:
-            yield ctx.warning(("homing", "joints", name, "qm"), "qm is only used with two "
-                              "homing phases; it is ignored")
-    if len(phases) == 2:
-        for name in joints:
-            if "qm" not in homing["joints"].get(name, {}):
-                yield ctx.warning(("homing", "phases"), f"two-phase homing without qm for "
-                                  f"{name!r}: its mid position is 0.0")
-    yield from _homing_limits(ctx, phases)
-
-
-def _homing_limits(ctx: Context, phases: list[float]) -> Iterator[Diagnostic]:
-    homing = ctx.data["homing"]["joints"]
-    keys = ["qi", "qf"] + (["qm"] if len(phases) == 2 else [])
-    for name in ctx.data["joints"] if phases else []:
-        fact = ctx.facts.joints.get(name)
-        if fact is None or not fact.bounded or fact.limits is None:
+    services: dict[str, str] = {}
+    for name, cfg in ctx.data["postures"].items():
+        if not joints:
+            yield ctx.error(("postures", name), f"posture {name!r} needs joints to move but the "
+                            "robot has none; remove it or list the joints", key=True)
             continue
-        lo, hi = fact.limits.lower, fact.limits.upper
-        assert lo is not None and hi is not None
-        cfg = homing.get(name, {})
-        for key in keys:
-            value = cfg.get(key, None if key == "qi" else 0.0)
-            if value is not None and not lo <= value <= hi:
-                what = f"{value:g}" if key in cfg else f"the default {key} = 0"
-                fix = "choose a value inside them" if key in cfg else f"set {key}"
-                at, key_mark = _homing_place(ctx, name, key)
-                yield ctx.error(at, f"{what} is outside the URDF limits [{lo:g}, {hi:g}] of "
-                                f"joint {name}; {fix}", key=key_mark)
+        for at in _segment_paths(name, cfg):
+            yield from _posture_targets(ctx, at, joints)
+        yield from _posture_service(ctx, name, cfg, services)
+        if cfg.get("lock_wheels") and not ctx.data["wheels"].get("joints"):
+            yield ctx.warning(("postures", name, "lock_wheels"), "the robot has no wheels to "
+                              "lock; remove lock_wheels")
 
 
-def _homing_place(ctx: Context, name: str, key: str) -> tuple[PathKey, bool]:
-    """(path, at the key?) of homing value `key` of joint `name`, or of where it belongs."""
-    given = ctx.doc.get(("homing", "joints", name))
-    if isinstance(given, dict) and key in given:
-        return ("homing", "joints", name, key), False
-    if given is not None:
-        return ("homing", "joints", name), True
-    if isinstance(ctx.doc.get(("homing", "joints")), dict):
-        return ("homing", "joints"), True
-    return ("homing",), True
+def _segment_paths(name: str, cfg: dict[str, Any]) -> Iterator[PathKey]:
+    """The paths of the `joints` mappings of a posture: its waypoints, then its target."""
+    for k in range(len(cfg.get("waypoints", []))):
+        yield ("postures", name, "waypoints", k, "joints")
+    yield ("postures", name, "joints")
+
+
+def _posture_targets(ctx: Context, at: PathKey, joints: list[str]) -> Iterator[Diagnostic]:
+    values = ctx.doc.get(at) or {}
+    for joint, q in values.items():
+        if joint not in joints:
+            yield ctx.error((*at, joint), f"{joint!r} is not in joints; a posture moves the "
+                            f"joints listed under `joints`{_not_listed_hint(ctx, joint, joints)}",
+                            key=True)
+        else:
+            yield from _within_limits(ctx, (*at, joint), joint, float(q))
+
+
+def _within_limits(ctx: Context, at: PathKey, joint: str, q: float) -> Iterator[Diagnostic]:
+    fact = ctx.facts.joints.get(joint)
+    if fact is None or not fact.bounded or fact.limits is None:
+        return
+    lo, hi = fact.limits.lower, fact.limits.upper
+    assert lo is not None and hi is not None
+    if not lo <= q <= hi:
+        yield ctx.error(at, f"{q:g} is outside the URDF limits [{lo:g}, {hi:g}] of joint "
+                        f"{joint}; choose a value inside them")
+
+
+def _posture_service(ctx: Context, name: str, cfg: dict[str, Any],
+                     services: dict[str, str]) -> Iterator[Diagnostic]:
+    service = cfg.get("service", f"{name}_srv")
+    given = "service" in (ctx.doc.get(("postures", name)) or {})
+    at: PathKey = ("postures", name, "service") if given else ("postures", name)
+    if service in RESERVED_SERVICES:
+        yield ctx.error(at, f"service {service!r} is one of the controller's own services "
+                        f"({', '.join(RESERVED_SERVICES)}); choose another name", key=not given)
+    elif service in services:
+        yield ctx.error(at, f"service {service!r} is already the service of posture "
+                        f"{services[service]!r}; give each posture its own", key=not given)
+    services.setdefault(service, name)
+
+
+def check_safety(ctx: Context) -> Iterator[Diagnostic]:
+    safety = ctx.data["safety"]
+    if not safety["enabled"]:
+        return
+    warning, critical = safety["temp_warning_threshold"], safety["temp_critical_threshold"]
+    if warning >= critical:
+        yield ctx.error(("safety", "temp_critical_threshold"), f"{critical:g} degC is not above "
+                        f"temp_warning_threshold ({warning:g} degC); WARNING must come first")
+    joints = list(ctx.data["joints"])
+    for joint, q in safety["default_config"].items():
+        at: PathKey = ("safety", "default_config", joint)
+        if joint not in joints:
+            yield ctx.error(at, f"{joint!r} is not in joints{_not_listed_hint(ctx, joint, joints)}",
+                            key=True)
+        else:
+            yield from _within_limits(ctx, at, joint, float(q))
+    if safety["default_config"] and safety["critical_strategy"] != "default_config":
+        yield ctx.warning(("safety", "default_config"), "only the default_config strategy uses "
+                          f"these targets; critical_strategy is {safety['critical_strategy']!r}",
+                          key=True)
+    measured = ctx.data["hardware"]["mode"] != "sim"
+    if not measured and safety["heartbeat_timeout"] <= 0:
+        yield ctx.warning(("safety", "enabled"), "in sim mode temperatures and voltages are not "
+                          "measured and the heartbeat is off (heartbeat_timeout 0): the "
+                          "supervisor has nothing to watch")
 
 
 def _not_listed_hint(ctx: Context, name: str, listed: list[str]) -> str:
@@ -296,7 +323,8 @@ CHECKS: tuple[Check, ...] = (
     check_joints_exist,
     check_roles,
     check_names,
-    check_homing,
+    check_postures,
+    check_safety,
     check_second_encoders,
     check_nominal_posture,
     check_sim_performance,

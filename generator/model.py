@@ -18,6 +18,7 @@ from generator.urdf import JointFact, UrdfFacts
 MECANUM_POSITIONS = ("LF", "LH", "RF", "RH")
 DIFFERENTIAL_SIDES = ("LEFT", "RIGHT")
 DEFAULT_MECANUM_ANGLE = 135.0
+IK_DRIVES = ("mecanum", "differential")
 
 
 @dataclass(frozen=True)
@@ -65,6 +66,12 @@ class TwistLimits:
 
 
 @dataclass(frozen=True)
+class TwistFilter:
+    enabled: bool
+    cutoff_frequency: float  # [Hz]
+
+
+@dataclass(frozen=True)
 class Wheels:
     drive: str  # mecanum | differential | none
     wheels: tuple[Wheel, ...]  # description order: LF, LH, RF, RH or LEFT group then RIGHT
@@ -73,8 +80,10 @@ class Wheels:
     mecanum_angle: float  # degrees
     track_width: float | None  # declared
     twist_limits: TwistLimits
-    nominal_posture: Mapping[str, float]
+    nominal_posture: Mapping[str, float]  # as declared; see Robot.nominal_posture
     geometry_tolerance: float
+    mode: str  # initial wheel mode: ik | direct (always direct without an IK)
+    twist_filter: TwistFilter
 
     @property
     def has_ik(self) -> bool:
@@ -86,21 +95,50 @@ class Wheels:
 
 
 @dataclass(frozen=True)
-class HomingTarget:
-    joint: str
-    qi: float | None  # documentation only: phase 1 starts from the measured position
-    qm: float
-    qf: float
+class Segment:
+    """One leg of a posture transition: the joints it moves and where to, over a duration."""
+
+    duration: float  # [s], before any stretching for the URDF velocity limits
+    targets: Mapping[str, float]  # joint -> position; joints not listed hold
 
 
 @dataclass(frozen=True)
-class Homing:
-    phases: tuple[float, ...]  # 0, 1 or 2 durations [s]
-    targets: tuple[HomingTarget, ...]  # one per joint, in joint order
+class Posture:
+    """A named target posture reached by its service: waypoints, then the target."""
 
-    @property
-    def enabled(self) -> bool:
-        return bool(self.phases) and bool(self.targets)
+    name: str
+    service: str
+    segments: tuple[Segment, ...]  # the waypoints in order, then the final target
+    end_kp_scale: float
+    end_kd_scale: float
+    profile: str  # cosine | quintic
+    lock_wheels: bool
+
+    def final(self, joints: tuple[str, ...], start: Mapping[str, float]) -> dict[str, float]:
+        """Where every joint of `joints` ends, for a start posture `start` (a joint no
+        segment lists stays at its start)."""
+        out = {j: start.get(j, 0.0) for j in joints}
+        for segment in self.segments:
+            out.update({j: q for j, q in segment.targets.items() if j in out})
+        return out
+
+
+@dataclass(frozen=True)
+class Safety:
+    """The safety supervisor's settings (omni_controller's safety.* parameters)."""
+
+    enabled: bool
+    temp_warning_threshold: float
+    temp_critical_threshold: float
+    temp_recovery_hysteresis: float
+    battery_min_voltage: float
+    volt_recovery_hysteresis: float
+    ema_window_samples: int
+    critical_strategy: str  # damping | default_config | stop
+    damping_duration: float
+    heartbeat_timeout: float  # [s], 0 = no heartbeat
+    heartbeat_topic: str
+    default_config: Mapping[str, float]  # every joint's default_config target
 
 
 @dataclass(frozen=True)
@@ -108,7 +146,9 @@ class Command:
     input_frequency: float
     best_effort_qos: bool
     deadline_misses_to_inactive: int
-    deadline_qos: bool = True
+    deadline_qos: bool
+    joints_reference_timeout: float  # [s]
+    wheels_reference_timeout: float  # [s]
 
 
 @dataclass(frozen=True)
@@ -140,12 +180,21 @@ class Robot:
     joints: tuple[str, ...]
     second_encoder_joints: tuple[str, ...]
     distributors: tuple[str, ...]
-    homing: Homing
+    postures: tuple[Posture, ...]  # description order
     command: Command
+    safety: Safety
     publish: Publish
     motors: tuple[MotorJoint, ...]
     facts: UrdfFacts = field(repr=False)
     doc: SourceDoc = field(repr=False, compare=False)
+
+    @property
+    def nominal_posture(self) -> dict[str, float]:
+        """The joint positions the fixed wheel geometry is evaluated at: the declared
+        wheels.nominal_posture over the final targets of the first posture that ends stiff."""
+        stiff = next((p for p in self.postures if p.end_kp_scale > 0.0), None)
+        base = stiff.final(self.joints, {}) if stiff else {}
+        return {**base, **self.wheels.nominal_posture}
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON-able data (for `validate --dump-model`)."""
@@ -193,12 +242,6 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
     u, r, h, w = data["urdf"], data["ros"], data["hardware"], data["wheels"]
     joints = tuple(data["joints"])
     wheels = wheels_from(w)
-    homing_cfg = data["homing"]["joints"]
-    targets = tuple(
-        HomingTarget(j, (c := homing_cfg.get(j, {})).get("qi"), float(c.get("qm", 0.0)),
-                     float(c.get("qf", 0.0)))
-        for j in joints
-    )
     second = set(data["second_encoder_joints"])
     motors = tuple(
         MotorJoint(name, role, facts.joints[name], name in second)
@@ -228,20 +271,59 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
             twist_limits=TwistLimits(*(float(w["twist_limits"][k]) for k in "xyz")),
             nominal_posture={k: float(v) for k, v in (w.get("nominal_posture") or {}).items()},
             geometry_tolerance=float(w["geometry_tolerance"]),
+            mode=str(w.get("mode", "ik")) if w["drive"] in IK_DRIVES else "direct",
+            twist_filter=TwistFilter(bool(w.get("twist_filter", {}).get("enabled", False)),
+                                     float(w.get("twist_filter", {}).get("cutoff_frequency",
+                                                                         1.0))),
         ),
         joints=joints,
         second_encoder_joints=tuple(data["second_encoder_joints"]),
         distributors=tuple(data["distributors"]),
-        homing=Homing(tuple(float(p) for p in data["homing"]["phases"]), targets),
+        postures=tuple(_posture(n, c) for n, c in data["postures"].items()),
         command=Command(float(data["command"]["input_frequency"]),
                         bool(data["command"]["best_effort_qos"]),
                         int(data["command"]["deadline_misses_to_inactive"]),
-                        bool(data["command"]["deadline_qos"])),
+                        bool(data["command"]["deadline_qos"]),
+                        float(data["command"]["joints_reference_timeout"]),
+                        float(data["command"]["wheels_reference_timeout"])),
+        safety=_safety(data, facts, joints),
         publish=Publish(bool(data["publish"]["odometry"]), bool(data["publish"]["performance"])),
         motors=motors,
         facts=facts,
         doc=doc,
     )
+
+
+def _posture(name: str, cfg: Mapping[str, Any]) -> Posture:
+    segments = [*cfg["waypoints"], cfg]
+    return Posture(name, str(cfg.get("service", f"{name}_srv")),
+                   tuple(Segment(float(s["duration"]), {j: float(q) for j, q in
+                                                       s["joints"].items()}) for s in segments),
+                   float(cfg["end_kp_scale"]), float(cfg["end_kd_scale"]), str(cfg["profile"]),
+                   bool(cfg["lock_wheels"]))
+
+
+def _safety(data: Mapping[str, Any], facts: UrdfFacts, joints: tuple[str, ...]) -> Safety:
+    s = data["safety"]
+    rest = data["postures"].get("rest")
+    fallback = _posture("rest", rest).final(joints, {}) if rest else {}
+    default = {j: float(s["default_config"].get(j, fallback.get(j, _nearest_zero(facts, j))))
+               for j in joints}
+    return Safety(bool(s["enabled"]), float(s["temp_warning_threshold"]),
+                  float(s["temp_critical_threshold"]), float(s["temp_recovery_hysteresis"]),
+                  float(s["battery_min_voltage"]), float(s["volt_recovery_hysteresis"]),
+                  int(s["ema_window_samples"]), str(s["critical_strategy"]),
+                  float(s["damping_duration"]), float(s["heartbeat_timeout"]),
+                  str(s["heartbeat_topic"]), default)
+
+
+def _nearest_zero(facts: UrdfFacts, joint: str) -> float:
+    """0 clamped into the URDF limits of `joint`."""
+    fact = facts.joints[joint]
+    lim = fact.limits
+    if not fact.bounded or lim is None or lim.lower is None or lim.upper is None:
+        return 0.0
+    return min(max(0.0, float(lim.lower)), float(lim.upper))
 
 
 def _opt(value: Any) -> float | None:

@@ -294,7 +294,19 @@ def _type_word(t: str) -> str:
             "null": "nothing"}.get(t, t)
 
 
+# Keys of earlier versions of the format: what replaced them and how to rewrite them.
+REMOVED_KEYS = {
+    ("", "homing"): "`homing` was replaced by named postures; rewrite `homing: {phases: [T1, "
+    "T2], joints: {J: {qm: A, qf: B}}}` as `postures: {homing: {waypoints: [{duration: T1, "
+    "joints: {J: A}}], duration: T2, joints: {J: B}, lock_wheels: true, profile: quintic}}` "
+    "(one phase: no waypoints); `mulinex-gen import-params` converts seed parameter files",
+}
+
+
 def _unknown_key(key: str, allowed: list[str], parent: str) -> str:
+    removed = REMOVED_KEYS.get((parent, key))
+    if removed:
+        return removed
     near = _close(key, allowed)
     where = f"under {parent}" if parent else "at the top level"
     if near:

@@ -11,10 +11,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from generator import __version__, naming
-from generator.kinematics import Kinematics, Parameters, Vector
+from generator import __version__, controller_docs, naming
+from generator.kinematics import Kinematics, Vector
 from generator.literals import cpp_double, yaml_double
-from generator.model import HomingTarget, Robot
+from generator.model import Robot
+from generator.parameters import Node, RosParameter, parameters, tree
+from generator.posture_view import PostureView, SafetyView, postures_view, safety_view
 
 MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState")
 HW_COMMANDS = ("position", "velocity", "effort", "kp_scale_value", "kd_scale_value")
@@ -25,9 +27,10 @@ DISTRIBUTOR_STATES = ("voltage", "current", "temperature")
 SYSTEM_STATES = ("validity_loss", "cycle_duration")
 # The core's concept headers (include/<pkg>/core/<concept>.hpp, composed by core.hpp) and
 # GoogleTests (test/test_<name>.cpp); which of them a robot has is decided in _core_parts().
-CORE_CONCEPTS = ("robot", "params", "kinematics", "references", "state_machine", "homing",
-                 "config")
-CORE_TESTS = ("state_machine", "config", "kinematics", "twist", "references", "homing")
+CORE_CONCEPTS = ("robot", "params", "state_machine", "kinematics", "twist_filter", "references",
+                 "wheel_commands", "trajectory", "postures", "safety", "config")
+CORE_TESTS = ("state_machine", "config", "kinematics", "twist", "wheel_modes", "references",
+              "postures", "safety")
 
 
 @dataclass(frozen=True)
@@ -65,19 +68,6 @@ class WheelRowView:
 
 
 @dataclass(frozen=True)
-class HomingView:
-    joint: str
-    qi: str  # YAML literal, "" when not set
-    qm: str
-    qf: str
-    qm_cpp: str
-    qf_cpp: str
-    bounded: bool
-    lower: str  # YAML literals of the URDF limits ("" when unbounded)
-    upper: str
-
-
-@dataclass(frozen=True)
 class VectorView:
     twist: tuple[str, str, str]
     rates: tuple[str, ...]
@@ -91,14 +81,6 @@ class InterfaceView:
     @property
     def full(self) -> str:
         return f"{self.prefix}/{self.name}"
-
-
-@dataclass(frozen=True)
-class ParamRow:
-    name: str
-    default: str
-    tunable: bool
-    meaning: str
 
 
 @dataclass(frozen=True)
@@ -134,9 +116,15 @@ class ControllerView:
     state_interfaces: tuple[InterfaceView, ...]
     motor_state_names: tuple[str, ...]
     motor_command_names: tuple[str, ...]
-    has_homing: bool
-    homing_phases: tuple[str, ...]  # YAML/C++ literals of the durations
-    homing: tuple[HomingView, ...]
+    postures: tuple[PostureView, ...]
+    max_segments: int  # most segments (waypoints + target) of any posture
+    safety: SafetyView | None  # None: no supervisor
+    has_wheel_modes: bool  # ik and direct wheel modes (robots with an IK)
+    wheel_mode: str  # initial: ik | direct
+    lpf_enabled: bool
+    lpf_cutoff: str
+    joints_reference_timeout: str
+    wheels_reference_timeout: str
     # runtime tunables (defaults: this robot's values)
     wheel_radius: str
     driveshaft_x: str
@@ -161,7 +149,10 @@ class ControllerView:
     fk_matrix: tuple[tuple[str, ...], ...]
     kinematic_checks: tuple[tuple[str, bool, str], ...]
     source_of: dict[str, str]  # kinematic parameter -> URDF | description | default
-    parameter_table: tuple[ParamRow, ...]
+    state_diagram: str  # Mermaid (controller_docs.py)
+    differences: tuple[str, ...]  # from omni_controller, Markdown list items
+    parameters: tuple[RosParameter, ...]  # every ROS parameter (see parameters.py)
+    parameter_tree: tuple[Node, ...]  # the same, nested by their dotted names
     has_layout_svg: bool
     core_concepts: tuple[str, ...]  # the core/<concept>.hpp headers this robot has
     core_tests: tuple[str, ...]  # its test/test_<name>.cpp files
@@ -230,73 +221,6 @@ def _opt(value: Any) -> str:
     return "" if value is None else yaml_double(float(value))
 
 
-def _parameter_table(robot: Robot, p: Parameters | None, positions: dict[str, list[str]],
-                     homing: tuple[HomingView, ...]) -> tuple[ParamRow, ...]:
-    """The ROS parameters of this controller with this robot's defaults (for its README)."""
-    w, c = robot.wheels, robot.command
-    rows = [ParamRow(f"wheel_joints.{k}", ", ".join(v), False, "wheel joint(s) at this position")
-            for k, v in positions.items()]
-    rows += [
-        ParamRow("joints", ", ".join(robot.joints) or "[]", False, "non-wheel motor joints"),
-        ParamRow("distributor_names", ", ".join(robot.distributors) or "[]", False,
-                 "power distributors"),
-        ParamRow("second_encoder_joints", ", ".join(robot.second_encoder_joints) or "[]", False,
-                 "joints with a secondary encoder"),
-        ParamRow("feet_type", w.drive, False, "wheel IK type"),
-        ParamRow("sim", str(robot.hardware.sim).lower(), False, "simulation interfaces"),
-    ]
-    if p is not None:
-        rows.append(ParamRow("wheel_rad", yaml_double(p.radius), True, "wheel radius [m]"))
-        if p.driveshaft_x is not None and p.driveshaft_y is not None:
-            rows += [ParamRow("driveshaft_x", yaml_double(p.driveshaft_x), True,
-                              "contact point x offset [m]"),
-                     ParamRow("driveshaft_y", yaml_double(p.driveshaft_y), True,
-                              "contact point y offset [m]"),
-                     ParamRow("mecanum_angle", yaml_double(p.mecanum_angle or 0.0), True,
-                              "roller angle [deg]")]
-        if p.track_width is not None:
-            rows.append(ParamRow("track_width", yaml_double(p.track_width), True,
-                                 "track width [m]"))
-        axes = "xyz" if w.drive == "mecanum" else "xz"
-        limits = {"x": w.twist_limits.x, "y": w.twist_limits.y, "z": w.twist_limits.z}
-        rows += [ParamRow(f"twist_limits.{a}", yaml_double(limits[a]), True,
-                          "twist clamp [rad/s]" if a == "z" else "twist clamp [m/s]")
-                 for a in axes]
-    rows += [
-        ParamRow("input_frequency", str(int(c.input_frequency)), True,
-                 "expected twist rate [Hz] (read on configure)"),
-        ParamRow("BestEffort_QOS", str(c.best_effort_qos).lower(), True,
-                 "twist QoS reliability (read on configure)"),
-        ParamRow("deadline_qos", str(c.deadline_qos).lower(), True,
-                 "DDS deadline on the twist (read on configure)"),
-        ParamRow("deadline_misses_to_inactive", str(c.deadline_misses_to_inactive), True,
-                 "misses before INACTIVE; stale twist age in periods"),
-        ParamRow("pub_odom", str(robot.publish.odometry and w.has_ik).lower(), True,
-                 "publish ~/odom"),
-        ParamRow("pub_performance", str(robot.publish.performance and not robot.hardware.sim)
-                 .lower(), True, "publish ~/performance"),
-    ]
-    if robot.homing.enabled:
-        rows.append(ParamRow("homing_phases", ", ".join(yaml_double(x)
-                                                        for x in robot.homing.phases), True,
-                             "homing phase durations [s]"))
-        rows += [ParamRow(f"homing_config.{h.joint}.{key}", getattr(h, key) or "0.0", True,
-                          f"homing {key} [rad]") for h in homing for key in ("qi", "qm", "qf")]
-    if robot.hardware.sim:
-        rows += [ParamRow("sim_kp", yaml_double(robot.hardware.sim_kp), True, "PD gain"),
-                 ParamRow("sim_kd", yaml_double(robot.hardware.sim_kd), True, "PD gain")]
-    return tuple(rows)
-
-
-def _homing(robot: Robot, target: HomingTarget, cfg: dict[str, Any]) -> HomingView:
-    lo, hi, _, _ = _limits(robot, target.joint)
-    bounded = math.isfinite(lo) and math.isfinite(hi)
-    return HomingView(target.joint, _opt(cfg.get("qi")), yaml_double(target.qm),
-                      yaml_double(target.qf), cpp_double(target.qm), cpp_double(target.qf),
-                      bounded, yaml_double(lo) if bounded else "",
-                      yaml_double(hi) if bounded else "")
-
-
 def _portable_path(path: str, robot: Robot) -> str:
     """Mesh paths that $(find) made absolute go back to package:// (machine independent)."""
     if not path.startswith("/"):
@@ -326,8 +250,12 @@ def _urdf_body(robot: Robot) -> str:
 
 def _core_parts(robot: Robot, names: tuple[str, ...]) -> tuple[str, ...]:
     """The concept headers or tests of `names` this robot's core has."""
-    present = {"kinematics": robot.wheels.has_ik, "twist": robot.wheels.has_ik,
-               "references": bool(robot.joints), "homing": robot.homing.enabled}
+    ik, wheels, joints = robot.wheels.has_ik, bool(robot.wheels.wheels), bool(robot.joints)
+    postures = joints and bool(robot.postures)
+    present = {"kinematics": ik, "twist_filter": ik, "twist": ik, "references": joints,
+               "wheel_commands": wheels, "wheel_modes": wheels,
+               "trajectory": joints and (postures or robot.safety.enabled),
+               "postures": postures, "safety": robot.safety.enabled}
     return tuple(n for n in names if present.get(n, True))
 
 
@@ -336,8 +264,9 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     commands, states = _interfaces(robot, motors)
     w = robot.wheels
     p = kin.params
-    cfg = robot.doc.get(("homing", "joints"), {}) or {}
-    homing = tuple(_homing(robot, t, cfg.get(t.joint, {})) for t in robot.homing.targets)
+    postures, max_segments = postures_view(robot)
+    safety = safety_view(robot)
+    rows = parameters(robot, p, postures, safety)
     positions: dict[str, list[str]] = {}
     for wheel in w.wheels:
         positions.setdefault(wheel.position, []).append(wheel.joint)
@@ -375,9 +304,15 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         state_interfaces=states,
         motor_state_names=SIM_MOTOR_STATES if robot.hardware.sim else HW_MOTOR_STATES,
         motor_command_names=HW_COMMANDS,
-        has_homing=robot.homing.enabled,
-        homing_phases=tuple(yaml_double(x) for x in robot.homing.phases),
-        homing=homing,
+        postures=postures,
+        max_segments=max_segments,
+        safety=safety,
+        has_wheel_modes=w.has_ik,
+        wheel_mode=w.mode,
+        lpf_enabled=w.twist_filter.enabled,
+        lpf_cutoff=yaml_double(w.twist_filter.cutoff_frequency),
+        joints_reference_timeout=yaml_double(robot.command.joints_reference_timeout),
+        wheels_reference_timeout=yaml_double(robot.command.wheels_reference_timeout),
         wheel_radius=yaml_double(p.radius if p else w.radius or 0.05),
         driveshaft_x=_opt(p.driveshaft_x if p else None),
         driveshaft_y=_opt(p.driveshaft_y if p else None),
@@ -404,7 +339,10 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         kinematic_checks=tuple((c.name, c.ok, f"{c.tolerance:.0e}" if c.tolerance else "exact")
                                for c in kin.checks),
         source_of=dict(p.sources) if p else {},
-        parameter_table=_parameter_table(robot, p, positions, homing),
+        state_diagram=controller_docs.state_diagram(robot),
+        differences=controller_docs.differences(robot),
+        parameters=rows,
+        parameter_tree=tree(rows),
         has_layout_svg=bool(kin.geometry),
         core_concepts=_core_parts(robot, CORE_CONCEPTS),
         core_tests=_core_parts(robot, CORE_TESTS),

@@ -66,11 +66,8 @@ def _unit(v: np.ndarray) -> np.ndarray:
 
 
 def nominal_posture(robot: Robot) -> dict[str, float]:
-    """Joint positions for the geometry: homing qf where configured, then nominal_posture."""
-    cfg = robot.doc.get(("homing", "joints"), {}) or {}
-    posture = {t.joint: t.qf for t in robot.homing.targets if "qf" in cfg.get(t.joint, {})}
-    posture.update(robot.wheels.nominal_posture)
-    return posture
+    """Joint positions for the geometry (see Robot.nominal_posture)."""
+    return robot.nominal_posture
 
 
 def set_joint(model: Any, q: np.ndarray, joint: str, value: float) -> None:

@@ -17,6 +17,7 @@ wheels:
   driveshaft: {x: 0.235, y: 0.188}
   mecanum_angle: 135.0
   twist_limits: {x: 1.0, y: 0.8, z: 1.5}
+  twist_filter: {enabled: true, cutoff_frequency: 1.2}  # as docker_nuc_mulinex's omnicar_sim
 distributors: [dist_main]
 publish:
   odometry: true

@@ -23,21 +23,33 @@ wheels:
 joints: [LF_HFE, LF_KFE, LH_HFE, LH_KFE, RF_HFE, RF_KFE, RH_HFE, RH_KFE]
 second_encoder_joints: [LF_KFE, LH_KFE, RF_KFE, RH_KFE]
 distributors: [dist_front, dist_rear]
-homing:
-  phases: [2.0, 3.0]
-  joints:
-    LF_HFE: {qm: 0.3, qf: 0.5}
-    LF_KFE: {qm: -0.6, qf: -1.1}
-    LH_HFE: {qm: -0.3, qf: -0.5}
-    LH_KFE: {qm: 0.6, qf: 1.1}
-    RF_HFE: {qm: 0.3, qf: 0.5}
-    RF_KFE: {qm: -0.6, qf: -1.1}
-    RH_HFE: {qm: -0.3, qf: -0.5}
-    RH_KFE: {qm: 0.6, qf: 1.1}
+postures:
+  rest:  # legs straight, then passive (omni_controller's rest)
+    duration: 5.0
+    joints: {LF_HFE: 0.0, LF_KFE: 0.0, LH_HFE: 0.0, LH_KFE: 0.0, RF_HFE: 0.0, RF_KFE: 0.0, RH_HFE: 0.0, RH_KFE: 0.0}
+    end_kp_scale: 0.0
+  stand:
+    duration: 5.0
+    joints: {LF_HFE: 0.5, LF_KFE: -1.1, LH_HFE: -0.5, LH_KFE: 1.1, RF_HFE: 0.5, RF_KFE: -1.1, RH_HFE: -0.5, RH_KFE: 1.1}
+  homing:  # the seed's two-phase homing: measured -> qm (2 s) -> qf (3 s), wheels locked
+    waypoints:
+      - duration: 2.0
+        joints: {LF_HFE: 0.3, LF_KFE: -0.6, LH_HFE: -0.3, LH_KFE: 0.6, RF_HFE: 0.3, RF_KFE: -0.6, RH_HFE: -0.3, RH_KFE: 0.6}
+    duration: 3.0
+    joints: {LF_HFE: 0.5, LF_KFE: -1.1, LH_HFE: -0.5, LH_KFE: 1.1, RF_HFE: 0.5, RF_KFE: -1.1, RH_HFE: -0.5, RH_KFE: 1.1}
+    profile: quintic
+    lock_wheels: true
 command:
   input_frequency: 100
   best_effort_qos: true
   deadline_misses_to_inactive: 10
+  joints_reference_timeout: 0.5
+  wheels_reference_timeout: 0.5
+safety:
+  enabled: true
+  critical_strategy: damping
+  damping_duration: 3.0
+  heartbeat_timeout: 1.0
 publish:
   odometry: false
   performance: true

@@ -16,6 +16,8 @@ wheels:
     LEFT: [left_front_wheel_joint, left_rear_wheel_joint]
     RIGHT: [right_front_wheel_joint, right_rear_wheel_joint]
   twist_limits: {x: 1.2, z: 2.0}
+safety:
+  enabled: false  # a simulated base: no temperatures or voltages to watch
 publish:
   odometry: true
   performance: false

@@ -72,6 +72,8 @@ if(BUILD_TESTING)
     test/test_config.cpp
     test/test_kinematics.cpp
     test/test_twist.cpp
+    test/test_wheel_modes.cpp
+    test/test_safety.cpp
   )
   target_include_directories(test_omnicar_core PRIVATE include test)
   target_compile_features(test_omnicar_core PRIVATE cxx_std_17)

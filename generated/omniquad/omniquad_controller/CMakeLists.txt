@@ -72,8 +72,10 @@ if(BUILD_TESTING)
     test/test_config.cpp
     test/test_kinematics.cpp
     test/test_twist.cpp
+    test/test_wheel_modes.cpp
     test/test_references.cpp
-    test/test_homing.cpp
+    test/test_postures.cpp
+    test/test_safety.cpp
   )
   target_include_directories(test_omniquad_core PRIVATE include test)
   target_compile_features(test_omniquad_core PRIVATE cxx_std_17)

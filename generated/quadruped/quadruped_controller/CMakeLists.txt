@@ -71,7 +71,8 @@ if(BUILD_TESTING)
     test/test_state_machine.cpp
     test/test_config.cpp
     test/test_references.cpp
-    test/test_homing.cpp
+    test/test_postures.cpp
+    test/test_safety.cpp
   )
   target_include_directories(test_quadruped_core PRIVATE include test)
   target_compile_features(test_quadruped_core PRIVATE cxx_std_17)

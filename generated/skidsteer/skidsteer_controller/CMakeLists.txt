@@ -72,6 +72,7 @@ if(BUILD_TESTING)
     test/test_config.cpp
     test/test_kinematics.cpp
     test/test_twist.cpp
+    test/test_wheel_modes.cpp
   )
   target_include_directories(test_skidsteer_core PRIVATE include test)
   target_compile_features(test_skidsteer_core PRIVATE cxx_std_17)

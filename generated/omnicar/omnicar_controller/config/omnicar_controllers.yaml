@@ -20,13 +20,30 @@ omni_controller:
     driveshaft_x: 0.235  # [m] (description)
     driveshaft_y: 0.188  # [m] (description)
     mecanum_angle: 135.0  # [deg] (description)
-    twist_limits:
-      x: 1.0  # [m/s]
-      y: 0.8  # [m/s]
-      z: 1.5  # [rad/s]
+    twist_max_x: 1.0  # [m/s]
+    twist_max_y: 0.8  # [m/s]
+    twist_max_z: 1.5  # [rad/s]
+    velocity_lpf:
+      enabled: true
+      cutoff_freq: 1.2  # [Hz]
+    wheel_mode: "ik"
     input_frequency: 100  # [Hz]
     BestEffort_QOS: true
     deadline_qos: true
     deadline_misses_to_inactive: 10
+    safety:
+      wheels_reference_timeout: 0.5  # [s]
+      enabled: true
+      temp_warning_threshold: 50.0  # [degC]
+      temp_critical_threshold: 57.0  # [degC]
+      temp_recovery_hysteresis: 5.0  # [degC]
+      battery_min_voltage: 24.0  # [V]
+      volt_recovery_hysteresis: 1.0  # [V]
+      ema_window_samples: 5000
+      critical_strategy: "damping"
+      damping_duration: 3.0  # [s]
+      heartbeat_timeout: 1.0  # [s]
+      heartbeat_topic: "/nuc_heartbeat"
     pub_odom: true
     pub_performance: true
+

@@ -153,12 +153,30 @@ core::Params OmnicarController::to_core(const Params & params)
   p.driveshaft_x = params.driveshaft_x;
   p.driveshaft_y = params.driveshaft_y;
   p.mecanum_angle = params.mecanum_angle;
-  p.twist_limit_x = params.twist_limits.x;
-  p.twist_limit_y = params.twist_limits.y;
-  p.twist_limit_z = params.twist_limits.z;
+  p.twist_limit_x = params.twist_max_x;
+  p.twist_limit_y = params.twist_max_y;
+  p.twist_limit_z = params.twist_max_z;
+  p.lpf_enabled = params.velocity_lpf.enabled;
+  p.lpf_cutoff_freq = params.velocity_lpf.cutoff_freq;
+  p.wheel_mode_direct = params.wheel_mode == "direct";
   p.input_frequency = static_cast<double>(params.input_frequency);
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
+  p.wheels_reference_timeout = params.safety.wheels_reference_timeout;
+  p.safety.enabled = params.safety.enabled;
+  p.safety.temp_warning_threshold = params.safety.temp_warning_threshold;
+  p.safety.temp_critical_threshold = params.safety.temp_critical_threshold;
+  p.safety.temp_recovery_hysteresis = params.safety.temp_recovery_hysteresis;
+  p.safety.battery_min_voltage = params.safety.battery_min_voltage;
+  p.safety.volt_recovery_hysteresis = params.safety.volt_recovery_hysteresis;
+  p.safety.ema_window_samples = static_cast<std::int64_t>(params.safety.ema_window_samples);
+  p.safety.critical_strategy = params.safety.critical_strategy == "stop"
+                                 ? core::CriticalStrategy::kStop
+                                 : (params.safety.critical_strategy == "default_config"
+                                      ? core::CriticalStrategy::kDefaultConfig
+                                      : core::CriticalStrategy::kDamping);
+  p.safety.damping_duration = params.safety.damping_duration;
+  p.safety.heartbeat_timeout = params.safety.heartbeat_timeout;
   return p;
 }
 
@@ -225,13 +243,44 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
       node->create_subscription<geometry_msgs::msg::Twist>("~/twist_cmd", twist_qos, on_twist);
   }
 
-  // Services: answered at once from the published mode, applied at the next cycle.
+  // ~/direct_wheels_cmd: per wheel velocity, kp_scale, kd_scale, matched by name here.
+  wheel_command_subscription_ = node->create_subscription<JointsCommand>(
+    "~/direct_wheels_cmd", rclcpp::SystemDefaultsQoS(),
+    [this](const JointsCommand::ConstSharedPtr msg) {
+      if (
+        applied_wheel_command_sequence_.load(std::memory_order_acquire) ==
+        pending_wheel_command_.sequence) {
+        pending_wheel_command_.fields.fill(0);  // everything merged so far has been applied
+      }
+      const std::size_t unknown = core::merge_wheel_command(
+        pending_wheel_command_, msg->name, msg->velocity, msg->kp_scale, msg->kd_scale);
+      wheel_command_buffer_.writeFromNonRT(pending_wheel_command_);
+      wheel_command_published_.store(pending_wheel_command_.sequence, std::memory_order_release);
+      if (unknown > 0) {
+        RCLCPP_WARN_THROTTLE(
+          get_node()->get_logger(), *get_node()->get_clock(), 5000,
+          "~/direct_wheels_cmd: %zu name(s) that are not wheels ignored", unknown);
+      }
+    });
+
+  // Heartbeat: counted here, its age measured by update() on the controller_manager's clock.
+  heartbeat_subscription_.reset();
+  if (params_.safety.heartbeat_timeout > 0.0) {
+    heartbeat_subscription_ = node->create_subscription<std_msgs::msg::Empty>(
+      params_.safety.heartbeat_topic, rclcpp::QoS(rclcpp::KeepLast(1)).best_effort(),
+      [this](const std_msgs::msg::Empty::ConstSharedPtr /*msg*/) {
+        heartbeats_.fetch_add(1, std::memory_order_acq_rel);
+      });
+  }
+
+  // Services: answered at once from the published state, applied (and re-checked) at the next cycle.
   services_.push_back(node->create_service<SetBool>(
     "~/activate_srv", [this](
                         const std::shared_ptr<SetBool::Request> request,
                         std::shared_ptr<SetBool::Response> response) {
       on_request(
-        core::kRequestActivate, core::decide_activate(request->data, published_mode_.load()),
+        core::kRequestActivate,
+        core::decide_activate(request->data, published_mode_.load(), published_safety_.load()),
         response);
     }));
   services_.push_back(node->create_service<SetBool>(
@@ -239,8 +288,20 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
                          const std::shared_ptr<SetBool::Request> request,
                          std::shared_ptr<SetBool::Response> response) {
       on_request(
-        core::kRequestEmergency, core::decide_emergency(request->data, published_mode_.load()),
+        core::kRequestEmergency,
+        core::decide_emergency(request->data, published_mode_.load(), published_safety_.load()),
         response);
+    }));
+  services_.push_back(node->create_service<SetBool>(
+    "~/set_wheel_mode", [this](
+                          const std::shared_ptr<SetBool::Request> request,
+                          std::shared_ptr<SetBool::Response> response) {
+      requests_.fetch_and(
+        ~std::uint32_t{core::kRequestWheelModeIk | core::kRequestWheelModeDirect},
+        std::memory_order_acq_rel);  // the last request wins
+      on_request(
+        request->data ? core::kRequestWheelModeDirect : core::kRequestWheelModeIk,
+        core::decide_wheel_mode(request->data), response);
     }));
 
   // Publishers: messages are sized once here; update() only writes values by index.
@@ -295,6 +356,10 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
   distributors_rt_->msg_.voltage.assign(core::kNumDistributors, 0.0);
   distributors_rt_->msg_.temperature.assign(core::kNumDistributors, 0.0);
   distributors_rt_->unlock();
+  safety_state_publisher_ =
+    node->create_publisher<std_msgs::msg::UInt8>("~/safety_state", rclcpp::SystemDefaultsQoS());
+  safety_state_rt_ = std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>>(
+    safety_state_publisher_);
   odom_publisher_ =
     node->create_publisher<geometry_msgs::msg::TwistStamped>("~/odom", rclcpp::SystemDefaultsQoS());
   odom_rt_ = std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
@@ -338,7 +403,7 @@ void OmnicarController::watch_parameters()
 }
 
 void OmnicarController::on_request(
-  std::uint8_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
+  std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
 {
   if (!active_.load(std::memory_order_acquire)) {
     response->success = false;
@@ -370,6 +435,8 @@ CallbackReturn OmnicarController::on_activate(const rclcpp_lifecycle::State & /*
   core_.reset(now, measured);
   requests_.store(0);
   deadline_misses_.store(0);
+  heartbeats_.store(0);
+  published_safety_.store(core::SafetyState::kNormal);
   published_mode_.store(core::Mode::kInactive);
   core_.step(now, core::Inputs{}, commands_);  // INACTIVE: motors released
   write_commands(commands_);
@@ -410,6 +477,17 @@ controller_interface::return_type OmnicarController::update(
   if (deadline_misses_.load(std::memory_order_acquire) != 0U) {
     in.deadline_misses = deadline_misses_.exchange(0, std::memory_order_acq_rel);
   }
+  if (
+    wheel_command_published_.load(std::memory_order_acquire) !=
+    applied_wheel_command_sequence_.load(std::memory_order_relaxed)) {
+    in.wheel_command = wheel_command_buffer_.readFromRT();
+    if (in.wheel_command != nullptr) {
+      applied_wheel_command_sequence_.store(in.wheel_command->sequence, std::memory_order_release);
+    }
+  }
+  if (heartbeats_.load(std::memory_order_acquire) != 0U) {
+    in.heartbeats = heartbeats_.exchange(0, std::memory_order_acq_rel);
+  }
   if (config_sequence_.load(std::memory_order_acquire) != applied_config_sequence_) {
     const ConfigInput * config = config_buffer_.readFromRT();
     if (config != nullptr && config->sequence != applied_config_sequence_) {
@@ -421,6 +499,7 @@ controller_interface::return_type OmnicarController::update(
   write_commands(commands_);
   publish(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
+  published_safety_.store(core_.safety_state(), std::memory_order_release);
   return controller_interface::return_type::OK;
 }
 
@@ -515,6 +594,10 @@ void OmnicarController::publish(
       m.temperature[i] = s.distributor_temperature[i];
     }
     distributors_rt_->unlockAndPublish();
+  }
+  if (safety_state_rt_ && safety_state_rt_->trylock()) {
+    safety_state_rt_->msg_.data = static_cast<std::uint8_t>(core_.safety_state());
+    safety_state_rt_->unlockAndPublish();
   }
   if (publish_odometry_ && odom_rt_ && odom_rt_->trylock()) {
     const core::Twist odom = core_.odometry();

@@ -7,51 +7,51 @@ omnicar_controller:
     LF:
       type: string
       default_value: "LF_WHEEL_JNT"
-      description: "Wheel joint at position LF (structural)."
+      description: "Wheel joint at position LF. (structural)"
       read_only: true
     LH:
       type: string
       default_value: "LH_WHEEL_JNT"
-      description: "Wheel joint at position LH (structural)."
+      description: "Wheel joint at position LH. (structural)"
       read_only: true
     RF:
       type: string
       default_value: "RF_WHEEL_JNT"
-      description: "Wheel joint at position RF (structural)."
+      description: "Wheel joint at position RF. (structural)"
       read_only: true
     RH:
       type: string
       default_value: "RH_WHEEL_JNT"
-      description: "Wheel joint at position RH (structural)."
+      description: "Wheel joint at position RH. (structural)"
       read_only: true
   joints:
     type: string_array
     default_value: []
-    description: "Non-wheel motor joints, in command order (structural)."
+    description: "Non-wheel motor joints, in command order. (structural)"
     read_only: true
     validation:
       unique<>: null
   distributor_names:
     type: string_array
     default_value: ["dist_main"]
-    description: "Power distributors (structural)."
+    description: "Power distributors. (structural)"
     read_only: true
   second_encoder_joints:
     type: string_array
     default_value: []
-    description: "Motor joints with a secondary encoder (structural)."
+    description: "Motor joints with a secondary encoder. (structural)"
     read_only: true
   feet_type:
     type: string
     default_value: "mecanum"
-    description: "Wheel IK type (structural)."
+    description: "Wheel IK type. (structural)"
     read_only: true
     validation:
       one_of<>: [["mecanum", "differential", "none"]]
   sim:
     type: bool
     default_value: false
-    description: "Simulation interfaces: velocity wheels, effort joints with a PD law (structural)."
+    description: "Simulation interfaces: velocity wheels, effort joints with a PD law. (structural)"
     read_only: true
   wheel_rad:
     type: double
@@ -77,45 +77,120 @@ omnicar_controller:
     description: "Angle between the wheel axis and the contact roller axis [deg]; 135 = X pattern."
     validation:
       bounds<>: [6.0, 174.0]
-  twist_limits:
-    x:
+  twist_max_x:
+    type: double
+    default_value: 1.0
+    description: "Limit of |linear.x| of the twist command [m/s]; 0 disables the axis."
+    validation:
+      gt_eq<>: [0.0]
+  twist_max_y:
+    type: double
+    default_value: 0.8
+    description: "Limit of |linear.y| of the twist command [m/s]; 0 disables the axis."
+    validation:
+      gt_eq<>: [0.0]
+  twist_max_z:
+    type: double
+    default_value: 1.5
+    description: "Limit of |angular.z| of the twist command [rad/s]; 0 disables the axis."
+    validation:
+      gt_eq<>: [0.0]
+  velocity_lpf:
+    enabled:
+      type: bool
+      default_value: true
+      description: "Low-pass filter the clamped twist before the IK."
+    cutoff_freq:
       type: double
-      default_value: 1.0
-      description: "Limit of |linear.x| of the twist command [m/s]."
+      default_value: 1.2
+      description: "Cutoff frequency of the twist filter [Hz]."
       validation:
-        gt_eq<>: [0.0]
-    y:
-      type: double
-      default_value: 0.8
-      description: "Limit of |linear.y| of the twist command [m/s]."
-      validation:
-        gt_eq<>: [0.0]
-    z:
-      type: double
-      default_value: 1.5
-      description: "Limit of |angular.z| of the twist command [rad/s]."
-      validation:
-        gt_eq<>: [0.0]
+        gt<>: [0.0]
+  wheel_mode:
+    type: string
+    default_value: "ik"
+    description: "Wheel mode on activation: ik (~/twist_cmd) or direct (~/direct_wheels_cmd); ~/set_wheel_mode switches."
+    validation:
+      one_of<>: [["ik", "direct"]]
   input_frequency:
     type: int
     default_value: 100
-    description: "Expected twist command rate [Hz]; one period is the twist deadline (read on configure)."
+    description: "Expected twist command rate [Hz]; one period is the twist deadline. (read on configure)"
     validation:
       gt<>: [0]
   BestEffort_QOS:
     type: bool
     default_value: true
-    description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS (read on configure)."
+    description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS. (read on configure)"
   deadline_qos:
     type: bool
     default_value: true
-    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses (read on configure); the publisher must offer a deadline no longer than that."
+    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses; the publisher must offer a deadline no longer than that. (read on configure)"
   deadline_misses_to_inactive:
     type: int
     default_value: 10
-    description: "Consecutive twist deadline misses in ACTIVE that make the controller INACTIVE; a twist older than this many periods stops the wheels."
+    description: "Consecutive twist deadline misses in ACTIVE (ik mode) that make the controller INACTIVE."
     validation:
       gt_eq<>: [1]
+  safety:
+    wheels_reference_timeout:
+      type: double
+      default_value: 0.5
+      description: "In ACTIVE: no twist (ik) or direct wheel command (direct) for this long stops the wheels [s]."
+      validation:
+        gt<>: [0.0]
+    enabled:
+      type: bool
+      default_value: true
+      description: "Run the safety supervisor."
+    temp_warning_threshold:
+      type: double
+      default_value: 50.0
+      description: "Motor temperature above which the state is WARNING [degC]."
+    temp_critical_threshold:
+      type: double
+      default_value: 57.0
+      description: "Motor temperature above which the state is CRITICAL [degC]."
+    temp_recovery_hysteresis:
+      type: double
+      default_value: 5.0
+      description: "WARNING and STOPPED clear below temp_warning_threshold minus this [degC]."
+    battery_min_voltage:
+      type: double
+      default_value: 24.0
+      description: "Distributor voltage below which the state is CRITICAL [V]."
+    volt_recovery_hysteresis:
+      type: double
+      default_value: 1.0
+      description: "STOPPED clears above battery_min_voltage plus this [V]."
+    ema_window_samples:
+      type: int
+      default_value: 5000
+      description: "N of the moving average (alpha = 2/(N+1)); the first N samples only fill it."
+      validation:
+        gt_eq<>: [1]
+    critical_strategy:
+      type: string
+      default_value: "damping"
+      description: "What CRITICAL does: damping, default_config or stop."
+      validation:
+        one_of<>: [["damping", "default_config", "stop"]]
+    damping_duration:
+      type: double
+      default_value: 3.0
+      description: "Duration of the damping and default_config strategies [s]."
+      validation:
+        gt<>: [0.0]
+    heartbeat_timeout:
+      type: double
+      default_value: 1.0
+      description: "A heartbeat older than this is CRITICAL, once one arrived; 0: no heartbeat (read on configure: subscribes when > 0) [s]."
+      validation:
+        gt_eq<>: [0.0]
+    heartbeat_topic:
+      type: string
+      default_value: "/nuc_heartbeat"
+      description: "The heartbeat topic (std_msgs/Empty, BestEffort). (read on configure)"
   pub_odom:
     type: bool
     default_value: true
@@ -124,3 +199,4 @@ omnicar_controller:
     type: bool
     default_value: true
     description: "Publish ~/performance (CAN packet loss, cycle duration)."
+

@@ -61,13 +61,30 @@ TEST(StateMachine, EmergencyWinsOverActivateInOneCycle)
 
 TEST(Services, Decisions)
 {
-  EXPECT_TRUE(core::decide_activate(true, core::Mode::kInactive).success);
-  EXPECT_FALSE(core::decide_activate(false, core::Mode::kInactive).success);
-  EXPECT_FALSE(core::decide_activate(true, core::Mode::kActive).success);
-  EXPECT_FALSE(core::decide_activate(true, core::Mode::kHoming).success);
-  EXPECT_TRUE(core::decide_emergency(true, core::Mode::kActive).success);
-  EXPECT_TRUE(core::decide_emergency(true, core::Mode::kHoming).success);
-  EXPECT_FALSE(core::decide_emergency(false, core::Mode::kActive).success);
+  EXPECT_TRUE(
+    core::decide_activate(true, core::Mode::kInactive, core::SafetyState::kNormal).success);
+  EXPECT_FALSE(
+    core::decide_activate(false, core::Mode::kInactive, core::SafetyState::kNormal).success);
+  EXPECT_FALSE(
+    core::decide_activate(true, core::Mode::kActive, core::SafetyState::kNormal).success);
+  EXPECT_FALSE(
+    core::decide_activate(true, core::Mode::kTransition, core::SafetyState::kNormal).success);
+  EXPECT_TRUE(
+    core::decide_emergency(true, core::Mode::kActive, core::SafetyState::kNormal).success);
+  EXPECT_TRUE(
+    core::decide_emergency(true, core::Mode::kTransition, core::SafetyState::kNormal).success);
+  EXPECT_FALSE(
+    core::decide_emergency(false, core::Mode::kActive, core::SafetyState::kNormal).success);
+  for (core::SafetyState s :
+       {core::SafetyState::kWarning, core::SafetyState::kCritical, core::SafetyState::kDamping,
+        core::SafetyState::kStopped}) {
+    EXPECT_FALSE(core::decide_activate(true, core::Mode::kInactive, s).success)
+      << core::to_string(s);
+  }
+  EXPECT_TRUE(
+    core::decide_emergency(true, core::Mode::kInactive, core::SafetyState::kDamping).success);
+  EXPECT_TRUE(core::decide_wheel_mode(true).success);
+  EXPECT_TRUE(core::decide_wheel_mode(false).success);
 }
 
 TEST(State, NonFiniteMeasurementsKeepLastValue)

@@ -22,23 +22,99 @@ omni_controller:
     driveshaft_x: 0.252043386958  # [m] (URDF)
     driveshaft_y: 0.188  # [m] (URDF)
     mecanum_angle: 135.0  # [deg] (description)
-    twist_limits:
-      x: 0.5  # [m/s]
-      y: 0.5  # [m/s]
-      z: 1.0  # [rad/s]
+    twist_max_x: 0.5  # [m/s]
+    twist_max_y: 0.5  # [m/s]
+    twist_max_z: 1.0  # [rad/s]
+    velocity_lpf:
+      enabled: false
+      cutoff_freq: 1.0  # [Hz]
+    wheel_mode: "ik"
     input_frequency: 100  # [Hz]
     BestEffort_QOS: true
     deadline_qos: true
     deadline_misses_to_inactive: 10
+    safety:
+      wheels_reference_timeout: 0.5  # [s]
+      joints_reference_timeout: 0.5  # [s]
+      enabled: true
+      temp_warning_threshold: 50.0  # [degC]
+      temp_critical_threshold: 57.0  # [degC]
+      temp_recovery_hysteresis: 5.0  # [degC]
+      battery_min_voltage: 24.0  # [V]
+      volt_recovery_hysteresis: 1.0  # [V]
+      ema_window_samples: 5000
+      critical_strategy: "damping"
+      damping_duration: 3.0  # [s]
+      heartbeat_timeout: 1.0  # [s]
+      heartbeat_topic: "/nuc_heartbeat"
+      default_config:
+        LF_HFE:
+          q: 0.0
+        LF_KFE:
+          q: 0.0
+        LH_HFE:
+          q: 0.0
+        LH_KFE:
+          q: 0.0
+        RF_HFE:
+          q: 0.0
+        RF_KFE:
+          q: 0.0
+        RH_HFE:
+          q: 0.0
+        RH_KFE:
+          q: 0.0
     pub_odom: false
     pub_performance: true
-    homing_phases: [2.0, 3.0]  # [s]
-    homing_config:
-      LF_HFE: {qi: 0.0, qm: 0.3, qf: 0.5}
-      LF_KFE: {qi: 0.0, qm: -0.6, qf: -1.1}
-      LH_HFE: {qi: 0.0, qm: -0.3, qf: -0.5}
-      LH_KFE: {qi: 0.0, qm: 0.6, qf: 1.1}
-      RF_HFE: {qi: 0.0, qm: 0.3, qf: 0.5}
-      RF_KFE: {qi: 0.0, qm: -0.6, qf: -1.1}
-      RH_HFE: {qi: 0.0, qm: -0.3, qf: -0.5}
-      RH_KFE: {qi: 0.0, qm: 0.6, qf: 1.1}
+    rest_duration: 5.0  # [s]
+    rest_end_kp_scale: 0.0
+    rest_end_kd_scale: 1.0
+    stand_duration: 5.0  # [s]
+    stand_end_kp_scale: 1.0
+    stand_end_kd_scale: 1.0
+    homing_waypoint_1_duration: 2.0  # [s]
+    homing_duration: 3.0  # [s]
+    homing_end_kp_scale: 1.0
+    homing_end_kd_scale: 1.0
+    joint_targets:
+      LF_HFE:
+        q_rest: 0.0
+        q_stand: 0.5
+        q_homing_waypoint_1: 0.3
+        q_homing: 0.5
+      LF_KFE:
+        q_rest: 0.0
+        q_stand: -1.1
+        q_homing_waypoint_1: -0.6
+        q_homing: -1.1
+      LH_HFE:
+        q_rest: 0.0
+        q_stand: -0.5
+        q_homing_waypoint_1: -0.3
+        q_homing: -0.5
+      LH_KFE:
+        q_rest: 0.0
+        q_stand: 1.1
+        q_homing_waypoint_1: 0.6
+        q_homing: 1.1
+      RF_HFE:
+        q_rest: 0.0
+        q_stand: 0.5
+        q_homing_waypoint_1: 0.3
+        q_homing: 0.5
+      RF_KFE:
+        q_rest: 0.0
+        q_stand: -1.1
+        q_homing_waypoint_1: -0.6
+        q_homing: -1.1
+      RH_HFE:
+        q_rest: 0.0
+        q_stand: -0.5
+        q_homing_waypoint_1: -0.3
+        q_homing: -0.5
+      RH_KFE:
+        q_rest: 0.0
+        q_stand: 1.1
+        q_homing_waypoint_1: 0.6
+        q_homing: 1.1
+

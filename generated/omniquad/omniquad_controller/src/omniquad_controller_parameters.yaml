@@ -7,51 +7,51 @@ omniquad_controller:
     LF:
       type: string
       default_value: "LF_WHEEL_JNT"
-      description: "Wheel joint at position LF (structural)."
+      description: "Wheel joint at position LF. (structural)"
       read_only: true
     LH:
       type: string
       default_value: "LH_WHEEL_JNT"
-      description: "Wheel joint at position LH (structural)."
+      description: "Wheel joint at position LH. (structural)"
       read_only: true
     RF:
       type: string
       default_value: "RF_WHEEL_JNT"
-      description: "Wheel joint at position RF (structural)."
+      description: "Wheel joint at position RF. (structural)"
       read_only: true
     RH:
       type: string
       default_value: "RH_WHEEL_JNT"
-      description: "Wheel joint at position RH (structural)."
+      description: "Wheel joint at position RH. (structural)"
       read_only: true
   joints:
     type: string_array
     default_value: ["LF_HFE", "LF_KFE", "LH_HFE", "LH_KFE", "RF_HFE", "RF_KFE", "RH_HFE", "RH_KFE"]
-    description: "Non-wheel motor joints, in command order (structural)."
+    description: "Non-wheel motor joints, in command order. (structural)"
     read_only: true
     validation:
       unique<>: null
   distributor_names:
     type: string_array
     default_value: ["dist_front", "dist_rear"]
-    description: "Power distributors (structural)."
+    description: "Power distributors. (structural)"
     read_only: true
   second_encoder_joints:
     type: string_array
     default_value: ["LF_KFE", "LH_KFE", "RF_KFE", "RH_KFE"]
-    description: "Motor joints with a secondary encoder (structural)."
+    description: "Motor joints with a secondary encoder. (structural)"
     read_only: true
   feet_type:
     type: string
     default_value: "mecanum"
-    description: "Wheel IK type (structural)."
+    description: "Wheel IK type. (structural)"
     read_only: true
     validation:
       one_of<>: [["mecanum", "differential", "none"]]
   sim:
     type: bool
     default_value: false
-    description: "Simulation interfaces: velocity wheels, effort joints with a PD law (structural)."
+    description: "Simulation interfaces: velocity wheels, effort joints with a PD law. (structural)"
     read_only: true
   wheel_rad:
     type: double
@@ -77,45 +77,183 @@ omniquad_controller:
     description: "Angle between the wheel axis and the contact roller axis [deg]; 135 = X pattern."
     validation:
       bounds<>: [6.0, 174.0]
-  twist_limits:
-    x:
-      type: double
-      default_value: 0.5
-      description: "Limit of |linear.x| of the twist command [m/s]."
-      validation:
-        gt_eq<>: [0.0]
-    y:
-      type: double
-      default_value: 0.5
-      description: "Limit of |linear.y| of the twist command [m/s]."
-      validation:
-        gt_eq<>: [0.0]
-    z:
+  twist_max_x:
+    type: double
+    default_value: 0.5
+    description: "Limit of |linear.x| of the twist command [m/s]; 0 disables the axis."
+    validation:
+      gt_eq<>: [0.0]
+  twist_max_y:
+    type: double
+    default_value: 0.5
+    description: "Limit of |linear.y| of the twist command [m/s]; 0 disables the axis."
+    validation:
+      gt_eq<>: [0.0]
+  twist_max_z:
+    type: double
+    default_value: 1.0
+    description: "Limit of |angular.z| of the twist command [rad/s]; 0 disables the axis."
+    validation:
+      gt_eq<>: [0.0]
+  velocity_lpf:
+    enabled:
+      type: bool
+      default_value: false
+      description: "Low-pass filter the clamped twist before the IK."
+    cutoff_freq:
       type: double
       default_value: 1.0
-      description: "Limit of |angular.z| of the twist command [rad/s]."
+      description: "Cutoff frequency of the twist filter [Hz]."
       validation:
-        gt_eq<>: [0.0]
+        gt<>: [0.0]
+  wheel_mode:
+    type: string
+    default_value: "ik"
+    description: "Wheel mode on activation: ik (~/twist_cmd) or direct (~/direct_wheels_cmd); ~/set_wheel_mode switches."
+    validation:
+      one_of<>: [["ik", "direct"]]
   input_frequency:
     type: int
     default_value: 100
-    description: "Expected twist command rate [Hz]; one period is the twist deadline (read on configure)."
+    description: "Expected twist command rate [Hz]; one period is the twist deadline. (read on configure)"
     validation:
       gt<>: [0]
   BestEffort_QOS:
     type: bool
     default_value: true
-    description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS (read on configure)."
+    description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS. (read on configure)"
   deadline_qos:
     type: bool
     default_value: true
-    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses (read on configure); the publisher must offer a deadline no longer than that."
+    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses; the publisher must offer a deadline no longer than that. (read on configure)"
   deadline_misses_to_inactive:
     type: int
     default_value: 10
-    description: "Consecutive twist deadline misses in ACTIVE that make the controller INACTIVE; a twist older than this many periods stops the wheels."
+    description: "Consecutive twist deadline misses in ACTIVE (ik mode) that make the controller INACTIVE."
     validation:
       gt_eq<>: [1]
+  safety:
+    wheels_reference_timeout:
+      type: double
+      default_value: 0.5
+      description: "In ACTIVE: no twist (ik) or direct wheel command (direct) for this long stops the wheels [s]."
+      validation:
+        gt<>: [0.0]
+    joints_reference_timeout:
+      type: double
+      default_value: 0.5
+      description: "In ACTIVE, after a first ~/joints_reference: none for this long holds the last position with velocity and effort 0 [s]."
+      validation:
+        gt<>: [0.0]
+    enabled:
+      type: bool
+      default_value: true
+      description: "Run the safety supervisor."
+    temp_warning_threshold:
+      type: double
+      default_value: 50.0
+      description: "Motor temperature above which the state is WARNING [degC]."
+    temp_critical_threshold:
+      type: double
+      default_value: 57.0
+      description: "Motor temperature above which the state is CRITICAL [degC]."
+    temp_recovery_hysteresis:
+      type: double
+      default_value: 5.0
+      description: "WARNING and STOPPED clear below temp_warning_threshold minus this [degC]."
+    battery_min_voltage:
+      type: double
+      default_value: 24.0
+      description: "Distributor voltage below which the state is CRITICAL [V]."
+    volt_recovery_hysteresis:
+      type: double
+      default_value: 1.0
+      description: "STOPPED clears above battery_min_voltage plus this [V]."
+    ema_window_samples:
+      type: int
+      default_value: 5000
+      description: "N of the moving average (alpha = 2/(N+1)); the first N samples only fill it."
+      validation:
+        gt_eq<>: [1]
+    critical_strategy:
+      type: string
+      default_value: "damping"
+      description: "What CRITICAL does: damping, default_config or stop."
+      validation:
+        one_of<>: [["damping", "default_config", "stop"]]
+    damping_duration:
+      type: double
+      default_value: 3.0
+      description: "Duration of the damping and default_config strategies [s]."
+      validation:
+        gt<>: [0.0]
+    heartbeat_timeout:
+      type: double
+      default_value: 1.0
+      description: "A heartbeat older than this is CRITICAL, once one arrived; 0: no heartbeat (read on configure: subscribes when > 0) [s]."
+      validation:
+        gt_eq<>: [0.0]
+    heartbeat_topic:
+      type: string
+      default_value: "/nuc_heartbeat"
+      description: "The heartbeat topic (std_msgs/Empty, BestEffort). (read on configure)"
+    default_config:
+      LF_HFE:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of LF_HFE [rad or m]."
+          validation:
+            bounds<>: [-2.1, 2.1]
+      LF_KFE:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of LF_KFE [rad or m]."
+          validation:
+            bounds<>: [-2.6, 2.6]
+      LH_HFE:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of LH_HFE [rad or m]."
+          validation:
+            bounds<>: [-2.1, 2.1]
+      LH_KFE:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of LH_KFE [rad or m]."
+          validation:
+            bounds<>: [-2.6, 2.6]
+      RF_HFE:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of RF_HFE [rad or m]."
+          validation:
+            bounds<>: [-2.1, 2.1]
+      RF_KFE:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of RF_KFE [rad or m]."
+          validation:
+            bounds<>: [-2.6, 2.6]
+      RH_HFE:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of RH_HFE [rad or m]."
+          validation:
+            bounds<>: [-2.1, 2.1]
+      RH_KFE:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of RH_KFE [rad or m]."
+          validation:
+            bounds<>: [-2.6, 2.6]
   pub_odom:
     type: bool
     default_value: false
@@ -124,148 +262,265 @@ omniquad_controller:
     type: bool
     default_value: true
     description: "Publish ~/performance (CAN packet loss, cycle duration)."
-  homing_phases:
-    type: double_array
-    default_value: [2.0, 3.0]
-    description: "Homing phase durations [s]: one = measured -> qf, two = measured -> qm -> qf."
+  rest_duration:
+    type: double
+    default_value: 5.0
+    description: "Duration of the transition to rest [s]; stretched when a joint would exceed its URDF velocity limit."
     validation:
-      size_gt<>: [0]
-      size_lt<>: [3]
-      element_bounds<>: [0.001, 600.0]
-  homing_config:
+      gt<>: [0.0]
+  rest_end_kp_scale:
+    type: double
+    default_value: 0.0
+    description: "kp_scale of the joints once rest is reached."
+    validation:
+      bounds<>: [0.0, 1.0]
+  rest_end_kd_scale:
+    type: double
+    default_value: 1.0
+    description: "kd_scale of the joints once rest is reached."
+    validation:
+      bounds<>: [0.0, 1.0]
+  stand_duration:
+    type: double
+    default_value: 5.0
+    description: "Duration of the transition to stand [s]; stretched when a joint would exceed its URDF velocity limit."
+    validation:
+      gt<>: [0.0]
+  stand_end_kp_scale:
+    type: double
+    default_value: 1.0
+    description: "kp_scale of the joints once stand is reached."
+    validation:
+      bounds<>: [0.0, 1.0]
+  stand_end_kd_scale:
+    type: double
+    default_value: 1.0
+    description: "kd_scale of the joints once stand is reached."
+    validation:
+      bounds<>: [0.0, 1.0]
+  homing_waypoint_1_duration:
+    type: double
+    default_value: 2.0
+    description: "Duration of the transition to homing (waypoint 1) [s]; stretched when a joint would exceed its URDF velocity limit."
+    validation:
+      gt<>: [0.0]
+  homing_duration:
+    type: double
+    default_value: 3.0
+    description: "Duration of the transition to homing [s]; stretched when a joint would exceed its URDF velocity limit."
+    validation:
+      gt<>: [0.0]
+  homing_end_kp_scale:
+    type: double
+    default_value: 1.0
+    description: "kp_scale of the joints once homing is reached."
+    validation:
+      bounds<>: [0.0, 1.0]
+  homing_end_kd_scale:
+    type: double
+    default_value: 1.0
+    description: "kd_scale of the joints once homing is reached."
+    validation:
+      bounds<>: [0.0, 1.0]
+  joint_targets:
     LF_HFE:
-      qi:
+      q_rest:
         type: double
         default_value: 0.0
-        description: "Nominal initial position of LF_HFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.3
-        description: "Mid position of LF_HFE for two-phase homing [rad]."
+        description: "Target of LF_HFE in rest [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
-      qf:
+      q_stand:
         type: double
         default_value: 0.5
-        description: "Final homing position of LF_HFE [rad]."
+        description: "Target of LF_HFE in stand [rad or m]."
+        validation:
+          bounds<>: [-2.1, 2.1]
+      q_homing_waypoint_1:
+        type: double
+        default_value: 0.3
+        description: "Target of LF_HFE in homing_waypoint_1 [rad or m]."
+        validation:
+          bounds<>: [-2.1, 2.1]
+      q_homing:
+        type: double
+        default_value: 0.5
+        description: "Target of LF_HFE in homing [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
     LF_KFE:
-      qi:
+      q_rest:
         type: double
         default_value: 0.0
-        description: "Nominal initial position of LF_KFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: -0.6
-        description: "Mid position of LF_KFE for two-phase homing [rad]."
+        description: "Target of LF_KFE in rest [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
-      qf:
+      q_stand:
         type: double
         default_value: -1.1
-        description: "Final homing position of LF_KFE [rad]."
+        description: "Target of LF_KFE in stand [rad or m]."
+        validation:
+          bounds<>: [-2.6, 2.6]
+      q_homing_waypoint_1:
+        type: double
+        default_value: -0.6
+        description: "Target of LF_KFE in homing_waypoint_1 [rad or m]."
+        validation:
+          bounds<>: [-2.6, 2.6]
+      q_homing:
+        type: double
+        default_value: -1.1
+        description: "Target of LF_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
     LH_HFE:
-      qi:
+      q_rest:
         type: double
         default_value: 0.0
-        description: "Nominal initial position of LH_HFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: -0.3
-        description: "Mid position of LH_HFE for two-phase homing [rad]."
+        description: "Target of LH_HFE in rest [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
-      qf:
+      q_stand:
         type: double
         default_value: -0.5
-        description: "Final homing position of LH_HFE [rad]."
+        description: "Target of LH_HFE in stand [rad or m]."
+        validation:
+          bounds<>: [-2.1, 2.1]
+      q_homing_waypoint_1:
+        type: double
+        default_value: -0.3
+        description: "Target of LH_HFE in homing_waypoint_1 [rad or m]."
+        validation:
+          bounds<>: [-2.1, 2.1]
+      q_homing:
+        type: double
+        default_value: -0.5
+        description: "Target of LH_HFE in homing [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
     LH_KFE:
-      qi:
+      q_rest:
         type: double
         default_value: 0.0
-        description: "Nominal initial position of LH_KFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.6
-        description: "Mid position of LH_KFE for two-phase homing [rad]."
+        description: "Target of LH_KFE in rest [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
-      qf:
+      q_stand:
         type: double
         default_value: 1.1
-        description: "Final homing position of LH_KFE [rad]."
+        description: "Target of LH_KFE in stand [rad or m]."
+        validation:
+          bounds<>: [-2.6, 2.6]
+      q_homing_waypoint_1:
+        type: double
+        default_value: 0.6
+        description: "Target of LH_KFE in homing_waypoint_1 [rad or m]."
+        validation:
+          bounds<>: [-2.6, 2.6]
+      q_homing:
+        type: double
+        default_value: 1.1
+        description: "Target of LH_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
     RF_HFE:
-      qi:
+      q_rest:
         type: double
         default_value: 0.0
-        description: "Nominal initial position of RF_HFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.3
-        description: "Mid position of RF_HFE for two-phase homing [rad]."
+        description: "Target of RF_HFE in rest [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
-      qf:
+      q_stand:
         type: double
         default_value: 0.5
-        description: "Final homing position of RF_HFE [rad]."
+        description: "Target of RF_HFE in stand [rad or m]."
+        validation:
+          bounds<>: [-2.1, 2.1]
+      q_homing_waypoint_1:
+        type: double
+        default_value: 0.3
+        description: "Target of RF_HFE in homing_waypoint_1 [rad or m]."
+        validation:
+          bounds<>: [-2.1, 2.1]
+      q_homing:
+        type: double
+        default_value: 0.5
+        description: "Target of RF_HFE in homing [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
     RF_KFE:
-      qi:
+      q_rest:
         type: double
         default_value: 0.0
-        description: "Nominal initial position of RF_KFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: -0.6
-        description: "Mid position of RF_KFE for two-phase homing [rad]."
+        description: "Target of RF_KFE in rest [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
-      qf:
+      q_stand:
         type: double
         default_value: -1.1
-        description: "Final homing position of RF_KFE [rad]."
+        description: "Target of RF_KFE in stand [rad or m]."
+        validation:
+          bounds<>: [-2.6, 2.6]
+      q_homing_waypoint_1:
+        type: double
+        default_value: -0.6
+        description: "Target of RF_KFE in homing_waypoint_1 [rad or m]."
+        validation:
+          bounds<>: [-2.6, 2.6]
+      q_homing:
+        type: double
+        default_value: -1.1
+        description: "Target of RF_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
     RH_HFE:
-      qi:
+      q_rest:
         type: double
         default_value: 0.0
-        description: "Nominal initial position of RH_HFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: -0.3
-        description: "Mid position of RH_HFE for two-phase homing [rad]."
+        description: "Target of RH_HFE in rest [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
-      qf:
+      q_stand:
         type: double
         default_value: -0.5
-        description: "Final homing position of RH_HFE [rad]."
+        description: "Target of RH_HFE in stand [rad or m]."
+        validation:
+          bounds<>: [-2.1, 2.1]
+      q_homing_waypoint_1:
+        type: double
+        default_value: -0.3
+        description: "Target of RH_HFE in homing_waypoint_1 [rad or m]."
+        validation:
+          bounds<>: [-2.1, 2.1]
+      q_homing:
+        type: double
+        default_value: -0.5
+        description: "Target of RH_HFE in homing [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
     RH_KFE:
-      qi:
+      q_rest:
         type: double
         default_value: 0.0
-        description: "Nominal initial position of RH_KFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.6
-        description: "Mid position of RH_KFE for two-phase homing [rad]."
+        description: "Target of RH_KFE in rest [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
-      qf:
+      q_stand:
         type: double
         default_value: 1.1
-        description: "Final homing position of RH_KFE [rad]."
+        description: "Target of RH_KFE in stand [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
+      q_homing_waypoint_1:
+        type: double
+        default_value: 0.6
+        description: "Target of RH_KFE in homing_waypoint_1 [rad or m]."
+        validation:
+          bounds<>: [-2.6, 2.6]
+      q_homing:
+        type: double
+        default_value: 1.1
+        description: "Target of RH_KFE in homing [rad or m]."
+        validation:
+          bounds<>: [-2.6, 2.6]
+

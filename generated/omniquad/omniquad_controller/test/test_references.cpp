@@ -69,3 +69,34 @@ TEST(References, NonFiniteValuesIgnored)
   core::merge_reference(update, names, bad, bad, bad, bad, bad);
   EXPECT_EQ(update.fields[0], 0U);
 }
+
+TEST(References, TimeoutHoldsTheLastPositionWithoutFeedForward)
+{
+  core::Commands out;
+  core::Core c = active_core(out);
+  core::ReferenceUpdate update;
+  const std::array<std::string, 1> names{{"LF_HFE"}};
+  const double lo = core::kLowerLimit[0];
+  const double hi = core::kUpperLimit[0];
+  const double target = std::isfinite(lo) && std::isfinite(hi) ? lo + 0.4 * (hi - lo) : 0.3;
+  const std::array<double, 1> position{{target}};
+  const std::array<double, 1> velocity{{0.2}};
+  const std::array<double, 1> effort{{0.1}};
+  const std::array<double, 1> one{{1.0}};
+  core::merge_reference(update, names, position, velocity, effort, one, one);
+  core::Inputs in;
+  in.reference = &update;
+  c.update(1.0, measured(), in, out);
+  const std::size_t m = core::kNumWheels;
+  EXPECT_DOUBLE_EQ(out.velocity[m], std::min(0.2, core::kVelocityLimit[0]));
+  const double timeout = 0.5;  // safety.joints_reference_timeout
+  c.update(1.0 + 0.5 * timeout, measured(), core::Inputs{}, out);
+  EXPECT_NE(out.velocity[m], 0.0);
+  c.update(1.0 + 1.5 * timeout, measured(), core::Inputs{}, out);
+  EXPECT_EQ(out.velocity[m], 0.0);
+  EXPECT_EQ(out.effort[m], 0.0);
+  EXPECT_DOUBLE_EQ(out.position[m], target);  // held
+  EXPECT_EQ(out.kp_scale[m], 1.0);
+  EXPECT_EQ(c.mode(), core::Mode::kActive);
+  EXPECT_GE(c.counters().reference_timeouts, 1U);
+}

@@ -17,19 +17,64 @@ omni_controller:
     BestEffort_QOS: true
     deadline_qos: true
     deadline_misses_to_inactive: 10
+    safety:
+      joints_reference_timeout: 0.5  # [s]
+      enabled: true
+      temp_warning_threshold: 50.0  # [degC]
+      temp_critical_threshold: 57.0  # [degC]
+      temp_recovery_hysteresis: 5.0  # [degC]
+      battery_min_voltage: 24.0  # [V]
+      volt_recovery_hysteresis: 1.0  # [V]
+      ema_window_samples: 5000
+      critical_strategy: "default_config"
+      damping_duration: 3.0  # [s]
+      heartbeat_timeout: 1.0  # [s]
+      heartbeat_topic: "/nuc_heartbeat"
+      default_config:
+        LF_HAA:
+          q: 0.0
+        LF_HFE:
+          q: 0.6
+        LF_KFE:
+          q: -1.2
+        LH_HAA:
+          q: 0.0
+        LH_HFE:
+          q: -0.6
+        LH_KFE:
+          q: 1.2
+        RF_HAA:
+          q: 0.0
+        RF_HFE:
+          q: 0.6
+        RF_KFE:
+          q: -1.2
+        RH_HAA:
+          q: 0.0
+        RH_HFE:
+          q: -0.6
+        RH_KFE:
+          q: 1.2
     pub_odom: false
     pub_performance: true
-    homing_phases: [3.0]  # [s]
-    homing_config:
-      LF_HAA: {qi: 0.0, qm: 0.0, qf: 0.0}
-      LF_HFE: {qi: 0.0, qm: 0.0, qf: 0.6}
-      LF_KFE: {qi: 0.0, qm: 0.0, qf: -1.2}
-      LH_HAA: {qi: 0.0, qm: 0.0, qf: 0.0}
-      LH_HFE: {qi: 0.0, qm: 0.0, qf: -0.6}
-      LH_KFE: {qi: 0.0, qm: 0.0, qf: 1.2}
-      RF_HAA: {qi: 0.0, qm: 0.0, qf: 0.0}
-      RF_HFE: {qi: 0.0, qm: 0.0, qf: 0.6}
-      RF_KFE: {qi: 0.0, qm: 0.0, qf: -1.2}
-      RH_HAA: {qi: 0.0, qm: 0.0, qf: 0.0}
-      RH_HFE: {qi: 0.0, qm: 0.0, qf: -0.6}
-      RH_KFE: {qi: 0.0, qm: 0.0, qf: 1.2}
+    homing_duration: 3.0  # [s]
+    homing_end_kp_scale: 1.0
+    homing_end_kd_scale: 1.0
+    joint_targets:
+      LF_HFE:
+        q_homing: 0.6
+      LF_KFE:
+        q_homing: -1.2
+      LH_HFE:
+        q_homing: -0.6
+      LH_KFE:
+        q_homing: 1.2
+      RF_HFE:
+        q_homing: 0.6
+      RF_KFE:
+        q_homing: -1.2
+      RH_HFE:
+        q_homing: -0.6
+      RH_KFE:
+        q_homing: 1.2
+

@@ -262,34 +262,44 @@ core::Params QuadrupedController::to_core(const Params & params)
   p.input_frequency = static_cast<double>(params.input_frequency);
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
-  p.homing_phase_count = std::min<std::size_t>(params.homing_phases.size(), 2);
-  for (std::size_t i = 0; i < p.homing_phase_count; ++i) {
-    p.homing_phases[i] = params.homing_phases[i];
-  }
-  p.homing_qm[0] = params.homing_config.LF_HAA.qm;
-  p.homing_qf[0] = params.homing_config.LF_HAA.qf;
-  p.homing_qm[1] = params.homing_config.LF_HFE.qm;
-  p.homing_qf[1] = params.homing_config.LF_HFE.qf;
-  p.homing_qm[2] = params.homing_config.LF_KFE.qm;
-  p.homing_qf[2] = params.homing_config.LF_KFE.qf;
-  p.homing_qm[3] = params.homing_config.LH_HAA.qm;
-  p.homing_qf[3] = params.homing_config.LH_HAA.qf;
-  p.homing_qm[4] = params.homing_config.LH_HFE.qm;
-  p.homing_qf[4] = params.homing_config.LH_HFE.qf;
-  p.homing_qm[5] = params.homing_config.LH_KFE.qm;
-  p.homing_qf[5] = params.homing_config.LH_KFE.qf;
-  p.homing_qm[6] = params.homing_config.RF_HAA.qm;
-  p.homing_qf[6] = params.homing_config.RF_HAA.qf;
-  p.homing_qm[7] = params.homing_config.RF_HFE.qm;
-  p.homing_qf[7] = params.homing_config.RF_HFE.qf;
-  p.homing_qm[8] = params.homing_config.RF_KFE.qm;
-  p.homing_qf[8] = params.homing_config.RF_KFE.qf;
-  p.homing_qm[9] = params.homing_config.RH_HAA.qm;
-  p.homing_qf[9] = params.homing_config.RH_HAA.qf;
-  p.homing_qm[10] = params.homing_config.RH_HFE.qm;
-  p.homing_qf[10] = params.homing_config.RH_HFE.qf;
-  p.homing_qm[11] = params.homing_config.RH_KFE.qm;
-  p.homing_qf[11] = params.homing_config.RH_KFE.qf;
+  p.joints_reference_timeout = params.safety.joints_reference_timeout;
+  p.postures[0].duration[0] = params.homing_duration;
+  p.postures[0].end_kp_scale = params.homing_end_kp_scale;
+  p.postures[0].end_kd_scale = params.homing_end_kd_scale;
+  p.postures[0].target[0][1] = params.joint_targets.LF_HFE.q_homing;
+  p.postures[0].target[0][2] = params.joint_targets.LF_KFE.q_homing;
+  p.postures[0].target[0][4] = params.joint_targets.LH_HFE.q_homing;
+  p.postures[0].target[0][5] = params.joint_targets.LH_KFE.q_homing;
+  p.postures[0].target[0][7] = params.joint_targets.RF_HFE.q_homing;
+  p.postures[0].target[0][8] = params.joint_targets.RF_KFE.q_homing;
+  p.postures[0].target[0][10] = params.joint_targets.RH_HFE.q_homing;
+  p.postures[0].target[0][11] = params.joint_targets.RH_KFE.q_homing;
+  p.safety.enabled = params.safety.enabled;
+  p.safety.temp_warning_threshold = params.safety.temp_warning_threshold;
+  p.safety.temp_critical_threshold = params.safety.temp_critical_threshold;
+  p.safety.temp_recovery_hysteresis = params.safety.temp_recovery_hysteresis;
+  p.safety.battery_min_voltage = params.safety.battery_min_voltage;
+  p.safety.volt_recovery_hysteresis = params.safety.volt_recovery_hysteresis;
+  p.safety.ema_window_samples = static_cast<std::int64_t>(params.safety.ema_window_samples);
+  p.safety.critical_strategy = params.safety.critical_strategy == "stop"
+                                 ? core::CriticalStrategy::kStop
+                                 : (params.safety.critical_strategy == "default_config"
+                                      ? core::CriticalStrategy::kDefaultConfig
+                                      : core::CriticalStrategy::kDamping);
+  p.safety.damping_duration = params.safety.damping_duration;
+  p.safety.heartbeat_timeout = params.safety.heartbeat_timeout;
+  p.safety.default_config[0] = params.safety.default_config.LF_HAA.q;
+  p.safety.default_config[1] = params.safety.default_config.LF_HFE.q;
+  p.safety.default_config[2] = params.safety.default_config.LF_KFE.q;
+  p.safety.default_config[3] = params.safety.default_config.LH_HAA.q;
+  p.safety.default_config[4] = params.safety.default_config.LH_HFE.q;
+  p.safety.default_config[5] = params.safety.default_config.LH_KFE.q;
+  p.safety.default_config[6] = params.safety.default_config.RF_HAA.q;
+  p.safety.default_config[7] = params.safety.default_config.RF_HFE.q;
+  p.safety.default_config[8] = params.safety.default_config.RF_KFE.q;
+  p.safety.default_config[9] = params.safety.default_config.RH_HAA.q;
+  p.safety.default_config[10] = params.safety.default_config.RH_HFE.q;
+  p.safety.default_config[11] = params.safety.default_config.RH_KFE.q;
   return p;
 }
 
@@ -333,13 +343,24 @@ CallbackReturn QuadrupedController::on_configure(const rclcpp_lifecycle::State &
       }
     });
 
-  // Services: answered at once from the published mode, applied at the next cycle.
+  // Heartbeat: counted here, its age measured by update() on the controller_manager's clock.
+  heartbeat_subscription_.reset();
+  if (params_.safety.heartbeat_timeout > 0.0) {
+    heartbeat_subscription_ = node->create_subscription<std_msgs::msg::Empty>(
+      params_.safety.heartbeat_topic, rclcpp::QoS(rclcpp::KeepLast(1)).best_effort(),
+      [this](const std_msgs::msg::Empty::ConstSharedPtr /*msg*/) {
+        heartbeats_.fetch_add(1, std::memory_order_acq_rel);
+      });
+  }
+
+  // Services: answered at once from the published state, applied (and re-checked) at the next cycle.
   services_.push_back(node->create_service<SetBool>(
     "~/activate_srv", [this](
                         const std::shared_ptr<SetBool::Request> request,
                         std::shared_ptr<SetBool::Response> response) {
       on_request(
-        core::kRequestActivate, core::decide_activate(request->data, published_mode_.load()),
+        core::kRequestActivate,
+        core::decide_activate(request->data, published_mode_.load(), published_safety_.load()),
         response);
     }));
   services_.push_back(node->create_service<SetBool>(
@@ -347,7 +368,8 @@ CallbackReturn QuadrupedController::on_configure(const rclcpp_lifecycle::State &
                          const std::shared_ptr<SetBool::Request> request,
                          std::shared_ptr<SetBool::Response> response) {
       on_request(
-        core::kRequestEmergency, core::decide_emergency(request->data, published_mode_.load()),
+        core::kRequestEmergency,
+        core::decide_emergency(request->data, published_mode_.load(), published_safety_.load()),
         response);
     }));
   services_.push_back(node->create_service<SetBool>(
@@ -355,7 +377,10 @@ CallbackReturn QuadrupedController::on_configure(const rclcpp_lifecycle::State &
                       const std::shared_ptr<SetBool::Request> request,
                       std::shared_ptr<SetBool::Response> response) {
       on_request(
-        core::kRequestHoming, core::decide_homing(request->data, published_mode_.load()), response);
+        core::posture_request(core::posture::homing),
+        core::decide_posture(
+          request->data, published_mode_.load(), published_safety_.load(), core::posture::homing),
+        response);
     }));
 
   // Publishers: messages are sized once here; update() only writes values by index.
@@ -412,6 +437,10 @@ CallbackReturn QuadrupedController::on_configure(const rclcpp_lifecycle::State &
   distributors_rt_->msg_.voltage.assign(core::kNumDistributors, 0.0);
   distributors_rt_->msg_.temperature.assign(core::kNumDistributors, 0.0);
   distributors_rt_->unlock();
+  safety_state_publisher_ =
+    node->create_publisher<std_msgs::msg::UInt8>("~/safety_state", rclcpp::SystemDefaultsQoS());
+  safety_state_rt_ = std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>>(
+    safety_state_publisher_);
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -448,7 +477,7 @@ void QuadrupedController::watch_parameters()
 }
 
 void QuadrupedController::on_request(
-  std::uint8_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
+  std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
 {
   if (!active_.load(std::memory_order_acquire)) {
     response->success = false;
@@ -479,6 +508,8 @@ CallbackReturn QuadrupedController::on_activate(const rclcpp_lifecycle::State & 
   const core::State measured = core_.input();
   core_.reset(now, measured);
   requests_.store(0);
+  heartbeats_.store(0);
+  published_safety_.store(core::SafetyState::kNormal);
   published_mode_.store(core::Mode::kInactive);
   core_.step(now, core::Inputs{}, commands_);  // INACTIVE: motors released
   write_commands(commands_);
@@ -517,6 +548,9 @@ controller_interface::return_type QuadrupedController::update(
       applied_reference_sequence_.store(in.reference->sequence, std::memory_order_release);
     }
   }
+  if (heartbeats_.load(std::memory_order_acquire) != 0U) {
+    in.heartbeats = heartbeats_.exchange(0, std::memory_order_acq_rel);
+  }
   if (config_sequence_.load(std::memory_order_acquire) != applied_config_sequence_) {
     const ConfigInput * config = config_buffer_.readFromRT();
     if (config != nullptr && config->sequence != applied_config_sequence_) {
@@ -528,6 +562,7 @@ controller_interface::return_type QuadrupedController::update(
   write_commands(commands_);
   publish(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
+  published_safety_.store(core_.safety_state(), std::memory_order_release);
   return controller_interface::return_type::OK;
 }
 
@@ -630,6 +665,10 @@ void QuadrupedController::publish(
       m.temperature[i] = s.distributor_temperature[i];
     }
     distributors_rt_->unlockAndPublish();
+  }
+  if (safety_state_rt_ && safety_state_rt_->trylock()) {
+    safety_state_rt_->msg_.data = static_cast<std::uint8_t>(core_.safety_state());
+    safety_state_rt_->unlockAndPublish();
   }
 }
 

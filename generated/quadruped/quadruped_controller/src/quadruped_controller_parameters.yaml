@@ -6,52 +6,196 @@ quadruped_controller:
   joints:
     type: string_array
     default_value: ["LF_HAA", "LF_HFE", "LF_KFE", "LH_HAA", "LH_HFE", "LH_KFE", "RF_HAA", "RF_HFE", "RF_KFE", "RH_HAA", "RH_HFE", "RH_KFE"]
-    description: "Non-wheel motor joints, in command order (structural)."
+    description: "Non-wheel motor joints, in command order. (structural)"
     read_only: true
     validation:
       unique<>: null
   distributor_names:
     type: string_array
     default_value: ["dist_left", "dist_right"]
-    description: "Power distributors (structural)."
+    description: "Power distributors. (structural)"
     read_only: true
   second_encoder_joints:
     type: string_array
     default_value: ["LF_KFE", "LH_KFE", "RF_KFE", "RH_KFE"]
-    description: "Motor joints with a secondary encoder (structural)."
+    description: "Motor joints with a secondary encoder. (structural)"
     read_only: true
   feet_type:
     type: string
     default_value: "none"
-    description: "Wheel IK type (structural)."
+    description: "Wheel IK type. (structural)"
     read_only: true
     validation:
       one_of<>: [["mecanum", "differential", "none"]]
   sim:
     type: bool
     default_value: false
-    description: "Simulation interfaces: velocity wheels, effort joints with a PD law (structural)."
+    description: "Simulation interfaces: velocity wheels, effort joints with a PD law. (structural)"
     read_only: true
   input_frequency:
     type: int
     default_value: 100
-    description: "Expected twist command rate [Hz]; one period is the twist deadline (read on configure)."
+    description: "Expected twist command rate [Hz]; one period is the twist deadline. (read on configure)"
     validation:
       gt<>: [0]
   BestEffort_QOS:
     type: bool
     default_value: true
-    description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS (read on configure)."
+    description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS. (read on configure)"
   deadline_qos:
     type: bool
     default_value: true
-    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses (read on configure); the publisher must offer a deadline no longer than that."
+    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses; the publisher must offer a deadline no longer than that. (read on configure)"
   deadline_misses_to_inactive:
     type: int
     default_value: 10
-    description: "Consecutive twist deadline misses in ACTIVE that make the controller INACTIVE; a twist older than this many periods stops the wheels."
+    description: "Consecutive twist deadline misses in ACTIVE (ik mode) that make the controller INACTIVE."
     validation:
       gt_eq<>: [1]
+  safety:
+    joints_reference_timeout:
+      type: double
+      default_value: 0.5
+      description: "In ACTIVE, after a first ~/joints_reference: none for this long holds the last position with velocity and effort 0 [s]."
+      validation:
+        gt<>: [0.0]
+    enabled:
+      type: bool
+      default_value: true
+      description: "Run the safety supervisor."
+    temp_warning_threshold:
+      type: double
+      default_value: 50.0
+      description: "Motor temperature above which the state is WARNING [degC]."
+    temp_critical_threshold:
+      type: double
+      default_value: 57.0
+      description: "Motor temperature above which the state is CRITICAL [degC]."
+    temp_recovery_hysteresis:
+      type: double
+      default_value: 5.0
+      description: "WARNING and STOPPED clear below temp_warning_threshold minus this [degC]."
+    battery_min_voltage:
+      type: double
+      default_value: 24.0
+      description: "Distributor voltage below which the state is CRITICAL [V]."
+    volt_recovery_hysteresis:
+      type: double
+      default_value: 1.0
+      description: "STOPPED clears above battery_min_voltage plus this [V]."
+    ema_window_samples:
+      type: int
+      default_value: 5000
+      description: "N of the moving average (alpha = 2/(N+1)); the first N samples only fill it."
+      validation:
+        gt_eq<>: [1]
+    critical_strategy:
+      type: string
+      default_value: "default_config"
+      description: "What CRITICAL does: damping, default_config or stop."
+      validation:
+        one_of<>: [["damping", "default_config", "stop"]]
+    damping_duration:
+      type: double
+      default_value: 3.0
+      description: "Duration of the damping and default_config strategies [s]."
+      validation:
+        gt<>: [0.0]
+    heartbeat_timeout:
+      type: double
+      default_value: 1.0
+      description: "A heartbeat older than this is CRITICAL, once one arrived; 0: no heartbeat (read on configure: subscribes when > 0) [s]."
+      validation:
+        gt_eq<>: [0.0]
+    heartbeat_topic:
+      type: string
+      default_value: "/nuc_heartbeat"
+      description: "The heartbeat topic (std_msgs/Empty, BestEffort). (read on configure)"
+    default_config:
+      LF_HAA:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of LF_HAA [rad or m]."
+          validation:
+            bounds<>: [-0.8, 0.8]
+      LF_HFE:
+        q:
+          type: double
+          default_value: 0.6
+          description: "default_config strategy: target of LF_HFE [rad or m]."
+          validation:
+            bounds<>: [-2.1, 2.1]
+      LF_KFE:
+        q:
+          type: double
+          default_value: -1.2
+          description: "default_config strategy: target of LF_KFE [rad or m]."
+          validation:
+            bounds<>: [-2.6, 2.6]
+      LH_HAA:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of LH_HAA [rad or m]."
+          validation:
+            bounds<>: [-0.8, 0.8]
+      LH_HFE:
+        q:
+          type: double
+          default_value: -0.6
+          description: "default_config strategy: target of LH_HFE [rad or m]."
+          validation:
+            bounds<>: [-2.1, 2.1]
+      LH_KFE:
+        q:
+          type: double
+          default_value: 1.2
+          description: "default_config strategy: target of LH_KFE [rad or m]."
+          validation:
+            bounds<>: [-2.6, 2.6]
+      RF_HAA:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of RF_HAA [rad or m]."
+          validation:
+            bounds<>: [-0.8, 0.8]
+      RF_HFE:
+        q:
+          type: double
+          default_value: 0.6
+          description: "default_config strategy: target of RF_HFE [rad or m]."
+          validation:
+            bounds<>: [-2.1, 2.1]
+      RF_KFE:
+        q:
+          type: double
+          default_value: -1.2
+          description: "default_config strategy: target of RF_KFE [rad or m]."
+          validation:
+            bounds<>: [-2.6, 2.6]
+      RH_HAA:
+        q:
+          type: double
+          default_value: 0.0
+          description: "default_config strategy: target of RH_HAA [rad or m]."
+          validation:
+            bounds<>: [-0.8, 0.8]
+      RH_HFE:
+        q:
+          type: double
+          default_value: -0.6
+          description: "default_config strategy: target of RH_HFE [rad or m]."
+          validation:
+            bounds<>: [-2.1, 2.1]
+      RH_KFE:
+        q:
+          type: double
+          default_value: 1.2
+          description: "default_config strategy: target of RH_KFE [rad or m]."
+          validation:
+            bounds<>: [-2.6, 2.6]
   pub_odom:
     type: bool
     default_value: false
@@ -60,216 +204,79 @@ quadruped_controller:
     type: bool
     default_value: true
     description: "Publish ~/performance (CAN packet loss, cycle duration)."
-  homing_phases:
-    type: double_array
-    default_value: [3.0]
-    description: "Homing phase durations [s]: one = measured -> qf, two = measured -> qm -> qf."
+  homing_duration:
+    type: double
+    default_value: 3.0
+    description: "Duration of the transition to homing [s]; stretched when a joint would exceed its URDF velocity limit."
     validation:
-      size_gt<>: [0]
-      size_lt<>: [3]
-      element_bounds<>: [0.001, 600.0]
-  homing_config:
-    LF_HAA:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of LF_HAA [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of LF_HAA for two-phase homing [rad]."
-        validation:
-          bounds<>: [-0.8, 0.8]
-      qf:
-        type: double
-        default_value: 0.0
-        description: "Final homing position of LF_HAA [rad]."
-        validation:
-          bounds<>: [-0.8, 0.8]
+      gt<>: [0.0]
+  homing_end_kp_scale:
+    type: double
+    default_value: 1.0
+    description: "kp_scale of the joints once homing is reached."
+    validation:
+      bounds<>: [0.0, 1.0]
+  homing_end_kd_scale:
+    type: double
+    default_value: 1.0
+    description: "kd_scale of the joints once homing is reached."
+    validation:
+      bounds<>: [0.0, 1.0]
+  joint_targets:
     LF_HFE:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of LF_HFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of LF_HFE for two-phase homing [rad]."
-        validation:
-          bounds<>: [-2.1, 2.1]
-      qf:
+      q_homing:
         type: double
         default_value: 0.6
-        description: "Final homing position of LF_HFE [rad]."
+        description: "Target of LF_HFE in homing [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
     LF_KFE:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of LF_KFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of LF_KFE for two-phase homing [rad]."
-        validation:
-          bounds<>: [-2.6, 2.6]
-      qf:
+      q_homing:
         type: double
         default_value: -1.2
-        description: "Final homing position of LF_KFE [rad]."
+        description: "Target of LF_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
-    LH_HAA:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of LH_HAA [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of LH_HAA for two-phase homing [rad]."
-        validation:
-          bounds<>: [-0.8, 0.8]
-      qf:
-        type: double
-        default_value: 0.0
-        description: "Final homing position of LH_HAA [rad]."
-        validation:
-          bounds<>: [-0.8, 0.8]
     LH_HFE:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of LH_HFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of LH_HFE for two-phase homing [rad]."
-        validation:
-          bounds<>: [-2.1, 2.1]
-      qf:
+      q_homing:
         type: double
         default_value: -0.6
-        description: "Final homing position of LH_HFE [rad]."
+        description: "Target of LH_HFE in homing [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
     LH_KFE:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of LH_KFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of LH_KFE for two-phase homing [rad]."
-        validation:
-          bounds<>: [-2.6, 2.6]
-      qf:
+      q_homing:
         type: double
         default_value: 1.2
-        description: "Final homing position of LH_KFE [rad]."
+        description: "Target of LH_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
-    RF_HAA:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of RF_HAA [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of RF_HAA for two-phase homing [rad]."
-        validation:
-          bounds<>: [-0.8, 0.8]
-      qf:
-        type: double
-        default_value: 0.0
-        description: "Final homing position of RF_HAA [rad]."
-        validation:
-          bounds<>: [-0.8, 0.8]
     RF_HFE:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of RF_HFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of RF_HFE for two-phase homing [rad]."
-        validation:
-          bounds<>: [-2.1, 2.1]
-      qf:
+      q_homing:
         type: double
         default_value: 0.6
-        description: "Final homing position of RF_HFE [rad]."
+        description: "Target of RF_HFE in homing [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
     RF_KFE:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of RF_KFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of RF_KFE for two-phase homing [rad]."
-        validation:
-          bounds<>: [-2.6, 2.6]
-      qf:
+      q_homing:
         type: double
         default_value: -1.2
-        description: "Final homing position of RF_KFE [rad]."
+        description: "Target of RF_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
-    RH_HAA:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of RH_HAA [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of RH_HAA for two-phase homing [rad]."
-        validation:
-          bounds<>: [-0.8, 0.8]
-      qf:
-        type: double
-        default_value: 0.0
-        description: "Final homing position of RH_HAA [rad]."
-        validation:
-          bounds<>: [-0.8, 0.8]
     RH_HFE:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of RH_HFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of RH_HFE for two-phase homing [rad]."
-        validation:
-          bounds<>: [-2.1, 2.1]
-      qf:
+      q_homing:
         type: double
         default_value: -0.6
-        description: "Final homing position of RH_HFE [rad]."
+        description: "Target of RH_HFE in homing [rad or m]."
         validation:
           bounds<>: [-2.1, 2.1]
     RH_KFE:
-      qi:
-        type: double
-        default_value: 0.0
-        description: "Nominal initial position of RH_KFE [rad] (phase 1 starts from the measured position)."
-      qm:
-        type: double
-        default_value: 0.0
-        description: "Mid position of RH_KFE for two-phase homing [rad]."
-        validation:
-          bounds<>: [-2.6, 2.6]
-      qf:
+      q_homing:
         type: double
         default_value: 1.2
-        description: "Final homing position of RH_KFE [rad]."
+        description: "Target of RH_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
+

@@ -17,14 +17,20 @@ skid_controller:
     sim: true
     wheel_rad: 0.05  # [m] (URDF)
     track_width: 0.35  # [m] (URDF)
-    twist_limits:
-      x: 1.2  # [m/s]
-      z: 2.0  # [rad/s]
+    twist_max_x: 1.2  # [m/s]
+    twist_max_z: 2.0  # [rad/s]
+    velocity_lpf:
+      enabled: false
+      cutoff_freq: 1.0  # [Hz]
+    wheel_mode: "ik"
     input_frequency: 100  # [Hz]
     BestEffort_QOS: true
     deadline_qos: true
     deadline_misses_to_inactive: 10
+    safety:
+      wheels_reference_timeout: 0.5  # [s]
     pub_odom: true
     pub_performance: false
     sim_kp: 40.0
     sim_kd: 0.8
+

@@ -149,12 +149,15 @@ core::Params SkidsteerController::to_core(const Params & params)
   core::Params p;
   p.wheel_rad = params.wheel_rad;
   p.track_width = params.track_width;
-  p.twist_limit_x = params.twist_limits.x;
-  p.twist_limit_y = 0.0;  // a differential base cannot move sideways
-  p.twist_limit_z = params.twist_limits.z;
+  p.twist_limit_x = params.twist_max_x;
+  p.twist_limit_z = params.twist_max_z;
+  p.lpf_enabled = params.velocity_lpf.enabled;
+  p.lpf_cutoff_freq = params.velocity_lpf.cutoff_freq;
+  p.wheel_mode_direct = params.wheel_mode == "direct";
   p.input_frequency = static_cast<double>(params.input_frequency);
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
+  p.wheels_reference_timeout = params.safety.wheels_reference_timeout;
   p.sim_kp = params.sim_kp;
   p.sim_kd = params.sim_kd;
   return p;
@@ -223,7 +226,27 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
       node->create_subscription<geometry_msgs::msg::Twist>("~/twist_cmd", twist_qos, on_twist);
   }
 
-  // Services: answered at once from the published mode, applied at the next cycle.
+  // ~/direct_wheels_cmd: per wheel velocity, kp_scale, kd_scale, matched by name here.
+  wheel_command_subscription_ = node->create_subscription<JointsCommand>(
+    "~/direct_wheels_cmd", rclcpp::SystemDefaultsQoS(),
+    [this](const JointsCommand::ConstSharedPtr msg) {
+      if (
+        applied_wheel_command_sequence_.load(std::memory_order_acquire) ==
+        pending_wheel_command_.sequence) {
+        pending_wheel_command_.fields.fill(0);  // everything merged so far has been applied
+      }
+      const std::size_t unknown = core::merge_wheel_command(
+        pending_wheel_command_, msg->name, msg->velocity, msg->kp_scale, msg->kd_scale);
+      wheel_command_buffer_.writeFromNonRT(pending_wheel_command_);
+      wheel_command_published_.store(pending_wheel_command_.sequence, std::memory_order_release);
+      if (unknown > 0) {
+        RCLCPP_WARN_THROTTLE(
+          get_node()->get_logger(), *get_node()->get_clock(), 5000,
+          "~/direct_wheels_cmd: %zu name(s) that are not wheels ignored", unknown);
+      }
+    });
+
+  // Services: answered at once from the published state, applied (and re-checked) at the next cycle.
   services_.push_back(node->create_service<SetBool>(
     "~/activate_srv", [this](
                         const std::shared_ptr<SetBool::Request> request,
@@ -239,6 +262,17 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
       on_request(
         core::kRequestEmergency, core::decide_emergency(request->data, published_mode_.load()),
         response);
+    }));
+  services_.push_back(node->create_service<SetBool>(
+    "~/set_wheel_mode", [this](
+                          const std::shared_ptr<SetBool::Request> request,
+                          std::shared_ptr<SetBool::Response> response) {
+      requests_.fetch_and(
+        ~std::uint32_t{core::kRequestWheelModeIk | core::kRequestWheelModeDirect},
+        std::memory_order_acq_rel);  // the last request wins
+      on_request(
+        request->data ? core::kRequestWheelModeDirect : core::kRequestWheelModeIk,
+        core::decide_wheel_mode(request->data), response);
     }));
 
   // Publishers: messages are sized once here; update() only writes values by index.
@@ -315,7 +349,7 @@ void SkidsteerController::watch_parameters()
 }
 
 void SkidsteerController::on_request(
-  std::uint8_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
+  std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
 {
   if (!active_.load(std::memory_order_acquire)) {
     response->success = false;
@@ -387,6 +421,14 @@ controller_interface::return_type SkidsteerController::update(
   }
   if (deadline_misses_.load(std::memory_order_acquire) != 0U) {
     in.deadline_misses = deadline_misses_.exchange(0, std::memory_order_acq_rel);
+  }
+  if (
+    wheel_command_published_.load(std::memory_order_acquire) !=
+    applied_wheel_command_sequence_.load(std::memory_order_relaxed)) {
+    in.wheel_command = wheel_command_buffer_.readFromRT();
+    if (in.wheel_command != nullptr) {
+      applied_wheel_command_sequence_.store(in.wheel_command->sequence, std::memory_order_release);
+    }
   }
   if (config_sequence_.load(std::memory_order_acquire) != applied_config_sequence_) {
     const ConfigInput * config = config_buffer_.readFromRT();

@@ -7,45 +7,45 @@ skidsteer_controller:
     LEFT:
       type: string_array
       default_value: ["left_front_wheel_joint", "left_rear_wheel_joint"]
-      description: "Wheel joints on the LEFT side (structural)."
+      description: "Wheel joints on the LEFT side. (structural)"
       read_only: true
       validation:
         unique<>: null
     RIGHT:
       type: string_array
       default_value: ["right_front_wheel_joint", "right_rear_wheel_joint"]
-      description: "Wheel joints on the RIGHT side (structural)."
+      description: "Wheel joints on the RIGHT side. (structural)"
       read_only: true
       validation:
         unique<>: null
   joints:
     type: string_array
     default_value: []
-    description: "Non-wheel motor joints, in command order (structural)."
+    description: "Non-wheel motor joints, in command order. (structural)"
     read_only: true
     validation:
       unique<>: null
   distributor_names:
     type: string_array
     default_value: []
-    description: "Power distributors (structural)."
+    description: "Power distributors. (structural)"
     read_only: true
   second_encoder_joints:
     type: string_array
     default_value: []
-    description: "Motor joints with a secondary encoder (structural)."
+    description: "Motor joints with a secondary encoder. (structural)"
     read_only: true
   feet_type:
     type: string
     default_value: "differential"
-    description: "Wheel IK type (structural)."
+    description: "Wheel IK type. (structural)"
     read_only: true
     validation:
       one_of<>: [["mecanum", "differential", "none"]]
   sim:
     type: bool
     default_value: true
-    description: "Simulation interfaces: velocity wheels, effort joints with a PD law (structural)."
+    description: "Simulation interfaces: velocity wheels, effort joints with a PD law. (structural)"
     read_only: true
   wheel_rad:
     type: double
@@ -59,39 +59,62 @@ skidsteer_controller:
     description: "Distance between the left and right wheel contact lines [m]."
     validation:
       gt<>: [0.0]
-  twist_limits:
-    x:
+  twist_max_x:
+    type: double
+    default_value: 1.2
+    description: "Limit of |linear.x| of the twist command [m/s]; 0 disables the axis."
+    validation:
+      gt_eq<>: [0.0]
+  twist_max_z:
+    type: double
+    default_value: 2.0
+    description: "Limit of |angular.z| of the twist command [rad/s]; 0 disables the axis."
+    validation:
+      gt_eq<>: [0.0]
+  velocity_lpf:
+    enabled:
+      type: bool
+      default_value: false
+      description: "Low-pass filter the clamped twist before the IK."
+    cutoff_freq:
       type: double
-      default_value: 1.2
-      description: "Limit of |linear.x| of the twist command [m/s]."
+      default_value: 1.0
+      description: "Cutoff frequency of the twist filter [Hz]."
       validation:
-        gt_eq<>: [0.0]
-    z:
-      type: double
-      default_value: 2.0
-      description: "Limit of |angular.z| of the twist command [rad/s]."
-      validation:
-        gt_eq<>: [0.0]
+        gt<>: [0.0]
+  wheel_mode:
+    type: string
+    default_value: "ik"
+    description: "Wheel mode on activation: ik (~/twist_cmd) or direct (~/direct_wheels_cmd); ~/set_wheel_mode switches."
+    validation:
+      one_of<>: [["ik", "direct"]]
   input_frequency:
     type: int
     default_value: 100
-    description: "Expected twist command rate [Hz]; one period is the twist deadline (read on configure)."
+    description: "Expected twist command rate [Hz]; one period is the twist deadline. (read on configure)"
     validation:
       gt<>: [0]
   BestEffort_QOS:
     type: bool
     default_value: true
-    description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS (read on configure)."
+    description: "Subscribe to ~/twist_cmd with BestEffort (true) or Reliable (false) QoS. (read on configure)"
   deadline_qos:
     type: bool
     default_value: true
-    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses (read on configure); the publisher must offer a deadline no longer than that."
+    description: "Request a DDS deadline of one input period on ~/twist_cmd and count its misses; the publisher must offer a deadline no longer than that. (read on configure)"
   deadline_misses_to_inactive:
     type: int
     default_value: 10
-    description: "Consecutive twist deadline misses in ACTIVE that make the controller INACTIVE; a twist older than this many periods stops the wheels."
+    description: "Consecutive twist deadline misses in ACTIVE (ik mode) that make the controller INACTIVE."
     validation:
       gt_eq<>: [1]
+  safety:
+    wheels_reference_timeout:
+      type: double
+      default_value: 0.5
+      description: "In ACTIVE: no twist (ik) or direct wheel command (direct) for this long stops the wheels [s]."
+      validation:
+        gt<>: [0.0]
   pub_odom:
     type: bool
     default_value: true
@@ -103,12 +126,13 @@ skidsteer_controller:
   sim_kp:
     type: double
     default_value: 40.0
-    description: "sim mode: PD proportional gain of the joints [Nm/rad]."
+    description: "sim mode: PD proportional gain of the joints [Nm/rad] (scaled by kp_scale, as on the hardware)."
     validation:
       gt_eq<>: [0.0]
   sim_kd:
     type: double
     default_value: 0.8
-    description: "sim mode: PD derivative gain of the joints [Nm s/rad]."
+    description: "sim mode: PD derivative gain of the joints [Nm s/rad] (scaled by kd_scale)."
     validation:
       gt_eq<>: [0.0]
+

@@ -64,10 +64,12 @@ TEST(Services, Decisions)
   EXPECT_TRUE(core::decide_activate(true, core::Mode::kInactive).success);
   EXPECT_FALSE(core::decide_activate(false, core::Mode::kInactive).success);
   EXPECT_FALSE(core::decide_activate(true, core::Mode::kActive).success);
-  EXPECT_FALSE(core::decide_activate(true, core::Mode::kHoming).success);
+  EXPECT_FALSE(core::decide_activate(true, core::Mode::kTransition).success);
   EXPECT_TRUE(core::decide_emergency(true, core::Mode::kActive).success);
-  EXPECT_TRUE(core::decide_emergency(true, core::Mode::kHoming).success);
+  EXPECT_TRUE(core::decide_emergency(true, core::Mode::kTransition).success);
   EXPECT_FALSE(core::decide_emergency(false, core::Mode::kActive).success);
+  EXPECT_TRUE(core::decide_wheel_mode(true).success);
+  EXPECT_TRUE(core::decide_wheel_mode(false).success);
 }
 
 TEST(State, NonFiniteMeasurementsKeepLastValue)

@@ -14,10 +14,35 @@
 
 #include "core_test_support.hpp"
 
+namespace
+{
+core::Config config_with_filter(bool enabled, double cutoff = 1.0)
+{
+  core::Params p;
+  p.lpf_enabled = enabled;
+  p.lpf_cutoff_freq = cutoff;
+  core::Config config;
+  const char * error = nullptr;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+  return config;
+}
+
+/// ACTIVE at t = 0.01 with the twist filter off: the IK sees the clamped twist itself.
+core::Core unfiltered(core::Commands & out)
+{
+  core::Core c(config_with_filter(false));
+  c.reset(0.0, measured());
+  core::Inputs in;
+  in.requests = core::kRequestActivate;
+  c.update(0.01, measured(), in, out);
+  return c;
+}
+}  // namespace
+
 TEST(Twist, DrivesWheelsWhenActive)
 {
   core::Commands out;
-  core::Core c = active_core(out);
+  core::Core c = unfiltered(out);
   core::Inputs in;
   in.has_twist = true;
   in.twist = {1.2, 0.0, 0.0};
@@ -47,7 +72,7 @@ TEST(Twist, IgnoredWhileInactive)
 TEST(Twist, ClampedToLimits)
 {
   core::Commands out;
-  core::Core c = active_core(out);
+  core::Core c = unfiltered(out);
   core::Inputs in;
   in.has_twist = true;
   in.twist = {1e3, -1e3, 1e3};
@@ -60,7 +85,7 @@ TEST(Twist, ClampedToLimits)
 TEST(Twist, NonFiniteRejectedAndCounted)
 {
   core::Commands out;
-  core::Core c = active_core(out);
+  core::Core c = unfiltered(out);
   core::Inputs in;
   in.has_twist = true;
   in.twist = {0.1, 0.0, 0.0};
@@ -79,13 +104,13 @@ TEST(Twist, NonFiniteRejectedAndCounted)
 TEST(Twist, StaleTwistStopsWheels)
 {
   core::Commands out;
-  core::Core c = active_core(out);
+  core::Core c = unfiltered(out);
   core::Inputs in;
   in.has_twist = true;
   in.twist = {0.1, 0.0, 0.0};
   c.update(1.0, measured(), in, out);
   EXPECT_NE(out.velocity[0], 0.0);
-  const double limit = 10 * kPeriod;
+  const double limit = 0.5;  // safety.wheels_reference_timeout
   c.update(1.0 + 0.5 * limit, measured(), core::Inputs{}, out);
   EXPECT_NE(out.velocity[0], 0.0);  // still fresh
   c.update(1.0 + 1.5 * limit, measured(), core::Inputs{}, out);
@@ -99,7 +124,7 @@ TEST(Twist, StaleTwistStopsWheels)
 TEST(Deadline, ConsecutiveMissesMakeInactive)
 {
   core::Commands out;
-  core::Core c = active_core(out);
+  core::Core c = unfiltered(out);
   core::Inputs miss;
   miss.deadline_misses = 1;
   for (int k = 1; k < 10; ++k) {
@@ -114,7 +139,7 @@ TEST(Deadline, ConsecutiveMissesMakeInactive)
 TEST(Deadline, FreshTwistResetsTheCount)
 {
   core::Commands out;
-  core::Core c = active_core(out);
+  core::Core c = unfiltered(out);
   core::Inputs miss;
   miss.deadline_misses = 10 - 1;
   c.update(0.02, measured(), miss, out);
@@ -129,13 +154,14 @@ TEST(Deadline, FreshTwistResetsTheCount)
 TEST(Config, NewLimitsApplyToTheHeldTwist)
 {
   core::Commands out;
-  core::Core c = active_core(out);
+  core::Core c = unfiltered(out);
   core::Inputs in;
   in.has_twist = true;
   in.twist = {1e3, 0.0, 0.0};
   c.update(0.02, measured(), in, out);
   EXPECT_DOUBLE_EQ(c.twist().vx, 1.2);
   core::Params p;
+  p.lpf_enabled = false;
   p.twist_limit_x = 0.1;
   core::Config slower;
   const char * error = nullptr;
@@ -145,4 +171,88 @@ TEST(Config, NewLimitsApplyToTheHeldTwist)
   c.update(0.021, measured(), change, out);
   EXPECT_DOUBLE_EQ(c.twist().vx, 0.1);
   EXPECT_NEAR(out.velocity[0], slower.kinematics.ik[0][0] * 0.1, kTol);
+}
+
+TEST(Twist, ALimitOfZeroDisablesItsAxis)
+{
+  core::Params p;
+  p.lpf_enabled = false;
+  p.twist_limit_z = 0.0;
+  core::Config config;
+  const char * error = nullptr;
+  ASSERT_TRUE(core::make_config(p, config, &error)) << error;
+  core::Core c(config);
+  c.reset(0.0, measured());
+  core::Inputs in;
+  in.requests = core::kRequestActivate;
+  core::Commands out;
+  c.update(0.01, measured(), in, out);
+  in = core::Inputs{};
+  in.has_twist = true;
+  in.twist = {0.0, 0.0, 0.5};
+  c.update(0.02, measured(), in, out);
+  EXPECT_EQ(c.twist().wz, 0.0);
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+    EXPECT_EQ(out.velocity[i], 0.0);
+  }
+}
+
+TEST(TwistFilter, FirstOrderStepOverTheMeasuredPeriod)
+{
+  const double cutoff = 1.2;
+  core::Core c(config_with_filter(true, cutoff));
+  c.reset(0.0, measured());
+  core::Inputs in;
+  in.requests = core::kRequestActivate;
+  core::Commands out;
+  c.update(1.0, measured(), in, out);  // the first ACTIVE cycle starts the filter at rest
+  EXPECT_EQ(c.applied_twist().vx, 0.0);
+  const double x = 1.2;
+  const double dt = 0.002;
+  in = core::Inputs{};
+  in.has_twist = true;
+  in.twist = {x, 0.0, 0.0};
+  c.update(1.0 + dt, measured(), in, out);
+  const double wc = 2.0 * 3.14159265358979323846 * cutoff;
+  const double alpha = dt * wc / (1.0 + dt * wc);
+  EXPECT_NEAR(c.applied_twist().vx, alpha * x, 1e-15);
+  const auto rates = c.wheel_rates(c.applied_twist());
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+    EXPECT_NEAR(out.velocity[i], rates[i], 1e-12);
+  }
+  double y = alpha * x;
+  for (int k = 2; k <= 100; ++k) {
+    c.update(1.0 + k * dt, measured(), in, out);
+    y = alpha * x + (1.0 - alpha) * y;
+  }
+  EXPECT_NEAR(c.applied_twist().vx, y, 1e-12);
+  EXPECT_LT(c.applied_twist().vx, x);
+}
+
+TEST(TwistFilter, ALongGapOrAClockJumpRestartsIt)
+{
+  core::Core c(config_with_filter(true, 0.5));
+  c.reset(0.0, measured());
+  core::Inputs in;
+  in.requests = core::kRequestActivate;
+  core::Commands out;
+  c.update(1.0, measured(), in, out);
+  in = core::Inputs{};
+  in.has_twist = true;
+  in.twist = {0.1, 0.0, 0.0};
+  c.update(
+    1.0 + 0.4, measured(), in, out);   // within the stale timeout? not needed: the filter runs
+  c.update(2.5, measured(), in, out);  // dt > 1 s: the input passes through
+  EXPECT_EQ(c.applied_twist().vx, 0.1);
+  c.update(2.4, measured(), in, out);  // dt < 0
+  EXPECT_EQ(c.applied_twist().vx, 0.1);
+}
+
+TEST(TwistFilter, ConfigRejectsACutoffOfZero)
+{
+  core::Params p;
+  p.lpf_cutoff_freq = 0.0;
+  core::Config config;
+  const char * error = nullptr;
+  EXPECT_FALSE(core::make_config(p, config, &error));
 }

@@ -21,6 +21,8 @@
 #include "realtime_tools/realtime_buffer.hpp"
 #include "realtime_tools/realtime_publisher.hpp"
 #include "std_srvs/srv/set_bool.hpp"
+#include "std_msgs/msg/empty.hpp"
+#include "std_msgs/msg/u_int8.hpp"
 #include "geometry_msgs/msg/twist.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
@@ -77,7 +79,7 @@ private:
   void publish(
     const rclcpp::Time & time, const core::State & state, const core::Commands & commands);
   void on_request(
-    std::uint8_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response);
+    std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response);
 
   std::shared_ptr<ParamListener> param_listener_;
   Params params_;
@@ -85,8 +87,9 @@ private:
   core::Commands commands_{};
 
   // Non-RT -> RT hand-over.
-  std::atomic<std::uint8_t> requests_{0};
+  std::atomic<std::uint32_t> requests_{0};
   std::atomic<core::Mode> published_mode_{core::Mode::kInactive};
+  std::atomic<core::SafetyState> published_safety_{core::SafetyState::kNormal};
   std::atomic<bool> active_{false};
   struct ConfigInput
   {
@@ -113,6 +116,15 @@ private:
   std::atomic<std::uint64_t> reference_published_{0};
   std::atomic<std::uint64_t> unknown_reference_names_{0};
   rclcpp::Subscription<JointsCommand>::SharedPtr reference_subscription_;
+  realtime_tools::RealtimeBuffer<core::WheelCommandUpdate> wheel_command_buffer_;
+  core::WheelCommandUpdate pending_wheel_command_{};  // owned by the subscription callback
+  std::atomic<std::uint64_t> applied_wheel_command_sequence_{0};
+  std::atomic<std::uint64_t> wheel_command_published_{0};
+  rclcpp::Subscription<JointsCommand>::SharedPtr wheel_command_subscription_;
+  std::atomic<std::uint32_t> heartbeats_{0};
+  rclcpp::Subscription<std_msgs::msg::Empty>::SharedPtr heartbeat_subscription_;
+  rclcpp::Publisher<std_msgs::msg::UInt8>::SharedPtr safety_state_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>> safety_state_rt_;
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;

@@ -74,7 +74,7 @@ private:
   void publish(
     const rclcpp::Time & time, const core::State & state, const core::Commands & commands);
   void on_request(
-    std::uint8_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response);
+    std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response);
 
   std::shared_ptr<ParamListener> param_listener_;
   Params params_;
@@ -82,7 +82,7 @@ private:
   core::Commands commands_{};
 
   // Non-RT -> RT hand-over.
-  std::atomic<std::uint8_t> requests_{0};
+  std::atomic<std::uint32_t> requests_{0};
   std::atomic<core::Mode> published_mode_{core::Mode::kInactive};
   std::atomic<bool> active_{false};
   struct ConfigInput
@@ -104,6 +104,11 @@ private:
   std::uint64_t applied_twist_sequence_ = 0;
   std::atomic<std::uint32_t> deadline_misses_{0};
   rclcpp::Subscription<geometry_msgs::msg::Twist>::SharedPtr twist_subscription_;
+  realtime_tools::RealtimeBuffer<core::WheelCommandUpdate> wheel_command_buffer_;
+  core::WheelCommandUpdate pending_wheel_command_{};  // owned by the subscription callback
+  std::atomic<std::uint64_t> applied_wheel_command_sequence_{0};
+  std::atomic<std::uint64_t> wheel_command_published_{0};
+  rclcpp::Subscription<JointsCommand>::SharedPtr wheel_command_subscription_;
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;

@@ -15,6 +15,28 @@
 namespace omnicar_controller::core
 {
 
+enum class CriticalStrategy : std::uint8_t
+{
+  kDamping = 0,
+  kDefaultConfig = 1,
+  kStop = 2,
+};
+
+/// The safety supervisor's parameters (ROS parameters safety.*).
+struct SafetyParams
+{
+  bool enabled = true;
+  double temp_warning_threshold = 50.0;   // [degC]
+  double temp_critical_threshold = 57.0;  // [degC]
+  double temp_recovery_hysteresis = 5.0;  // [degC]
+  double battery_min_voltage = 24.0;      // [V]
+  double volt_recovery_hysteresis = 1.0;  // [V]
+  std::int64_t ema_window_samples = 5000;
+  CriticalStrategy critical_strategy = CriticalStrategy::kDamping;
+  double damping_duration = 3.0;   // [s]
+  double heartbeat_timeout = 1.0;  // [s], 0: no heartbeat
+};
+
 struct Params
 {
   double wheel_rad = 0.05;
@@ -24,8 +46,13 @@ struct Params
   double twist_limit_x = 1.0;
   double twist_limit_y = 0.8;
   double twist_limit_z = 1.5;
+  bool lpf_enabled = true;
+  double lpf_cutoff_freq = 1.2;    // [Hz]
+  bool wheel_mode_direct = false;  // the wheel mode on activation
   double input_frequency = 100.0;
   std::uint32_t deadline_misses_to_inactive = 10;
+  double wheels_reference_timeout = 0.5;  // [s]
+  SafetyParams safety{};
 };
 
 }  // namespace omnicar_controller::core

@@ -39,6 +39,9 @@ inline constexpr std::size_t RF_WHEEL_JNT = 2;
 inline constexpr std::size_t RH_WHEEL_JNT = 3;
 }  // namespace motor
 
+/// URDF velocity limits of the wheels (infinity where the URDF sets none).
+inline constexpr std::array<double, kNumWheels> kWheelVelocityLimit{{30.0, 30.0, 30.0, 30.0}};
+
 /// Measured values, copied in from the state interfaces every cycle.
 struct State
 {

@@ -15,6 +15,39 @@
 namespace omniquad_controller::core
 {
 
+/// One posture's durations and targets per segment (waypoints, then the target; entries of
+/// joints the segment does not move are unused) and the leg gains once it is reached.
+struct PostureParams
+{
+  std::array<double, kMaxSegments> duration{};
+  std::array<std::array<double, kNumJoints>, kMaxSegments> target{};
+  double end_kp_scale = 1.0;
+  double end_kd_scale = 1.0;
+};
+
+enum class CriticalStrategy : std::uint8_t
+{
+  kDamping = 0,
+  kDefaultConfig = 1,
+  kStop = 2,
+};
+
+/// The safety supervisor's parameters (ROS parameters safety.*).
+struct SafetyParams
+{
+  bool enabled = true;
+  double temp_warning_threshold = 50.0;   // [degC]
+  double temp_critical_threshold = 57.0;  // [degC]
+  double temp_recovery_hysteresis = 5.0;  // [degC]
+  double battery_min_voltage = 24.0;      // [V]
+  double volt_recovery_hysteresis = 1.0;  // [V]
+  std::int64_t ema_window_samples = 5000;
+  CriticalStrategy critical_strategy = CriticalStrategy::kDamping;
+  double damping_duration = 3.0;   // [s]
+  double heartbeat_timeout = 1.0;  // [s], 0: no heartbeat
+  std::array<double, kNumJoints> default_config{{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
+};
+
 struct Params
 {
   double wheel_rad = 0.05;
@@ -24,12 +57,29 @@ struct Params
   double twist_limit_x = 0.5;
   double twist_limit_y = 0.5;
   double twist_limit_z = 1.0;
+  bool lpf_enabled = false;
+  double lpf_cutoff_freq = 1.0;    // [Hz]
+  bool wheel_mode_direct = false;  // the wheel mode on activation
   double input_frequency = 100.0;
   std::uint32_t deadline_misses_to_inactive = 10;
-  std::size_t homing_phase_count = 2;
-  std::array<double, 2> homing_phases{{2.0, 3.0}};
-  std::array<double, kNumJoints> homing_qm{{0.3, -0.6, -0.3, 0.6, 0.3, -0.6, -0.3, 0.6}};
-  std::array<double, kNumJoints> homing_qf{{0.5, -1.1, -0.5, 1.1, 0.5, -1.1, -0.5, 1.1}};
+  double wheels_reference_timeout = 0.5;  // [s]
+  double joints_reference_timeout = 0.5;  // [s]
+  std::array<PostureParams, kNumPostures> postures{{
+    {{{5.0, 0.0}},
+     {{{{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}}, {{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}}}},
+     0.0,
+     1.0},  // rest
+    {{{5.0, 0.0}},
+     {{{{0.5, -1.1, -0.5, 1.1, 0.5, -1.1, -0.5, 1.1}}, {{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}}}},
+     1.0,
+     1.0},  // stand
+    {{{2.0, 3.0}},
+     {{{{0.3, -0.6, -0.3, 0.6, 0.3, -0.6, -0.3, 0.6}},
+       {{0.5, -1.1, -0.5, 1.1, 0.5, -1.1, -0.5, 1.1}}}},
+     1.0,
+     1.0},  // homing
+  }};
+  SafetyParams safety{};
 };
 
 }  // namespace omniquad_controller::core

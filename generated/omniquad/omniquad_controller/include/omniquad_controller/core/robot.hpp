@@ -73,6 +73,19 @@ inline constexpr std::array<double, kNumJoints> kVelocityLimit{
 inline constexpr std::array<double, kNumJoints> kEffortLimit{
   {20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0}};
 
+/// URDF velocity limits of the wheels (infinity where the URDF sets none).
+inline constexpr std::array<double, kNumWheels> kWheelVelocityLimit{{30.0, 30.0, 30.0, 30.0}};
+
+/// Named postures (see postures.hpp) and the most segments (waypoints + target) of any of them.
+inline constexpr std::size_t kNumPostures = 3;
+inline constexpr std::size_t kMaxSegments = 2;
+namespace posture
+{
+inline constexpr std::size_t rest = 0;
+inline constexpr std::size_t stand = 1;
+inline constexpr std::size_t homing = 2;
+}  // namespace posture
+
 /// Measured values, copied in from the state interfaces every cycle.
 struct State
 {

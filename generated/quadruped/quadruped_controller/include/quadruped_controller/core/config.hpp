@@ -8,7 +8,8 @@
 #include <cmath>
 
 #include "quadruped_controller/core/params.hpp"
-#include "quadruped_controller/core/homing.hpp"
+#include "quadruped_controller/core/postures.hpp"
+#include "quadruped_controller/core/safety.hpp"
 
 namespace quadruped_controller::core
 {
@@ -19,26 +20,36 @@ struct Config
   double input_period = 0.01;  // [s]
 };
 
-/// Validate `params` into `config`. Not real-time; on failure returns false and sets `error`
-/// to a static message.
+/// Validate `params` into `config`. Not real-time; on failure returns false, sets `error` to a
+/// static message and leaves `config` as it was.
 inline bool make_config(const Params & params, Config & config, const char ** error)
 {
   const Params & p = params;
+  Config next;
   const char * problem = nullptr;
   if (!(std::isfinite(p.input_frequency) && p.input_frequency > 0.0)) {
     problem = "input_frequency must be a finite number > 0";
   } else if (p.deadline_misses_to_inactive < 1U) {
     problem = "deadline_misses_to_inactive must be >= 1";
   }
+  if (
+    problem == nullptr &&
+    !(std::isfinite(p.joints_reference_timeout) && p.joints_reference_timeout > 0.0)) {
+    problem = "safety.joints_reference_timeout must be a finite number > 0";
+  }
   if (problem == nullptr) {
-    problem = check_homing(p);
+    problem = check_postures(p);
+  }
+  if (problem == nullptr) {
+    problem = check_safety(p.safety);
   }
   if (problem != nullptr) {
     *error = problem;
     return false;
   }
-  config.params = p;
-  config.input_period = 1.0 / p.input_frequency;
+  next.params = p;
+  next.input_period = 1.0 / p.input_frequency;
+  config = next;
   return true;
 }
 

@@ -15,16 +15,52 @@
 namespace quadruped_controller::core
 {
 
+/// One posture's durations and targets per segment (waypoints, then the target; entries of
+/// joints the segment does not move are unused) and the leg gains once it is reached.
+struct PostureParams
+{
+  std::array<double, kMaxSegments> duration{};
+  std::array<std::array<double, kNumJoints>, kMaxSegments> target{};
+  double end_kp_scale = 1.0;
+  double end_kd_scale = 1.0;
+};
+
+enum class CriticalStrategy : std::uint8_t
+{
+  kDamping = 0,
+  kDefaultConfig = 1,
+  kStop = 2,
+};
+
+/// The safety supervisor's parameters (ROS parameters safety.*).
+struct SafetyParams
+{
+  bool enabled = true;
+  double temp_warning_threshold = 50.0;   // [degC]
+  double temp_critical_threshold = 57.0;  // [degC]
+  double temp_recovery_hysteresis = 5.0;  // [degC]
+  double battery_min_voltage = 24.0;      // [V]
+  double volt_recovery_hysteresis = 1.0;  // [V]
+  std::int64_t ema_window_samples = 5000;
+  CriticalStrategy critical_strategy = CriticalStrategy::kDefaultConfig;
+  double damping_duration = 3.0;   // [s]
+  double heartbeat_timeout = 1.0;  // [s], 0: no heartbeat
+  std::array<double, kNumJoints> default_config{
+    {0.0, 0.6, -1.2, 0.0, -0.6, 1.2, 0.0, 0.6, -1.2, 0.0, -0.6, 1.2}};
+};
+
 struct Params
 {
   double input_frequency = 100.0;
   std::uint32_t deadline_misses_to_inactive = 10;
-  std::size_t homing_phase_count = 1;
-  std::array<double, 2> homing_phases{{3.0, 0.0}};
-  std::array<double, kNumJoints> homing_qm{
-    {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
-  std::array<double, kNumJoints> homing_qf{
-    {0.0, 0.6, -1.2, 0.0, -0.6, 1.2, 0.0, 0.6, -1.2, 0.0, -0.6, 1.2}};
+  double joints_reference_timeout = 0.5;  // [s]
+  std::array<PostureParams, kNumPostures> postures{{
+    {{{3.0}},
+     {{{{0.0, 0.6, -1.2, 0.0, -0.6, 1.2, 0.0, 0.6, -1.2, 0.0, -0.6, 1.2}}}},
+     1.0,
+     1.0},  // homing
+  }};
+  SafetyParams safety{};
 };
 
 }  // namespace quadruped_controller::core

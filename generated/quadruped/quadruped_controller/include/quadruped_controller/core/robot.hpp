@@ -73,6 +73,14 @@ inline constexpr std::array<double, kNumJoints> kVelocityLimit{
 inline constexpr std::array<double, kNumJoints> kEffortLimit{
   {20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0}};
 
+/// Named postures (see postures.hpp) and the most segments (waypoints + target) of any of them.
+inline constexpr std::size_t kNumPostures = 1;
+inline constexpr std::size_t kMaxSegments = 1;
+namespace posture
+{
+inline constexpr std::size_t homing = 0;
+}  // namespace posture
+
 /// Measured values, copied in from the state interfaces every cycle.
 struct State
 {

@@ -9,6 +9,7 @@
 
 #include "skidsteer_controller/core/params.hpp"
 #include "skidsteer_controller/core/kinematics.hpp"
+#include "skidsteer_controller/core/twist_filter.hpp"
 
 namespace skidsteer_controller::core
 {
@@ -20,24 +21,28 @@ struct Config
   Kinematics kinematics{};
 };
 
-/// Validate `params` into `config`. Not real-time; on failure returns false and sets `error`
-/// to a static message.
+/// Validate `params` into `config`. Not real-time; on failure returns false, sets `error` to a
+/// static message and leaves `config` as it was.
 inline bool make_config(const Params & params, Config & config, const char ** error)
 {
   const Params & p = params;
+  Config next;
   const char * problem = nullptr;
   if (!(std::isfinite(p.input_frequency) && p.input_frequency > 0.0)) {
     problem = "input_frequency must be a finite number > 0";
   } else if (p.deadline_misses_to_inactive < 1U) {
     problem = "deadline_misses_to_inactive must be >= 1";
   }
-  for (double limit : {p.twist_limit_x, p.twist_limit_y, p.twist_limit_z}) {
-    if (problem == nullptr && !(std::isfinite(limit) && limit >= 0.0)) {
-      problem = "twist_limits must be finite numbers >= 0";
-    }
+  if (
+    problem == nullptr &&
+    !(std::isfinite(p.wheels_reference_timeout) && p.wheels_reference_timeout > 0.0)) {
+    problem = "safety.wheels_reference_timeout must be a finite number > 0";
   }
   if (problem == nullptr) {
-    problem = make_kinematics(p, config.kinematics);
+    problem = check_twist(p);
+  }
+  if (problem == nullptr) {
+    problem = make_kinematics(p, next.kinematics);
   }
   if (
     problem == nullptr &&
@@ -48,8 +53,9 @@ inline bool make_config(const Params & params, Config & config, const char ** er
     *error = problem;
     return false;
   }
-  config.params = p;
-  config.input_period = 1.0 / p.input_frequency;
+  next.params = p;
+  next.input_period = 1.0 / p.input_frequency;
+  config = next;
   return true;
 }
 

@@ -22,8 +22,12 @@ struct Params
   double twist_limit_x = 1.2;
   double twist_limit_y = 0.0;
   double twist_limit_z = 2.0;
+  bool lpf_enabled = false;
+  double lpf_cutoff_freq = 1.0;    // [Hz]
+  bool wheel_mode_direct = false;  // the wheel mode on activation
   double input_frequency = 100.0;
   std::uint32_t deadline_misses_to_inactive = 10;
+  double wheels_reference_timeout = 0.5;  // [s]
   double sim_kp = 40.0;
   double sim_kd = 0.8;
 };

@@ -36,6 +36,9 @@ inline constexpr std::size_t right_front_wheel_joint = 2;
 inline constexpr std::size_t right_rear_wheel_joint = 3;
 }  // namespace motor
 
+/// URDF velocity limits of the wheels (infinity where the URDF sets none).
+inline constexpr std::array<double, kNumWheels> kWheelVelocityLimit{{30.0, 30.0, 30.0, 30.0}};
+
 /// Measured values, copied in from the state interfaces every cycle.
 struct State
 {
