@@ -249,6 +249,7 @@ TEST(Postures, StretchedToRespectTheUrdfVelocityLimits)
           << core::kPostures[i].name;
       }
     }
+    c.update(duration, measured(), core::Inputs{}, out);
     EXPECT_EQ(c.mode(), core::Mode::kActive) << core::kPostures[i].name;
   }
 }
