@@ -27,7 +27,8 @@ def state_diagram(robot: Robot) -> str:
                   "        WARNING --> NORMAL: cooled (hysteresis)",
                   "        NORMAL --> CRITICAL", "        WARNING --> CRITICAL",
                   "        CRITICAL --> DAMPING: damping, default_config",
-                  "        CRITICAL --> STOPPED: stop", "        DAMPING --> STOPPED: done, emergency_srv",
+                  "        CRITICAL --> STOPPED: stop",
+                  "        DAMPING --> STOPPED: done, emergency_srv",
                   "        STOPPED --> NORMAL: readings recovered", "    }",
                   "    note right of safety: CRITICAL, DAMPING and STOPPED force INACTIVE"]
     return "\n".join(lines)
@@ -50,8 +51,8 @@ def differences(robot: Robot) -> tuple[str, ...]:
     ]
     if w.has_ik:
         out += [
-            "- `input_frequency` is a rate in Hz: the twist deadline is one period (omni_controller "
-            "uses the value as milliseconds plus 5).",
+            "- `input_frequency` is a rate in Hz: the twist deadline is one period "
+            "(omni_controller uses the value as milliseconds plus 5).",
             "- Twist limits are validated (>= 0; 0 disables an axis); activation and the end of a "
             "transition start from a zero twist (omni_controller may reuse a stale one).",
         ]

@@ -50,9 +50,9 @@ class DescriptionView:
     joints: tuple[Item, ...]
     second_encoder_joints: tuple[Item, ...]
     distributors: tuple[Item, ...]
-    homing_phases: str  # YAML flow list
-    homing_joints: tuple[Item, ...]
+    postures: tuple[tuple[str, tuple[Item, ...]], ...]  # (name, its keys)
     command: tuple[Item, ...]
+    safety: tuple[Item, ...]
     publish: tuple[Item, ...]
     notes: tuple[str, ...] = field(default=())  # comment lines at the end
 

@@ -1,9 +1,10 @@
 """`mulinex-gen import-params`: a description from an existing omni_controller parameter file.
 
 The hand-written Mulinex controller is configured by a ROS parameter file
-(`omni_controller: ros__parameters: {wheel_joints: ..., feet_type: ..., homing_config: ...}`).
-Every seed parameter maps to a description key; parameters this tool does not know are
-reported, never silently dropped.
+(`omni_controller: ros__parameters: {wheel_joints: ..., feet_type: ..., rest_duration: ...}`).
+Every parameter of today's controller (rest/stand transitions, wheel_mode, velocity_lpf.*,
+twist_max_*, safety.*) and of the seed's (homing_phases, homing_config) maps to a description
+key; parameters this tool does not know are reported, never silently dropped.
 """
 
 from __future__ import annotations
@@ -21,9 +22,18 @@ KNOWN = frozenset({
     "wheel_joints", "joints", "distributor_names", "second_encoder_joints", "feet_type",
     "wheel_rad", "driveshaft_x", "driveshaft_y", "mecanum_angle", "track_width",
     "input_frequency", "BestEffort_QOS", "sim", "pub_odom", "pub_performance", "homing_phases",
-    "homing_config", "twist_limits", "deadline_misses_to_inactive", "deadline_qos", "sim_kp",
-    "sim_kd",
+    "homing_config", "twist_limits", "twist_max_x", "twist_max_y", "twist_max_z",
+    "deadline_misses_to_inactive", "deadline_qos", "sim_kp", "sim_kd", "wheel_mode",
+    "velocity_lpf", "joint_targets", "safety", "rest_duration", "stand_duration",
 })
+# safety.* parameters with the same name in the description's safety section.
+SAFETY = ("enabled", "temp_warning_threshold", "temp_critical_threshold",
+          "temp_recovery_hysteresis", "battery_min_voltage", "volt_recovery_hysteresis",
+          "ema_window_samples", "critical_strategy", "damping_duration", "heartbeat_timeout",
+          "heartbeat_topic")
+# the postures of today's controller: name -> what the posture ends with
+TRANSITIONS = {"rest": "0.0  # rest ends passive (kp_scale 0), as in omni_controller",
+               "stand": "1.0"}
 IK_DRIVES = ("mecanum", "differential")
 
 
@@ -103,21 +113,121 @@ def _wheels(params: Mapping[str, Any], drive: str) -> tuple[tuple[Item, ...], tu
     return items, tuple(geometry)
 
 
-def _homing(params: Mapping[str, Any]) -> tuple[str, tuple[Item, ...]]:
-    phases = params.get("homing_phases") or []
+def _number(value: Any) -> float | None:
+    return float(value) if isinstance(value, int | float) and not isinstance(value, bool) \
+        else None
+
+
+def _flow(values: dict[str, float]) -> str:
+    return "{" + ", ".join(f"{k}: {yaml_value(v)}" for k, v in values.items()) + "}"
+
+
+def _seed_homing(params: Mapping[str, Any], joints: list[str],
+                 notes: list[str]) -> tuple[str, tuple[Item, ...]] | None:
+    """The seed's homing_phases / homing_config as a posture named homing (one phase: the
+    target qf; two: a waypoint qm, then qf; every joint, 0.0 where the seed defaults it)."""
+    phases = [p for p in (_number(x) for x in params.get("homing_phases") or []) if p]
+    if not phases or not joints:
+        return None
     config = params.get("homing_config") or {}
-    joints = list(params.get("joints") or [])
-    entries = []
-    for joint in [j for j in joints if j in config] + [j for j in config if j not in joints]:
-        cfg = config[joint] if isinstance(config[joint], dict) else {}
-        keys = ("qi", "qm", "qf") if len(phases) == 2 else ("qi", "qf")
-        values = ", ".join(f"{k}: {yaml_value(float(cfg[k]))}" for k in keys
-                           if isinstance(cfg.get(k), int | float)
-                           and not isinstance(cfg.get(k), bool))
-        entries.append(Item(joint, f"{{{values}}}", f"homing_config.{joint}"))
-    phase_list = "[" + ", ".join(yaml_value(float(p)) for p in phases
-                                 if isinstance(p, int | float)) + "]  # homing_phases"
-    return phase_list, tuple(entries)
+
+    def targets(key: str) -> dict[str, float]:
+        return {j: _number((config.get(j) or {}).get(key)) or 0.0 for j in joints}
+
+    if any("qi" in (config.get(j) or {}) for j in joints):
+        notes.append("homing_config.<joint>.qi not imported: the homing starts from the "
+                     "measured position")
+    keys: list[Item] = []
+    if len(phases) == 2:
+        keys.append(Item("waypoints", f"[{{duration: {yaml_value(phases[0])}, joints: "
+                     f"{_flow(targets('qm'))}}}]", "homing_phases[0], homing_config.<joint>.qm"))
+    keys += [Item("duration", yaml_value(phases[-1]), f"homing_phases[{len(phases) - 1}]"),
+             Item("joints", _flow(targets("qf")), "homing_config.<joint>.qf"),
+             Item("lock_wheels", "true", "the seed locks the wheels while homing")]
+    return "homing", tuple(keys)
+
+
+def _transitions(params: Mapping[str, Any], joints: list[str],
+                 notes: list[str]) -> list[tuple[str, tuple[Item, ...]]]:
+    """rest_duration / stand_duration with joint_targets.<joint>.q_rest / q_stand."""
+    targets = params.get("joint_targets") or {}
+    out: list[tuple[str, tuple[Item, ...]]] = []
+    for name, end_kp in TRANSITIONS.items():
+        duration = _number(params.get(f"{name}_duration"))
+        if duration is None or not joints:
+            continue
+        if duration <= 0:
+            notes.append(f"{name}_duration {duration:g}: no {name} posture (omni_controller "
+                         "has none either, or commands NaN for a cycle)")
+            continue
+        values = {j: _number((targets.get(j) or {}).get(f"q_{name}")) or 0.0 for j in joints}
+        out.append((name, (Item("duration", yaml_value(duration), f"{name}_duration"),
+                           Item("joints", _flow(values), f"joint_targets.<joint>.q_{name}"),
+                           Item("end_kp_scale", end_kp))))
+    return out
+
+
+def _postures(params: Mapping[str, Any], notes: list[str]) \
+        -> tuple[tuple[str, tuple[Item, ...]], ...]:
+    joints = [j for j in params.get("joints") or [] if isinstance(j, str)]
+    found = _transitions(params, joints, notes)
+    homing = _seed_homing(params, joints, notes)
+    return tuple(found + ([homing] if homing else []))
+
+
+def _safety(params: Mapping[str, Any]) -> tuple[tuple[Item, ...], tuple[Item, ...]]:
+    """(safety items, command items) from safety.*: the two reference timeouts are the
+    description's command.*_reference_timeout."""
+    safety = params.get("safety") if isinstance(params.get("safety"), dict) else {}
+    assert isinstance(safety, dict)
+    items = [Item(k, yaml_value(safety[k]), f"safety.{k}") for k in SAFETY if k in safety]
+    default = safety.get("default_config") or {}
+    config = {j: _number((v or {}).get("q")) for j, v in default.items() if isinstance(v, dict)}
+    if config:
+        items.append(Item("default_config", _flow({j: q for j, q in config.items()
+                                                    if q is not None}),
+                          "safety.default_config.<joint>.q"))
+    command = [Item(f"{k}_reference_timeout", yaml_value(float(safety[f"{k}_reference_timeout"])),
+                    f"safety.{k}_reference_timeout") for k in ("joints", "wheels")
+               if _number(safety.get(f"{k}_reference_timeout"))]
+    return tuple(items), tuple(command)
+
+
+def _known(key: str, value: Any) -> list[str]:
+    """Dotted names of the parameters below `key` this module does not map."""
+    if key == "safety" and isinstance(value, dict):
+        mapped = {*SAFETY, "default_config", "joints_reference_timeout",
+                  "wheels_reference_timeout"}
+        return [n for k, v in value.items() if k not in mapped for n in _flatten(v, f"safety.{k}")]
+    if key == "velocity_lpf" and isinstance(value, dict):
+        return [n for k, v in value.items() if k not in ("enabled", "cutoff_freq")
+                for n in _flatten(v, f"velocity_lpf.{k}")]
+    return []
+
+
+def _filter(params: Mapping[str, Any]) -> tuple[Item, ...]:
+    lpf = params.get("velocity_lpf") if isinstance(params.get("velocity_lpf"), dict) else {}
+    assert isinstance(lpf, dict)
+    values = [f"enabled: {yaml_value(bool(lpf['enabled']))}" if "enabled" in lpf else "",
+              f"cutoff_frequency: {yaml_value(float(lpf['cutoff_freq']))}"
+              if _number(lpf.get("cutoff_freq")) else ""]
+    shown = ", ".join(v for v in values if v)
+    return (Item("twist_filter", "{" + shown + "}", "velocity_lpf.enabled, velocity_lpf."
+                 "cutoff_freq"),) if shown else ()
+
+
+def _twist_limits(params: Mapping[str, Any], drive: str) -> tuple[Item, ...]:
+    """twist_max_x/y/z (today's names), else twist_limits.x/y/z (earlier generated ones)."""
+    raw = params.get("twist_limits")
+    nested: dict[str, Any] = raw if isinstance(raw, dict) else {}
+    out = []
+    for axis in "xyz" if drive == "mecanum" else "xz":
+        flat = _number(params.get(f"twist_max_{axis}"))
+        if flat is not None:
+            out.append(Item(axis, yaml_value(abs(flat)), f"twist_max_{axis}"))
+        elif _number(nested.get(axis)) is not None:
+            out.append(Item(axis, yaml_value(float(nested[axis])), f"twist_limits.{axis}"))
+    return tuple(out) if drive in IK_DRIVES else ()
 
 
 def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
@@ -125,22 +235,26 @@ def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
     params = _section(doc, controller)
     drive = str(params.get("feet_type", "none"))
     unknown = tuple(n for key, value in params.items() if key not in KNOWN
-                    for n in _flatten(value, key))
-    notes = []
+                    for n in _flatten(value, key)) + tuple(
+        n for key, value in params.items() for n in _known(key, value))
+    notes: list[str] = []
     if drive not in IK_DRIVES:
         dropped = [k for k in ("wheel_rad", "driveshaft_x", "driveshaft_y", "mecanum_angle",
                                "track_width") if k in params]
         if dropped:
             notes.append(f"{', '.join(dropped)} dropped: feet_type {drive} has no wheel IK")
     wheel_items, geometry = _wheels(params, drive)
-    raw_limits = params.get("twist_limits")
-    limits: dict[str, Any] = raw_limits if isinstance(raw_limits, dict) else {}
-    axes = "xyz" if drive == "mecanum" else "xz"
-    twist = tuple(Item(a, yaml_value(float(limits[a])), f"twist_limits.{a}") for a in axes
-                  if isinstance(limits.get(a), int | float)) if drive in IK_DRIVES else ()
+    twist = _twist_limits(params, drive)
+    if drive in IK_DRIVES:
+        mode = params.get("wheel_mode")
+        if isinstance(mode, str):  # omni_controller takes anything but "direct" as ik
+            geometry += (Item("mode", yaml_value("direct" if mode == "direct" else "ik"),
+                              "wheel_mode"),)
+        geometry += _filter(params)
+    safety, timeouts = _safety(params)
     sim = bool(params.get("sim", False))
     gains = [f"{k}: {_num(params, 'sim_' + k)}" for k in ("kp", "kd") if _num(params, "sim_" + k)]
-    phases, homing = _homing(params)
+    postures = _postures(params, notes)
     rate = _update_rate(doc)
     view = DescriptionView(
         modeline=modeline_for(target),
@@ -167,13 +281,13 @@ def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
         second_encoder_joints=tuple(Item("", yaml_value(j))
                                     for j in params.get("second_encoder_joints") or []),
         distributors=tuple(Item("", yaml_value(d)) for d in params.get("distributor_names") or []),
-        homing_phases=phases,
-        homing_joints=homing,
+        postures=postures,
         command=_items(params, [("input_frequency", "input_frequency", "input_frequency"),
                                 ("BestEffort_QOS", "best_effort_qos", "BestEffort_QOS"),
                                 ("deadline_misses_to_inactive", "deadline_misses_to_inactive",
                                  "deadline_misses_to_inactive"),
-                                ("deadline_qos", "deadline_qos", "deadline_qos")]),
+                                ("deadline_qos", "deadline_qos", "deadline_qos")]) + timeouts,
+        safety=safety,
         publish=_items(params, [("pub_odom", "odometry", "pub_odom"),
                                 ("pub_performance", "performance", "pub_performance")]),
         notes=tuple(f"not imported (no description key): {n}" for n in unknown) + tuple(notes),

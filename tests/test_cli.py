@@ -22,7 +22,7 @@ EXAMPLES_OK = [
     "ok: robots/quadruped (no wheels, 12 joints)",
     "ok: robots/skidsteer (4 wheels differential, 0 joints)",
 ]
-INVALID = "tests/invalid/homing_qf_outside_limits.yaml"
+INVALID = "tests/invalid/posture_target_outside_limits.yaml"
 
 
 @pytest.fixture(autouse=True)
@@ -88,15 +88,15 @@ def test_validate_verbose_prints_notes(capsys: pytest.CaptureFixture[str]) -> No
 def test_validate_an_invalid_description(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run(capsys, "validate", INVALID)
     assert (code, out) == (1, "")
-    assert err == (f"{INVALID}:12:18: homing.joints.LF_HFE.qf: 2.5 is outside the URDF limits "
-                   "[-2.1, 2.1] of joint LF_HFE; choose a value inside them\n")
+    assert err == (f"{INVALID}:11:35: postures.stand.joints.LF_HFE: 2.5 is outside the URDF "
+                   "limits [-2.1, 2.1] of joint LF_HFE; choose a value inside them\n")
 
 
 def test_validate_valid_and_invalid_together(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run(capsys, "validate", "robots/quadruped", INVALID)
     assert code == 1
     assert out.splitlines() == [EXAMPLES_OK[2]]
-    assert len(err.splitlines()) == 1 and err.startswith(f"{INVALID}:12:18: ")
+    assert len(err.splitlines()) == 1 and err.startswith(f"{INVALID}:11:35: ")
 
 
 def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
@@ -117,13 +117,17 @@ def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
                            "RF_HFE", "RF_KFE", "RH_HFE", "RH_KFE"]
     assert m["second_encoder_joints"] == ["LF_KFE", "LH_KFE", "RF_KFE", "RH_KFE"]
     assert m["distributors"] == ["dist_front", "dist_rear"]
-    assert m["homing"]["phases"] == [2.0, 3.0]
-    assert m["homing"]["targets"][0] == {"joint": "LF_HFE", "qi": None, "qm": 0.3, "qf": 0.5}
+    assert [p["name"] for p in m["postures"]] == ["rest", "stand", "homing"]
+    assert m["postures"][2]["segments"][0] == {"duration": 2.0, "targets": {
+        "LF_HFE": 0.3, "LF_KFE": -0.6, "LH_HFE": -0.3, "LH_KFE": 0.6,
+        "RF_HFE": 0.3, "RF_KFE": -0.6, "RH_HFE": -0.3, "RH_KFE": 0.6}}
+    assert m["safety"]["critical_strategy"] == "damping"
     assert m["ros"] == {"distro": "jazzy", "controller_name": "omni_controller",
                         "update_rate": 500, "messages_package": "pi3hat_moteus_int_msgs"}
     assert m["hardware"]["mode"] == "hardware"
     assert m["command"] == {"input_frequency": 100.0, "best_effort_qos": True,
-                            "deadline_misses_to_inactive": 10, "deadline_qos": True}
+                            "deadline_misses_to_inactive": 10, "deadline_qos": True,
+                            "joints_reference_timeout": 0.5, "wheels_reference_timeout": 0.5}
     assert [(x["name"], x["role"], x["second_encoder"]) for x in m["motors"]][3:6] == [
         ("RH_WHEEL_JNT", "wheel", False), ("LF_HFE", "joint", False),
         ("LF_KFE", "joint", True)]
@@ -138,7 +142,7 @@ def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
 def test_dump_model_of_an_invalid_description(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run(capsys, "validate", "--dump-model", INVALID)
     assert (code, json.loads(out)) == (1, {})
-    assert err.startswith(f"{INVALID}:12:18: ")
+    assert err.startswith(f"{INVALID}:11:35: ")
 
 
 def test_missing_path_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:

@@ -19,7 +19,8 @@ def test_format_reference_is_generated_from_the_schema() -> None:
 
 def test_every_schema_key_is_documented() -> None:
     reference = schema_doc.markdown(schema.schema())
-    for key in ("wheels.nominal_posture", "wheels.geometry_tolerance", "homing.joints.<name>.qf",
+    for key in ("wheels.nominal_posture", "wheels.geometry_tolerance",
+                "postures.<name>.waypoints", "safety.critical_strategy",
                 "command.deadline_misses_to_inactive", "hardware.sim_gains.kp"):
         assert f"`{key}`" in reference
 

@@ -12,7 +12,8 @@ distributors: [dist_left, dist_right]
 postures:
   homing:  # the seed's one-phase homing: measured -> qf in 3 s
     duration: 3.0
-    joints: {LF_HFE: 0.6, LF_KFE: -1.2, LH_HFE: -0.6, LH_KFE: 1.2, RF_HFE: 0.6, RF_KFE: -1.2, RH_HFE: -0.6, RH_KFE: 1.2}
+    joints: {LF_HAA: 0.0, LF_HFE: 0.6, LF_KFE: -1.2, LH_HAA: 0.0, LH_HFE: -0.6, LH_KFE: 1.2,
+             RF_HAA: 0.0, RF_HFE: 0.6, RF_KFE: -1.2, RH_HAA: 0.0, RH_HFE: -0.6, RH_KFE: 1.2}
     profile: quintic
 safety:
   critical_strategy: default_config  # fold the legs to the homing pose, then release

@@ -220,8 +220,17 @@ def test_gpl_definition_is_valid(robot: str) -> None:
     runtime_names(definition[pkg(robot)])  # every __map_ names a string_array
 
 
+SAFETY_PARAMETERS = {
+    "safety.enabled": "bool", "safety.temp_warning_threshold": "double",
+    "safety.temp_critical_threshold": "double", "safety.battery_min_voltage": "double",
+    "safety.temp_recovery_hysteresis": "double", "safety.volt_recovery_hysteresis": "double",
+    "safety.ema_window_samples": "int", "safety.critical_strategy": "string",
+    "safety.damping_duration": "double", "safety.heartbeat_timeout": "double",
+}
+
+
 def seed_parameters(robot: str) -> dict[str, str]:
-    """The hand-written controller's parameters this robot must have -> their gpl type."""
+    """omni_controller's parameters (the seed's and today's) this robot must have -> gpl type."""
     d = DESCRIPTIONS[robot]
     drive = d["wheels"]["drive"]
     names = {"joints": "string_array", "distributor_names": "string_array",
@@ -231,15 +240,22 @@ def seed_parameters(robot: str) -> dict[str, str]:
     if drive != "none":
         for position in d["wheels"]["joints"]:
             names[f"wheel_joints.{position}"] = "string" if drive == "mecanum" else "string_array"
-        names["wheel_rad"] = "double"
+        names |= {"wheel_rad": "double", "wheel_mode": "string", "twist_max_x": "double",
+                  "twist_max_z": "double", "velocity_lpf.enabled": "bool",
+                  "velocity_lpf.cutoff_freq": "double",
+                  "safety.wheels_reference_timeout": "double"}
     if drive == "mecanum":
-        names |= {"driveshaft_x": "double", "driveshaft_y": "double", "mecanum_angle": "double"}
+        names |= {"driveshaft_x": "double", "driveshaft_y": "double", "mecanum_angle": "double",
+                  "twist_max_y": "double"}
     if drive == "differential":
         names["track_width"] = "double"
-    if d["homing"]["phases"]:
-        names["homing_phases"] = "double_array"
-        names |= {f"homing_config.{j}.{q}": "double" for j in d["joints"]
-                  for q in ("qi", "qm", "qf")}
+    if d["joints"]:
+        names["safety.joints_reference_timeout"] = "double"
+    for posture, cfg in d.get("postures", {}).items():  # rest_duration, joint_targets.J.q_rest
+        names[f"{posture}_duration"] = "double"
+        names |= {f"joint_targets.{j}.q_{posture}": "double" for j in cfg["joints"]}
+    if d.get("safety", {}).get("enabled", True):
+        names |= SAFETY_PARAMETERS
     if d["hardware"]["mode"] == "sim":
         names |= {"sim_kp": "double", "sim_kd": "double"}
     return names
@@ -261,11 +277,23 @@ def test_gpl_has_every_seed_parameter_of_the_robot(robot: str) -> None:
     assert defaults["BestEffort_QOS"] is d["command"]["best_effort_qos"]
     for position, joints in (d["wheels"].get("joints") or {}).items():
         assert defaults[f"wheel_joints.{position}"] == joints
-    if d["homing"]["phases"]:
-        assert defaults["homing_phases"] == [float(x) for x in d["homing"]["phases"]]
-        for joint, config in d["homing"]["joints"].items():
-            for q, value in config.items():
-                assert defaults[f"homing_config.{joint}.{q}"] == float(value), (joint, q)
+    for axis, limit in (d["wheels"].get("twist_limits") or {}).items():
+        if f"twist_max_{axis}" in names:
+            assert defaults[f"twist_max_{axis}"] == float(limit)
+    for posture, cfg in d.get("postures", {}).items():
+        assert defaults[f"{posture}_duration"] == float(cfg["duration"])
+        for joint, q in cfg["joints"].items():
+            assert defaults[f"joint_targets.{joint}.q_{posture}"] == float(q), (posture, joint)
+        for k, waypoint in enumerate(cfg.get("waypoints", []), start=1):
+            assert defaults[f"{posture}_waypoint_{k}_duration"] == float(waypoint["duration"])
+            for joint, q in waypoint["joints"].items():
+                assert defaults[f"joint_targets.{joint}.q_{posture}_waypoint_{k}"] == float(q)
+    for key, value in (d.get("safety") or {}).items():
+        if key == "default_config":
+            for joint, q in value.items():
+                assert defaults[f"safety.default_config.{joint}.q"] == float(q)
+        elif f"safety.{key}" in names:
+            assert defaults[f"safety.{key}"] == value, key
 
 
 ACCESS = re.compile(r"\b(?:params_?|next)\.([A-Za-z_]\w*(?:\.[A-Za-z_]\w*)*)(\s*\()?")

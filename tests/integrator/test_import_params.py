@@ -51,6 +51,9 @@ omni_controller:
     safety:
       enabled: true
       battery_min_voltage: 20.0
+      joints_reference_timeout: 0.25
+      frobnicate: 3
+    mystery_gain: 1.0
 """
 
 
@@ -82,9 +85,9 @@ def test_a_seed_parameter_file_migrates_and_unknown_parameters_are_reported(
                  f"mulinex_description={robots / 'mulinex_description'}",
                  "--robots-dir", str(tmp_path / "robots")])
     err = capsys.readouterr().err
-    assert "not imported: wheel_mode" in err
-    assert "not imported: safety.enabled" in err
-    assert "not imported: safety.battery_min_voltage" in err
+    assert "not imported: mystery_gain" in err
+    assert "not imported: safety.frobnicate" in err
+    assert "wheel_mode" not in err and "safety.enabled" not in err
     # omniquad's xacro has a default for `feet`, so the import validates as written
     assert code == 0, err
     model = _model(tmp_path / "robots/mulinex")
@@ -92,15 +95,97 @@ def test_a_seed_parameter_file_migrates_and_unknown_parameters_are_reported(
     assert model["wheels"]["drive"] == "mecanum"
     assert model["wheels"]["radius"] == 0.05
     assert model["command"] == {"input_frequency": 50.0, "best_effort_qos": False,
-                                "deadline_misses_to_inactive": 10, "deadline_qos": True}
+                                "deadline_misses_to_inactive": 10, "deadline_qos": True,
+                                "joints_reference_timeout": 0.25,
+                                "wheels_reference_timeout": 0.5}
     assert model["publish"] == {"odometry": True, "performance": False}
-    assert model["homing"]["phases"] == [1.5]
-    assert model["homing"]["targets"][1] == {"joint": "LF_KFE", "qi": 0.0, "qm": 0.0,
-                                             "qf": -1.1}
+    # the seed's one-phase homing: a posture named homing, every joint (0.0 where unset)
+    (homing,) = model["postures"]
+    assert (homing["name"], homing["service"], homing["lock_wheels"]) == (
+        "homing", "homing_srv", True)
+    assert homing["segments"] == [{"duration": 1.5, "targets": {
+        "LF_HFE": 0.5, "LF_KFE": -1.1, "LH_HFE": -0.5, "LH_KFE": 1.1, "RF_HFE": 0.5,
+        "RF_KFE": -1.1, "RH_HFE": -0.5, "RH_KFE": 1.1}}]
+    assert (model["safety"]["enabled"], model["safety"]["battery_min_voltage"]) == (True, 20.0)
+    assert model["wheels"]["mode"] == "ik"
     assert model["second_encoder_joints"] == ["LF_KFE"]
     text = (tmp_path / "robots/mulinex/robot.yaml").read_text()
-    assert "# not imported (no description key): safety.enabled" in text
+    assert "# not imported (no description key): mystery_gain" in text
     assert "radius: 0.05  # wheel_rad" in text
+    assert "battery_min_voltage: 20.0  # safety.battery_min_voltage" in text
+
+
+TODAY_CONFIG = """\
+controller_manager:
+  ros__parameters:
+    update_rate: 500
+omni_controller:
+  ros__parameters:
+    wheel_joints: {LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT, RH: RH_WHEEL_JNT}
+    joints: [LF_HFE, LF_KFE, LH_HFE, LH_KFE, RF_HFE, RF_KFE, RH_HFE, RH_KFE]
+    rest_duration: 4.0
+    stand_duration: 6.0
+    joint_targets:
+      LF_HFE: { q_rest: 0.0, q_stand: 0.5 }
+      LF_KFE: { q_rest: 0.0, q_stand: -1.1 }
+      LH_HFE: { q_rest: 0.0, q_stand: -0.5 }
+      LH_KFE: { q_rest: 0.0, q_stand: 1.1 }
+      RF_HFE: { q_rest: 0.0, q_stand: 0.5 }
+      RF_KFE: { q_rest: 0.0, q_stand: -1.1 }
+      RH_HFE: { q_rest: 0.0, q_stand: -0.5 }
+      RH_KFE: { q_stand: 1.1 }
+    wheel_mode: direct
+    feet_type: mecanum
+    velocity_lpf: {enabled: true, cutoff_freq: 1.2}
+    twist_max_x: 0.4
+    twist_max_y: 0.3
+    twist_max_z: 0.9
+    sim: true
+    sim_kp: 50.0
+    sim_kd: 1.0
+    safety:
+      enabled: true
+      temp_warning_threshold: 48.0
+      critical_strategy: default_config
+      damping_duration: 4.0
+      heartbeat_timeout: 0.5
+      wheels_reference_timeout: 0.3
+      default_config:
+        LF_HFE: { q: 0.1 }
+"""
+
+
+def test_todays_controller_parameters_all_map(tmp_path: Path,
+                                              capsys: pytest.CaptureFixture[str]) -> None:
+    """rest/stand transitions, wheel_mode, velocity_lpf, twist_max_*, safety.*: nothing is left
+    unmapped, and each lands where the generated controller reads it again."""
+    config = tmp_path / "omni.yaml"
+    config.write_text(TODAY_CONFIG)
+    robots = REPO / "robots/omniquad/urdf"
+    code = main(["import-params", str(config), "--name", "today", "--urdf",
+                 str(robots / "omniquad.urdf.xacro"), "--package",
+                 f"mulinex_description={robots / 'mulinex_description'}",
+                 "--robots-dir", str(tmp_path / "robots")])
+    err = capsys.readouterr().err
+    assert "not imported" not in err
+    assert code == 0, err
+    model = _model(tmp_path / "robots/today")
+    rest, stand = model["postures"]
+    assert (rest["name"], rest["segments"][0]["duration"], rest["end_kp_scale"]) == (
+        "rest", 4.0, 0.0)
+    assert set(rest["segments"][0]["targets"].values()) == {0.0}
+    assert (stand["name"], stand["segments"][0]["duration"], stand["end_kp_scale"]) == (
+        "stand", 6.0, 1.0)
+    assert stand["segments"][0]["targets"]["RH_KFE"] == 1.1
+    assert model["wheels"]["mode"] == "direct"
+    assert model["wheels"]["twist_filter"] == {"enabled": True, "cutoff_frequency": 1.2}
+    assert model["wheels"]["twist_limits"] == {"x": 0.4, "y": 0.3, "z": 0.9}
+    s = model["safety"]
+    assert (s["temp_warning_threshold"], s["critical_strategy"], s["damping_duration"],
+            s["heartbeat_timeout"]) == (48.0, "default_config", 4.0, 0.5)
+    # default_config: the given target, the rest posture's elsewhere (as omni_controller)
+    assert s["default_config"]["LF_HFE"] == 0.1 and s["default_config"]["RH_KFE"] == 0.0
+    assert model["command"]["wheels_reference_timeout"] == 0.3
 
 
 def test_missing_controller_section_is_reported(tmp_path: Path,

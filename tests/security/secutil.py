@@ -350,10 +350,14 @@ KNOWN_KEYS = ("schema_version", "name", "description", "urdf", "file", "args", "
               "package", "hardware", "mode", "system_name", "plugin", "parameters", "sim_gains",
               "kp", "kd", "wheels", "drive", "joints", "radius", "driveshaft", "x", "y", "z",
               "mecanum_angle", "track_width", "twist_limits", "nominal_posture",
-              "geometry_tolerance", "second_encoder_joints", "distributors", "homing", "phases",
-              "qi", "qm", "qf", "command", "input_frequency", "best_effort_qos",
-              "deadline_misses_to_inactive", "publish", "odometry", "performance", "LF", "LH",
-              "RF", "RH", "LEFT", "RIGHT", "<<")
+              "geometry_tolerance", "twist_filter", "enabled", "cutoff_frequency",
+              "second_encoder_joints", "distributors", "postures", "rest", "stand", "duration",
+              "waypoints", "end_kp_scale", "end_kd_scale", "profile", "service", "lock_wheels",
+              "command", "input_frequency", "best_effort_qos", "deadline_misses_to_inactive",
+              "joints_reference_timeout", "wheels_reference_timeout", "safety",
+              "temp_warning_threshold", "temp_critical_threshold", "critical_strategy",
+              "damping_duration", "heartbeat_timeout", "default_config", "publish", "odometry",
+              "performance", "LF", "LH", "RF", "RH", "LEFT", "RIGHT", "<<")
 
 
 def _new_key(d: Draw, old: Any) -> Any:
@@ -488,7 +492,7 @@ def mutate_text(d: Draw, raw: bytes, cmd: bytes) -> bytes:
         return raw.replace(b"\n", d.pick([b"\r\n", b"\r", b"\n\n", b"\x85", b"\xe2\x80\xa8"]))
     if op == 9:  # an anchor/alias bomb merged into the document
         bomb = billion_laughs(d.integer(2, 12), d.integer(2, 12)).encode()
-        key = d.pick([b"joints", b"distributors", b"description", b"homing", b"urdf"])
+        key = d.pick([b"joints", b"distributors", b"description", b"postures", b"urdf"])
         return raw + b"\n" + bomb + key + b": *a" + str(d.integer(0, 12)).encode() + b"\n"
     if op == 10:  # merge keys and aliases
         return raw + b"\nx: &x {drive: mecanum, joints: {LF: a}}\nwheels: {<<: *x}\n"

@@ -44,12 +44,14 @@ TEMP = re.compile(r"\.(?P<name>.+)\.[a-z0-9_]{8}\.tmp")
 def _variant_b(text: str) -> str:
     text = text.replace("drive: mecanum", "drive: none")
     for line in ("  radius: 0.05\n", "  driveshaft: {x: 0.235, y: 0.188}\n",
-                 "  mecanum_angle: 135.0\n"):
+                 "  mecanum_angle: 135.0\n",
+                 "  twist_filter: {enabled: true, cutoff_frequency: 1.2}  # as docker_nuc_mulinex's"
+                 " omnicar_sim\n"):
         assert line in text
         text = text.replace(line, "")
     text = text.replace("twist_limits: {x: 1.0, y: 0.8, z: 1.5}", "twist_limits: {x: 0.3}")
     return text.replace("description: Mulinex mecanum car",
-                        "description: Mulinex car on a test stand, wheels only zeroed")
+                        "description: Mulinex car on a test stand, wheels driven directly")
 
 
 def _expected(robot_yaml: Path) -> dict[str, bytes]:

@@ -1,7 +1,7 @@
 """Injection: user text never becomes code, markup or structure in any generated language.
 
 Names (robot, controller, system, message package, plugin, parameter and xacro-arg keys,
-joints, distributors, base link, homing/posture keys) must be rejected at validation with a
+joints, distributors, base link, posture and safety keys) must be rejected at validation with a
 clean diagnostic at their own path, or else be emitted inertly. Every payload below is
 rejected for every name target today.
 
@@ -128,7 +128,11 @@ NAME_TARGETS: dict[str, tuple[str, PathKey, bool]] = {
     "joint": ("omniquad", ("joints", 0), False),
     "xacro_arg_name": ("omniquad", ("urdf", "args", "feet"), True),
     "xacro_arg_value": ("omniquad", ("urdf", "args", "feet"), False),
-    "homing_joint_key": ("omniquad", ("homing", "joints", "LF_HFE"), True),
+    "posture_joint_key": ("omniquad", ("postures", "stand", "joints", "LF_HFE"), True),
+    "posture_name": ("omniquad", ("postures", "stand"), True),
+    "posture_service": ("omniquad", ("postures", "stand", "service"), False),
+    "safety_default_config_key": ("omniquad", ("safety", "default_config", "LF_HFE"), True),
+    "heartbeat_topic": ("omniquad", ("safety", "heartbeat_topic"), False),
     "nominal_posture_key": ("omniquad", ("wheels", "nominal_posture", "LF_HFE"), True),
 }
 
@@ -144,6 +148,7 @@ def _prepared(robot: str) -> Any:
     data.setdefault("second_encoder_joints", [])
     if robot == "omniquad":
         data["wheels"].setdefault("nominal_posture", {"LF_HFE": 0.5})
+        data["safety"].setdefault("default_config", {"LF_HFE": 0.5})
     return data
 
 
@@ -179,6 +184,8 @@ def _schema_patterns(node: Any, where: tuple[str, ...] = ()) -> Iterator[tuple[s
 
 
 # schema location of each pattern -> (path in skidsteer, a valid value, the key is the name)
+# schema path of the pattern -> (path in the description, a valid value, is a key); on
+# skidsteer, except the posture names, which need a robot with joints (omniquad).
 PATTERNS: dict[tuple[str, ...], tuple[PathKey, str, bool]] = {
     ("properties", "name"): (("name",), "skidsteer", False),
     ("properties", "ros", "properties", "controller_name"):
@@ -195,18 +202,27 @@ PATTERNS: dict[tuple[str, ...], tuple[PathKey, str, bool]] = {
         (("urdf", "args", "unused"), "unused", True),
     ("properties", "urdf", "properties", "packages", "propertyNames"):
         (("urdf", "packages", "unused"), "unused", True),
+    ("properties", "postures", "propertyNames"): (("postures", "stand"), "stand", True),
+    ("properties", "postures", "additionalProperties", "properties", "service"):
+        (("postures", "stand", "service"), "stand_srv", False),
+    ("properties", "safety", "properties", "heartbeat_topic"):
+        (("safety", "heartbeat_topic"), "/nuc_heartbeat", False),
 }
+ON_OMNIQUAD = ("postures",)
 
 
 def test_every_schema_pattern_is_enforced(tmp_path: Path) -> None:
     assert set(_schema_patterns(schema.schema())) == set(PATTERNS)  # a new pattern needs a case
-    yaml_path = copy_robot("skidsteer", tmp_path / "robots") / "robot.yaml"
-    (yaml_path.parent / "unused").mkdir()
+    paths = {robot: copy_robot(robot, tmp_path / "robots") / "robot.yaml"
+             for robot in ("skidsteer", "omniquad")}
+    (paths["skidsteer"].parent / "unused").mkdir()
     problems = []
     for (path, valid, key) in PATTERNS.values():
+        robot = "omniquad" if path[0] in ON_OMNIQUAD else "skidsteer"
+        yaml_path = paths[robot]
         for value, expect in [(valid, 0), (valid + "\n", 1), ("\n" + valid, 1),
                               (valid + "-x", 1), (valid + " ", 1), ("9" + valid, 1)]:
-            data = _prepared("skidsteer")
+            data = _prepared(robot)
             at = _set(data, path, value, key)
             if path[:2] == ("urdf", "packages"):
                 _set(data, at, "unused", False)

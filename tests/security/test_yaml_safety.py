@@ -117,8 +117,8 @@ def test_the_payloads_are_live(tmp_path: Path) -> None:
     ("urdf:\n  file: a\n  args: {}\n  file: b\n", 4, "first defined at line 2, again at line 4"),
     ("ros: {distro: jazzy, distro: humble}\n", 1,
      "first defined at line 1, column 7, again at line 1, column 22"),
-    ("homing:\n  joints:\n    A: {qf: 1}\n\n    A: {qf: 2}\n", 5,
-     "first defined at line 3, again at line 5"),
+    ("postures:\n  stand:\n    joints:\n      A: 1\n\n      A: 2\n", 6,
+     "first defined at line 4, again at line 6"),
     ("hardware:\n  parameters:\n    k: 1\n    k: 1\n", 4,
      "first defined at line 3, again at line 4"),
 ])
@@ -148,34 +148,42 @@ def test_merge_keys_are_not_duplicates(tmp_path: Path) -> None:
     assert doc.data["j"] == {"qm": 1.0, "qf": 3.0}
 
 
-ANCHORED_HOMING = """homing:
-  phases: [2.0, 3.0]
-  joints:
-    LF_HFE: &hfe_up {qm: 0.3, qf: 0.5}
-    LF_KFE: &kfe_up {qm: -0.6, qf: -1.1}
-    LH_HFE: &hfe_down {qm: -0.3, qf: -0.5}
-    LH_KFE: &kfe_down {qm: 0.6, qf: 1.1}
-    RF_HFE: *hfe_up
-    RF_KFE: {<<: *kfe_up}
-    RH_HFE: *hfe_down
-    RH_KFE: {<<: *kfe_down, qf: 1.1}
+ANCHORED_POSTURES = """postures:
+  rest:  # legs straight, then passive (omni_controller's rest)
+    duration: &five 5.0
+    joints: &straight {LF_HFE: 0.0, LF_KFE: 0.0, LH_HFE: 0.0, LH_KFE: 0.0,
+                       RF_HFE: 0.0, RF_KFE: 0.0, RH_HFE: 0.0, RH_KFE: 0.0}
+    end_kp_scale: 0.0
+  stand:
+    duration: *five
+    joints: &bent {LF_HFE: 0.5, LF_KFE: -1.1, LH_HFE: -0.5, LH_KFE: 1.1,
+                   RF_HFE: 0.5, RF_KFE: -1.1, RH_HFE: -0.5, RH_KFE: 1.1}
+  homing:  # the seed's two-phase homing: measured -> qm (2 s) -> qf (3 s), wheels locked
+    waypoints:
+      - duration: 2.0
+        joints: {<<: *straight, LF_HFE: 0.3, LF_KFE: -0.6, LH_HFE: -0.3, LH_KFE: 0.6,
+                 RF_HFE: 0.3, RF_KFE: -0.6, RH_HFE: -0.3, RH_KFE: 0.6}
+    duration: 3.0
+    joints: *bent
+    profile: quintic
+    lock_wheels: true
 """
 
 
-def test_anchors_for_repeated_homing_entries_validate(tmp_path: Path) -> None:
+def test_anchors_for_repeated_posture_entries_validate(tmp_path: Path) -> None:
     robot_dir = copy_robot("omniquad", tmp_path / "robots")
     path = robot_dir / "robot.yaml"
     original = path.read_text(encoding="utf-8")
     expected = describe(path)
     assert expected.robot is not None
-    start = original.index("homing:\n")
+    start = original.index("postures:\n")
     end = original.index("command:\n")
-    path.write_text(original[:start] + ANCHORED_HOMING + original[end:], encoding="utf-8")
+    path.write_text(original[:start] + ANCHORED_POSTURES + original[end:], encoding="utf-8")
     r = run_cli(["validate", str(path)])
     assert (r.code, r.crash, r.stderr) == (0, None, ""), r.stderr
     anchored = describe(path)
     assert anchored.robot is not None
-    assert anchored.robot.homing == expected.robot.homing
+    assert anchored.robot.postures == expected.robot.postures
 
 
 def _bombs() -> dict[str, str]:

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from generator.diagnostics import Severity
-from generator.model import HomingTarget, Robot, TwistLimits, Wheel
+from generator.model import Posture, Robot, Safety, Segment, TwistFilter, TwistLimits, Wheel
 from generator.pipeline import describe
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -72,12 +72,15 @@ def test_omnicar() -> None:
     assert r.joints == ()
     assert r.second_encoder_joints == ()
     assert r.distributors == ("dist_main",)
-    assert r.homing.phases == ()
-    assert r.homing.targets == ()
-    assert not r.homing.enabled
+    assert r.postures == ()
+    assert (w.mode, w.twist_filter) == ("ik", TwistFilter(True, 1.2))
     assert (r.command.input_frequency, r.command.best_effort_qos,
             r.command.deadline_misses_to_inactive) == (100.0, True, 10)
+    assert (r.command.joints_reference_timeout, r.command.wheels_reference_timeout) == (0.5, 0.5)
     assert (r.publish.odometry, r.publish.performance) == (True, True)
+    # the safety supervisor with omni_controller's defaults, on by default
+    assert r.safety == Safety(True, 50.0, 57.0, 5.0, 24.0, 1.0, 5000, "damping", 3.0, 1.0,
+                              "/nuc_heartbeat", {})
     # URDF facts: left wheels spin about +y, the mirrored right wheels about -y
     facts = r.facts.joints
     assert {j: facts[j].axis for j in w.joints} == {
@@ -107,14 +110,22 @@ def test_omniquad() -> None:
                         "RF_HFE", "RF_KFE", "RH_HFE", "RH_KFE")
     assert r.second_encoder_joints == ("LF_KFE", "LH_KFE", "RF_KFE", "RH_KFE")
     assert r.distributors == ("dist_front", "dist_rear")
-    assert r.homing.phases == (2.0, 3.0)
-    assert r.homing.enabled
-    assert r.homing.targets == (
-        HomingTarget("LF_HFE", None, 0.3, 0.5), HomingTarget("LF_KFE", None, -0.6, -1.1),
-        HomingTarget("LH_HFE", None, -0.3, -0.5), HomingTarget("LH_KFE", None, 0.6, 1.1),
-        HomingTarget("RF_HFE", None, 0.3, 0.5), HomingTarget("RF_KFE", None, -0.6, -1.1),
-        HomingTarget("RH_HFE", None, -0.3, -0.5), HomingTarget("RH_KFE", None, 0.6, 1.1),
-    )
+    assert [p.name for p in r.postures] == ["rest", "stand", "homing"]
+    rest, stand, homing = r.postures
+    assert rest == Posture("rest", "rest_srv", (Segment(5.0, {j: 0.0 for j in r.joints}),),
+                           0.0, 1.0, "cosine", False)
+    qf = {"LF_HFE": 0.5, "LF_KFE": -1.1, "LH_HFE": -0.5, "LH_KFE": 1.1,
+          "RF_HFE": 0.5, "RF_KFE": -1.1, "RH_HFE": -0.5, "RH_KFE": 1.1}
+    assert stand.segments == (Segment(5.0, qf),)
+    assert stand.end_kp_scale == 1.0
+    qm = {"LF_HFE": 0.3, "LF_KFE": -0.6, "LH_HFE": -0.3, "LH_KFE": 0.6,
+          "RF_HFE": 0.3, "RF_KFE": -0.6, "RH_HFE": -0.3, "RH_KFE": 0.6}
+    assert homing == Posture("homing", "homing_srv", (Segment(2.0, qm), Segment(3.0, qf)),
+                             1.0, 1.0, "quintic", True)
+    # the fixed wheel geometry is taken at the first posture that ends stiff: stand
+    assert r.nominal_posture == qf
+    # default_config defaults to the rest posture's targets
+    assert dict(r.safety.default_config) == {j: 0.0 for j in r.joints}
     assert (r.command.input_frequency, r.command.best_effort_qos,
             r.command.deadline_misses_to_inactive) == (100.0, True, 10)
     assert (r.publish.odometry, r.publish.performance) == (False, True)
@@ -140,13 +151,14 @@ def test_quadruped() -> None:
     assert r.joints == tuple(f"{leg}_{j}" for leg in LEGS for j in ("HAA", "HFE", "KFE"))
     assert r.second_encoder_joints == ("LF_KFE", "LH_KFE", "RF_KFE", "RH_KFE")
     assert r.distributors == ("dist_left", "dist_right")
-    assert r.homing.phases == (3.0,)
     qf = {"HAA": 0.0, "HFE": 0.6, "KFE": -1.2}
     sign = {"LF": 1, "LH": -1, "RF": 1, "RH": -1}
-    # joints without a homing entry home to 0; qm is 0 with a single phase
-    assert r.homing.targets == tuple(
-        HomingTarget(f"{leg}_{j}", None, 0.0, sign[leg] * qf[j])
-        for leg in LEGS for j in ("HAA", "HFE", "KFE"))
+    targets = {f"{leg}_{j}": sign[leg] * qf[j] + 0.0 for leg in LEGS for j in qf}
+    assert r.postures == (Posture("homing", "homing_srv", (Segment(3.0, targets),), 1.0, 1.0,
+                                  "quintic", False),)
+    # HAA is not listed under default_config: it takes 0 (there is no rest posture)
+    assert (r.safety.critical_strategy, dict(r.safety.default_config)) == (
+        "default_config", targets)
     assert (r.ros.distro, r.ros.controller_name) == ("jazzy", "omni_controller")
     assert (r.hardware.mode, r.hardware.system_name) == ("hardware", "Pi3Hat")
     assert (r.publish.odometry, r.publish.performance) == (False, True)
@@ -177,6 +189,7 @@ def test_skidsteer() -> None:
     assert r.distributors == ()
     assert r.second_encoder_joints == ()
     assert (r.publish.odometry, r.publish.performance) == (True, False)
+    assert not r.safety.enabled
     facts = r.facts.joints
     assert all(facts[j].axis == (0.0, 1.0, 0.0) for j in w.joints)
     assert facts["right_rear_wheel_joint"].xyz == (-0.235, -0.175, -0.04)

@@ -85,9 +85,16 @@ def test_defaults_of_a_minimal_description() -> None:
         "joints": [],
         "second_encoder_joints": [],
         "distributors": [],
-        "homing": {"phases": [], "joints": {}},
+        "postures": {},
         "command": {"input_frequency": 100, "best_effort_qos": True, "deadline_qos": True,
-                    "deadline_misses_to_inactive": 10},
+                    "deadline_misses_to_inactive": 10, "joints_reference_timeout": 0.5,
+                    "wheels_reference_timeout": 0.5},
+        "safety": {"enabled": True, "temp_warning_threshold": 50.0,
+                   "temp_critical_threshold": 57.0, "temp_recovery_hysteresis": 5.0,
+                   "battery_min_voltage": 24.0, "volt_recovery_hysteresis": 1.0,
+                   "ema_window_samples": 5000, "critical_strategy": "damping",
+                   "damping_duration": 3.0, "heartbeat_timeout": 1.0,
+                   "heartbeat_topic": "/nuc_heartbeat", "default_config": {}},
         "publish": {"odometry": False, "performance": True},
     }
     assert MINIMAL == {"schema_version": 1, "name": "mini", "urdf": {"file": "mini.urdf"}}
@@ -97,12 +104,14 @@ def test_defaults_of_a_minimal_description() -> None:
 def test_defaults_keep_given_values_and_fill_beside_them() -> None:
     data = {**MINIMAL, "ros": {"distro": "humble", "messages": {}},
             "hardware": {"sim_gains": {"kp": 5.0}},
-            "homing": {"phases": [1.0], "joints": {"j": {"qf": 0.5}}}}
+            "postures": {"p": {"duration": 1.0, "joints": {"j": 0.5}}}}
     full = schema.with_defaults(data)
     assert full["ros"] == {"distro": "humble", "controller_name": "omni_controller",
                            "update_rate": 500, "messages": {"package": "pi3hat_moteus_int_msgs"}}
     assert full["hardware"]["sim_gains"] == {"kp": 5.0, "kd": 1.0}
-    assert full["homing"] == {"phases": [1.0], "joints": {"j": {"qf": 0.5}}}
+    assert full["postures"] == {"p": {"duration": 1.0, "joints": {"j": 0.5}, "waypoints": [],
+                                      "end_kp_scale": 1.0, "end_kd_scale": 1.0,
+                                      "profile": "cosine", "lock_wheels": False}}
 
 
 def validate(text: str) -> list[str]:

@@ -61,18 +61,26 @@ omni_controller:
     homing_end_kp_scale: 1.0
     homing_end_kd_scale: 1.0
     joint_targets:
+      LF_HAA:
+        q_homing: 0.0
       LF_HFE:
         q_homing: 0.6
       LF_KFE:
         q_homing: -1.2
+      LH_HAA:
+        q_homing: 0.0
       LH_HFE:
         q_homing: -0.6
       LH_KFE:
         q_homing: 1.2
+      RF_HAA:
+        q_homing: 0.0
       RF_HFE:
         q_homing: 0.6
       RF_KFE:
         q_homing: -1.2
+      RH_HAA:
+        q_homing: 0.0
       RH_HFE:
         q_homing: -0.6
       RH_KFE:

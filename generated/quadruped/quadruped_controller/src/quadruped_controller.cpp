@@ -266,12 +266,16 @@ core::Params QuadrupedController::to_core(const Params & params)
   p.postures[0].duration[0] = params.homing_duration;
   p.postures[0].end_kp_scale = params.homing_end_kp_scale;
   p.postures[0].end_kd_scale = params.homing_end_kd_scale;
+  p.postures[0].target[0][0] = params.joint_targets.LF_HAA.q_homing;
   p.postures[0].target[0][1] = params.joint_targets.LF_HFE.q_homing;
   p.postures[0].target[0][2] = params.joint_targets.LF_KFE.q_homing;
+  p.postures[0].target[0][3] = params.joint_targets.LH_HAA.q_homing;
   p.postures[0].target[0][4] = params.joint_targets.LH_HFE.q_homing;
   p.postures[0].target[0][5] = params.joint_targets.LH_KFE.q_homing;
+  p.postures[0].target[0][6] = params.joint_targets.RF_HAA.q_homing;
   p.postures[0].target[0][7] = params.joint_targets.RF_HFE.q_homing;
   p.postures[0].target[0][8] = params.joint_targets.RF_KFE.q_homing;
+  p.postures[0].target[0][9] = params.joint_targets.RH_HAA.q_homing;
   p.postures[0].target[0][10] = params.joint_targets.RH_HFE.q_homing;
   p.postures[0].target[0][11] = params.joint_targets.RH_KFE.q_homing;
   p.safety.enabled = params.safety.enabled;

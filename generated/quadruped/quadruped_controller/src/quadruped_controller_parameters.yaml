@@ -223,6 +223,13 @@ quadruped_controller:
     validation:
       bounds<>: [0.0, 1.0]
   joint_targets:
+    LF_HAA:
+      q_homing:
+        type: double
+        default_value: 0.0
+        description: "Target of LF_HAA in homing [rad or m]."
+        validation:
+          bounds<>: [-0.8, 0.8]
     LF_HFE:
       q_homing:
         type: double
@@ -237,6 +244,13 @@ quadruped_controller:
         description: "Target of LF_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
+    LH_HAA:
+      q_homing:
+        type: double
+        default_value: 0.0
+        description: "Target of LH_HAA in homing [rad or m]."
+        validation:
+          bounds<>: [-0.8, 0.8]
     LH_HFE:
       q_homing:
         type: double
@@ -251,6 +265,13 @@ quadruped_controller:
         description: "Target of LH_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
+    RF_HAA:
+      q_homing:
+        type: double
+        default_value: 0.0
+        description: "Target of RF_HAA in homing [rad or m]."
+        validation:
+          bounds<>: [-0.8, 0.8]
     RF_HFE:
       q_homing:
         type: double
@@ -265,6 +286,13 @@ quadruped_controller:
         description: "Target of RF_KFE in homing [rad or m]."
         validation:
           bounds<>: [-2.6, 2.6]
+    RH_HAA:
+      q_homing:
+        type: double
+        default_value: 0.0
+        description: "Target of RH_HAA in homing [rad or m]."
+        validation:
+          bounds<>: [-0.8, 0.8]
     RH_HFE:
       q_homing:
         type: double

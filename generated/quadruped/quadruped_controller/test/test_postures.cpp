@@ -80,12 +80,16 @@ TEST(Postures, HomingReachesItsTargetThenActive)
     EXPECT_EQ(out.kp_scale[m], 1.0);
     EXPECT_EQ(out.kd_scale[m], 1.0);
   }
+  EXPECT_EQ(out.position[core::motor::LF_HAA], 0.0);
   EXPECT_EQ(out.position[core::motor::LF_HFE], 0.6);
   EXPECT_EQ(out.position[core::motor::LF_KFE], -1.2);
+  EXPECT_EQ(out.position[core::motor::LH_HAA], 0.0);
   EXPECT_EQ(out.position[core::motor::LH_HFE], -0.6);
   EXPECT_EQ(out.position[core::motor::LH_KFE], 1.2);
+  EXPECT_EQ(out.position[core::motor::RF_HAA], 0.0);
   EXPECT_EQ(out.position[core::motor::RF_HFE], 0.6);
   EXPECT_EQ(out.position[core::motor::RF_KFE], -1.2);
+  EXPECT_EQ(out.position[core::motor::RH_HAA], 0.0);
   EXPECT_EQ(out.position[core::motor::RH_HFE], -0.6);
   EXPECT_EQ(out.position[core::motor::RH_KFE], 1.2);
   // ACTIVE holds the posture with its end gains until a reference arrives.

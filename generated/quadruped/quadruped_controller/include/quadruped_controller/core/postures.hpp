@@ -37,7 +37,7 @@ inline constexpr std::array<PostureShape, kNumPostures> kPostures{{
    1,
    Profile::kQuintic,
    false,
-   {{{{false, true, true, false, true, true, false, true, true, false, true, true}}}},
+   {{{{true, true, true, true, true, true, true, true, true, true, true, true}}}},
    "-> TRANSITION to homing at the next control cycle; ACTIVE when it is reached"},
 }};
 
