@@ -141,19 +141,10 @@ def generic_parameters(p: dict[str, object], system_name: str) -> str:
                 "sim_kp", "sim_kd"):
         if key in p:
             out.append(f"p.{key} = {cpp_num(p[key])};")
-    limits = p.get("twist_limits") or {}
-    assert isinstance(limits, dict)
     for axis in "xyz":
-        out.append(f"p.twist_limit_{axis} = {cpp_num(limits.get(axis, 0.0))};")
+        out.append(f"p.twist_limit_{axis} = {cpp_num(p.get(f'twist_max_{axis}', 0.0))};")
     out.append(f"p.input_frequency = {int(p['input_frequency'])};")  # type: ignore[call-overload]
     out.append(f"p.deadline_misses_to_inactive = {int(p['deadline_misses_to_inactive'])};")  # type: ignore[call-overload]
-    phases = list(p.get("homing_phases") or [])  # type: ignore[call-overload]
-    out.append("p.homing_phases = {" + ", ".join(cpp_num(x) for x in phases) + "};")
-    homing = p.get("homing_config") or {}
-    assert isinstance(homing, dict)
-    for joint, cfg in homing.items():
-        out.append(f"p.homing_config[{cpp_str(joint)}] = {{{cpp_num(cfg.get('qi', 0.0))}, "
-                   f"{cpp_num(cfg.get('qm', 0.0))}, {cpp_num(cfg.get('qf', 0.0))}}};")
     return "\n    ".join(out)
 
 
@@ -219,9 +210,28 @@ struct Traits
   static constexpr bool kHasReference = {has_reference};
   static constexpr bool kHasHoming = {has_homing};
   static constexpr bool kSim = core::kSimMode;
-  static constexpr std::uint8_t kActivateBit = core::kRequestActivate;
-  static constexpr std::uint8_t kEmergencyBit = core::kRequestEmergency;
-  static constexpr std::uint8_t kHomingBit = core::kRequestHoming;
+  static constexpr std::size_t kHomingPosture = {homing_index};
+
+  /// The service decision the adapter's callbacks take (0 activate, 1 emergency, 2 homing) and
+  /// the request bit they set.
+  static std::pair<bool, std::uint32_t> decide(int which, const Adapter & a)
+  {{
+    const core::Mode mode = a.published_mode_.load();
+    {safety_load}
+    if (which == 0) {{
+      return {{core::decide_activate(true, mode{safety_arg}).success, core::kRequestActivate}};
+    }}
+    if (which == 1) {{
+      return {{core::decide_emergency(true, mode{safety_arg}).success, core::kRequestEmergency}};
+    }}
+    {homing_decide}
+  }}
+
+  /// The homing posture is the seed's: two phases (qm, then qf), quintic, wheels locked.
+  static bool seed_like_homing()
+  {{
+    {seed_like}
+  }}
   static constexpr std::size_t kNumWheels = core::kNumWheels;
   static constexpr std::size_t kNumJoints = core::kNumJoints;
 
@@ -245,6 +255,8 @@ struct Traits
     p.deadline_misses_to_inactive =
       static_cast<std::uint32_t>(
         static_cast<double>(p.deadline_misses_to_inactive) * v.misses_scale);
+    // What the runtime-configured and the minimal controller have: no supervisor, no twist
+    // filter, no joint reference timeout, the twist stale after N input periods.
     {core_variant}
     return p;
   }}
@@ -257,6 +269,7 @@ struct Traits
     generic::Parameters p;
     {generic}
     {urdf_facts}
+    {generic_homing}
     p.input_frequency =
       static_cast<int>(static_cast<double>(p.input_frequency) * v.frequency_scale);
     p.deadline_misses_to_inactive =
@@ -284,11 +297,24 @@ def build(generated: Path, robot: str) -> str:
     update = method(source, cls, "update")
     has_twist = "twist_buffer_" in update
     has_reference = "reference_buffer_" in update
-    has_homing = "start_homing(" in core
+    robot_hpp = (pkg / "include" / f"{robot}_controller" / "core" / "robot.hpp").read_text(
+        encoding="utf-8")
+    homing = re.search(r"^inline constexpr std::size_t homing = (\d+);", robot_hpp, re.M)
+    has_homing = homing is not None
+    has_safety = "published_safety_" in header
     states = string_table(source, "kStateInterfaces")
     system = next((s.split("/")[0] for s in states if s.endswith("/validity_loss")), "Pi3Hat")
 
-    core_variant, generic_variant, urdf = [], [], []
+    core_variant, generic_variant, urdf, generic_homing = [], [], [], []
+    if has_safety:
+        core_variant.append("p.safety.enabled = false;")
+    if "velocity_lpf" in params:
+        core_variant.append("p.lpf_enabled = false;")
+    if "safety" in params and "wheels_reference_timeout" in params["safety"]:  # type: ignore[operator]
+        core_variant.append("p.wheels_reference_timeout = static_cast<double>("
+                            "p.deadline_misses_to_inactive) * (1.0 / p.input_frequency);")
+    if params.get("joints"):
+        core_variant.append("p.joints_reference_timeout = 1e300;")
     if "wheel_rad" in params:
         core_variant += ["p.wheel_rad = p.wheel_rad * v.wheel_rad_scale;",
                          "p.twist_limit_x = p.twist_limit_x * v.limit_scale;",
@@ -301,9 +327,19 @@ def build(generated: Path, robot: str) -> str:
         urdf.append("for (std::size_t i = 0; i < core::kNumWheels; ++i) "
                     "p.wheel_signs[core::kMotorNames[i]] = core::kWheelRows[i].sign;")
     if has_homing:
-        core_variant.append("for (std::size_t i = 0; i < p.homing_phase_count; ++i) "
-                            "p.homing_phases[i] = p.homing_phases[i] * v.phase_scale;")
+        core_variant.append("for (std::size_t k = 0; k < core::kPostures[kHomingPosture]."
+                            "segments; ++k) p.postures[kHomingPosture].duration[k] = "
+                            "p.postures[kHomingPosture].duration[k] * v.phase_scale;")
         generic_variant.append("for (double & t : p.homing_phases) t = t * v.phase_scale;")
+        # The runtime controller's homing_phases / homing_config: the posture's own values.
+        generic_homing += [
+            "const core::Params cp{};",
+            "const core::PostureParams & h = cp.postures[kHomingPosture];",
+            "const std::size_t n = core::kPostures[kHomingPosture].segments;",
+            "for (std::size_t k = 0; k < n; ++k) p.homing_phases.push_back(h.duration[k]);",
+            "for (std::size_t j = 0; j < core::kNumJoints; ++j) "
+            "p.homing_config[core::kMotorNames[core::kNumWheels + j]] = "
+            "{0.0, n == 2 ? h.target[0][j] : 0.0, h.target[n - 1][j]};"]
     if params.get("joints"):
         urdf.append("for (std::size_t j = 0; j < core::kNumJoints; ++j) "
                     "p.joint_limits[core::kMotorNames[core::kNumWheels + j]] = "
@@ -329,6 +365,18 @@ def build(generated: Path, robot: str) -> str:
         has_twist="true" if has_twist else "false",
         has_reference="true" if has_reference else "false",
         has_homing="true" if has_homing else "false",
+        homing_index=homing.group(1) if homing else "0",
+        safety_load="const core::SafetyState safety = a.published_safety_.load();"
+        if has_safety else "",
+        safety_arg=", safety" if has_safety else "",
+        homing_decide=("return {core::decide_posture(true, mode, " + ("safety, " if has_safety
+                                                                       else "")
+                       + "kHomingPosture).success, core::posture_request(kHomingPosture)};")
+        if has_homing else "(void)a;\n    return {false, 0U};",
+        generic_homing="\n    ".join(generic_homing),
+        seed_like=("const core::PostureShape & s = core::kPostures[kHomingPosture];\n    "
+                   "return s.segments == 2 && s.profile == core::Profile::kQuintic && "
+                   "s.lock_wheels;") if has_homing else "return false;",
         core_variant="\n    ".join(core_variant),
         generic=generic_parameters(params, system),
         urdf_facts="\n    ".join(urdf),

@@ -300,11 +300,15 @@ void Controller::hold_measured()
 
 void Controller::start_homing(double now)
 {
+  // From the measured positions (INACTIVE) or the last commanded ones (ACTIVE), as
+  // omni_controller's rest/stand transitions do.
+  const bool active = mode_ == ACTIVE;
   mode_ = HOMING;
   homing_start_ = now;
   for (const auto & jnt : leg_joints_) {
     const JointLimits & lim = params_.joint_limits.at(jnt);
-    homing_q_start_[jnt] = std::clamp(measured(jnt + "/" + POSITION), lim.lower, lim.upper);
+    homing_q_start_[jnt] = std::clamp(active ? leg_pos_cmd_[jnt] : measured(jnt + "/" + POSITION),
+                                      lim.lower, lim.upper);
   }
   for (const auto & jnt : wheel_joints_) {
     wheel_lock_[jnt] = measured(jnt + "/" + POSITION);

@@ -230,21 +230,8 @@ public:
   {
     Adapter & a = *a_;
     if (!a.active_.load(std::memory_order_acquire)) return;
-    const auto mode = a.published_mode_.load();
-    bool ok = false;
-    std::uint8_t bit = 0;
-    if (r == Request::kActivate) {
-      ok = decide_activate(true, mode).success;
-      bit = R::kActivateBit;
-    } else if (r == Request::kEmergency) {
-      ok = decide_emergency(true, mode).success;
-      bit = R::kEmergencyBit;
-    } else {
-      if constexpr (R::kHasHoming) {
-        ok = decide_homing(true, mode).success;
-        bit = R::kHomingBit;
-      }
-    }
+    const int which = r == Request::kActivate ? 0 : (r == Request::kEmergency ? 1 : 2);
+    const auto [ok, bit] = R::decide(which, a);
     if (ok) a.requests_.fetch_or(bit, std::memory_order_acq_rel);
   }
 
@@ -658,11 +645,13 @@ bool minimal_constants_match()
             p.mecanum_angle == M::kMecanumAngle && p.twist_limit_x == M::kLimitX &&
             p.twist_limit_y == M::kLimitY && p.twist_limit_z == M::kLimitZ &&
             p.input_frequency == 100.0 && p.deadline_misses_to_inactive == M::kMissesToInactive &&
-            p.homing_phase_count == 2 && p.homing_phases[0] == M::kPhase1 &&
-            p.homing_phases[1] == M::kPhase2 && R::kNumWheels == 4 && R::kNumJoints == 8 &&
+            R::kNumWheels == 4 && R::kNumJoints == 8 &&
             R::state_names().size() == M::kStates && R::command_names().size() == M::kCommands;
+  // The homing posture: a waypoint (qm) then the target (qf), quintic, wheels locked.
+  const auto & h = p.postures[R::kHomingPosture];
+  ok = ok && R::seed_like_homing() && h.duration[0] == M::kPhase1 && h.duration[1] == M::kPhase2;
   for (std::size_t j = 0; ok && j < 8; ++j) {
-    ok = p.homing_qm[j] == M::kQm[j] && p.homing_qf[j] == M::kQf[j] &&
+    ok = h.target[0][j] == M::kQm[j] && h.target[1][j] == M::kQf[j] &&
          R::joint_names()[j] == M::kJointNames[j];
   }
   if (!ok) {

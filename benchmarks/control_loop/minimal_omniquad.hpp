@@ -176,10 +176,11 @@ public:
         consecutive_ = 0;
       }
       if ((req & kHome) && mode_ != kHoming) {
+        const bool active = mode_ == kActive;  // from the last command, else the measurement
         mode_ = kHoming;
         homing_start_ = now;
         for (int j = 0; j < kJoints; ++j) {
-          from_[j] = std::min(std::max(last_[(kWheels + j) * 6], kLower[j]), kUpper[j]);
+          from_[j] = std::min(std::max(active ? ref_pos_[j] : last_[(kWheels + j) * 6], kLower[j]), kUpper[j]);
         }
         for (int i = 0; i < kWheels; ++i) lock_[i] = last_[i * 6];
       }
