@@ -291,7 +291,6 @@ def build(generated: Path, robot: str) -> str:
     source = (pkg / "src" / f"{robot}_controller.cpp").read_text(encoding="utf-8")
     header = (pkg / "include" / f"{robot}_controller" / f"{robot}_controller.hpp").read_text(
         encoding="utf-8")
-    core = (pkg / "include" / f"{robot}_controller" / "core.hpp").read_text(encoding="utf-8")
     params = controller_parameters(pkg / "config" / f"{robot}_controllers.yaml")
 
     update = method(source, cls, "update")
