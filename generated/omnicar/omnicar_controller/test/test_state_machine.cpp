@@ -100,3 +100,110 @@ TEST(State, NonFiniteMeasurementsKeepLastValue)
     EXPECT_TRUE(std::isfinite(out.position[i]));
   }
 }
+
+namespace
+{
+enum class Event
+{
+  kActivate,
+  kEmergency,
+  kPosture,
+  kDeadlineMisses,
+  kTwist,
+  kReference,
+  kWheelMode,
+};
+
+/// A core (filter off, so the IK sees the twist itself) in `mode` at t = 1.
+core::Core in_mode(core::Mode mode)
+{
+  core::Params p;
+  p.lpf_enabled = false;
+  core::Config config;
+  const char * error = nullptr;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+  core::Core c(config);
+  c.reset(0.0, measured());
+  core::Commands out;
+  core::Inputs in;
+  if (mode == core::Mode::kActive) {
+    in.requests = core::kRequestActivate;
+  }
+  c.update(1.0, measured(), in, out);
+  EXPECT_EQ(c.mode(), mode);
+  return c;
+}
+
+/// Apply `event` at t = 1.002; the mode after it.
+core::Mode after(core::Core & c, Event event)
+{
+  core::Inputs in;
+  core::Commands out;
+  switch (event) {
+    case Event::kActivate:
+      in.requests = core::kRequestActivate;
+      break;
+    case Event::kEmergency:
+      in.requests = core::kRequestEmergency;
+      break;
+    case Event::kPosture:
+      break;
+    case Event::kDeadlineMisses:
+      in.deadline_misses = core::Params{}.deadline_misses_to_inactive;
+      break;
+    case Event::kTwist:
+      in.has_twist = true;
+      in.twist = {0.1, 0.0, 0.1};
+      break;
+    case Event::kReference: {
+      break;
+    }
+    case Event::kWheelMode:
+      in.requests = core::kRequestWheelModeDirect;
+      break;
+  }
+  c.update(1.002, measured(), in, out);
+  for (std::size_t i = 0; i < core::kNumMotors; ++i) {
+    EXPECT_TRUE(std::isfinite(out.position[i]) && std::isfinite(out.velocity[i]));
+  }
+  if (c.mode() == core::Mode::kInactive) {
+    expect_inactive(out);
+  }
+  return c.mode();
+}
+}  // namespace
+
+TEST(StateMachine, EveryStateAndEvent)
+{
+  using M = core::Mode;
+  // (state, event, state after): events a robot does not have leave the state unchanged.
+  struct Row
+  {
+    M from;
+    Event event;
+    M to;
+  };
+  constexpr bool kPostures = false;
+  constexpr bool kIk = true;
+  const Row rows[] = {
+    {M::kInactive, Event::kActivate, M::kActive},
+    {M::kInactive, Event::kEmergency, M::kInactive},
+    {M::kInactive, Event::kPosture, kPostures ? M::kTransition : M::kInactive},
+    {M::kInactive, Event::kDeadlineMisses, M::kInactive},
+    {M::kInactive, Event::kTwist, M::kInactive},
+    {M::kInactive, Event::kReference, M::kInactive},
+    {M::kInactive, Event::kWheelMode, M::kInactive},
+    {M::kActive, Event::kActivate, M::kActive},
+    {M::kActive, Event::kEmergency, M::kInactive},
+    {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
+    {M::kActive, Event::kDeadlineMisses, kIk ? M::kInactive : M::kActive},
+    {M::kActive, Event::kTwist, M::kActive},
+    {M::kActive, Event::kReference, M::kActive},
+    {M::kActive, Event::kWheelMode, M::kActive},
+  };
+  for (const Row & row : rows) {
+    core::Core c = in_mode(row.from);
+    EXPECT_EQ(after(c, row.event), row.to)
+      << core::to_string(row.from) << " event " << static_cast<int>(row.event);
+  }
+}

@@ -123,3 +123,127 @@ TEST(State, NonFiniteMeasurementsKeepLastValue)
     EXPECT_TRUE(std::isfinite(out.position[i]));
   }
 }
+
+namespace
+{
+enum class Event
+{
+  kActivate,
+  kEmergency,
+  kPosture,
+  kDeadlineMisses,
+  kTwist,
+  kReference,
+  kWheelMode,
+};
+
+/// A core (filter off, so the IK sees the twist itself) in `mode` at t = 1.
+core::Core in_mode(core::Mode mode)
+{
+  core::Params p;
+  core::Config config;
+  const char * error = nullptr;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+  core::Core c(config);
+  c.reset(0.0, measured());
+  core::Commands out;
+  core::Inputs in;
+  if (mode == core::Mode::kActive) {
+    in.requests = core::kRequestActivate;
+  }
+  if (mode == core::Mode::kTransition) {
+    in.requests = core::posture_request(0);
+  }
+  c.update(1.0, measured(), in, out);
+  EXPECT_EQ(c.mode(), mode);
+  return c;
+}
+
+/// Apply `event` at t = 1.002; the mode after it.
+core::Mode after(core::Core & c, Event event)
+{
+  core::Inputs in;
+  core::Commands out;
+  core::ReferenceUpdate reference;
+  switch (event) {
+    case Event::kActivate:
+      in.requests = core::kRequestActivate;
+      break;
+    case Event::kEmergency:
+      in.requests = core::kRequestEmergency;
+      break;
+    case Event::kPosture:
+      in.requests = core::posture_request(core::kNumPostures - 1);
+      break;
+    case Event::kDeadlineMisses:
+      break;
+    case Event::kTwist:
+      break;
+    case Event::kReference: {
+      const std::array<std::string, 1> names{{"LF_HAA"}};
+      const std::array<double, 1> q{{0.0}};
+      core::merge_reference(reference, names, q, q, q, q, q);
+      in.reference = &reference;
+      break;
+    }
+    case Event::kWheelMode:
+      break;
+  }
+  c.update(1.002, measured(), in, out);
+  if (c.mode() != core::Mode::kTransition) {
+    for (std::size_t i = 0; i < core::kNumMotors; ++i) {
+      EXPECT_TRUE(std::isfinite(out.position[i]) && std::isfinite(out.velocity[i]));
+    }
+  } else {
+    for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+      EXPECT_EQ(out.velocity[i], 0.0);  // TRANSITION holds the wheels
+    }
+  }
+  if (c.mode() == core::Mode::kInactive) {
+    expect_inactive(out);
+  }
+  return c.mode();
+}
+}  // namespace
+
+TEST(StateMachine, EveryStateAndEvent)
+{
+  using M = core::Mode;
+  // (state, event, state after): events a robot does not have leave the state unchanged.
+  struct Row
+  {
+    M from;
+    Event event;
+    M to;
+  };
+  constexpr bool kPostures = true;
+  constexpr bool kIk = false;
+  const Row rows[] = {
+    {M::kInactive, Event::kActivate, M::kActive},
+    {M::kInactive, Event::kEmergency, M::kInactive},
+    {M::kInactive, Event::kPosture, kPostures ? M::kTransition : M::kInactive},
+    {M::kInactive, Event::kDeadlineMisses, M::kInactive},
+    {M::kInactive, Event::kTwist, M::kInactive},
+    {M::kInactive, Event::kReference, M::kInactive},
+    {M::kInactive, Event::kWheelMode, M::kInactive},
+    {M::kActive, Event::kActivate, M::kActive},
+    {M::kActive, Event::kEmergency, M::kInactive},
+    {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
+    {M::kActive, Event::kDeadlineMisses, kIk ? M::kInactive : M::kActive},
+    {M::kActive, Event::kTwist, M::kActive},
+    {M::kActive, Event::kReference, M::kActive},
+    {M::kActive, Event::kWheelMode, M::kActive},
+    {M::kTransition, Event::kActivate, M::kTransition},
+    {M::kTransition, Event::kEmergency, M::kInactive},
+    {M::kTransition, Event::kPosture, M::kTransition},
+    {M::kTransition, Event::kDeadlineMisses, M::kTransition},
+    {M::kTransition, Event::kTwist, M::kTransition},
+    {M::kTransition, Event::kReference, M::kTransition},
+    {M::kTransition, Event::kWheelMode, M::kTransition},
+  };
+  for (const Row & row : rows) {
+    core::Core c = in_mode(row.from);
+    EXPECT_EQ(after(c, row.event), row.to)
+      << core::to_string(row.from) << " event " << static_cast<int>(row.event);
+  }
+}
