@@ -32,19 +32,27 @@ import numpy as np
 from generator.diagnostics import Diagnostic, Severity
 from generator.load import PathKey, dotted
 from generator.model import Robot, Wheel
+from generator.tolerances import (
+    IkLayout,
+    deviations,
+    findings,
+    jacobian_tolerance,
+    roller_angle,
+    snapped_angle,
+)
 from generator.wheel_geometry import (
     GeometryError,
     Vec3,
     WheelGeometry,
     contact_slip,
     wheel_geometry,
+    with_radius,
 )
+from generator.wheel_physics import no_slip_rate
 
 Twist = tuple[float, float, float]
-EXACT = 1e-9  # relative tolerance of closed form vs physical Jacobian
-NO_SLIP = 1e-6  # m/s, Pinocchio cross-check
+NO_SLIP = 1e-6  # m/s, Pinocchio vs the CasADi physics at the same geometry (an identity)
 ROUND_TRIP = 1e-12
-ANGLE_TOLERANCE = 0.5  # degrees, roller angle from modelled rollers vs declared
 
 
 @dataclass(frozen=True)
@@ -88,6 +96,13 @@ class CheckResult:
     max_abs_error: float
     tolerance: float
     detail: str = ""
+    derived: bool = False  # a comparison with the URDF: tolerance from the declared ones
+
+    @property
+    def tolerance_text(self) -> str:
+        if self.derived:
+            return "wheels.geometry_tolerance, angle_tolerance"
+        return f"{self.tolerance:.0e}" if self.tolerance else "exact"
 
 
 @dataclass(frozen=True)
@@ -189,78 +204,57 @@ def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequenc
                       f"{g.wheel.position}; assign the joints to the right positions")
 
 
-def _urdf_radius(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags) -> float | None:
+def _urdf_radius(geometry: Sequence[WheelGeometry]) -> float | None:
+    """The mean measured radius (each wheel's deviation from the IK's is judged later)."""
     radii = [g.radius for g in geometry if g.radius is not None]
-    if len(radii) != len(geometry):
-        return None
-    mean = _mean(radii)
-    for g in geometry:
-        assert g.radius is not None
-        if abs(g.radius - mean) > robot.wheels.geometry_tolerance:
-            diags.add(_wheel_path(g.wheel, robot),
-                      f"wheel {g.wheel.joint} has radius {g.radius:.4f} ({g.radius_source}) but "
-                      f"the others average {mean:.4f}; the IK assumes one radius: fix the URDF")
-    return mean
+    return _mean(radii) if len(radii) == len(geometry) else None
 
 
 def _mean_abs(values: Sequence[float]) -> float:
     return _mean([abs(v) for v in values])
 
 
-def _symmetric(robot: Robot, geometry: Sequence[WheelGeometry], axis: int, diags: _Diags) -> float:
-    mean = _mean_abs([g.contact[axis] for g in geometry])
-    name = "xy"[axis]
-    for g in geometry:
-        if abs(abs(g.contact[axis]) - mean) > robot.wheels.geometry_tolerance:
-            diags.add(_wheel_path(g.wheel, robot),
-                      f"the contact point of {g.wheel.joint} is at |{name}| = "
-                      f"{abs(g.contact[axis]):.4f}, the wheels average {mean:.4f}: the four "
-                      f"contacts must form a rectangle centred on {robot.urdf.base_link} "
-                      "(check the URDF or wheels.nominal_posture)")
-    return mean
-
-
 def _roller_angle(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
                   diags: _Diags) -> float | None:
-    """mecanum_angle implied by modelled rollers (None without them)."""
+    """mecanum_angle implied by modelled rollers (None without them): the median over the
+    wheels, so that one mirrored wheel stands out instead of shifting the value."""
     angles = []
     for g, row in zip(geometry, rows, strict=True):
         if g.rollers is None:
             return None
-        cx, cy = g.rollers.contact_axis[0], g.rollers.contact_axis[1]
-        if abs(cx) < 1e-9:
+        measured = roller_angle(g, row.rho)
+        if measured is None:
             diags.add(_wheel_path(g.wheel, robot), f"the contact roller of {g.wheel.joint} is "
                       "parallel to the wheel axis; it cannot drive the wheel")
             return None
-        angles.append(math.degrees(math.atan2(1.0, row.rho * cy / cx)))
-    mean = _mean(angles)
-    for g, angle in zip(geometry, angles, strict=True):
-        if abs(angle - mean) > ANGLE_TOLERANCE:
-            diags.add(_wheel_path(g.wheel, robot),
-                      f"the rollers of {g.wheel.joint} are at {angle:.1f} deg, the others at "
-                      f"{mean:.1f} deg; one wheel is mounted mirrored (X pattern: LF and RH "
-                      "rollers parallel, LH and RF parallel): fix the URDF")
-    return mean
+        angles.append(measured)
+    ordered = sorted(angles)
+    middle = len(ordered) // 2
+    return _exact(ordered[middle] if len(ordered) % 2 else
+                  (ordered[middle - 1] + ordered[middle]) / 2)
 
 
 def _choose(robot: Robot, diags: _Diags, key: PathKey, declared: float | None,
             urdf: float | None, what: str, effect: str) -> tuple[float | None, str]:
-    """Declared values are checked against the URDF; omitted ones are taken from it."""
-    tol = robot.wheels.geometry_tolerance if key[-1] != "mecanum_angle" else ANGLE_TOLERANCE
+    """Declared values are checked against the URDF: beyond the tolerance an error here;
+    within it each wheel's difference is reported by the tolerance model (a warning)."""
+    angular = key[-1] == "mecanum_angle"
+    w = robot.wheels
+    tol = w.angle_tolerance if angular else w.geometry_tolerance
     if declared is None:
         return urdf, "URDF"
     if urdf is not None and abs(declared - urdf) > tol:
-        delta = _mm(abs(declared - urdf)) if key[-1] != "mecanum_angle" \
-            else f"{abs(declared - urdf):.1f} deg"
+        delta = f"{abs(declared - urdf):.2g} deg" if angular else _mm(abs(declared - urdf))
         diags.add(key, f"{declared:g} differs from the URDF {what} = {urdf:.4g} by {delta}; "
                   f"{effect}. Remove the key to use the URDF value, or fix the URDF.")
     return declared, "description"
 
 
-def _parameters(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
-                diags: _Diags) -> Parameters | None:
+def _radius(robot: Robot, geometry: Sequence[WheelGeometry],
+            diags: _Diags) -> tuple[float, str] | None:
+    """The radius the IK uses and its source; None (with an error) when there is none."""
     w = robot.wheels
-    r_urdf = _urdf_radius(robot, geometry, diags)
+    r_urdf = _urdf_radius(geometry)
     effect_r = "every wheel rate is " + (_pct(r_urdf / w.radius - 1) + " off"
                                          if r_urdf and w.radius else "off")
     radius, r_src = _choose(robot, diags, ("wheels", "radius"), w.radius, r_urdf,
@@ -268,22 +262,19 @@ def _parameters(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[
     if radius is None:
         missing = [g.wheel.joint for g in geometry if g.radius is None]
         diags.add(("wheels",), f"the URDF gives no radius for {', '.join(missing)} (no "
-                  "cylinder or sphere on the wheel link, no modelled rollers); declare "
-                  "wheels.radius")
+                  "cylinder or sphere on the wheel link, no modelled rollers, no usable "
+                  "mesh); declare wheels.radius")
         return None
-    sources = {"radius": r_src}
+    return radius, r_src
+
+
+def _parameters(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
+                diags: _Diags, radius: float, sources: dict[str, str]) -> Parameters | None:
+    w = robot.wheels
     if w.drive == "mecanum":
         return _mecanum_parameters(robot, geometry, rows, diags, radius, sources)
     lefts = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy > 0]
     rights = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy < 0]
-    for side, ys in (("LEFT", lefts), ("RIGHT", rights)):
-        for g in geometry:
-            if g.wheel.position == side and abs(g.contact[1] - _mean(ys)) > \
-                    w.geometry_tolerance:
-                diags.add(_wheel_path(g.wheel, robot),
-                          f"the contact of {g.wheel.joint} is at y = {g.contact[1]:.4f}, the "
-                          f"{side} side averages {_mean(ys):.4f}; all wheels of a side "
-                          "must be on one line")
     t_urdf = _exact(_mean(lefts) - _mean(rights))
     effect_t = "the yaw column of the IK is " + (
         _pct(abs((w.track_width or t_urdf) / t_urdf - 1)) + " off")
@@ -297,14 +288,16 @@ def _mecanum_parameters(robot: Robot, geometry: Sequence[WheelGeometry],
                         rows: Sequence[WheelRow], diags: _Diags, radius: float,
                         sources: dict[str, str]) -> Parameters | None:
     w = robot.wheels
-    lx_urdf = _symmetric(robot, geometry, 0, diags)
-    ly_urdf = _symmetric(robot, geometry, 1, diags)
+    lx_urdf = _mean_abs([g.contact[0] for g in geometry])
+    ly_urdf = _mean_abs([g.contact[1] for g in geometry])
     angle_urdf = _roller_angle(robot, geometry, rows, diags)
     declared_angle = robot.doc.get(("wheels", "mecanum_angle"))
     angle, a_src = _choose(robot, diags, ("wheels", "mecanum_angle"),
                            None if declared_angle is None else float(declared_angle), angle_urdf,
                            "roller angle (modelled rollers)", "the vy and yaw columns of the IK "
                            "are wrong")
+    if angle is not None and declared_angle is None:
+        angle = snapped_angle(angle, w.angle_tolerance)
     if angle is None:
         angle, a_src = w.mecanum_angle, "default"
     if abs(math.sin(math.radians(angle))) < 0.1:
@@ -370,18 +363,10 @@ def _slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeome
 def physical_rates(geometry: Sequence[WheelGeometry], directions: Sequence[Vec3],
                    radius: float, drive: str) -> list[ca.SX]:
     """Wheel rates that roll without slip, from the URDF geometry (CasADi SX)."""
-    vx, vy, wz = _twist_symbols()
-    out = []
-    for g, c in zip(geometry, directions, strict=True):
-        px, py = g.contact[0], g.contact[1]
-        vcx, vcy = vx - wz * py, vy + wz * px  # v + w x p
-        r = g.radius if g.radius is not None else radius
-        d = g.rolling
-        if drive == "mecanum":
-            out.append((c[0] * vcx + c[1] * vcy) / (r * (c[0] * d[0] + c[1] * d[1])))
-        else:
-            out.append((d[0] * vcx + d[1] * vcy) / r)
-    return out
+    twist = _twist_symbols()
+    return [no_slip_rate(g.contact[0], g.contact[1], g.radius if g.radius is not None else radius,
+                         g.rolling, c if drive == "mecanum" else None, twist)
+            for g, c in zip(geometry, directions, strict=True)]
 
 
 def closed_form_rates(rows: Sequence[WheelRow], params: Parameters, drive: str,
@@ -450,12 +435,9 @@ def symbolic_identity(drive: str) -> CheckResult:
             rho = sx * sy if drive == "mecanum" else 0
             row = WheelRow(position, position, sign, sx, sy, rho)
             px, py = sx * lx, sy * (ly if drive == "mecanum" else t / 2)
-            vcx, vcy = vx - wz * py, vy + wz * px  # v + w x p
-            if drive == "mecanum":
-                cx, cy = 1, -rho * k  # unnormalised contact roller axis: its norm cancels
-                r_phys = (cx * vcx + cy * vcy) / (cx * sign)  # d = (sign, 0)
-            else:
-                r_phys = sign * vcx
+            # r = 1, d = (sign, 0); the contact roller axis unnormalised: its norm cancels
+            roller = (1, -rho * k) if drive == "mecanum" else None
+            r_phys = no_slip_rate(px, py, 1, (sign, 0), roller, (vx, vy, wz))
             dummy = Parameters(1.0, 1.0, 1.0, 135.0, 1.0)
             r_closed = closed_form_rates([row], dummy, drive,  # r = 1: the rate times r
                                          {"r": 1, "lx": lx, "ly": ly, "k": k, "t": t})[0]
@@ -476,11 +458,13 @@ def _max_rel(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
     return err, err / scale
 
 
-def _twists(robot: Robot, n: int, seed: int) -> list[Twist]:
+def _twists(robot: Robot, n: int, seed: int, disabled: float = 0.0) -> list[Twist]:
+    """`n` random twists within the limits; an axis disabled by a limit of 0 is sampled
+    within `disabled` instead (the checks exercise every column of the kinematics)."""
     lim = robot.wheels.twist_limits
+    x, y, z = (v if v > 0 else disabled for v in (lim.x, lim.y, lim.z))
     rng = random.Random(seed)
-    return [(rng.uniform(-lim.x, lim.x), rng.uniform(-lim.y, lim.y), rng.uniform(-lim.z, lim.z))
-            for _ in range(n)]
+    return [(rng.uniform(-x, x), rng.uniform(-y, y), rng.uniform(-z, z)) for _ in range(n)]
 
 
 def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
@@ -493,25 +477,49 @@ def _ik_at(ik: np.ndarray, twist: Twist) -> np.ndarray:
     return np.asarray(_dot(ik, twist))
 
 
-def _checks(robot: Robot, rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
-            params: Parameters, ik: np.ndarray, phys: np.ndarray, fk: np.ndarray,
-            directions: list[Vec3]) -> list[CheckResult]:
+def _worst(errors: np.ndarray, bounds: np.ndarray) -> tuple[bool, float, float]:
+    """(all within their bounds, the error and the bound where error / bound is largest)."""
+    ratio = np.abs(errors) / np.maximum(bounds, 1e-300)
+    i = np.unravel_index(int(np.argmax(ratio)), ratio.shape) if ratio.size else None
+    if i is None:
+        return True, 0.0, 0.0
+    return bool(np.all(np.abs(errors) <= bounds)), float(abs(errors[i])), float(bounds[i])
+
+
+def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: np.ndarray,
+            phys: np.ndarray, phys_rates: list[ca.SX], fk: np.ndarray, directions: list[Vec3],
+            tol: np.ndarray) -> list[CheckResult]:
+    """Identities are exact; comparisons with the URDF use `tol`, the closed form's allowed
+    distance from the URDF physics (tolerances.jacobian_tolerance)."""
     drive = robot.wheels.drive
     out = [symbolic_identity(drive)]
-    err, rel = _max_rel(ik, phys)
-    out.append(CheckResult("closed_form_equals_physical", rel <= EXACT, err, EXACT,
-                           "max |J_closed - J_physical| relative to max |J|"))
-    samples = _twists(robot, 20, seed=1)
-    worst = max(float(np.max(np.abs(_ik_at(ik, t) - _ik_at(phys, t)))) for t in samples)
-    scale = max(float(np.max(np.abs(_ik_at(phys, t)))) for t in samples)
-    out.append(CheckResult("closed_form_equals_physical_20_twists", worst <= EXACT * scale,
-                           worst / scale, EXACT, "20 random twists within twist_limits, "
-                           "relative to the largest wheel rate"))
-    motions = [(t, [float(x) for x in _ik_at(ik, t)]) for t in _twists(robot, 5, seed=2)]
-    slip = max(abs(e) for e in contact_slip(robot, list(geometry), directions, motions))
-    out.append(CheckResult("pinocchio_no_slip", slip <= NO_SLIP, slip, NO_SLIP,
-                           "contact-point velocity along the no-slip direction, Pinocchio frame "
-                           "Jacobians, 5 random twists"))
+    ok, err, bound = _worst(ik - phys, tol)
+    out.append(CheckResult("closed_form_equals_physical", ok, err, bound,
+                           "|J_closed - J_URDF| per entry, within the effect of the geometry "
+                           "and angle tolerances", derived=True))
+    samples = _twists(robot, 20, seed=1, disabled=1.0)
+    errors = np.array([_ik_at(ik, t) - _ik_at(phys, t) for t in samples])
+    bounds = np.array([tol @ np.abs(np.asarray(t)) for t in samples])
+    ok, err, bound = _worst(errors, bounds)
+    out.append(CheckResult("closed_form_equals_physical_20_twists", ok, err, bound,
+                           "20 random twists within twist_limits, per wheel rate [rad/s]",
+                           derived=True))
+    twists = _twists(robot, 5, seed=2, disabled=1.0)
+    phys_fn = ca.Function("phys", list(_twist_symbols()), [ca.vertcat(*phys_rates)])
+    physical = [(t, [float(x) for x in np.array(phys_fn(*t)).ravel()]) for t in twists]
+    slip = np.array(contact_slip(robot, list(geometry), directions, physical))
+    out.append(CheckResult("pinocchio_no_slip_physics", bool(np.all(np.abs(slip) <= NO_SLIP)),
+                           float(np.max(np.abs(slip))), NO_SLIP,
+                           "the URDF physics' rates leave the contact points of Pinocchio's "
+                           "model without slip, 5 random twists [m/s]"))
+    closed = [(t, [float(x) for x in _ik_at(ik, t)]) for t in twists]
+    slip = np.array(contact_slip(robot, list(geometry), directions, closed))
+    slip_bounds = np.concatenate([_slip_bounds(geometry, directions, tol, t, drive, radius)
+                                  for t in twists])
+    ok, err, bound = _worst(slip, slip_bounds)
+    out.append(CheckResult("pinocchio_no_slip", ok, err, bound,
+                           "the IK's rates, contact-point velocity along the no-slip direction "
+                           "in Pinocchio's model, 5 random twists [m/s]", derived=True))
     target = np.eye(3) if drive == "mecanum" else np.diag([1.0, 0.0, 1.0])
     fk_err = float(np.max(np.abs(fk @ ik - target)))
     out.append(CheckResult("fk_times_ik_is_identity", fk_err <= ROUND_TRIP, fk_err, ROUND_TRIP,
@@ -530,17 +538,28 @@ def _checks(robot: Robot, rows: Sequence[WheelRow], geometry: Sequence[WheelGeom
     return out
 
 
-def _diagnose_mismatch(robot: Robot, rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
-                       ik: np.ndarray, phys: np.ndarray, diags: _Diags) -> None:
+def _slip_bounds(geometry: Sequence[WheelGeometry], directions: Sequence[Vec3], tol: np.ndarray,
+                 twist: Twist, drive: str, radius: float) -> np.ndarray:
+    """Slip speed [m/s] a rate error of tol . |twist| causes: r (c . d) per wheel."""
+    out = []
+    for g, c, row in zip(geometry, directions, tol, strict=True):
+        r = g.radius if g.radius is not None else radius
+        d = g.rolling
+        gain = r * abs(c[0] * d[0] + c[1] * d[1]) if drive == "mecanum" else r
+        out.append(gain * float(row @ np.abs(np.asarray(twist))))
+    return np.array(out)
+
+
+def _diagnose_mismatch(robot: Robot, geometry: Sequence[WheelGeometry], ik: np.ndarray,
+                       phys: np.ndarray, tol: np.ndarray, diags: _Diags) -> None:
     """Name the wheel and the column when the closed form does not match the physics."""
-    scale = float(np.max(np.abs(phys)))
     for i, g in enumerate(geometry):
         bad = [name for j, name in enumerate(("vx", "vy", "wz"))
-               if abs(ik[i, j] - phys[i, j]) > EXACT * scale]
+               if abs(ik[i, j] - phys[i, j]) > tol[i, j]]
         if not bad:
             continue
-        flipped = all(abs(ik[i, j] + phys[i, j]) <= EXACT * scale for j in range(3) if
-                      abs(phys[i, j]) > EXACT * scale)
+        flipped = all(abs(ik[i, j] + phys[i, j]) <= tol[i, j] for j in range(3) if
+                      abs(phys[i, j]) > tol[i, j])
         cause = "its row has the opposite sign (the joint axis and the wheel position " \
             "disagree)" if flipped else f"columns {', '.join(bad)} differ " \
             f"(closed {np.round(ik[i], 4).tolist()} vs URDF {np.round(phys[i], 4).tolist()})"
@@ -588,20 +607,32 @@ def derive(robot: Robot) -> Kinematics:
             diags.add(_wheel_path(g.wheel, robot), f"joint {g.wheel.joint} spins about "
                       f"{_axis_name(g.axis)}; its IK row is negated (handled automatically)",
                       Severity.INFO)
-    before = len(diags.items)
+    for g in geometry:
+        for problem in g.problems:
+            diags.add(_wheel_path(g.wheel, robot), f"{problem}; "
+                      + ("the declared wheels.radius is used" if robot.wheels.radius else
+                         "the radius comes from the other shapes of the wheel"),
+                      Severity.WARNING)
     _check_layout(robot, geometry, rows, diags)
     # A wheel at the wrong position makes every derived parameter meaningless: stop here.
-    params = None if len(diags.items) > before else _parameters(robot, geometry, rows, diags)
+    chosen = None if diags.failed else _radius(robot, geometry, diags)
+    params = None
+    if chosen is not None:
+        geometry = [with_radius(g, chosen[0]) for g in geometry]
+        params = _parameters(robot, geometry, rows, diags, chosen[0], {"radius": chosen[1]})
     if params is None:
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
                           tuple(diags.items))
+    _judge_deviations(robot, geometry, rows, params, diags)
     directions = _slip_directions(rows, geometry, params, drive)
     ik = _jacobian(closed_form_rates(rows, params, drive))
-    phys = _jacobian(physical_rates(geometry, directions, params.radius, drive))
+    phys_rates = physical_rates(geometry, directions, params.radius, drive)
+    phys = _jacobian(phys_rates)
     fk = closed_form_fk(rows, params, drive)
-    checks = _checks(robot, rows, geometry, params, ik, phys, fk, directions)
+    tol = jacobian_tolerance(robot, geometry, directions, params.radius)
+    checks = _checks(robot, geometry, params.radius, ik, phys, phys_rates, fk, directions, tol)
     if not diags.failed:
-        _diagnose_mismatch(robot, rows, geometry, ik, phys, diags)
+        _diagnose_mismatch(robot, geometry, ik, phys, tol, diags)
         for c in checks:
             if not c.ok and c.name != "closed_form_equals_physical_20_twists":
                 diags.add(("wheels",), f"kinematic check {c.name} failed: max error "
@@ -610,6 +641,35 @@ def derive(robot: Robot) -> Kinematics:
     return Kinematics(drive, tuple(geometry), rows, params, _tuples(ik), _tuples(fk),
                       _tuples(phys), tuple(checks), tuple(ik_vectors), tuple(fk_vectors),
                       tuple(diags.items))
+
+
+_KEY_OF: dict[str, PathKey] = {
+    "radius": ("wheels", "radius"), "contact_x": ("wheels", "driveshaft", "x"),
+    "contact_y": ("wheels", "driveshaft", "y"), "contact_line": ("wheels", "track_width"),
+    "roller_angle": ("wheels", "mecanum_angle")}
+_SOURCE_OF = {"radius": "radius", "contact_x": "driveshaft_x", "contact_y": "driveshaft_y",
+              "contact_line": "track_width", "roller_angle": "mecanum_angle"}
+
+
+def _judge_deviations(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
+                      params: Parameters, diags: _Diags) -> None:
+    """A warning or an error per quantity whose wheels deviate from the IK layout, at the
+    declared key when the IK value is declared, else at the worst wheel. A declared key
+    already refused is not reported again."""
+    layout = IkLayout(robot.wheels.drive, params.radius, params.driveshaft_x,
+                      params.driveshaft_y, params.mecanum_angle, params.track_width,
+                      params.sources)
+    refused = {d.path for d in diags.items if d.is_error}
+    found = deviations(robot, geometry, [row.rho for row in rows], layout)
+    for f in findings(found, layout, robot, geometry):
+        key = _KEY_OF.get(f.quantity)
+        if key is not None and params.sources.get(_SOURCE_OF[f.quantity]) == "description":
+            if dotted(key) in refused:
+                continue
+            path = key
+        else:
+            path = _wheel_path(f.worst.wheel, robot)
+        diags.add(path, f.message, Severity.ERROR if f.error else Severity.WARNING)
 
 
 def _axis_name(axis: Vec3) -> str:

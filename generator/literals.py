@@ -17,3 +17,10 @@ def cpp_double(x: float) -> str:
     if math.isinf(x):
         return ("-" if x < 0 else "") + "std::numeric_limits<double>::infinity()"
     return yaml_double(x)
+
+
+def human(x: float) -> str:
+    """A number for people (docs, the kinematics report): 6 significant digits, no float
+    noise (19.999999999999996 is 20) and no negative zero."""
+    text = f"{x:.6g}"
+    return "0" if text == "-0" else text

@@ -74,7 +74,8 @@ class Wheels:
     track_width: float | None  # declared
     twist_limits: TwistLimits
     nominal_posture: Mapping[str, float]
-    geometry_tolerance: float
+    geometry_tolerance: float  # [m]
+    angle_tolerance: float = 0.5  # [deg]
 
     @property
     def has_ik(self) -> bool:
@@ -228,6 +229,7 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
             twist_limits=TwistLimits(*(float(w["twist_limits"][k]) for k in "xyz")),
             nominal_posture={k: float(v) for k, v in (w.get("nominal_posture") or {}).items()},
             geometry_tolerance=float(w["geometry_tolerance"]),
+            angle_tolerance=float(w["angle_tolerance"]),
         ),
         joints=joints,
         second_encoder_joints=tuple(data["second_encoder_joints"]),

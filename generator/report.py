@@ -8,6 +8,7 @@ from typing import Any
 
 from generator.diagnostics import Diagnostic
 from generator.kinematics import Kinematics
+from generator.literals import human
 from generator.model import Robot
 
 
@@ -56,7 +57,7 @@ def _matrix(rows: Sequence[Sequence[float]], labels: Sequence[str], columns: Seq
         -> list[str]:
     width = max((len(x) for x in labels), default=0)
     head = " " * (width + 2) + "".join(f"{c:>12}" for c in columns)
-    return [head] + [f"  {label:<{width}}" + "".join(f"{x:>12.6g}" for x in row)
+    return [head] + [f"  {label:<{width}}" + "".join(f"{human(x):>12}" for x in row)
                      for label, row in zip(labels, rows, strict=True)]
 
 

@@ -71,6 +71,8 @@ class Shape:
     length: float | None
     xyz: Vec3
     rpy: Vec3
+    mesh: str | None = None  # <mesh filename>, as written (package://, file://, a path)
+    scale: Vec3 = (1.0, 1.0, 1.0)  # <mesh scale>
 
 
 @dataclass(frozen=True)
@@ -162,6 +164,14 @@ def _joint(elem: ET.Element) -> JointFact:
                      limits, mimic.get("joint") if mimic is not None else None)
 
 
+def _scale(text: str | None) -> Vec3:
+    """A mesh scale; one number (written by some exporters) scales all three axes."""
+    if text is not None and len(text.split()) == 1:
+        x = _floats(text, 1)[0]
+        return (x, x, x)
+    return _vec3(text, 1.0)
+
+
 def _shapes(link: ET.Element) -> tuple[Shape, ...]:
     out: list[Shape] = []
     for role in ("collision", "visual"):
@@ -173,8 +183,10 @@ def _shapes(link: ET.Element) -> tuple[Shape, ...]:
             for kind in ("cylinder", "sphere", "box", "mesh"):
                 g = geom.find(kind)
                 if g is not None:
+                    mesh = g.get("filename") if kind == "mesh" else None
+                    scale = _scale(g.get("scale")) if kind == "mesh" else (1.0, 1.0, 1.0)
                     out.append(Shape(kind, role, _opt_float(g, "radius"), _opt_float(g, "length"),
-                                     xyz, rpy))
+                                     xyz, rpy, mesh, scale))
     return tuple(out)
 
 

@@ -13,7 +13,7 @@ from typing import Any
 
 from generator import __version__, naming
 from generator.kinematics import Kinematics, Parameters, Vector
-from generator.literals import cpp_double, yaml_double
+from generator.literals import cpp_double, human, yaml_double
 from generator.model import HomingTarget, Robot
 
 MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState")
@@ -154,6 +154,7 @@ class ControllerView:
     fk_vectors: tuple[VectorView, ...]
     ik_matrix: tuple[tuple[str, ...], ...]
     fk_matrix: tuple[tuple[str, ...], ...]
+    ik_table: tuple[tuple[str, ...], ...]  # the IK for people (README)
     kinematic_checks: tuple[tuple[str, bool, str], ...]
     source_of: dict[str, str]  # kinematic parameter -> URDF | description | default
     parameter_table: tuple[ParamRow, ...]
@@ -386,9 +387,9 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         fk_vectors=_vectors(kin.fk_vectors),
         ik_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.ik),
         fk_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.fk),
+        ik_table=tuple(tuple(human(x) for x in row) for row in kin.ik),
         # tolerances, not the measured errors: those are float noise that varies by machine
-        kinematic_checks=tuple((c.name, c.ok, f"{c.tolerance:.0e}" if c.tolerance else "exact")
-                               for c in kin.checks),
+        kinematic_checks=tuple((c.name, c.ok, c.tolerance_text) for c in kin.checks),
         source_of=dict(p.sources) if p else {},
         parameter_table=_parameter_table(robot, p, positions, homing),
         has_layout_svg=bool(kin.geometry),

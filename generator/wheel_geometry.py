@@ -1,14 +1,17 @@
 """Wheel geometry read from the URDF with Pinocchio, in the base_link frame.
 
 For every wheel: centre, ground contact point, signed spin axis, rolling direction, radius
-(from a cylinder/sphere, from modelled rollers, or declared) and — for mecanum wheels with
-modelled rollers — the axis of the roller touching the ground. Legged robots are evaluated
-at their nominal posture. Joints are looked up by name; Pinocchio's joint order and its
-nq = 2 encoding of continuous joints never leak out of this module.
+(from a cylinder/sphere, from modelled rollers, from the meshes of the wheel and its rollers,
+or declared) and — for mecanum wheels with modelled rollers — the axis of the roller touching
+the ground. The contact point is the lowest point of the wheel circle along the ground
+normal: centre - up * radius, `up` the base's z made perpendicular to the spin axis. Legged
+robots are evaluated at their nominal posture. Joints are looked up by name; Pinocchio's
+joint order and its nq = 2 encoding of continuous joints never leak out of this module.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -16,8 +19,10 @@ from typing import Any
 
 import numpy as np
 
+from generator.meshes import MeshFiles
 from generator.model import Robot, Wheel
 from generator.urdf import JointFact, Shape, UrdfFacts, pinocchio_model
+from generator.wheel_extent import MeshPart, mesh_extent, mesh_parts, roller_centre
 
 Vec3 = tuple[float, float, float]
 ALIGNED = 0.99  # |cos| above which a cylinder counts as coaxial with a joint axis
@@ -29,23 +34,39 @@ class Rollers:
     contact_joint: str  # the roller touching the ground at the evaluated wheel angle
     contact_axis: Vec3  # its axis, projected on the ground plane and normalised
     radius: float | None  # outer wheel radius from roller centre distance + roller radius
+    roller_radius: float | None = None  # of the rollers themselves (largest), when known
 
 
 @dataclass(frozen=True)
 class WheelGeometry:
     wheel: Wheel
     center: Vec3
-    contact: Vec3
+    contact: Vec3  # centre - up * radius (the centre itself while the radius is unknown)
     axis: Vec3  # signed spin axis of the joint
     rolling: Vec3  # contact velocity direction for a positive joint rate: axis x up
     radius: float | None  # from the URDF, None when it has no usable shape
-    radius_source: str  # "cylinder collision", "rollers", ... or "none"
+    radius_source: str  # "cylinder collision", "rollers", "mesh: roller_1.STL x10", or "none"
     rollers: Rollers | None
+    up: Vec3 = (0.0, 0.0, 1.0)  # from the contact point towards the centre, unit
+    problems: tuple[str, ...] = ()  # mesh files that could not be used (warnings)
 
     @property
     def sign(self) -> int:
         """+1 when a positive joint rate drives the wheel forward (+x), else -1."""
         return 1 if self.rolling[0] >= 0.0 else -1
+
+
+def contact_point(center: Vec3, up: Vec3, radius: float) -> Vec3:
+    """The lowest point of a wheel circle of `radius` about `center` along the ground normal."""
+    return _vec(np.asarray(center) - np.asarray(up) * radius)
+
+
+def with_radius(g: WheelGeometry, radius: float) -> WheelGeometry:
+    """`g` touching the ground at `radius` when the URDF gave it none (a declared radius).
+    A measured radius is the URDF's truth and is kept."""
+    if g.radius is not None:
+        return g
+    return dataclasses.replace(g, contact=contact_point(g.center, g.up, radius))
 
 
 class GeometryError(Exception):
@@ -121,6 +142,14 @@ class _Evaluator:
     def direction(self, link: str, local: Any) -> np.ndarray:
         return np.asarray(self.link(link).rotation @ np.asarray(local, dtype=float))
 
+    def mesh_parts(self, link: str, meshes: MeshFiles) -> tuple[list[MeshPart], list[str]]:
+        """The mesh instances of `link` and the links fixed to it, in base_link."""
+        links = [link, *(j.child for j in _fixed_descendants(self.facts, link))]
+        placements = {name: self.link(name) for name in links}
+        return mesh_parts(self.facts, links,
+                          lambda name: (np.asarray(placements[name].rotation),
+                                        np.asarray(placements[name].translation)), meshes)
+
 
 def _shape_axis(shape: Shape) -> np.ndarray:
     import pinocchio as pin
@@ -168,12 +197,16 @@ def _up(axis: np.ndarray) -> np.ndarray:
 
 
 def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
-                     origin: np.ndarray, axis: np.ndarray) -> tuple[Rollers, np.ndarray]:
+                     origin: np.ndarray, axis: np.ndarray,
+                     meshes: MeshFiles | None) -> tuple[Rollers, np.ndarray]:
     """Turn the wheel so that its lowest roller is straight below the axis, then read it."""
     def centre(r: JointFact) -> np.ndarray:
         shapes = round_shapes(ev.facts, r.child, np.asarray(r.axis))
-        local = shapes[0][1].xyz if shapes else (0.0, 0.0, 0.0)
-        return ev.point(shapes[0][0] if shapes else r.child, local)
+        if shapes:
+            return ev.point(shapes[0][0], shapes[0][1].xyz)
+        at = ev.point(r.child, (0.0, 0.0, 0.0))
+        parts = ev.mesh_parts(r.child, meshes)[0] if meshes is not None else []
+        return roller_centre(parts, at, _unit(ev.direction(r.child, r.axis)))
 
     down = -_up(axis)
     lowest = max(rollers, key=lambda r: float(centre(r) @ down))
@@ -198,9 +231,10 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],
-                  motors: set[str]) -> WheelGeometry:
+                  motors: set[str], meshes: MeshFiles | None = None) -> WheelGeometry:
     """Geometry of one wheel joint in `base_link` at `posture`; joints in `motors` are never
-    taken for rollers."""
+    taken for rollers. Primitive shapes (a coaxial cylinder or sphere, roller cylinders)
+    give the radius first; without them the meshes of the wheel and its rollers do."""
     ev = _Evaluator(facts, base_link, posture)
     joint = facts.joints[wheel.joint]
     axis = _unit(ev.direction(joint.child, joint.axis))
@@ -208,8 +242,9 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     rollers = _roller_joints(facts, joint.child, motors)
     roller_info: Rollers | None = None
     shapes = round_shapes(facts, joint.child, np.asarray(joint.axis))
+    problems: list[str] = []
     if rollers:
-        roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis)
+        roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, meshes)
         radius, source = roller_info.radius, "rollers"
     elif shapes:
         link, shape = shapes[0]
@@ -218,18 +253,54 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
         radius, source = shape.radius, f"{shape.kind} {shape.role}"
     else:
         center, radius, source = origin, None, "none"
+    if radius is None and meshes is not None:
+        radius, source, center, roller_info = _from_meshes(ev, joint, rollers, origin, axis,
+                                                           center, roller_info, meshes, problems)
     up = _up(axis)
     contact = center - up * (radius if radius is not None else 0.0)
     rolling = np.cross(axis, up)
     return WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling), radius,
-                         source if radius is not None else "none", roller_info)
+                         source if radius is not None else "none", roller_info, _vec(up),
+                         tuple(problems))
+
+
+def _from_meshes(ev: _Evaluator, joint: JointFact, rollers: list[JointFact], origin: np.ndarray,
+                 axis: np.ndarray, center: np.ndarray, roller_info: Rollers | None,
+                 meshes: MeshFiles, problems: list[str]) \
+        -> tuple[float | None, str, np.ndarray, Rollers | None]:
+    """Radius, its source, the centre and the rollers, measured from the meshes of the wheel
+    link and its roller links (the vertices' largest distance from the spin axis)."""
+    hub, missing = ev.mesh_parts(joint.child, meshes)
+    problems += missing
+    roller_parts = []
+    for r in rollers:
+        parts, missing = ev.mesh_parts(r.child, meshes)
+        problems += missing
+        roller_parts.append((parts, ev.point(r.child, (0.0, 0.0, 0.0)),
+                             _unit(ev.direction(r.child, r.axis))))
+    extent = mesh_extent(hub, roller_parts, origin, axis)
+    if extent is None:
+        return None, "none", center, roller_info
+    if roller_info is None:  # a plain wheel: the contact line is the tread's centre plane
+        center = origin + axis * extent.tread_offset
+    else:
+        roller_info = dataclasses.replace(roller_info, radius=extent.radius,
+                                          roller_radius=extent.roller_radius)
+    return extent.radius, extent.source, center, roller_info
+
+
+def mesh_files(robot: Robot) -> MeshFiles:
+    """Where `robot`'s URDF meshes are looked up: its packages, paths relative to its URDF."""
+    return MeshFiles(robot.urdf.file.resolve().parent,
+                     {k: v.resolve() for k, v in robot.urdf.packages.items()})
 
 
 def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
     """Geometry of every wheel of `robot`, in its description order."""
     posture = nominal_posture(robot)
     motors = {m.name for m in robot.motors}
-    return [measure_wheel(robot.facts, robot.urdf.base_link, wheel, posture, motors)
+    meshes = mesh_files(robot)
+    return [measure_wheel(robot.facts, robot.urdf.base_link, wheel, posture, motors, meshes)
             for wheel in robot.wheels.wheels]
 
 

@@ -1,0 +1,62 @@
+"""The no-slip physics of one wheel, symbolic in the twist and in the wheel's geometry.
+
+A wheel touching the ground at p = (px, py) in base_link, radius r, rolling direction d (the
+contact velocity direction of a positive joint rate, unit, in the ground plane) sees the
+contact velocity v_c = v + w x p of the base twist (vx, vy, wz). It rolls without slip when
+
+* differential (a plain wheel):   rate = (d . v_c) / r
+* mecanum (the contact roller, axis c, turns freely; nothing may slip along c):
+                                  rate = (c . v_c) / (r c . d)
+
+Every argument may be a number or a CasADi SX expression, so the same functions give the
+physical Jacobian at the URDF geometry, its sensitivity to that geometry (the tolerance of
+the comparison with the closed form), and — with p, d, c built from joint positions — the
+kinematics of wheels on legs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+Scalar = Any  # float or ca.SX
+
+
+def contact_velocity(px: Scalar, py: Scalar, vx: Scalar, vy: Scalar, wz: Scalar) \
+        -> tuple[Scalar, Scalar]:
+    """Planar velocity of the ground point p of a base moving with twist (vx, vy, wz)."""
+    return vx - wz * py, vy + wz * px
+
+
+def no_slip_rate(px: Scalar, py: Scalar, radius: Scalar, rolling: Sequence[Scalar],
+                 roller: Sequence[Scalar] | None, twist: Sequence[Scalar]) -> Scalar:
+    """The joint rate of a wheel that rolls without slip (mecanum when `roller` is given:
+    the ground-plane axis of its contact roller)."""
+    vcx, vcy = contact_velocity(px, py, *twist)
+    if roller is None:
+        return (rolling[0] * vcx + rolling[1] * vcy) / radius
+    return (roller[0] * vcx + roller[1] * vcy) / (
+        radius * (roller[0] * rolling[0] + roller[1] * rolling[1]))
+
+
+def row_sensitivity(px: float, py: float, radius: float, rolling: Sequence[float],
+                    roller: Sequence[float] | None) -> np.ndarray:
+    """|d row / d g| (3 x 5): how the Jacobian row (d rate / d (vx, vy, wz)) of a wheel moves
+    with its geometry g = (px, py, radius, rolling direction angle, roller axis angle) [m, rad],
+    at the given geometry. The last column is 0 for a wheel without a contact roller."""
+    g = ca.SX.sym("g", 5)
+    twist = ca.SX.sym("t", 3)
+    beta = np.arctan2(rolling[1], rolling[0]) + g[3]
+    d = (ca.cos(beta), ca.sin(beta))
+    c = None
+    if roller is not None:
+        gamma = np.arctan2(roller[1], roller[0]) + g[4]
+        c = (ca.cos(gamma), ca.sin(gamma))
+    rate = no_slip_rate(px + g[0], py + g[1], radius + g[2], d, c, list(ca.vertsplit(twist)))
+    row = ca.jacobian(rate, twist)
+    sens = ca.substitute(ca.jacobian(ca.vec(row), g), ca.vertcat(g, twist),
+                         ca.DM.zeros(8))
+    return np.asarray(np.abs(np.array(ca.evalf(sens), dtype=float)))
