@@ -242,6 +242,17 @@ def check_sim_performance(ctx: Context) -> Iterator[Diagnostic]:
                           "pi3hat hardware; in sim mode ~/performance is not published")
 
 
+def check_twist_limits(ctx: Context) -> Iterator[Diagnostic]:
+    """A limit of 0 disables its axis; all of them 0 leaves a wheeled base that never moves."""
+    wheels = ctx.data["wheels"]
+    if wheels["drive"] not in ("mecanum", "differential"):
+        return
+    axes = "xyz" if wheels["drive"] == "mecanum" else "xz"
+    if all(wheels["twist_limits"][a] == 0 for a in axes):
+        yield ctx.warning(("wheels", "twist_limits"), f"every twist limit ({', '.join(axes)}) "
+                          "is 0, which disables that axis: the wheels never move")
+
+
 def check_hardware_parameters(ctx: Context) -> Iterator[Diagnostic]:
     """Values go into the generated xacro, where `$`-runs are xacro syntax (render.xacro_text
     escapes `${`/`$(`; two or more `$` before anything else have no literal form)."""
@@ -300,6 +311,7 @@ CHECKS: tuple[Check, ...] = (
     check_second_encoders,
     check_nominal_posture,
     check_sim_performance,
+    check_twist_limits,
     check_hardware_parameters,
     check_geometry_scale,
 )

@@ -21,7 +21,14 @@ from generator.description_view import DescriptionView
 from generator.diagnostics import display_path
 from generator.load import UrdfLoadError, UsageError, load_yaml
 from generator.output import OutputSet
-from generator.pipeline import DESCRIPTION_FILE, Described, describe, discover, robots_for_files
+from generator.pipeline import (
+    DESCRIPTION_FILE,
+    Described,
+    describe,
+    discover,
+    resolve_description,
+    robots_for_files,
+)
 from generator.render import render
 from generator.scaffold import scaffold
 from generator.urdf import UrdfParseError
@@ -31,12 +38,16 @@ DEFAULT_ROBOTS = Path("robots")
 
 
 def _targets(paths: list[Path]) -> list[Path]:
-    if paths:
-        return paths
-    found = discover(DEFAULT_ROBOTS)
-    if not found:
-        raise UsageError("no robots/*/robot.yaml below the current directory; pass PATH")
-    return found
+    """The descriptions to work on, each once: `robots/x` and `robots/x/robot.yaml` (or a
+    shell glob matching both) are one robot, reported and generated once."""
+    if not paths:
+        paths = discover(DEFAULT_ROBOTS)
+        if not paths:
+            raise UsageError("no robots/*/robot.yaml below the current directory; pass PATH")
+    unique: dict[Path, Path] = {}
+    for path in paths:
+        unique.setdefault(resolve_description(path).resolve(), path)
+    return list(unique.values())
 
 
 def _summary(result: Described) -> str:

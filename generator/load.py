@@ -450,8 +450,18 @@ def _xacro_find(packages: Mapping[str, Path]) -> Iterator[None]:
         sa._eval_dict["find"] = original
 
 
+_XACRO_NAMESPACE = re.compile(r"""xmlns:xacro\s*=\s*["']""")
+
+
+def needs_xacro(text: str) -> bool:
+    """Whether a file that is not named .xacro holds xacro markup: vendors ship xacro in
+    `.urdf` files and run xacro on them in their launch files."""
+    return bool(_XACRO_NAMESPACE.search(text)) or "${" in text or "$(" in text
+
+
 def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]) -> str:
-    """The URDF XML text of `file`; `.xacro` files are expanded with `args`."""
+    """The URDF XML text of `file`, expanded with xacro and `args` when it is a .xacro file
+    or holds xacro markup (`needs_xacro`), whatever its name."""
     try:
         exists = file.is_file()
     except OSError as exc:  # e.g. a name longer than the file system allows
@@ -462,10 +472,12 @@ def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path
                             "relative to the description)")
     if file.suffix != ".xacro":
         try:
-            return file.read_text(encoding="utf-8")
+            text = file.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
             raise UrdfLoadError(f"cannot read {printable(str(file))}: "
                                 f"{printable(str(exc))}") from exc
+        if not needs_xacro(text):
+            return text
     import xacro
 
     stderr = io.StringIO()

@@ -17,6 +17,7 @@ import numpy as np
 
 from generator.description_view import DescriptionView, Item, modeline_for, relative, yaml_value
 from generator.load import expand_urdf
+from generator.meshes import MeshFiles
 from generator.model import Wheel
 from generator.urdf import JointFact, UrdfFacts, parse_urdf, pinocchio_model
 from generator.wheel_geometry import WheelGeometry, measure_wheel, round_shapes
@@ -72,7 +73,8 @@ def _vertical_in_base(facts: UrdfFacts, base: str, joint: JointFact) -> bool:
     return abs(float(axis[2])) > 0.9
 
 
-def find_wheels(facts: UrdfFacts, base: str) -> tuple[list[Candidate], list[str]]:
+def find_wheels(facts: UrdfFacts, base: str, meshes: MeshFiles | None = None) \
+        -> tuple[list[Candidate], list[str]]:
     """Drive-wheel candidates and notes about joints left out (rollers, casters)."""
     notes = []
     wheel_like = [j for j in facts.joints.values() if _is_wheel_like(facts, j)]
@@ -89,7 +91,7 @@ def find_wheels(facts: UrdfFacts, base: str) -> tuple[list[Candidate], list[str]
                          "left out")
             continue
         probe = Wheel("?", joint.name, True)
-        geometry = measure_wheel(facts, base, probe, {}, set())
+        geometry = measure_wheel(facts, base, probe, {}, set(), meshes)
         found.append(Candidate(joint, geometry))
         if geometry.rollers is not None:
             notes.append(f"{joint.name}: {geometry.rollers.count} modelled rollers recognised "
@@ -140,6 +142,22 @@ def _guess_drive(candidates: list[Candidate], requested: str | None) -> tuple[st
         "are mecanum wheels without modelled rollers"
 
 
+def _radius_item(candidates: list[Candidate]) -> tuple[Item, list[str]]:
+    """The radius measured from the URDF (shapes or meshes), or a TODO when it has none."""
+    radii = [c.geometry.radius for c in candidates]
+    if any(r is None for r in radii):
+        missing = [c.joint.name for c in candidates if c.geometry.radius is None]
+        problems = [p for c in candidates for p in c.geometry.problems]
+        why = f" ({problems[0]})" if problems else ""
+        return (Item("radius", "0.05", f"TODO: the URDF gives no radius for "
+                     f"{', '.join(missing)}{why}; measure it"),
+                ["wheels.radius: the URDF gives no radius; measure and set it"])
+    mean = round(sum(r for r in radii if r is not None) / len(radii), 12)
+    sources = sorted({c.geometry.radius_source for c in candidates})
+    return Item("radius", yaml_value(mean), f"measured in the URDF: {'; '.join(sources)} (remove "
+                "the key to derive it at every run)"), []
+
+
 def _limits_text(joint: JointFact) -> str:
     lim = joint.limits
     if joint.bounded and lim is not None:
@@ -155,7 +173,7 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
     base = "base_link" if "base_link" in facts.links else facts.root_link
     base_note = "the link named base_link" if base == "base_link" else \
         "guess: the root link (no link is named base_link)"
-    candidates, notes = find_wheels(facts, base)
+    candidates, notes = find_wheels(facts, base, MeshFiles(urdf.resolve().parent, packages))
     drive, drive_note = _guess_drive(candidates, drive)
     if drive == "none":
         candidates = []
@@ -186,9 +204,10 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
     if drive == "mecanum" and not any(c.geometry.rollers for c in candidates):
         params.append(Item("mecanum_angle", "135.0", "guess: standard X pattern (no modelled "
                            "rollers to derive it from); check the roller orientation"))
-    if drive != "none" and any(c.geometry.radius is None for c in candidates):
-        params.append(Item("radius", "0.05", "TODO: the URDF gives no wheel radius; measure it"))
-        problems.append("wheels.radius: the URDF gives no radius; measure and set it")
+    if drive != "none" and candidates:
+        radius, problem = _radius_item(candidates)
+        params.append(radius)
+        problems += problem
     rel_urdf = relative(urdf, target)
     view = DescriptionView(
         modeline=modeline_for(target),

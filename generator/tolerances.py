@@ -9,7 +9,7 @@ wheel's measured value is compared with the IK's value:
 * a difference up to the tolerance — `wheels.geometry_tolerance` for lengths,
   `wheels.angle_tolerance` for angles — is a warning that names it and its effect on the IK;
 * beyond it the same message is an error;
-* below NOISE_LENGTH / NOISE_ANGLE it is floating-point noise and not reported.
+* below a thousandth of the tolerance (tessellation, float noise) it is not reported.
 
 The closed form is then compared with the URDF physics within the first-order effect of a
 geometry that differs from the IK's by the tolerances: for each Jacobian entry
@@ -33,6 +33,7 @@ from generator.wheel_physics import row_sensitivity
 
 NOISE_LENGTH = 1e-9  # [m]
 NOISE_ANGLE = 1e-7  # [deg]
+QUIET = 1e-3  # of the tolerance: deviations below are not reported
 SAFETY = 1.5  # covers the higher-order terms of deviations within the tolerances
 STANDARD_ROLLER_ANGLES = (45.0, 135.0)  # [deg] the IK snaps a measured angle this close
 
@@ -155,7 +156,13 @@ def deviations(robot: Robot, geometry: Sequence[WheelGeometry], rhos: Sequence[i
                                 w.angle_tolerance)
             out.append(Deviation("axis_tilt", g.wheel, tilt, 0.0, w.angle_tolerance,
                                  _tilt_effect(g, ik.radius), cause))
-    return [d for d in out if d.delta > (NOISE_ANGLE if d.quantity in ANGLES else NOISE_LENGTH)]
+    return [d for d in out if reported(d)]
+
+
+def reported(d: Deviation) -> bool:
+    """Deviations below a thousandth of their tolerance (and float noise) are not named."""
+    noise = NOISE_ANGLE if d.quantity in ANGLES else NOISE_LENGTH
+    return d.delta > max(noise, d.tolerance * QUIET)
 
 
 ANGLES = ("axis_tilt", "roller_angle")

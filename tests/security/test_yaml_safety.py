@@ -9,7 +9,6 @@ diagnostic while the sentinel never appears.
 from __future__ import annotations
 
 import ast
-import time
 from pathlib import Path
 
 import pytest
@@ -196,37 +195,60 @@ def _bombs() -> dict[str, str]:
     }
 
 
-WIDE = {  # quadratic in jsonschema's uniqueItems before schema.py checked it in linear time
-    "mixed_types": "joints: [" + ", ".join(str(i) if i % 2 else f"j{i}" for i in range(40_000))
-                   + "]\n",
-    "distinct_mappings": "distributors: [" + ", ".join(f"{{a: {i}}}" for i in range(15_000))
-                         + "]\n",
-}
+def _wide(name: str, n: int) -> str:
+    """n list items, each an error; quadratic in jsonschema's uniqueItems before schema.py
+    checked it in linear time."""
+    if name == "mixed_types":
+        return "joints: [" + ", ".join(str(i) if i % 2 else f"j{i}" for i in range(n)) + "]\n"
+    return "distributors: [" + ", ".join(f"{{a: {i}}}" for i in range(n)) + "]\n"
+
+
+WIDE = {"mixed_types": 40_000, "distinct_mappings": 15_000}
+
+
+def _validate_seconds(path: Path, content: str, runs: int = 2) -> float:
+    """The fastest of `runs` `validate` runs of `content` (in this process)."""
+    path.write_text(content, encoding="utf-8")
+    times = []
+    for _ in range(runs):
+        r = run_cli(["validate", str(path)], timeout=120)
+        assert (r.crash, r.code) == (None, 1)
+        times.append(r.seconds)
+    return min(times)
+
+
+@pytest.fixture(scope="module")
+def written_out(tmp_path_factory: pytest.TempPathFactory) -> float:
+    """Seconds to validate a document that writes out MAX_NODES values."""
+    path = tmp_path_factory.mktemp("flat") / "robot.yaml"
+    return _validate_seconds(path, _wide("mixed_types", load.MAX_NODES))
 
 
 @pytest.mark.parametrize("name", sorted(_bombs()))
-def test_alias_bombs_are_reported_within_a_second(tmp_path: Path, name: str) -> None:
+def test_alias_bombs_cost_no_more_than_the_values_they_may_expand_to(
+        tmp_path: Path, name: str, written_out: float) -> None:
+    """A bomb is stopped at the expansion bound: it costs about as much as a document that
+    writes out MAX_NODES values (same run, same machine; a factor 5 of margin), not the
+    minutes its full expansion would take. No absolute time is asserted."""
     path = tmp_path / "robot.yaml"
     content = _bombs()[name]
-    path.write_text(content, encoding="utf-8")
-    started = time.perf_counter()
-    r = run_cli(["validate", str(path)], timeout=5)
-    elapsed = time.perf_counter() - started
+    bomb = _validate_seconds(path, content)
+    r = run_cli(["validate", str(path)], timeout=120)
     assert r.crash is None, r.crash
     assert r.code == 1
-    assert elapsed < 1.0, f"{name}: {elapsed:.2f} s"
     assert not stderr_problems(r.stderr, path.resolve(), content.encode())
     assert len(r.stderr) < 2_000_000  # no message repeats the expansion
+    assert bomb < 5 * written_out, f"{name}: {bomb:.3f} s vs {written_out:.3f} s"
 
 
 @pytest.mark.parametrize("name", sorted(WIDE))
 def test_wide_lists_are_linear(tmp_path: Path, name: str) -> None:
-    """Tens of thousands of items, each an error: seconds at most (minutes before)."""
-    path = tmp_path / "robot.yaml"
-    path.write_text(WIDE[name], encoding="utf-8")
-    r = run_cli(["validate", str(path)], timeout=10)
-    assert (r.crash, r.code) == (None, 1)
-    assert r.seconds < 4.0, f"{name}: {r.seconds:.2f} s"
+    """Tens of thousands of items, each an error: 4 times the items cost about 4 times the
+    time (quadratic: 16 times), measured in the same run; no absolute time is asserted."""
+    n = WIDE[name]
+    small = _validate_seconds(tmp_path / "robot.yaml", _wide(name, n // 4))
+    large = _validate_seconds(tmp_path / "robot.yaml", _wide(name, n), runs=1)
+    assert large < 9.0 * small, f"{name}: {large:.2f} s for {n} items, {small:.2f} s for {n // 4}"
 
 
 def test_the_expansion_bounds_are_named(tmp_path: Path) -> None:
