@@ -33,6 +33,7 @@ from generator.diagnostics import Diagnostic, Severity
 from generator.load import PathKey, dotted
 from generator.model import Robot, Wheel
 from generator.tolerances import (
+    PARAMETER,
     IkLayout,
     deviations,
     findings,
@@ -75,6 +76,7 @@ class Parameters:
     mecanum_angle: float | None
     track_width: float | None
     sources: dict[str, str] = field(default_factory=dict)  # URDF | description | default
+    measured: dict[str, float] = field(default_factory=dict)  # the URDF's value of each key
 
     @property
     def kappa(self) -> float:
@@ -234,68 +236,52 @@ def _roller_angle(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequenc
                   (ordered[middle - 1] + ordered[middle]) / 2)
 
 
-def _choose(robot: Robot, diags: _Diags, key: PathKey, declared: float | None,
-            urdf: float | None, what: str, effect: str) -> tuple[float | None, str]:
-    """Declared values are checked against the URDF: beyond the tolerance an error here;
-    within it each wheel's difference is reported by the tolerance model (a warning)."""
-    angular = key[-1] == "mecanum_angle"
-    w = robot.wheels
-    tol = w.angle_tolerance if angular else w.geometry_tolerance
-    if declared is None:
-        return urdf, "URDF"
-    if urdf is not None and abs(declared - urdf) > tol:
-        delta = f"{abs(declared - urdf):.2g} deg" if angular else _mm(abs(declared - urdf))
-        diags.add(key, f"{declared:g} differs from the URDF {what} = {urdf:.4g} by {delta}; "
-                  f"{effect}. Remove the key to use the URDF value, or fix the URDF.")
-    return declared, "description"
+def _choose(declared: float | None, urdf: float | None, key: str,
+            measured: dict[str, float]) -> tuple[float | None, str]:
+    """The declared value, else the URDF's; the URDF's is kept in `measured` (each wheel is
+    compared with the IK's value by the tolerance model)."""
+    if urdf is not None:
+        measured[key] = urdf
+    return (urdf, "URDF") if declared is None else (declared, "description")
 
 
-def _radius(robot: Robot, geometry: Sequence[WheelGeometry],
-            diags: _Diags) -> tuple[float, str] | None:
+def _radius(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags,
+            measured: dict[str, float]) -> tuple[float, str] | None:
     """The radius the IK uses and its source; None (with an error) when there is none."""
-    w = robot.wheels
-    r_urdf = _urdf_radius(geometry)
-    effect_r = "every wheel rate is " + (_pct(r_urdf / w.radius - 1) + " off"
-                                         if r_urdf and w.radius else "off")
-    radius, r_src = _choose(robot, diags, ("wheels", "radius"), w.radius, r_urdf,
-                            "wheel radius", effect_r)
+    radius, r_src = _choose(robot.wheels.radius, _urdf_radius(geometry), "radius", measured)
     if radius is None:
         missing = [g.wheel.joint for g in geometry if g.radius is None]
         diags.add(("wheels",), f"the URDF gives no radius for {', '.join(missing)} (no "
-                  "cylinder or sphere on the wheel link, no modelled rollers, no usable "
-                  "mesh); declare wheels.radius")
+                  "cylinder or sphere on the wheel link or its rollers, no usable mesh); "
+                  "declare wheels.radius")
         return None
     return radius, r_src
 
 
 def _parameters(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
-                diags: _Diags, radius: float, sources: dict[str, str]) -> Parameters | None:
+                diags: _Diags, radius: float, sources: dict[str, str],
+                measured: dict[str, float]) -> Parameters | None:
     w = robot.wheels
     if w.drive == "mecanum":
-        return _mecanum_parameters(robot, geometry, rows, diags, radius, sources)
+        return _mecanum_parameters(robot, geometry, rows, diags, radius, sources, measured)
     lefts = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy > 0]
     rights = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy < 0]
     t_urdf = _exact(_mean(lefts) - _mean(rights))
-    effect_t = "the yaw column of the IK is " + (
-        _pct(abs((w.track_width or t_urdf) / t_urdf - 1)) + " off")
-    track, t_src = _choose(robot, diags, ("wheels", "track_width"), w.track_width, t_urdf,
-                           "track width (left to right contact lines)", effect_t)
-    sources["track_width"] = t_src
-    return Parameters(radius, None, None, None, track, sources)
+    track, sources["track_width"] = _choose(w.track_width, t_urdf, "track_width", measured)
+    return Parameters(radius, None, None, None, track, sources, measured)
 
 
 def _mecanum_parameters(robot: Robot, geometry: Sequence[WheelGeometry],
                         rows: Sequence[WheelRow], diags: _Diags, radius: float,
-                        sources: dict[str, str]) -> Parameters | None:
+                        sources: dict[str, str], measured: dict[str, float]) \
+        -> Parameters | None:
     w = robot.wheels
     lx_urdf = _mean_abs([g.contact[0] for g in geometry])
     ly_urdf = _mean_abs([g.contact[1] for g in geometry])
     angle_urdf = _roller_angle(robot, geometry, rows, diags)
     declared_angle = robot.doc.get(("wheels", "mecanum_angle"))
-    angle, a_src = _choose(robot, diags, ("wheels", "mecanum_angle"),
-                           None if declared_angle is None else float(declared_angle), angle_urdf,
-                           "roller angle (modelled rollers)", "the vy and yaw columns of the IK "
-                           "are wrong")
+    angle, a_src = _choose(None if declared_angle is None else float(declared_angle),
+                           angle_urdf, "mecanum_angle", measured)
     if angle is not None and declared_angle is None:
         angle = snapped_angle(angle, w.angle_tolerance)
     if angle is None:
@@ -311,20 +297,13 @@ def _mecanum_parameters(robot: Robot, geometry: Sequence[WheelGeometry],
                   "lateral velocity is unobservable; use an angle at least 6 deg from 90")
         return None
     decl_x, decl_y = w.driveshaft if w.driveshaft else (None, None)
-
-    def yaw_effect(x: float, y: float) -> str:
-        exact = ly_urdf + kappa * lx_urdf
-        return f"the yaw column of the IK is {_pct(abs((y + kappa * x) / exact - 1))} off"
-
-    lx, x_src = _choose(robot, diags, ("wheels", "driveshaft", "x"), decl_x, lx_urdf,
-                        "contact point x", yaw_effect(decl_x or lx_urdf, ly_urdf))
-    ly, y_src = _choose(robot, diags, ("wheels", "driveshaft", "y"), decl_y, ly_urdf,
-                        "contact point y", yaw_effect(lx_urdf, decl_y or ly_urdf))
+    lx, x_src = _choose(decl_x, lx_urdf, "driveshaft_x", measured)
+    ly, y_src = _choose(decl_y, ly_urdf, "driveshaft_y", measured)
     if abs(ly_urdf + kappa * lx_urdf) < 1e-6:
         diags.add(("wheels", "mecanum_angle"), "with this roller angle and wheel layout the "
                   "wheels cannot produce a yaw rate (ly + k lx = 0)")
     sources.update(driveshaft_x=x_src, driveshaft_y=y_src, mecanum_angle=a_src)
-    return Parameters(radius, lx, ly, angle, None, sources)
+    return Parameters(radius, lx, ly, angle, None, sources, measured)
 
 
 # --------------------------------------------------------------------------- Jacobians
@@ -607,19 +586,16 @@ def derive(robot: Robot) -> Kinematics:
             diags.add(_wheel_path(g.wheel, robot), f"joint {g.wheel.joint} spins about "
                       f"{_axis_name(g.axis)}; its IK row is negated (handled automatically)",
                       Severity.INFO)
-    for g in geometry:
-        for problem in g.problems:
-            diags.add(_wheel_path(g.wheel, robot), f"{problem}; "
-                      + ("the declared wheels.radius is used" if robot.wheels.radius else
-                         "the radius comes from the other shapes of the wheel"),
-                      Severity.WARNING)
+    _mesh_problems(robot, geometry, diags)
     _check_layout(robot, geometry, rows, diags)
     # A wheel at the wrong position makes every derived parameter meaningless: stop here.
-    chosen = None if diags.failed else _radius(robot, geometry, diags)
+    measured: dict[str, float] = {}
+    chosen = None if diags.failed else _radius(robot, geometry, diags, measured)
     params = None
     if chosen is not None:
         geometry = [with_radius(g, chosen[0]) for g in geometry]
-        params = _parameters(robot, geometry, rows, diags, chosen[0], {"radius": chosen[1]})
+        params = _parameters(robot, geometry, rows, diags, chosen[0], {"radius": chosen[1]},
+                             measured)
     if params is None:
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
                           tuple(diags.items))
@@ -643,32 +619,42 @@ def derive(robot: Robot) -> Kinematics:
                       tuple(diags.items))
 
 
+def _mesh_problems(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags) -> None:
+    """One warning per mesh file that could not be used, at the first wheel using it."""
+    links: dict[str, list[str]] = {}
+    first: dict[str, WheelGeometry] = {}
+    for g in geometry:
+        for link, problem in g.problems:
+            links.setdefault(problem, []).append(link)
+            first.setdefault(problem, g)
+    for problem, users in links.items():
+        g = first[problem]
+        used = f"link {users[0]}" if len(users) == 1 else \
+            f"{len(users)} links: {users[0]}, ..., {users[-1]}"
+        then = "the declared wheels.radius is used" if robot.wheels.radius is not None else \
+            "the radius comes from the wheel's primitive shapes" if g.radius is not None else \
+            "make the file available or declare wheels.radius"
+        diags.add(_wheel_path(g.wheel, robot), f"{problem} (the mesh of {used}); {then}",
+                  Severity.WARNING)
+
+
 _KEY_OF: dict[str, PathKey] = {
-    "radius": ("wheels", "radius"), "contact_x": ("wheels", "driveshaft", "x"),
-    "contact_y": ("wheels", "driveshaft", "y"), "contact_line": ("wheels", "track_width"),
-    "roller_angle": ("wheels", "mecanum_angle")}
-_SOURCE_OF = {"radius": "radius", "contact_x": "driveshaft_x", "contact_y": "driveshaft_y",
-              "contact_line": "track_width", "roller_angle": "mecanum_angle"}
+    "radius": ("wheels", "radius"), "driveshaft_x": ("wheels", "driveshaft", "x"),
+    "driveshaft_y": ("wheels", "driveshaft", "y"), "track_width": ("wheels", "track_width"),
+    "mecanum_angle": ("wheels", "mecanum_angle")}
 
 
 def _judge_deviations(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
                       params: Parameters, diags: _Diags) -> None:
-    """A warning or an error per quantity whose wheels deviate from the IK layout, at the
-    declared key when the IK value is declared, else at the worst wheel. A declared key
-    already refused is not reported again."""
+    """A warning or an error per quantity whose wheels deviate from the IK layout: at the
+    key when the IK value is declared, else at the worst wheel."""
     layout = IkLayout(robot.wheels.drive, params.radius, params.driveshaft_x,
                       params.driveshaft_y, params.mecanum_angle, params.track_width,
                       params.sources)
-    refused = {d.path for d in diags.items if d.is_error}
     found = deviations(robot, geometry, [row.rho for row in rows], layout)
-    for f in findings(found, layout, robot, geometry):
-        key = _KEY_OF.get(f.quantity)
-        if key is not None and params.sources.get(_SOURCE_OF[f.quantity]) == "description":
-            if dotted(key) in refused:
-                continue
-            path = key
-        else:
-            path = _wheel_path(f.worst.wheel, robot)
+    for f in findings(found, layout, robot, geometry, params.measured):
+        path = _KEY_OF[PARAMETER[f.quantity][0]] if f.declared else \
+            _wheel_path(f.worst.wheel, robot)
         diags.add(path, f.message, Severity.ERROR if f.error else Severity.WARNING)
 
 

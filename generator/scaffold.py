@@ -147,7 +147,7 @@ def _radius_item(candidates: list[Candidate]) -> tuple[Item, list[str]]:
     radii = [c.geometry.radius for c in candidates]
     if any(r is None for r in radii):
         missing = [c.joint.name for c in candidates if c.geometry.radius is None]
-        problems = [p for c in candidates for p in c.geometry.problems]
+        problems = [p for c in candidates for _, p in c.geometry.problems]
         why = f" ({problems[0]})" if problems else ""
         return (Item("radius", "0.05", f"TODO: the URDF gives no radius for "
                      f"{', '.join(missing)}{why}; measure it"),

@@ -21,7 +21,7 @@ terms.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -172,7 +172,7 @@ def _radius(g: WheelGeometry, ik: IkLayout, tol: float) -> list[Deviation]:
     if g.radius is None:
         return []
     return [Deviation("radius", g.wheel, g.radius, ik.radius, tol,
-                      f"{percent(ik.radius / g.radius - 1)} in every column of its row")]
+                      f"{percent(g.radius / ik.radius - 1)} in every column of its row")]
 
 
 def _rectangle(g: WheelGeometry, ik: IkLayout, tol: float) -> list[Deviation]:
@@ -180,9 +180,9 @@ def _rectangle(g: WheelGeometry, ik: IkLayout, tol: float) -> list[Deviation]:
     arm = ik.ly + ik.kappa * ik.lx
     x, y = abs(g.contact[0]), abs(g.contact[1])
     return [Deviation("contact_x", g.wheel, x, ik.lx, tol,
-                      f"{percent((ik.ly + ik.kappa * x) / arm - 1)} in the yaw column"),
+                      f"{percent(arm / (ik.ly + ik.kappa * x) - 1)} in the yaw column"),
             Deviation("contact_y", g.wheel, y, ik.ly, tol,
-                      f"{percent((y + ik.kappa * ik.lx) / arm - 1)} in the yaw column")]
+                      f"{percent(arm / (y + ik.kappa * ik.lx) - 1)} in the yaw column")]
 
 
 def _roller(g: WheelGeometry, rho: int, ik: IkLayout, tol: float) -> list[Deviation]:
@@ -191,7 +191,7 @@ def _roller(g: WheelGeometry, rho: int, ik: IkLayout, tol: float) -> list[Deviat
         return []
     k = -1.0 / math.tan(math.radians(measured))
     return [Deviation("roller_angle", g.wheel, measured, ik.angle or 0.0, tol,
-                      f"{percent(k / ik.kappa - 1)} in the vy column")]
+                      f"{percent(ik.kappa / k - 1)} in the vy column")]
 
 
 def _line(robot: Robot, g: WheelGeometry, ik: IkLayout, tol: float, tol_deg: float) \
@@ -201,7 +201,7 @@ def _line(robot: Robot, g: WheelGeometry, ik: IkLayout, tol: float, tol_deg: flo
     side = 1.0 if g.wheel.left else -1.0
     cause = rounded_rpy(robot.facts, robot.urdf.base_link, g.wheel.joint, tol_deg)
     return [Deviation("contact_line", g.wheel, g.contact[1], side * half, tol,
-                      f"{percent(abs(g.contact[1]) / half - 1)} in the yaw column",
+                      f"{percent(half / abs(g.contact[1]) - 1)} in the yaw column",
                       f"axis tilted {angle(axis_tilt(g.axis))} by {cause}" if cause else "")]
 
 
@@ -231,6 +231,13 @@ _FIX = {
 }
 _MIRRORED = ("one wheel is mounted mirrored (X pattern: LF and RH rollers parallel, LH and RF "
              "parallel): fix the URDF")
+_DECLARED_FIX = "remove the key to use the URDF value, or fix the URDF"
+# quantity -> (the IK parameter it is compared with, how the URDF value is named)
+PARAMETER = {"radius": ("radius", "wheel radius"),
+             "contact_x": ("driveshaft_x", "contact point x"),
+             "contact_y": ("driveshaft_y", "contact point y"),
+             "contact_line": ("track_width", "track width (left to right contact lines)"),
+             "roller_angle": ("mecanum_angle", "roller angle (modelled rollers)")}
 
 
 @dataclass(frozen=True)
@@ -240,6 +247,7 @@ class Finding:
     quantity: str
     worst: Deviation
     message: str
+    declared: bool  # the IK value is declared in the description (report at its key)
 
     @property
     def error(self) -> bool:
@@ -251,30 +259,38 @@ class _Context:
     ik: IkLayout
     robot: Robot
     geometry: Sequence[WheelGeometry]
+    urdf: Mapping[str, float]  # the URDF's value of each IK parameter (means, median angle)
 
 
 def findings(items: Sequence[Deviation], ik: IkLayout, robot: Robot,
-             geometry: Sequence[WheelGeometry]) -> list[Finding]:
-    """One finding per quantity, naming its worst wheel, in a fixed order."""
-    ctx = _Context(ik, robot, geometry)
+             geometry: Sequence[WheelGeometry], urdf: Mapping[str, float]) -> list[Finding]:
+    """One finding per quantity, naming its worst wheel (the first in description order
+    among equals), in a fixed order."""
+    ctx = _Context(ik, robot, geometry, urdf)
+    order = {w.joint: i for i, w in enumerate(robot.wheels.wheels)}
     out = []
     for quantity, describe in _DESCRIBE.items():
         group = [d for d in items if d.quantity == quantity]
-        if group:
-            worst = max(group, key=lambda d: (d.delta / d.tolerance, d.wheel.joint))
-            out.append(Finding(quantity, worst, describe(group, worst, ctx)))
+        if not group:
+            continue
+        worst = max(group, key=lambda d: (float(f"{d.delta / d.tolerance:.9g}"),
+                                          -order[d.wheel.joint]))
+        key = PARAMETER.get(quantity, ("", ""))[0]
+        declared = ik.sources.get(key) == "description" and key in urdf
+        message = _declared_text(group, worst, ctx) if declared else \
+            describe(group, worst, ctx)
+        out.append(Finding(quantity, worst, message, declared))
     return out
 
 
-def _verdict(d: Deviation, key: str, unit: Callable[[float], str]) -> str:
+def _verdict(d: Deviation, declared: bool = False) -> str:
+    key, unit = ("angle_tolerance", angle) if d.quantity in ANGLES else \
+        ("geometry_tolerance", length)
     if not d.beyond:
         return f"within wheels.{key} ({unit(d.tolerance)})"
-    fix = _MIRRORED if d.quantity == "roller_angle" and d.delta > 45.0 else _FIX[d.quantity]
+    fix = _DECLARED_FIX if declared else \
+        _MIRRORED if d.quantity == "roller_angle" and d.delta > 45.0 else _FIX[d.quantity]
     return f"beyond wheels.{key} ({unit(d.tolerance)}): {fix}"
-
-
-def _from(ik: IkLayout, key: str) -> str:
-    return "declared" if ik.sources.get(key) == "description" else "from the URDF"
 
 
 def _span(group: Sequence[Deviation], fmt: str) -> str:
@@ -283,21 +299,53 @@ def _span(group: Sequence[Deviation], fmt: str) -> str:
         f"{format(lo, fmt)}..{format(hi, fmt)}"
 
 
+def _ik_effect(quantity: str, ik: IkLayout, urdf: Mapping[str, float]) -> str:
+    """How far off the IK is with the declared value instead of the URDF's."""
+    if quantity == "radius":
+        return f"every wheel rate is {percent(urdf['radius'] / ik.radius - 1)} off"
+    if quantity == "roller_angle":
+        k_urdf = -1.0 / math.tan(math.radians(urdf["mecanum_angle"]))
+        return f"the vy column of the IK is {percent(ik.kappa / k_urdf - 1)} off"
+    if quantity == "contact_line":
+        assert ik.track is not None
+        return f"the yaw column of the IK is {percent(ik.track / urdf['track_width'] - 1)} off"
+    assert ik.lx is not None and ik.ly is not None
+    lx, ly = urdf.get("driveshaft_x", ik.lx), urdf.get("driveshaft_y", ik.ly)
+    arm = ly + ik.kappa * lx
+    mine = ly + ik.kappa * ik.lx if quantity == "contact_x" else ik.ly + ik.kappa * lx
+    return f"the yaw column of the IK is {percent(mine / arm - 1)} off"
+
+
+def _declared_text(group: Sequence[Deviation], d: Deviation, ctx: _Context) -> str:
+    """A declared value against the URDF: value, URDF value, difference, effect, fix."""
+    key, what = PARAMETER[d.quantity]
+    value = {"radius": ctx.ik.radius, "driveshaft_x": ctx.ik.lx, "driveshaft_y": ctx.ik.ly,
+             "mecanum_angle": ctx.ik.angle, "track_width": ctx.ik.track}[key]
+    assert value is not None
+    urdf = ctx.urdf[key]
+    unit = angle if d.quantity in ANGLES else length
+    # one wheel's contact line is half a track width
+    wheel_delta = 2 * d.delta if d.quantity == "contact_line" else d.delta
+    worst = "" if abs(wheel_delta - abs(value - urdf)) <= d.tolerance * QUIET else \
+        f" ({d.wheel.joint}: {unit(d.delta)})"
+    return (f"{value:g} differs from the URDF {what} = {urdf:.6g} by {unit(value - urdf)}"
+            f"{worst}; {_ik_effect(d.quantity, ctx.ik, ctx.urdf)}; {_verdict(d, True)}")
+
+
 Describe = Callable[[Sequence[Deviation], Deviation, _Context], str]
 
 
 def _radius_text(group: Sequence[Deviation], d: Deviation, ctx: _Context) -> str:
     return (f"wheel radius {_span(group, '.6g')} m in the URDF; the IK uses "
-            f"{ctx.ik.radius:.6g} m ({_from(ctx.ik, 'radius')}): {d.wheel.joint} is "
-            f"{length(d.delta)} off, {d.effect}; {_verdict(d, 'geometry_tolerance', length)}")
+            f"{ctx.ik.radius:.6g} m: {d.wheel.joint} is {length(d.delta)} off, {d.effect}; "
+            f"{_verdict(d)}")
 
 
-def _contact_text(axis: str, key: str) -> Describe:
+def _contact_text(axis: str) -> Describe:
     def text(group: Sequence[Deviation], d: Deviation, ctx: _Context) -> str:
         return (f"contact points at |{axis}| = {_span(group, '.6g')} m; the IK uses l{axis} = "
-                f"{d.ideal:.6g} m ({_from(ctx.ik, key)}): {d.wheel.joint} is "
-                f"{length(d.delta)} off, {d.effect}; "
-                f"{_verdict(d, 'geometry_tolerance', length)}")
+                f"{d.ideal:.6g} m: {d.wheel.joint} is {length(d.delta)} off, {d.effect}; "
+                f"{_verdict(d)}")
     return text
 
 
@@ -310,29 +358,28 @@ def _line_text(group: Sequence[Deviation], d: Deviation, ctx: _Context) -> str:
         head = f"the contact of {d.wheel.joint} is {length(d.delta)} off its line"
     cause = f" ({d.cause})" if d.cause else ""
     assert ctx.ik.track is not None
-    return (f"{head}{cause}; the IK uses y = +-{ctx.ik.track / 2:.6g} m (track_width "
-            f"{_from(ctx.ik, 'track_width')}): {d.wheel.joint} at y = {d.measured:+.6f}, "
-            f"{d.effect}; {_verdict(d, 'geometry_tolerance', length)}")
+    return (f"{head}{cause}; the IK uses y = +-{ctx.ik.track / 2:.6g} m: {d.wheel.joint} at "
+            f"y = {d.measured:+.6f}, {d.effect}; {_verdict(d)}")
 
 
 def _roller_text(group: Sequence[Deviation], d: Deviation, ctx: _Context) -> str:
     joints = sum(g.rollers.count for g in ctx.geometry if g.rollers)
     return (f"rollers at {_span(group, '.3f')}\u00b0 (modelled, {joints} joints); the IK uses "
-            f"{ctx.ik.angle:g}\u00b0 ({_from(ctx.ik, 'mecanum_angle')}): {d.wheel.joint} is "
-            f"{angle(d.delta)} off, {d.effect}; {_verdict(d, 'angle_tolerance', angle)}")
+            f"{ctx.ik.angle:g}\u00b0: {d.wheel.joint} is {angle(d.delta)} off, {d.effect}; "
+            f"{_verdict(d)}")
 
 
 def _tilt_text(group: Sequence[Deviation], d: Deviation, ctx: _Context) -> str:
     cause = f" by {d.cause}" if d.cause else ""
     tilted = f" ({len(group)} wheels tilted)" if len(group) > 1 else ""
     return (f"spin axis of {d.wheel.joint} tilted {angle(d.delta)} from +-y{cause}{tilted}: "
-            f"{d.effect}; {_verdict(d, 'angle_tolerance', angle)}")
+            f"{d.effect}; {_verdict(d)}")
 
 
 _DESCRIBE: dict[str, Describe] = {
     "radius": _radius_text,
-    "contact_x": _contact_text("x", "driveshaft_x"),
-    "contact_y": _contact_text("y", "driveshaft_y"),
+    "contact_x": _contact_text("x"),
+    "contact_y": _contact_text("y"),
     "contact_line": _line_text,
     "roller_angle": _roller_text,
     "axis_tilt": _tilt_text,

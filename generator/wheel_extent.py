@@ -58,10 +58,10 @@ def _meshes_of(shapes: Sequence[Shape]) -> list[Shape]:
 
 
 def mesh_parts(facts: UrdfFacts, links: Sequence[str], placement: Placement,
-               meshes: MeshFiles) -> tuple[list[MeshPart], list[str]]:
-    """The mesh instances of `links` in base_link, and a problem per mesh file not usable."""
+               meshes: MeshFiles) -> tuple[list[MeshPart], list[tuple[str, str]]]:
+    """The mesh instances of `links` in base_link, and (link, problem) per mesh not usable."""
     parts: list[MeshPart] = []
-    problems: list[str] = []
+    problems: list[tuple[str, str]] = []
     for link in links:
         rotation, translation = placement(link)
         for shape in _meshes_of(facts.links[link].shapes):
@@ -69,7 +69,7 @@ def mesh_parts(facts: UrdfFacts, links: Sequence[str], placement: Placement,
             try:
                 local = meshes.vertices(shape.mesh) * np.asarray(shape.scale)
             except MeshError as exc:
-                problems.append(f"link {link}: {exc}")
+                problems.append((link, str(exc)))
                 continue
             in_link = local @ _rpy_matrix(shape.rpy).T + np.asarray(shape.xyz)
             parts.append(MeshPart(link, PurePosixPath(shape.mesh).name,

@@ -48,7 +48,7 @@ class WheelGeometry:
     radius_source: str  # "cylinder collision", "rollers", "mesh: roller_1.STL x10", or "none"
     rollers: Rollers | None
     up: Vec3 = (0.0, 0.0, 1.0)  # from the contact point towards the centre, unit
-    problems: tuple[str, ...] = ()  # mesh files that could not be used (warnings)
+    problems: tuple[tuple[str, str], ...] = ()  # (link, mesh file problem): warnings
 
     @property
     def sign(self) -> int:
@@ -142,7 +142,8 @@ class _Evaluator:
     def direction(self, link: str, local: Any) -> np.ndarray:
         return np.asarray(self.link(link).rotation @ np.asarray(local, dtype=float))
 
-    def mesh_parts(self, link: str, meshes: MeshFiles) -> tuple[list[MeshPart], list[str]]:
+    def mesh_parts(self, link: str, meshes: MeshFiles) \
+            -> tuple[list[MeshPart], list[tuple[str, str]]]:
         """The mesh instances of `link` and the links fixed to it, in base_link."""
         links = [link, *(j.child for j in _fixed_descendants(self.facts, link))]
         placements = {name: self.link(name) for name in links}
@@ -242,7 +243,7 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     rollers = _roller_joints(facts, joint.child, motors)
     roller_info: Rollers | None = None
     shapes = round_shapes(facts, joint.child, np.asarray(joint.axis))
-    problems: list[str] = []
+    problems: list[tuple[str, str]] = []
     if rollers:
         roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, meshes)
         radius, source = roller_info.radius, "rollers"
@@ -266,7 +267,7 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
 
 def _from_meshes(ev: _Evaluator, joint: JointFact, rollers: list[JointFact], origin: np.ndarray,
                  axis: np.ndarray, center: np.ndarray, roller_info: Rollers | None,
-                 meshes: MeshFiles, problems: list[str]) \
+                 meshes: MeshFiles, problems: list[tuple[str, str]]) \
         -> tuple[float | None, str, np.ndarray, Rollers | None]:
     """Radius, its source, the centre and the rollers, measured from the meshes of the wheel
     link and its roller links (the vertices' largest distance from the spin axis)."""
@@ -279,7 +280,7 @@ def _from_meshes(ev: _Evaluator, joint: JointFact, rollers: list[JointFact], ori
         roller_parts.append((parts, ev.point(r.child, (0.0, 0.0, 0.0)),
                              _unit(ev.direction(r.child, r.axis))))
     extent = mesh_extent(hub, roller_parts, origin, axis)
-    if extent is None:
+    if extent is None or problems:  # a missing part may be the one reaching farthest
         return None, "none", center, roller_info
     if roller_info is None:  # a plain wheel: the contact line is the tread's centre plane
         center = origin + axis * extent.tread_offset

@@ -163,7 +163,8 @@ def test_driveshaft_disagreeing_with_the_urdf_is_an_error_at_its_line(
     assert (error["line"], error["column"], error["path"]) == (line, 29, "wheels.driveshaft.y")
     assert error["message"] == (
         "0.149 differs from the URDF contact point y = 0.188 by 39.0 mm; the yaw column of "
-        "the IK is 9.2 % off. Remove the key to use the URDF value, or fix the URDF.")
+        "the IK is 9.2 % off; beyond wheels.geometry_tolerance (1.0 mm): remove the key to use "
+        "the URDF value, or fix the URDF")
 
 
 def test_kinematics_json_has_the_documented_shape(capsys: pytest.CaptureFixture[str]) -> None:
@@ -204,9 +205,10 @@ def test_a_wrong_track_width_is_an_error(tmp_path: Path) -> None:
     result = describe(robot)
     errors = [d for d in result.diagnostics if d.is_error]
     assert [d.path for d in errors] == ["wheels.track_width"]
-    assert errors[0].message.startswith("0.5 differs from the URDF track width (left to right "
-                                        "contact lines) = 0.35 by 150.0 mm; the yaw column of "
-                                        "the IK is 43 % off.")
+    assert errors[0].message == (
+        "0.5 differs from the URDF track width (left to right contact lines) = 0.35 by 150.0 mm; "
+        "the yaw column of the IK is 43 % off; beyond wheels.geometry_tolerance (1.0 mm): remove "
+        "the key to use the URDF value, or fix the URDF")
 
 
 def test_swapped_wheel_positions_are_named(tmp_path: Path) -> None:
