@@ -78,11 +78,11 @@ class IkLayout:
 
 
 def length(x: float) -> str:
-    """A length for a message: micrometres below 0.1 mm, else millimetres."""
+    """A length for a message: micrometres below 1 mm, else millimetres."""
     x = abs(x)
     if x < 1e-6:
         return f"{x * 1e6:.2g} \u00b5m"
-    return f"{x * 1e6:.0f} \u00b5m" if x < 1e-4 else f"{x * 1000:.1f} mm"
+    return f"{x * 1e6:.0f} \u00b5m" if x < 1e-3 else f"{x * 1000:.1f} mm"
 
 
 def angle(x: float) -> str:
@@ -119,8 +119,9 @@ def axis_tilt(axis: Vec3) -> float:
 
 
 def rounded_rpy(facts: UrdfFacts, base_link: str, joint: str, tolerance_deg: float) -> str:
-    """The rpy values between base_link and `joint` that are a multiple of pi/2 rounded (e.g.
-    -1.57), named for a message ("rpy -1.57 of wheel_left_joint"), or ""."""
+    """The rpy values between base_link and `joint` that look like a multiple of pi/2 rounded
+    (e.g. -1.57; within 5 deg or the tolerance), named for a message ("rpy -1.57 of
+    wheel_left_joint"), or ""."""
     by_child = {j.child: j for j in facts.joints.values()}
     found = []
     link = facts.joints[joint].child
@@ -129,7 +130,7 @@ def rounded_rpy(facts: UrdfFacts, base_link: str, joint: str, tolerance_deg: flo
         for value in j.rpy:
             k = round(value / (math.pi / 2))
             off = abs(value - k * math.pi / 2)
-            if k != 0 and math.radians(NOISE_ANGLE) < off <= math.radians(tolerance_deg):
+            if k != 0 and math.radians(NOISE_ANGLE) < off <= math.radians(max(5.0, tolerance_deg)):
                 found.append(f"rpy {value:g} of {j.name}")
         link = j.parent
     return ", ".join(found)
