@@ -94,10 +94,10 @@ def test_mesh_filenames_resolve_like_ros_tools(tmp_path: Path) -> None:
         files.vertices("meshes/w.stl")
     (tmp_path / "urdf").mkdir()
     (tmp_path / "urdf/w.ply").write_text("ply\n")
-    with pytest.raises(MeshError, match="unsupported format '.ply'"):
+    with pytest.raises(MeshError, match=r"unsupported format '\.ply' \(STL, DAE and OBJ"):
         files.vertices("w.ply")
     (tmp_path / "urdf/bad.stl").write_bytes(b"\0" * 10)
-    with pytest.raises(MeshError, match="cannot be read|no usable vertices"):
+    with pytest.raises(MeshError, match=r"mesh file .*/bad\.stl has no usable vertices$"):
         files.vertices("bad.stl")
 
 
