@@ -81,19 +81,19 @@ omniquad_controller:
     x:
       type: double
       default_value: 0.5
-      description: "Limit of |linear.x| of the twist command [m/s]."
+      description: "Limit of |linear.x| of the twist command [m/s]; 0 disables the axis."
       validation:
         gt_eq<>: [0.0]
     y:
       type: double
       default_value: 0.5
-      description: "Limit of |linear.y| of the twist command [m/s]."
+      description: "Limit of |linear.y| of the twist command [m/s]; 0 disables the axis."
       validation:
         gt_eq<>: [0.0]
     z:
       type: double
       default_value: 1.0
-      description: "Limit of |angular.z| of the twist command [rad/s]."
+      description: "Limit of |angular.z| of the twist command [rad/s]; 0 disables the axis."
       validation:
         gt_eq<>: [0.0]
   input_frequency:
