@@ -1,10 +1,10 @@
 """Stage 4 — wheel kinematics: the physical Jacobian from the URDF, the closed form the
 generated controller uses, and the checks that prove they agree.
 
-* Physical (CasADi SX, from Pinocchio geometry): a wheel with contact point p, signed spin
-  axis a and radius r sees the contact velocity v_c = v + w x p. Differential wheel:
-  rate = (v_c . d) / r with d = a x up. Mecanum wheel: no velocity along the contact roller
-  axis c relative to the rollers, rate = (c . v_c) / (r c . d).
+* Physical (CasADi SX, from Pinocchio geometry, generator.wheel_physics): a wheel with
+  contact point p, signed spin axis a and radius r sees the contact velocity v_c = v + w x p.
+  Differential wheel: rate = (v_c . d) / r with d = a x up. Mecanum wheel: no velocity along
+  the contact roller axis c relative to the rollers, rate = (c . v_c) / (r c . d).
 * Closed form (CasADi SX, from the description's parameters, what `core.hpp` evaluates):
   mecanum  rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz),   k = -cot(mecanum_angle)
   diff     rate_i = s_i / r (vx - sy_i (track / 2) wz)
@@ -12,9 +12,12 @@ generated controller uses, and the checks that prove they agree.
   At mecanum_angle = 135 deg, k = 1 and the yaw term is the seed's `driveshaft_x -
   driveshaft_y cot(mecanum_angle)` = lx + ly. (For other angles the seed's term swaps lx
   and ly; the form above is the one that agrees with the physics.)
-* Checks: closed form == physical (symbolically for the ideal layout, numerically at the
-  URDF geometry and 20 random twists), Pinocchio's own contact velocities satisfy no-slip,
-  FK is the pseudo-inverse and FK J = I.
+* Checks: identities are exact — closed form == physical symbolically for the ideal layout,
+  Pinocchio's own contact velocities satisfy no-slip for the physical rates, FK is the
+  pseudo-inverse and FK J = I. Comparisons of the closed form with the URDF (its Jacobian, 20
+  random twists, Pinocchio's slip for the IK's rates) accept what the geometry and angle
+  tolerances allow (generator.tolerances), and each wheel's deviation from the IK layout is
+  named there: a warning within the tolerance, an error beyond.
 """
 
 from __future__ import annotations
@@ -177,16 +180,6 @@ def _exact(x: float) -> float:
     """Round to 1e-12 (a picometre, or 1e-12 rad): far below any tolerance, far above the
     last-bit differences of different floating-point summation orders."""
     return round(x, 12) + 0.0
-
-
-def _mm(x: float) -> str:
-    return f"{x * 1000:.1f} mm"
-
-
-def _pct(x: float) -> str:
-    if not abs(x) < 10.0:  # absurd mismatches (or inf/nan): no 300-digit percentages
-        return "more than 1000 %"
-    return f"{x * 100:.0f} %" if abs(x) >= 0.095 else f"{x * 100:.1f} %"
 
 
 def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
@@ -486,16 +479,17 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
     twists = _twists(robot, 5, seed=2, disabled=1.0)
     phys_fn = ca.Function("phys", list(_twist_symbols()), [ca.vertcat(*phys_rates)])
     physical = [(t, [float(x) for x in np.array(phys_fn(*t)).ravel()]) for t in twists]
-    slip = np.array(contact_slip(robot, list(geometry), directions, physical))
+    closed = [(t, [float(x) for x in _ik_at(ik, t)]) for t in twists]
+    # one Pinocchio model for both: the URDF physics' rates, then the IK's
+    both = np.array(contact_slip(robot, list(geometry), directions, physical + closed))
+    slip, closed_slip = both[:both.size // 2], both[both.size // 2:]
     out.append(CheckResult("pinocchio_no_slip_physics", bool(np.all(np.abs(slip) <= NO_SLIP)),
                            float(np.max(np.abs(slip))), NO_SLIP,
                            "the URDF physics' rates leave the contact points of Pinocchio's "
                            "model without slip, 5 random twists [m/s]"))
-    closed = [(t, [float(x) for x in _ik_at(ik, t)]) for t in twists]
-    slip = np.array(contact_slip(robot, list(geometry), directions, closed))
     slip_bounds = np.concatenate([_slip_bounds(geometry, directions, tol, t, drive, radius)
                                   for t in twists])
-    ok, err, bound = _worst(slip, slip_bounds)
+    ok, err, bound = _worst(closed_slip, slip_bounds)
     out.append(CheckResult("pinocchio_no_slip", ok, err, bound,
                            "the IK's rates, contact-point velocity along the no-slip direction "
                            "in Pinocchio's model, 5 random twists [m/s]", derived=True))

@@ -17,12 +17,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
+from stat import S_ISREG as stat_is_file
 from typing import Any
 from urllib.parse import unquote
 
 import numpy as np
 
 from generator.diagnostics import display_path
+from generator.load import printable
 
 FORMATS = (".stl", ".dae", ".obj")
 MAX_MESH_BYTES = 256 * 1024 * 1024  # a CAD wheel is a few MB; refuse what cannot be one
@@ -44,26 +46,28 @@ class MeshFiles:
         if filename.startswith("package://"):
             package, _, rel = filename.removeprefix("package://").partition("/")
             if package not in self.packages:
-                raise MeshError(f"{filename}: package {package!r} is not in urdf.packages; map "
-                                "it to its directory there")
+                raise MeshError(f"{printable(filename)[:300]}: package {printable(package)!r} is "
+                                "not in urdf.packages; map it to its directory there")
             return self.packages[package] / unquote(rel)
         if filename.startswith("file://"):
             return Path(unquote(filename.removeprefix("file://")))
         if "://" in filename:
-            raise MeshError(f"{filename}: only package://, file:// and plain paths are supported")
+            raise MeshError(f"{printable(filename)[:300]}: only package://, file:// and plain "
+                            "paths are supported")
         path = Path(filename)
         return path if path.is_absolute() else self.urdf_dir / path
 
     def vertices(self, filename: str) -> np.ndarray:
         """The (n, 3) vertices [m] of the mesh `filename` names, in the mesh's own frame."""
         path = self.resolve(filename)
-        shown = display_path(path)
+        shown = printable(display_path(path))[:300]
         try:
             stat = path.stat()
-        except OSError as exc:
-            reason = "does not exist" if isinstance(exc, FileNotFoundError) else exc.strerror
+        except (OSError, ValueError) as exc:  # ValueError: a NUL in the name
+            reason = "does not exist" if isinstance(exc, FileNotFoundError) else \
+                getattr(exc, "strerror", None) or "cannot be used"
             raise MeshError(f"mesh file {shown} {reason}") from exc
-        if not path.is_file():
+        if not stat_is_file(stat.st_mode):
             raise MeshError(f"mesh file {shown} is not a regular file")
         if path.suffix.lower() not in FORMATS:
             raise MeshError(f"mesh file {shown}: unsupported format {path.suffix!r} (STL, DAE "
@@ -84,13 +88,18 @@ def _read(path: str, mtime_ns: int, size: int) -> np.ndarray:
         points: np.ndarray = np.asarray(loaded.vertices, dtype=np.float64).reshape(-1, 3)
     except Exception as exc:  # trimesh and its readers raise many types for a bad file
         detail = " ".join(str(exc).split())[:200] or type(exc).__name__
-        raise MeshError(f"mesh file {display_path(Path(path))} cannot be read: {detail}") from exc
+        raise MeshError(f"mesh file {_shown(path)} cannot be read: {printable(detail)}") \
+            from exc
     if points.size == 0 or not np.all(np.isfinite(points)):
-        raise MeshError(f"mesh file {display_path(Path(path))} has no usable vertices")
+        raise MeshError(f"mesh file {_shown(path)} has no usable vertices")
     if path.lower().endswith(".dae"):
         points = points * _collada_unit(path)
     points.setflags(write=False)
     return points
+
+
+def _shown(path: str) -> str:
+    return printable(display_path(Path(path)))[:300]
 
 
 def _collada_unit(path: str) -> float:

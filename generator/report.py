@@ -33,7 +33,9 @@ def kinematics_json(robot: Robot, kin: Kinematics, diagnostics: Sequence[Diagnos
              "contact": _vec(g.contact), "axis": _vec(g.axis), "rolling": _vec(g.rolling),
              "radius": None if g.radius is None else _r(g.radius),
              "radius_source": g.radius_source, "sign": row.sign,
-             "contact_roller_axis": _vec(g.rollers.contact_axis) if g.rollers else None}
+             "contact_roller_axis": _vec(g.rollers.contact_axis) if g.rollers else None,
+             "roller_radius": _r(g.rollers.roller_radius)
+             if g.rollers and g.rollers.roller_radius is not None else None}
             for g, row in zip(kin.geometry, kin.rows, strict=True)
         ],
         "parameters": None if p is None else {

@@ -17,6 +17,7 @@ kinematics of wheels on legs.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import cache
 from typing import Any
 
 import casadi as ca
@@ -47,16 +48,21 @@ def row_sensitivity(px: float, py: float, radius: float, rolling: Sequence[float
     """|d row / d g| (3 x 5): how the Jacobian row (d rate / d (vx, vy, wz)) of a wheel moves
     with its geometry g = (px, py, radius, rolling direction angle, roller axis angle) [m, rad],
     at the given geometry. The last column is 0 for a wheel without a contact roller."""
-    g = ca.SX.sym("g", 5)
+    beta = float(np.arctan2(rolling[1], rolling[0]))
+    gamma = float(np.arctan2(roller[1], roller[0])) if roller is not None else 0.0
+    value = _sensitivity(roller is not None)(px, py, radius, beta, gamma)
+    return np.asarray(np.abs(np.array(value, dtype=float)))
+
+
+@cache
+def _sensitivity(mecanum: bool) -> ca.Function:
+    """d row / d g as a CasADi function of (px, py, radius, beta, gamma), built once."""
+    px, py, r, beta, gamma = (ca.SX.sym(n) for n in ("px", "py", "r", "beta", "gamma"))
     twist = ca.SX.sym("t", 3)
-    beta = np.arctan2(rolling[1], rolling[0]) + g[3]
     d = (ca.cos(beta), ca.sin(beta))
-    c = None
-    if roller is not None:
-        gamma = np.arctan2(roller[1], roller[0]) + g[4]
-        c = (ca.cos(gamma), ca.sin(gamma))
-    rate = no_slip_rate(px + g[0], py + g[1], radius + g[2], d, c, list(ca.vertsplit(twist)))
-    row = ca.jacobian(rate, twist)
-    sens = ca.substitute(ca.jacobian(ca.vec(row), g), ca.vertcat(g, twist),
-                         ca.DM.zeros(8))
-    return np.asarray(np.abs(np.array(ca.evalf(sens), dtype=float)))
+    c = (ca.cos(gamma), ca.sin(gamma)) if mecanum else None
+    rate = no_slip_rate(px, py, r, d, c, list(ca.vertsplit(twist)))
+    row = ca.jacobian(rate, twist)  # linear in the twist: independent of it
+    sens = ca.jacobian(ca.vec(row), ca.vertcat(px, py, r, beta, gamma))
+    sens = ca.substitute(sens, twist, ca.DM.zeros(3))
+    return ca.Function("row_sensitivity", [px, py, r, beta, gamma], [sens])

@@ -349,8 +349,8 @@ def test_invalid_description_writes_nothing(
     before = snapshot(generated_repo)
     code, out, err = run(capsys, "generate")
     assert (code, out) == (1, "")
-    assert err == ("robots/omnicar/robot.yaml:19:21: wheels.twist_limits.x: -1.0 must be "
-                   "greater than 0; use a value in range\n"
+    assert err == ("robots/omnicar/robot.yaml:19:21: wheels.twist_limits.x: -1.0 is below the "
+                   "minimum 0; use a value in range\n"
                    "mulinex-gen: nothing written (fix the errors above)\n")
     assert snapshot(generated_repo) == before
 

@@ -108,6 +108,11 @@ class MecanumExport:
         return 90.0 + math.degrees(float(self.tilt))
 
 
+def _inertial(mass: float, ixx: float, iyy: float, izz: float) -> str:
+    return (f'<inertial><mass value="{mass}"/><inertia ixx="{ixx}" ixy="0" ixz="0" '
+            f'iyy="{iyy}" iyz="0" izz="{izz}"/></inertial>')
+
+
 def _wheel(name: str, e: MecanumExport, side: int, tilt_sign: int) -> str:
     """A wheel joint on the base, its hub link and its roller joints/links."""
     x, y = (e.x if name[1] == "F" else -e.x), side * e.y
@@ -119,8 +124,7 @@ def _wheel(name: str, e: MecanumExport, side: int, tilt_sign: int) -> str:
     <visual><origin xyz="0 {0 if side > 0 else -0.02} 0" rpy="0 0 0"/>
       <geometry><mesh filename="package://fake_description/meshes/hub.stl"/></geometry>
     </visual>
-    <inertial><mass value="0.08"/><inertia ixx="5e-5" ixy="0" ixz="0" iyy="8e-5" iyz="0"
-      izz="5e-5"/></inertial>
+    {_inertial(0.08, 5e-5, 8e-5, 5e-5)}
   </link>''']
     scale = ' scale="0.001 0.001 0.001"' if e.mm_meshes else ""
     mesh = "meshes/roller_mm.stl" if e.mm_meshes else "meshes/roller_1.STL"
@@ -134,8 +138,7 @@ def _wheel(name: str, e: MecanumExport, side: int, tilt_sign: int) -> str:
   <link name="{name}_Roller{k + 1}">
     <collision><origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="{mesh}"{scale}/></geometry></collision>
-    <inertial><mass value="0.006"/><inertia ixx="8e-7" ixy="0" ixz="0" iyy="8e-7" iyz="0"
-      izz="2e-7"/></inertial>
+    {_inertial(0.006, 8e-7, 8e-7, 2e-7)}
   </link>''')
     return "\n".join(parts)
 
@@ -160,8 +163,7 @@ def mecanum_export(root: Path, e: MecanumExport = MecanumExport(),
 <!-- exported from CAD: plain URDF, meshes, rounded numbers -->
 <robot name="car">
   <link name="base_link">
-    <inertial><mass value="1.3"/><inertia ixx="4e-3" ixy="0" ixz="0" iyy="9e-3" iyz="0"
-      izz="1.2e-2"/></inertial>
+    {_inertial(1.3, 4e-3, 9e-3, 1.2e-2)}
   </link>
 {wheels}
 </robot>
@@ -195,8 +197,7 @@ def differential_export(root: Path, rpy: str = "-1.57 0 0", suffix: str = ".urdf
   <link name="wheel_{side}_link">
     <collision><origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><cylinder length="0.018" radius="0.033"/></geometry></collision>
-    <inertial><mass value="0.028"/><inertia ixx="1.1e-5" ixy="0" ixz="0" iyy="1.1e-5"
-      iyz="0" izz="2.1e-5"/></inertial>
+    {_inertial(0.028, 1.1e-5, 1.1e-5, 2.1e-5)}
   </link>''')
     joined = "\n".join(wheels)
     (root / "urdf" / f"base{suffix}").write_text(f'''<?xml version="1.0"?>
@@ -207,8 +208,7 @@ def differential_export(root: Path, rpy: str = "-1.57 0 0", suffix: str = ".urdf
     <origin xyz="0 0 0.010" rpy="0 0 0"/>
   </joint>
   <link name="base_link">
-    <inertial><mass value="0.8"/><inertia ixx="2e-3" ixy="0" ixz="0" iyy="2e-3" iyz="0"
-      izz="2e-3"/></inertial>
+    {_inertial(0.8, 2e-3, 2e-3, 2e-3)}
   </link>
 {joined}
 </robot>
