@@ -91,7 +91,8 @@ def kinematics_text(robot: Robot, kin: Kinematics) -> str:
         lines += _matrix(kin.fk, ("vx", "vy", "wz"), names)
         lines.append("checks:")
         lines += [f"  {'ok  ' if c.ok else 'FAIL'} {c.name:<40} max error {c.max_abs_error:.2e}"
-                  f" (tolerance {c.tolerance:.0e})" for c in kin.checks]
+                  + (f" (allowed {c.tolerance:.2g} by the tolerances)" if c.derived else
+                     f" (tolerance {c.tolerance:.0e})") for c in kin.checks]
     return "\n".join(lines)
 
 
