@@ -81,9 +81,10 @@ class Wheels:
     track_width: float | None  # declared
     twist_limits: TwistLimits
     nominal_posture: Mapping[str, float]  # as declared; see Robot.nominal_posture
-    geometry_tolerance: float
+    geometry_tolerance: float  # [m]
     mode: str  # initial wheel mode: ik | direct (always direct without an IK)
     twist_filter: TwistFilter
+    angle_tolerance: float = 0.5  # [deg]
 
     @property
     def has_ik(self) -> bool:
@@ -275,6 +276,7 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
             twist_filter=TwistFilter(bool(w.get("twist_filter", {}).get("enabled", False)),
                                      float(w.get("twist_filter", {}).get("cutoff_frequency",
                                                                          1.0))),
+            angle_tolerance=float(w["angle_tolerance"]),
         ),
         joints=joints,
         second_encoder_joints=tuple(data["second_encoder_joints"]),

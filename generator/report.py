@@ -8,6 +8,7 @@ from typing import Any
 
 from generator.diagnostics import Diagnostic
 from generator.kinematics import Kinematics
+from generator.literals import human
 from generator.model import Robot
 
 
@@ -32,7 +33,9 @@ def kinematics_json(robot: Robot, kin: Kinematics, diagnostics: Sequence[Diagnos
              "contact": _vec(g.contact), "axis": _vec(g.axis), "rolling": _vec(g.rolling),
              "radius": None if g.radius is None else _r(g.radius),
              "radius_source": g.radius_source, "sign": row.sign,
-             "contact_roller_axis": _vec(g.rollers.contact_axis) if g.rollers else None}
+             "contact_roller_axis": _vec(g.rollers.contact_axis) if g.rollers else None,
+             "roller_radius": _r(g.rollers.roller_radius)
+             if g.rollers and g.rollers.roller_radius is not None else None}
             for g, row in zip(kin.geometry, kin.rows, strict=True)
         ],
         "parameters": None if p is None else {
@@ -56,7 +59,7 @@ def _matrix(rows: Sequence[Sequence[float]], labels: Sequence[str], columns: Seq
         -> list[str]:
     width = max((len(x) for x in labels), default=0)
     head = " " * (width + 2) + "".join(f"{c:>12}" for c in columns)
-    return [head] + [f"  {label:<{width}}" + "".join(f"{x:>12.6g}" for x in row)
+    return [head] + [f"  {label:<{width}}" + "".join(f"{human(x):>12}" for x in row)
                      for label, row in zip(labels, rows, strict=True)]
 
 
@@ -88,7 +91,8 @@ def kinematics_text(robot: Robot, kin: Kinematics) -> str:
         lines += _matrix(kin.fk, ("vx", "vy", "wz"), names)
         lines.append("checks:")
         lines += [f"  {'ok  ' if c.ok else 'FAIL'} {c.name:<40} max error {c.max_abs_error:.2e}"
-                  f" (tolerance {c.tolerance:.0e})" for c in kin.checks]
+                  + (f" (allowed {c.tolerance:.2g} by the tolerances)" if c.derived else
+                     f" (tolerance {c.tolerance:.0e})") for c in kin.checks]
     return "\n".join(lines)
 
 

@@ -13,7 +13,7 @@ from typing import Any
 
 from generator import __version__, controller_docs, naming
 from generator.kinematics import Kinematics, Vector
-from generator.literals import cpp_double, yaml_double
+from generator.literals import cpp_double, human, yaml_double
 from generator.model import Robot
 from generator.parameters import Node, RosParameter, parameters, tree
 from generator.posture_view import PostureView, SafetyView, postures_view, safety_view
@@ -147,6 +147,7 @@ class ControllerView:
     fk_vectors: tuple[VectorView, ...]
     ik_matrix: tuple[tuple[str, ...], ...]
     fk_matrix: tuple[tuple[str, ...], ...]
+    ik_table: tuple[tuple[str, ...], ...]  # the IK for people (README)
     kinematic_checks: tuple[tuple[str, bool, str], ...]
     source_of: dict[str, str]  # kinematic parameter -> URDF | description | default
     state_diagram: str  # Mermaid (controller_docs.py)
@@ -335,9 +336,9 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         fk_vectors=_vectors(kin.fk_vectors),
         ik_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.ik),
         fk_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.fk),
+        ik_table=tuple(tuple(human(x) for x in row) for row in kin.ik),
         # tolerances, not the measured errors: those are float noise that varies by machine
-        kinematic_checks=tuple((c.name, c.ok, f"{c.tolerance:.0e}" if c.tolerance else "exact")
-                               for c in kin.checks),
+        kinematic_checks=tuple((c.name, c.ok, c.tolerance_text) for c in kin.checks),
         source_of=dict(p.sources) if p else {},
         state_diagram=controller_docs.state_diagram(robot),
         differences=controller_docs.differences(robot),

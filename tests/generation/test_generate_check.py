@@ -38,9 +38,10 @@ CONFIG = f"{ROBOT}/{ROBOT}_controller/config/{ROBOT}_controllers.yaml"
 CORE = f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/params.hpp"
 SVG = f"{ROBOT}/docs/wheel_layout.svg"
 # What the robot no longer produces once remove_wheels() took its wheels away.
-WITHOUT_WHEELS = (SVG, f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/kinematics.hpp",
-                  f"{ROBOT}/{ROBOT}_controller/test/test_kinematics.cpp",
-                  f"{ROBOT}/{ROBOT}_controller/test/test_twist.cpp")
+WITHOUT_WHEELS = (SVG, *(f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/{h}.hpp"
+                        for h in ("kinematics", "twist_filter", "wheel_commands")),
+                  *(f"{ROBOT}/{ROBOT}_controller/test/test_{t}.cpp"
+                    for t in ("kinematics", "twist", "wheel_modes")))
 
 
 def _golden_files(folder: str) -> list[str]:
@@ -355,8 +356,8 @@ def test_invalid_description_writes_nothing(
     before = snapshot(generated_repo)
     code, out, err = run(capsys, "generate")
     assert (code, out) == (1, "")
-    assert err == ("robots/omnicar/robot.yaml:19:21: wheels.twist_limits.x: -1.0 must be "
-                   "greater than 0; use a value in range\n"
+    assert err == ("robots/omnicar/robot.yaml:19:21: wheels.twist_limits.x: -1.0 is below the "
+                   "minimum 0; use a value in range\n"
                    "mulinex-gen: nothing written (fix the errors above)\n")
     assert snapshot(generated_repo) == before
 
