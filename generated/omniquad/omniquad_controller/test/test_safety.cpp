@@ -219,6 +219,25 @@ TEST(Safety, DefaultConfigMovesToItsTargetsThenReleases)
   expect_inactive(r.out);  // then released, as omni_controller does
 }
 
+TEST(Safety, EmergencyInTheTripCycleReleasesAtOnce)
+{
+  Rig r(safety_params(core::CriticalStrategy::kDamping));
+  r.request(core::kRequestActivate);
+  // The heartbeat stops; the emergency arrives in the very cycle the supervisor trips.
+  bool tripped = false;
+  for (int k = 0; k < 500 && !tripped; ++k) {
+    Rig probe = r;
+    probe.cycles(1, healthy(), false);
+    tripped = probe.core.safety_state() == core::SafetyState::kCritical;
+    r.cycles(1, healthy(), false, tripped ? core::kRequestEmergency : 0U);
+  }
+  ASSERT_TRUE(tripped);
+  EXPECT_EQ(r.core.mode(), core::Mode::kInactive);
+  expect_inactive(r.out);  // not stiff for damping_duration
+  r.cycles(1, healthy(), false);
+  EXPECT_EQ(r.core.safety_state(), core::SafetyState::kStopped);
+}
+
 TEST(Safety, EmergencyAbortsTheStrategy)
 {
   Rig r(safety_params(core::CriticalStrategy::kDamping));
