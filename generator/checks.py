@@ -12,7 +12,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
-from generator import naming
+from generator import hardware, naming
 from generator.diagnostics import Diagnostic, Severity
 from generator.load import PathKey, SourceDoc, dotted
 from generator.render import XACRO_UNSAFE
@@ -44,7 +44,7 @@ def _suggest(name: str, options: list[str]) -> str:
     return f"; did you mean {near[0]!r}?" if near else ""
 
 
-def _joint_paths(ctx: Context) -> Iterator[tuple[PathKey, str, str]]:
+def joint_paths(ctx: Context) -> Iterator[tuple[PathKey, str, str]]:
     """(path, joint name, role) of every joint the description commands."""
     joints = ctx.data["wheels"].get("joints") or {}
     for position, names in joints.items():
@@ -67,7 +67,7 @@ def check_base_link(ctx: Context) -> Iterator[Diagnostic]:
 
 def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
     movable = sorted(n for n, j in ctx.facts.joints.items() if j.movable)
-    for path, name, role in _joint_paths(ctx):
+    for path, name, role in joint_paths(ctx):
         fact = ctx.facts.joints.get(name)
         if fact is None:
             yield ctx.error(path, f"joint {name!r} is not in the URDF{_suggest(name, movable)}")
@@ -90,7 +90,7 @@ def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
 
 def check_roles(ctx: Context) -> Iterator[Diagnostic]:
     seen: dict[str, PathKey] = {}
-    for path, name, _ in _joint_paths(ctx):
+    for path, name, _ in joint_paths(ctx):
         if name in seen:
             yield ctx.error(path, f"joint {name!r} is already used at {dotted(seen[name])}; a "
                             "joint has one role: remove one of them")
@@ -102,7 +102,7 @@ def check_names(ctx: Context) -> Iterator[Diagnostic]:
     problem = naming.robot_name_problem(ctx.data["name"])
     if problem:
         yield ctx.error(("name",), f"{ctx.data['name']!r} {problem}")
-    for path, name, _ in _joint_paths(ctx):
+    for path, name, _ in joint_paths(ctx):
         problem = naming.identifier_problem(name)
         if problem:
             yield ctx.error(path, f"joint name {name!r} {problem}; rename the joint in the URDF")
@@ -110,24 +110,19 @@ def check_names(ctx: Context) -> Iterator[Diagnostic]:
         problem = naming.identifier_problem(name)
         if problem:
             yield ctx.error(("distributors", i), f"distributor name {name!r} {problem}")
-    joints = {name for _, name, _ in _joint_paths(ctx)}
+    joints = {name for _, name, _ in joint_paths(ctx)}
     for i, name in enumerate(ctx.data["distributors"]):
         if name in joints:
             yield ctx.error(("distributors", i), f"distributor {name!r} has the name of a joint; "
                             "their interfaces would collide: rename it")
-    system = ctx.data["hardware"]["system_name"]
-    if ctx.doc.get(("hardware", "system_name")) is not None:
-        if system in joints or system in ctx.data["distributors"]:
-            yield ctx.error(("hardware", "system_name"), f"system name {system!r} is also a "
-                            "joint or distributor name; their interfaces would collide: rename it")
-    else:  # the default name: the user's own name is the one to change
-        clashes = [(p, n) for p, n, _ in _joint_paths(ctx)] + [
-            (("distributors", i), n) for i, n in enumerate(ctx.data["distributors"])]
-        for path, name in clashes:
-            if name == system:
-                yield ctx.error(path, f"{name!r} is the name of the ros2_control system "
-                                "(hardware.system_name defaults to it); their interfaces would "
-                                "collide: rename it or set hardware.system_name")
+    system = hardware.interface_set(ctx.data["hardware"]).system
+    clashes = [(p, n) for p, n, _ in joint_paths(ctx)] + [
+        (("distributors", i), n) for i, n in enumerate(ctx.data["distributors"])]
+    for path, name in clashes:
+        if system and name == system:
+            yield ctx.error(path, f"{name!r} is the name the pi3hat plugin exports its system "
+                            f"states under ({name}/validity_loss, {name}/cycle_duration); "
+                            "their interfaces would collide: rename it")
     package = naming.controller_package(ctx.data["name"])
     if package == ctx.data["ros"]["messages"]["package"]:
         yield ctx.error(("ros", "messages", "package"), f"the message package must not be named "
@@ -209,7 +204,7 @@ def _not_listed_hint(ctx: Context, name: str, listed: list[str]) -> str:
 
 
 def check_second_encoders(ctx: Context) -> Iterator[Diagnostic]:
-    motors = [name for _, name, _ in _joint_paths(ctx)]
+    motors = [name for _, name, _ in joint_paths(ctx)]
     for i, name in enumerate(ctx.data["second_encoder_joints"]):
         if name not in motors:
             yield ctx.error(("second_encoder_joints", i), f"{name!r} is not a motor joint (a "
@@ -237,19 +232,21 @@ def check_nominal_posture(ctx: Context) -> Iterator[Diagnostic]:
 
 
 def check_sim_performance(ctx: Context) -> Iterator[Diagnostic]:
-    if ctx.data["hardware"]["mode"] == "sim" and ctx.data["publish"]["performance"]:
+    sim = hardware.interface_set(ctx.data["hardware"]).name == "sim"
+    if sim and ctx.data["publish"]["performance"]:
         yield ctx.warning(("publish", "performance"), "performance statistics come from the "
-                          "pi3hat hardware; in sim mode ~/performance is not published")
+                          "pi3hat hardware; with the sim interface set ~/performance is not "
+                          "published")
 
 
 def check_hardware_parameters(ctx: Context) -> Iterator[Diagnostic]:
     """Values go into the generated xacro, where `$`-runs are xacro syntax (render.xacro_text
     escapes `${`/`$(`; two or more `$` before anything else have no literal form)."""
-    for name, value in ctx.data["hardware"]["parameters"].items():
+    for name, value in ctx.data["hardware"]["custom"]["parameters"].items():
         if isinstance(value, str) and XACRO_UNSAFE.search(value):
-            yield ctx.error(("hardware", "parameters", name), f"{value!r} contains `$$` not "
-                            "followed by `{` or `(`, which xacro cannot read in the generated "
-                            "<ros2_control> xacro; use a single `$`")
+            yield ctx.error(("hardware", "custom", "parameters", name), f"{value!r} contains "
+                            "`$$` not followed by `{` or `(`, which xacro cannot read in the "
+                            "generated <ros2_control> xacro; use a single `$`")
 
 
 # Declared lengths the kinematics divides by: below this they are no wheel geometry at all

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from generator import hardware
 from generator.load import SourceDoc
 from generator.urdf import JointFact, UrdfFacts
 
@@ -38,16 +39,24 @@ class Ros:
 
 @dataclass(frozen=True)
 class Hardware:
-    mode: str  # hardware | sim
-    system_name: str
-    plugin: str
-    parameters: Mapping[str, str]
+    """What drives the joints (generator/hardware.py holds the profiles and their rules)."""
+
+    profile: str  # pi3hat | gazebo | mock | custom
+    interfaces: str  # the interface set the controller claims: pi3hat | sim
+    system_name: str  # the <ros2_control> tag's name
+    plugin: str  # the profile's pluginlib name for the target distro
+    parameters: tuple[tuple[str, str], ...]  # the profile's <hardware> params
+    mock_parameters: tuple[tuple[str, str], ...]  # GenericSystem's, for the mock variant
+    motors: tuple[hardware.MotorSettings, ...]  # one per motor joint, in motor order
+    distributors: tuple[hardware.DistributorSettings, ...]
+    gazebo: hardware.GazeboPlugin | None  # the Gazebo system plugin (gazebo profile)
     sim_kp: float
     sim_kd: float
 
     @property
     def sim(self) -> bool:
-        return self.mode == "sim"
+        """The joints use the sim interface set (wheels velocity, joints effort)."""
+        return self.interfaces == "sim"
 
 
 @dataclass(frozen=True)
@@ -215,9 +224,7 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
                         {k: base / v for k, v in u["packages"].items()}, u["base_link"]),
         ros=Ros(r["distro"], r["controller_name"], int(r["update_rate"]),
                 r["messages"]["package"]),
-        hardware=Hardware(h["mode"], h["system_name"], h["plugin"],
-                          {k: _param_text(v) for k, v in h["parameters"].items()},
-                          float(h["sim_gains"]["kp"]), float(h["sim_gains"]["kd"])),
+        hardware=_hardware(h, r["distro"], motors, tuple(data["distributors"]), facts),
         wheels=Wheels(
             drive=w["drive"],
             wheels=wheels,
@@ -242,6 +249,26 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
         facts=facts,
         doc=doc,
     )
+
+
+def _hardware(h: Mapping[str, Any], distro: str, motors: tuple[MotorJoint, ...],
+              distributors: tuple[str, ...], facts: UrdfFacts) -> Hardware:
+    profile = hardware.PROFILES[h["profile"]]
+    table = hardware.table(h, tuple(hardware.Motor(m.name, m.role == "wheel", m.second_encoder)
+                                    for m in motors), distributors, facts.joints)
+    if profile.name == "pi3hat":
+        params = hardware.pi3hat_hardware_params(h["pi3hat"])
+    elif profile.name == "custom":
+        params = tuple((k, _param_text(v)) for k, v in sorted(h["custom"]["parameters"].items()))
+    else:
+        params = ()
+    mock = tuple((k, "true") for k in ("calculate_dynamics", "disable_commands")
+                 if h["mock"][k])
+    return Hardware(profile.name, table.iset.name, h["system_name"],
+                    profile.plugin(distro, h["custom"].get("plugin", "")),
+                    params if profile.name != "mock" else mock, mock, table.motors,
+                    table.distributors, profile.gazebo[distro] if profile.gazebo else None,
+                    float(h["sim_gains"]["kp"]), float(h["sim_gains"]["kd"]))
 
 
 def _opt(value: Any) -> float | None:

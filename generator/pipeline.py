@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from generator import checks, schema
+from generator import checks, hardware_checks, schema
 from generator.diagnostics import Diagnostic, has_errors
 from generator.kinematics import Kinematics, derive
 from generator.load import SourceDoc, UrdfLoadError, UsageError, expand_urdf, load_yaml
@@ -59,6 +59,7 @@ def describe(path: Path) -> Described:
     if facts is None:
         return Described(source, None, tuple(found))
     found += checks.check(doc, data, facts)
+    found += hardware_checks.check(doc, data, facts)
     if has_errors(found):
         return Described(source, None, tuple(found))
     robot = build(data, doc, facts, source)

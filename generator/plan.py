@@ -40,6 +40,8 @@ CONTROLLER: tuple[Entry, ...] = (
     Entry("controller/__pkg__/config/__robot___controllers.yaml.j2"),
     Entry("controller/__pkg__/urdf/__robot__.ros2_control.xacro.j2"),
     Entry("controller/__pkg__/urdf/__robot___mock.urdf.j2"),
+    Entry("controller/__pkg__/urdf/__robot___gazebo.urdf.xacro.j2",
+          lambda v: v.hardware.gazebo is not None),
     Entry("controller/__pkg__/launch/__robot___control.launch.py.j2"),
     Entry("controller/__pkg__/test/test_core.cpp.j2"),
     Entry("controller/__pkg__/README.md.j2"),

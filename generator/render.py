@@ -108,6 +108,12 @@ def xacro_text(text: str) -> str:
     return xml_text(_XACRO_SUBSTITUTION.sub(r"$\1", text))
 
 
+def xacro_markup(xml: str) -> str:
+    """Serialised XML (a URDF body) inside a xacro file, taken literally by xacro: only the
+    `$` runs before `{` or `(` are escaped (the markup already is XML)."""
+    return _XACRO_SUBSTITUTION.sub(r"$\1", xml)
+
+
 def xml_comment(text: str) -> str:
     """Text safe inside <!-- -->: one line, no `--`, only characters XML can hold."""
     cleaned = _one_line("".join(c for c in text if _xml_char(c)))
@@ -189,6 +195,7 @@ def environment() -> jinja2.Environment:
     )
     env.filters.update(cpp_string=cpp_string, cpp_format=cpp_format, cpp_comment=cpp_comment,
                        xml=xml_text, xacro=xacro_text, xacro_comment=xacro_comment,
+                       xacro_markup=xacro_markup,
                        xml_comment=xml_comment, yaml_str=yaml_string, py_str=py_string,
                        hash_comment=hash_comment, cpp_bool=cpp_bool, cpp_num=cpp_num,
                        yaml_bool=yaml_bool)

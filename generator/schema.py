@@ -187,9 +187,11 @@ def _translate(
                    doc.key_mark(at), at)
     elif kind == "additionalProperties" and isinstance(inst, dict):
         allowed = sorted(sub.get("properties", {}))
+        retired = sub.get("x-retired", {})
         for key in sorted(set(inst) - set(allowed), key=lambda k: doc.key_mark((*path, k))):
             at = (*path, key)
-            yield diag(_unknown_key(key, allowed, where), doc.key_mark(at), at)
+            message = retired.get(key) or _unknown_key(key, allowed, where)
+            yield diag(message, doc.key_mark(at), at)
     elif kind == "required" and isinstance(inst, dict):
         for key in value:
             if key not in inst:

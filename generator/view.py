@@ -11,18 +11,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from generator import __version__, naming
+from generator import __version__, hardware, naming
+from generator.hardware_view import HardwareView, hardware_view
 from generator.kinematics import Kinematics, Parameters, Vector
 from generator.literals import cpp_double, yaml_double
 from generator.model import HomingTarget, Robot
 
 MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState")
-HW_COMMANDS = ("position", "velocity", "effort", "kp_scale_value", "kd_scale_value")
-HW_MOTOR_STATES = ("position", "velocity", "effort", "temperature", "q_current", "package_loss")
-SIM_MOTOR_STATES = ("position", "velocity", "effort")
-SECOND_ENCODER_STATES = ("position", "velocity")
-DISTRIBUTOR_STATES = ("voltage", "current", "temperature")
-SYSTEM_STATES = ("validity_loss", "cycle_duration")
 
 
 @dataclass(frozen=True)
@@ -45,7 +40,6 @@ class MotorView:
     upper: str
     velocity_limit: str
     effort_limit: str
-    initial_state: dict[str, str]  # state interface -> initial value for mock hardware
     limits_text: str
 
 
@@ -110,10 +104,9 @@ class ControllerView:
     update_rate: int
     messages_package: str
     message_headers: dict[str, str]
-    sim: bool
-    system_name: str
-    hardware_plugin: str
-    hardware_parameters: tuple[tuple[str, str], ...]
+    sim: bool  # the joints use the sim interface set (wheels velocity, joints effort)
+    system_name: str  # the <ros2_control> tag's name
+    hardware: HardwareView  # the profile's tags, hardware table and bring-up
     drive: str
     has_ik: bool
     mecanum: bool
@@ -188,29 +181,22 @@ def _motors(robot: Robot) -> tuple[MotorView, ...]:
     out = []
     for i, m in enumerate(robot.motors):
         lo, hi, vel, eff = _limits(robot, m.name)
-        start = yaml_double(min(max(0.0, lo), hi))
-        initial = {s: "0.0" for s in HW_MOTOR_STATES} | {"position": start,
-                                                         "temperature": "25.0"}
         limits = f"[{lo:g}, {hi:g}]" if math.isfinite(lo) and math.isfinite(hi) else m.urdf.type
         out.append(MotorView(i, m.name, m.role == "wheel",
                              encoders.index(m.name) if m.second_encoder else -1,
                              cpp_double(lo), cpp_double(hi), cpp_double(vel), cpp_double(eff),
-                             initial, limits))
+                             limits))
     return tuple(out)
 
 
-def _interfaces(robot: Robot, motors: tuple[MotorView, ...]) \
-        -> tuple[tuple[InterfaceView, ...], tuple[InterfaceView, ...]]:
-    if robot.hardware.sim:
-        return (tuple(InterfaceView(m.name, "velocity" if m.wheel else "effort") for m in motors),
-                tuple(InterfaceView(m.name, s) for m in motors for s in SIM_MOTOR_STATES))
-    commands = tuple(InterfaceView(m.name, c) for m in motors for c in HW_COMMANDS)
-    states = [InterfaceView(m.name, s) for m in motors for s in HW_MOTOR_STATES]
-    states += [InterfaceView(f"{m.name}_second_encoder", s) for m in motors
-               if m.second_encoder >= 0 for s in SECOND_ENCODER_STATES]
-    states += [InterfaceView(d, s) for d in robot.distributors for s in DISTRIBUTOR_STATES]
-    states += [InterfaceView(robot.hardware.system_name, s) for s in SYSTEM_STATES]
-    return commands, tuple(states)
+def _interfaces(robot: Robot) -> tuple[tuple[InterfaceView, ...], tuple[InterfaceView, ...]]:
+    """The claimed (command, state) interfaces: generator/hardware.py's claims of the set."""
+    motors = tuple(hardware.Motor(m.name, m.role == "wheel", m.second_encoder)
+                   for m in robot.motors)
+    claims = hardware.claims(hardware.INTERFACE_SETS[robot.hardware.interfaces], motors,
+                             robot.distributors)
+    return (tuple(InterfaceView(c.component, c.interface) for c in claims if c.command),
+            tuple(InterfaceView(c.component, c.interface) for c in claims if not c.command))
 
 
 def _vectors(vectors: tuple[Vector, ...]) -> tuple[VectorView, ...]:
@@ -319,7 +305,7 @@ def _urdf_body(robot: Robot) -> str:
 
 def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     motors = _motors(robot)
-    commands, states = _interfaces(robot, motors)
+    commands, states = _interfaces(robot)
     w = robot.wheels
     p = kin.params
     cfg = robot.doc.get(("homing", "joints"), {}) or {}
@@ -343,8 +329,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         message_headers={m: naming.message_header(m) for m in MESSAGES},
         sim=robot.hardware.sim,
         system_name=robot.hardware.system_name,
-        hardware_plugin=robot.hardware.plugin,
-        hardware_parameters=tuple(sorted(robot.hardware.parameters.items())),
+        hardware=hardware_view(robot, package),
         drive=w.drive,
         has_ik=w.has_ik,
         mecanum=w.drive == "mecanum",
@@ -359,8 +344,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         distributors=robot.distributors,
         command_interfaces=commands,
         state_interfaces=states,
-        motor_state_names=SIM_MOTOR_STATES if robot.hardware.sim else HW_MOTOR_STATES,
-        motor_command_names=HW_COMMANDS,
+        motor_state_names=hardware.INTERFACE_SETS[robot.hardware.interfaces].motor_states,
+        motor_command_names=hardware.HW_COMMANDS,
         has_homing=robot.homing.enabled,
         homing_phases=tuple(yaml_double(x) for x in robot.homing.phases),
         homing=homing,

@@ -82,7 +82,7 @@ def test_validate_verbose_prints_notes(capsys: pytest.CaptureFixture[str]) -> No
     code, out, err = run(capsys, "validate", "-v", "robots/omnicar")
     assert (code, out) == (0, EXAMPLES_OK[0] + "\n")
     assert all(": info: " in line for line in err.splitlines())
-    assert err.startswith("robots/omnicar/robot.yaml:15:52: wheels.joints.RF: info: ")
+    assert err.startswith("robots/omnicar/robot.yaml:23:52: wheels.joints.RF: info: ")
 
 
 def test_validate_an_invalid_description(capsys: pytest.CaptureFixture[str]) -> None:
@@ -121,7 +121,9 @@ def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
     assert m["homing"]["targets"][0] == {"joint": "LF_HFE", "qi": None, "qm": 0.3, "qf": 0.5}
     assert m["ros"] == {"distro": "jazzy", "controller_name": "omni_controller",
                         "update_rate": 500, "messages_package": "pi3hat_moteus_int_msgs"}
-    assert m["hardware"]["mode"] == "hardware"
+    assert (m["hardware"]["profile"], m["hardware"]["interfaces"]) == ("pi3hat", "pi3hat")
+    assert m["hardware"]["motors"][0]["joint"] == "LF_WHEEL_JNT"
+    assert (m["hardware"]["motors"][0]["id"], m["hardware"]["motors"][0]["bus"]) == (9, 3)
     assert m["command"] == {"input_frequency": 100.0, "best_effort_qos": True,
                             "deadline_misses_to_inactive": 10, "deadline_qos": True}
     assert [(x["name"], x["role"], x["second_encoder"]) for x in m["motors"]][3:6] == [

@@ -8,8 +8,16 @@ ros:
   distro: jazzy
   controller_name: omni_controller
 hardware:
-  mode: hardware
+  profile: pi3hat
   system_name: Pi3Hat
+  motor_defaults: {transmission: 9.0, kp: 20.0, kd: 0.95}
+  motors:
+    LF_WHEEL_JNT: {id: 1, bus: 3}
+    LH_WHEEL_JNT: {id: 4, bus: 1}
+    RF_WHEEL_JNT: {id: 2, bus: 4}
+    RH_WHEEL_JNT: {id: 3, bus: 2}
+  distributors:
+    dist_main: {id: 32}
 wheels:
   drive: mecanum
   joints: {LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT, RH: RH_WHEEL_JNT}

@@ -12,9 +12,31 @@ ros:
   controller_name: omni_controller
   messages: {package: pi3hat_moteus_int_msgs}
 hardware:
-  mode: hardware
+  profile: pi3hat
   system_name: Pi3Hat
-  plugin: pi3hat_hw_interface/Pi3HatHardwareInterface
+  pi3hat: {timeout_ns: 0, min_tx_wait_ns: 20000, rx_baseline_wait_ns: 200000, rx_extra_wait_ns: 20000, CPU_affinity: 1}
+  motor_defaults:
+    transmission: 9.0
+    kp: 200.0
+    kd: 0.95
+    limits: {max_velocity: 10.0, max_effort: 15.0}
+    second_encoder: {source: 1, transmission: 3.23076923}
+  motors:
+    LF_WHEEL_JNT: {id: 9, bus: 3, transmission: 15.0, kp: 5.0, kd: 0.025, limits: {max_velocity: 30.0, max_effort: 5.0}}
+    LH_WHEEL_JNT: {id: 11, bus: 1, transmission: 15.0, kp: 5.0, kd: 0.025, limits: {max_velocity: 30.0, max_effort: 5.0}}
+    RF_WHEEL_JNT: {id: 10, bus: 4, transmission: 15.0, kp: 5.0, kd: 0.025, limits: {max_velocity: 30.0, max_effort: 5.0}}
+    RH_WHEEL_JNT: {id: 12, bus: 2, transmission: 15.0, kp: 5.0, kd: 0.025, limits: {max_velocity: 30.0, max_effort: 5.0}}
+    LF_HFE: {id: 1, bus: 3}
+    LF_KFE: {id: 2, bus: 3, position_offset: 0.1059179}
+    LH_HFE: {id: 5, bus: 1}
+    LH_KFE: {id: 6, bus: 1, position_offset: -0.1059179}
+    RF_HFE: {id: 3, bus: 4}
+    RF_KFE: {id: 4, bus: 4, position_offset: -0.1059179}
+    RH_HFE: {id: 7, bus: 2}
+    RH_KFE: {id: 8, bus: 2, position_offset: 0.1059179}
+  distributors:
+    dist_front: {id: 32}
+    dist_rear: {id: 33}
 wheels:
   drive: mecanum
   joints: {LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT, RH: RH_WHEEL_JNT}

@@ -8,8 +8,14 @@ ros:
   distro: humble
   controller_name: skid_controller
 hardware:
-  mode: sim
+  profile: gazebo
   sim_gains: {kp: 40.0, kd: 0.8}
+  motor_defaults: {transmission: 9.0, kp: 20.0, kd: 0.95}
+  motors:
+    left_front_wheel_joint: {id: 1, bus: 1}
+    left_rear_wheel_joint: {id: 2, bus: 1}
+    right_front_wheel_joint: {id: 3, bus: 2}
+    right_rear_wheel_joint: {id: 4, bus: 2}
 wheels:
   drive: differential
   joints:

@@ -45,6 +45,13 @@ MESSAGE_PACKAGES: tuple[str, ...] = tuple(sorted(
     {d["ros"]["messages"]["package"] for d in DESCRIPTIONS.values()}))
 
 
+def sim_interfaces(robot: str) -> bool:
+    """The robot's controller claims the sim interface set (the gazebo profile's default)."""
+    hardware = DESCRIPTIONS[robot]["hardware"]
+    default = "sim" if hardware["profile"] == "gazebo" else "pi3hat"
+    return bool(hardware.get("interfaces", default) == "sim")
+
+
 def package_dir(robot: str, root: Path = GENERATED) -> Path:
     return root / robot / f"{robot}_controller"
 

@@ -25,7 +25,6 @@ from typing import Any
 import catkin_pkg.package
 import jsonschema
 import pytest
-import xacro
 import yaml
 from generation_support import (
     CLANG_FORMAT_STYLE,
@@ -36,9 +35,11 @@ from generation_support import (
     class_name,
     motors,
     package_dir,
+    sim_interfaces,
 )
 
 from generator import __version__
+from generator.load import expand_urdf
 from generator.output import MANIFEST
 
 GPL_SCHEMA = Path(__file__).with_name("gpl_format.schema.json")
@@ -240,7 +241,7 @@ def seed_parameters(robot: str) -> dict[str, str]:
         names["homing_phases"] = "double_array"
         names |= {f"homing_config.{j}.{q}": "double" for j in d["joints"]
                   for q in ("qi", "qm", "qf")}
-    if d["hardware"]["mode"] == "sim":
+    if sim_interfaces(robot):
         names |= {"sim_kp": "double", "sim_kd": "double"}
     return names
 
@@ -256,7 +257,7 @@ def test_gpl_has_every_seed_parameter_of_the_robot(robot: str) -> None:
     assert defaults["distributor_names"] == d["distributors"]
     assert defaults["second_encoder_joints"] == d["second_encoder_joints"]
     assert defaults["feet_type"] == d["wheels"]["drive"]
-    assert defaults["sim"] is (d["hardware"]["mode"] == "sim")
+    assert defaults["sim"] is sim_interfaces(robot)
     assert defaults["input_frequency"] == d["command"]["input_frequency"]
     assert defaults["BestEffort_QOS"] is d["command"]["best_effort_qos"]
     for position, joints in (d["wheels"].get("joints") or {}).items():
@@ -416,22 +417,41 @@ def expand_ros2_control(robot: str, tmp_path: Path, mock: bool) -> ET.Element:
         f'xacro">\n  <xacro:include filename="{macro}"/>\n'
         f'  <xacro:{robot}_ros2_control use_mock_hardware="{str(mock).lower()}"/>\n</robot>\n',
         encoding="utf-8")
-    return ET.fromstring(xacro.process_file(str(wrapper)).toxml())
+    return ET.fromstring(expand_urdf(wrapper, {}, {pkg(robot): package_dir(robot)}))
+
+
+PROFILE_PLUGINS = {"pi3hat": "pi3hat_hw_interface/MoteusPi3Hat_Interface",
+                   "gazebo": "ign_ros2_control/IgnitionSystem"}  # skidsteer is on Humble
 
 
 @pytest.mark.parametrize("mock", [True, False], ids=["mock", "hardware"])
 @pytest.mark.parametrize("robot", ROBOT_NAMES)
 def test_ros2_control_xacro_provides_what_the_adapter_claims(
         robot: str, mock: bool, tmp_path: Path) -> None:
+    """The committed macro; test_hardware_tags.py checks every profile against the software
+    that reads it."""
     d = DESCRIPTIONS[robot]
     root = expand_ros2_control(robot, tmp_path, mock)
     systems = root.findall("ros2_control")
-    assert len(systems) == 1 and len(root) == 1
+    assert len(systems) == 1
     system = systems[0]
     assert system.attrib == {"name": d["hardware"]["system_name"], "type": "system"}
     plugins = [p.text for p in system.iter("plugin")]
-    assert plugins == [MOCK_PLUGIN if mock else d["hardware"]["plugin"]]
-
+    assert plugins == [MOCK_PLUGIN if mock else PROFILE_PLUGINS[d["hardware"]["profile"]]]
+    # the macro adds a joint for each distributor the URDF lacks (the pi3hat profile's tag
+    # has them as <joint>s), and the Gazebo system plugin in the gazebo profile
+    others = Counter(child.tag for child in root if child.tag != "ros2_control")
+    expected = Counter()
+    if not mock and d["hardware"]["profile"] == "pi3hat":
+        expected = Counter({"link": len(d["distributors"]), "joint": len(d["distributors"])})
+    if not mock and d["hardware"]["profile"] == "gazebo":
+        expected = Counter({"gazebo": 1})
+    assert others == expected
+    joints = sorted(j.attrib["name"] for j in system.findall("joint"))
+    with_distributors = not mock and d["hardware"]["profile"] == "pi3hat"
+    assert joints == sorted(motors(robot) + (d["distributors"] if with_distributors else []))
+    if not mock:
+        return
     commands, states = [], []
     for component in system:
         if component.tag == "hardware":
@@ -449,8 +469,6 @@ def test_ros2_control_xacro_provides_what_the_adapter_claims(
                 assert len(initial) == 1 and math.isfinite(float(initial[0] or "nan")), full
     assert Counter(commands) == Counter(claimed(robot, "kCommandInterfaces"))
     assert Counter(states) == Counter(claimed(robot, "kStateInterfaces"))
-    joints = sorted(j.attrib["name"] for j in system.findall("joint"))
-    assert joints == sorted(motors(robot))
 
 
 @pytest.mark.parametrize("robot", ROBOT_NAMES)

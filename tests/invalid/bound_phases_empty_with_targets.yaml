@@ -9,3 +9,4 @@ homing:
   phases: []
   joints:
     LF_HFE: {qf: 0.6}
+hardware: {profile: mock}

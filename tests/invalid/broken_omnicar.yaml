@@ -1,6 +1,9 @@
-# expect: 17:52 wheels.joints.RF: joint 'RF_WHEL_JNT' is not in the URDF; did you mean 'RF_WHEEL_JNT'?
-# expect: 22:27 distributors[1]: distributor 'LH_WHEEL_JNT' has the name of a joint
-# A broken copy of robots/omnicar: a misspelt wheel joint, a distributor named like a wheel.
+# expect: 21:24 hardware.motors.LH_WHEEL_JNT.id: id 1 of motor LH_WHEEL_JNT is also the id of motor LF_WHEEL_JNT
+# expect: 22:5 hardware.motors.RF_WHEEL_JNT: 'RF_WHEEL_JNT' is not a motor joint (a wheel or an entry of joints)
+# expect: 24:3 hardware.distributors: distributor LH_WHEEL_JNT needs its CAN id for the pi3hat profile: hardware.distributors.LH_WHEEL_JNT: {id: ...} (mjbots power_dist ships with id 32)
+# expect: 28:52 wheels.joints.RF: joint 'RF_WHEL_JNT' is not in the URDF
+# expect: 33:27 distributors[1]: distributor 'LH_WHEEL_JNT' has the name of a joint
+# A broken copy of robots/omnicar: a misspelt wheel joint, a distributor named like a wheel (and without an id), two motors with one id.
 schema_version: 1
 name: omnicar
 description: Mulinex mecanum car (modelled rollers, right wheels mirrored)
@@ -10,8 +13,16 @@ ros:
   distro: jazzy
   controller_name: omni_controller
 hardware:
-  mode: hardware
+  profile: pi3hat
   system_name: Pi3Hat
+  motor_defaults: {transmission: 9.0, kp: 20.0, kd: 0.95}
+  motors:
+    LF_WHEEL_JNT: {id: 1, bus: 3}
+    LH_WHEEL_JNT: {id: 1, bus: 1}
+    RF_WHEEL_JNT: {id: 2, bus: 4}
+    RH_WHEEL_JNT: {id: 3, bus: 2}
+  distributors:
+    dist_main: {id: 32}
 wheels:
   drive: mecanum
   joints: {LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEL_JNT, RH: RH_WHEEL_JNT}

@@ -1,7 +1,9 @@
-# expect: 27:25 second_encoder_joints[0]: 'LF_KNEE' is not a motor joint (a wheel or an entry of joints); did you mean 'LF_KFE'?
-# expect: 32:27 homing.joints.LF_HFE.qf: 2.5 is outside the URDF limits [-2.1, 2.1] of joint LF_HFE
-# expect: 39:18 homing.joints.RH_KFE.qm: 2.7 is outside the URDF limits [-2.6, 2.6] of joint RH_KFE
-# A broken copy of robots/omniquad: homing targets beyond the limits, a second encoder on an unknown joint.
+# expect: 30:49 hardware.motors.LF_WHEEL_JNT.transmission: a transmission of 0: the plugin divides by it (actuator_trasmission)
+# expect: 44:30 hardware.distributors.dist_rear.bus: distributors must be on bus 5 (the plugin throws "The distributor have to stay on bus 5")
+# expect: 51:25 second_encoder_joints[0]: 'LF_KNEE' is not a motor joint (a wheel or an entry of joints)
+# expect: 56:27 homing.joints.LF_HFE.qf: 2.5 is outside the URDF limits [-2.1, 2.1] of joint LF_HFE
+# expect: 63:18 homing.joints.RH_KFE.qm: 2.7 is outside the URDF limits [-2.6, 2.6] of joint RH_KFE
+# A broken copy of robots/omniquad: homing targets beyond the limits, a second encoder on an unknown joint, a zero transmission, a distributor off bus 5.
 schema_version: 1
 name: omniquad
 description: Mulinex quadruped with mecanum wheels on its feet
@@ -15,9 +17,31 @@ ros:
   controller_name: omni_controller
   messages: {package: pi3hat_moteus_int_msgs}
 hardware:
-  mode: hardware
+  profile: pi3hat
   system_name: Pi3Hat
-  plugin: pi3hat_hw_interface/Pi3HatHardwareInterface
+  pi3hat: {timeout_ns: 0, min_tx_wait_ns: 20000, rx_baseline_wait_ns: 200000, rx_extra_wait_ns: 20000, CPU_affinity: 1}
+  motor_defaults:
+    transmission: 9.0
+    kp: 200.0
+    kd: 0.95
+    limits: {max_velocity: 10.0, max_effort: 15.0}
+    second_encoder: {source: 1, transmission: 3.23076923}
+  motors:
+    LF_WHEEL_JNT: {id: 9, bus: 3, transmission: 0, kp: 5.0, kd: 0.025, limits: {max_velocity: 30.0, max_effort: 5.0}}
+    LH_WHEEL_JNT: {id: 11, bus: 1, transmission: 15.0, kp: 5.0, kd: 0.025, limits: {max_velocity: 30.0, max_effort: 5.0}}
+    RF_WHEEL_JNT: {id: 10, bus: 4, transmission: 15.0, kp: 5.0, kd: 0.025, limits: {max_velocity: 30.0, max_effort: 5.0}}
+    RH_WHEEL_JNT: {id: 12, bus: 2, transmission: 15.0, kp: 5.0, kd: 0.025, limits: {max_velocity: 30.0, max_effort: 5.0}}
+    LF_HFE: {id: 1, bus: 3}
+    LF_KFE: {id: 2, bus: 3, position_offset: 0.1059179}
+    LH_HFE: {id: 5, bus: 1}
+    LH_KFE: {id: 6, bus: 1, position_offset: -0.1059179}
+    RF_HFE: {id: 3, bus: 4}
+    RF_KFE: {id: 4, bus: 4, position_offset: -0.1059179}
+    RH_HFE: {id: 7, bus: 2}
+    RH_KFE: {id: 8, bus: 2, position_offset: 0.1059179}
+  distributors:
+    dist_front: {id: 32}
+    dist_rear: {id: 33, bus: 4}
 wheels:
   drive: mecanum
   joints: {LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT, RH: RH_WHEEL_JNT}

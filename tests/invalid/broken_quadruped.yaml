@@ -1,6 +1,6 @@
-# expect: 12:106 joints[12]: 'LF_HFE' is listed more than once
-# expect: 14:1 distributor_names: unknown key 'distributor_names' at the top level; did you mean 'distributors'?
-# expect: 16:17 homing.phases[1]: 0 must be greater than 0
+# expect: 34:106 joints[12]: 'LF_HFE' is listed more than once
+# expect: 36:1 distributor_names: unknown key 'distributor_names' at the top level
+# expect: 38:17 homing.phases[1]: 0 must be greater than 0
 # A broken copy of robots/quadruped: a repeated joint, a misspelt key, a zero phase.
 schema_version: 1
 name: quadruped
@@ -8,7 +8,29 @@ description: Mulinex legged quadruped, three joints per leg, no wheels
 urdf:
   file: ../../robots/quadruped/urdf/quadruped.urdf.xacro
 hardware:
-  mode: hardware
+  profile: pi3hat
+  motor_defaults:
+    transmission: 9.0
+    kp: 200.0
+    kd: 0.95
+    limits: {max_velocity: 10.0, max_effort: 15.0}
+    second_encoder: {source: 1, transmission: 3.23076923}
+  motors:
+    LF_HAA: {id: 1, bus: 3}
+    LF_HFE: {id: 2, bus: 3}
+    LF_KFE: {id: 3, bus: 3, position_offset: 0.1059179}
+    LH_HAA: {id: 4, bus: 1}
+    LH_HFE: {id: 5, bus: 1}
+    LH_KFE: {id: 6, bus: 1, position_offset: -0.1059179}
+    RF_HAA: {id: 7, bus: 4}
+    RF_HFE: {id: 8, bus: 4}
+    RF_KFE: {id: 9, bus: 4, position_offset: -0.1059179}
+    RH_HAA: {id: 10, bus: 2}
+    RH_HFE: {id: 11, bus: 2}
+    RH_KFE: {id: 12, bus: 2, position_offset: 0.1059179}
+  distributors:
+    dist_left: {id: 32}
+    dist_right: {id: 33}
 joints: [LF_HAA, LF_HFE, LF_KFE, LH_HAA, LH_HFE, LH_KFE, RF_HAA, RF_HFE, RF_KFE, RH_HAA, RH_HFE, RH_KFE, LF_HFE]
 second_encoder_joints: [LF_KFE, LH_KFE, RF_KFE, RH_KFE]
 distributor_names: [dist_left, dist_right]

@@ -8,3 +8,4 @@ urdf:
   file: ../../robots/quadruped/urdf/quadruped.urdf.xacro
 joints: [LF_HAA, LF_HFE]
 distributors: [dist_left, LF_HFE, dist__right, new]
+hardware: {profile: mock}

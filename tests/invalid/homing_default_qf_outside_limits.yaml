@@ -9,3 +9,4 @@ homing:
   phases: [2.0]
   joints:
     lift: {qi: 0.5}
+hardware: {profile: mock}

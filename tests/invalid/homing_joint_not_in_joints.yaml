@@ -12,3 +12,4 @@ homing:
     LF_HFE: {qf: 0.6}
     LF_KFE: {qf: -1.2}
     LF_HFX: {qf: 0.1}
+hardware: {profile: mock}

@@ -10,3 +10,4 @@ homing:
   joints:
     LF_HAA: {qf: 0.0}
     LF_HFE: {qf: 2.5}
+hardware: {profile: mock}

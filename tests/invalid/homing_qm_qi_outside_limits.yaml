@@ -11,3 +11,4 @@ homing:
   joints:
     LF_HAA: {qi: -0.9, qm: 0.0, qf: 0.0}
     LF_HFE: {qm: -3.0, qf: 0.5}
+hardware: {profile: mock}

@@ -7,3 +7,4 @@ name: bad_names
 urdf:
   file: urdf/bad_joint_names.urdf
 joints: [class, hip__pitch, wheel-left]
+hardware: {profile: mock}

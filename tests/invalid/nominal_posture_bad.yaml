@@ -15,3 +15,4 @@ wheels:
     LF_KFEE: -1.0
     LF_KFE: -2.7
 joints: [LF_HFE, LF_KFE]
+hardware: {profile: mock}

@@ -5,3 +5,4 @@ name: class
 urdf:
   file: ../../robots/quadruped/urdf/quadruped.urdf.xacro
 joints: [LF_HAA]
+hardware: {profile: mock}

@@ -7,3 +7,4 @@ urdf:
   file: ../../robots/quadruped/urdf/quadruped.urdf.xacro
 joints: [LF_HFE, LF_KFE]
 second_encoder_joints: [LF_KFE, LH_KFE, LF_KNEE]
+hardware: {profile: mock}

@@ -6,3 +6,4 @@ urdf:
   file: ../../robots/quadruped/urdf/quadruped.urdf.xacro
   base_link: base
 joints: [LF_HAA]
+hardware: {profile: mock}

@@ -5,3 +5,4 @@ name: quadruped
 urdf:
   file: ../../robots/quadruped/urdf/quadruped.urdf.xacro
 joints: [LF_HFE, LF_FOOT_JNT]
+hardware: {profile: mock}

@@ -5,3 +5,4 @@ name: quadruped
 urdf:
   file: ../../robots/quadruped/urdf/quadruped.urdf.xacro
 joints: [LF_HAA, LF_HFF, LF_KFE]
+hardware: {profile: mock}

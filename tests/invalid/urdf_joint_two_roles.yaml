@@ -11,3 +11,4 @@ wheels:
   drive: mecanum
   joints: {LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT, RH: LH_WHEEL_JNT}
 joints: [LF_HFE, LF_WHEEL_JNT]
+hardware: {profile: mock}

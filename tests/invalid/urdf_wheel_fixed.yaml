@@ -12,3 +12,4 @@ urdf:
 wheels:
   drive: mecanum
   joints: {LF: LF_FOOT_JNT, LH: LH_FOOT_JNT, RF: RF_FOOT_JNT, RH: RH_WHEEL_JNT}
+hardware: {profile: mock}

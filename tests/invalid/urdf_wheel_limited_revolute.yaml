@@ -9,3 +9,4 @@ urdf:
 wheels:
   drive: mecanum
   joints: {LF: LF_HFE, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT, RH: RH_WHEEL_JNT}
+hardware: {profile: mock}

@@ -56,8 +56,27 @@ def test_omnicar() -> None:
     assert r.urdf.base_link == "base_link"
     assert (r.ros.distro, r.ros.controller_name, r.ros.update_rate, r.ros.messages_package) == (
         "jazzy", "omni_controller", 500, "pi3hat_moteus_int_msgs")
-    assert (r.hardware.mode, r.hardware.system_name, r.hardware.sim) == (
-        "hardware", "Pi3Hat", False)
+    h = r.hardware
+    assert (h.profile, h.interfaces, h.system_name, h.sim, h.plugin) == (
+        "pi3hat", "pi3hat", "Pi3Hat", False, "pi3hat_hw_interface/MoteusPi3Hat_Interface")
+    assert [(m.joint, m.id, m.bus) for m in h.motors] == [
+        ("LF_WHEEL_JNT", 1, 3), ("LH_WHEEL_JNT", 4, 1), ("RF_WHEEL_JNT", 2, 4),
+        ("RH_WHEEL_JNT", 3, 2)]
+    lf = h.motors[0]
+    assert dict(lf.values) == {"kp": 20.0, "kd": 0.95, "ki": 0.0, "ilimit": 0.0,
+                               "iratelimit": 0.0, "max_position_slip": 0.0,
+                               "max_velocity_slip": 0.0, "enable_motor_temperature": 0.0,
+                               "transmission": 9.0, "position_offset": 0.0}
+    # continuous wheels: no position limit (0 = none); velocity and effort from the URDF
+    assert (lf.limits.min_position, lf.limits.max_position, lf.limits.max_velocity,
+            lf.limits.max_effort) == (0.0, 0.0, 30.0, 10.0)
+    assert (lf.second_encoder_source, lf.second_encoder_transmission) == (-1, 0.0)
+    assert {k: v for k, v in lf.resolutions.items() if v} == {
+        "position_res": 64, "velocity_res": 64, "torque_res": 64, "q_current_res": 8,
+        "temperature_res": 8}
+    assert [(d.name, d.id, d.bus, dict(d.resolutions)) for d in h.distributors] == [
+        ("dist_main", 32, 5, {"voltage": 64, "current": 64, "temperature": 64, "energy": 0,
+                              "state": 0})]
     w = r.wheels
     assert w.drive == "mecanum"
     assert w.has_ik
@@ -95,8 +114,28 @@ def test_omniquad() -> None:
         "mulinex_description": ROBOTS / "omniquad/urdf/mulinex_description"}
     assert (r.ros.distro, r.ros.controller_name, r.ros.messages_package) == (
         "jazzy", "omni_controller", "pi3hat_moteus_int_msgs")
-    assert (r.hardware.mode, r.hardware.system_name, r.hardware.plugin) == (
-        "hardware", "Pi3Hat", "pi3hat_hw_interface/Pi3HatHardwareInterface")
+    h = r.hardware
+    assert (h.profile, h.interfaces, h.system_name, h.plugin) == (
+        "pi3hat", "pi3hat", "Pi3Hat", "pi3hat_hw_interface/MoteusPi3Hat_Interface")
+    assert h.parameters == (("timeout_ns", "0"), ("min_tx_wait_ns", "20000"),
+                            ("rx_baseline_wait_ns", "200000"), ("rx_extra_wait_ns", "20000"),
+                            ("CPU_affinity", "1"))
+    by_joint = {m.joint: m for m in h.motors}
+    wheel, kfe = by_joint["RF_WHEEL_JNT"], by_joint["LH_KFE"]
+    # the wheel's own entry overrides motor_defaults key by key (limits too)
+    assert (wheel.id, wheel.bus, wheel.values["transmission"], wheel.values["kp"],
+            wheel.values["kd"], wheel.limits.max_velocity, wheel.limits.max_effort) == (
+        10, 4, 15.0, 5.0, 0.025, 30.0, 5.0)
+    assert (kfe.id, kfe.bus, kfe.values["transmission"], kfe.values["position_offset"],
+            kfe.limits.min_position, kfe.limits.max_position, kfe.limits.max_velocity,
+            kfe.limits.max_effort) == (6, 1, 9.0, -0.1059179, -2.6, 2.6, 10.0, 15.0)
+    assert (kfe.second_encoder_source, kfe.second_encoder_transmission) == (1, 3.23076923)
+    assert (kfe.resolutions["second_encoder_position_res"],
+            kfe.resolutions["second_encoder_velocity_res"]) == (64, 64)
+    assert by_joint["LH_HFE"].second_encoder_source == -1
+    assert by_joint["LH_HFE"].resolutions["second_encoder_position_res"] == 0
+    assert [(d.name, d.id, d.bus) for d in h.distributors] == [
+        ("dist_front", 32, 5), ("dist_rear", 33, 5)]
     w = r.wheels
     assert w.drive == "mecanum"
     assert w.wheels == MECANUM_WHEELS
@@ -148,7 +187,10 @@ def test_quadruped() -> None:
         HomingTarget(f"{leg}_{j}", None, 0.0, sign[leg] * qf[j])
         for leg in LEGS for j in ("HAA", "HFE", "KFE"))
     assert (r.ros.distro, r.ros.controller_name) == ("jazzy", "omni_controller")
-    assert (r.hardware.mode, r.hardware.system_name) == ("hardware", "Pi3Hat")
+    assert (r.hardware.profile, r.hardware.system_name) == ("pi3hat", "Pi3Hat")
+    assert [(m.joint, m.id, m.bus) for m in r.hardware.motors][:3] == [
+        ("LF_HAA", 1, 3), ("LF_HFE", 2, 3), ("LF_KFE", 3, 3)]
+    assert sorted(m.id for m in r.hardware.motors) == list(range(1, 13))
     assert (r.publish.odometry, r.publish.performance) == (False, True)
     haa = r.facts.joints["RH_HAA"]
     assert haa.axis == (1.0, 0.0, 0.0)
@@ -161,8 +203,16 @@ def test_skidsteer() -> None:
     r = model("skidsteer")
     assert (r.ros.distro, r.ros.controller_name, r.ros.update_rate) == (
         "humble", "skid_controller", 500)
-    assert (r.hardware.mode, r.hardware.sim, r.hardware.sim_kp, r.hardware.sim_kd) == (
-        "sim", True, 40.0, 0.8)
+    h = r.hardware
+    assert (h.profile, h.interfaces, h.sim, h.sim_kp, h.sim_kd) == (
+        "gazebo", "sim", True, 40.0, 0.8)
+    # Humble: ign_ros2_control (gz_ros2_control's humble branch)
+    assert h.plugin == "ign_ros2_control/IgnitionSystem"
+    assert h.gazebo is not None and (h.gazebo.filename, h.gazebo.name) == (
+        "ign_ros2_control-system", "ign_ros2_control::IgnitionROS2ControlPlugin")
+    # the sim interface set claims no temperature or current: those resolutions are 0
+    assert {k: v for k, v in h.motors[0].resolutions.items() if v} == {
+        "position_res": 64, "velocity_res": 64, "torque_res": 64}
     w = r.wheels
     assert w.drive == "differential"
     assert w.wheels == (

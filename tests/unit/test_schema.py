@@ -77,9 +77,10 @@ def test_defaults_of_a_minimal_description() -> None:
         "urdf": {"file": "mini.urdf", "args": {}, "packages": {}, "base_link": "base_link"},
         "ros": {"distro": "jazzy", "controller_name": "omni_controller", "update_rate": 500,
                 "messages": {"package": "pi3hat_moteus_int_msgs"}},
-        "hardware": {"mode": "hardware", "system_name": "Pi3Hat",
-                     "plugin": "pi3hat_hw_interface/Pi3HatHardwareInterface",
-                     "parameters": {}, "sim_gains": {"kp": 50.0, "kd": 1.0}},
+        "hardware": {"profile": "pi3hat", "system_name": "Pi3Hat", "pi3hat": {},
+                     "mock": {"calculate_dynamics": False, "disable_commands": False},
+                     "custom": {"parameters": {}}, "sim_gains": {"kp": 50.0, "kd": 1.0},
+                     "motors": {}, "distributors": {}},
         "wheels": {"drive": "none", "twist_limits": {"x": 0.5, "y": 0.5, "z": 1.0},
                    "geometry_tolerance": 0.001},
         "joints": [],
@@ -128,9 +129,14 @@ def test_minimal_description_is_valid() -> None:
      ["4:17 wheels.drive: \"mecanum_\" is not one of \"mecanum\", \"differential\", \"none\"; "
       "did you mean 'mecanum'?"]),
     # an abbreviation is suggested like a typo
-    ("hardware: {mode: simulation}",
-     ["4:18 hardware.mode: \"simulation\" is not one of \"hardware\", \"sim\"; "
+    ("hardware: {interfaces: simulation}",
+     ["4:24 hardware.interfaces: \"simulation\" is not one of \"pi3hat\", \"sim\"; "
       "did you mean 'sim'?"]),
+    # a retired key says how to rewrite it
+    ("hardware: {mode: sim}",
+     ["4:12 hardware.mode: hardware.mode was replaced by hardware.profile: write `profile: "
+      "pi3hat` for `mode: hardware` (and fill hardware.motors), `profile: gazebo` for `mode: "
+      "sim` (or `profile: mock` with `interfaces: sim`)"]),
     # bad key names are reported at the key, with the key in the path
     ("urdf: {file: a.urdf, args: {2x: y}}",
      ["4:29 urdf.args.2x: '2x' is not allowed as a key here; must be an identifier "

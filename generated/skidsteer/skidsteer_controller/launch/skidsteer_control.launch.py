@@ -7,20 +7,27 @@ robot_state_publisher and ros2_control_node itself on urdf/skidsteer_mock.urdf (
 on mock_components/GenericSystem), so the controller runs without hardware; with
 start_controller_manager:=true robot_description_file:=<urdf> it does the same for any URDF
 that contains the <ros2_control> tag of urdf/skidsteer.ros2_control.xacro.
+With sim_gazebo:=true it starts Gazebo (ros_gz_sim, world:=<sdf>), robot_state_publisher on
+urdf/skidsteer_gazebo.urdf.xacro, spawns the robot (whose Gazebo system plugin runs the
+controller_manager) and bridges /clock.
 """
 
 import os
 
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument, OpaqueFunction
-from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
+from launch.actions import DeclareLaunchArgument, IncludeLaunchDescription, OpaqueFunction
+from launch.launch_description_sources import PythonLaunchDescriptionSource
+from launch.substitutions import Command, LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
+from launch_ros.parameter_descriptions import ParameterValue
 from launch_ros.substitutions import FindPackageShare
 
 PACKAGE = "skidsteer_controller"
 CONTROLLER = "skid_controller"
 CONFIG = "config/skidsteer_controllers.yaml"
 MOCK_URDF = "urdf/skidsteer_mock.urdf"
+GAZEBO_URDF = "urdf/skidsteer_gazebo.urdf.xacro"
+CLOCK_BRIDGE = "/clock@rosgraph_msgs/msg/Clock[ignition.msgs.Clock"
 
 
 def _flag(context, name):
@@ -48,6 +55,29 @@ def _controller_manager(context, config):
     ]
 
 
+def _gazebo(context):
+    """Gazebo with the robot spawned from urdf/skidsteer_gazebo.urdf.xacro, when asked to."""
+    if not _flag(context, "sim_gazebo"):
+        return []
+    share = FindPackageShare(PACKAGE).perform(context)
+    description = ParameterValue(Command(["xacro ", os.path.join(share, GAZEBO_URDF)]),
+                                 value_type=str)
+    world = LaunchConfiguration("world").perform(context)
+    simulator = os.path.join(FindPackageShare("ros_gz_sim").perform(context), "launch",
+                             "gz_sim.launch.py")
+    return [
+        IncludeLaunchDescription(PythonLaunchDescriptionSource(simulator),
+                                 launch_arguments={"gz_args": "-r " + world}.items()),
+        Node(package="robot_state_publisher", executable="robot_state_publisher",
+             parameters=[{"robot_description": description, "use_sim_time": True}],
+             output="screen"),
+        Node(package="ros_gz_sim", executable="create", output="screen",
+             arguments=["-topic", "robot_description", "-name", "skidsteer", "-z", "0.5"]),
+        Node(package="ros_gz_bridge", executable="parameter_bridge", output="screen",
+             arguments=[CLOCK_BRIDGE]),
+    ]
+
+
 def generate_launch_description():
     config = PathJoinSubstitution([FindPackageShare(PACKAGE), CONFIG])
     manager = LaunchConfiguration("controller_manager")
@@ -68,6 +98,12 @@ def generate_launch_description():
                               description="Also start robot_state_publisher and ros2_control_node."),
         DeclareLaunchArgument("robot_description_file", default_value="",
                               description="URDF with the <ros2_control> tag (start_controller_manager)."),
+        DeclareLaunchArgument("sim_gazebo", default_value="false",
+                              description="Start Gazebo with the robot (urdf/"
+                              + GAZEBO_URDF.split("/")[-1] + ") and load the controller into it."),
+        DeclareLaunchArgument("world", default_value="empty.sdf",
+                              description="Gazebo world (sim_gazebo)."),
+        OpaqueFunction(function=_gazebo),
         OpaqueFunction(function=_controller_manager, args=[config]),
         *spawn,
     ])
