@@ -154,6 +154,27 @@ def _parser() -> argparse.ArgumentParser:
     )
     _add_writer_options(imp)
 
+    imh = sub.add_parser(
+        "import-hardware",
+        parents=[common],
+        help="read an existing <ros2_control> tag into a description's hardware section",
+        description="Replace the hardware section of PATH (robots/NAME or its robot.yaml) by "
+        "the pi3hat plugin's settings in the <ros2_control> tag of a URDF/xacro: hardware "
+        "params, motors (id, bus, gains, limits, second encoder, resolutions) and "
+        "distributors. What cannot be mapped is reported; the result is validated.",
+    )
+    imh.add_argument("path", type=Path, metavar="PATH", help="robot directory or robot.yaml")
+    imh.add_argument("--from", dest="source", type=Path, required=True, metavar="FILE",
+                     help="URDF or xacro with the <ros2_control> tag")
+    imh.add_argument("--xacro-arg", action="append", default=[], metavar="K=V",
+                     help="xacro argument (repeatable)")
+    imh.add_argument("--package", action="append", default=[], metavar="PKG=DIR",
+                     help="resolve $(find PKG) to DIR (repeatable)")
+    imh.add_argument("--system", metavar="NAME",
+                     help="the <ros2_control name=...> to read (default: the pi3hat one)")
+    imh.add_argument("--print", dest="print_only", action="store_true",
+                     help="print the new hardware section instead of writing it")
+
     sch = sub.add_parser(
         "schema",
         parents=[common],
@@ -193,6 +214,7 @@ COMMANDS: dict[str, Callable[[Console, argparse.Namespace], int]] = {
     "check": commands.check,
     "new": commands.new,
     "import-params": commands.import_params,
+    "import-hardware": commands.import_hardware,
     "schema": commands.schema_cmd,
 }
 

@@ -11,17 +11,34 @@ import json
 import multiprocessing
 import os
 import sys
+import xml.etree.ElementTree as ET
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from generator import migrate, naming, output, plot, report, schema, schema_doc
+from generator import (
+    hardware_import,
+    migrate,
+    naming,
+    output,
+    plot,
+    report,
+    schema,
+    schema_doc,
+)
 from generator.assemble import combine, describe_and_render
 from generator.console import Console
 from generator.description_view import DescriptionView
 from generator.diagnostics import display_path
 from generator.load import UrdfLoadError, UsageError, load_yaml
 from generator.output import OutputSet
-from generator.pipeline import DESCRIPTION_FILE, Described, describe, discover, robots_for_files
+from generator.pipeline import (
+    DESCRIPTION_FILE,
+    Described,
+    describe,
+    discover,
+    resolve_description,
+    robots_for_files,
+)
 from generator.render import render
 from generator.scaffold import scaffold
 from generator.urdf import UrdfParseError
@@ -219,6 +236,40 @@ def import_params(con: Console, args: argparse.Namespace) -> int:
     for name in made.unknown:
         con.problem(f"not imported: {name} (no description key; listed at the end of the file)")
     result = _write_description(con, target, made.view)
+    return EXIT_OK if result.ok else EXIT_INVALID
+
+
+def import_hardware(con: Console, args: argparse.Namespace) -> int:
+    target = resolve_description(args.path)
+    doc, problems = load_yaml(target)
+    if problems:
+        con.diagnostics(problems)
+        return EXIT_INVALID
+    if not args.source.is_file():
+        raise UsageError(f"no URDF/xacro at {args.source}")
+    packages = {k: Path(v).resolve() for k, v in _pairs(args.package, "--package").items()}
+    try:
+        made = hardware_import.import_hardware(doc, args.source.resolve(),
+                                               _pairs(args.xacro_arg, "--xacro-arg"),
+                                               packages, args.system)
+    except (UrdfLoadError, hardware_import.ImportError_, ET.ParseError) as exc:
+        con.problem(f"{display_path(args.source)}: cannot import: {exc}")
+        return EXIT_INVALID
+    for line in made.unmapped:
+        con.problem(f"not imported: {line}")
+    for line in made.notes:
+        con.detail(f"note: {line}")
+    if args.print_only:
+        sys.stdout.write(made.block)
+        return EXIT_OK
+    text = target.read_text(encoding="utf-8")
+    output.atomic_write(target, hardware_import.replace_block(text, doc, made.block)
+                        .encode("utf-8"))
+    con.say(f"wrote the hardware section of {display_path(target)}")
+    result = describe(target)
+    con.diagnostics(result.diagnostics)
+    if result.ok:
+        con.ok(_summary(result))
     return EXIT_OK if result.ok else EXIT_INVALID
 
 

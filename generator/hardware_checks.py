@@ -16,7 +16,7 @@ from generator import hardware as hw
 from generator.checks import Check, Context, joint_paths
 from generator.diagnostics import Diagnostic
 from generator.load import PathKey, SourceDoc
-from generator.model import wheels_from
+from generator.model import hardware_motors
 from generator.urdf import UrdfFacts
 
 SECTION = ("hardware",)
@@ -24,11 +24,7 @@ SECTION = ("hardware",)
 
 def _motors(ctx: Context) -> tuple[hw.Motor, ...]:
     """The motor joints (those missing from the URDF are reported by checks.py already)."""
-    second = set(ctx.data["second_encoder_joints"])
-    wheels = [w.joint for w in wheels_from(ctx.data["wheels"])]
-    return tuple(hw.Motor(n, role == "wheel", n in second)
-                 for role, names in (("wheel", wheels), ("joint", ctx.data["joints"]))
-                 for n in names if n in ctx.facts.joints)
+    return tuple(m for m in hardware_motors(ctx.data) if m.name in ctx.facts.joints)
 
 
 def _table(ctx: Context) -> hw.Table:

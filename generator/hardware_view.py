@@ -122,10 +122,14 @@ def _initial(robot: Robot, claim: hw.Claim) -> str:
     return MOCK_INITIAL.get(claim.interface, "0.0")
 
 
+def hardware_rows(robot: Robot) -> tuple[hw.Motor, ...]:
+    return tuple(hw.Motor(m.name, m.role == "wheel", m.second_encoder) for m in robot.motors)
+
+
 def _claims(robot: Robot) -> tuple[hw.Claim, ...]:
-    iset = hw.INTERFACE_SETS[robot.hardware.interfaces]
-    motors = tuple(hw.Motor(m.name, m.role == "wheel", m.second_encoder) for m in robot.motors)
-    return hw.claims(iset, motors, robot.distributors)
+    """What the controller claims (also the adapter's kCommandInterfaces/kStateInterfaces)."""
+    return hw.claims(hw.INTERFACE_SETS[robot.hardware.interfaces], hardware_rows(robot),
+                     robot.distributors)
 
 
 def _listed(robot: Robot, plugin: str, params: tuple[tuple[str, str], ...]) -> TagView:

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from generator.description_view import DescriptionView, Item, modeline_for, relative, yaml_value
+from generator.hardware_import import fresh_description_items
 from generator.load import SourceDoc
 
 # Seed parameters handled by _view (the README's parameter table and the generated ones).
@@ -156,7 +157,7 @@ def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
         ros=(Item("controller_name", yaml_value(controller)),
              *((Item("update_rate", str(rate), "controller_manager update_rate"),) if rate
                else ())),
-        hardware=(Item("mode", '"sim"' if sim else '"hardware"', "sim"),
+        hardware=(*fresh_description_items(sim),
                   *((Item("sim_gains", "{" + ", ".join(gains) + "}", "sim_kp, sim_kd"),)
                     if gains else ())),
         drive=Item("drive", yaml_value(drive), "feet_type"),

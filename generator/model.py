@@ -196,6 +196,16 @@ def wheels_from(data: Mapping[str, Any]) -> tuple[Wheel, ...]:
     return tuple(out)
 
 
+def hardware_motors(data: Mapping[str, Any]) -> tuple[hardware.Motor, ...]:
+    """The motor joints of schema-valid, defaulted `data` as the hardware rows need them:
+    every wheel (IK row order), then every joint."""
+    second = set(data["second_encoder_joints"])
+    wheels = [w.joint for w in wheels_from(data["wheels"])]
+    return tuple(hardware.Motor(name, role == "wheel", name in second)
+                 for role, names in (("wheel", wheels), ("joint", data["joints"]))
+                 for name in names)
+
+
 def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Path) -> Robot:
     """The model of schema-valid, defaulted, semantically checked `data`."""
     base = source.parent
@@ -224,7 +234,8 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
                         {k: base / v for k, v in u["packages"].items()}, u["base_link"]),
         ros=Ros(r["distro"], r["controller_name"], int(r["update_rate"]),
                 r["messages"]["package"]),
-        hardware=_hardware(h, r["distro"], motors, tuple(data["distributors"]), facts),
+        hardware=_hardware(h, r["distro"], hardware_motors(data), tuple(data["distributors"]),
+                           facts),
         wheels=Wheels(
             drive=w["drive"],
             wheels=wheels,
@@ -251,11 +262,10 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
     )
 
 
-def _hardware(h: Mapping[str, Any], distro: str, motors: tuple[MotorJoint, ...],
+def _hardware(h: Mapping[str, Any], distro: str, motors: tuple[hardware.Motor, ...],
               distributors: tuple[str, ...], facts: UrdfFacts) -> Hardware:
     profile = hardware.PROFILES[h["profile"]]
-    table = hardware.table(h, tuple(hardware.Motor(m.name, m.role == "wheel", m.second_encoder)
-                                    for m in motors), distributors, facts.joints)
+    table = hardware.table(h, motors, distributors, facts.joints)
     if profile.name == "pi3hat":
         params = hardware.pi3hat_hardware_params(h["pi3hat"])
     elif profile.name == "custom":

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from generator.description_view import DescriptionView, Item, modeline_for, relative, yaml_value
+from generator.hardware_import import fresh_description_items
 from generator.load import expand_urdf
 from generator.model import Wheel
 from generator.urdf import JointFact, UrdfFacts, parse_urdf, pinocchio_model
@@ -202,8 +203,7 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
                             for k, v in sorted(packages.items())),
         base_link=Item("base_link", yaml_value(base), base_note),
         ros=(Item("distro", '"jazzy"'), Item("controller_name", '"omni_controller"')),
-        hardware=(Item("mode", '"hardware"', "pi3hat/moteus interfaces; \"sim\" for "
-                       "velocity wheels and effort joints"),),
+        hardware=fresh_description_items(sim=False),
         drive=Item("drive", yaml_value(drive), drive_note),
         wheel_joints=tuple(wheel_items),
         wheel_params=tuple(params),

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from generator import __version__, hardware, naming
-from generator.hardware_view import HardwareView, hardware_view
+from generator.hardware_view import HardwareView, hardware_rows, hardware_view
 from generator.kinematics import Kinematics, Parameters, Vector
 from generator.literals import cpp_double, yaml_double
 from generator.model import HomingTarget, Robot
@@ -191,10 +191,8 @@ def _motors(robot: Robot) -> tuple[MotorView, ...]:
 
 def _interfaces(robot: Robot) -> tuple[tuple[InterfaceView, ...], tuple[InterfaceView, ...]]:
     """The claimed (command, state) interfaces: generator/hardware.py's claims of the set."""
-    motors = tuple(hardware.Motor(m.name, m.role == "wheel", m.second_encoder)
-                   for m in robot.motors)
-    claims = hardware.claims(hardware.INTERFACE_SETS[robot.hardware.interfaces], motors,
-                             robot.distributors)
+    claims = hardware.claims(hardware.INTERFACE_SETS[robot.hardware.interfaces],
+                             hardware_rows(robot), robot.distributors)
     return (tuple(InterfaceView(c.component, c.interface) for c in claims if c.command),
             tuple(InterfaceView(c.component, c.interface) for c in claims if not c.command))
 

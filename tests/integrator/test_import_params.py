@@ -69,7 +69,13 @@ def test_generated_omnicar_config_imports_back_to_an_equivalent_description(
     code = main(["import-params", str(config), "--name", "omnicar", "--urdf", str(urdf),
                  "--robots-dir", str(tmp_path)])
     assert code == 0
-    assert _model(tmp_path / "omnicar") == _model(REPO / "robots/omnicar")
+    imported, original = _model(tmp_path / "omnicar"), _model(REPO / "robots/omnicar")
+    # the motor table is not in a parameter file: the import runs on mock hardware with the
+    # same interfaces until `mulinex-gen import-hardware` fills it (test_import_hardware.py)
+    assert (imported["hardware"]["profile"], imported["hardware"]["interfaces"]) == (
+        "mock", original["hardware"]["interfaces"])
+    assert {k: v for k, v in imported.items() if k != "hardware"} == {
+        k: v for k, v in original.items() if k != "hardware"}
 
 
 def test_a_seed_parameter_file_migrates_and_unknown_parameters_are_reported(
