@@ -125,16 +125,19 @@ PI3HAT_HARDWARE_PARAMS = ("timeout_ns", "min_tx_wait_ns", "rx_baseline_wait_ns",
                           "mounting_deg_roll", "mounting_deg_pitch", "mounting_deg_yaw",
                           "attitude_hz")
 DISTRIBUTOR_BUS = 5  # Distributor_Manager::SetDistributorParam throws for any other bus
-RESOLUTIONS = (0, 8, 16, 32, 64)
 
-# description key -> (plugin param, default); ActuatorConf parses all with std::stod.
-MOTOR_PARAMS: tuple[tuple[str, str, float | None], ...] = (
+# description key -> (plugin param, default; None: required); ActuatorConf parses them with
+# std::stod. The driver's settings, then the joint <-> motor conversion.
+DRIVER_PARAMS: tuple[tuple[str, str, float | None], ...] = (
     ("kp", "KP", None), ("kd", "KD", None), ("ki", "KI", 0.0), ("ilimit", "ilimit", 0.0),
     ("iratelimit", "iratelimit", 0.0), ("max_position_slip", "max_position_slip", 0.0),
     ("max_velocity_slip", "max_velocity_slip", 0.0),
     ("enable_motor_temperature", "enable_motor_temperature", 0.0),
+)
+CONVERSION_PARAMS: tuple[tuple[str, str, float | None], ...] = (
     ("transmission", "actuator_trasmission", None), ("position_offset", "position_offset", 0.0),
 )
+MOTOR_PARAMS = DRIVER_PARAMS + CONVERSION_PARAMS
 REQUIRED_MOTOR_KEYS = ("id", "bus", "transmission", "kp", "kd")
 
 # Motor resolutions: description key -> (plugin param, exported state interface, default
@@ -335,14 +338,13 @@ def motor_params(m: MotorSettings) -> tuple[tuple[str, str], ...]:
     out = [("type", "motor"), ("id", str(m.id)), ("bus", str(m.bus)),
            ("second_encoder_source", str(m.second_encoder_source))]
     out += [(param, num(v[key]) if key != "enable_motor_temperature" else
-             str(int(bool(v[key])))) for key, param, _ in MOTOR_PARAMS[:8]]
+             str(int(bool(v[key])))) for key, param, _ in DRIVER_PARAMS]
     out += [("min_pos_limit", num(m.limits.min_position)),
             ("max_pos_limit", num(m.limits.max_position)),
             ("max_velocity", num(m.limits.max_velocity)),
-            ("max_effort", num(m.limits.max_effort)),
-            ("actuator_trasmission", num(v["transmission"])),
-            ("position_offset", num(v["position_offset"])),
-            ("second_encoder_trasmission", num(m.second_encoder_transmission))]
+            ("max_effort", num(m.limits.max_effort))]
+    out += [(param, num(v[key])) for key, param, _ in CONVERSION_PARAMS]
+    out += [("second_encoder_trasmission", num(m.second_encoder_transmission))]
     out += [(param, str(bits)) for param, bits in m.resolutions.items()]
     return tuple(out)
 

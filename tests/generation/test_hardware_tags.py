@@ -232,8 +232,13 @@ def test_gazebo_tag(workdir: Path, robot: str) -> None:
     config = yaml.safe_load(parameters.read_text(encoding="utf-8"))
     assert parameters.name == f"{robot}_controllers.yaml"
     assert model.ros.controller_name in config["controller_manager"]["ros__parameters"]
-    # the complete description of sim_gazebo:=true expands to the same tag
-    assert f"{robot}_controller/urdf/{robot}_gazebo.urdf.xacro" in files
+    # the complete description of sim_gazebo:=true expands to the robot with the same tag
+    share = workdir / "gazebo" / "share"
+    complete = expand_urdf(share / f"{robot}_controller/urdf/{robot}_gazebo.urdf.xacro", {},
+                           {f"{robot}_controller": share / f"{robot}_controller"})
+    assert ET.tostring(ros2_control_parser_rules(complete)) == ET.tostring(tag)
+    assert {j.attrib["name"] for j in ET.fromstring(complete).findall("joint")} == {
+        j.attrib["name"] for j in ET.fromstring(urdf).findall("joint")}
 
 
 @pytest.mark.parametrize("interfaces", ["pi3hat", "sim"])

@@ -297,7 +297,7 @@ _SCALARS: list[Any] = [
         "$(find x)", "{{ 7*7 }}", "{% raw %}", "../../etc/passwd", "/etc/passwd", "..", ".",
         "a/b", "C:\\x", '"); system("rm -rf /"); //', "]]></name><evil/>", "*/ /*", "??/",
         "--", "'; DROP TABLE x; --", "%s%n%x", "LF_WHEEL_JNT", "base_link", "mecanum",
-        "differential", "sim", "hardware", "humble",
+        "differential", "sim", "hardware", "humble", "pi3hat", "gazebo", "mock", "custom",
 ]
 
 
@@ -347,7 +347,10 @@ def _parent(root: Any, path: tuple[Any, ...]) -> Any:
 
 KNOWN_KEYS = ("schema_version", "name", "description", "urdf", "file", "args", "packages",
               "base_link", "ros", "distro", "controller_name", "update_rate", "messages",
-              "package", "hardware", "mode", "system_name", "plugin", "parameters", "sim_gains",
+              "package", "hardware", "profile", "interfaces", "system_name", "pi3hat", "mock",
+              "custom", "plugin", "parameters", "sim_gains", "motor_defaults", "motors", "id",
+              "bus", "transmission", "limits", "max_effort", "second_encoder", "source",
+              "resolutions",
               "kp", "kd", "wheels", "drive", "joints", "radius", "driveshaft", "x", "y", "z",
               "mecanum_angle", "track_width", "twist_limits", "nominal_posture",
               "geometry_tolerance", "second_encoder_joints", "distributors", "homing", "phases",

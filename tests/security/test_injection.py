@@ -5,7 +5,7 @@ joints, distributors, base link, homing/posture keys) must be rejected at valida
 clean diagnostic at their own path, or else be emitted inertly. Every payload below is
 rejected for every name target today.
 
-Free text (the description, hardware.parameters values, and the robot directory, whose path
+Free text (the description, hardware.custom.parameters values, and the robot directory, whose path
 is the provenance line of every file) is generated, and the output is proved inert against a
 baseline generation without the payload:
 
@@ -119,8 +119,8 @@ NAME_TARGETS: dict[str, tuple[str, PathKey, bool]] = {
     "controller_name": ("skidsteer", ("ros", "controller_name"), False),
     "system_name": ("skidsteer", ("hardware", "system_name"), False),
     "messages_package": ("skidsteer", ("ros", "messages", "package"), False),
-    "hardware_plugin": ("skidsteer", ("hardware", "plugin"), False),
-    "hardware_parameter_key": ("skidsteer", ("hardware", "parameters", "bus"), True),
+    "hardware_plugin": ("skidsteer", ("hardware", "custom", "plugin"), False),
+    "hardware_parameter_key": ("skidsteer", ("hardware", "custom", "parameters", "bus"), True),
     "base_link": ("skidsteer", ("urdf", "base_link"), False),
     "wheel_joint": ("skidsteer", ("wheels", "joints", "LEFT", 0), False),
     "distributor": ("skidsteer", ("distributors", 0), False),
@@ -136,7 +136,7 @@ NAME_TARGETS: dict[str, tuple[str, PathKey, bool]] = {
 def _prepared(robot: str) -> Any:
     data = yaml.safe_load(ORIGINALS[robot])
     data.setdefault("ros", {}).setdefault("messages", {})
-    data["hardware"].setdefault("parameters", {})
+    data["hardware"].setdefault("custom", {}).setdefault("parameters", {})
     data["urdf"].setdefault("base_link", "base_link")
     data["urdf"].setdefault("args", {})
     data["urdf"].setdefault("packages", {})
@@ -187,10 +187,11 @@ PATTERNS: dict[tuple[str, ...], tuple[PathKey, str, bool]] = {
         (("ros", "messages", "package"), "my_msgs", False),
     ("properties", "hardware", "properties", "system_name"):
         (("hardware", "system_name"), "Pi3Hat", False),
-    ("properties", "hardware", "properties", "plugin"):
-        (("hardware", "plugin"), "pkg/Class", False),
-    ("properties", "hardware", "properties", "parameters", "propertyNames"):
-        (("hardware", "parameters", "bus"), "bus", True),
+    ("properties", "hardware", "properties", "custom", "properties", "plugin"):
+        (("hardware", "custom", "plugin"), "pkg/Class", False),
+    ("properties", "hardware", "properties", "custom", "properties", "parameters",
+     "propertyNames"):
+        (("hardware", "custom", "parameters", "bus"), "bus", True),
     ("properties", "urdf", "properties", "args", "propertyNames"):
         (("urdf", "args", "unused"), "unused", True),
     ("properties", "urdf", "properties", "packages", "propertyNames"):
@@ -389,7 +390,8 @@ def baseline(tmp_path_factory: pytest.TempPathFactory) -> dict[str, bytes]:
     base = tmp_path_factory.mktemp("baseline")
     robot_dir = copy_robot("skidsteer", base / "robots")
     data = yaml.safe_load(ORIGINALS["skidsteer"])
-    data["hardware"]["parameters"] = {"bus": "plain"}
+    data["hardware"] |= {"profile": "custom", "interfaces": "sim",
+                         "custom": {"plugin": "my_hw/MySystem", "parameters": {"bus": "plain"}}}
     data["description"] = "plain"
     (robot_dir / "robot.yaml").write_text(_dump(data), encoding="utf-8")
     return _generate(robot_dir, base / "out")
@@ -401,7 +403,8 @@ def test_free_text_is_inert(tmp_path: Path, baseline: dict[str, bytes], label: s
     payload = PAYLOADS[label]
     robot_dir = copy_robot("skidsteer", tmp_path / "robots")
     data = yaml.safe_load(ORIGINALS["skidsteer"])
-    data["hardware"]["parameters"] = {"bus": payload}
+    data["hardware"] |= {"profile": "custom", "interfaces": "sim",
+                         "custom": {"plugin": "my_hw/MySystem", "parameters": {"bus": payload}}}
     data["description"] = payload
     (robot_dir / "robot.yaml").write_text(_dump(data), encoding="utf-8")
     out = tmp_path / "out"
@@ -422,12 +425,12 @@ def test_free_text_is_inert(tmp_path: Path, baseline: dict[str, bytes], label: s
 def test_parameter_values_xacro_cannot_read_are_rejected(tmp_path: Path, label: str) -> None:
     robot_dir = copy_robot("skidsteer", tmp_path / "robots")
     data = yaml.safe_load(ORIGINALS["skidsteer"])
-    data["hardware"]["parameters"] = {"bus": XACRO_UNREADABLE[label]}
+    data["hardware"]["custom"] = {"parameters": {"bus": XACRO_UNREADABLE[label]}}
     text = _dump(data)
     (robot_dir / "robot.yaml").write_text(text, encoding="utf-8")
     r = run_cli(["validate", str(robot_dir / "robot.yaml")])
     assert (r.crash, r.code) == (None, 1)
-    assert " hardware.parameters.bus: " in r.stderr and "xacro cannot read" in r.stderr
+    assert " hardware.custom.parameters.bus: " in r.stderr and "xacro cannot read" in r.stderr
     assert not stderr_problems(r.stderr, (robot_dir / "robot.yaml").resolve(), text.encode())
 
 

@@ -119,7 +119,7 @@ def test_the_payloads_are_live(tmp_path: Path) -> None:
      "first defined at line 1, column 7, again at line 1, column 22"),
     ("homing:\n  joints:\n    A: {qf: 1}\n\n    A: {qf: 2}\n", 5,
      "first defined at line 3, again at line 5"),
-    ("hardware:\n  parameters:\n    k: 1\n    k: 1\n", 4,
+    ("hardware:\n  motors:\n    k: {id: 1}\n    k: {id: 2}\n", 4,
      "first defined at line 3, again at line 4"),
 ])
 def test_duplicate_keys_report_both_lines(tmp_path: Path, text: str, line: int,
@@ -133,11 +133,12 @@ def test_duplicate_keys_report_both_lines(tmp_path: Path, text: str, line: int,
 
 def test_duplicate_key_through_the_cli(omnicar: Path, tmp_path: Path) -> None:
     text = omnicar.read_text(encoding="utf-8")
-    content = text.replace("  mode: hardware\n", "  mode: hardware\n  mode: sim\n")
+    content = text.replace("  profile: pi3hat\n", "  profile: pi3hat\n  profile: mock\n")
     lines = _refused(omnicar, tmp_path / "out", content)
-    first = text.splitlines().index("  mode: hardware") + 1
-    assert any(f":{first + 1}:3: hardware.mode: duplicate key 'mode' (first defined at line "
-               f"{first}, again at line {first + 1}); keep one of them" in x for x in lines), lines
+    first = text.splitlines().index("  profile: pi3hat") + 1
+    assert any(f":{first + 1}:3: hardware.profile: duplicate key 'profile' (first defined at "
+               f"line {first}, again at line {first + 1}); keep one of them" in x
+               for x in lines), lines
 
 
 def test_merge_keys_are_not_duplicates(tmp_path: Path) -> None:
