@@ -128,8 +128,9 @@ def check_table_keys(ctx: Context) -> Iterator[Diagnostic]:
             near = difflib.get_close_matches(name, motors, n=1, cutoff=0.6)
             hint = f"; did you mean {near[0]!r}?" if near else \
                 "; list it under joints (or wheels.joints) first"
-            yield ctx.error(("hardware", "motors", name), f"{name!r} is not a motor joint (a "
-                            f"wheel or an entry of joints){hint}", key=True)
+            yield ctx.warning(("hardware", "motors", name), f"{name!r} is not a motor joint "
+                              f"(a wheel or an entry of joints), its settings are not used"
+                              f"{hint}", key=True)
     for name in ctx.data["hardware"]["distributors"]:
         if name not in ctx.data["distributors"]:
             yield ctx.error(("hardware", "distributors", name), f"{name!r} is not in "

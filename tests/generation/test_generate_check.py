@@ -114,9 +114,12 @@ def edit(path: Path, old: str, new: str) -> None:
 
 
 def remove_wheels(robot_yaml: Path) -> None:
-    """Switch a robot to `drive: none` (no wheel keys): it loses docs/wheel_layout.svg."""
+    """Switch a robot to `drive: none` (no wheel keys, no motor table for the wheels): it
+    loses docs/wheel_layout.svg."""
     text, count = re.subn(r"^wheels:\n(?:  .*\n)+", "wheels:\n  drive: none\n",
                           robot_yaml.read_text(encoding="utf-8"), flags=re.MULTILINE)
+    assert count == 1
+    text, count = re.subn(r"^  motors:\n(?:    .*\n)+", "", text, flags=re.MULTILINE)
     assert count == 1
     robot_yaml.write_text(text, encoding="utf-8")
 
@@ -349,7 +352,7 @@ def test_invalid_description_writes_nothing(
     before = snapshot(generated_repo)
     code, out, err = run(capsys, "generate")
     assert (code, out) == (1, "")
-    assert err == ("robots/omnicar/robot.yaml:19:21: wheels.twist_limits.x: -1.0 must be "
+    assert err == ("robots/omnicar/robot.yaml:27:21: wheels.twist_limits.x: -1.0 must be "
                    "greater than 0; use a value in range\n"
                    "mulinex-gen: nothing written (fix the errors above)\n")
     assert snapshot(generated_repo) == before

@@ -1,8 +1,7 @@
-# expect: 21:24 hardware.motors.LH_WHEEL_JNT.id: id 1 of motor LH_WHEEL_JNT is also the id of motor LF_WHEEL_JNT
-# expect: 22:5 hardware.motors.RF_WHEEL_JNT: 'RF_WHEEL_JNT' is not a motor joint (a wheel or an entry of joints)
-# expect: 24:3 hardware.distributors: distributor LH_WHEEL_JNT needs its CAN id for the pi3hat profile: hardware.distributors.LH_WHEEL_JNT: {id: ...} (mjbots power_dist ships with id 32)
-# expect: 28:52 wheels.joints.RF: joint 'RF_WHEL_JNT' is not in the URDF
-# expect: 33:27 distributors[1]: distributor 'LH_WHEEL_JNT' has the name of a joint
+# expect: 20:24 hardware.motors.LH_WHEEL_JNT.id: id 1 of motor LH_WHEEL_JNT is also the id of motor LF_WHEEL_JNT
+# expect: 23:3 hardware.distributors: distributor LH_WHEEL_JNT needs its CAN id for the pi3hat profile: hardware.distributors.LH_WHEEL_JNT: {id: ...} (mjbots power_dist ships with id 32)
+# expect: 27:52 wheels.joints.RF: joint 'RF_WHEL_JNT' is not in the URDF
+# expect: 32:27 distributors[1]: distributor 'LH_WHEEL_JNT' has the name of a joint
 # A broken copy of robots/omnicar: a misspelt wheel joint, a distributor named like a wheel (and without an id), two motors with one id.
 schema_version: 1
 name: omnicar

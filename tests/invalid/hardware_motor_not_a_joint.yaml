@@ -1,10 +1,10 @@
-# expect: 12:5 hardware.motors.LF_HEF: 'LF_HEF' is not a motor joint (a wheel or an entry of joints)
-# A motor entry for a joint that is not commanded.
+# expect: 10:3 hardware.motors: the pi3hat profile needs the id and bus of every motor
+# A misspelt motor entry: LF_HFE gets no id or bus (the entry LF_HEF is not a motor).
 schema_version: 1
 name: quadruped
 urdf:
   file: ../../robots/quadruped/urdf/quadruped.urdf.xacro
-joints: [LF_HAA]
+joints: [LF_HAA, LF_HFE]
 hardware:
   motor_defaults: {transmission: 9.0, kp: 200.0, kd: 0.95}
   motors:
