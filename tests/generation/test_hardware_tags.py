@@ -7,6 +7,9 @@ xacro inside the robot's own model and checked against the software that reads i
   generated controller claims is exported — each motor exports exactly its claims;
 - ros2_control's URDF parser (hardware_interface/src/component_parser.cpp, jazzy branch):
   every <joint> of the tag is a joint of the URDF and not a fixed one, the URDF is a tree;
+  and its ResourceManager::validate_storage (humble and jazzy): every interface the tag
+  lists must be exported by the plugin ("Discrepancy between robot description file (urdf)
+  and actually exported HW interfaces"), so each tag lists exactly what its plugin exports;
 - gazebo: gz_ros2_control's GazeboSimSystem (ign_ros2_control on Humble) exports position,
   velocity and effort of joints only; its Gazebo system plugin element loads the
   generated controllers YAML;
