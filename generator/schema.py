@@ -2,7 +2,9 @@
 
 `schemas/robot.schema.json` is the single source of truth for the format: types, enums,
 bounds, conditionals and defaults. This module turns jsonschema's errors into messages a
-robot integrator can act on, and fills the schema's defaults into validated data.
+robot integrator can act on, and fills the schema's defaults into validated data. A key that
+was removed from the format is named under `x-retired` of its mapping with the message that
+says how to rewrite it.
 """
 
 from __future__ import annotations
