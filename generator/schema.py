@@ -2,7 +2,9 @@
 
 `schemas/robot.schema.json` is the single source of truth for the format: types, enums,
 bounds, conditionals and defaults. This module turns jsonschema's errors into messages a
-robot integrator can act on, and fills the schema's defaults into validated data.
+robot integrator can act on, and fills the schema's defaults into validated data. A key that
+was removed from the format is named under `x-retired` of its mapping with the message that
+says how to rewrite it.
 """
 
 from __future__ import annotations
@@ -187,9 +189,11 @@ def _translate(
                    doc.key_mark(at), at)
     elif kind == "additionalProperties" and isinstance(inst, dict):
         allowed = sorted(sub.get("properties", {}))
+        retired = sub.get("x-retired", {})
         for key in sorted(set(inst) - set(allowed), key=lambda k: doc.key_mark((*path, k))):
             at = (*path, key)
-            yield diag(_unknown_key(key, allowed, where), doc.key_mark(at), at)
+            message = retired.get(key) or _unknown_key(key, allowed, where)
+            yield diag(message, doc.key_mark(at), at)
     elif kind == "required" and isinstance(inst, dict):
         for key in value:
             if key not in inst:

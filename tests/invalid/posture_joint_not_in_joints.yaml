@@ -13,3 +13,4 @@ postures:
       LF_HFE: 0.6
       LF_KFE: -1.2
       LF_HFX: 0.1
+hardware: {profile: mock}

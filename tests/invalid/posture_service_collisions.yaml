@@ -10,3 +10,4 @@ postures:
   up: {duration: 2.0, joints: {LF_HFE: 0.5}, service: activate_srv}
   sit: {duration: 2.0, joints: {LF_HFE: 0.0}, service: down_srv}
   down: {duration: 2.0, joints: {LF_HFE: -0.5}}
+hardware: {profile: mock}

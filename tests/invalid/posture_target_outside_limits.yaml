@@ -9,3 +9,4 @@ postures:
   stand:
     duration: 3.0
     joints: {LF_HAA: 0.0, LF_HFE: 2.5}
+hardware: {profile: mock}

@@ -16,3 +16,4 @@ postures:
           LF_HFE: -3.0
     duration: 2.0
     joints: {LF_HFE: 0.5}
+hardware: {profile: mock}

@@ -11,3 +11,4 @@ wheels:
     RIGHT: [right_front_wheel_joint, right_rear_wheel_joint]
 postures:
   rest: {duration: 2.0, joints: {left_front_wheel_joint: 0.0}}
+hardware: {profile: mock}

@@ -14,3 +14,4 @@ safety:
   default_config:
     LF_HFE: 3.5
     LF_HAA: 0.0
+hardware: {profile: mock}

@@ -12,3 +12,4 @@ wheels:
     LEFT: [wheel_left_joint]
     RIGHT: [wheel_right_joint]
   twist_limits: {x: 0.22, y: 0.0, z: 2.84}
+hardware: {profile: mock}

@@ -175,6 +175,7 @@ def mecanum_export(root: Path, e: MecanumExport = MecanumExport(),
 
 MECANUM_YAML = """schema_version: 1
 name: car
+hardware: {profile: mock}
 urdf:
   file: fake_description/urdf/car.urdf
   packages: {fake_description: fake_description}
@@ -216,6 +217,7 @@ def differential_export(root: Path, rpy: str = "-1.57 0 0", suffix: str = ".urdf
     description = root / "robot.yaml"
     description.write_text(f"""schema_version: 1
 name: base
+hardware: {{profile: mock}}
 urdf:
   file: urdf/base{suffix}
 wheels:

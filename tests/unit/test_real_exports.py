@@ -130,7 +130,7 @@ def test_mesh_rollers_give_radius_contact_and_roller_angle_exactly(tmp_path: Pat
         assert ik == pytest.approx(np.multiply(signs[row.position], (1 / r, 1 / r, arm / r)),
                                    rel=1e-12)
     assert _messages(result, Severity.WARNING) == [(
-        Mark(8, 16), "wheels.joints.LF",
+        Mark(9, 16), "wheels.joints.LF",
         "rollers at 134.977\u00b0 (modelled, 32 joints); the IK uses 135\u00b0: LF_WHEEL_JNT "
         "is 0.023\u00b0 off, 0.08 % in the vy column; within wheels.angle_tolerance (0.5\u00b0)")]
 
@@ -152,13 +152,13 @@ def test_a_declared_angle_within_and_beyond_the_tolerance_has_one_message(tmp_pa
     within = declared("0.785", tmp_path / "a")
     _ok(within)
     assert _messages(within, Severity.WARNING) == [(
-        Mark(9, 18), "wheels.mecanum_angle",
+        Mark(10, 18), "wheels.mecanum_angle",
         "135 differs from the URDF roller angle (modelled rollers) = 134.977 by 0.023\u00b0; "
         "the vy column of the IK is 0.08 % off; within wheels.angle_tolerance (0.5\u00b0)")]
     beyond = declared("0.775", tmp_path / "b")
     assert not beyond.ok
     assert _messages(beyond, Severity.ERROR) == [(
-        Mark(9, 18), "wheels.mecanum_angle",
+        Mark(10, 18), "wheels.mecanum_angle",
         "135 differs from the URDF roller angle (modelled rollers) = 134.404 by 0.6\u00b0; the "
         "vy column of the IK is 2.1 % off; beyond wheels.angle_tolerance (0.5\u00b0): remove "
         "the key to use the URDF value, or fix the URDF")]
@@ -176,7 +176,7 @@ def test_rollers_at_another_angle_are_taken_as_measured(tmp_path: Path) -> None:
 def test_a_mirrored_wheel_is_an_error_at_its_joint(tmp_path: Path) -> None:
     result = describe(mecanum_export(tmp_path, tilts={"LH": 1}))
     assert _messages(result, Severity.ERROR) == [(
-        Mark(8, 34), "wheels.joints.LH",
+        Mark(9, 34), "wheels.joints.LH",
         "rollers at 45.023..134.977\u00b0 (modelled, 32 joints); the IK uses 135\u00b0: "
         "LH_WHEEL_JNT is 90.0\u00b0 off, 200 % in the vy column; beyond wheels.angle_tolerance "
         "(0.5\u00b0): one wheel is mounted mirrored (X pattern: LF and RH rollers parallel, LH "
@@ -190,7 +190,7 @@ def test_a_missing_mesh_is_a_warning_and_the_declared_radius_is_used(tmp_path: P
     missing = (f"mesh file {roller} does not exist (the mesh of 32 links: LF_Roller1, ..., "
                "RH_Roller8); ")
     result = describe(path)
-    assert (Mark(8, 16), "wheels.joints.LF", missing + "make the file available or declare "
+    assert (Mark(9, 16), "wheels.joints.LF", missing + "make the file available or declare "
             "wheels.radius") in _messages(result, Severity.WARNING)
     assert [m for _, _, m in _messages(result, Severity.ERROR)] == [
         "the URDF gives no radius for LF_WHEEL_JNT, LH_WHEEL_JNT, RF_WHEEL_JNT, RH_WHEEL_JNT "
@@ -199,7 +199,7 @@ def test_a_missing_mesh_is_a_warning_and_the_declared_radius_is_used(tmp_path: P
     path.write_text(path.read_text() + "  radius: 0.047\n")
     result = describe(path)
     _ok(result)
-    assert (Mark(8, 16), "wheels.joints.LF", missing + "the declared wheels.radius is used") \
+    assert (Mark(9, 16), "wheels.joints.LF", missing + "the declared wheels.radius is used") \
         in _messages(result, Severity.WARNING)
     assert result.kinematics is not None
     # the contact is on the ground at the declared radius, not at the wheel centre (which
@@ -237,11 +237,11 @@ def test_rounded_rpy_of_a_vendor_base_is_a_warning_naming_it(tmp_path: Path) -> 
                                                                  abs=1e-12)
     assert (kin.params.radius, kin.params.track_width) == (0.033, 0.16)
     assert _messages(result, Severity.WARNING) == [
-        (Mark(7, 19), "wheels.joints.LEFT[0]",
+        (Mark(8, 19), "wheels.joints.LEFT[0]",
          "contact lines 26 \u00b5m off centre (axis tilted 0.046\u00b0 by rpy -1.57 of "
          "wheel_left_joint); the IK uses y = +-0.08 m: wheel_left_joint at y = +0.080026, "
          "0.033 % in the yaw column; within wheels.geometry_tolerance (1.0 mm)"),
-        (Mark(7, 19), "wheels.joints.LEFT[0]",
+        (Mark(8, 19), "wheels.joints.LEFT[0]",
          "spin axis of wheel_left_joint tilted 0.046\u00b0 from +-y by rpy -1.57 of "
          "wheel_left_joint (2 wheels tilted): the contact moves 26 \u00b5m sideways; within "
          "wheels.angle_tolerance (0.5\u00b0)")]
@@ -251,7 +251,7 @@ def test_an_axis_tilted_beyond_the_angle_tolerance_is_an_error(tmp_path: Path) -
     result = describe(differential_export(tmp_path, rpy="-1.56 0 0"))
     assert not result.ok
     assert _messages(result, Severity.ERROR) == [(
-        Mark(7, 19), "wheels.joints.LEFT[0]",
+        Mark(8, 19), "wheels.joints.LEFT[0]",
         "spin axis of wheel_left_joint tilted 0.62\u00b0 from +-y by rpy -1.56 of "
         "wheel_left_joint (2 wheels tilted): the contact moves 356 \u00b5m sideways; beyond "
         "wheels.angle_tolerance (0.5\u00b0): the IK assumes spin axes along +-y of base_link: "
