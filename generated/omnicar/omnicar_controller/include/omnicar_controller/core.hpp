@@ -238,7 +238,7 @@ private:
   {
     const SafetyState safety = safety_.state();
     if ((requests & kRequestEmergency) != 0U) {  // emergency wins over anything else
-      if (safety == SafetyState::kDamping) {
+      if (safety == SafetyState::kCritical || safety == SafetyState::kDamping) {
         safety_.stop();  // the operator's stop ends the strategy: released now
       }
       mode_ = Mode::kInactive;
