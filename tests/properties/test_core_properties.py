@@ -7,9 +7,11 @@ allocation check (alloc_count.cpp). Here they are built with CMake (C++17, -O2, 
 
 * the property harness with a fixed seed, MULINEX_PROPERTY_SEQUENCES (default 100,000) random
   event sequences split evenly over the robots, every invariant checked every cycle;
+* that run takes every edge of each robot's diagram (modes x wheel modes x safety states) and
+  reaches every cause behind them (deadline stops, emergencies in TRANSITION and DAMPING,
+  stretched postures, each critical reading and strategy, recovery, timeouts);
 * deliberately broken copies of the cores ("mutants"): the harness must fail, name the broken
   invariant, and its printed replay command must reproduce the failure;
-* the known core bugs (--explore): expected failures until the template is fixed;
 * the harness and each generated core GoogleTest (test/test_*.cpp) under ASan + UBSan;
 * the allocation check: 0 allocations in 10,000 update() cycles per robot.
 
@@ -64,7 +66,8 @@ SUMMARY = re.compile(
     r"cycles=(?P<cycles>\d+) failed_sequences=(?P<failed>\d+)$",
     re.MULTILINE,
 )
-TRANSITIONS = re.compile(r"\b([IAH])->([IAH])=(\d+)")
+EDGE = re.compile(r"(\w+)->(\w+)=(\d+)")
+COUNT = re.compile(r"([a-z_]+) (\d+)")
 ALLOC = re.compile(
     r"^ALLOC robot=(?P<robot>\w+) cycles=(?P<cycles>\d+) new=(?P<new>\d+) malloc=(?P<malloc>\d+) "
     r"free=(?P<free>\d+) control_new=(?P<cnew>\d+) control_malloc=(?P<cmalloc>\d+)$",
@@ -79,15 +82,97 @@ REPLAY = re.compile(
 
 
 def core_text(robot: str) -> str:
-    return CORES[robot].read_text(encoding="utf-8")
+    """Every header of the robot's generated core (core.hpp and core/*.hpp)."""
+    include = CORES[robot].parent
+    return "".join(p.read_text(encoding="utf-8") for p in sorted(include.rglob("*.hpp")))
 
 
-def has_homing(robot: str) -> bool:
-    return "void start_homing(" in core_text(robot)
+@dataclass(frozen=True)
+class Features:
+    """What a generated core has, read from its headers (not from the harness' detection)."""
+
+    twist: bool
+    postures: bool
+    wheel_modes: bool
+    safety: bool
+    damping: bool  # a safety strategy on joints (damping / default_config)
+    distributors: bool
+
+    @classmethod
+    def of(cls, robot: str) -> Features:
+        text = core_text(robot)
+        return cls(
+            twist="bool has_twist" in text,
+            postures="constexpr std::uint32_t posture_request(" in text,
+            wheel_modes="kRequestWheelModeDirect" in text,
+            safety="class SafetySupervisor" in text,
+            damping="class CriticalStrategyRun" in text,
+            distributors="kNumDistributors = 0;" not in text,
+        )
 
 
-def has_twist(robot: str) -> bool:
-    return "bool has_twist" in core_text(robot)
+def edges(result: Run, line: str) -> dict[tuple[str, str], int]:
+    """The `a->b=n` counts of one summary line ("transitions", "wheel_modes", "safety")."""
+    match = re.search(rf"^  {line} (.*)$", result.output, re.MULTILINE)
+    assert match is not None, f"no {line} line:\n{result.output}"
+    return {(a, b): int(n) for a, b, n in EDGE.findall(match[1])}
+
+
+def counts(result: Run, line: str) -> dict[str, int]:
+    match = re.search(rf"^  {line} (.*)$", result.output, re.MULTILINE)
+    assert match is not None, f"no {line} line:\n{result.output}"
+    return {k: int(n) for k, n in COUNT.findall(match[1])}
+
+
+def expected_edges(f: Features) -> dict[str, set[tuple[str, str]]]:
+    """Every edge of the robot's diagram, per summary line."""
+    modes = {("I", "A"), ("A", "I")}
+    if f.postures:
+        modes |= {("I", "T"), ("A", "T"), ("T", "A"), ("T", "I")}
+    wheels = {("ik", "direct"), ("direct", "ik")} if f.wheel_modes else set()
+    safety: set[tuple[str, str]] = set()
+    if f.safety:
+        safety = {("N", "W"), ("W", "N"), ("N", "C"), ("W", "C"), ("C", "S"), ("S", "N")}
+        if f.damping:
+            safety |= {("C", "D"), ("D", "S")}
+    return {"transitions": modes, "wheel_modes": wheels, "safety": safety}
+
+
+# Edges no core may take: a strategy only after CRITICAL, CRITICAL only from NORMAL/WARNING,
+# recovery only to NORMAL, parameters never change during DAMPING.
+IMPOSSIBLE_SAFETY_EDGES = {("N", "D"), ("N", "S"), ("W", "D"), ("W", "S"), ("C", "W"),
+                           ("D", "N"), ("D", "W"), ("D", "C"), ("S", "W"), ("S", "C"),
+                           ("S", "D")}
+
+
+# CRITICAL is shown for its one cycle; the next one may already be NORMAL (the readings recovered
+# at once, or the supervisor was switched off).
+OPTIONAL_SAFETY_EDGES = {("C", "N")}
+
+
+def expected_causes(f: Features) -> dict[str, list[str]]:
+    """Counters of the summary that the CI run must make non-zero, per summary line."""
+    causes = ["emergencies"]
+    safety: list[str] = []
+    if f.twist:
+        causes.append("deadline_stops")
+    if f.postures:
+        causes += ["emergency_in_transition", "postures_completed", "postures_stretched"]
+    if f.safety:
+        causes.append("critical_stops")
+        safety = ["critical_temperature", "critical_heartbeat", "critical_released", "recovered",
+                  "switched_off"]
+        if f.distributors:
+            safety.append("critical_voltage")
+        if f.damping:
+            causes.append("emergency_aborts")
+            safety += ["strategy_damping_done", "strategy_default_config_done"]
+    timeouts = ["stale_twist_cycles", "filter_steps"] if f.twist else []
+    if f.wheel_modes:
+        timeouts.append("stale_wheel_command_cycles")
+    if f.postures:
+        timeouts.append("stale_reference_cycles")
+    return {"causes": causes, "safety_causes": safety, "timeouts": timeouts}
 
 
 @dataclass(frozen=True)
@@ -136,7 +221,8 @@ def run_parallel(commands: dict[str, tuple[list[str], dict[str, str] | None]]) -
 # Deliberately broken cores: (robot, [(file, anchor, old, new)], the invariant that must fail).
 # `file` is a header of the generated core (include/<pkg>/...); each `old` must occur after its
 # `anchor` in it (the first occurrence is replaced), so a template change that moves the code
-# fails here loudly instead of testing nothing.
+# fails here loudly instead of testing nothing. `invariant` lists the names ("a|b") any of which
+# the first failing cycle must report.
 @dataclass(frozen=True)
 class Mutant:
     robot: str
@@ -145,23 +231,32 @@ class Mutant:
 
 
 MUTANTS: dict[str, Mutant] = {
+    # ---- modes and emergency
     "inactive_kd_scale_0": Mutant(
         "omniquad",
         (("core.hpp", "static void write_inactive(", "out.kd_scale[i] = 1.0;",
           "out.kd_scale[i] = 0.0;"),),
         "inactive_released",
     ),
-    "emergency_ignored_in_homing": Mutant(
+    "emergency_ignored_in_transition": Mutant(
         "omniquad",
-        (("core.hpp", "void apply_requests(", "if (decide_emergency(true, mode_).success) {",
-          "if (mode_ != Mode::kHoming && decide_emergency(true, mode_).success) {"),),
+        (("core.hpp", "void apply_requests(", "if ((requests & kRequestEmergency) != 0U) {",
+          "if ((requests & kRequestEmergency) != 0U && mode_ != Mode::kTransition) {"),),
         "emergency_stops",
     ),
-    "homing_ends_at_qm": Mutant(
+    "emergency_ignored_in_damping": Mutant(
         "quadruped",
-        (("core/homing.hpp", "bool sample(", "position[j] = done ? p.homing_qf[j]",
-          "position[j] = done ? p.homing_qm[j]"),),
-        "homing_ends_at_qf",
+        (("core.hpp", "void apply_requests(",
+          "if (safety == SafetyState::kCritical || safety == SafetyState::kDamping) {",
+          "if (safety == SafetyState::kCritical) {"),),
+        "emergency_stops",
+    ),
+    "emergency_ignored_in_the_critical_cycle": Mutant(  # the core before the fix of 54129b3
+        "omniquad",
+        (("core.hpp", "void apply_requests(",
+          "if (safety == SafetyState::kCritical || safety == SafetyState::kDamping) {",
+          "if (safety == SafetyState::kDamping) {"),),
+        "emergency_stops",
     ),
     "deadline_off_by_one": Mutant(
         "skidsteer",
@@ -170,27 +265,127 @@ MUTANTS: dict[str, Mutant] = {
           "counters_.consecutive_deadline_misses > config_.params.deadline_misses_to_inactive"),),
         "model_mode",
     ),
-    "activate_interrupts_homing": Mutant(
+    "deadline_stop_during_transition": Mutant(
         "omniquad",
-        (("core.hpp", "void apply_requests(",
-          "(requests & kRequestActivate) != 0U && decide_activate(true, mode_).success",
-          "(requests & kRequestActivate) != 0U &&\n"
-          "        (mode_ == Mode::kHoming || decide_activate(true, mode_).success)"),),
+        (("core.hpp", "void apply_twist(",
+          "mode_ == Mode::kActive && wheel_mode_ == WheelMode::kIk",
+          "mode_ != Mode::kInactive && wheel_mode_ == WheelMode::kIk"),),
         "transition_diagram",
+    ),
+    "deadline_stop_in_direct_mode": Mutant(
+        "skidsteer",
+        (("core.hpp", "void apply_twist(",
+          "mode_ == Mode::kActive && wheel_mode_ == WheelMode::kIk", "mode_ == Mode::kActive"),),
+        "transition_diagram|model_mode",  # activate + the stop in one cycle: no visible change
+    ),
+    # ---- postures
+    "transition_not_stretched": Mutant(
+        "quadruped",
+        (("core/trajectory.hpp", "void start(", "duration_[k] = std::max(durations[k], needed);",
+          "duration_[k] = durations[k] + 0.0 * needed;"),),
+        "trajectory_rate_limit",
+    ),
+    "transition_from_measured_in_active": Mutant(
+        "omniquad",
+        (("core.hpp", "void start_transition(", "from[j] = mode_ == Mode::kActive",
+          "from[j] = mode_ == Mode::kTransition"),),
+        "transition_starts_where_it_stands",
+    ),
+    "posture_end_gains_swapped": Mutant(
+        "omniquad",
+        (("core.hpp", "void write_transition(",
+          "out.kp_scale[m] = done ? target.end_kp_scale : 1.0;",
+          "out.kp_scale[m] = done ? target.end_kd_scale : 1.0;"),),
+        "posture_ends_at_target",
+    ),
+    "posture_ends_at_its_waypoint": Mutant(
+        "omniquad",
+        (("core/trajectory.hpp", "bool sample(", "position = knots_[segments_];",
+          "position = knots_[segments_ > 1 ? 1 : segments_];"),),
+        "posture_ends_at_target",
+    ),
+    "wheels_driven_during_transition": Mutant(
+        "omniquad",
+        (("core.hpp", "void write_transition(",
+          "write_wheels_held(kPostures[transition_.index()].lock_wheels, out);",
+          "write_active_wheels(now, out);"),),
+        "transition_wheels_held",
+    ),
+    "config_applied_during_transition": Mutant(
+        "quadruped",
+        (("core.hpp", "void apply_config(", "const bool moving = mode_ == Mode::kTransition ||",
+          "const bool moving = false ||"),),
+        "config_applied_outside_motion",
+    ),
+    "reference_timeout_ignored": Mutant(
+        "quadruped",
+        (("core.hpp", "if (reference_stale) {", "reference_.velocity.fill(0.0);",
+          "(void)reference_;"),),
+        "joint_commands_follow_reference",
+    ),
+    # ---- wheels: twist, filter, direct commands
+    "twist_unclamped": Mutant(
+        "omnicar",
+        (("core/twist_filter.hpp", "inline Twist clamp_twist(",
+          "clamp(t.vx, -p.twist_limit_x, p.twist_limit_x)", "t.vx"),),
+        "wheel_rate_bound|wheel_rates_follow_twist",
+    ),
+    "filter_not_reset_on_activation": Mutant(
+        "omnicar",
+        (("core.hpp", "void enter_active()", "filter_.reset();", "(void)filter_;"),),
+        "wheel_rates_follow_twist",
     ),
     "stale_ignores_clock_jump_back": Mutant(
         "skidsteer",
-        (("core.hpp", "bool twist_is_stale(", "return !(age >= 0.0 && age <= limit);",
-          "return !(age <= limit);"),),
-        "stale_twist_stops_wheels|counters",  # the stale-cycle counter may notice first
+        (("core.hpp", "bool twist_is_stale(",
+          "return !(age >= 0.0 && age <= config_.params.wheels_reference_timeout);",
+          "return !(age <= config_.params.wheels_reference_timeout);"),),
+        "stale_twist_stops_wheels|wheel_rates_follow_twist|counters",
     ),
-    "twist_unclamped": Mutant(
+    "direct_command_applied_when_inactive": Mutant(
         "omnicar",
-        (("core.hpp", "Twist clamped(const Twist & t) const",
-          "clamp(t.vx, -p.twist_limit_x, p.twist_limit_x)",
-          "t.vx"),),
-        "wheel_rate_bound",
+        (("core.hpp", "stamped in every state", "if (mode_ == Mode::kActive) {", "if (true) {"),),
+        "direct_wheels_follow_commands",
     ),
+    # ---- safety supervisor
+    "critical_leaves_the_mode": Mutant(
+        "quadruped",
+        (("core.hpp", "case SafetyState::kCritical:", "mode_ = Mode::kInactive;", "(void)mode_;"),),
+        "critical_forces_inactive",
+    ),
+    "activation_allowed_in_warning": Mutant(
+        "omnicar",
+        (("core/state_machine.hpp", "constexpr Reply decide_activate(",
+          "if (safety != SafetyState::kNormal) {",
+          "if (safety != SafetyState::kNormal && safety != SafetyState::kWarning) {"),),
+        "activation_only_from_normal",
+    ),
+    "warm_up_one_sample_short": Mutant(
+        "omnicar",
+        (("core/safety.hpp", "SafetyState sample(", "if (samples_ <= p.ema_window_samples) {",
+          "if (samples_ < p.ema_window_samples) {"),),
+        "model_safety_state",
+    ),
+    "heartbeat_never_lost": Mutant(
+        "omniquad",
+        (("core/safety.hpp", "bool heartbeat_lost(",
+          "return p.heartbeat_timeout > 0.0 && heartbeat_received_ &&",
+          "return false && p.heartbeat_timeout > 0.0 && heartbeat_received_ &&"),),
+        "model_safety_state",
+    ),
+    "damping_keeps_full_stiffness": Mutant(
+        "quadruped",
+        (("core/safety.hpp", "class CriticalStrategyRun",
+          "kp_scale = 0.5 * (1.0 + std::cos(kPi * s));", "kp_scale = 1.0 + 0.0 * s;"),),
+        "strategy_follows_model",
+    ),
+    "stopped_holds_the_joints": Mutant(
+        "quadruped",
+        (("core.hpp", "case SafetyState::kStopped:", "write_inactive(out);",
+          "write_strategy(now, out);"),),
+        "stopped_released|inactive_released",
+    ),
+    # ---- the allocation check
     "alloc_in_update": Mutant(
         "quadruped",
         (("core.hpp", "#define ", "#include <array>", "#include <array>\n#include <vector>"),
@@ -288,18 +483,33 @@ def test_property_run_holds_every_invariant(robot: str, property_runs: dict[str,
     assert int(match["sequences"]) == PER_ROBOT
     assert int(match["failed"]) == 0
     assert int(match["cycles"]) >= 20 * PER_ROBOT  # each sequence has 20..200 cycles
-    # The sequences reach every edge of the diagram this robot has.
-    edges = {(a, b): int(n) for a, b, n in TRANSITIONS.findall(result.output)}
-    expected = {("I", "A"), ("A", "I")}
-    if has_homing(robot):
-        expected |= {("I", "H"), ("A", "H"), ("H", "A"), ("H", "I")}
-    for edge in sorted(expected):
-        assert edges.get(edge, 0) > 0, f"no {edge[0]}->{edge[1]} transition:\n{result.output}"
-    if not has_homing(robot):
-        assert not any(n for (a, b), n in edges.items() if "H" in (a, b)), result.output
-    if has_twist(robot):
-        stops = re.search(r"deadline_stops (\d+)", result.output)
-        assert stops is not None and int(stops[1]) > 0, result.output
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_property_run_takes_every_edge(robot: str, property_runs: dict[str, Run]) -> None:
+    """Every edge of the robot's diagram (modes x wheel modes x safety states) was taken, and
+    none that no diagram has."""
+    result = property_runs[robot]
+    features = Features.of(robot)
+    for line, expected in expected_edges(features).items():
+        taken = edges(result, line)
+        missing = sorted(e for e in expected if taken.get(e, 0) == 0)
+        assert not missing, f"{line}: edges never taken {missing}:\n{result.output}"
+        allowed = expected | (OPTIONAL_SAFETY_EDGES if line == "safety" else set())
+        foreign = sorted(e for e, n in taken.items() if n > 0 and e not in allowed)
+        assert not foreign, f"{line}: edges this robot does not have {foreign}:\n{result.output}"
+    assert not {e for e, n in edges(result, "safety").items() if n} & IMPOSSIBLE_SAFETY_EDGES
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_property_run_reaches_every_cause(robot: str, property_runs: dict[str, Run]) -> None:
+    """The events behind the edges happened: deadline stops, emergencies in TRANSITION and in
+    DAMPING, stretched postures, each critical reading and strategy, recovery, timeouts."""
+    result = property_runs[robot]
+    for line, names in expected_causes(Features.of(robot)).items():
+        seen = counts(result, line)
+        never = [n for n in names if seen.get(n, 0) == 0]
+        assert not never, f"{line}: never {never}:\n{result.output}"
 
 
 def test_property_run_total(property_runs: dict[str, Run]) -> None:
@@ -327,6 +537,9 @@ def test_harness_catches_a_broken_core(name: str, mutant_runs: dict[str, Run],
     result = mutant_runs[name]
     assert result.returncode == 1, result.describe()
     failed = FAILURE.findall(result.output)
+    where = re.search(r"^FAIL robot=\w+ seed=\d+ (sequence=\d+ cycle=\d+)", result.output, re.M)
+    note("core properties: mutants", f"{name:<40} {mutant.robot:<10} "
+         f"{'|'.join(sorted(set(failed)))}  ({where[1] if where else '?'})")
     assert set(mutant.invariant.split("|")) & set(failed), result.describe()
     # The printed replay command reproduces the failure on its own.
     replay = REPLAY.search(result.output)

@@ -40,20 +40,21 @@ endif()
 set(_warnings -Wall -Wextra -Wpedantic -Werror)
 set(_sanitize -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
 
-# Warnings always; -O2, or the sanitizers at `sanitized_opt` (the harness runs many cycles:
-# -O1, ASan's recommended level; GoogleTest files compile 3x faster at -O0 and run in ms).
-function(mulinex_flags target sanitized_opt)
+# Warnings always; `plain_opt`, or the sanitizers at `sanitized_opt` (the harness runs many
+# cycles: -O1, ASan's recommended level; GoogleTest files compile 3x faster at -O0 and run in
+# ms). Mutants are built at -O0: they compile twice as fast and stop at their first failure.
+function(mulinex_flags target sanitized_opt plain_opt)
   target_compile_options(${target} PRIVATE ${_warnings})
   if(SANITIZE)
     target_compile_options(${target} PRIVATE ${sanitized_opt} ${_sanitize})
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   else()
-    target_compile_options(${target} PRIVATE -O2)
+    target_compile_options(${target} PRIVATE ${plain_opt})
   endif()
 endfunction()
 
 # The harness against one core: namespace <package>::core, header <package>/core.hpp.
-function(mulinex_harness target robot package include_dir)
+function(mulinex_harness target robot package include_dir plain_opt)
   if(NOT EXISTS "${include_dir}/${package}/core.hpp")
     message(FATAL_ERROR "${include_dir}/${package}/core.hpp does not exist")
   endif()
@@ -63,7 +64,7 @@ function(mulinex_harness target robot package include_dir)
     "MULINEX_NAMESPACE=${package}"
     "MULINEX_CORE_HEADER=\"${package}/core.hpp\""
     "MULINEX_ROBOT=\"${robot}\"")
-  mulinex_flags(${target} -O1)
+  mulinex_flags(${target} -O1 ${plain_opt})
 endfunction()
 
 # The allocation check against one core (it replaces operator new and interposes malloc).
@@ -74,7 +75,7 @@ function(mulinex_alloc target robot package include_dir)
     "MULINEX_NAMESPACE=${package}"
     "MULINEX_CORE_HEADER=\"${package}/core.hpp\""
     "MULINEX_ROBOT=\"${robot}\"")
-  mulinex_flags(${target} -O1)
+  mulinex_flags(${target} -O1 -O2)
 endfunction()
 
 if(CORE_TESTS)
@@ -84,7 +85,7 @@ endif()
 foreach(robot IN LISTS ROBOTS)
   set(_pkg "${robot}_controller")
   set(_dir "${GENERATED_DIR}/${robot}/${_pkg}")
-  mulinex_harness(core_properties_${robot} ${robot} ${_pkg} "${_dir}/include")
+  mulinex_harness(core_properties_${robot} ${robot} ${_pkg} "${_dir}/include" -O2)
   if(NOT SANITIZE)
     mulinex_alloc(alloc_count_${robot} ${robot} ${_pkg} "${_dir}/include")
   endif()
@@ -93,7 +94,7 @@ foreach(robot IN LISTS ROBOTS)
     add_executable(test_core_${robot} ${_tests})
     target_include_directories(test_core_${robot} PRIVATE "${_dir}/include" "${_dir}/test")
     target_link_libraries(test_core_${robot} PRIVATE GTest::gtest_main)
-    mulinex_flags(test_core_${robot} -O0)
+    mulinex_flags(test_core_${robot} -O0 -O2)
   endif()
 endforeach()
 
@@ -110,6 +111,6 @@ foreach(_entry IN LISTS MUTANTS)
   if(_name MATCHES "^alloc_")
     mulinex_alloc(alloc_count_mutant_${_name} ${_robot} ${_pkg} "${_inc}")
   else()
-    mulinex_harness(core_properties_mutant_${_name} ${_robot} ${_pkg} "${_inc}")
+    mulinex_harness(core_properties_mutant_${_name} ${_robot} ${_pkg} "${_inc}" -O0)
   endif()
 endforeach()

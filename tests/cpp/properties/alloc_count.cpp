@@ -1,7 +1,11 @@
 // Allocation check of one generated controller core: 10,000 update() cycles with changing
-// inputs (activate/emergency/homing requests, twists incl. NaN, joint references merged from
-// ROS-like messages, deadline misses, clock jumps, homing to the end, config changes) must not
-// allocate at all.
+// inputs must not allocate at all. Four periods of 2,500 cycles, one per safety strategy
+// (damping, default_config, stop, damping), each with: activation, postures to their end (from
+// INACTIVE and from ACTIVE) and a Config arriving meanwhile (deferred), twists incl. NaN/Inf
+// through the low-pass filter, both wheel modes with direct wheel commands merged from ROS-like
+// messages, joint references merged likewise, stale references and commands, consecutive
+// deadline misses, a warm motor (WARNING), a heartbeat gap (CRITICAL, the strategy, STOPPED,
+// recovery), an emergency during DAMPING, clock jumps and combined requests.
 //
 // Counted: every global operator new / new[] (plain, nothrow, aligned, aligned nothrow) and,
 // because this executable interposes them for the whole process (glibc supports replacing
@@ -213,44 +217,52 @@ struct Message
   std::vector<double> position, velocity, effort, kp_scale, kd_scale;
 };
 
-template <class CoreT, class ConfigT, class ParamsT, class StateT, class InputsT, class CommandsT>
+template <class T>
 class AllocCheck
 {
-  static constexpr bool kIk = HasTwist<InputsT>::value;
-  static constexpr bool kJoints = HasReference<InputsT>::value;
-  static constexpr bool kHoming = HasHoming<ParamsT>::value;
-  static constexpr std::size_t W = kNumWheels;
-  static constexpr std::size_t J = kNumJoints;
-  static constexpr std::size_t M = kNumMotors;
-  using RefT = typename ReferenceOf<InputsT>::type;
+  using CoreT = typename T::Core;
+  using ConfigT = typename T::Config;
+  using ParamsT = typename T::Params;
+  using StateT = typename T::State;
+  using InputsT = typename T::Inputs;
+  using CommandsT = typename T::Commands;
+  static constexpr std::uint64_t kPeriod = 2500;
 
 public:
   int run(std::uint64_t cycles)
   {
     // ---- everything allocating happens here, before the window
-    ConfigT fast = CoreT::default_config();
-    ParamsT p = fast.params;
-    p.input_frequency = 50.0;
-    p.deadline_misses_to_inactive = 5;
-    tweak(p);
-    const char * error = nullptr;
-    if (!make_config(p, fast, &error)) {
-      std::printf("make_config refused the test parameters: %s\n", error);
-      return 2;
-    }
     const ConfigT normal = CoreT::default_config();
-    std::vector<Message> messages;
-    prepare_messages(messages);
-    CoreT core(normal);
+    std::array<ConfigT, 4> period{};  // one per period: damping, default_config, stop, damping
+    const std::array<CriticalStrategy, 4> strategies{
+      {CriticalStrategy::kDamping, CriticalStrategy::kDefaultConfig, CriticalStrategy::kStop,
+       CriticalStrategy::kDamping}};
+    for (std::size_t k = 0; k < period.size(); ++k) {
+      ParamsT p = normal.params;
+      p.input_frequency = 50.0;
+      p.deadline_misses_to_inactive = 5;
+      tweak(p, strategies[k]);
+      const char * error = nullptr;
+      if (!make_config(p, period[k], &error)) {
+        std::printf("make_config refused the test parameters: %s\n", error);
+        return 2;
+      }
+    }
+    std::vector<Message> references;
+    std::vector<Message> wheel_commands;
+    prepare_messages(references, W, J, 8);
+    prepare_messages(wheel_commands, 0, W, 5);
+    CoreT core(period[0]);
     StateT state{};
     CommandsT out{};
-    RefT pending{};
+    typename T::Reference pending{};
+    typename T::WheelCommand pending_wheels{};
     std::uint64_t passed = 0;
+    std::uint64_t passed_wheels = 0;
     Rng r(0x5EEDULL);
     double now = 100.0;
+    healthy(state);
     core.reset(now, state);
-    std::uint64_t visited[3] = {0, 0, 0};
-    std::uint64_t homing_done = 0;
 
     // ---- the counters work: a vector and a malloc outside the window are counted
     const Snapshot c0 = snapshot();
@@ -265,44 +277,27 @@ public:
     const std::uint64_t control_new = c1.news - c0.news;
     const std::uint64_t control_malloc = c1.mallocs - c0.mallocs;
 
-    // ---- the measured window: 10,000 cycles, nothing may allocate
+    // ---- the measured window: nothing may allocate
     const Snapshot w0 = snapshot();
     for (std::uint64_t c = 0; c < cycles; ++c) {
-      const std::uint64_t phase = c % 2500;
+      const std::uint64_t phase = c % kPeriod;
+      const ConfigT & config = period[(c / kPeriod) % period.size()];
       now += phase == 2400 ? 1.0e4 : (phase == 2450 ? -3.0 : kControlPeriod);  // clock jumps
-      for (std::size_t i = 0; i < M; ++i) {
-        state.position[i] = (i < W ? 0.1 * static_cast<double>(c) : 0.0) + r.uniform(-0.2, 0.2);
-        state.velocity[i] = r.uniform(-5.0, 5.0);
-        state.effort[i] = r.uniform(-1.0, 1.0);
-      }
-      if (c % 97 == 0) {
-        state.position[static_cast<std::size_t>(r.below(M))] = kNaN;
-      }
+      measure(state, r, c, phase, config);
       InputsT in{};
-      // Schedule of one 2500-cycle period: activate, a faster config, homing (to the end), a
-      // config while HOMING (deferred), twists, emergency, activate, a config while ACTIVE,
-      // stale twists and consecutive deadline misses, clock jumps, combined requests.
-      if (phase == 0 || phase == 1510 || phase == 2460) {
-        in.requests = kRequestActivate;
-      } else if (phase == 10 || phase == 2470) {
-        in.requests = static_cast<std::uint8_t>(kHoming ? kRequestHoming : kRequestActivate);
-      } else if (phase == 1500 || phase == 2480) {
-        in.requests = kRequestEmergency;
-      } else if (phase == 2490) {
-        in.requests =
-          static_cast<std::uint8_t>(kRequestActivate | kRequestHoming | kRequestEmergency);
+      in.requests = requests(phase, c / kPeriod);
+      if (phase == 0 || phase == 1700) {
+        in.config = &config;
+      } else if (phase == 30) {
+        in.config = &normal;  // during the first posture: deferred until it ends
+      } else if (phase == 600) {
+        in.config = &config;
       }
-      if (phase == 5 || phase == 1700) {
-        in.config = &fast;
-      } else if (phase == 20) {
-        in.config = &normal;
-      }
-      feed(in, r, c, phase, messages, pending, passed);
+      feed(
+        in, r, c, phase, references, wheel_commands, pending, passed, pending_wheels,
+        passed_wheels);
       core.update(now, state, in, out);
-      ++visited[static_cast<std::size_t>(core.mode()) % 3];
-      homing_done +=
-        phase > 10 && core.mode() == Mode::kActive && last_mode_ == Mode::kHoming ? 1 : 0;
-      last_mode_ = core.mode();
+      visit(core);
     }
     const Snapshot w1 = snapshot();
     const std::uint64_t news = w1.news - w0.news;
@@ -314,9 +309,14 @@ public:
       " control_new=%" PRIu64 " control_malloc=%" PRIu64 "\n",
       MULINEX_ROBOT, cycles, news, mallocs, frees, control_new, control_malloc);
     std::printf(
-      "  cycles in INACTIVE %" PRIu64 " ACTIVE %" PRIu64 " HOMING %" PRIu64
-      "; homing completed %" PRIu64 "; references merged %" PRIu64 "\n",
-      visited[0], visited[1], visited[2], homing_done, merged_);
+      "  cycles in INACTIVE %" PRIu64 " ACTIVE %" PRIu64 " TRANSITION %" PRIu64
+      "; ACTIVE with wheels ik %" PRIu64 " direct %" PRIu64 "; safety NORMAL %" PRIu64
+      " WARNING %" PRIu64 " CRITICAL %" PRIu64 " DAMPING %" PRIu64 " STOPPED %" PRIu64
+      "; postures reached %" PRIu64 "; references merged %" PRIu64
+      "; wheel commands merged %" PRIu64 "\n",
+      modes_[0], modes_[1], modes_[2], wheels_[0], wheels_[1], safety_[0], safety_[1], safety_[2],
+      safety_[3], safety_[4], static_cast<std::uint64_t>(core.counters().transitions), merged_,
+      merged_wheels_);
     int rc = 0;
     if (control_new < 1 || control_malloc < 1) {
       std::printf("the counters missed the control allocations: the check is broken\n");
@@ -326,61 +326,153 @@ public:
       std::printf("update() cycles allocated\n");
       rc = 1;
     }
-    if (visited[0] == 0 || visited[1] == 0 || (kHoming && (visited[2] == 0 || homing_done == 0))) {
-      std::printf("the cycles did not visit every mode\n");
+    const bool postures = P == 0 || (modes_[2] > 0 && core.counters().transitions > 0);
+    const bool wheels = !T::kWheelModes || (wheels_[0] > 0 && wheels_[1] > 0);
+    const bool safety = !T::kSafety || (safety_[1] > 0 && safety_[2] > 0 && safety_[4] > 0 &&
+                                        (J == 0 || safety_[3] > 0));
+    if (modes_[0] == 0 || modes_[1] == 0 || !postures || !wheels || !safety) {
+      std::printf("the cycles did not visit every state\n");
       rc = 1;
     }
     return rc;
   }
 
 private:
-  template <class P>
-  static void tweak(P & p)
+  /// Faster and shorter everything, so that each period reaches every state.
+  template <class Q>
+  static void tweak(Q & p, CriticalStrategy strategy)
   {
-    if constexpr (kIk) {
+    if constexpr (T::kIk) {
       p.twist_limit_x *= 0.5;
       p.wheel_rad *= 1.1;
+      p.lpf_enabled = true;
+      p.lpf_cutoff_freq = 2.0;
     }
-    if constexpr (kHoming) {
-      p.homing_phases[0] *= 0.5;
-      p.homing_phases[1] *= 0.5;
-    }
-  }
-
-  static void prepare_messages(std::vector<Message> & messages)
-  {
-    if constexpr (kJoints) {
-      for (std::size_t k = 0; k < 8; ++k) {
-        Message m;
-        for (std::size_t j = 0; j < J; ++j) {
-          if ((j + k) % 3 != 0) {
-            m.name.emplace_back(kMotorNames[W + j]);
-          }
+    if constexpr (T::kPostures) {
+      for (std::size_t i = 0; i < P; ++i) {
+        for (std::size_t k = 0; k < kPostures[i].segments; ++k) {
+          p.postures[i].duration[k] = 0.1;  // stretched where a joint would be too fast
         }
-        m.name.emplace_back(k % 2 == 0 ? "NOT_A_JOINT" : "lf_hfe");
-        for (std::size_t i = 0; i < m.name.size(); ++i) {
-          const double x = 0.1 * static_cast<double>(i + k);
-          m.position.push_back(k == 3 ? kNaN : x);
-          m.velocity.push_back(k == 5 ? 1e300 : -x);
-          m.effort.push_back(0.5 * x);
-          m.kp_scale.push_back(k == 6 ? 2.0 : 0.8);
-          m.kd_scale.push_back(0.9);
-        }
-        if (k == 7) {
-          m.effort.resize(1);  // short arrays
-          m.kd_scale.clear();
-        }
-        messages.push_back(m);
       }
     }
+    if constexpr (HasJointsTimeout<Q>::value) {
+      p.joints_reference_timeout = 0.1;
+    }
+    if constexpr (HasWheelsTimeout<Q>::value) {
+      p.wheels_reference_timeout = 0.1;
+    }
+    if constexpr (T::kSafety) {
+      p.safety.enabled = true;
+      p.safety.ema_window_samples = 3;
+      p.safety.heartbeat_timeout = 0.1;
+      p.safety.damping_duration = 0.2;
+      p.safety.critical_strategy = strategy;
+    }
+    (void)p;
+    (void)strategy;
   }
 
-  template <class In, class R>
-  void feed(
-    In & in, Rng & r, std::uint64_t c, std::uint64_t phase, const std::vector<Message> & messages,
-    R & pending, std::uint64_t & passed)
+  /// Cool motors and charged distributors.
+  template <class S>
+  static void healthy(S & state)
   {
-    if constexpr (kIk) {
+    if constexpr (T::kTemperature) {
+      state.temperature.fill(30.0);
+    }
+    if constexpr (T::kVoltage) {
+      state.distributor_voltage.fill(60.0);
+    }
+    (void)state;
+  }
+
+  void measure(
+    StateT & state, Rng & r, std::uint64_t c, std::uint64_t phase, const ConfigT & config)
+  {
+    for (std::size_t i = 0; i < M; ++i) {
+      state.position[i] = (i < W ? 0.1 * static_cast<double>(c) : 0.0) + r.uniform(-0.2, 0.2);
+      state.velocity[i] = r.uniform(-5.0, 5.0);
+      state.effort[i] = r.uniform(-1.0, 1.0);
+    }
+    if (c % 97 == 0) {
+      state.position[static_cast<std::size_t>(r.below(M))] = kNaN;
+    }
+    healthy(state);
+    if constexpr (T::kTemperature && T::kSafety) {
+      const auto & s = config.params.safety;
+      if (phase >= 1100 && phase < 1200) {  // warm: WARNING, activation refused
+        state.temperature[M - 1] = 0.5 * (s.temp_warning_threshold + s.temp_critical_threshold);
+      }
+      if (phase == 1300) {
+        state.temperature[0] = kNaN;
+      }
+    }
+    (void)config;
+  }
+
+  static std::uint32_t requests(std::uint64_t phase, std::uint64_t period)
+  {
+    const std::uint32_t first = posture_request(0);
+    const std::uint32_t last = posture_request(P > 0 ? P - 1 : 0);
+    switch (phase) {
+      case 1:
+      case 1510:
+      case 1230:
+      case 2460:
+        return kRequestActivate;
+      case 10:
+        return P > 0 ? first : kRequestActivate;  // from INACTIVE
+      case 1520:
+        return P > 0 ? last : 0U;  // from ACTIVE
+      case 400:
+        return kRequestWheelModeDirect;
+      case 700:
+        return kRequestWheelModeIk;
+      case 1500:
+      case 2480:
+        return kRequestEmergency;
+      case 2180:  // during DAMPING in the last period (the others see their strategy end)
+        return period == 3 ? kRequestEmergency : 0U;
+      case 2490:
+        return kRequestActivate | first | kRequestEmergency;
+      default:
+        return 0U;
+    }
+  }
+
+  static void prepare_messages(
+    std::vector<Message> & messages, std::size_t first, std::size_t count, std::size_t n)
+  {
+    for (std::size_t k = 0; k < n && count > 0; ++k) {
+      Message m;
+      for (std::size_t j = 0; j < count; ++j) {
+        if ((j + k) % 3 != 0) {
+          m.name.emplace_back(kMotorNames[first + j]);
+        }
+      }
+      m.name.emplace_back(k % 2 == 0 ? "NOT_A_JOINT" : "lf_hfe");
+      for (std::size_t i = 0; i < m.name.size(); ++i) {
+        const double x = 0.1 * static_cast<double>(i + k);
+        m.position.push_back(k == 3 ? kNaN : x);
+        m.velocity.push_back(k == 5 ? 1e300 : -x);
+        m.effort.push_back(0.5 * x);
+        m.kp_scale.push_back(k == 6 ? 2.0 : 0.8);
+        m.kd_scale.push_back(k == 4 ? kInf : 0.9);
+      }
+      if (k == 7) {
+        m.effort.resize(1);  // short arrays
+        m.kd_scale.clear();
+      }
+      messages.push_back(m);
+    }
+  }
+
+  template <class In, class R, class C>
+  void feed(
+    In & in, Rng & r, std::uint64_t c, std::uint64_t phase, const std::vector<Message> & refs,
+    const std::vector<Message> & wheels, R & pending, std::uint64_t & passed, C & pending_wheels,
+    std::uint64_t & passed_wheels)
+  {
+    if constexpr (T::kIk) {
       if (phase < 900 || (phase > 1300 && phase < 2000)) {  // then stale until the deadline
         in.has_twist = c % 5 != 0;
         in.twist.vx = c % 211 == 0 ? kNaN : r.uniform(-2.0, 2.0);
@@ -393,29 +485,62 @@ private:
         in.deadline_misses = 1;
       }
     }
-    if constexpr (kJoints) {
-      if (c % 3 == 0) {
+    if constexpr (T::kHeartbeat) {
+      in.heartbeats = phase >= 2100 && phase < 2300 ? 0U : 1U;  // a gap: CRITICAL
+    }
+    if constexpr (T::kJoints) {
+      if (c % 3 == 0 && !(phase >= 1300 && phase < 1400)) {  // then stale references
         if (passed == pending.sequence) {
           pending.fields.fill(0);
         }
-        const Message & m = messages[static_cast<std::size_t>(c / 3) % messages.size()];
+        const Message & m = refs[static_cast<std::size_t>(c / 3) % refs.size()];
         merge_reference(pending, m.name, m.position, m.velocity, m.effort, m.kp_scale, m.kd_scale);
         ++merged_;
       }
       in.reference = &pending;
       passed = pending.sequence;
     }
+    if constexpr (T::kWheelCommands) {
+      if (c % 4 == 0 && phase >= 300 && phase < 650) {  // then stale in the direct mode
+        if (passed_wheels == pending_wheels.sequence) {
+          pending_wheels.fields.fill(0);
+        }
+        const Message & m = wheels[static_cast<std::size_t>(c / 4) % wheels.size()];
+        merge_wheel_command(pending_wheels, m.name, m.velocity, m.kp_scale, m.kd_scale);
+        ++merged_wheels_;
+      }
+      in.wheel_command = &pending_wheels;
+      passed_wheels = pending_wheels.sequence;
+    }
     (void)in;
     (void)r;
     (void)c;
     (void)phase;
-    (void)messages;
+    (void)refs;
+    (void)wheels;
     (void)pending;
     (void)passed;
+    (void)pending_wheels;
+    (void)passed_wheels;
   }
 
-  Mode last_mode_ = Mode::kInactive;
+  void visit(const CoreT & core)
+  {
+    const Mode mode = core.mode();
+    ++modes_[mode == Mode::kActive ? 1 : (mode == Mode::kTransition ? 2 : 0)];
+    if constexpr (T::kWheelModes) {
+      wheels_[core.wheel_mode() == WheelMode::kDirect ? 1 : 0] += mode == Mode::kActive ? 1U : 0U;
+    }
+    if constexpr (T::kSafety) {
+      ++safety_[static_cast<std::size_t>(core.safety_state()) % 5];
+    }
+  }
+
+  std::uint64_t modes_[3] = {0, 0, 0};
+  std::uint64_t wheels_[2] = {0, 0};
+  std::uint64_t safety_[5] = {0, 0, 0, 0, 0};
   std::uint64_t merged_ = 0;
+  std::uint64_t merged_wheels_ = 0;
 };
 }  // namespace MULINEX_NAMESPACE::core::props
 
@@ -426,6 +551,7 @@ int main(int argc, char ** argv)
   if (argc > 1) {
     cycles = std::strtoull(argv[1], nullptr, 0);
   }
-  c::props::AllocCheck<c::Core, c::Config, c::Params, c::State, c::Inputs, c::Commands> check;
+  using T = c::props::Types<c::Core, c::Config, c::Params, c::State, c::Inputs, c::Commands>;
+  c::props::AllocCheck<T> check;
   return check.run(cycles);
 }

@@ -5,6 +5,8 @@
 #define MULINEX_PROPERTIES__COMMON_HPP_
 
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -18,18 +20,68 @@
 
 namespace MULINEX_NAMESPACE
 {
-// Stand-ins for what a core without joints does not declare. The harness lives in
-// <ns>::core::props, so unqualified lookup finds the core's own declarations first and these
-// only when the core has none (then kNumJoints == 0 and they are never indexed).
+// Stand-ins for what a core without joints, wheels, postures or a safety supervisor does not
+// declare. The harness lives in <ns>::core::props, so unqualified lookup finds the core's own
+// declarations first and these only when the core has none (then the counts are 0 and the
+// feature flags below keep the code that would use them from being instantiated).
 inline constexpr std::array<double, 0> kLowerLimit{};
 inline constexpr std::array<double, 0> kUpperLimit{};
 inline constexpr std::array<double, 0> kVelocityLimit{};
 inline constexpr std::array<double, 0> kEffortLimit{};
+inline constexpr std::array<double, 0> kWheelVelocityLimit{};
 inline constexpr std::uint8_t kRefPosition = 1U;
 inline constexpr std::uint8_t kRefVelocity = 2U;
 inline constexpr std::uint8_t kRefEffort = 4U;
 inline constexpr std::uint8_t kRefKpScale = 8U;
 inline constexpr std::uint8_t kRefKdScale = 16U;
+inline constexpr std::uint8_t kWheelVelocity = 1U;
+inline constexpr std::uint8_t kWheelKpScale = 2U;
+inline constexpr std::uint8_t kWheelKdScale = 4U;
+// Request bits a robot without wheel modes does not have: unknown to it, so ignored.
+inline constexpr std::uint32_t kRequestWheelModeIk = 4U;
+inline constexpr std::uint32_t kRequestWheelModeDirect = 8U;
+enum class WheelMode : std::uint8_t
+{
+  kIk = 0,
+  kDirect = 1,
+};
+enum class SafetyState : std::uint8_t
+{
+  kNormal = 0,
+  kWarning = 1,
+  kCritical = 2,
+  kDamping = 3,
+  kStopped = 4,
+};
+enum class CriticalStrategy : std::uint8_t
+{
+  kDamping = 0,
+  kDefaultConfig = 1,
+  kStop = 2,
+};
+enum class Profile : std::uint8_t
+{
+  kCosine = 0,
+  kQuintic = 1,
+};
+inline constexpr std::size_t kNumPostures = 0;
+inline constexpr std::size_t kMaxSegments = 1;
+struct PostureShape
+{
+  const char * name;
+  const char * service;
+  std::size_t segments;
+  Profile profile;
+  bool lock_wheels;
+  std::array<std::array<bool, 0>, 1> moves;
+  const char * accepted;
+};
+inline constexpr std::array<PostureShape, 0> kPostures{};
+/// Bit 8 + i: the layout of the cores that have postures (an unknown bit to the others).
+constexpr std::uint32_t posture_request(std::size_t index)
+{
+  return 1U << (8U + index);
+}
 
 namespace core::props
 {
@@ -51,27 +103,92 @@ constexpr double kControlPeriod = 0.002;  // controller_manager update rate 500 
   }
 MULINEX_DETECT(HasTwist, std::declval<T &>().has_twist);
 MULINEX_DETECT(HasReference, std::declval<T &>().reference);
-MULINEX_DETECT(HasHoming, std::declval<T &>().homing_qf);
+MULINEX_DETECT(HasWheelCommand, std::declval<T &>().wheel_command);
+MULINEX_DETECT(HasHeartbeats, std::declval<T &>().heartbeats);
+MULINEX_DETECT(HasWheelModes, std::declval<T &>().wheel_mode());
+MULINEX_DETECT(HasPostures, std::declval<T &>().postures);
+MULINEX_DETECT(HasSafety, std::declval<T &>().safety);
+MULINEX_DETECT(HasDefaultConfig, std::declval<T &>().safety.default_config);
+MULINEX_DETECT(HasWheelsTimeout, std::declval<T &>().wheels_reference_timeout);
+MULINEX_DETECT(HasJointsTimeout, std::declval<T &>().joints_reference_timeout);
 MULINEX_DETECT(HasSimEffort, std::declval<T &>().sim_effort);
 MULINEX_DETECT(HasSimGains, std::declval<T &>().sim_kp);
 MULINEX_DETECT(HasMecanum, std::declval<T &>().driveshaft_x);
 MULINEX_DETECT(HasTrackWidth, std::declval<T &>().track_width);
+MULINEX_DETECT(HasTemperature, std::declval<T &>().temperature);
+MULINEX_DETECT(HasVoltage, std::declval<T &>().distributor_voltage);
 #undef MULINEX_DETECT
 
-struct NoReference
+struct NoUpdate
 {
   std::uint64_t sequence = 0;
 };
 template <class In, class = void>
 struct ReferenceOf
 {
-  using type = NoReference;
+  using type = NoUpdate;
 };
 template <class In>
 struct ReferenceOf<In, std::void_t<decltype(std::declval<In &>().reference)>>
 {
   using type = std::remove_cv_t<std::remove_pointer_t<decltype(std::declval<In &>().reference)>>;
 };
+template <class In, class = void>
+struct WheelCommandOf
+{
+  using type = NoUpdate;
+};
+template <class In>
+struct WheelCommandOf<In, std::void_t<decltype(std::declval<In &>().wheel_command)>>
+{
+  using type =
+    std::remove_cv_t<std::remove_pointer_t<decltype(std::declval<In &>().wheel_command)>>;
+};
+
+/// The robot's sizes, short: wheels, joints, motors (wheels then joints), distributors, postures.
+inline constexpr std::size_t W = kNumWheels;
+inline constexpr std::size_t J = kNumJoints;
+inline constexpr std::size_t M = kNumMotors;
+inline constexpr std::size_t D = kNumDistributors;
+inline constexpr std::size_t P = kNumPostures;
+
+/// The core's types and what this robot has, for the harness, its model and the allocation
+/// check.
+template <class CoreT, class ConfigT, class ParamsT, class StateT, class InputsT, class CommandsT>
+struct Types
+{
+  using Core = CoreT;
+  using Config = ConfigT;
+  using Params = ParamsT;
+  using State = StateT;
+  using Inputs = InputsT;
+  using Commands = CommandsT;
+  using Reference = typename ReferenceOf<InputsT>::type;
+  using WheelCommand = typename WheelCommandOf<InputsT>::type;
+  static constexpr bool kIk = HasTwist<InputsT>::value;
+  static constexpr bool kJoints = HasReference<InputsT>::value;
+  static constexpr bool kWheelCommands = HasWheelCommand<InputsT>::value;
+  static constexpr bool kWheelModes = HasWheelModes<CoreT>::value;
+  static constexpr bool kPostures = HasPostures<ParamsT>::value;
+  static constexpr bool kSafety = HasSafety<ParamsT>::value;
+  static constexpr bool kHeartbeat = HasHeartbeats<InputsT>::value;
+  static constexpr bool kStrategyJoints = HasDefaultConfig<ParamsT>::value;  // damping exists
+  static constexpr bool kTemperature = HasTemperature<StateT>::value;
+  static constexpr bool kVoltage = HasVoltage<StateT>::value;
+  static constexpr bool kSim = HasSimEffort<CommandsT>::value;
+  static_assert(kJoints == (J > 0), "joint references exist iff the robot has joints");
+  static_assert(kWheelCommands == (W > 0), "direct wheel commands exist iff the robot has wheels");
+  static_assert(W + J == M, "motors are wheels then joints");
+  static_assert(!kPostures || kJoints, "postures move joints");
+  static_assert(kWheelModes == (kIk && W > 0), "wheel modes exist iff the wheels have an IK");
+};
+
+/// The blend of a posture or strategy segment is the cosine one (either enum type).
+template <class P>
+constexpr bool is_cosine(P profile)
+{
+  return profile == P::kCosine;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Random numbers: SplitMix64 (tiny, fast, and every sequence gets its own seed).
