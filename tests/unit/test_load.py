@@ -193,18 +193,32 @@ def test_anchors_and_aliases() -> None:
     assert doc.data["second_encoder_joints"] == ["LF_KFE", "RH_KFE"]
 
 
-def test_alias_bomb_is_bounded_and_quick() -> None:
+def _laughs(levels: int) -> str:
     lines = ['a0: &a0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
-    lines += [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]" for i in range(1, 9)]
-    started = time.perf_counter()
-    _, found = load("\n".join(lines) + "\n")  # 9**9 = 387 million strings if expanded
-    assert time.perf_counter() - started < 2.0
+    lines += [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]" for i in range(1, levels)]
+    return "\n".join(lines) + "\n"
+
+
+def _seconds(text: str) -> float:
+    """The fastest of three loads (the machine's load varies; the work does not)."""
+    times = []
+    for _ in range(3):
+        started = time.perf_counter()
+        load(text)
+        times.append(time.perf_counter() - started)
+    return min(times)
+
+
+def test_alias_bomb_is_bounded_and_quick() -> None:
+    _, found = load(_laughs(9))  # 9**9 = 387 million strings if expanded
     assert len(found) == 1
     assert found[0].message == (
         f"the document expands to more than {MAX_NODES} values (anchors/aliases); write "
         "the values out or simplify the aliases")
     # at the key whose value crosses the bound (not at the anchor of the expanded node)
     assert (found[0].mark, found[0].path) == (Mark(5, 1), "a4[5][5][7][5][0]")
+    # bounded: four more levels (9**4 = 6561 times the values if expanded) cost about the same
+    assert _seconds(_laughs(9)) < 20 * max(_seconds(_laughs(5)), 1e-3)
 
 
 def test_merge_bomb_is_bounded() -> None:
@@ -212,19 +226,22 @@ def test_merge_bomb_is_bounded() -> None:
     lines = ["m0: &m0 {" + ", ".join(f"k{j}: {j}" for j in range(10)) + "}"]
     lines += [f"m{i}: &m{i} {{<<: *m{i - 1}, " + ", ".join(f"x{j}: *m{i - 1}" for j in range(9))
               + "}" for i in range(1, 9)]
-    started = time.perf_counter()
     doc, found = load("\n".join(lines) + "\n")
-    assert time.perf_counter() - started < 2.0
     assert doc.data["m1"]["k3"] == 3 and doc.data["m1"]["x0"] == doc.data["m0"]
     assert [(d.mark, d.message.split(" (")[0]) for d in found] == [
         (Mark(5, 1), f"the document expands to more than {MAX_NODES} values")]
 
 
+def test_deep_nesting_costs_no_more_than_its_length() -> None:
+    def nested(depth: int) -> str:
+        return "a: " + "[" * depth + "]" * depth + "\n"
+    # linear in the text: 10 times the length, about 10 times the time (quadratic: 100)
+    assert _seconds(nested(300_000)) < 40 * max(_seconds(nested(30_000)), 1e-3)
+
+
 @pytest.mark.parametrize("depth", [MAX_DEPTH + 1, 1000, 300_000])
 def test_deep_nesting_is_bounded(depth: int) -> None:
-    started = time.perf_counter()
     message = only("a: " + "[" * depth + "]" * depth + "\n")
-    assert time.perf_counter() - started < 2.0
     assert message == (f"1:{MAX_DEPTH + 3} : nesting is deeper than {MAX_DEPTH} levels; "
                        "a robot description is never this deep")
 
