@@ -52,6 +52,7 @@ from generator.wheel_geometry import (
     wheel_geometry,
     with_radius,
 )
+from generator.posture_kinematics import PostureModel, Proof
 from generator.wheel_physics import no_slip_rate
 
 Twist = tuple[float, float, float]
@@ -129,6 +130,8 @@ class Kinematics:
     ik_vectors: tuple[Vector, ...]  # twist -> wheel rates
     fk_vectors: tuple[Vector, ...]  # wheel rates -> twist
     diagnostics: tuple[Diagnostic, ...]
+    posture: PostureModel | None = None  # wheels.kinematics: posture
+    proof: Proof | None = None  # J(q) vs Pinocchio at random postures
 
     @property
     def ok(self) -> bool:
@@ -608,9 +611,14 @@ def derive(robot: Robot) -> Kinematics:
                 diags.add(("wheels",), f"kinematic check {c.name} failed: max error "
                           f"{c.max_abs_error:.3g} > {c.tolerance:.3g} ({c.detail})")
     ik_vectors, fk_vectors = _vectors(robot, ik, fk)
+    posture = proof = None
+    if robot.wheels.kinematics == "posture" and not diags.failed:
+        posture, proof, posture_checks = posture_kinematics_of(robot, geometry, directions,
+                                                               params, ik, diags)
+        checks += posture_checks
     return Kinematics(drive, tuple(geometry), rows, params, _tuples(ik), _tuples(fk),
                       _tuples(phys), tuple(checks), tuple(ik_vectors), tuple(fk_vectors),
-                      tuple(diags.items))
+                      tuple(diags.items), posture, proof)
 
 
 def _mesh_problems(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags) -> None:
@@ -658,3 +666,83 @@ def _axis_name(axis: Vec3) -> str:
     if abs(abs(axis[i]) - 1.0) < 1e-9:
         return ("-" if axis[i] < 0 else "+") + names[i]
     return f"({axis[0]:.3f}, {axis[1]:.3f}, {axis[2]:.3f})"
+
+
+# --------------------------------------------------------------------------- posture mode
+
+POSTURE_EXACT = 1e-9  # J(q) from the expressions vs Pinocchio, and vs the closed form
+PROOF_POSTURES = 100
+PROOF_SEED = 2026
+
+
+def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
+                          directions: Sequence[Vec3], params: Parameters, ik: np.ndarray,
+                          diags: _Diags) -> tuple[PostureModel | None, Proof | None,
+                                                  list[CheckResult]]:
+    """wheels.kinematics: posture — the symbolic J(q), its proof against Pinocchio at random
+    postures within the URDF limits, and the conditioning of every posture target."""
+    from generator import posture_kinematics as pk
+
+    try:
+        model = pk.build(robot, geometry, directions, params.radius)
+    except pk.ChainError as exc:
+        diags.add(("wheels", "kinematics"), f"the wheel chains cannot be made symbolic: {exc}; "
+                  "use kinematics: fixed")
+        return None, None, []
+    if not model.chain_joints:
+        diags.add(("wheels", "kinematics"), "posture: no joint of `joints` moves a wheel, so "
+                  "J(q) is constant; use kinematics: fixed")
+        return None, None, []
+    nominal = model.evaluate({})
+    scale = max(1.0, float(np.max(np.abs(ik))))
+    at_nominal = float(np.max(np.abs(nominal.ik - ik))) / scale
+    proof = pk.prove(robot, model, [*_posture_targets(robot), *pk.random_postures(
+        robot, PROOF_POSTURES, PROOF_SEED)])
+    checks = [
+        CheckResult("posture_nominal_equals_closed_form", at_nominal <= POSTURE_EXACT,
+                    at_nominal, POSTURE_EXACT, "J(q_nominal) vs the fixed closed form, relative"),
+        CheckResult("posture_contacts_equal_pinocchio", proof.contact_error <= POSTURE_EXACT,
+                    proof.contact_error, POSTURE_EXACT,
+                    f"{proof.postures} postures (targets + {PROOF_POSTURES} random), m"),
+        CheckResult("posture_no_slip_pinocchio", proof.slip_error <= POSTURE_EXACT,
+                    proof.slip_error, POSTURE_EXACT,
+                    f"{proof.postures} postures, m/s per unit twist"),
+        CheckResult("posture_fk_times_ik_is_identity", proof.fk_error <= POSTURE_EXACT,
+                    proof.fk_error, POSTURE_EXACT, f"{proof.postures} postures"),
+    ]
+    for c in checks:
+        if not c.ok:
+            diags.add(("wheels", "kinematics"), f"kinematic check {c.name} failed: max error "
+                      f"{c.max_abs_error:.3g} > {c.tolerance:.3g} ({c.detail})")
+    _judge_posture_targets(robot, model, diags)
+    return model, proof, checks
+
+
+def _posture_targets(robot: Robot) -> list[dict[str, float]]:
+    """Every waypoint and final target of every posture, joints not listed at nominal."""
+    out = []
+    for posture in robot.postures:
+        current = dict(robot.nominal_posture)
+        for segment in posture.segments:
+            current = {**current, **segment.targets}
+            out.append(dict(current))
+    return out
+
+
+def _judge_posture_targets(robot: Robot, model: PostureModel, diags: _Diags) -> None:
+    """A posture target where J(q) is ill-conditioned would stop the wheels there: refused."""
+    for posture in robot.postures:
+        current = dict(robot.nominal_posture)
+        for index, segment in enumerate(posture.segments):
+            current = {**current, **segment.targets}
+            ev = model.evaluate(current)
+            if model.ill_conditioned(ev.conditioning):
+                last = index == len(posture.segments) - 1
+                path: PathKey = ("postures", posture.name, "joints") if last else \
+                    ("postures", posture.name, "waypoints", index, "joints")
+                lx, ly = ev.arms()
+                diags.add(path, f"the wheels are ill-conditioned at this target: conditioning "
+                          f"{ev.conditioning:.3g} < {model.guard:.3g} (10 % of the nominal "
+                          f"posture's {model.nominal_conditioning:.3g}; contacts at mean |x| "
+                          f"{lx:.3f} m, |y| {ly:.3f} m): the controller would stop the wheels "
+                          "there; move the target so that the wheels are not in a line")

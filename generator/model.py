@@ -94,6 +94,7 @@ class Wheels:
     mode: str  # initial wheel mode: ik | direct (always direct without an IK)
     twist_filter: TwistFilter
     angle_tolerance: float = 0.5  # [deg]
+    kinematics: str = "fixed"  # fixed | posture (J(q) at the measured leg posture)
 
     @property
     def has_ik(self) -> bool:
@@ -295,6 +296,7 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
                                      float(w.get("twist_filter", {}).get("cutoff_frequency",
                                                                          1.0))),
             angle_tolerance=float(w["angle_tolerance"]),
+            kinematics=str(w.get("kinematics", "fixed")),
         ),
         joints=joints,
         second_encoder_joints=tuple(data["second_encoder_joints"]),

@@ -138,18 +138,20 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
     src = kin.sources
     yield RosParameter("wheel_rad", "double", yaml_double(kin.radius), "Wheel radius [m].",
                        validation=_gt0(), core="wheel_rad", note=f"[m] ({src.get('radius')})")
+    unused = " Not used: wheels.kinematics is posture (J(q) from the URDF chains)." \
+        if w.kinematics == "posture" else ""
     if kin.driveshaft_x is not None and kin.driveshaft_y is not None:
         yield RosParameter("driveshaft_x", "double", yaml_double(kin.driveshaft_x),
                            "Longitudinal offset of the wheel contact points from the base "
-                           "centre [m].", validation=_gt0(), core="driveshaft_x",
+                           f"centre [m].{unused}", validation=_gt0(), core="driveshaft_x",
                            note=f"[m] ({src.get('driveshaft_x')})")
         yield RosParameter("driveshaft_y", "double", yaml_double(kin.driveshaft_y),
-                           "Lateral offset of the wheel contact points from the base centre [m].",
-                           validation=_gt0(), core="driveshaft_y",
+                           "Lateral offset of the wheel contact points from the base centre "
+                           f"[m].{unused}", validation=_gt0(), core="driveshaft_y",
                            note=f"[m] ({src.get('driveshaft_y')})")
         yield RosParameter("mecanum_angle", "double", yaml_double(kin.mecanum_angle or 0.0),
                            "Angle between the wheel axis and the contact roller axis [deg]; "
-                           "135 = X pattern.", validation=(("bounds<>", "[6.0, 174.0]"),),
+                           f"135 = X pattern.{unused}", validation=(("bounds<>", "[6.0, 174.0]"),),
                            core="mecanum_angle", note=f"[deg] ({src.get('mecanum_angle')})")
     if kin.track_width is not None:
         yield RosParameter("track_width", "double", yaml_double(kin.track_width),

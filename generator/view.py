@@ -17,15 +17,17 @@ from generator.kinematics import Kinematics, Vector
 from generator.literals import cpp_double, human, yaml_double
 from generator.model import Robot
 from generator.parameters import Node, RosParameter, parameters, tree
+from generator.posture_kinematics_view import PostureKinematicsView, posture_kinematics_view
 from generator.posture_view import PostureView, SafetyView, postures_view, safety_view
 
 MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState")
 # The core's concept headers (include/<pkg>/core/<concept>.hpp, composed by core.hpp) and
 # GoogleTests (test/test_<name>.cpp); which of them a robot has is decided in _core_parts().
-CORE_CONCEPTS = ("robot", "params", "state_machine", "kinematics", "twist_filter", "references",
+CORE_CONCEPTS = ("robot", "params", "state_machine", "kinematics", "posture_functions",
+                 "posture_kinematics", "twist_filter", "references",
                  "wheel_commands", "trajectory", "postures", "safety", "config")
-CORE_TESTS = ("state_machine", "config", "kinematics", "twist", "wheel_modes", "references",
-              "postures", "safety")
+CORE_TESTS = ("state_machine", "config", "kinematics", "posture_kinematics", "twist",
+              "wheel_modes", "references", "postures", "safety")
 
 
 @dataclass(frozen=True)
@@ -142,6 +144,7 @@ class ControllerView:
     fk_matrix: tuple[tuple[str, ...], ...]
     ik_table: tuple[tuple[str, ...], ...]  # the IK for people (README)
     kinematic_checks: tuple[tuple[str, bool, str], ...]
+    posture_kinematics: PostureKinematicsView | None  # wheels.kinematics: posture
     source_of: dict[str, str]  # kinematic parameter -> URDF | description | default
     state_diagram: str  # Mermaid (controller_docs.py)
     differences: tuple[str, ...]  # from omni_controller, Markdown list items
@@ -237,7 +240,9 @@ def _core_parts(robot: Robot, names: tuple[str, ...]) -> tuple[str, ...]:
     """The concept headers or tests of `names` this robot's core has."""
     ik, wheels, joints = robot.wheels.has_ik, bool(robot.wheels.wheels), bool(robot.joints)
     postures = joints and bool(robot.postures)
-    present = {"kinematics": ik, "twist_filter": ik, "twist": ik, "references": joints,
+    posture_kinematics = ik and joints and robot.wheels.kinematics == "posture"
+    present = {"posture_functions": posture_kinematics, "posture_kinematics": posture_kinematics,
+               "kinematics": ik, "twist_filter": ik, "twist": ik, "references": joints,
                "wheel_commands": wheels, "wheel_modes": wheels,
                "trajectory": joints and (postures or robot.safety.enabled),
                "postures": postures, "safety": robot.safety.enabled}
@@ -322,6 +327,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         ik_table=tuple(tuple(human(x) for x in row) for row in kin.ik),
         # tolerances, not the measured errors: those are float noise that varies by machine
         kinematic_checks=tuple((c.name, c.ok, c.tolerance_text) for c in kin.checks),
+        posture_kinematics=posture_kinematics_view(robot, kin),
         source_of=dict(p.sources) if p else {},
         state_diagram=controller_docs.state_diagram(robot),
         differences=controller_docs.differences(robot),

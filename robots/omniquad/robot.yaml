@@ -41,6 +41,7 @@ wheels:
   drive: mecanum
   joints: {LF: LF_WHEEL_JNT, LH: LH_WHEEL_JNT, RF: RF_WHEEL_JNT, RH: RH_WHEEL_JNT}
   mecanum_angle: 135.0
+  kinematics: posture  # J(q) follows the legs (rest: lx 0.235, stand: 0.252)
   twist_limits: {x: 0.5, y: 0.5, z: 1.0}
 joints: [LF_HFE, LF_KFE, LH_HFE, LH_KFE, RF_HFE, RF_KFE, RH_HFE, RH_KFE]
 second_encoder_joints: [LF_KFE, LH_KFE, RF_KFE, RH_KFE]

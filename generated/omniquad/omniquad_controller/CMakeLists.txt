@@ -71,6 +71,7 @@ if(BUILD_TESTING)
     test/test_state_machine.cpp
     test/test_config.cpp
     test/test_kinematics.cpp
+    test/test_posture_kinematics.cpp
     test/test_twist.cpp
     test/test_wheel_modes.cpp
     test/test_references.cpp

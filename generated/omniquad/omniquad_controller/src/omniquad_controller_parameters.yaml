@@ -62,19 +62,19 @@ omniquad_controller:
   driveshaft_x:
     type: double
     default_value: 0.252043386958
-    description: "Longitudinal offset of the wheel contact points from the base centre [m]."
+    description: "Longitudinal offset of the wheel contact points from the base centre [m]. Not used: wheels.kinematics is posture (J(q) from the URDF chains)."
     validation:
       gt<>: [0.0]
   driveshaft_y:
     type: double
     default_value: 0.188
-    description: "Lateral offset of the wheel contact points from the base centre [m]."
+    description: "Lateral offset of the wheel contact points from the base centre [m]. Not used: wheels.kinematics is posture (J(q) from the URDF chains)."
     validation:
       gt<>: [0.0]
   mecanum_angle:
     type: double
     default_value: 135.0
-    description: "Angle between the wheel axis and the contact roller axis [deg]; 135 = X pattern."
+    description: "Angle between the wheel axis and the contact roller axis [deg]; 135 = X pattern. Not used: wheels.kinematics is posture (J(q) from the URDF chains)."
     validation:
       bounds<>: [6.0, 174.0]
   twist_max_x:

@@ -201,15 +201,14 @@ TEST(Kinematics, RoundTripIsIdentity)
   EXPECT_NEAR(out.vy, in.vy, 1e-12);
   EXPECT_NEAR(out.wz, in.wz, 1e-12);
 }
-TEST(Config, RejectsRollerAnglesThatLoseTheLateralAxis)
+TEST(Config, PostureKinematicsIgnoreTheFixedGeometryParameters)
 {
   core::Config config;
   const char * error = nullptr;
   core::Params p;
-  p.mecanum_angle = 90.0;  // rollers along the rolling direction: vy is unobservable
-  EXPECT_FALSE(core::make_config(p, config, &error));
-  p.mecanum_angle = 179.9;  // rollers along the wheel axis: no traction
-  EXPECT_FALSE(core::make_config(p, config, &error));
-  p.mecanum_angle = 45.0;
+  p.mecanum_angle = 90.0;  // not used: J(q) comes from the URDF chains
+  p.driveshaft_x = -1.0;
   EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+  p.wheel_rad = 0.0;  // the radius is used
+  EXPECT_FALSE(core::make_config(p, config, &error));
 }

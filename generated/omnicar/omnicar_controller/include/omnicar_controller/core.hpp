@@ -70,6 +70,8 @@ public:
   const Config & config() const { return config_; }
   Mode mode() const { return mode_; }
   const Counters & counters() const { return counters_; }
+  /// The IK/FK in use: the parameters' constant geometry.
+  const Kinematics & kinematics() const { return config_.kinematics; }
   /// The twist currently held (after validation and clamping; zero when stale), and the one the
   /// IK used in the last ACTIVE cycle (after the low-pass filter, when enabled).
   const Twist & twist() const { return twist_; }
@@ -138,13 +140,13 @@ public:
   /// Inverse kinematics: wheel rates [rad/s] for a twist (no clamping).
   std::array<double, kNumWheels> wheel_rates(const Twist & t) const
   {
-    return core::wheel_rates(config_.kinematics, t);
+    return core::wheel_rates(kinematics(), t);
   }
 
   /// Forward kinematics (odometry): base twist from wheel rates, least squares.
   Twist base_twist(const std::array<double, kNumWheels> & rates) const
   {
-    return core::base_twist(config_.kinematics, rates);
+    return core::base_twist(kinematics(), rates);
   }
 
   /// Odometry from the last measured wheel velocities.

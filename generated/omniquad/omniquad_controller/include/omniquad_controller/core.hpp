@@ -2,7 +2,7 @@
 //
 // ROS-free core of the omniquad controller: the state machine (INACTIVE / ACTIVE / TRANSITION,
 // overridden by the safety supervisor) and the command assembly on fixed-size arrays. Each concept lives in
-// its own header under core/ (robot, params, state_machine, kinematics, twist_filter, references, wheel_commands, trajectory, postures, safety, config); this class wires them. C++17,
+// its own header under core/ (robot, params, state_machine, kinematics, posture_functions, posture_kinematics, twist_filter, references, wheel_commands, trajectory, postures, safety, config); this class wires them. C++17,
 // header-only. No heap allocation, no locks, no exceptions and no string handling in update();
 // the ros2_control adapter only copies interfaces in and out and moves messages.
 #ifndef OMNIQUAD_CONTROLLER__CORE_HPP_
@@ -19,6 +19,8 @@
 #include "omniquad_controller/core/params.hpp"
 #include "omniquad_controller/core/state_machine.hpp"
 #include "omniquad_controller/core/kinematics.hpp"
+#include "omniquad_controller/core/posture_functions.hpp"
+#include "omniquad_controller/core/posture_kinematics.hpp"
 #include "omniquad_controller/core/twist_filter.hpp"
 #include "omniquad_controller/core/references.hpp"
 #include "omniquad_controller/core/wheel_commands.hpp"
@@ -54,6 +56,9 @@ struct Counters
   std::uint64_t transitions = 0;         // postures reached
   std::uint64_t safety_trips = 0;        // CRITICAL events
   std::uint64_t invalid_state_values = 0;  // non-finite measurements replaced by the last valid one
+  std::uint64_t ill_conditioned_cycles = 0;  // J(q) refused (wheels in a line): wheels stopped
+  std::uint64_t posture_fallbacks =
+    0;  // J evaluated at the commanded posture (invalid leg readings)
 };
 
 /// The controller's state machine and command assembly. Owned by the real-time thread.
@@ -61,7 +66,10 @@ class Core
 {
 public:
   /// Not real-time. `config` must come from make_config().
-  explicit Core(const Config & config = default_config()) : config_(config) {}
+  explicit Core(const Config & config = default_config()) : config_(config)
+  {
+    reset_posture(kNominalPosture);
+  }
 
   static Config default_config()
   {
@@ -74,6 +82,10 @@ public:
   const Config & config() const { return config_; }
   Mode mode() const { return mode_; }
   const Counters & counters() const { return counters_; }
+  /// The IK/FK in use: J(q) at the last evaluated posture.
+  const Kinematics & kinematics() const { return posture_.kin; }
+  /// Where J was last evaluated, its conditioning and whether it was accepted.
+  const PostureKinematics & posture_kinematics() const { return posture_; }
   /// The twist currently held (after validation and clamping; zero when stale), and the one the
   /// IK used in the last ACTIVE cycle (after the low-pass filter, when enabled).
   const Twist & twist() const { return twist_; }
@@ -105,6 +117,7 @@ public:
     hold_measured();
     safety_.reset();
     safety_state_ = SafetyState::kNormal;
+    reset_posture(reference_.position);
     (void)now;
   }
 
@@ -119,12 +132,19 @@ public:
   /// straight into it (one copy, no intermediate State), keeping the previous value of
   /// anything it could not read or that is not finite, and reports those with add_invalid().
   State & input() { return last_; }
-  void add_invalid(std::uint64_t count) { counters_.invalid_state_values += count; }
+  /// `leg_positions`: a joint position of this cycle could not be read (J falls back to the
+  /// commanded posture).
+  void add_invalid(std::uint64_t count, bool leg_positions = false)
+  {
+    counters_.invalid_state_values += count;
+    legs_invalid_ = legs_invalid_ || leg_positions;
+  }
 
   /// update() without the copy-in: the state is what input() holds.
   void step(double now, const Inputs & in, Commands & out)
   {
     apply_config(in.config);
+    track_posture();
     supervise(now, in.heartbeats);
     apply_requests(now, in.requests);
     apply_twist(now, in);
@@ -157,13 +177,13 @@ public:
   /// Inverse kinematics: wheel rates [rad/s] for a twist (no clamping).
   std::array<double, kNumWheels> wheel_rates(const Twist & t) const
   {
-    return core::wheel_rates(config_.kinematics, t);
+    return core::wheel_rates(kinematics(), t);
   }
 
   /// Forward kinematics (odometry): base twist from wheel rates, least squares.
   Twist base_twist(const std::array<double, kNumWheels> & rates) const
   {
-    return core::base_twist(config_.kinematics, rates);
+    return core::base_twist(kinematics(), rates);
   }
 
   /// Odometry from the last measured wheel velocities.
@@ -204,6 +224,9 @@ private:
   /// Non-finite measurements keep the last valid value (and are counted).
   void sanitize(const State & in)
   {
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      legs_invalid_ = legs_invalid_ || !std::isfinite(in.position[kNumWheels + j]);
+    }
     keep_finite(in.position, last_.position);
     keep_finite(in.velocity, last_.velocity);
     keep_finite(in.effort, last_.effort);
@@ -236,6 +259,42 @@ private:
       invalid += ok ? 0U : 1U;
     }
     counters_.invalid_state_values += invalid;
+  }
+
+  /// J at the nominal posture (construction) or at `q` (activation), accepted as it is.
+  void reset_posture(const std::array<double, kNumJoints> & q)
+  {
+    posture_ = PostureKinematics{};
+    posture_.kin = config_.kinematics;
+    posture_.q = kNominalPosture;
+    posture_.conditioning = kNominalConditioning;
+    posture_.conditioned = true;
+    commanded_legs_ = q;
+    legs_invalid_ = false;
+    (void)evaluate_posture_kinematics(q, config_.params.wheel_rad, posture_);
+  }
+
+  /// J at this cycle's measured joint positions, or at the last commanded ones when a leg
+  /// reading of this cycle was not valid. An ill-conditioned posture is counted (the wheels
+  /// stop in write_active_wheels); odometry keeps the last well-conditioned J.
+  void track_posture()
+  {
+    std::array<double, kNumJoints> q{};
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      q[j] = legs_invalid_ ? commanded_legs_[j] : last_.position[kNumWheels + j];
+    }
+    counters_.posture_fallbacks += legs_invalid_ ? 1U : 0U;
+    legs_invalid_ = false;
+    if (!evaluate_posture_kinematics(q, config_.params.wheel_rad, posture_)) {
+      ++counters_.ill_conditioned_cycles;
+    }
+  }
+
+  void remember_commanded(const Commands & out)
+  {
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      commanded_legs_[j] = out.position[kNumWheels + j];
+    }
   }
 
   /// Sample the supervisor (when enabled) and remember the state it decided this cycle.
@@ -439,6 +498,7 @@ private:
       out.kp_scale[m] = kp_scale;
       out.kd_scale[m] = 1.0;
     }
+    remember_commanded(out);
     if (done) {
       safety_.stop();
     }
@@ -486,6 +546,7 @@ private:
       out.kp_scale[m] = clamp(reference_.kp_scale[j], 0.0, 1.0);
       out.kd_scale[m] = clamp(reference_.kd_scale[j], 0.0, 1.0);
     }
+    remember_commanded(out);
   }
 
   /// ACTIVE wheels, velocity-controlled (the position is unused: kp_scale 0 in IK mode).
@@ -498,7 +559,10 @@ private:
       }
       applied_twist_ =
         config_.params.lpf_enabled ? filter_.step(config_.params, now, twist_) : twist_;
-      const std::array<double, kNumWheels> rates = wheel_rates(applied_twist_);
+      std::array<double, kNumWheels> rates = wheel_rates(applied_twist_);
+      if (!posture_.conditioned) {  // no trustworthy IK at this posture: the wheels stop
+        rates.fill(0.0);
+      }
       for (std::size_t i = 0; i < kNumWheels; ++i) {
         out.position[i] = last_.position[i];
         out.velocity[i] = rates[i];
@@ -541,6 +605,7 @@ private:
       out.kp_scale[m] = done ? target.end_kp_scale : 1.0;
       out.kd_scale[m] = done ? target.end_kd_scale : 1.0;
     }
+    remember_commanded(out);
     if (done) {
       enter_active();
       ++counters_.transitions;
@@ -574,6 +639,9 @@ private:
   bool reference_received_ = false;
   double last_reference_time_ = 0.0;
   PostureTransition transition_{};
+  PostureKinematics posture_{};
+  std::array<double, kNumJoints> commanded_legs_ = kNominalPosture;
+  bool legs_invalid_ = false;
   std::array<double, kNumWheels> wheel_lock_{};
   SafetySupervisor safety_{};
   SafetyState safety_state_ = SafetyState::kNormal;

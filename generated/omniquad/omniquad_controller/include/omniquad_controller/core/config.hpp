@@ -9,6 +9,7 @@
 
 #include "omniquad_controller/core/params.hpp"
 #include "omniquad_controller/core/kinematics.hpp"
+#include "omniquad_controller/core/posture_kinematics.hpp"
 #include "omniquad_controller/core/twist_filter.hpp"
 #include "omniquad_controller/core/postures.hpp"
 #include "omniquad_controller/core/safety.hpp"
@@ -49,7 +50,7 @@ inline bool make_config(const Params & params, Config & config, const char ** er
     problem = check_twist(p);
   }
   if (problem == nullptr) {
-    problem = make_kinematics(p, next.kinematics);
+    problem = make_posture_kinematics(p, next.kinematics);  // J at the nominal posture
   }
   if (problem == nullptr) {
     problem = check_postures(p);

@@ -1,0 +1,325 @@
+"""Wheel kinematics that follow the legs: the no-slip Jacobian J(q) of wheels on actuated
+chains, as CasADi SX expressions of the controller's joint positions q (and the wheel radius
+r, a tunable parameter), its least-squares inverse and a conditioning measure.
+
+For each wheel, from its symbolic chain (generator.chains): the circle centre C(q) and spin
+axis a(q) (the wheel's own frame, measured at the nominal posture by generator.wheel_geometry),
+the ground normal z of a level base, the contact point p = C - r up with up = z made
+perpendicular to a, the rolling direction d = a x up and — mecanum — the contact roller axis
+c = alpha a + beta d, (alpha, beta) the IK's roller angle relative to the wheel (constant as
+the leg moves: the wheel turns under its rollers). The rows are generator.wheel_physics'
+no-slip rates at p, d, c: exactly the physics the fixed-geometry checks use, so J(q_nominal)
+equals the fixed closed form at the URDF's lx, ly.
+
+FK: (J^T J)^-1 J^T on the drive's observable columns (vx, vy, wz mecanum; vx, wz
+differential), the normal matrix inverted in closed form (adjugate / determinant).
+Conditioning: the Hadamard ratio det(N) / prod(diag N) of the column-normalised normal
+matrix N (1 for orthogonal columns, 0 when a column is a combination of the others: wheels
+in a line, no yaw authority), independent of units and of the radius. The guard compares it
+with its value at the nominal posture (ILL_CONDITIONED, a fraction).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from generator.chains import ChainBuilder, ChainError, unit_up
+from generator.model import Robot
+from generator.wheel_geometry import WheelGeometry, set_joint
+from generator.wheel_physics import no_slip_rate
+
+ILL_CONDITIONED = 0.1  # conditioning below this fraction of the nominal one stops the wheels
+COLUMNS = {"mecanum": (0, 1, 2), "differential": (0, 2)}
+
+
+@dataclass(frozen=True)
+class WheelFrame:
+    """What a wheel is in its own joint frame (constant as the legs move)."""
+
+    joint: str
+    center: tuple[float, float, float]
+    axis: tuple[float, float, float]
+    roller: tuple[float, float] | None  # (alpha, beta): c = alpha a + beta d, mecanum
+
+
+@dataclass(frozen=True)
+class PostureModel:
+    """The symbolic posture kinematics of one robot."""
+
+    drive: str
+    joints: tuple[str, ...]  # the controller's joints (core order): the entries of q
+    chain_joints: tuple[str, ...]  # the ones that move a wheel (q's other entries are unused)
+    frames: tuple[WheelFrame, ...]
+    q: ca.SX  # len(joints) x 1
+    r: ca.SX  # 1 x 1
+    ik: ca.SX  # n x 3
+    fk: ca.SX  # 3 x n
+    conditioning: ca.SX  # 1 x 1, the Hadamard ratio
+    contacts: ca.SX  # 3 x n, base_link
+    axes: ca.SX  # 3 x n
+    slip_directions: ca.SX  # 3 x n: c (mecanum) or d (differential)
+    nominal: tuple[float, ...]  # q at the nominal posture
+    radius: float
+    nominal_conditioning: float
+
+    def function(self, name: str) -> ca.Function:
+        """The CasADi function `name` of (q, r): what generator.casadi_code emits."""
+        outputs = {"wheel_kinematics": [self.ik, self.fk, self.conditioning],
+                   "contact_points": [self.contacts]}[name]
+        return ca.Function(name, [self.q, self.r], [ca.densify(o) for o in outputs])
+
+    def posture_vector(self, posture: Mapping[str, float]) -> list[float]:
+        """q for `posture` (joints not given are at the nominal posture)."""
+        return [float(posture.get(j, n)) for j, n in zip(self.joints, self.nominal, strict=True)]
+
+    def evaluate(self, posture: Mapping[str, float], radius: float | None = None) -> "Evaluated":
+        q = self.posture_vector(posture)
+        r = self.radius if radius is None else radius
+        ik, fk, cond = self.function("wheel_kinematics")(q, r)
+        contacts = ca.Function("c", [self.q, self.r], [self.contacts, self.axes,
+                                                       self.slip_directions])(q, r)
+        return Evaluated(tuple(q), np.asarray(ik), np.asarray(fk), float(cond),
+                         np.asarray(contacts[0]), np.asarray(contacts[1]),
+                         np.asarray(contacts[2]))
+
+    def ill_conditioned(self, conditioning: float) -> bool:
+        return not conditioning >= ILL_CONDITIONED * self.nominal_conditioning
+
+    @property
+    def guard(self) -> float:
+        """The conditioning below which the controller stops the wheels."""
+        return ILL_CONDITIONED * self.nominal_conditioning
+
+
+@dataclass(frozen=True)
+class Evaluated:
+    q: tuple[float, ...]
+    ik: np.ndarray  # n x 3
+    fk: np.ndarray  # 3 x n
+    conditioning: float
+    contacts: np.ndarray  # 3 x n
+    axes: np.ndarray  # 3 x n
+    slip_directions: np.ndarray  # 3 x n
+
+    def arms(self) -> tuple[float, float]:
+        """(lx, ly): the mean |x| and |y| of the contact points."""
+        return (float(np.mean(np.abs(self.contacts[0]))),
+                float(np.mean(np.abs(self.contacts[1]))))
+
+
+def _roller(direction: Sequence[float], axis: Sequence[float], rolling: Sequence[float]) \
+        -> tuple[float, float]:
+    """(alpha, beta) of a ground-plane roller direction on the wheel's (axis, rolling) pair."""
+    c = np.asarray(direction, dtype=float)
+    alpha, beta = float(c @ np.asarray(axis)), float(c @ np.asarray(rolling))
+    norm = math.hypot(alpha, beta)
+    return round(alpha / norm, 12) + 0.0, round(beta / norm, 12) + 0.0
+
+
+def _local(builder: ChainBuilder, joint: str, q: ca.SX, q0: Sequence[float],
+           g: WheelGeometry) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """The wheel centre and axis of `g` (base_link, nominal posture) in the joint's frame."""
+    pose = builder.joint_frame(joint)
+    f = ca.Function("pose", [q], [pose.rotation, pose.translation])
+    rot, trans = (np.asarray(v, dtype=float) for v in f(np.asarray(q0, dtype=float)))
+    center = rot.T @ (np.asarray(g.center) - trans.reshape(3))
+    axis = rot.T @ np.asarray(g.axis)
+
+    def clean(v: np.ndarray) -> tuple[float, float, float]:
+        out = [round(float(x), 12) + 0.0 for x in v]
+        return (out[0], out[1], out[2])
+    return clean(center), clean(axis)
+
+
+def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[Any],
+          radius: float) -> PostureModel:
+    """The posture kinematics of `robot`, its wheels measured at the nominal posture as
+    `geometry`, the IK's slip `directions` there (generator.kinematics) and `radius`."""
+    drive = robot.wheels.drive
+    joints = tuple(robot.joints)
+    q = ca.SX.sym("q", len(joints))
+    r = ca.SX.sym("r")
+    nominal_posture = robot.nominal_posture
+    nominal = tuple(float(nominal_posture.get(j, 0.0)) for j in joints)
+    builder = ChainBuilder(robot.facts.xml, robot.urdf.base_link, nominal_posture,
+                           {j: q[i] for i, j in enumerate(joints)})
+    frames: list[WheelFrame] = []
+    rows, contacts, axes, slips = [], [], [], []
+    twist = [ca.SX.sym(n) for n in ("vx", "vy", "wz")]
+    moving: set[str] = set()
+    for g, direction in zip(geometry, directions, strict=True):
+        joint = g.wheel.joint
+        moving.update(j for j in builder.chain_joints(joint) if j in joints)
+        center, axis = _local(builder, joint, q, nominal, g)
+        roller = _roller(direction, g.axis, g.rolling) if drive == "mecanum" else None
+        frames.append(WheelFrame(joint, center, axis, roller))
+        pose = builder.joint_frame(joint)
+        a = pose.direction(axis)
+        up = unit_up(a)
+        p = pose.point(center) - r * up
+        d = ca.cross(a, up)
+        c = roller[0] * a + roller[1] * d if roller is not None else d
+        rate = no_slip_rate(p[0], p[1], r, [d[0], d[1]],
+                            [c[0], c[1]] if roller is not None else None, twist)
+        rows.append(ca.jacobian(rate, ca.vertcat(*twist)))
+        contacts.append(p)
+        axes.append(a)
+        slips.append(c)
+    ik = ca.vertcat(*rows)
+    fk, cond = _least_squares(ik, COLUMNS[drive])
+    model = PostureModel(drive, joints, tuple(j for j in joints if j in moving), tuple(frames),
+                         q, r, ik, fk, cond, ca.horzcat(*contacts), ca.horzcat(*axes),
+                         ca.horzcat(*slips), nominal, radius, 0.0)
+    nominal_cond = float(ca.Function("c", [q, r], [cond])(nominal, radius))
+    return PostureModel(**{**model.__dict__, "nominal_conditioning": round(nominal_cond, 12)})
+
+
+def _inverse(n: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """(adjugate, determinant) of a 2x2 or 3x3 SX matrix, in closed form."""
+    if n.shape[0] == 2:
+        det = n[0, 0] * n[1, 1] - n[0, 1] * n[1, 0]
+        adj = ca.vertcat(ca.horzcat(n[1, 1], -n[0, 1]), ca.horzcat(-n[1, 0], n[0, 0]))
+        return adj, det
+    cof = ca.SX(3, 3)
+    for i in range(3):
+        for j in range(3):
+            rows = [k for k in range(3) if k != i]
+            cols = [k for k in range(3) if k != j]
+            minor = n[rows[0], cols[0]] * n[rows[1], cols[1]] - \
+                n[rows[0], cols[1]] * n[rows[1], cols[0]]
+            cof[i, j] = (-1) ** (i + j) * minor
+    det = n[0, 0] * cof[0, 0] + n[0, 1] * cof[0, 1] + n[0, 2] * cof[0, 2]
+    return cof.T, det
+
+
+def _least_squares(ik: ca.SX, columns: Sequence[int]) -> tuple[ca.SX, ca.SX]:
+    """(FK 3 x n, conditioning): the pseudo-inverse on `columns` (the others' rows are 0)."""
+    j = ik[:, list(columns)]
+    n = j.T @ j
+    adj, det = _inverse(n)
+    fk_cols = (adj @ j.T) / det
+    fk = ca.SX(3, ik.shape[0])
+    for k, col in enumerate(columns):
+        fk[col, :] = fk_cols[k, :]
+    diagonal = 1
+    for k in range(n.shape[0]):
+        diagonal = diagonal * n[k, k]
+    return fk, det / diagonal
+
+
+# --------------------------------------------------------------------------- proof
+
+
+@dataclass(frozen=True)
+class Proof:
+    postures: int  # random postures checked (plus rest/stand/nominal)
+    skipped: int  # random postures with a vertical wheel axis (no ground contact defined)
+    contact_error: float  # [m] CasADi contact points vs Pinocchio's placements
+    slip_error: float  # [m/s] per unit twist, Pinocchio's frame Jacobians
+    fk_error: float  # |FK J - I| on the observable columns
+
+
+def random_postures(robot: Robot, n: int, seed: int) -> list[dict[str, float]]:
+    """`n` postures of the controller's joints, uniform within the URDF limits."""
+    rng = random.Random(seed)
+    out = []
+    for _ in range(n):
+        posture = {}
+        for name in robot.joints:
+            lim = robot.facts.joints[name].limits
+            lo = lim.lower if lim is not None and lim.lower is not None else -math.pi
+            hi = lim.upper if lim is not None and lim.upper is not None else math.pi
+            posture[name] = rng.uniform(lo, hi)
+        out.append(posture)
+    return out
+
+
+def prove(robot: Robot, model: PostureModel, postures: Sequence[Mapping[str, float]]) -> Proof:
+    """J(q) from the expressions against Pinocchio at each posture: the contact points and
+    axes from Pinocchio's own forward kinematics, and the velocity of the contact material
+    point along the no-slip direction for J's rates (frame Jacobians of a free-flyer model),
+    for the three unit twists. Returns the worst errors."""
+    import pinocchio as pin
+
+    pmodel = pin.buildModelFromXML(robot.facts.xml, pin.JointModelFreeFlyer())
+    base_id = pmodel.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
+    frame_ids = []
+    for f in model.frames:
+        jid = pmodel.getJointId(f.joint)
+        frame_ids.append((jid, pmodel.addFrame(pin.Frame(f"{f.joint}_contact", jid,
+                                                         pin.SE3.Identity(),
+                                                         pin.FrameType.OP_FRAME))))
+    worst = [0.0, 0.0, 0.0]
+    skipped = 0
+    for posture in postures:
+        ev = _evaluate_safe(model, posture)
+        if ev is None:
+            skipped += 1
+            continue
+        errs = _prove_one(pin, pmodel, base_id, frame_ids, model, ev, posture)
+        worst = [max(a, b) for a, b in zip(worst, errs, strict=True)]
+    return Proof(len(postures) - skipped, skipped, *worst)
+
+
+def _evaluate_safe(model: PostureModel, posture: Mapping[str, float]) -> Evaluated | None:
+    ev = model.evaluate(posture)
+    if not (np.all(np.isfinite(ev.ik)) and np.all(np.isfinite(ev.contacts))):
+        return None
+    if np.any(np.abs(ev.axes[2]) > 0.99):  # an (almost) vertical wheel: no ground contact
+        return None
+    return ev
+
+
+def _prove_one(pin: Any, pmodel: Any, base_id: int, frame_ids: Sequence[tuple[int, int]],
+               model: PostureModel, ev: Evaluated, posture: Mapping[str, float]) \
+        -> tuple[float, float, float]:
+    q = pin.neutral(pmodel)
+    for name, value in zip(model.joints, ev.q, strict=True):
+        set_joint(pmodel, q, name, value)
+    for name, value in posture.items():
+        if name not in model.joints:
+            set_joint(pmodel, q, name, value)
+    data = pmodel.createData()
+    pin.forwardKinematics(pmodel, data, q)
+    pin.updateFramePlacements(pmodel, data)
+    base = data.oMf[base_id]
+    contact_err = 0.0
+    for k, ((jid, fid), frame) in enumerate(zip(frame_ids, model.frames, strict=True)):
+        wheel = base.actInv(data.oMi[jid])  # the wheel joint frame in base_link (Pinocchio)
+        centre = wheel.act(np.asarray(frame.center))
+        axis = wheel.rotation @ np.asarray(frame.axis)
+        up = np.array([0.0, 0.0, 1.0]) - axis[2] * axis
+        contact = centre - model.radius * up / np.linalg.norm(up)
+        contact_err = max(contact_err, float(np.max(np.abs(contact - ev.contacts[:, k]))),
+                          float(np.max(np.abs(axis - ev.axes[:, k]))))
+        pmodel.frames[fid].placement = pin.SE3(np.eye(3), data.oMi[jid].actInv(base.act(contact)))
+    data = pmodel.createData()
+    slip_rows = []
+    for k, (_, fid) in enumerate(frame_ids):
+        jac = pin.computeFrameJacobian(pmodel, data, q, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        slip_rows.append(ev.slip_directions[:, k] @ (base.rotation.T @ jac[:3]))
+    slip_err = 0.0
+    for axis_index in range(3):
+        twist = np.zeros(3)
+        twist[axis_index] = 1.0
+        v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]), np.array([0.0, 0.0, twist[2]]))
+        v = np.zeros(pmodel.nv)
+        v[:6] = base.act(v_base).vector
+        rates = ev.ik @ twist
+        for (jid, _), rate in zip(frame_ids, rates, strict=True):
+            v[pmodel.joints[jid].idx_v] = rate
+        slip_err = max(slip_err, max(abs(float(row @ v)) for row in slip_rows))
+    cols = list(COLUMNS[model.drive])
+    fk_err = float(np.max(np.abs((ev.fk @ ev.ik)[np.ix_(cols, cols)] - np.eye(len(cols)))))
+    return contact_err, slip_err, fk_err
+
+
+__all__ = ["ChainError", "ILL_CONDITIONED", "PostureModel", "Proof", "build", "prove",
+           "random_postures"]

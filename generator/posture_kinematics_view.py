@@ -1,0 +1,165 @@
+"""What the templates see of the posture kinematics (wheels.kinematics: posture): the
+CasADi-generated functions, the nominal posture and conditioning guard, the GoogleTest
+vectors (computed here in CasADi, checked there against the compiled C) and the README's
+table of the geometry at each named posture.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import numpy as np
+
+from generator import casadi_code
+from generator.kinematics import Kinematics
+from generator.literals import cpp_double, human
+from generator.model import Robot
+from generator.posture_kinematics import Evaluated, PostureModel, random_postures
+
+VECTOR_SEED = 7
+RANDOM_VECTORS = 6
+
+
+@dataclass(frozen=True)
+class FunctionView:
+    name: str
+    signature: str
+    instructions: int
+    inputs_text: str
+    outputs_text: str
+    body: str
+
+
+@dataclass(frozen=True)
+class PostureVectorView:
+    label: str
+    q: tuple[str, ...]
+    twist: tuple[str, str, str]
+    rates: tuple[str, ...]  # J(q) twist
+    fk_rates: tuple[str, ...]  # wheel rates given to the FK
+    fk_twist: tuple[str, str, str]  # F(q) fk_rates
+    conditioning: str
+    contacts: tuple[tuple[str, str, str], ...]  # per wheel, base_link
+
+
+@dataclass(frozen=True)
+class PostureRowView:
+    """One named posture of the README's table."""
+
+    label: str
+    lx: str
+    ly: str
+    yaw: str  # |J| of the yaw column (rad/s per rad/s)
+    conditioning: str
+
+
+@dataclass(frozen=True)
+class PostureKinematicsView:
+    casadi_version: str
+    helpers: tuple[str, ...]
+    functions: tuple[FunctionView, ...]
+    chain_joints: tuple[str, ...]
+    nominal: tuple[str, ...]
+    nominal_conditioning: str
+    guard: str
+    radius: str
+    vectors: tuple[PostureVectorView, ...]
+    core_labels: tuple[str, ...]  # vectors the Core-level tests drive at: targets, a random one
+    table: tuple[PostureRowView, ...]
+    proof: str  # one line for the README
+
+
+def _functions(model: PostureModel) -> tuple[tuple[str, ...], tuple[FunctionView, ...]]:
+    helpers: list[str] = []
+    out = []
+    texts = {"wheel_kinematics": ("q[kNumJoints], radius",
+                                  "ik[kNumWheels x 3], fk[3 x kNumWheels], conditioning"),
+             "contact_points": ("q[kNumJoints], radius", "contacts[3 x kNumWheels]")}
+    for name, (ins, outs) in texts.items():
+        e = casadi_code.emit(model.function(name))
+        helpers += [h for h in e.helpers if h not in helpers]
+        out.append(FunctionView(name, e.signature, e.instructions, ins, outs, e.body))
+    return tuple(helpers), tuple(out)
+
+
+def _lit(x: float) -> str:
+    """12 significant digits: the last bits of a CasADi evaluation may differ between
+    machines, the generated files must not (the tests compare within 1e-9)."""
+    return cpp_double(float(f"{x:.12g}"))
+
+
+def _vector(label: str, ev: Evaluated, twist: tuple[float, float, float]) -> PostureVectorView:
+    rates = ev.ik @ np.asarray(twist)
+    n = ev.ik.shape[0]
+    fk_rates = np.asarray([(-1.0) ** i * (1.0 + 0.25 * i) for i in range(n)])
+    fk_twist = ev.fk @ fk_rates
+    return PostureVectorView(
+        label, tuple(cpp_double(x) for x in ev.q), tuple(cpp_double(x) for x in twist),
+        tuple(_lit(float(x)) for x in rates), tuple(cpp_double(float(x)) for x in fk_rates),
+        (_lit(float(fk_twist[0])), _lit(float(fk_twist[1])), _lit(float(fk_twist[2]))),
+        _lit(ev.conditioning),
+        tuple((_lit(float(c[0])), _lit(float(c[1])), _lit(float(c[2]))) for c in ev.contacts.T))
+
+
+def _named(robot: Robot) -> list[tuple[str, dict[str, float]]]:
+    """(label, posture) of the nominal posture and every posture target and waypoint."""
+    out: list[tuple[str, dict[str, float]]] = [("nominal", dict(robot.nominal_posture))]
+    for posture in robot.postures:
+        current = dict(robot.nominal_posture)
+        for index, segment in enumerate(posture.segments):
+            current = {**current, **segment.targets}
+            last = index == len(posture.segments) - 1
+            out.append((posture.name if last else f"{posture.name}_waypoint_{index + 1}",
+                        dict(current)))
+    return out
+
+
+def posture_kinematics_view(robot: Robot, kin: Kinematics) -> PostureKinematicsView | None:
+    model = kin.posture
+    if model is None:
+        return None
+    helpers, functions = _functions(model)
+    rng = random.Random(VECTOR_SEED)
+    lim = robot.wheels.twist_limits
+    lateral = 1.0 if model.drive == "mecanum" else 0.0
+    vectors = []
+    table = []
+    for label, posture in _named(robot):
+        ev = model.evaluate(posture)
+        vectors.append(_vector(label, ev, (0.8 * lim.x, 0.6 * lim.y * lateral, 0.7 * lim.z)))
+        lx, ly = ev.arms()
+        table.append(PostureRowView(label, human(lx), human(ly),
+                                    human(float(np.mean(np.abs(ev.ik[:, 2])))),
+                                    human(ev.conditioning)))
+    accepted = 0
+    for posture in random_postures(robot, 50, VECTOR_SEED):
+        ev = model.evaluate({j: round(q, 9) for j, q in posture.items()})
+        if accepted == RANDOM_VECTORS or model.ill_conditioned(ev.conditioning):
+            continue
+        accepted += 1
+        twist = (round(rng.uniform(-lim.x, lim.x), 6), round(rng.uniform(-lim.y, lim.y), 6)
+                 * lateral, round(rng.uniform(-lim.z, lim.z), 6))
+        vectors.append(_vector(f"random_{accepted}", ev, twist))
+    proof = kin.proof  # its measured errors are float noise: the README states the bound
+    proof_text = "" if proof is None else (
+        f"{proof.postures} postures (the posture targets and random ones within the URDF "
+        "limits): the contact points equal Pinocchio's, the contact material points do not "
+        "slip along the no-slip direction (Pinocchio's frame Jacobians) and FK J = I, each "
+        "within 1e-9")
+    return PostureKinematicsView(
+        casadi_version=casadi_code.version(), helpers=helpers, functions=functions,
+        chain_joints=model.chain_joints, nominal=tuple(cpp_double(x) for x in model.nominal),
+        nominal_conditioning=_lit(model.nominal_conditioning),
+        guard=_lit(model.guard), radius=cpp_double(model.radius),
+        vectors=tuple(vectors), core_labels=_core_labels(vectors), table=tuple(table),
+        proof=proof_text)
+
+
+def _core_labels(vectors: list[PostureVectorView]) -> tuple[str, ...]:
+    """The first and last posture target and the first random posture."""
+    named = [v.label for v in vectors if v.label != "nominal" and not v.label.startswith(
+        "random_")]
+    randoms = [v.label for v in vectors if v.label.startswith("random_")]
+    labels = [*named[:1], *named[-1:], *randoms[:1]]
+    return tuple(dict.fromkeys(labels)) or ("nominal",)
