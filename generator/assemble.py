@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from generator import plan, plot
+from generator import plan, plot, posture_plot, posture_report
 from generator.kinematics import Kinematics
 from generator.model import Robot
 from generator.output import OutputSet
@@ -31,7 +31,19 @@ def robot_output(robot: Robot, kin: Kinematics) -> OutputSet:
     if view.has_layout_svg:
         svg = _with_provenance_comment(plot.wheel_layout_svg(robot, kin), view.provenance.line)
         files[plan.LAYOUT_SVG] = svg.encode("utf-8")
+    if kin.posture is not None:
+        svg = _with_provenance_comment(_postures_svg(robot, kin), view.provenance.line)
+        files[plan.POSTURES_SVG] = svg.encode("utf-8")
     return OutputSet(robot.name, files)
+
+
+def _postures_svg(robot: Robot, kin: Kinematics) -> str:
+    """The layout at the nominal posture and at each posture's final targets."""
+    assert kin.posture is not None
+    groups = [("nominal", dict(robot.nominal_posture))] + [
+        (p.name, p.final(robot.joints, robot.nominal_posture)) for p in robot.postures]
+    results = [posture_report.evaluate(kin.posture, label, values) for label, values in groups]
+    return posture_plot.postures_svg(robot, kin, results)
 
 
 def messages_output(package: str) -> OutputSet:

@@ -19,8 +19,8 @@ from dataclasses import dataclass
 import casadi as ca
 
 _BODY = re.compile(r"^static int casadi_f0\(const casadi_real\*\* arg, casadi_real\*\* res, "
-                   r"casadi_int\* iw, casadi_real\* w, int mem\) \{\n(?P<body>.*?)\n  return 0;\n\}",
-                   re.MULTILINE | re.DOTALL)
+                   r"casadi_int\* iw, casadi_real\* w, int mem\) \{\n"
+                   r"(?P<body>.*?)\n  return 0;\n\}", re.MULTILINE | re.DOTALL)
 _HELPER = re.compile(r"^casadi_real (casadi_\w+)\((.*?)\) \{(.*)\}$", re.MULTILINE)
 _MATH = re.compile(r"(?<![\w:])(cos|sin|tan|sqrt|fabs|atan2|exp|log|pow|floor|ceil|fmin|fmax)\(")
 
@@ -41,7 +41,7 @@ class Emitted:
 
 
 def version() -> str:
-    return str(ca.__version__)
+    return str(getattr(ca, "__version__", "unknown"))
 
 
 def emit(function: ca.Function) -> Emitted:

@@ -45,10 +45,11 @@ def _rotation(axis: np.ndarray, angle: Any) -> ca.SX:
     x, y, z = (float(a) for a in axis)
     c, s = ca.cos(angle), ca.sin(angle)
     v = 1 - c
-    return ca.vertcat(
+    rotation: ca.SX = ca.vertcat(
         ca.horzcat(c + x * x * v, x * y * v - z * s, x * z * v + y * s),
         ca.horzcat(y * x * v + z * s, c + y * y * v, y * z * v - x * s),
         ca.horzcat(z * x * v - y * s, z * y * v + x * s, c + z * z * v))
+    return rotation
 
 
 def _clean(a: np.ndarray) -> np.ndarray:

@@ -70,7 +70,15 @@ def _parser() -> argparse.ArgumentParser:
     kin.add_argument("path", type=Path, metavar="PATH", help="robot directory or robot.yaml")
     kin.add_argument("--json", action="store_true", help="print one JSON object")
     kin.add_argument(
-        "--plot", type=Path, metavar="FILE.svg", help="write a top view of the wheel layout as SVG"
+        "--plot", type=Path, metavar="FILE.svg",
+        help="write a top view of the wheel layout as SVG (with --posture: one panel per posture, "
+        "side by side)",
+    )
+    kin.add_argument(
+        "--posture", nargs="+", action="append", metavar="JOINT=VALUE|NAME",
+        help="also evaluate the geometry, J and its conditioning at this posture: joint=value "
+        "pairs and/or the name of a description posture (its targets); joints not given stay "
+        "at the nominal posture. Repeat for several postures",
     )
 
     gen = sub.add_parser(

@@ -22,6 +22,7 @@ generated controller uses, and the checks that prove they agree.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import random
 from collections.abc import Sequence
@@ -35,6 +36,7 @@ import numpy as np
 from generator.diagnostics import Diagnostic, Severity
 from generator.load import PathKey, dotted
 from generator.model import Robot, Wheel
+from generator.posture_kinematics import PostureModel, Proof
 from generator.tolerances import (
     PARAMETER,
     IkLayout,
@@ -48,11 +50,11 @@ from generator.wheel_geometry import (
     GeometryError,
     Vec3,
     WheelGeometry,
+    contact_point,
     contact_slip,
     wheel_geometry,
     with_radius,
 )
-from generator.posture_kinematics import PostureModel, Proof
 from generator.wheel_physics import no_slip_rate
 
 Twist = tuple[float, float, float]
@@ -614,7 +616,7 @@ def derive(robot: Robot) -> Kinematics:
     posture = proof = None
     if robot.wheels.kinematics == "posture" and not diags.failed:
         posture, proof, posture_checks = posture_kinematics_of(robot, geometry, directions,
-                                                               params, ik, diags)
+                                                               params, ik, tol, diags)
         checks += posture_checks
     return Kinematics(drive, tuple(geometry), rows, params, _tuples(ik), _tuples(fk),
                       _tuples(phys), tuple(checks), tuple(ik_vectors), tuple(fk_vectors),
@@ -677,8 +679,8 @@ PROOF_SEED = 2026
 
 def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
                           directions: Sequence[Vec3], params: Parameters, ik: np.ndarray,
-                          diags: _Diags) -> tuple[PostureModel | None, Proof | None,
-                                                  list[CheckResult]]:
+                          tol: np.ndarray, diags: _Diags) \
+        -> tuple[PostureModel | None, Proof | None, list[CheckResult]]:
     """wheels.kinematics: posture — the symbolic J(q), its proof against Pinocchio at random
     postures within the URDF limits, and the conditioning of every posture target."""
     from generator import posture_kinematics as pk
@@ -694,13 +696,25 @@ def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
                   "J(q) is constant; use kinematics: fixed")
         return None, None, []
     nominal = model.evaluate({})
-    scale = max(1.0, float(np.max(np.abs(ik))))
-    at_nominal = float(np.max(np.abs(nominal.ik - ik))) / scale
+    # The same physics from the fixed geometry (Pinocchio at the nominal posture), at the
+    # controller's single radius: an identity. The closed form differs from it by what the
+    # geometry tolerances accept (rounded CAD angles, a not quite rectangular layout).
+    same_radius = [dataclasses.replace(g, radius=None, contact=contact_point(
+        g.center, g.up, params.radius)) for g in geometry]
+    reference = _jacobian(physical_rates(same_radius, directions, params.radius,
+                                         robot.wheels.drive))
+    scale = max(1.0, float(np.max(np.abs(reference))))
+    at_nominal = float(np.max(np.abs(nominal.ik - reference))) / scale
+    closed_ok, closed_err, closed_bound = _worst(nominal.ik - ik, tol)
     proof = pk.prove(robot, model, [*_posture_targets(robot), *pk.random_postures(
         robot, PROOF_POSTURES, PROOF_SEED)])
     checks = [
-        CheckResult("posture_nominal_equals_closed_form", at_nominal <= POSTURE_EXACT,
-                    at_nominal, POSTURE_EXACT, "J(q_nominal) vs the fixed closed form, relative"),
+        CheckResult("posture_nominal_equals_urdf_physics", at_nominal <= POSTURE_EXACT,
+                    at_nominal, POSTURE_EXACT, "J(q_nominal) from the chains vs the no-slip "
+                    "physics of the fixed geometry, relative"),
+        CheckResult("posture_nominal_equals_closed_form", closed_ok, closed_err, closed_bound,
+                    "J(q_nominal) vs the fixed closed form, within the effect of the geometry "
+                    "and angle tolerances", derived=True),
         CheckResult("posture_contacts_equal_pinocchio", proof.contact_error <= POSTURE_EXACT,
                     proof.contact_error, POSTURE_EXACT,
                     f"{proof.postures} postures (targets + {PROOF_POSTURES} random), m"),

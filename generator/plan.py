@@ -65,6 +65,7 @@ MESSAGE_PACKAGE: tuple[Entry, ...] = (
 )
 
 LAYOUT_SVG = "docs/wheel_layout.svg"
+POSTURES_SVG = "docs/wheel_postures.svg"  # wheels.kinematics: posture
 
 
 def controller_entries(view: ControllerView) -> list[tuple[Entry, str]]:

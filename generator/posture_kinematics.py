@@ -79,7 +79,7 @@ class PostureModel:
         """q for `posture` (joints not given are at the nominal posture)."""
         return [float(posture.get(j, n)) for j, n in zip(self.joints, self.nominal, strict=True)]
 
-    def evaluate(self, posture: Mapping[str, float], radius: float | None = None) -> "Evaluated":
+    def evaluate(self, posture: Mapping[str, float], radius: float | None = None) -> Evaluated:
         q = self.posture_vector(posture)
         r = self.radius if radius is None else radius
         ik, fk, cond = self.function("wheel_kinematics")(q, r)
@@ -208,7 +208,7 @@ def _least_squares(ik: ca.SX, columns: Sequence[int]) -> tuple[ca.SX, ca.SX]:
     fk = ca.SX(3, ik.shape[0])
     for k, col in enumerate(columns):
         fk[col, :] = fk_cols[k, :]
-    diagonal = 1
+    diagonal = ca.SX(1.0)
     for k in range(n.shape[0]):
         diagonal = diagonal * n[k, k]
     return fk, det / diagonal
@@ -321,5 +321,12 @@ def _prove_one(pin: Any, pmodel: Any, base_id: int, frame_ids: Sequence[tuple[in
     return contact_err, slip_err, fk_err
 
 
-__all__ = ["ChainError", "ILL_CONDITIONED", "PostureModel", "Proof", "build", "prove",
-           "random_postures"]
+__all__ = [
+    "ILL_CONDITIONED",
+    "ChainError",
+    "PostureModel",
+    "Proof",
+    "build",
+    "prove",
+    "random_postures",
+]

@@ -95,7 +95,8 @@ def _vector(label: str, ev: Evaluated, twist: tuple[float, float, float]) -> Pos
     fk_rates = np.asarray([(-1.0) ** i * (1.0 + 0.25 * i) for i in range(n)])
     fk_twist = ev.fk @ fk_rates
     return PostureVectorView(
-        label, tuple(cpp_double(x) for x in ev.q), tuple(cpp_double(x) for x in twist),
+        label, tuple(cpp_double(x) for x in ev.q),
+        (cpp_double(twist[0]), cpp_double(twist[1]), cpp_double(twist[2])),
         tuple(_lit(float(x)) for x in rates), tuple(cpp_double(float(x)) for x in fk_rates),
         (_lit(float(fk_twist[0])), _lit(float(fk_twist[1])), _lit(float(fk_twist[2]))),
         _lit(ev.conditioning),

@@ -615,6 +615,10 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
     node->create_publisher<std_msgs::msg::UInt8>("~/safety_state", rclcpp::SystemDefaultsQoS());
   safety_state_rt_ = std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>>(
     safety_state_publisher_);
+  ill_conditioned_publisher_ = node->create_publisher<std_msgs::msg::UInt64>(
+    "~/ill_conditioned_cycles", rclcpp::SystemDefaultsQoS());
+  ill_conditioned_rt_ = std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::UInt64>>(
+    ill_conditioned_publisher_);
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -769,9 +773,12 @@ void OmniquadController::read_state()
     value = ok ? *read : value;  // a failed or non-finite read keeps the previous value
     invalid += ok ? 0U : 1U;
   };
+  bool leg_positions_invalid = false;  // J(q) then uses the commanded posture
   for (std::size_t i = 0; i < core::kNumMotors; ++i) {
     const std::size_t base = i * kMotorStates;
+    const std::uint64_t before = invalid;
     get(base + 0, s.position[i]);
+    leg_positions_invalid = leg_positions_invalid || (i >= core::kNumWheels && invalid != before);
     get(base + 1, s.velocity[i]);
     get(base + 2, s.effort[i]);
     get(base + 3, s.temperature[i]);
@@ -789,7 +796,7 @@ void OmniquadController::read_state()
   }
   get(kSystemBase, s.validity_loss);
   get(kSystemBase + 1, s.cycle_duration);
-  core_.add_invalid(invalid);
+  core_.add_invalid(invalid, leg_positions_invalid);
 }
 
 void OmniquadController::write_commands(const core::Commands & c)
@@ -862,6 +869,12 @@ void OmniquadController::publish(
   if (safety_state_rt_ && safety_state_rt_->trylock()) {
     safety_state_rt_->msg_.data = static_cast<std::uint8_t>(core_.safety_state());
     safety_state_rt_->unlockAndPublish();
+  }
+  if (
+    ill_conditioned_rt_ &&
+    ill_conditioned_rt_->trylock()) {  // cycles with the wheels stopped by an ill-conditioned J(q)
+    ill_conditioned_rt_->msg_.data = core_.counters().ill_conditioned_cycles;
+    ill_conditioned_rt_->unlockAndPublish();
   }
 }
 

@@ -23,6 +23,7 @@
 #include "std_srvs/srv/set_bool.hpp"
 #include "std_msgs/msg/empty.hpp"
 #include "std_msgs/msg/u_int8.hpp"
+#include "std_msgs/msg/u_int64.hpp"
 #include "geometry_msgs/msg/twist.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
@@ -125,6 +126,8 @@ private:
   rclcpp::Subscription<std_msgs::msg::Empty>::SharedPtr heartbeat_subscription_;
   rclcpp::Publisher<std_msgs::msg::UInt8>::SharedPtr safety_state_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>> safety_state_rt_;
+  rclcpp::Publisher<std_msgs::msg::UInt64>::SharedPtr ill_conditioned_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt64>> ill_conditioned_rt_;
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;
