@@ -117,6 +117,36 @@ def machine() -> tuple[str, dict[str, Any]]:
 
 # ---- control loop ---------------------------------------------------------------------------
 
+POSTURE = re.compile(r"^(\s+kinematics:\s*)posture\b", re.MULTILINE)
+
+
+def bench_tree(generated: Path, tmp: Path) -> Path:
+    """The tree the control loop is timed on: `generated`, with each robot in posture mode
+    (wheels.kinematics: posture) generated twice from its description: under its own name
+    with the fixed geometry (what the generic and minimal controllers are compared with, as
+    before) and as <robot>_posture with J(q). Both in the same build, so the ratio of their
+    cycles is measured in one run."""
+    tree = tmp / "generated"
+    shutil.copytree(generated, tree)
+    for desc in sorted((ROOT / "robots").glob("*/robot.yaml")):
+        text = desc.read_text(encoding="utf-8")
+        if not POSTURE.search(text):
+            continue
+        robot = desc.parent.name
+        for name, mode in ((robot, "fixed"), (f"{robot}_posture", "posture")):
+            work = tmp / "robots" / name
+            shutil.copytree(desc.parent, work)  # the URDF paths are relative to it
+            variant = re.sub(r"^name:\s*\S+", f"name: {name}", POSTURE.sub(rf"\g<1>{mode}", text),
+                             count=1, flags=re.MULTILINE)
+            (work / "robot.yaml").write_text(variant, encoding="utf-8")
+            cmd = [sys.executable, "-m", "generator", "generate", "-q", "--out", str(tree),
+                   str(work)]
+            proc = subprocess.run(cmd, capture_output=True, text=True, check=False, cwd=ROOT)
+            if proc.returncode != 0:
+                raise BenchError(f"`{' '.join(cmd)}` failed:\n{proc.stdout}{proc.stderr}")
+    return tree
+
+
 def build_control_loop(generated: Path) -> Path:
     ensure_prerequisites()
     BUILD.mkdir(parents=True, exist_ok=True)
@@ -331,7 +361,27 @@ def control_entries(loop: dict[str, Any], prof: dict[str, Any]) -> dict[str, Any
         if "active" in scenarios:
             out[robot] = {**scenarios["active"], "scenario": "active",
                           "scenarios": scenarios}
+    for robot, entry in out.items():
+        _posture_twin(robot, entry, bench, ipc)
     return out
+
+
+def _posture_twin(robot: str, entry: dict[str, Any], bench: dict[str, Any],
+                  ipc: dict[str, Any]) -> None:
+    """The <robot>_posture twin's cycle beside the fixed one (wheels.kinematics: posture)."""
+    twin = bench.get(f"{robot}_posture/active/generated")
+    if twin is None:
+        return
+    entry["generated_posture_ns"] = twin["cpu_ns"]["median"]
+    entry["allocations_per_cycle"]["generated_posture"] = twin["allocs_per_cycle"]
+    entry["ratios"]["posture_over_fixed"] = entry["generated_posture_ns"] / entry["generated_ns"]
+    entry["spread_ns"]["generated_posture"] = twin["cpu_ns"]
+    entry["wall_clock_median_ns"]["generated_posture"] = twin["real_ns"]["median"]
+    name = f"{robot}_posture/active/generated"
+    if name in ipc and "instructions_per_cycle" in entry:
+        entry["instructions_per_cycle"]["generated_posture"] = ipc[name]
+        entry["ratios"]["posture_over_fixed_instructions"] = (
+            ipc[name] / entry["instructions_per_cycle"]["generated"])
 
 
 def generation_entry(gen: dict[str, Any]) -> dict[str, Any]:
@@ -395,6 +445,16 @@ def print_table(results: dict[str, Any]) -> None:
                                for v in ("generated", "generic", "minimal")).rjust(14) + " "
                     + "/".join(f"{ins[v]:.0f}" if v in ins else "-"
                                for v in ("generated", "generic", "minimal")).rjust(20))
+        for robot, entry in loop.items():
+            if "generated_posture_ns" in entry:
+                r = entry["ratios"]["posture_over_fixed"]
+                allocs = entry["allocations_per_cycle"]["generated_posture"]
+                ins = entry.get("instructions_per_cycle", {})
+                say(f"{robot + '/active posture':<20} {entry['generated_posture_ns']:>10.1f} ns "
+                    f"vs fixed {entry['generated_ns']:.1f} ns: {r:.2f}x (target <= 2x: "
+                    f"{verdict(r <= 2.0)}), allocations {allocs:.0f}"
+                    + (f", instructions {ins['generated_posture']:.0f} vs "
+                       f"{ins['generated']:.0f}" if "generated_posture" in ins else ""))
         head_robot = loop.get("omniquad")
         if head_robot:
             r = head_robot["ratios"]
@@ -451,7 +511,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.only in (None, "control"):
             say("control loop: build")
-            binary = build_control_loop(args.generated.resolve())
+            tmp_tree = tempfile.TemporaryDirectory()
+            binary = build_control_loop(bench_tree(args.generated.resolve(), Path(tmp_tree.name)))
             say("control loop: equivalence checks, allocations, timing")
             loop = run_control_loop(binary, args.repetitions, args.min_time, args.check_cycles)
             say("control loop: callgrind (instructions per cycle)")

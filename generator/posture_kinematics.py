@@ -36,6 +36,12 @@ from generator.wheel_geometry import WheelGeometry, set_joint
 from generator.wheel_physics import no_slip_rate
 
 ILL_CONDITIONED = 0.1  # conditioning below this fraction of the nominal one stops the wheels
+# J is re-evaluated when a joint moved by more than the threshold since the last evaluation;
+# the threshold is chosen per robot so that the J error it allows stays below this fraction of
+# J's largest entry (first order, all joints moving at once; measured at SENSITIVITY_POSTURES).
+THRESHOLD_ERROR = 1e-3
+SENSITIVITY_POSTURES = 100
+SENSITIVITY_SEED = 17
 COLUMNS = {"mecanum": (0, 1, 2), "differential": (0, 2)}
 
 
@@ -68,6 +74,8 @@ class PostureModel:
     nominal: tuple[float, ...]  # q at the nominal posture
     radius: float
     nominal_conditioning: float
+    sensitivity: float = 0.0  # max over postures of sum_k |dJ/dq_k| / max|J| [1/rad or 1/m]
+    threshold: float = 0.0  # [rad or m] re-evaluate J when a joint moved by more than this
 
     def function(self, name: str) -> ca.Function:
         """The CasADi function `name` of (q, r): what generator.casadi_code emits."""
@@ -178,8 +186,36 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
                          q, r, ik, fk, cond, ca.horzcat(*contacts), ca.horzcat(*axes),
                          ca.horzcat(*slips), nominal, radius, 0.0)
     nominal_cond = float(ca.Function("c", [q, r], [cond])(nominal, radius))
-    return PostureModel(**{**model.__dict__, "nominal_conditioning": round(nominal_cond, 12)})
+    s = _sensitivity(model, random_postures(robot, SENSITIVITY_POSTURES, SENSITIVITY_SEED))
+    return PostureModel(**{**model.__dict__, "nominal_conditioning": round(nominal_cond, 12),
+                           "sensitivity": s, "threshold": _threshold(s)})
 
+
+def _sensitivity(model: PostureModel, postures: Sequence[Mapping[str, float]]) -> float:
+    """The largest first-order change of J, relative to its largest entry, per unit motion of
+    every joint at once: max over postures and entries of sum_k |dJ_ij / dq_k| / max|J|."""
+    dj = ca.Function("dj", [model.q, model.r], [ca.jacobian(ca.vec(model.ik), model.q),
+                                                  model.ik])
+    worst = 0.0
+    for posture in postures:
+        d, ik = (np.asarray(v, dtype=float) for v in dj(model.posture_vector(posture),
+                                                        model.radius))
+        scale = float(np.max(np.abs(ik)))
+        if np.all(np.isfinite(d)) and np.isfinite(scale) and scale > 0.0:
+            worst = max(worst, float(np.max(np.sum(np.abs(d), axis=1))) / scale)
+    return float(f"{worst:.3g}")
+
+
+def _threshold(sensitivity: float) -> float:
+    """THRESHOLD_ERROR / sensitivity rounded down to 1, 2 or 5 times a power of ten."""
+    if sensitivity <= 0.0:
+        return 1e-3
+    limit = THRESHOLD_ERROR / sensitivity
+    exponent = math.floor(math.log10(limit))
+    for step in (5.0, 2.0, 1.0):
+        if step * 10.0 ** exponent <= limit:
+            return float(f"{step * 10.0 ** exponent:.1g}")
+    return float(f"{10.0 ** exponent:.1g}")
 
 def _inverse(n: ca.SX) -> tuple[ca.SX, ca.SX]:
     """(adjugate, determinant) of a 2x2 or 3x3 SX matrix, in closed form."""

@@ -63,6 +63,10 @@ class PostureKinematicsView:
     nominal: tuple[str, ...]
     nominal_conditioning: str
     guard: str
+    threshold: str  # [rad or m] C++ literal
+    threshold_text: str  # for people
+    sensitivity: str  # for people
+    threshold_error: str  # the J error the threshold allows, for people
     radius: str
     vectors: tuple[PostureVectorView, ...]
     core_labels: tuple[str, ...]  # vectors the Core-level tests drive at: targets, a random one
@@ -152,7 +156,10 @@ def posture_kinematics_view(robot: Robot, kin: Kinematics) -> PostureKinematicsV
         casadi_version=casadi_code.version(), helpers=helpers, functions=functions,
         chain_joints=model.chain_joints, nominal=tuple(cpp_double(x) for x in model.nominal),
         nominal_conditioning=_lit(model.nominal_conditioning),
-        guard=_lit(model.guard), radius=cpp_double(model.radius),
+        guard=_lit(model.guard), threshold=cpp_double(model.threshold),
+        threshold_text=human(model.threshold), sensitivity=human(model.sensitivity),
+        threshold_error=f"{100 * model.sensitivity * model.threshold:.2g} %",
+        radius=cpp_double(model.radius),
         vectors=tuple(vectors), core_labels=_core_labels(vectors), table=tuple(table),
         proof=proof_text)
 

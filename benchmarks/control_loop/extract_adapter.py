@@ -209,6 +209,7 @@ struct Traits
   static constexpr bool kHasTwist = {has_twist};
   static constexpr bool kHasReference = {has_reference};
   static constexpr bool kHasHoming = {has_homing};
+  static constexpr bool kPostureKinematics = {posture};  // J(q) at the measured legs
   static constexpr bool kSim = core::kSimMode;
   static constexpr std::size_t kHomingPosture = {homing_index};
 
@@ -294,6 +295,8 @@ def build(generated: Path, robot: str) -> str:
     params = controller_parameters(pkg / "config" / f"{robot}_controllers.yaml")
 
     update = method(source, cls, "update")
+    posture = "true" if (pkg / "include" / f"{robot}_controller" / "core" /
+                         "posture_kinematics.hpp").is_file() else "false"
     has_twist = "twist_buffer_" in update
     has_reference = "reference_buffer_" in update
     robot_hpp = (pkg / "include" / f"{robot}_controller" / "core" / "robot.hpp").read_text(
@@ -364,6 +367,7 @@ def build(generated: Path, robot: str) -> str:
         has_twist="true" if has_twist else "false",
         has_reference="true" if has_reference else "false",
         has_homing="true" if has_homing else "false",
+        posture=posture,
         homing_index=homing.group(1) if homing else "0",
         safety_load="const core::SafetyState safety = a.published_safety_.load();"
         if has_safety else "",

@@ -670,6 +670,17 @@ void register_robot()
   constexpr bool kMinimal = std::char_traits<char>::length(R::kName) == 8 &&
                             std::char_traits<char>::compare(R::kName, "omniquad", 8) == 0;
   register_variant<R, GeneratedDriver>("generated");
+  if constexpr (R::kPostureKinematics) {
+    // J(q) follows the perturbed leg positions: the generic and minimal controllers have a
+    // constant geometry, so there is nothing to compare with; the generated GoogleTests check
+    // J(q) against CasADi. Timed beside its fixed-geometry twin (run.py builds both).
+    checks().push_back({std::string(R::kName) + " posture kinematics", [](std::size_t) {
+                          std::printf("NOTE %s: posture kinematics, timed only (no constant-"
+                                      "geometry equivalent)\n", R::kName);
+                          return true;
+                        }});
+    return;
+  }
   register_variant<R, GenericDriver>("generic");
   checks().push_back({std::string(R::kName) + " with parameter changes", [](std::size_t n) {
                         return check_equivalence<R, false>(n, true, 1);

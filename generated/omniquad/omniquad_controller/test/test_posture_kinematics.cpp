@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string_view>
 
@@ -386,5 +387,74 @@ TEST(PostureKinematics, InvalidLegReadingsFallBackToTheCommandedPosture)
   }
   for (std::size_t i = 0; i < core::kNumWheels; ++i) {
     expect_close(out.velocity[i], a.rates[i], a.label);
+  }
+}
+
+TEST(PostureKinematics, JIsReEvaluatedOnlyWhenALegMovedByMoreThanTheThreshold)
+{
+  const PostureVector & a = vector("rest");
+  core::Commands out;
+  core::Core c;
+  c.reset(0.0, at_posture(a.q));
+  core::Inputs in;
+  in.requests = core::kRequestActivate;
+  c.update(0.01, at_posture(a.q), in, out);
+  const std::uint64_t evaluations = c.counters().posture_evaluations;
+  std::array<double, core::kNumJoints> q = a.q;
+  q[0] += 0.5 * core::kPostureThreshold;  // within the threshold: J kept
+  core::Inputs drive;
+  drive.has_twist = true;
+  drive.twist = a.twist;
+  c.update(0.02, at_posture(q), drive, out);
+  EXPECT_EQ(c.counters().posture_evaluations, evaluations);
+  for (std::size_t j = 0; j < core::kNumJoints; ++j) {
+    EXPECT_EQ(c.posture_kinematics().q[j], a.q[j]);
+  }
+  core::PostureKinematics exact;
+  ASSERT_TRUE(core::evaluate_posture_kinematics(q, kRadius, exact));
+  const auto exact_rates = core::wheel_rates(exact.kin, a.twist);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      largest = std::max(largest, std::abs(exact.kin.ik[i][k]));
+    }
+  }
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {  // the error the threshold allows
+    const double bound = 0.598 * 0.5 * core::kPostureThreshold * largest *
+                         (std::abs(a.twist.vx) + std::abs(a.twist.vy) + std::abs(a.twist.wz));
+    EXPECT_LE(std::abs(out.velocity[i] - exact_rates[i]), 1.01 * bound + 1e-12)
+      << core::kMotorNames[i];
+  }
+  q[0] = a.q[0] + 2.0 * core::kPostureThreshold;  // beyond it: evaluated at once
+  c.update(0.03, at_posture(q), drive, out);
+  EXPECT_EQ(c.counters().posture_evaluations, evaluations + 1U);
+  EXPECT_EQ(c.posture_kinematics().q[0], q[0]);
+}
+
+TEST(PostureKinematics, ANewWheelRadiusReEvaluatesJ)
+{
+  const PostureVector & a = vector("rest");
+  core::Commands out;
+  core::Core c;
+  c.reset(0.0, at_posture(a.q));
+  core::Params p;
+  p.wheel_rad = 2.0 * kRadius;
+  core::Config config;
+  const char * error = nullptr;
+  ASSERT_TRUE(core::make_config(p, config, &error)) << error;
+  core::Inputs in;
+  in.requests = core::kRequestActivate;
+  in.config = &config;
+  c.update(0.01, at_posture(a.q), in, out);
+  core::Inputs drive;
+  drive.has_twist = true;
+  drive.twist = a.twist;
+  c.update(0.02, at_posture(a.q), drive, out);
+  core::PostureKinematics wider;
+  ASSERT_TRUE(core::evaluate_posture_kinematics(a.q, 2.0 * kRadius, wider));
+  const auto rates = core::wheel_rates(wider.kin, a.twist);
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {  // about half the rates of kRadius
+    expect_close(out.velocity[i], rates[i], a.label);
+    EXPECT_NEAR(out.velocity[i], 0.5 * a.rates[i], 1e-6 * std::abs(a.rates[i]) + 1e-9) << a.label;
   }
 }

@@ -59,6 +59,8 @@ struct Counters
   std::uint64_t ill_conditioned_cycles = 0;  // J(q) refused (wheels in a line): wheels stopped
   std::uint64_t posture_fallbacks =
     0;  // J evaluated at the commanded posture (invalid leg readings)
+  std::uint64_t posture_evaluations =
+    0;  // J(q) evaluations (the posture moved by > kPostureThreshold)
 };
 
 /// The controller's state machine and command assembly. Owned by the real-time thread.
@@ -271,12 +273,15 @@ private:
     posture_.conditioned = true;
     commanded_legs_ = q;
     legs_invalid_ = false;
+    evaluated_q_ = q;
+    evaluated_radius_ = config_.params.wheel_rad;
     (void)evaluate_posture_kinematics(q, config_.params.wheel_rad, posture_);
   }
 
   /// J at this cycle's measured joint positions, or at the last commanded ones when a leg
-  /// reading of this cycle was not valid. An ill-conditioned posture is counted (the wheels
-  /// stop in write_active_wheels); odometry keeps the last well-conditioned J.
+  /// reading of this cycle was not valid; re-evaluated only when a joint moved by more than
+  /// kPostureThreshold (or the radius changed). Every cycle on an ill-conditioned posture is
+  /// counted (the wheels stop in write_active_wheels); odometry keeps the last accepted J.
   void track_posture()
   {
     std::array<double, kNumJoints> q{};
@@ -285,9 +290,13 @@ private:
     }
     counters_.posture_fallbacks += legs_invalid_ ? 1U : 0U;
     legs_invalid_ = false;
-    if (!evaluate_posture_kinematics(q, config_.params.wheel_rad, posture_)) {
-      ++counters_.ill_conditioned_cycles;
+    if (posture_moved(q, evaluated_q_) || config_.params.wheel_rad != evaluated_radius_) {
+      evaluated_q_ = q;
+      evaluated_radius_ = config_.params.wheel_rad;
+      ++counters_.posture_evaluations;
+      (void)evaluate_posture_kinematics(q, config_.params.wheel_rad, posture_);
     }
+    counters_.ill_conditioned_cycles += posture_.conditioned ? 0U : 1U;
   }
 
   void remember_commanded(const Commands & out)
@@ -641,6 +650,8 @@ private:
   PostureTransition transition_{};
   PostureKinematics posture_{};
   std::array<double, kNumJoints> commanded_legs_ = kNominalPosture;
+  std::array<double, kNumJoints> evaluated_q_ = kNominalPosture;  // of the last evaluation
+  double evaluated_radius_ = 0.0;
   bool legs_invalid_ = false;
   std::array<double, kNumWheels> wheel_lock_{};
   SafetySupervisor safety_{};

@@ -26,6 +26,21 @@ inline constexpr std::array<double, kNumJoints> kNominalPosture{
 /// guard below which J counts as ill-conditioned (wheels in a line: no yaw authority).
 inline constexpr double kNominalConditioning = 1.0;
 inline constexpr double kConditioningGuard = 0.1;
+/// J is re-evaluated when a joint moved by more than this [rad or m] since its last evaluation:
+/// J changes by at most 0.598 (relative to its largest entry) per unit motion of every joint at
+/// once (measured at generation), so a skipped evaluation leaves J within 0.06 % of its value.
+inline constexpr double kPostureThreshold = 0.001;
+
+/// Whether `q` is more than kPostureThreshold away from `from` in some joint (or not finite).
+inline bool posture_moved(
+  const std::array<double, kNumJoints> & q, const std::array<double, kNumJoints> & from) noexcept
+{
+  bool moved = false;
+  for (std::size_t j = 0; j < kNumJoints; ++j) {
+    moved = moved || !(std::abs(q[j] - from[j]) <= kPostureThreshold);
+  }
+  return moved;
+}
 
 /// J(q) and its inverse at the posture `q` they were evaluated at.
 struct PostureKinematics
