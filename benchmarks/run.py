@@ -324,7 +324,7 @@ def control_entries(loop: dict[str, Any], prof: dict[str, Any]) -> dict[str, Any
     out: dict[str, Any] = {}
     for robot in robots:
         scenarios: dict[str, Any] = {}
-        for scenario in ("active", "homing"):
+        for scenario in ("active", "homing"):  # (a posture twin's "moving": _posture_twin)
             def get(variant: str, sc: str = scenario, r: str = robot) -> dict[str, Any] | None:
                 return bench.get(f"{r}/{sc}/{variant}")
             gen, gnr, mini = get("generated"), get("generic"), get("minimal")
@@ -377,11 +377,17 @@ def _posture_twin(robot: str, entry: dict[str, Any], bench: dict[str, Any],
     entry["ratios"]["posture_over_fixed"] = entry["generated_posture_ns"] / entry["generated_ns"]
     entry["spread_ns"]["generated_posture"] = twin["cpu_ns"]
     entry["wall_clock_median_ns"]["generated_posture"] = twin["real_ns"]["median"]
-    name = f"{robot}_posture/active/generated"
-    if name in ipc and "instructions_per_cycle" in entry:
-        entry["instructions_per_cycle"]["generated_posture"] = ipc[name]
-        entry["ratios"]["posture_over_fixed_instructions"] = (
-            ipc[name] / entry["instructions_per_cycle"]["generated"])
+    moving = bench.get(f"{robot}_posture/moving/generated")
+    if moving is not None:  # a leg moving every cycle: J(q) re-evaluated in every cycle
+        entry["generated_posture_moving_ns"] = moving["cpu_ns"]["median"]
+        entry["allocations_per_cycle"]["generated_posture_moving"] = moving["allocs_per_cycle"]
+        entry["ratios"]["posture_moving_over_fixed"] = (entry["generated_posture_moving_ns"]
+                                                        / entry["generated_ns"])
+        entry["spread_ns"]["generated_posture_moving"] = moving["cpu_ns"]
+    for key, scenario in (("generated_posture", "active"), ("generated_posture_moving", "moving")):
+        name = f"{robot}_posture/{scenario}/generated"
+        if name in ipc and "instructions_per_cycle" in entry:
+            entry["instructions_per_cycle"][key] = ipc[name]
 
 
 def generation_entry(gen: dict[str, Any]) -> dict[str, Any]:
@@ -455,6 +461,15 @@ def print_table(results: dict[str, Any]) -> None:
                     f"{verdict(r <= 2.0)}), allocations {allocs:.0f}"
                     + (f", instructions {ins['generated_posture']:.0f} vs "
                        f"{ins['generated']:.0f}" if "generated_posture" in ins else ""))
+                if "generated_posture_moving_ns" in entry:
+                    rm = entry["ratios"]["posture_moving_over_fixed"]
+                    am = entry["allocations_per_cycle"]["generated_posture_moving"]
+                    say(f"{robot + '/moving posture':<20} "
+                        f"{entry['generated_posture_moving_ns']:>10.1f} ns (a leg moving every "
+                        f"cycle: J(q) evaluated every cycle): {rm:.2f}x the fixed cycle, "
+                        f"allocations {am:.0f}"
+                        + (f", instructions {ins['generated_posture_moving']:.0f}"
+                           if "generated_posture_moving" in ins else ""))
         head_robot = loop.get("omniquad")
         if head_robot:
             r = head_robot["ratios"]

@@ -21,7 +21,9 @@ import casadi as ca
 _BODY = re.compile(r"^static int casadi_f0\(const casadi_real\*\* arg, casadi_real\*\* res, "
                    r"casadi_int\* iw, casadi_real\* w, int mem\) \{\n"
                    r"(?P<body>.*?)\n  return 0;\n\}", re.MULTILINE | re.DOTALL)
-_HELPER = re.compile(r"^casadi_real (casadi_\w+)\((.*?)\) \{(.*)\}$", re.MULTILINE)
+_HELPER = re.compile(r"^casadi_real (casadi_\w+)\((.*?)\) \{(.*?)\}$", re.MULTILINE | re.DOTALL)
+# CasADi's pre-C99 fallbacks inside a helper: C++17 has the C99 functions
+_PRE_C99 = re.compile(r"#if __STDC_VERSION__ < 199901L.*?#else\n(.*?)#endif\n", re.DOTALL)
 _MATH = re.compile(r"(?<![\w:])(cos|sin|tan|sqrt|fabs|atan2|exp|log|pow|floor|ceil|fmin|fmax)\(")
 
 
@@ -55,15 +57,16 @@ def emit(function: ca.Function) -> Emitted:
     if match is None:
         raise CodegenError(f"CasADi {version()} wrote {function.name()} in an unexpected form")
     body = match.group("body")
-    helpers = {name: (args, impl) for name, args, impl in _HELPER.findall(text)}
+    helpers = {name: (args, " ".join(re.sub(r"/\*.*?\*/", "", _PRE_C99.sub(r"\1", impl)).split()))
+               for name, args, impl in _HELPER.findall(text)}
     used = set(re.findall(r"\bcasadi_\w+", body)) - {"casadi_real"}
     if re.search(r"\b(iw|w)\[", body) or used - set(helpers):
         raise CodegenError(f"{function.name()} needs CasADi's work arrays or runtime "
                            f"({', '.join(sorted(used - set(helpers))) or 'w/iw'})")
     body = _MATH.sub(lambda m: f"std::{m.group(1)}(", body.replace("casadi_real", "double"))
     definitions = tuple(
-        f"inline double {name}({args.replace('casadi_real', 'double')}) noexcept {{"
-        f"{_MATH.sub(lambda m: f'std::{m.group(1)}(', impl)}}}"
+        f"inline double {name}({args.replace('casadi_real', 'double')}) noexcept {{ "
+        f"{_MATH.sub(lambda m: f'std::{m.group(1)}(', impl)} }}"
         for name, (args, impl) in sorted(helpers.items()) if name in used)
     sig = re.search(r"/\* (" + re.escape(function.name()) + r":.*?) \*/", text)
     return Emitted(function.name(), sig.group(1) if sig else function.name(),

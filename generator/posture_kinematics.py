@@ -247,7 +247,7 @@ def _least_squares(ik: ca.SX, columns: Sequence[int]) -> tuple[ca.SX, ca.SX]:
     diagonal = ca.SX(1.0)
     for k in range(n.shape[0]):
         diagonal = diagonal * n[k, k]
-    return fk, det / diagonal
+    return fk, det / ca.fmax(diagonal, 1e-300)  # a zero column: 0, not 0/0
 
 
 # --------------------------------------------------------------------------- proof

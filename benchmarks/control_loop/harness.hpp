@@ -530,7 +530,9 @@ bool check_equivalence(std::size_t cycles, bool with_config, std::uint64_t seed)
 
 // ---- the timed control cycle ------------------------------------------------------------------
 
-enum class Scenario { kActive, kHoming };
+/// kMoving: kActive with a leg joint moving by 0.01 rad every cycle, as under an upstream leg
+/// controller: a robot with posture kinematics then re-evaluates J(q) in every cycle.
+enum class Scenario { kActive, kHoming, kMoving };
 
 /// Steady state of one scenario: ACTIVE with a fresh twist through the controller's own hand-over
 /// every cycle (the path that clamps it and runs the IK), or HOMING (re-armed when it ends).
@@ -545,6 +547,7 @@ struct Timed
   double now = 100.0;
   std::size_t k = 0, i = 0;
   Scenario scenario;
+  std::vector<std::size_t> legs;  // state indices of the joints' positions (kMoving)
 
   explicit Timed(Scenario sc) : state(R::state_names().size()), scenario(sc)
   {
@@ -552,6 +555,12 @@ struct Timed
     std::uniform_real_distribution<double> u(-1.5, 1.5);
     for (double & v : state) v = u(rng);
     for (int n = 0; n < 1024; ++n) twists.push_back({u(rng), u(rng), u(rng)});
+    const auto names = R::state_names();
+    for (const auto & joint : R::joint_names()) {
+      for (std::size_t s = 0; s < names.size(); ++s) {
+        if (std::string(names[s]) == std::string(joint) + "/position") legs.push_back(s);
+      }
+    }
     d = std::make_unique<Driver<R>>(state);
     d->activate(now);
     now += kCycle;
@@ -567,8 +576,11 @@ struct Timed
 
   void cycle()
   {
+    if (scenario == Scenario::kMoving && !legs.empty()) {
+      state[legs[i % legs.size()]] += ((i / legs.size()) & 1U) != 0U ? -0.01 : 0.01;  // no drift
+    }
     if constexpr (R::kHasTwist) {
-      if (scenario == Scenario::kActive) {
+      if (scenario == Scenario::kActive || scenario == Scenario::kMoving) {
         const auto & t = twists[i & 1023];
         d->twist(t[0], t[1], t[2]);
       }
@@ -595,7 +607,7 @@ void run_timed(benchmark::State & st, Scenario sc)
   benchmark::DoNotOptimize(t.d->commands().data());
   st.counters["allocs_per_cycle"] =
     benchmark::Counter(static_cast<double>(allocs) / static_cast<double>(st.iterations()));
-  if (sc == Scenario::kActive && t.d->mode() != 1) st.SkipWithError("left ACTIVE");
+  if (sc != Scenario::kHoming && t.d->mode() != 1) st.SkipWithError("left ACTIVE");
 }
 
 /// Outside Google Benchmark: warm up, then `cycles` cycles through measured_cycles() (the one
@@ -624,6 +636,7 @@ void register_variant(const char * variant)
 {
   std::vector<std::pair<const char *, Scenario>> scenarios = {{"active", Scenario::kActive}};
   if (R::kHasHoming) scenarios.push_back({"homing", Scenario::kHoming});
+  if (R::kPostureKinematics) scenarios.push_back({"moving", Scenario::kMoving});
   for (const auto & [label, sc] : scenarios) {
     const std::string name = std::string(R::kName) + "/" + label + "/" + variant;
     const Scenario s = sc;

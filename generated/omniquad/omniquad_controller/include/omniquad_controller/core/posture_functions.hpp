@@ -12,12 +12,17 @@
 namespace omniquad_controller::core::generated
 {
 
+inline double casadi_fmax(double x, double y) noexcept
+{
+  return std::fmax(x, y);
+}
+
 inline double casadi_sq(double x) noexcept
 {
   return x * x;
 }
 
-/// CasADi wheel_kinematics:(i0[8],i1)->(o0[4x3],o1[3x4],o2); 279 instructions.
+/// CasADi wheel_kinematics:(i0[8],i1)->(o0[4x3],o1[3x4],o2); 281 instructions.
 /// arg: q[kNumJoints], radius. res: ik[kNumWheels x 3], fk[3 x kNumWheels], conditioning.
 inline void wheel_kinematics(const double * const * arg, double * const * res) noexcept
 {
@@ -301,6 +306,8 @@ inline void wheel_kinematics(const double * const * arg, double * const * res) n
   if (res[1] != 0) res[1][11] = a27;
   a22 = (a22 * a07);
   a22 = (a22 * a02);
+  a02 = 1.0000000000000000e-300;
+  a22 = casadi_fmax(a22, a02);
   a23 = (a23 / a22);
   if (res[2] != 0) res[2][0] = a23;
 }
