@@ -12,11 +12,12 @@ no-slip rates at p, d, c: exactly the physics the fixed-geometry checks use, so 
 equals the fixed closed form at the URDF's lx, ly.
 
 FK: (J^T J)^-1 J^T on the drive's observable columns (vx, vy, wz mecanum; vx, wz
-differential), the normal matrix inverted in closed form (adjugate / determinant).
-Conditioning: the Hadamard ratio det(N) / prod(diag N) of the column-normalised normal
-matrix N (1 for orthogonal columns, 0 when a column is a combination of the others: wheels
-in a line, no yaw authority), independent of units and of the radius. The guard compares it
-with its value at the nominal posture (ILL_CONDITIONED, a fraction).
+differential), the normal matrix N = J^T J inverted in closed form (adjugate / determinant).
+Conditioning: det N(q, r) / prod diag N(q_nominal, r), the Gram determinant of J's columns
+measured in the nominal posture's column lengths: 1 for orthogonal columns as long as the
+nominal ones, falling with the square of a column that shrinks (a yaw arm going to 0) and
+0 when a column becomes a combination of the others (wheels in a line); independent of
+units and of the radius. The guard is a fraction (ILL_CONDITIONED) of its nominal value.
 """
 
 from __future__ import annotations
@@ -181,7 +182,7 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
         axes.append(a)
         slips.append(c)
     ik = ca.vertcat(*rows)
-    fk, cond = _least_squares(ik, COLUMNS[drive])
+    fk, cond = _least_squares(ik, COLUMNS[drive], q, nominal)
     model = PostureModel(drive, joints, tuple(j for j in joints if j in moving), tuple(frames),
                          q, r, ik, fk, cond, ca.horzcat(*contacts), ca.horzcat(*axes),
                          ca.horzcat(*slips), nominal, radius, 0.0)
@@ -235,10 +236,12 @@ def _inverse(n: ca.SX) -> tuple[ca.SX, ca.SX]:
     return cof.T, det
 
 
-def _least_squares(ik: ca.SX, columns: Sequence[int]) -> tuple[ca.SX, ca.SX]:
+def _least_squares(ik: ca.SX, columns: Sequence[int], q: ca.SX,
+                   nominal: Sequence[float]) -> tuple[ca.SX, ca.SX]:
     """(FK 3 x n, conditioning): the pseudo-inverse on `columns` (the others' rows are 0)."""
     j = ik[:, list(columns)]
     n = j.T @ j
+    n_nominal = ca.substitute(n, q, ca.SX(np.asarray(nominal, dtype=float).reshape(-1, 1)))
     adj, det = _inverse(n)
     fk_cols = (adj @ j.T) / det
     fk = ca.SX(3, ik.shape[0])
@@ -246,7 +249,7 @@ def _least_squares(ik: ca.SX, columns: Sequence[int]) -> tuple[ca.SX, ca.SX]:
         fk[col, :] = fk_cols[k, :]
     diagonal = ca.SX(1.0)
     for k in range(n.shape[0]):
-        diagonal = diagonal * n[k, k]
+        diagonal = diagonal * n_nominal[k, k]
     return fk, det / ca.fmax(diagonal, 1e-300)  # a zero column: 0, not 0/0
 
 

@@ -22,8 +22,8 @@ namespace omniquad_controller::core
 /// The posture the URDF geometry was verified at (wheels.nominal_posture / the first stiff posture).
 inline constexpr std::array<double, kNumJoints> kNominalPosture{
   {0.5, -1.1, -0.5, 1.1, 0.5, -1.1, -0.5, 1.1}};
-/// Hadamard ratio det(JᵀJ) / prod(diag JᵀJ) of J at the nominal posture (1: orthogonal columns), and the
-/// guard below which J counts as ill-conditioned (wheels in a line: no yaw authority).
+/// Conditioning det(JᵀJ) / prod diag (JᵀJ at the nominal posture) at the nominal posture (1: orthogonal
+/// columns), and the guard below which J counts as ill-conditioned (a yaw arm near 0, wheels in a line).
 inline constexpr double kNominalConditioning = 1.0;
 inline constexpr double kConditioningGuard = 0.1;
 /// J is re-evaluated when a joint moved by more than this [rad or m] since its last evaluation:
