@@ -382,7 +382,11 @@ def test_config_has_no_untyped_empty_lists(robot: str) -> None:
 def test_package_xml(robot: str) -> None:
     package = catkin_pkg.package.parse_package(str(package_dir(robot) / "package.xml"))
     package.validate()
-    depends = DEPENDS | {DESCRIPTIONS[robot]["ros"]["messages"]["package"]}
+    described = DESCRIPTIONS[robot]
+    depends = DEPENDS | {described["ros"]["messages"]["package"]}
+    if described.get("safety", {}).get("enabled") or \
+            described["wheels"].get("kinematics") == "posture":
+        depends |= {"std_msgs"}  # ~/safety_state, the heartbeat, ~/ill_conditioned_cycles
     assert package.name == pkg(robot)
     assert package.package_format == 3
     assert package.get_build_type() == "ament_cmake"
@@ -393,6 +397,22 @@ def test_package_xml(robot: str) -> None:
         {d.name for d in package.exec_depends}
     assert {d.name for d in package.test_depends} == {"ament_cmake_gtest"}
     assert DESCRIPTIONS[robot]["description"] in package.description
+
+
+@pytest.mark.parametrize("robot", ROBOT_NAMES)
+def test_every_included_interface_package_is_a_dependency(robot: str) -> None:
+    """A message or service header included by the adapter comes from a declared package (in
+    package.xml and in CMake's THIS_PACKAGE_DEPENDS), not through another one's dependencies."""
+    root = package_dir(robot)
+    sources = [*root.glob("src/*.cpp"), *root.glob("include/**/*.hpp")]
+    included = {m for f in sources for m in re.findall(
+        r'#include "(\w+)/(?:msg|srv)/', f.read_text(encoding="utf-8"))}
+    package = catkin_pkg.package.parse_package(str(root / "package.xml"))
+    cmake = (root / "CMakeLists.txt").read_text(encoding="utf-8")
+    listed = re.search(r"set\(THIS_PACKAGE_DEPENDS\n(.*?)\)", cmake, re.DOTALL)
+    assert listed is not None
+    assert included and included <= {d.name for d in package.build_depends}
+    assert included <= set(listed.group(1).split())
 
 
 @pytest.mark.parametrize("package", MESSAGE_PACKAGES)
