@@ -97,6 +97,7 @@ class Features:
     safety: bool
     damping: bool  # a safety strategy on joints (damping / default_config)
     distributors: bool
+    posture_kinematics: bool = False  # wheels.kinematics: posture
 
     @classmethod
     def of(cls, robot: str) -> Features:
@@ -108,6 +109,7 @@ class Features:
             safety="class SafetySupervisor" in text,
             damping="class CriticalStrategyRun" in text,
             distributors="kNumDistributors = 0;" not in text,
+            posture_kinematics="inline bool posture_moved(" in text,
         )
 
 
@@ -172,7 +174,10 @@ def expected_causes(f: Features) -> dict[str, list[str]]:
         timeouts.append("stale_wheel_command_cycles")
     if f.postures:
         timeouts.append("stale_reference_cycles")
-    return {"causes": causes, "safety_causes": safety, "timeouts": timeouts}
+    out = {"causes": causes, "safety_causes": safety, "timeouts": timeouts}
+    if f.posture_kinematics:  # (no example posture is ill-conditioned: that is unit-tested)
+        out["posture"] = ["evaluations", "fallbacks"]
+    return out
 
 
 @dataclass(frozen=True)
@@ -384,6 +389,21 @@ MUTANTS: dict[str, Mutant] = {
         (("core.hpp", "case SafetyState::kStopped:", "write_inactive(out);",
           "write_strategy(now, out);"),),
         "stopped_released|inactive_released",
+    ),
+    # ---- wheel kinematics that follow the legs (wheels.kinematics: posture)
+    "posture_never_reevaluated": Mutant(
+        "omniquad",
+        (("core.hpp", "void track_posture()",
+          "if (posture_moved(q, evaluated_q_) || config_.params.wheel_rad != evaluated_radius_) {",
+          "if (false && posture_moved(q, evaluated_q_)) {"),),
+        "wheel_rates_follow_twist|wheel_rate_bound|counters",
+    ),
+    "posture_fallback_ignored": Mutant(
+        "omniquad",
+        (("core.hpp", "void track_posture()",
+          "q[j] = legs_invalid_ ? commanded_legs_[j] : last_.position[kNumWheels + j];",
+          "q[j] = last_.position[kNumWheels + j];"),),
+        "wheel_rates_follow_twist|wheel_rate_bound|counters",
     ),
     # ---- the allocation check
     "alloc_in_update": Mutant(

@@ -37,6 +37,21 @@ inline constexpr std::uint8_t kRefKdScale = 16U;
 inline constexpr std::uint8_t kWheelVelocity = 1U;
 inline constexpr std::uint8_t kWheelKpScale = 2U;
 inline constexpr std::uint8_t kWheelKdScale = 4U;
+// wheels.kinematics: posture (core/posture_kinematics.hpp); a core without it never calls these.
+inline constexpr double kPostureThreshold = 0.0;
+struct PostureKinematics
+{
+  struct
+  {
+    std::array<std::array<double, 3>, 0> ik{};
+  } kin;
+  bool conditioned = true;
+};
+template <class Q, class K>
+bool evaluate_posture_kinematics(const Q & /*q*/, double /*radius*/, K & /*out*/)
+{
+  return false;
+}
 // Request bits a robot without wheel modes does not have: unknown to it, so ignored.
 inline constexpr std::uint32_t kRequestWheelModeIk = 4U;
 inline constexpr std::uint32_t kRequestWheelModeDirect = 8U;
@@ -107,6 +122,7 @@ MULINEX_DETECT(HasWheelCommand, std::declval<T &>().wheel_command);
 MULINEX_DETECT(HasHeartbeats, std::declval<T &>().heartbeats);
 MULINEX_DETECT(HasWheelModes, std::declval<T &>().wheel_mode());
 MULINEX_DETECT(HasPostures, std::declval<T &>().postures);
+MULINEX_DETECT(HasPostureKinematics, std::declval<T &>().posture_kinematics());
 MULINEX_DETECT(HasSafety, std::declval<T &>().safety);
 MULINEX_DETECT(HasDefaultConfig, std::declval<T &>().safety.default_config);
 MULINEX_DETECT(HasWheelsTimeout, std::declval<T &>().wheels_reference_timeout);
@@ -170,6 +186,7 @@ struct Types
   static constexpr bool kWheelCommands = HasWheelCommand<InputsT>::value;
   static constexpr bool kWheelModes = HasWheelModes<CoreT>::value;
   static constexpr bool kPostures = HasPostures<ParamsT>::value;
+  static constexpr bool kPostureKinematics = HasPostureKinematics<CoreT>::value;  // J(q)
   static constexpr bool kSafety = HasSafety<ParamsT>::value;
   static constexpr bool kHeartbeat = HasHeartbeats<InputsT>::value;
   static constexpr bool kStrategyJoints = HasDefaultConfig<ParamsT>::value;  // damping exists

@@ -166,6 +166,9 @@ struct Stats
   std::uint64_t stale_reference = 0;
   std::uint64_t filter_steps = 0;
   std::uint64_t configs_deferred = 0;
+  std::uint64_t posture_evaluations = 0;
+  std::uint64_t posture_fallbacks = 0;
+  std::uint64_t ill_conditioned = 0;
 };
 
 template <class T>
@@ -503,7 +506,7 @@ private:
     for (std::size_t i = 0; i < W; ++i) {
       double bound = kWheelVelocityLimit[i];
       if constexpr (T::kWheelModes) {
-        const auto & ik = core.config().kinematics.ik;
+        const auto & ik = model_.kinematics().ik;  // J(q) in posture mode
         if (ik_mode) {
           bound =
             std::abs(ik[i][0]) * lim[0] + std::abs(ik[i][1]) * lim[1] + std::abs(ik[i][2]) * lim[2];
@@ -858,11 +861,24 @@ private:
     }
   }
 
+  /// The posture-kinematics counters (0 for a core without them).
+  template <class K>
+  static std::uint64_t posture_counter(const K & k, int which)
+  {
+    if constexpr (T::kPostureKinematics) {
+      return which == 0 ? k.posture_evaluations : which == 1 ? k.posture_fallbacks : k.ill_conditioned_cycles;
+    } else {
+      (void)k;
+      (void)which;
+      return 0;
+    }
+  }
+
   void check_counters(const CoreT & core)
   {
     const auto & k = core.counters();
     const ModelT & m = model_;
-    const std::array<std::pair<const char *, std::array<std::uint64_t, 2>>, 9> pairs{{
+    const std::array<std::pair<const char *, std::array<std::uint64_t, 2>>, 12> pairs{{
       {"rejected_twists", {{k.rejected_twists, m.rejected_twists}}},
       {"deadline_misses", {{k.deadline_misses, m.total_misses}}},
       {"consecutive_deadline_misses", {{k.consecutive_deadline_misses, m.consecutive_misses}}},
@@ -872,6 +888,9 @@ private:
       {"transitions", {{k.transitions, m.transitions}}},
       {"safety_trips", {{k.safety_trips, m.safety_trips}}},
       {"invalid_state_values", {{k.invalid_state_values, m.invalid_values}}},
+      {"posture_evaluations", {{posture_counter(k, 0), m.posture_evaluations}}},
+      {"posture_fallbacks", {{posture_counter(k, 1), m.posture_fallbacks}}},
+      {"ill_conditioned_cycles", {{posture_counter(k, 2), m.ill_conditioned_cycles}}},
     }};
     for (const auto & [name, v] : pairs) {
       if (v[0] != v[1]) {
@@ -922,6 +941,9 @@ private:
     s.stale_reference += cause.stale_reference ? 1U : 0U;
     s.filter_steps += cause.filter_stepped ? 1U : 0U;
     s.configs_deferred += cause.config_deferred ? 1U : 0U;
+    s.posture_evaluations += cause.posture_evaluated ? 1U : 0U;
+    s.posture_fallbacks += cause.posture_fallback ? 1U : 0U;
+    s.ill_conditioned += cause.ill_conditioned ? 1U : 0U;
   }
 
   // -------------------------------------------------------------------------------------------
@@ -1099,6 +1121,11 @@ private:
       "  timeouts stale_twist_cycles %" PRIu64 " stale_wheel_command_cycles %" PRIu64
       " stale_reference_cycles %" PRIu64 " filter_steps %" PRIu64 "\n",
       s.stale_twist, s.stale_wheel_command, s.stale_reference, s.filter_steps);
+    if constexpr (T::kPostureKinematics) {
+      std::printf("  posture evaluations %" PRIu64 " fallbacks %" PRIu64 " ill_conditioned %" PRIu64
+                  "\n",
+                  s.posture_evaluations, s.posture_fallbacks, s.ill_conditioned);
+    }
     std::printf(
       "  inputs requests %" PRIu64 " twists %" PRIu64 " references_merged %" PRIu64
       " wheel_commands_merged %" PRIu64 " unknown_names %" PRIu64 " configs %" PRIu64

@@ -149,6 +149,9 @@ public:
     bool stale_twist = false;
     bool stale_wheel_command = false;
     bool stale_reference = false;
+    bool posture_evaluated = false;  // J(q) re-evaluated (a joint moved beyond the threshold)
+    bool posture_fallback = false;   // at the commanded posture: a joint position was not finite
+    bool ill_conditioned = false;    // the J in use is refused: the wheels stop
   };
 
   // ---- the model's state (read by the harness' checks)
@@ -216,6 +219,17 @@ public:
   std::uint64_t transitions = 0;
   std::uint64_t safety_trips = 0;
   std::uint64_t invalid_values = 0;
+  std::uint64_t posture_evaluations = 0;
+  std::uint64_t posture_fallbacks = 0;
+  std::uint64_t ill_conditioned_cycles = 0;
+
+  // wheels.kinematics: posture. J(q) itself comes from the generated function (checked against
+  // CasADi by the generated GoogleTests); the model owns when it is evaluated and at which q.
+  PostureKinematics posture_kin{};
+  Joints evaluated_q{};
+  double evaluated_radius = 0.0;
+  Joints commanded_legs{};
+  bool legs_invalid = false;
 
   // ---------------------------------------------------------------------------------------------
   /// on_activate (Core::reset): INACTIVE, everything forgotten but the parameters.
@@ -231,6 +245,16 @@ public:
     }
     wheel_kd.fill(1.0);
     hold_measured();
+    if constexpr (T::kPostureKinematics) {
+      posture_kin = PostureKinematics{};
+      posture_kin.kin = config.kinematics;
+      posture_kin.conditioned = true;
+      commanded_legs = ref_position;
+      evaluated_q = ref_position;
+      evaluated_radius = config.params.wheel_rad;
+      legs_invalid = false;
+      (void)evaluate_posture_kinematics(ref_position, config.params.wheel_rad, posture_kin);
+    }
     write_released();
   }
 
@@ -239,6 +263,7 @@ public:
     Cause cause{};
     sanitize(s, true);
     apply_config(in, cause);
+    track_posture(cause);
     bool tripped = false;
     if constexpr (T::kSafety) {
       if (config.params.safety.enabled) {
@@ -252,8 +277,46 @@ public:
     if (!write_safety(now, cause)) {
       write_mode(now, cause);
     }
+    if constexpr (T::kPostureKinematics) {  // what the joints were commanded to (not released)
+      if (writer != Writer::kReleased) {
+        for (std::size_t j = 0; j < J; ++j) {
+          commanded_legs[j] = expect.position[W + j];
+        }
+      }
+    }
     shown = tripped ? SafetyState::kCritical : safety;
     return cause;
+  }
+
+  /// J at the measured joints (the last commanded ones when a joint position of this cycle
+  /// was not finite), re-evaluated only when a joint moved by more than kPostureThreshold or
+  /// the radius changed; every cycle on a refused J counts.
+  void track_posture(Cause & cause)
+  {
+    if constexpr (T::kPostureKinematics) {
+      Joints q{};
+      for (std::size_t j = 0; j < J; ++j) {
+        q[j] = legs_invalid ? commanded_legs[j] : position[W + j];
+      }
+      posture_fallbacks += legs_invalid ? 1U : 0U;
+      cause.posture_fallback = legs_invalid;
+      legs_invalid = false;
+      bool moved = false;
+      for (std::size_t j = 0; j < J; ++j) {
+        moved = moved || !(std::abs(q[j] - evaluated_q[j]) <= kPostureThreshold);
+      }
+      if (moved || config.params.wheel_rad != evaluated_radius) {
+        evaluated_q = q;
+        evaluated_radius = config.params.wheel_rad;
+        ++posture_evaluations;
+        cause.posture_evaluated = true;
+        (void)evaluate_posture_kinematics(q, config.params.wheel_rad, posture_kin);
+      }
+      ill_conditioned_cycles += posture_kin.conditioned ? 0U : 1U;
+      cause.ill_conditioned = !posture_kin.conditioned;
+    } else {
+      (void)cause;
+    }
   }
 
   bool safety_enabled() const
@@ -262,6 +325,16 @@ public:
       return config.params.safety.enabled;
     } else {
       return false;
+    }
+  }
+
+  /// The IK the wheels use: J(q) at the last evaluated posture, or the parameters' geometry.
+  const auto & kinematics() const
+  {
+    if constexpr (T::kPostureKinematics) {
+      return posture_kin.kin;
+    } else {
+      return config.kinematics;
     }
   }
 
@@ -327,6 +400,11 @@ private:
   /// non-finite values only in position, velocity, effort, temperature and voltage).
   void sanitize(const StateT & s, bool count)
   {
+    if constexpr (T::kPostureKinematics) {
+      for (std::size_t j = 0; j < J; ++j) {
+        legs_invalid = legs_invalid || !std::isfinite(s.position[W + j]);
+      }
+    }
     keep(s.position, position, count);
     keep(s.velocity, velocity, count);
     std::array<double, M> effort{};
@@ -811,10 +889,11 @@ private:
         }
         applied = filtered;
       }
-      const auto & ik = config.kinematics.ik;
+      const auto & ik = kinematics().ik;
+      const bool stopped = !posture_kin.conditioned;  // J(q) refused: the wheels stop
       for (std::size_t i = 0; i < W; ++i) {
         expect.position[i] = position[i];
-        expect.velocity[i] = ik[i][0] * applied[0] + ik[i][1] * applied[1] + ik[i][2] * applied[2];
+        expect.velocity[i] = stopped ? 0.0 : ik[i][0] * applied[0] + ik[i][1] * applied[1] + ik[i][2] * applied[2];
         expect.effort[i] = 0.0;
         expect.kp_scale[i] = 0.0;
         expect.kd_scale[i] = 1.0;
