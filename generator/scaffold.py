@@ -159,6 +159,18 @@ def _radius_item(candidates: list[Candidate]) -> tuple[Item, list[str]]:
                 "the key to derive it at every run)"), []
 
 
+def _kinematics_item(facts: UrdfFacts, candidates: list[Candidate], joints: set[str]) \
+        -> list[Item]:
+    """`kinematics: posture` when a joint of `joints` moves a wheel (wheels on legs)."""
+    moving = sorted({j.name for c in candidates for j in _ancestors(facts, c.joint.parent)
+                     if j.name in joints})
+    if not moving:
+        return []
+    shown = ", ".join(moving[:4]) + (" ..." if len(moving) > 4 else "")
+    return [Item("kinematics", '"posture"', f"guess: the wheels sit on actuated joints ({shown}): "
+                 "J(q) follows them; `fixed` evaluates the geometry once at the nominal posture")]
+
+
 def _limits_text(joint: JointFact) -> str:
     lim = joint.limits
     if joint.bounded and lim is not None:
@@ -209,6 +221,7 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
         radius, problem = _radius_item(candidates)
         params.append(radius)
         problems += problem
+        params += _kinematics_item(facts, candidates, {j.name for j in joints})
     rel_urdf = relative(urdf, target)
     view = DescriptionView(
         modeline=modeline_for(target),

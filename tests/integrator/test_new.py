@@ -126,3 +126,14 @@ def test_new_leaves_out_mimic_joints(tmp_path: Path) -> None:
     assert "r_gripper_r_finger_joint" not in joints  # mimics r_gripper_l_finger_joint
     assert "r_gripper_l_finger_joint" in joints
     assert "left out 10 mimic joint(s)" in (tmp_path / "pr2/robot.yaml").read_text()
+
+
+def test_new_chooses_posture_kinematics_for_wheels_on_legs(tmp_path: Path) -> None:
+    extra = EXAMPLES["omniquad"][0]
+    code, data = _new(tmp_path, "legs", ROBOTS / "omniquad/urdf/omniquad.urdf.xacro", extra)
+    assert code == 0
+    assert data["wheels"]["kinematics"] == "posture"  # type: ignore[index]
+    text = (tmp_path / "legs" / "robot.yaml").read_text()
+    assert "guess: the wheels sit on actuated joints (LF_HFE, LF_KFE, LH_HFE, LH_KFE ...)" in text
+    code, data = _new(tmp_path, "car", ROBOTS / "omnicar/urdf/omnicar.urdf.xacro", [])
+    assert code == 0 and "kinematics" not in data["wheels"]  # type: ignore[operator]
