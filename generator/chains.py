@@ -92,24 +92,32 @@ class ChainBuilder:
         self.posture = dict(posture)
         self.symbols = dict(symbols)
         base_frame = self.model.frames[self.model.getFrameId(base_link, pin.FrameType.BODY)]
-        self._world_joint: dict[int, Pose] = {}
-        base_parent = self._joint_pose(base_frame.parentJoint)
-        self._base = self._compose(base_parent, base_frame.placement)
-        self._base_inverse_rotation = self._base.rotation.T
+        # Chains below base_link's joint are built from that joint's frame, so whatever holds
+        # the base up (a floating or planar joint to a world link) never enters them.
+        self._top = int(base_frame.parentJoint)
+        self._poses: dict[tuple[int, int], Pose] = {}
+        self._base_in_top = self._compose(Pose(ca.SX.eye(3), ca.SX.zeros(3, 1)),
+                                          base_frame.placement)
 
     def _compose(self, pose: Pose, placement: Any) -> Pose:
         rot = ca.SX(_clean(np.asarray(placement.rotation)))
         trans = ca.SX(_clean(np.asarray(placement.translation)).reshape(3, 1))
         return Pose(pose.rotation @ rot, pose.rotation @ trans + pose.translation)
 
-    def _joint_pose(self, jid: int) -> Pose:
-        """World placement of joint `jid`'s frame (the universe is the identity)."""
-        if jid in self._world_joint:
-            return self._world_joint[jid]
-        if jid == 0:
+    def _below(self, jid: int, top: int) -> bool:
+        while jid > top:
+            jid = self.model.parents[jid]
+        return jid == top
+
+    def _joint_pose(self, jid: int, top: int) -> Pose:
+        """Placement of joint `jid`'s frame in joint `top`'s frame (`jid` below `top`)."""
+        key = (jid, top)
+        if key in self._poses:
+            return self._poses[key]
+        if jid == top:
             pose = Pose(ca.SX.eye(3), ca.SX.zeros(3, 1))
         else:
-            parent = self._joint_pose(self.model.parents[jid])
+            parent = self._joint_pose(self.model.parents[jid], top)
             pose = self._compose(parent, self.model.jointPlacements[jid])
             name = self.model.names[jid]
             value = self.symbols.get(name, self.posture.get(name, 0.0))
@@ -119,7 +127,7 @@ class ChainBuilder:
             else:
                 shift = ca.SX(axis.reshape(3, 1)) * value
                 pose = Pose(pose.rotation, pose.rotation @ shift + pose.translation)
-        self._world_joint[jid] = pose
+        self._poses[key] = pose
         return pose
 
     def joint_frame(self, joint: str) -> Pose:
@@ -128,17 +136,28 @@ class ChainBuilder:
         jid = self.model.getJointId(joint)
         if jid >= self.model.njoints:
             raise ChainError(f"joint {joint} is not a movable joint of the model")
-        parent = self._joint_pose(self.model.parents[jid])
-        world = self._compose(parent, self.model.jointPlacements[jid])
-        rot = self._base_inverse_rotation
-        return Pose(rot @ world.rotation, rot @ (world.translation - self._base.translation))
+        parent = self.model.parents[jid]
+        top = self._top if self._below(parent, self._top) else 0  # else: through the root
+        base = self._base_in_top if top == self._top else self._compose(
+            self._joint_pose(self._top, 0), self._base_in_top_placement())
+        frame = self._compose(self._joint_pose(parent, top), self.model.jointPlacements[jid])
+        rot = base.rotation.T
+        return Pose(rot @ frame.rotation, rot @ (frame.translation - base.translation))
+
+    def _base_in_top_placement(self) -> Any:
+        import pinocchio as pin
+
+        return pin.SE3(np.asarray(ca.evalf(self._base_in_top.rotation)),
+                       np.asarray(ca.evalf(self._base_in_top.translation)).reshape(3))
 
     def chain_joints(self, joint: str) -> list[str]:
-        """The movable joints from the root to `joint` (excluded), root first."""
+        """The movable joints between base_link (or the root, when `joint` is not below
+        base_link) and `joint` (excluded), base first."""
         jid = self.model.getJointId(joint)
         names: list[str] = []
         parent = self.model.parents[jid]
-        while parent > 0:
+        top = self._top if self._below(parent, self._top) else 0
+        while parent > top:
             names.append(self.model.names[parent])
             parent = self.model.parents[parent]
         return names[::-1]

@@ -52,16 +52,28 @@ CHAIN_URDF = """<?xml version="1.0"?>
 """
 
 
-def test_chain_placements_equal_pinocchio_for_unaligned_prismatic_and_continuous_joints() -> None:
+@pytest.mark.parametrize("mount", ["fixed", "floating", "sibling"])
+def test_chain_placements_equal_pinocchio_for_unaligned_prismatic_and_continuous_joints(
+        mount: str) -> None:
     import pinocchio as pin
 
+    if mount == "sibling":  # base_link on a joint of its own; the leg hangs from the root
+        urdf = CHAIN_URDF.replace('name="MOUNT" type="fixed"', 'name="MOUNT" type="revolute"') \
+            .replace('<origin xyz="0.05 -0.02 0.3" rpy="0.02 -0.03 0.4"/></joint>',
+                     '<origin xyz="0.05 -0.02 0.3" rpy="0.02 -0.03 0.4"/><axis xyz="0 0 1"/>'
+                     '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>') \
+            .replace('<parent link="base_link"/><child link="a"/>',
+                     '<parent link="world_root"/><child link="a"/>')
+    else:
+        urdf = CHAIN_URDF.replace('name="MOUNT" type="fixed"', f'name="MOUNT" type="{mount}"')
     names = ("TILT", "SLIDE", "TURN")
     q = ca.SX.sym("q", 3)
-    builder = ChainBuilder(CHAIN_URDF, "base_link", {}, {n: q[i] for i, n in enumerate(names)})
-    assert builder.chain_joints("WHEEL") == ["TILT", "SLIDE", "TURN"]
+    builder = ChainBuilder(urdf, "base_link", {}, {n: q[i] for i, n in enumerate(names)})
+    expected_chain = ["TILT", "SLIDE", "TURN"]
+    assert builder.chain_joints("WHEEL") == expected_chain
     pose = builder.joint_frame("WHEEL")
     f = ca.Function("f", [q], [pose.rotation, pose.translation])
-    model = pinocchio_model(CHAIN_URDF)
+    model = pinocchio_model(urdf)
     data = model.createData()
     base = model.getFrameId("base_link", pin.FrameType.BODY)
     rng = random.Random(4)
