@@ -695,6 +695,12 @@ def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
         diags.add(("wheels", "kinematics"), "posture: no joint of `joints` moves a wheel, so "
                   "J(q) is constant; use kinematics: fixed")
         return None, None, []
+    for joint in sorted({j for _, j in model.held}):
+        wheels = ", ".join(w for w, j in model.held if j == joint)
+        value = robot.nominal_posture.get(joint, 0.0)
+        diags.add(("wheels", "kinematics"), f"joint {joint} moves {wheels} but is not in "
+                  f"`joints`: J(q) holds it at {value:g} (its nominal value); add it to `joints` "
+                  "if it is actuated and measured", Severity.WARNING)
     nominal = model.evaluate({})
     # The same physics from the fixed geometry (Pinocchio at the nominal posture), at the
     # controller's single radius: an identity. The closed form differs from it by what the
@@ -756,7 +762,7 @@ def _judge_posture_targets(robot: Robot, model: PostureModel, diags: _Diags) -> 
                     ("postures", posture.name, "waypoints", index, "joints")
                 lx, ly = ev.arms()
                 diags.add(path, f"the wheels are ill-conditioned at this target: conditioning "
-                          f"{ev.conditioning:.3g} < {model.guard:.3g} (10 % of the nominal "
+                          f"{ev.conditioning:.3g} < {model.guard:.3g} (1 % of the nominal "
                           f"posture's {model.nominal_conditioning:.3g}; contacts at mean |x| "
                           f"{lx:.3f} m, |y| {ly:.3f} m): the controller would stop the wheels "
                           "there; move the target so that the wheels are not in a line")

@@ -22,10 +22,12 @@ units and of the radius. The guard is a fraction (ILL_CONDITIONED) of its nomina
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import random
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import casadi as ca
@@ -36,7 +38,10 @@ from generator.model import Robot
 from generator.wheel_geometry import WheelGeometry, set_joint
 from generator.wheel_physics import no_slip_rate
 
-ILL_CONDITIONED = 0.1  # conditioning below this fraction of the nominal one stops the wheels
+# Conditioning below this fraction of the nominal one stops the wheels: a column (a yaw arm)
+# shrunk to 10 % of its nominal length, or columns that are nearly dependent (wheels close to a
+# line). Above it the IK stays exact; only the odometry's noise grows, by 1/sigma.
+ILL_CONDITIONED = 0.01
 # J is re-evaluated when a joint moved by more than the threshold since the last evaluation;
 # the threshold is chosen per robot so that the J error it allows stays below this fraction of
 # J's largest entry (first order, all joints moving at once; measured at SENSITIVITY_POSTURES).
@@ -63,6 +68,7 @@ class PostureModel:
     drive: str
     joints: tuple[str, ...]  # the controller's joints (core order): the entries of q
     chain_joints: tuple[str, ...]  # the ones that move a wheel (q's other entries are unused)
+    held: tuple[tuple[str, str], ...]  # (wheel joint, movable chain joint not in joints)
     frames: tuple[WheelFrame, ...]
     q: ca.SX  # len(joints) x 1
     r: ca.SX  # 1 x 1
@@ -88,15 +94,19 @@ class PostureModel:
         """q for `posture` (joints not given are at the nominal posture)."""
         return [float(posture.get(j, n)) for j, n in zip(self.joints, self.nominal, strict=True)]
 
+    @cached_property
+    def _numeric(self) -> ca.Function:
+        """Everything evaluate() returns, as one CasADi function (built once per model)."""
+        return ca.Function("posture", [self.q, self.r], [
+            ca.densify(o) for o in (self.ik, self.fk, self.conditioning, self.contacts,
+                                    self.axes, self.slip_directions)])
+
     def evaluate(self, posture: Mapping[str, float], radius: float | None = None) -> Evaluated:
         q = self.posture_vector(posture)
         r = self.radius if radius is None else radius
-        ik, fk, cond = self.function("wheel_kinematics")(q, r)
-        contacts = ca.Function("c", [self.q, self.r], [self.contacts, self.axes,
-                                                       self.slip_directions])(q, r)
+        ik, fk, cond, contacts, axes, slips = self._numeric(q, r)
         return Evaluated(tuple(q), np.asarray(ik), np.asarray(fk), float(cond),
-                         np.asarray(contacts[0]), np.asarray(contacts[1]),
-                         np.asarray(contacts[2]))
+                         np.asarray(contacts), np.asarray(axes), np.asarray(slips))
 
     def ill_conditioned(self, conditioning: float) -> bool:
         return not conditioning >= ILL_CONDITIONED * self.nominal_conditioning
@@ -163,9 +173,12 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
     rows, contacts, axes, slips = [], [], [], []
     twist = [ca.SX.sym(n) for n in ("vx", "vy", "wz")]
     moving: set[str] = set()
+    held: list[tuple[str, str]] = []
     for g, direction in zip(geometry, directions, strict=True):
         joint = g.wheel.joint
-        moving.update(j for j in builder.chain_joints(joint) if j in joints)
+        chain = builder.chain_joints(joint)
+        moving.update(j for j in chain if j in joints)
+        held += [(joint, j) for j in chain if j not in joints]
         center, axis = _local(builder, joint, q, nominal, g)
         roller = _roller(direction, g.axis, g.rolling) if drive == "mecanum" else None
         frames.append(WheelFrame(joint, center, axis, roller))
@@ -183,13 +196,14 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
         slips.append(c)
     ik = ca.vertcat(*rows)
     fk, cond = _least_squares(ik, COLUMNS[drive], q, nominal)
-    model = PostureModel(drive, joints, tuple(j for j in joints if j in moving), tuple(frames),
+    model = PostureModel(drive, joints, tuple(j for j in joints if j in moving), tuple(held),
+                         tuple(frames),
                          q, r, ik, fk, cond, ca.horzcat(*contacts), ca.horzcat(*axes),
                          ca.horzcat(*slips), nominal, radius, 0.0)
     nominal_cond = float(ca.Function("c", [q, r], [cond])(nominal, radius))
     s = _sensitivity(model, random_postures(robot, SENSITIVITY_POSTURES, SENSITIVITY_SEED))
-    return PostureModel(**{**model.__dict__, "nominal_conditioning": round(nominal_cond, 12),
-                           "sensitivity": s, "threshold": _threshold(s)})
+    return dataclasses.replace(model, nominal_conditioning=round(nominal_cond, 12),
+                               sensitivity=s, threshold=_threshold(s))
 
 
 def _sensitivity(model: PostureModel, postures: Sequence[Mapping[str, float]]) -> float:

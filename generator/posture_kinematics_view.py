@@ -70,6 +70,7 @@ class PostureKinematicsView:
     radius: str
     vectors: tuple[PostureVectorView, ...]
     core_labels: tuple[str, ...]  # vectors the Core-level tests drive at: targets, a random one
+    ill_q: tuple[str, ...] | None  # a posture within the limits where J is refused, if any
     table: tuple[PostureRowView, ...]
     proof: str  # one line for the README
 
@@ -160,8 +161,36 @@ def posture_kinematics_view(robot: Robot, kin: Kinematics) -> PostureKinematicsV
         threshold_text=human(model.threshold), sensitivity=human(model.sensitivity),
         threshold_error=f"{100 * model.sensitivity * model.threshold:.2g} %",
         radius=cpp_double(model.radius),
-        vectors=tuple(vectors), core_labels=_core_labels(vectors), table=tuple(table),
-        proof=proof_text)
+        vectors=tuple(vectors), core_labels=_core_labels(vectors),
+        ill_q=_ill_posture(robot, model), table=tuple(table), proof=proof_text)
+
+
+CORNER_JOINTS = 10  # up to 2^10 corners of the joint limits are searched
+
+
+def _ill_posture(robot: Robot, model: PostureModel) -> tuple[str, ...] | None:
+    """A posture within the URDF limits where J(q) is refused (for the test of what the
+    core does there): the corners of the limits of the joints that move the wheels, then
+    random postures. None when the robot has none (the guard is then tested on non-finite
+    values only)."""
+    limits = []
+    for name in model.chain_joints:
+        lim = robot.facts.joints[name].limits
+        if lim is None or lim.lower is None or lim.upper is None:
+            return None
+        limits.append((name, lim.lower, lim.upper))
+    candidates: list[dict[str, float]] = []
+    if len(limits) <= CORNER_JOINTS:
+        for bits in range(2 ** len(limits)):
+            candidates.append({n: (hi if bits >> k & 1 else lo)
+                               for k, (n, lo, hi) in enumerate(limits)})
+    candidates += [{j: round(q, 9) for j, q in p.items()}
+                   for p in random_postures(robot, 200, VECTOR_SEED + 1)]
+    for posture in candidates:
+        ev = model.evaluate(posture)
+        if model.ill_conditioned(ev.conditioning) and np.all(np.isfinite(ev.ik)):
+            return tuple(cpp_double(x) for x in ev.q)
+    return None
 
 
 def _core_labels(vectors: list[PostureVectorView]) -> tuple[str, ...]:

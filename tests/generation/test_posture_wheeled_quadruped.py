@@ -85,16 +85,15 @@ def test_the_proof_holds_with_cambered_wheels(robot_dir: Path) -> None:
     assert not model.ill_conditioned(ev.conditioning)
 
 
-@pytest.mark.cpp
-def test_the_generated_core_compiles_and_passes_its_tests(robot_dir: Path,
-                                                          tmp_path: Path) -> None:
+def _compile_and_run_core_tests(robot_dir: Path, name: str, tmp_path: Path) -> str:
+    """Generate `robot_dir`, build its core GoogleTests (-Werror) and run them; the test list."""
     cmake = shutil.which("cmake")
     if cmake is None:
         pytest.skip("cmake is not installed")
     out = tmp_path / "generated"
     assert main(["generate", "-q", "--out", str(out), str(robot_dir)]) == 0
-    package = out / "wheeled_quadruped" / "wheeled_quadruped_controller"
-    assert (package / "include" / "wheeled_quadruped_controller" / "core" /
+    package = out / name / f"{name}_controller"
+    assert (package / "include" / f"{name}_controller" / "core" /
             "posture_functions.hpp").is_file()
     build = tmp_path / "build"
     generator = ["-G", "Ninja"] if shutil.which("ninja") else []
@@ -107,6 +106,47 @@ def test_the_generated_core_compiles_and_passes_its_tests(robot_dir: Path,
     run = subprocess.run([str(build / "test_core"), "--gtest_brief=1"], capture_output=True,
                          text=True, check=False)
     assert run.returncode == 0, run.stdout[-4000:]
-    assert "PostureKinematics" in subprocess.run(
-        [str(build / "test_core"), "--gtest_list_tests"], capture_output=True, text=True,
-        check=True).stdout
+    return subprocess.run([str(build / "test_core"), "--gtest_list_tests"], capture_output=True,
+                          text=True, check=True).stdout
+
+
+@pytest.mark.cpp
+def test_the_generated_core_compiles_and_passes_its_tests(robot_dir: Path,
+                                                          tmp_path: Path) -> None:
+    listed = _compile_and_run_core_tests(robot_dir, "wheeled_quadruped", tmp_path)
+    assert "PostureKinematics" in listed
+
+
+@pytest.mark.cpp
+def test_differential_wheels_on_slides_stop_where_they_meet(tmp_path: Path) -> None:
+    """Prismatic joints, the 2-column (vx, wz) FK, and the C++ test of a refused J: the
+    generator finds the limit corner where both wheels meet at y = 0."""
+    folder = tmp_path / "robot"
+    folder.mkdir()
+    shutil.copy(ROOT / "tests" / "invalid" / "urdf" / "sliding_wheels.urdf", folder)
+    (folder / "robot.yaml").write_text(
+        "schema_version: 1\nname: sliding_wheels\nurdf: {file: sliding_wheels.urdf}\n"
+        "wheels:\n  drive: differential\n  joints: {LEFT: [LEFT_WHEEL_JNT], RIGHT: "
+        "[RIGHT_WHEEL_JNT]}\n  kinematics: posture\n  twist_limits: {x: 0.5, y: 0.0, z: 1.0}\n"
+        "joints: [LEFT_SLIDE, RIGHT_SLIDE]\nhardware: {profile: mock}\npostures:\n  wide:\n"
+        "    duration: 2.0\n    joints: {LEFT_SLIDE: 0.1, RIGHT_SLIDE: 0.1}\n",
+        encoding="utf-8")
+    listed = _compile_and_run_core_tests(folder, "sliding_wheels", tmp_path)
+    assert "AnIllConditionedPostureStopsTheWheelsAndIsCounted" in listed
+
+
+def test_a_chain_joint_left_out_of_joints_is_held_with_a_warning(robot_dir: Path,
+                                                                 tmp_path: Path) -> None:
+    data = json.loads((robot_dir / "robot.yaml").read_text(encoding="utf-8"))
+    data["joints"] = [j for j in JOINTS if not j.endswith("HAA")]
+    for posture in data["postures"].values():
+        posture["joints"] = {j: v for j, v in posture["joints"].items() if not j.endswith("HAA")}
+    del data["postures"]["wide"]
+    shutil.copy(robot_dir / "wheeled_quadruped.urdf", tmp_path / "wheeled_quadruped.urdf")
+    (tmp_path / "robot.yaml").write_text(json.dumps(data), encoding="utf-8")
+    result = describe(tmp_path)
+    assert result.ok, [str(d) for d in result.diagnostics if d.is_error]
+    warnings = [d.message for d in result.diagnostics if d.path == "wheels.kinematics"]
+    assert warnings == [f"joint {leg}_HAA moves {leg}_WHEEL_JNT but is not in `joints`: J(q) "
+                        "holds it at 0 (its nominal value); add it to `joints` if it is actuated "
+                        "and measured" for leg in sorted(LEGS)]

@@ -1,4 +1,4 @@
-# expect: 23:13 postures.narrow.joints: the wheels are ill-conditioned at this target: conditioning 0 < 0.1
+# expect: 23:13 postures.narrow.joints: the wheels are ill-conditioned at this target: conditioning 0 < 0.01
 # Wheels on lateral slides: the narrow target puts both wheels at y = 0 (no yaw authority).
 schema_version: 1
 name: sliding_wheels

@@ -175,7 +175,7 @@ def expected_causes(f: Features) -> dict[str, list[str]]:
     if f.postures:
         timeouts.append("stale_reference_cycles")
     out = {"causes": causes, "safety_causes": safety, "timeouts": timeouts}
-    if f.posture_kinematics:  # (no example posture is ill-conditioned: that is unit-tested)
+    if f.posture_kinematics:  # (refused J's are rare on the omniquad: tested in C++ elsewhere)
         out["posture"] = ["evaluations", "fallbacks"]
     return out
 

@@ -201,7 +201,10 @@ def test_wheels_slid_into_a_line_are_ill_conditioned(tmp_path: Path) -> None:
     assert wide.conditioning == pytest.approx((0.6 / 0.4) ** 2, abs=1e-12)
     closer = model.evaluate({"LEFT_SLIDE": -0.15, "RIGHT_SLIDE": -0.15})  # track 0.1
     assert closer.conditioning == pytest.approx((0.1 / 0.4) ** 2, abs=1e-12)  # 0.0625
-    assert model.ill_conditioned(closer.conditioning)  # below 10 % of nominal: no yaw authority
+    assert not model.ill_conditioned(closer.conditioning)  # a weaker yaw arm, still exact
+    narrow = model.evaluate({"LEFT_SLIDE": -0.185, "RIGHT_SLIDE": -0.185})  # track 0.03
+    assert narrow.conditioning == pytest.approx((0.03 / 0.4) ** 2, abs=1e-12)  # 0.0056
+    assert model.ill_conditioned(narrow.conditioning)  # the yaw arm below 10 % of nominal
     line = model.evaluate({"LEFT_SLIDE": -0.2, "RIGHT_SLIDE": -0.2})
     assert line.conditioning == 0.0 and model.ill_conditioned(line.conditioning)
     # both wheels on the left of the base (y = 0 and -0.3 are the right one's): rows (10, 0)

@@ -25,7 +25,7 @@ inline constexpr std::array<double, kNumJoints> kNominalPosture{
 /// Conditioning det(JᵀJ) / prod diag (JᵀJ at the nominal posture) at the nominal posture (1: orthogonal
 /// columns), and the guard below which J counts as ill-conditioned (a yaw arm near 0, wheels in a line).
 inline constexpr double kNominalConditioning = 1.0;
-inline constexpr double kConditioningGuard = 0.1;
+inline constexpr double kConditioningGuard = 0.01;
 /// J is re-evaluated when a joint moved by more than this [rad or m] since its last evaluation:
 /// J changes by at most 0.598 (relative to its largest entry) per unit motion of every joint at
 /// once (measured at generation), so a skipped evaluation leaves J within 0.06 % of its value.
