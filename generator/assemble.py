@@ -40,10 +40,7 @@ def robot_output(robot: Robot, kin: Kinematics) -> OutputSet:
 def _postures_svg(robot: Robot, kin: Kinematics) -> str:
     """The layout at the nominal posture and at each posture's final targets."""
     assert kin.posture is not None
-    groups = [("nominal", dict(robot.nominal_posture))] + [
-        (p.name, p.final(robot.joints, robot.nominal_posture)) for p in robot.postures]
-    results = [posture_report.evaluate(kin.posture, label, values) for label, values in groups]
-    return posture_plot.postures_svg(robot, kin, results)
+    return posture_plot.postures_svg(robot, kin, posture_report.summary(robot, kin.posture))
 
 
 def messages_output(package: str) -> OutputSet:

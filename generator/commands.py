@@ -99,6 +99,13 @@ def kinematics(con: Console, args: argparse.Namespace) -> int:
     postures = _postures(robot, kin, args.posture or []) if result.ok else []
     if args.json:
         out = report.kinematics_json(robot, kin, result.diagnostics)
+        if kin.posture is not None:
+            model = kin.posture
+            out["posture_kinematics"] = {
+                "joints": list(model.chain_joints), "threshold": model.threshold,
+                "sensitivity": model.sensitivity, "conditioning_guard": model.guard,
+                "postures": [posture_report.as_json(p, model)
+                             for p in posture_report.summary(robot, model)]}
         if postures:
             model = posture_report.model_for(robot, kin)
             out["postures"] = [posture_report.as_json(p, model) for p in postures]
@@ -106,6 +113,8 @@ def kinematics(con: Console, args: argparse.Namespace) -> int:
     else:
         con.diagnostics(result.diagnostics, show_info=True)
         con.say(report.kinematics_text(robot, kin))
+        if kin.posture is not None:
+            con.say(posture_report.summary_text(robot, kin.posture))
         for p in postures:
             con.say(posture_report.text(robot, kin, posture_report.model_for(robot, kin), p))
     if args.plot is not None:

@@ -95,6 +95,31 @@ def contact_plane(ev: Evaluated) -> tuple[float, float]:
     return tilt, float(np.max(np.abs(p[:, 2] - a @ coef)))
 
 
+def summary(robot: Robot, model: PostureModel) -> list[PostureResult]:
+    """The nominal posture and each description posture's final targets."""
+    groups = [("nominal", dict(robot.nominal_posture))] + [
+        (p.name, p.final(robot.joints, robot.nominal_posture)) for p in robot.postures]
+    return [evaluate(model, label, values) for label, values in groups]
+
+
+def summary_text(robot: Robot, model: PostureModel) -> str:
+    """The posture-mode lines of the kinematics report: what J(q) follows, how often it is
+    re-evaluated, the guard, and the geometry at each posture of the description."""
+    lines = [f"posture kinematics (wheels.kinematics: posture): J(q) follows "
+             f"{', '.join(model.chain_joints)}",
+             f"  re-evaluated when a joint moved > {human(model.threshold)} (J changes by <= "
+             f"{human(model.sensitivity)} of its largest entry per unit motion); refused below "
+             f"conditioning {human(model.guard)}",
+             f"  {'posture':<20}{'lx':>10}{'ly':>10}{'conditioning':>14}"]
+    for r in summary(robot, model):
+        lx, ly = r.ev.arms()
+        flag = "  ILL-CONDITIONED" if r.ill_conditioned else ""
+        lines.append(f"  {r.label:<20}{human(lx):>10}{human(ly):>10}"
+                     f"{human(r.ev.conditioning):>14}{flag}")
+    lines.append("  (`--posture NAME|JOINT=VALUE ...` evaluates any posture)")
+    return "\n".join(lines)
+
+
 def text(robot: Robot, kin: Kinematics, model: PostureModel, result: PostureResult) -> str:
     ev = result.ev
     lines = [f"at posture {result.label}:",

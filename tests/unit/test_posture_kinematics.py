@@ -279,3 +279,20 @@ def test_a_fixed_mode_robot_is_told_how_far_its_geometry_is(
     off = 100 * (0.252043386958 - 0.235) / 0.423
     assert f"its constant yaw column is {off:.1f} % off at this posture" in out
     assert math.isclose(off, 4.03, abs_tol=0.01)
+
+
+def test_the_kinematics_report_summarises_the_postures(capsys: pytest.CaptureFixture[str]) \
+        -> None:
+    code, out, _ = run(capsys, "kinematics", str(ROBOTS / "omniquad"))
+    assert code == 0
+    assert "posture kinematics (wheels.kinematics: posture): J(q) follows LF_HFE, LF_KFE" in out
+    assert "re-evaluated when a joint moved > 0.001" in out
+    rest = next(line for line in out.splitlines() if line.strip().startswith("rest "))
+    assert rest.split() == ["rest", "0.235", "0.188", "0.924038"]
+    code, out, _ = run(capsys, "kinematics", str(ROBOTS / "omniquad"), "--json")
+    summary = json.loads(out)["posture_kinematics"]
+    assert summary["threshold"] == 0.001 and summary["conditioning_guard"] == 0.01
+    assert [p["label"] for p in summary["postures"]] == ["nominal", "rest", "stand", "homing"]
+    assert summary["postures"][1]["lx"] == 0.235
+    code, out, _ = run(capsys, "kinematics", str(ROBOTS / "omnicar"))
+    assert code == 0 and "posture kinematics" not in out
