@@ -347,8 +347,21 @@ def check(doc: SourceDoc, data: dict[str, Any], facts: UrdfFacts) -> list[Diagno
     return [d for c in CHECKS for d in c(ctx)]
 
 
+def check_posture_geometry_keys(ctx: Context) -> Iterator[Diagnostic]:
+    """With wheels.kinematics: posture the controller's J(q) comes from the URDF chains: a
+    declared constant geometry would be checked against one posture and then never used."""
+    wheels = ctx.data.get("wheels", {})
+    if wheels.get("kinematics") != "posture":
+        return
+    for key in ("driveshaft", "track_width"):
+        if key in wheels:
+            yield ctx.error(("wheels", key), "does not apply with kinematics: "
+                            "posture (J(q) comes from the URDF chains at the measured posture); "
+                            "remove it", key=True)
+
+
 def check_before_urdf(doc: SourceDoc, data: dict[str, Any]) -> list[Diagnostic]:
     """Checks that need no URDF (run even when the URDF cannot be loaded)."""
     ctx = Context(doc, data, UrdfFacts("", "", {}, {}, ""))
-    return list(check_packages(ctx))
+    return [*check_packages(ctx), *check_posture_geometry_keys(ctx)]
 
