@@ -40,6 +40,10 @@ class Pose:
         return self.rotation @ ca.SX(np.asarray(local, dtype=float).reshape(3, 1))
 
 
+def _identity() -> Pose:
+    return Pose(ca.SX.eye(3), ca.SX.zeros(3, 1))
+
+
 def _rotation(axis: np.ndarray, angle: Any) -> ca.SX:
     """Rodrigues' formula; exact zeros of an axis-aligned axis stay structural zeros."""
     x, y, z = (float(a) for a in axis)
@@ -95,19 +99,21 @@ class ChainBuilder:
         # Chains below base_link's joint are built from that joint's frame, so whatever holds
         # the base up (a floating or planar joint to a world link) never enters them.
         self._top = int(base_frame.parentJoint)
+        self._base_placement = base_frame.placement  # base_link in that joint's frame
         self._poses: dict[tuple[int, int], Pose] = {}
-        self._base_in_top = self._compose(Pose(ca.SX.eye(3), ca.SX.zeros(3, 1)),
-                                          base_frame.placement)
 
     def _compose(self, pose: Pose, placement: Any) -> Pose:
         rot = ca.SX(_clean(np.asarray(placement.rotation)))
         trans = ca.SX(_clean(np.asarray(placement.translation)).reshape(3, 1))
         return Pose(pose.rotation @ rot, pose.rotation @ trans + pose.translation)
 
-    def _below(self, jid: int, top: int) -> bool:
-        while jid > top:
-            jid = self.model.parents[jid]
-        return jid == top
+    def _top_of(self, jid: int) -> int:
+        """The joint the chain of `jid` starts from: base_link's, when `jid` is below it,
+        else the root (a leg hanging from a link base_link does not carry)."""
+        below = jid
+        while below > self._top:
+            below = self.model.parents[below]
+        return self._top if below == self._top else 0
 
     def _joint_pose(self, jid: int, top: int) -> Pose:
         """Placement of joint `jid`'s frame in joint `top`'s frame (`jid` below `top`)."""
@@ -115,7 +121,7 @@ class ChainBuilder:
         if key in self._poses:
             return self._poses[key]
         if jid == top:
-            pose = Pose(ca.SX.eye(3), ca.SX.zeros(3, 1))
+            pose = _identity()
         else:
             parent = self._joint_pose(self.model.parents[jid], top)
             pose = self._compose(parent, self.model.jointPlacements[jid])
@@ -137,18 +143,12 @@ class ChainBuilder:
         if jid >= self.model.njoints:
             raise ChainError(f"joint {joint} is not a movable joint of the model")
         parent = self.model.parents[jid]
-        top = self._top if self._below(parent, self._top) else 0  # else: through the root
-        base = self._base_in_top if top == self._top else self._compose(
-            self._joint_pose(self._top, 0), self._base_in_top_placement())
+        top = self._top_of(parent)
+        base_joint = _identity() if top == self._top else self._joint_pose(self._top, 0)
+        base = self._compose(base_joint, self._base_placement)
         frame = self._compose(self._joint_pose(parent, top), self.model.jointPlacements[jid])
         rot = base.rotation.T
         return Pose(rot @ frame.rotation, rot @ (frame.translation - base.translation))
-
-    def _base_in_top_placement(self) -> Any:
-        import pinocchio as pin
-
-        return pin.SE3(np.asarray(ca.evalf(self._base_in_top.rotation)),
-                       np.asarray(ca.evalf(self._base_in_top.translation)).reshape(3))
 
     def chain_joints(self, joint: str) -> list[str]:
         """The movable joints between base_link (or the root, when `joint` is not below
@@ -156,17 +156,11 @@ class ChainBuilder:
         jid = self.model.getJointId(joint)
         names: list[str] = []
         parent = self.model.parents[jid]
-        top = self._top if self._below(parent, self._top) else 0
+        top = self._top_of(parent)
         while parent > top:
             names.append(self.model.names[parent])
             parent = self.model.parents[parent]
         return names[::-1]
-
-
-def numeric(expr: ca.SX, symbols: ca.SX, values: Any) -> np.ndarray:
-    """`expr` evaluated at `symbols` = `values` (a float array)."""
-    f = ca.Function("f", [symbols], [expr])
-    return np.asarray(f(np.asarray(values, dtype=float)), dtype=float)
 
 
 def unit_up(axis: ca.SX) -> ca.SX:

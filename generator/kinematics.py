@@ -33,6 +33,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from generator import posture_kinematics as pk
 from generator.diagnostics import Diagnostic, Severity
 from generator.load import PathKey, dotted
 from generator.model import Robot, Wheel
@@ -683,8 +684,6 @@ def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
         -> tuple[PostureModel | None, Proof | None, list[CheckResult]]:
     """wheels.kinematics: posture — the symbolic J(q), its proof against Pinocchio at random
     postures within the URDF limits, and the conditioning of every posture target."""
-    from generator import posture_kinematics as pk
-
     try:
         model = pk.build(robot, geometry, directions, params.radius)
     except pk.ChainError as exc:

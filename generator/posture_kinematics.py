@@ -33,7 +33,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from generator.chains import ChainBuilder, ChainError, unit_up
+from generator.chains import ChainBuilder, ChainError, Pose, unit_up
 from generator.model import Robot
 from generator.wheel_geometry import WheelGeometry, set_joint
 from generator.wheel_physics import no_slip_rate
@@ -74,7 +74,7 @@ class PostureModel:
     r: ca.SX  # 1 x 1
     ik: ca.SX  # n x 3
     fk: ca.SX  # 3 x n
-    conditioning: ca.SX  # 1 x 1, the Hadamard ratio
+    conditioning: ca.SX  # 1 x 1, det N(q) / prod diag N(q_nominal)
     contacts: ca.SX  # 3 x n, base_link
     axes: ca.SX  # 3 x n
     slip_directions: ca.SX  # 3 x n: c (mecanum) or d (differential)
@@ -142,10 +142,10 @@ def _roller(direction: Sequence[float], axis: Sequence[float], rolling: Sequence
     return round(alpha / norm, 12) + 0.0, round(beta / norm, 12) + 0.0
 
 
-def _local(builder: ChainBuilder, joint: str, q: ca.SX, q0: Sequence[float],
+def _local(pose: Pose, q: ca.SX, q0: Sequence[float],
            g: WheelGeometry) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
-    """The wheel centre and axis of `g` (base_link, nominal posture) in the joint's frame."""
-    pose = builder.joint_frame(joint)
+    """The wheel centre and axis of `g` (base_link, nominal posture) in the frame `pose` of
+    its joint."""
     f = ca.Function("pose", [q], [pose.rotation, pose.translation])
     rot, trans = (np.asarray(v, dtype=float) for v in f(np.asarray(q0, dtype=float)))
     center = rot.T @ (np.asarray(g.center) - trans.reshape(3))
@@ -179,10 +179,10 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
         chain = builder.chain_joints(joint)
         moving.update(j for j in chain if j in joints)
         held += [(joint, j) for j in chain if j not in joints]
-        center, axis = _local(builder, joint, q, nominal, g)
+        pose = builder.joint_frame(joint)
+        center, axis = _local(pose, q, nominal, g)
         roller = _roller(direction, g.axis, g.rolling) if drive == "mecanum" else None
         frames.append(WheelFrame(joint, center, axis, roller))
-        pose = builder.joint_frame(joint)
         a = pose.direction(axis)
         up = unit_up(a)
         p = pose.point(center) - r * up
