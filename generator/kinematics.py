@@ -711,8 +711,8 @@ def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
     scale = max(1.0, float(np.max(np.abs(reference))))
     at_nominal = float(np.max(np.abs(nominal.ik - reference))) / scale
     closed_ok, closed_err, closed_bound = _worst(nominal.ik - ik, tol)
-    proof = pk.prove(robot, model, [*_posture_targets(robot), *pk.random_postures(
-        robot, PROOF_POSTURES, PROOF_SEED)])
+    proof = pk.prove(robot, model, [*(t.joints for t in pk.posture_targets(robot)),
+                                    *pk.random_postures(robot, PROOF_POSTURES, PROOF_SEED)])
     checks = [
         CheckResult("posture_nominal_equals_urdf_physics", at_nominal <= POSTURE_EXACT,
                     at_nominal, POSTURE_EXACT, "J(q_nominal) from the chains vs the no-slip "
@@ -737,31 +737,14 @@ def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
     return model, proof, checks
 
 
-def _posture_targets(robot: Robot) -> list[dict[str, float]]:
-    """Every waypoint and final target of every posture, joints not listed at nominal."""
-    out = []
-    for posture in robot.postures:
-        current = dict(robot.nominal_posture)
-        for segment in posture.segments:
-            current = {**current, **segment.targets}
-            out.append(dict(current))
-    return out
-
-
 def _judge_posture_targets(robot: Robot, model: PostureModel, diags: _Diags) -> None:
     """A posture target where J(q) is ill-conditioned would stop the wheels there: refused."""
-    for posture in robot.postures:
-        current = dict(robot.nominal_posture)
-        for index, segment in enumerate(posture.segments):
-            current = {**current, **segment.targets}
-            ev = model.evaluate(current)
-            if model.ill_conditioned(ev.conditioning):
-                last = index == len(posture.segments) - 1
-                path: PathKey = ("postures", posture.name, "joints") if last else \
-                    ("postures", posture.name, "waypoints", index, "joints")
-                lx, ly = ev.arms()
-                diags.add(path, f"the wheels are ill-conditioned at this target: conditioning "
-                          f"{ev.conditioning:.3g} < {model.guard:.3g} (1 % of the nominal "
-                          f"posture's {model.nominal_conditioning:.3g}; contacts at mean |x| "
-                          f"{lx:.3f} m, |y| {ly:.3f} m): the controller would stop the wheels "
-                          "there; move the target so that the wheels are not in a line")
+    for target in pk.posture_targets(robot):
+        ev = model.evaluate(target.joints)
+        if model.ill_conditioned(ev.conditioning):
+            lx, ly = ev.arms()
+            diags.add(target.path, f"the wheels are ill-conditioned at this target: "
+                      f"conditioning {ev.conditioning:.3g} < {model.guard:.3g} (1 % of the "
+                      f"nominal posture's {model.nominal_conditioning:.3g}; contacts at mean |x| "
+                      f"{lx:.3f} m, |y| {ly:.3f} m): the controller would stop the wheels "
+                      "there; move the target so that the wheels are not in a line")

@@ -34,6 +34,7 @@ import casadi as ca
 import numpy as np
 
 from generator.chains import ChainBuilder, ChainError, Pose, unit_up
+from generator.load import PathKey
 from generator.model import Robot
 from generator.wheel_geometry import WheelGeometry, set_joint
 from generator.wheel_physics import no_slip_rate
@@ -131,6 +132,33 @@ class Evaluated:
         """(lx, ly): the mean |x| and |y| of the contact points."""
         return (float(np.mean(np.abs(self.contacts[0]))),
                 float(np.mean(np.abs(self.contacts[1]))))
+
+
+@dataclass(frozen=True)
+class PostureTarget:
+    """One waypoint or final target of a description posture; each segment starts where the
+    previous one ended, the first at the nominal posture."""
+
+    label: str  # the posture's name, or <name>_waypoint_<k>
+    path: PathKey  # its `joints` key in the description
+    final: bool
+    joints: dict[str, float]
+
+
+def posture_targets(robot: Robot) -> list[PostureTarget]:
+    """Every waypoint and final target of every posture, in description order."""
+    out = []
+    for posture in robot.postures:
+        current = dict(robot.nominal_posture)
+        last = len(posture.segments) - 1
+        for index, segment in enumerate(posture.segments):
+            current = {**current, **segment.targets}
+            final = index == last
+            out.append(PostureTarget(
+                posture.name if final else f"{posture.name}_waypoint_{index + 1}",
+                ("postures", posture.name, "joints") if final else
+                ("postures", posture.name, "waypoints", index, "joints"), final, dict(current)))
+    return out
 
 
 def _roller(direction: Sequence[float], axis: Sequence[float], rolling: Sequence[float]) \

@@ -15,7 +15,12 @@ from generator import casadi_code
 from generator.kinematics import Kinematics
 from generator.literals import cpp_double, human
 from generator.model import Robot
-from generator.posture_kinematics import Evaluated, PostureModel, random_postures
+from generator.posture_kinematics import (
+    Evaluated,
+    PostureModel,
+    posture_targets,
+    random_postures,
+)
 
 VECTOR_SEED = 7
 RANDOM_VECTORS = 6
@@ -110,15 +115,8 @@ def _vector(label: str, ev: Evaluated, twist: tuple[float, float, float]) -> Pos
 
 def _named(robot: Robot) -> list[tuple[str, dict[str, float]]]:
     """(label, posture) of the nominal posture and every posture target and waypoint."""
-    out: list[tuple[str, dict[str, float]]] = [("nominal", dict(robot.nominal_posture))]
-    for posture in robot.postures:
-        current = dict(robot.nominal_posture)
-        for index, segment in enumerate(posture.segments):
-            current = {**current, **segment.targets}
-            last = index == len(posture.segments) - 1
-            out.append((posture.name if last else f"{posture.name}_waypoint_{index + 1}",
-                        dict(current)))
-    return out
+    return [("nominal", dict(robot.nominal_posture)),
+            *((t.label, t.joints) for t in posture_targets(robot))]
 
 
 def posture_kinematics_view(robot: Robot, kin: Kinematics) -> PostureKinematicsView | None:

@@ -20,7 +20,7 @@ from generator.kinematics import Kinematics, _slip_directions
 from generator.literals import human
 from generator.load import UsageError
 from generator.model import Robot
-from generator.posture_kinematics import Evaluated, PostureModel, build
+from generator.posture_kinematics import Evaluated, PostureModel, build, posture_targets
 
 
 @dataclass(frozen=True)
@@ -97,8 +97,8 @@ def contact_plane(ev: Evaluated) -> tuple[float, float]:
 
 def summary(robot: Robot, model: PostureModel) -> list[PostureResult]:
     """The nominal posture and each description posture's final targets."""
-    groups = [("nominal", dict(robot.nominal_posture))] + [
-        (p.name, p.final(robot.joints, robot.nominal_posture)) for p in robot.postures]
+    groups = [("nominal", dict(robot.nominal_posture)),
+              *((t.label, t.joints) for t in posture_targets(robot) if t.final)]
     return [evaluate(model, label, values) for label, values in groups]
 
 
