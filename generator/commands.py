@@ -31,9 +31,7 @@ from generator.assemble import combine, describe_and_render
 from generator.console import Console
 from generator.description_view import DescriptionView
 from generator.diagnostics import display_path
-from generator.kinematics import Kinematics
 from generator.load import UrdfLoadError, UsageError, load_yaml
-from generator.model import Robot
 from generator.output import OutputSet
 from generator.pipeline import (
     DESCRIPTION_FILE,
@@ -96,44 +94,23 @@ def kinematics(con: Console, args: argparse.Namespace) -> int:
     if robot is None or kin is None:
         con.diagnostics(result.diagnostics)
         return EXIT_INVALID
-    postures = _postures(robot, kin, args.posture or []) if result.ok else []
+    asked = posture_report.requested(robot, kin, (args.posture or []) if result.ok else [])
     if args.json:
         out = report.kinematics_json(robot, kin, result.diagnostics)
-        if kin.posture is not None:
-            model = kin.posture
-            out["posture_kinematics"] = {
-                "joints": list(model.chain_joints), "threshold": model.threshold,
-                "sensitivity": model.sensitivity, "conditioning_guard": model.guard,
-                "postures": [posture_report.as_json(p, model)
-                             for p in posture_report.summary(robot, model)]}
-        if postures:
-            model = posture_report.model_for(robot, kin)
-            out["postures"] = [posture_report.as_json(p, model) for p in postures]
-        print(json.dumps(out, indent=2))
+        print(json.dumps({**out, **posture_report.json_sections(robot, kin, asked)}, indent=2))
     else:
         con.diagnostics(result.diagnostics, show_info=True)
         con.say(report.kinematics_text(robot, kin))
-        if kin.posture is not None:
-            con.say(posture_report.summary_text(robot, kin.posture))
-        for p in postures:
-            con.say(posture_report.text(robot, kin, posture_report.model_for(robot, kin), p))
+        for section in posture_report.text_sections(robot, kin, asked):
+            con.say(section)
     if args.plot is not None:
         if not kin.geometry:
             raise UsageError(f"{robot.name} has no wheel kinematics to plot (drive: "
                              f"{kin.drive})")
-        svg = posture_plot.postures_svg(robot, kin, postures) if postures else \
+        svg = posture_plot.postures_svg(robot, kin, asked.results) if asked.results else \
             plot.wheel_layout_svg(robot, kin)
         report.write_text(args.plot, svg)
     return EXIT_OK if result.ok else EXIT_INVALID
-
-
-def _postures(robot: Robot, kin: Kinematics, groups: list[list[str]]) \
-        -> list[posture_report.PostureResult]:
-    """--posture groups evaluated (UsageError for unknown joints or postures)."""
-    if not groups:
-        return []
-    model = posture_report.model_for(robot, kin)
-    return [posture_report.evaluate(model, *posture_report.parse(robot, g)) for g in groups]
 
 
 def _render_all(con: Console, paths: list[Path], jobs: int = 1) -> list[OutputSet] | None:

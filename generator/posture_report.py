@@ -33,6 +33,45 @@ class PostureResult:
     plane_residual: float  # [m] largest distance of a contact from that plane
 
 
+@dataclass(frozen=True)
+class Requested:
+    """The --posture groups of one `kinematics` run, evaluated on one model."""
+
+    model: PostureModel | None  # None when no posture was asked for
+    results: tuple[PostureResult, ...]
+
+
+def requested(robot: Robot, kin: Kinematics, groups: Sequence[Sequence[str]]) -> Requested:
+    """--posture groups evaluated (UsageError for unknown joints or postures)."""
+    if not groups:
+        return Requested(None, ())
+    model = model_for(robot, kin)
+    return Requested(model, tuple(evaluate(model, *parse(robot, g)) for g in groups))
+
+
+def json_sections(robot: Robot, kin: Kinematics, asked: Requested) -> dict[str, Any]:
+    """The posture parts of `kinematics --json`: the summary of a posture-mode robot, and the
+    postures asked for."""
+    out: dict[str, Any] = {}
+    model = kin.posture
+    if model is not None:
+        out["posture_kinematics"] = {
+            "joints": list(model.chain_joints), "threshold": model.threshold,
+            "sensitivity": model.sensitivity, "conditioning_guard": model.guard,
+            "postures": [as_json(p, model) for p in summary(robot, model)]}
+    if asked.model is not None:
+        out["postures"] = [as_json(p, asked.model) for p in asked.results]
+    return out
+
+
+def text_sections(robot: Robot, kin: Kinematics, asked: Requested) -> list[str]:
+    """The same for the text report."""
+    out = [summary_text(robot, kin.posture)] if kin.posture is not None else []
+    if asked.model is not None:
+        out += [text(robot, kin, asked.model, p) for p in asked.results]
+    return out
+
+
 def model_for(robot: Robot, kin: Kinematics) -> PostureModel:
     """The robot's posture model (built on demand for a fixed-mode robot)."""
     if kin.posture is not None:
