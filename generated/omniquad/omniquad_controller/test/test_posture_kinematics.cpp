@@ -188,6 +188,26 @@ const PostureVector & vector(const char * label)
   return kVectors[0];
 }
 
+/// A core reset at t = 0 and taken to ACTIVE at t = 0.01 with the joints measured at `q`.
+core::Core active_at(const std::array<double, core::kNumJoints> & q, core::Commands & out)
+{
+  core::Core c;
+  c.reset(0.0, at_posture(q));
+  core::Inputs in;
+  in.requests = core::kRequestActivate;
+  c.update(0.01, at_posture(q), in, out);
+  return c;
+}
+
+/// Inputs carrying a fresh twist.
+core::Inputs driving(const core::Twist & twist)
+{
+  core::Inputs in;
+  in.has_twist = true;
+  in.twist = twist;
+  return in;
+}
+
 }  // namespace
 
 TEST(PostureKinematics, TwistToWheelRatesMatchesCasadi)
@@ -279,14 +299,8 @@ TEST(PostureKinematics, CoreCommandsTheRatesOfTheMeasuredPosture)
   {
     const PostureVector & t = vector("rest");
     core::Commands out;
-    core::Core c;
-    c.reset(0.0, at_posture(t.q));
-    core::Inputs in;
-    in.requests = core::kRequestActivate;
-    c.update(0.01, at_posture(t.q), in, out);
-    core::Inputs drive;
-    drive.has_twist = true;
-    drive.twist = t.twist;
+    core::Core c = active_at(t.q, out);
+    const core::Inputs drive = driving(t.twist);
     c.update(0.02, at_posture(t.q), drive, out);
     ASSERT_EQ(c.mode(), core::Mode::kActive);
     for (std::size_t i = 0; i < core::kNumWheels; ++i) {
@@ -300,14 +314,8 @@ TEST(PostureKinematics, CoreCommandsTheRatesOfTheMeasuredPosture)
   {
     const PostureVector & t = vector("homing");
     core::Commands out;
-    core::Core c;
-    c.reset(0.0, at_posture(t.q));
-    core::Inputs in;
-    in.requests = core::kRequestActivate;
-    c.update(0.01, at_posture(t.q), in, out);
-    core::Inputs drive;
-    drive.has_twist = true;
-    drive.twist = t.twist;
+    core::Core c = active_at(t.q, out);
+    const core::Inputs drive = driving(t.twist);
     c.update(0.02, at_posture(t.q), drive, out);
     ASSERT_EQ(c.mode(), core::Mode::kActive);
     for (std::size_t i = 0; i < core::kNumWheels; ++i) {
@@ -321,14 +329,8 @@ TEST(PostureKinematics, CoreCommandsTheRatesOfTheMeasuredPosture)
   {
     const PostureVector & t = vector("random_1");
     core::Commands out;
-    core::Core c;
-    c.reset(0.0, at_posture(t.q));
-    core::Inputs in;
-    in.requests = core::kRequestActivate;
-    c.update(0.01, at_posture(t.q), in, out);
-    core::Inputs drive;
-    drive.has_twist = true;
-    drive.twist = t.twist;
+    core::Core c = active_at(t.q, out);
+    const core::Inputs drive = driving(t.twist);
     c.update(0.02, at_posture(t.q), drive, out);
     ASSERT_EQ(c.mode(), core::Mode::kActive);
     for (std::size_t i = 0; i < core::kNumWheels; ++i) {
@@ -346,14 +348,8 @@ TEST(PostureKinematics, LegsMovingUnderTheWheelsChangeTheRatesNextCycle)
   const PostureVector & a = vector("rest");
   const PostureVector & b = vector("random_1");
   core::Commands out;
-  core::Core c;
-  c.reset(0.0, at_posture(a.q));
-  core::Inputs in;
-  in.requests = core::kRequestActivate;
-  c.update(0.01, at_posture(a.q), in, out);
-  core::Inputs drive;
-  drive.has_twist = true;
-  drive.twist = b.twist;
+  core::Core c = active_at(a.q, out);
+  const core::Inputs drive = driving(b.twist);
   c.update(0.02, at_posture(b.q), drive, out);  // the legs are now at b (moved by an upstream IK)
   for (std::size_t i = 0; i < core::kNumWheels; ++i) {
     expect_close(out.velocity[i], b.rates[i], b.label);
@@ -366,20 +362,14 @@ TEST(PostureKinematics, InvalidLegReadingsFallBackToTheCommandedPosture)
 {
   const PostureVector & a = vector("rest");
   core::Commands out;
-  core::Core c;
-  c.reset(0.0, at_posture(a.q));
-  core::Inputs in;
-  in.requests = core::kRequestActivate;
-  c.update(0.01, at_posture(a.q), in, out);  // ACTIVE, holding the measured posture a
+  core::Core c = active_at(a.q, out);  // ACTIVE, holding the measured posture a
   core::State broken = at_posture(a.q);
   for (std::size_t j = 0; j < core::kNumJoints; ++j) {
     broken.position[core::kNumWheels + j] = 0.5;  // a leg elsewhere ...
   }
   broken.position[core::kNumWheels] =
     std::numeric_limits<double>::quiet_NaN();  // ... and one reading lost
-  core::Inputs drive;
-  drive.has_twist = true;
-  drive.twist = a.twist;
+  const core::Inputs drive = driving(a.twist);
   c.update(0.02, broken, drive, out);
   EXPECT_EQ(c.counters().posture_fallbacks, 1U);
   for (std::size_t j = 0; j < core::kNumJoints; ++j) {
@@ -394,17 +384,11 @@ TEST(PostureKinematics, JIsReEvaluatedOnlyWhenALegMovedByMoreThanTheThreshold)
 {
   const PostureVector & a = vector("rest");
   core::Commands out;
-  core::Core c;
-  c.reset(0.0, at_posture(a.q));
-  core::Inputs in;
-  in.requests = core::kRequestActivate;
-  c.update(0.01, at_posture(a.q), in, out);
+  core::Core c = active_at(a.q, out);
   const std::uint64_t evaluations = c.counters().posture_evaluations;
   std::array<double, core::kNumJoints> q = a.q;
   q[0] += 0.5 * core::kPostureThreshold;  // within the threshold: J kept
-  core::Inputs drive;
-  drive.has_twist = true;
-  drive.twist = a.twist;
+  const core::Inputs drive = driving(a.twist);
   c.update(0.02, at_posture(q), drive, out);
   EXPECT_EQ(c.counters().posture_evaluations, evaluations);
   for (std::size_t j = 0; j < core::kNumJoints; ++j) {
@@ -446,9 +430,7 @@ TEST(PostureKinematics, ANewWheelRadiusReEvaluatesJ)
   in.requests = core::kRequestActivate;
   in.config = &config;
   c.update(0.01, at_posture(a.q), in, out);
-  core::Inputs drive;
-  drive.has_twist = true;
-  drive.twist = a.twist;
+  const core::Inputs drive = driving(a.twist);
   c.update(0.02, at_posture(a.q), drive, out);
   core::PostureKinematics wider;
   ASSERT_TRUE(core::evaluate_posture_kinematics(a.q, 2.0 * kRadius, wider));
