@@ -18,14 +18,16 @@ BLUE, ORANGE, GREY = "#1f77b4", "#ff7f0e", "#888888"
 
 
 @dataclass
-class _Canvas:
-    """Metres in base_link (x forward = right, y left = up) to SVG pixels."""
+class Canvas:
+    """Metres in base_link (x forward = right, y left = up) to SVG pixels, `origin` the
+    pixel of base_link's origin (the middle of the picture unless given)."""
 
     scale: float
     items: list[str] = field(default_factory=list)
+    origin: tuple[float, float] = (WIDTH / 2, HEIGHT / 2)
 
     def px(self, x: float, y: float) -> tuple[float, float]:
-        return WIDTH / 2 + x * self.scale, HEIGHT / 2 - y * self.scale
+        return self.origin[0] + x * self.scale, self.origin[1] - y * self.scale
 
     def line(self, a: tuple[float, float], b: tuple[float, float], color: str, width: float,
              extra: str = "") -> None:
@@ -36,9 +38,9 @@ class _Canvas:
     def arrow(self, a: tuple[float, float], b: tuple[float, float], color: str) -> None:
         self.line(a, b, color, 2.0, ' marker-end="url(#head-' + color.lstrip("#") + ')"')
 
-    def dot(self, p: tuple[float, float], radius: float) -> None:
+    def dot(self, p: tuple[float, float], radius: float, color: str = "black") -> None:
         x, y = self.px(*p)
-        self.items.append(f'<circle cx="{x:.2f}" cy="{y:.2f}" r="{radius:g}" fill="black"/>')
+        self.items.append(f'<circle cx="{x:.2f}" cy="{y:.2f}" r="{radius:g}" fill="{color}"/>')
 
     def text(self, p: tuple[float, float], text: str, size: float = 11, anchor: str = "middle",
              color: str = "black") -> None:
@@ -53,7 +55,7 @@ class _Canvas:
                           'stroke-dasharray="4 3"/>')
 
 
-def _marker(color: str) -> str:
+def marker(color: str) -> str:
     return (f'<marker id="head-{color.lstrip("#")}" viewBox="0 0 10 10" refX="9" refY="5" '
             'markerWidth="7" markerHeight="7" orient="auto-start-reverse">'
             f'<path d="M 0 0 L 10 5 L 0 10 z" fill="{color}"/></marker>')
@@ -62,7 +64,7 @@ def _marker(color: str) -> str:
 def wheel_layout_svg(robot: Robot, kin: Kinematics) -> str:
     span = max((max(abs(g.contact[0]), abs(g.contact[1])) for g in kin.geometry), default=0.3)
     span = span or 0.3
-    canvas = _Canvas((min(WIDTH, HEIGHT) / 2 - MARGIN) / (1.5 * span))
+    canvas = Canvas((min(WIDTH, HEIGHT) / 2 - MARGIN) / (1.5 * span))
     arm = 0.35 * span
     canvas.arrow((0.0, 0.0), (arm, 0.0), "#d62728")
     canvas.arrow((0.0, 0.0), (0.0, arm), "#2ca02c")
@@ -94,7 +96,7 @@ def wheel_layout_svg(robot: Robot, kin: Kinematics) -> str:
         '<?xml version="1.0" encoding="utf-8"?>',
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" '
         f'viewBox="0 0 {WIDTH} {HEIGHT}" font-family="DejaVu Sans, sans-serif">',
-        f"<defs>{''.join(_marker(c) for c in (BLUE, '#d62728', '#2ca02c'))}</defs>",
+        f"<defs>{''.join(marker(c) for c in (BLUE, '#d62728', '#2ca02c'))}</defs>",
         f'<rect width="{WIDTH}" height="{HEIGHT}" fill="white"/>',
         f'<text x="{WIDTH / 2:g}" y="22" font-size="14" text-anchor="middle">'
         f"{xml_text(robot.name)}: {xml_text(kin.drive)} wheel layout (top view of "
