@@ -329,8 +329,10 @@ def roller_direction(row: WheelRow, angle: float) -> Vec3:
     return (float(c[0]), float(c[1]), 0.0)
 
 
-def _slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
-                     params: Parameters, drive: str) -> list[Vec3]:
+def slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
+                    params: Parameters, drive: str) -> list[Vec3]:
+    """Per wheel, the ground-plane direction that must not slip: the rolling direction, or
+    for mecanum the contact roller axis (modelled rollers, else mecanum_angle's X pattern)."""
     if drive != "mecanum":
         return [g.rolling for g in geometry]
     assert params.mecanum_angle is not None
@@ -600,7 +602,7 @@ def derive(robot: Robot) -> Kinematics:
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
                           tuple(diags.items))
     _judge_deviations(robot, geometry, rows, params, diags)
-    directions = _slip_directions(rows, geometry, params, drive)
+    directions = slip_directions(rows, geometry, params, drive)
     ik = _jacobian(closed_form_rates(rows, params, drive))
     phys_rates = physical_rates(geometry, directions, params.radius, drive)
     phys = _jacobian(phys_rates)

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from generator.kinematics import Kinematics, _slip_directions
+from generator.kinematics import Kinematics, slip_directions
 from generator.literals import human
 from generator.load import UsageError
 from generator.model import Robot
@@ -80,7 +80,7 @@ def model_for(robot: Robot, kin: Kinematics) -> PostureModel:
         raise UsageError(f"{robot.name} has no wheel kinematics to evaluate at a posture")
     if not robot.joints:
         raise UsageError(f"{robot.name} has no joints: its wheel geometry has no posture")
-    directions = _slip_directions(kin.rows, kin.geometry, kin.params, kin.drive)
+    directions = slip_directions(kin.rows, kin.geometry, kin.params, kin.drive)
     return build(robot, kin.geometry, directions, kin.params.radius)
 
 

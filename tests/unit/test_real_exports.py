@@ -22,7 +22,7 @@ from exports import (
 
 from generator.cli import main
 from generator.diagnostics import Mark, Severity
-from generator.kinematics import NO_SLIP, _ik_at, _slip_directions, _twists
+from generator.kinematics import NO_SLIP, _ik_at, _twists, slip_directions
 from generator.meshes import MeshError, MeshFiles
 from generator.pipeline import Described, describe
 from generator.scaffold import scaffold
@@ -214,7 +214,7 @@ def test_the_no_slip_check_fails_on_a_wheel_touching_the_ground_elsewhere(
     robot, kin = result.robot, result.kinematics
     assert robot is not None and kin is not None and kin.params is not None
     geometry = list(kin.geometry)
-    directions = _slip_directions(kin.rows, geometry, kin.params, "mecanum")
+    directions = slip_directions(kin.rows, geometry, kin.params, "mecanum")
     motions = [(t, [float(x) for x in _ik_at(np.array(kin.ik), t)])
                for t in _twists(robot, 5, seed=2)]
     right = max(abs(e) for e in contact_slip(robot, geometry, directions, motions))
