@@ -36,7 +36,7 @@ import numpy as np
 from generator.chains import ChainBuilder, ChainError, Pose, unit_up
 from generator.load import PathKey
 from generator.model import Robot
-from generator.wheel_geometry import WheelGeometry, set_joint
+from generator.wheel_geometry import SlipProbe, WheelGeometry
 from generator.wheel_physics import no_slip_rate
 
 # Conditioning below this fraction of the nominal one stops the wheels: a column (a yaw arm)
@@ -327,16 +327,7 @@ def prove(robot: Robot, model: PostureModel, postures: Sequence[Mapping[str, flo
     axes from Pinocchio's own forward kinematics, and the velocity of the contact material
     point along the no-slip direction for J's rates (frame Jacobians of a free-flyer model),
     for the three unit twists. Returns the worst errors."""
-    import pinocchio as pin
-
-    pmodel = pin.buildModelFromXML(robot.facts.xml, pin.JointModelFreeFlyer())
-    base_id = pmodel.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
-    frame_ids = []
-    for f in model.frames:
-        jid = pmodel.getJointId(f.joint)
-        frame_ids.append((jid, pmodel.addFrame(pin.Frame(f"{f.joint}_contact", jid,
-                                                         pin.SE3.Identity(),
-                                                         pin.FrameType.OP_FRAME))))
+    probe = SlipProbe(robot, [f.joint for f in model.frames])
     worst = [0.0, 0.0, 0.0]
     skipped = 0
     for posture in postures:
@@ -344,7 +335,8 @@ def prove(robot: Robot, model: PostureModel, postures: Sequence[Mapping[str, flo
         if ev is None:
             skipped += 1
             continue
-        errs = _prove_one(pin, pmodel, base_id, frame_ids, model, ev, posture)
+        at = {**posture, **dict(zip(model.joints, ev.q, strict=True))}
+        errs = _prove_one(probe, model, ev, at)
         worst = [max(a, b) for a, b in zip(worst, errs, strict=True)]
     return Proof(len(postures) - skipped, skipped, *worst)
 
@@ -358,48 +350,25 @@ def _evaluate_safe(model: PostureModel, posture: Mapping[str, float]) -> Evaluat
     return ev
 
 
-def _prove_one(pin: Any, pmodel: Any, base_id: int, frame_ids: Sequence[tuple[int, int]],
-               model: PostureModel, ev: Evaluated, posture: Mapping[str, float]) \
-        -> tuple[float, float, float]:
-    q = pin.neutral(pmodel)
-    for name, value in zip(model.joints, ev.q, strict=True):
-        set_joint(pmodel, q, name, value)
-    for name, value in posture.items():
-        if name not in model.joints:
-            set_joint(pmodel, q, name, value)
-    data = pmodel.createData()
-    pin.forwardKinematics(pmodel, data, q)
-    pin.updateFramePlacements(pmodel, data)
-    base = data.oMf[base_id]
+def _prove_one(probe: SlipProbe, model: PostureModel, ev: Evaluated,
+               posture: Mapping[str, float]) -> tuple[float, float, float]:
+    state = probe.at(posture)
+    contacts = []
     contact_err = 0.0
-    for k, ((jid, fid), frame) in enumerate(zip(frame_ids, model.frames, strict=True)):
-        wheel = base.actInv(data.oMi[jid])  # the wheel joint frame in base_link (Pinocchio)
-        centre = wheel.act(np.asarray(frame.center))
+    for k, (wheel, frame) in enumerate(zip(probe.wheel_frames(state), model.frames,
+                                           strict=True)):
+        centre = wheel.act(np.asarray(frame.center))  # Pinocchio's, not the expressions'
         axis = wheel.rotation @ np.asarray(frame.axis)
         up = np.array([0.0, 0.0, 1.0]) - axis[2] * axis
         contact = centre - model.radius * up / np.linalg.norm(up)
         contact_err = max(contact_err, float(np.max(np.abs(contact - ev.contacts[:, k]))),
                           float(np.max(np.abs(axis - ev.axes[:, k]))))
-        pmodel.frames[fid].placement = pin.SE3(np.eye(3), data.oMi[jid].actInv(base.act(contact)))
-    data = pmodel.createData()
-    slip_rows = []
-    for k, (_, fid) in enumerate(frame_ids):
-        jac = pin.computeFrameJacobian(pmodel, data, q, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        slip_rows.append(ev.slip_directions[:, k] @ (base.rotation.T @ jac[:3]))
-    slip_err = 0.0
-    for axis_index in range(3):
-        twist = np.zeros(3)
-        twist[axis_index] = 1.0
-        v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]), np.array([0.0, 0.0, twist[2]]))
-        v = np.zeros(pmodel.nv)
-        v[:6] = base.act(v_base).vector
-        rates = ev.ik @ twist
-        for (jid, _), rate in zip(frame_ids, rates, strict=True):
-            v[pmodel.joints[jid].idx_v] = rate
-        slip_err = max(slip_err, max(abs(float(row @ v)) for row in slip_rows))
+        contacts.append(contact)
+    motions = [(tuple(np.eye(3)[i]), list(ev.ik @ np.eye(3)[i])) for i in range(3)]
+    slip = probe.errors(state, contacts, list(ev.slip_directions.T), motions)
     cols = list(COLUMNS[model.drive])
     fk_err = float(np.max(np.abs((ev.fk @ ev.ik)[np.ix_(cols, cols)] - np.eye(len(cols)))))
-    return contact_err, slip_err, fk_err
+    return contact_err, max(abs(e) for e in slip), fk_err
 
 
 __all__ = [

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -302,44 +302,73 @@ def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
             for wheel in robot.wheels.wheels]
 
 
+class SlipProbe:
+    """Pinocchio's own velocity of wheel contact material points, on a free-flyer model of the
+    robot built once: the base moves with a planar twist (vx, vy, wz in base_link), the wheels
+    at given rates, and each contact point is a frame fixed to its wheel."""
+
+    def __init__(self, robot: Robot, wheel_joints: Sequence[str]) -> None:
+        import pinocchio as pin
+
+        self.pin = pin
+        self.model = pin.buildModelFromXML(robot.facts.xml, pin.JointModelFreeFlyer())
+        self.base_id = self.model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
+        self.ids = []
+        for joint in wheel_joints:
+            jid = self.model.getJointId(joint)
+            self.ids.append((jid, self.model.addFrame(pin.Frame(
+                f"{joint}_contact", jid, pin.SE3.Identity(), pin.FrameType.OP_FRAME))))
+
+    def at(self, posture: Mapping[str, float]) -> tuple[Any, Any, Any]:
+        """(q, data after forward kinematics, base_link's placement) at `posture`: the state
+        wheel_frames() and errors() work on."""
+        q = self.pin.neutral(self.model)
+        for name, value in posture.items():
+            set_joint(self.model, q, name, value)
+        data = self.model.createData()
+        self.pin.forwardKinematics(self.model, data, q)
+        self.pin.updateFramePlacements(self.model, data)
+        return q, data, data.oMf[self.base_id]
+
+    def wheel_frames(self, state: tuple[Any, Any, Any]) -> list[Any]:
+        """Each wheel joint's frame in base_link (Pinocchio's forward kinematics)."""
+        _, data, base = state
+        return [base.actInv(data.oMi[jid]) for jid, _ in self.ids]
+
+    def errors(self, state: tuple[Any, Any, Any], contacts: Sequence[Any],
+               directions: Sequence[Any],
+               motions: Sequence[tuple[Sequence[float], Sequence[float]]]) -> list[float]:
+        """For each (twist, rates) of `motions` and each wheel, the velocity [m/s] of the
+        material point at its contact (base_link) along the direction that must not slip.
+        The frame Jacobians are computed once for all motions."""
+        pin = self.pin
+        q, data, base = state
+        for (jid, fid), contact in zip(self.ids, contacts, strict=True):
+            world = base.act(np.asarray(contact, dtype=float))
+            self.model.frames[fid].placement = pin.SE3(np.eye(3), data.oMi[jid].actInv(world))
+        data = self.model.createData()
+        rows = []  # per wheel: no-slip direction (base frame) times the linear frame Jacobian
+        for (_, fid), direction in zip(self.ids, directions, strict=True):
+            jac = pin.computeFrameJacobian(self.model, data, q, fid,
+                                           pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+            rows.append(np.asarray(direction) @ (base.rotation.T @ jac[:3]))
+        errors: list[float] = []
+        for twist, rates in motions:
+            # The free-flyer velocity is the root link's, in its own frame (the world at q
+            # neutral): express the base twist there.
+            v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]),
+                                np.array([0.0, 0.0, twist[2]]))
+            v = np.zeros(self.model.nv)
+            v[:6] = base.act(v_base).vector
+            for (jid, _), rate in zip(self.ids, rates, strict=True):
+                v[self.model.joints[jid].idx_v] = rate
+            errors.extend(float(row @ v) for row in rows)
+        return errors
+
+
 def contact_slip(robot: Robot, geometry: list[WheelGeometry], directions: list[Vec3],
                  motions: list[tuple[tuple[float, float, float], list[float]]]) -> list[float]:
-    """Pinocchio's own velocity [m/s] of each wheel's contact material point along the
-    direction that must not slip (rolling direction; contact roller axis for mecanum), for
-    each (twist, rates) in `motions`: the base moving with twist (vx, vy, wz in base_link),
-    the wheels at rates. The frame Jacobians are computed once for all motions."""
-    import pinocchio as pin
-
-    model = pin.buildModelFromXML(robot.facts.xml, pin.JointModelFreeFlyer())
-    ids = []
-    for g in geometry:
-        jid = model.getJointId(g.wheel.joint)
-        ids.append((jid, model.addFrame(pin.Frame(f"{g.wheel.joint}_contact", jid,
-                                                  pin.SE3.Identity(), pin.FrameType.OP_FRAME))))
-    data = model.createData()
-    q = pin.neutral(model)
-    for name, value in nominal_posture(robot).items():
-        set_joint(model, q, name, value)
-    pin.forwardKinematics(model, data, q)
-    pin.updateFramePlacements(model, data)
-    base = data.oMf[model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)]
-    # Place each contact frame at its contact point (expressed in the wheel joint frame).
-    for (jid, fid), g in zip(ids, geometry, strict=True):
-        world = base.act(np.asarray(g.contact))
-        model.frames[fid].placement = pin.SE3(np.eye(3), data.oMi[jid].actInv(world))
-    data = model.createData()
-    rows = []  # per wheel: no-slip direction (base frame) times the linear frame Jacobian
-    for (_, fid), direction in zip(ids, directions, strict=True):
-        jac = pin.computeFrameJacobian(model, data, q, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        rows.append(np.asarray(direction) @ (base.rotation.T @ jac[:3]))
-    errors: list[float] = []
-    for twist, rates in motions:
-        # The free-flyer velocity is the root link's, in its own frame (the world at q
-        # neutral): express the base twist there.
-        v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]), np.array([0.0, 0.0, twist[2]]))
-        v = np.zeros(model.nv)
-        v[:6] = base.act(v_base).vector
-        for (jid, _), rate in zip(ids, rates, strict=True):
-            v[model.joints[jid].idx_v] = rate
-        errors.extend(float(row @ v) for row in rows)
-    return errors
+    """SlipProbe's errors at the nominal posture, the contacts where `geometry` puts them."""
+    probe = SlipProbe(robot, [g.wheel.joint for g in geometry])
+    return probe.errors(probe.at(nominal_posture(robot)), [g.contact for g in geometry],
+                        directions, motions)
