@@ -138,8 +138,10 @@ def posture_kinematics_view(robot: Robot, kin: Kinematics) -> PostureKinematicsV
                                     human(ev.conditioning)))
     accepted = 0
     for posture in random_postures(robot, 50, VECTOR_SEED):
+        if accepted == RANDOM_VECTORS:
+            break
         ev = model.evaluate({j: round(q, 9) for j, q in posture.items()})
-        if accepted == RANDOM_VECTORS or model.ill_conditioned(ev.conditioning):
+        if model.ill_conditioned(ev.conditioning):
             continue
         accepted += 1
         twist = (round(rng.uniform(-lim.x, lim.x), 6), round(rng.uniform(-lim.y, lim.y), 6)
