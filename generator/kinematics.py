@@ -130,11 +130,17 @@ class Kinematics:
     fk: tuple[tuple[float, ...], ...]  # 3 x n
     physical_ik: tuple[tuple[float, ...], ...]
     checks: tuple[CheckResult, ...]
-    ik_vectors: tuple[Vector, ...]  # twist -> wheel rates
-    fk_vectors: tuple[Vector, ...]  # wheel rates -> twist
+    ik_vectors: tuple[Vector, ...]  # twist -> wheel rates, of the controller's IK
+    fk_vectors: tuple[Vector, ...]  # wheel rates -> twist, of the controller's FK
     diagnostics: tuple[Diagnostic, ...]
     posture: PostureModel | None = None  # wheels.kinematics: posture
     proof: Proof | None = None  # J(q) vs Pinocchio at random postures
+    # n x 3: how far the URDF's physics may be from the closed form per entry (tolerance model)
+    bound: tuple[tuple[float, ...], ...] = ()
+    # What the controller evaluates when it starts: the closed form in fixed mode, J(q_nominal)
+    # from the URDF chains in posture mode (they differ within `bound` on a CAD export).
+    controller_ik: tuple[tuple[float, ...], ...] = ()
+    controller_fk: tuple[tuple[float, ...], ...] = ()
 
     @property
     def ok(self) -> bool:
@@ -566,6 +572,12 @@ def _vectors(robot: Robot, ik: np.ndarray, fk: np.ndarray) -> tuple[list[Vector]
     return ik_vectors, fk_vectors
 
 
+def _rounded(m: np.ndarray) -> np.ndarray:
+    """12 significant digits: the last bits of a CasADi evaluation may differ between
+    machines, the generated test vectors must not."""
+    return np.array([[float(f"{x:.12g}") for x in row] for row in m], dtype=float)
+
+
 def _tuples(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
     return tuple(tuple(float(x) for x in row) for row in m)
 
@@ -615,15 +627,20 @@ def derive(robot: Robot) -> Kinematics:
             if not c.ok and c.name != "closed_form_equals_physical_20_twists":
                 diags.add(("wheels",), f"kinematic check {c.name} failed: max error "
                           f"{c.max_abs_error:.3g} > {c.tolerance:.3g} ({c.detail})")
-    ik_vectors, fk_vectors = _vectors(robot, ik, fk)
     posture = proof = None
+    controller_ik, controller_fk = ik, fk
     if robot.wheels.kinematics == "posture" and not diags.failed:
         posture, proof, posture_checks = posture_kinematics_of(robot, geometry, directions,
                                                                params, ik, tol, diags)
         checks += posture_checks
+        if posture is not None:
+            nominal = posture.evaluate({})
+            controller_ik, controller_fk = _rounded(nominal.ik), _rounded(nominal.fk)
+    ik_vectors, fk_vectors = _vectors(robot, controller_ik, controller_fk)
     return Kinematics(drive, tuple(geometry), rows, params, _tuples(ik), _tuples(fk),
                       _tuples(phys), tuple(checks), tuple(ik_vectors), tuple(fk_vectors),
-                      tuple(diags.items), posture, proof)
+                      tuple(diags.items), posture, proof, _tuples(tol), _tuples(controller_ik),
+                      _tuples(controller_fk))
 
 
 def _mesh_problems(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags) -> None:

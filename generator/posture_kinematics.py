@@ -163,9 +163,16 @@ def posture_targets(robot: Robot) -> list[PostureTarget]:
 
 def _roller(direction: Sequence[float], axis: Sequence[float], rolling: Sequence[float]) \
         -> tuple[float, float]:
-    """(alpha, beta) of a ground-plane roller direction on the wheel's (axis, rolling) pair."""
+    """(alpha, beta) of the roller axis alpha a + beta d in the wheel's (axis, rolling) plane
+    whose ground projection is `direction` (a ground-plane roller direction). The axis may
+    leave the ground plane (a tilted wheel at the nominal posture): only its ground part
+    (orthogonal to the rolling direction) carries alpha, so dividing by its squared length
+    recovers the roller's own alpha, not alpha cos^2(tilt)."""
     c = np.asarray(direction, dtype=float)
-    alpha, beta = float(c @ np.asarray(axis)), float(c @ np.asarray(rolling))
+    ground_axis = np.array([axis[0], axis[1], 0.0])
+    ground_rolling = np.array([rolling[0], rolling[1], 0.0])
+    alpha = float(c @ ground_axis) / float(ground_axis @ ground_axis)
+    beta = float(c @ ground_rolling) / float(ground_rolling @ ground_rolling)
     norm = math.hypot(alpha, beta)
     return round(alpha / norm, 12) + 0.0, round(beta / norm, 12) + 0.0
 

@@ -78,6 +78,8 @@ class PostureKinematicsView:
     ill_q: tuple[str, ...] | None  # a posture within the limits where J is refused, if any
     table: tuple[PostureRowView, ...]
     proof: str  # one line for the README
+    closed_form: tuple[tuple[str, ...], ...]  # the fixed closed form IK, n x 3
+    closed_form_bound: tuple[tuple[str, ...], ...]  # |J(q_nominal) - closed form| allowed
 
 
 def _functions(model: PostureModel) -> tuple[tuple[str, ...], tuple[FunctionView, ...]]:
@@ -162,7 +164,9 @@ def posture_kinematics_view(robot: Robot, kin: Kinematics) -> PostureKinematicsV
         threshold_error=f"{100 * model.sensitivity * model.threshold:.2g} %",
         radius=cpp_double(model.radius),
         vectors=tuple(vectors), core_labels=_core_labels(vectors),
-        ill_q=_ill_posture(robot, model), table=tuple(table), proof=proof_text)
+        ill_q=_ill_posture(robot, model), table=tuple(table), proof=proof_text,
+        closed_form=tuple(tuple(cpp_double(x) for x in row) for row in kin.ik),
+        closed_form_bound=tuple(tuple(_lit(x) for x in row) for row in kin.bound))
 
 
 CORNER_JOINTS = 10  # up to 2^10 corners of the joint limits are searched

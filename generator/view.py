@@ -322,8 +322,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         base_link=robot.urdf.base_link,
         ik_vectors=_vectors(kin.ik_vectors),
         fk_vectors=_vectors(kin.fk_vectors),
-        ik_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.ik),
-        fk_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.fk),
+        ik_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.controller_ik),
+        fk_matrix=tuple(tuple(cpp_double(x) for x in row) for row in kin.controller_fk),
         ik_table=tuple(tuple(human(x) for x in row) for row in kin.ik),
         # tolerances, not the measured errors: those are float noise that varies by machine
         kinematic_checks=tuple((c.name, c.ok, c.tolerance_text) for c in kin.checks),

@@ -8,13 +8,17 @@ can be parametrised at collection without running the (slower) pipeline.
 from __future__ import annotations
 
 import os
+import shutil
+import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import pytest
 import yaml
 
 from generator import schema
+from generator.cli import main
 from generator.pipeline import discover
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -105,3 +109,27 @@ def snapshot(root: Path) -> dict[str, Entry]:
                 found[rel] = Entry("file", path.read_bytes(), st.st_mtime_ns, st.st_ino,
                                    st.st_mode)
     return found
+
+
+def compile_and_run_core_tests(robot_dir: Path, name: str, tmp_path: Path) -> str:
+    """Generate `robot_dir` (it must be valid), build its core GoogleTests with the flags of
+    tests/cpp/core_tests (-Werror) and run them; returns --gtest_list_tests."""
+    cmake = shutil.which("cmake")
+    if cmake is None:
+        pytest.skip("cmake is not installed")
+    out = tmp_path / "generated"
+    assert main(["generate", "-q", "--out", str(out), str(robot_dir)]) == 0
+    package = out / name / f"{name}_controller"
+    build = tmp_path / "build"
+    generator = ["-G", "Ninja"] if shutil.which("ninja") else []
+    steps = [[cmake, "-S", str(ROOT / "tests" / "cpp" / "core_tests"), "-B", str(build),
+              *generator, f"-DPACKAGE_DIR={package}", "-DSANITIZE=OFF"],
+             [cmake, "--build", str(build), "--parallel", "2"]]
+    for step in steps:
+        done = subprocess.run(step, capture_output=True, text=True, check=False)
+        assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-4000:]
+    run = subprocess.run([str(build / "test_core"), "--gtest_brief=1"], capture_output=True,
+                         text=True, check=False)
+    assert run.returncode == 0, run.stdout[-6000:]
+    return subprocess.run([str(build / "test_core"), "--gtest_list_tests"], capture_output=True,
+                          text=True, check=True).stdout

@@ -8,14 +8,12 @@ from __future__ import annotations
 
 import json
 import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
-from generation_support import ROOT
+from generation_support import ROOT, compile_and_run_core_tests
 
-from generator.cli import main
 from generator.pipeline import describe
 
 LEGS = ("LF", "LH", "RF", "RH")
@@ -85,35 +83,10 @@ def test_the_proof_holds_with_cambered_wheels(robot_dir: Path) -> None:
     assert not model.ill_conditioned(ev.conditioning)
 
 
-def _compile_and_run_core_tests(robot_dir: Path, name: str, tmp_path: Path) -> str:
-    """Generate `robot_dir`, build its core GoogleTests (-Werror) and run them; the test list."""
-    cmake = shutil.which("cmake")
-    if cmake is None:
-        pytest.skip("cmake is not installed")
-    out = tmp_path / "generated"
-    assert main(["generate", "-q", "--out", str(out), str(robot_dir)]) == 0
-    package = out / name / f"{name}_controller"
-    assert (package / "include" / f"{name}_controller" / "core" /
-            "posture_functions.hpp").is_file()
-    build = tmp_path / "build"
-    generator = ["-G", "Ninja"] if shutil.which("ninja") else []
-    steps = [[cmake, "-S", str(ROOT / "tests" / "cpp" / "core_tests"), "-B", str(build),
-              *generator, f"-DPACKAGE_DIR={package}", "-DSANITIZE=OFF"],
-             [cmake, "--build", str(build), "--parallel", "2"]]
-    for step in steps:
-        done = subprocess.run(step, capture_output=True, text=True, check=False)
-        assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-4000:]
-    run = subprocess.run([str(build / "test_core"), "--gtest_brief=1"], capture_output=True,
-                         text=True, check=False)
-    assert run.returncode == 0, run.stdout[-4000:]
-    return subprocess.run([str(build / "test_core"), "--gtest_list_tests"], capture_output=True,
-                          text=True, check=True).stdout
-
-
 @pytest.mark.cpp
 def test_the_generated_core_compiles_and_passes_its_tests(robot_dir: Path,
                                                           tmp_path: Path) -> None:
-    listed = _compile_and_run_core_tests(robot_dir, "wheeled_quadruped", tmp_path)
+    listed = compile_and_run_core_tests(robot_dir, "wheeled_quadruped", tmp_path)
     assert "PostureKinematics" in listed
 
 
@@ -131,7 +104,7 @@ def test_differential_wheels_on_slides_stop_where_they_meet(tmp_path: Path) -> N
         "joints: [LEFT_SLIDE, RIGHT_SLIDE]\nhardware: {profile: mock}\npostures:\n  wide:\n"
         "    duration: 2.0\n    joints: {LEFT_SLIDE: 0.1, RIGHT_SLIDE: 0.1}\n",
         encoding="utf-8")
-    listed = _compile_and_run_core_tests(folder, "sliding_wheels", tmp_path)
+    listed = compile_and_run_core_tests(folder, "sliding_wheels", tmp_path)
     assert "AnIllConditionedPostureStopsTheWheelsAndIsCounted" in listed
 
 

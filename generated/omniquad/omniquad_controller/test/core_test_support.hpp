@@ -15,11 +15,17 @@ namespace core = omniquad_controller::core;
 inline constexpr double kTol = 1e-9;
 inline constexpr double kPeriod = 1.0 / 100.0;
 
+/// Distinct wheel positions; the legs at the nominal posture, where the core's J(q) is the
+/// one the kinematic test vectors are computed for (on a CAD export J depends on the posture
+/// in every column, not only in the yaw column).
 inline core::State measured()
 {
   core::State s{};
-  for (std::size_t i = 0; i < core::kNumMotors; ++i) {
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {
     s.position[i] = 0.01 * static_cast<double>(i);
+  }
+  for (std::size_t j = 0; j < core::kNumJoints; ++j) {
+    s.position[core::kNumWheels + j] = core::kNominalPosture[j];
   }
   return s;
 }

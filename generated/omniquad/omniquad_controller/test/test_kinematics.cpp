@@ -19,16 +19,16 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   const core::Core c;
   const auto & ik = c.config().kinematics.ik;
   EXPECT_NEAR(ik[0][0], -20.0, kTol);
-  EXPECT_NEAR(ik[0][1], 19.999999999999996, kTol);
+  EXPECT_NEAR(ik[0][1], 20.0, kTol);
   EXPECT_NEAR(ik[0][2], 8.80086773916, kTol);
   EXPECT_NEAR(ik[1][0], -20.0, kTol);
-  EXPECT_NEAR(ik[1][1], -19.999999999999996, kTol);
+  EXPECT_NEAR(ik[1][1], -20.0, kTol);
   EXPECT_NEAR(ik[1][2], 8.80086773916, kTol);
   EXPECT_NEAR(ik[2][0], 20.0, kTol);
-  EXPECT_NEAR(ik[2][1], 19.999999999999996, kTol);
+  EXPECT_NEAR(ik[2][1], 20.0, kTol);
   EXPECT_NEAR(ik[2][2], 8.80086773916, kTol);
   EXPECT_NEAR(ik[3][0], 20.0, kTol);
-  EXPECT_NEAR(ik[3][1], -19.999999999999996, kTol);
+  EXPECT_NEAR(ik[3][1], -20.0, kTol);
   EXPECT_NEAR(ik[3][2], 8.80086773916, kTol);
 }
 
@@ -40,14 +40,14 @@ TEST(Kinematics, FkMatrixMatchesCasadi)
   EXPECT_NEAR(fk[0][1], -0.0125, kTol);
   EXPECT_NEAR(fk[0][2], 0.0125, kTol);
   EXPECT_NEAR(fk[0][3], 0.0125, kTol);
-  EXPECT_NEAR(fk[1][0], 0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[1][1], -0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[1][2], 0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[1][3], -0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[2][0], 0.028406289857943183, kTol);
-  EXPECT_NEAR(fk[2][1], 0.028406289857943183, kTol);
-  EXPECT_NEAR(fk[2][2], 0.028406289857943183, kTol);
-  EXPECT_NEAR(fk[2][3], 0.028406289857943183, kTol);
+  EXPECT_NEAR(fk[1][0], 0.0125, kTol);
+  EXPECT_NEAR(fk[1][1], -0.0125, kTol);
+  EXPECT_NEAR(fk[1][2], 0.0125, kTol);
+  EXPECT_NEAR(fk[1][3], -0.0125, kTol);
+  EXPECT_NEAR(fk[2][0], 0.0284062898579, kTol);
+  EXPECT_NEAR(fk[2][1], 0.0284062898579, kTol);
+  EXPECT_NEAR(fk[2][2], 0.0284062898579, kTol);
+  EXPECT_NEAR(fk[2][3], 0.0284062898579, kTol);
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
@@ -69,10 +69,10 @@ TEST(Kinematics, TwistToWheelRatesVectors)
   }
   {
     const auto rates = c.wheel_rates({0.0, 0.5, 0.0});
-    EXPECT_NEAR(rates[0], 9.999999999999998, kTol);
-    EXPECT_NEAR(rates[1], -9.999999999999998, kTol);
-    EXPECT_NEAR(rates[2], 9.999999999999998, kTol);
-    EXPECT_NEAR(rates[3], -9.999999999999998, kTol);
+    EXPECT_NEAR(rates[0], 10.0, kTol);
+    EXPECT_NEAR(rates[1], -10.0, kTol);
+    EXPECT_NEAR(rates[2], 10.0, kTol);
+    EXPECT_NEAR(rates[3], -10.0, kTol);
   }
   {
     const auto rates = c.wheel_rates({0.0, 0.0, 1.0});
@@ -91,10 +91,10 @@ TEST(Kinematics, TwistToWheelRatesVectors)
   {
     const auto rates =
       c.wheel_rates({-0.26203537290810863, 0.04422922529595186, -0.2600896669038415});
-    EXPECT_NEAR(rates[0], 3.8362772053383205, kTol);
-    EXPECT_NEAR(rates[1], 2.067108193500247, kTol);
-    EXPECT_NEAR(rates[2], -6.645137710986025, kTol);
-    EXPECT_NEAR(rates[3], -8.414306722824097, kTol);
+    EXPECT_NEAR(rates[0], 3.8362772053383214, kTol);
+    EXPECT_NEAR(rates[1], 2.067108193500246, kTol);
+    EXPECT_NEAR(rates[2], -6.645137710986024, kTol);
+    EXPECT_NEAR(rates[3], -8.414306722824099, kTol);
   }
   {
     const auto rates =
@@ -107,17 +107,17 @@ TEST(Kinematics, TwistToWheelRatesVectors)
   {
     const auto rates = c.wheel_rates({-0.48683200844512586, 0.33746908209646, -0.4812919713439847});
     EXPECT_NEAR(rates[0], 12.250234827113722, kTol);
-    EXPECT_NEAR(rates[1], -1.2485284567446744, kTol);
-    EXPECT_NEAR(rates[2], -7.223045510691314, kTol);
+    EXPECT_NEAR(rates[1], -1.2485284567446753, kTol);
+    EXPECT_NEAR(rates[2], -7.223045510691313, kTol);
     EXPECT_NEAR(rates[3], -20.72180879454971, kTol);
   }
   {
     const auto rates =
       c.wheel_rates({-0.2656690389533036, 0.4956448355104628, -0.05947298495510411});
-    EXPECT_NEAR(rates[0], 14.702863614632404, kTol);
-    EXPECT_NEAR(rates[1], -5.122929805786106, kTol);
-    EXPECT_NEAR(rates[2], 4.076102056500258, kTol);
-    EXPECT_NEAR(rates[3], -15.74969136391825, kTol);
+    EXPECT_NEAR(rates[0], 14.702863614632406, kTol);
+    EXPECT_NEAR(rates[1], -5.122929805786108, kTol);
+    EXPECT_NEAR(rates[2], 4.07610205650026, kTol);
+    EXPECT_NEAR(rates[3], -15.749691363918252, kTol);
   }
   {
     const auto rates =
@@ -135,26 +135,26 @@ TEST(Kinematics, WheelRatesToTwistVectors)
   {
     const core::Twist t = c.base_twist({{1.0, 0.0, 0.0, 0.0}});
     EXPECT_NEAR(t.vx, -0.0125, kTol);
-    EXPECT_NEAR(t.vy, 0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, 0.028406289857943183, kTol);
+    EXPECT_NEAR(t.vy, 0.0125, kTol);
+    EXPECT_NEAR(t.wz, 0.0284062898579, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 1.0, 0.0, 0.0}});
     EXPECT_NEAR(t.vx, -0.0125, kTol);
-    EXPECT_NEAR(t.vy, -0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, 0.028406289857943183, kTol);
+    EXPECT_NEAR(t.vy, -0.0125, kTol);
+    EXPECT_NEAR(t.wz, 0.0284062898579, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 0.0, 1.0, 0.0}});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
-    EXPECT_NEAR(t.vy, 0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, 0.028406289857943183, kTol);
+    EXPECT_NEAR(t.vy, 0.0125, kTol);
+    EXPECT_NEAR(t.wz, 0.0284062898579, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 1.0}});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
-    EXPECT_NEAR(t.vy, -0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, 0.028406289857943183, kTol);
+    EXPECT_NEAR(t.vy, -0.0125, kTol);
+    EXPECT_NEAR(t.wz, 0.0284062898579, kTol);
   }
   {
     const core::Twist t = c.base_twist({{-10.0, -10.0, 10.0, 10.0}});
@@ -163,10 +163,9 @@ TEST(Kinematics, WheelRatesToTwistVectors)
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{9.999999999999998, -9.999999999999998, 9.999999999999998, -9.999999999999998}});
+    const core::Twist t = c.base_twist({{10.0, -10.0, 10.0, -10.0}});
     EXPECT_NEAR(t.vx, 0.0, kTol);
-    EXPECT_NEAR(t.vy, 0.5000000000000001, kTol);
+    EXPECT_NEAR(t.vy, 0.5, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
@@ -174,21 +173,21 @@ TEST(Kinematics, WheelRatesToTwistVectors)
       c.base_twist({{8.80086773916, 8.80086773916, 8.80086773916, 8.80086773916}});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
-    EXPECT_NEAR(t.wz, 1.0000000000000002, kTol);
+    EXPECT_NEAR(t.wz, 0.9999999999984799, kTol);
   }
   {
     const core::Twist t = c.base_twist(
       {{9.400433869579999, 9.400433869579999, -0.5995661304200004, -0.5995661304200004}});
     EXPECT_NEAR(t.vx, -0.24999999999999997, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
-    EXPECT_NEAR(t.wz, 0.5, kTol);
+    EXPECT_NEAR(t.wz, 0.49999999999923983, kTol);
   }
   {
     const core::Twist t = c.base_twist(
-      {{3.8362772053383205, 2.067108193500247, -6.645137710986025, -8.414306722824097}});
+      {{3.8362772053383214, 2.067108193500246, -6.645137710986024, -8.414306722824099}});
     EXPECT_NEAR(t.vx, -0.26203537290810863, kTol);
-    EXPECT_NEAR(t.vy, 0.04422922529595184, kTol);
-    EXPECT_NEAR(t.wz, -0.2600896669038415, kTol);
+    EXPECT_NEAR(t.vy, 0.044229225295951885, kTol);
+    EXPECT_NEAR(t.wz, -0.26008966690344615, kTol);
   }
 }
 

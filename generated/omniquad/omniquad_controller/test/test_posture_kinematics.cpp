@@ -259,7 +259,11 @@ TEST(PostureKinematics, ContactPointsMatchCasadi)
   }
 }
 
-TEST(PostureKinematics, NominalPostureEqualsTheFixedClosedForm)
+// J(q_nominal) is the URDF's no-slip physics; the fixed closed form assumes the ideal layout
+// (one radius, a rectangle, the exact roller angle). They differ per entry by at most what the
+// tolerance model accepts for this URDF (wheels.geometry_tolerance, angle_tolerance): the same
+// bound `mulinex-gen kinematics` prints for posture_nominal_equals_closed_form.
+TEST(PostureKinematics, NominalPostureIsTheFixedClosedFormWithinTheTolerances)
 {
   core::PostureKinematics pk;
   ASSERT_TRUE(core::evaluate_posture_kinematics(core::kNominalPosture, kRadius, pk));
@@ -269,9 +273,16 @@ TEST(PostureKinematics, NominalPostureEqualsTheFixedClosedForm)
     {20.0, 19.999999999999996, 8.80086773916},
     {20.0, -19.999999999999996, 8.80086773916},
   }};
+  const std::array<std::array<double, 3>, core::kNumWheels> bound{{
+    {0.861799387799, 1.3853981634, 0.571198730294},
+    {0.861799387799, 1.3853981634, 0.571198730294},
+    {0.861799387799, 1.3853981634, 0.571198730294},
+    {0.861799387799, 1.3853981634, 0.571198730294},
+  }};
   for (std::size_t i = 0; i < core::kNumWheels; ++i) {
     for (std::size_t c = 0; c < 3; ++c) {
-      expect_close(pk.kin.ik[i][c], closed_form[i][c], core::kMotorNames[i]);
+      EXPECT_LE(std::abs(pk.kin.ik[i][c] - closed_form[i][c]), bound[i][c])
+        << core::kMotorNames[i] << " column " << c;
     }
   }
   expect_close(pk.conditioning, core::kNominalConditioning, "nominal");
@@ -435,8 +446,10 @@ TEST(PostureKinematics, ANewWheelRadiusReEvaluatesJ)
   core::PostureKinematics wider;
   ASSERT_TRUE(core::evaluate_posture_kinematics(a.q, 2.0 * kRadius, wider));
   const auto rates = core::wheel_rates(wider.kin, a.twist);
-  for (std::size_t i = 0; i < core::kNumWheels; ++i) {  // about half the rates of kRadius
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+    // Not exactly half the rates of kRadius: where a wheel axis is tilted, the contact point
+    // (the lowest point of the wheel) moves with the radius.
     expect_close(out.velocity[i], rates[i], a.label);
-    EXPECT_NEAR(out.velocity[i], 0.5 * a.rates[i], 1e-6 * std::abs(a.rates[i]) + 1e-9) << a.label;
+    EXPECT_GT(std::abs(out.velocity[i] - a.rates[i]), 0.1 * std::abs(a.rates[i])) << a.label;
   }
 }

@@ -88,6 +88,9 @@ class MecanumExport:
     y: float = 0.1  # wheel joint origins at (+-x, +-y, 0) in base_link
     digits: int = 5  # of the roller origins and azimuths, as exporters round
     mm_meshes: bool = False  # the roller STL in millimetres with scale 0.001
+    wheel_rpy: str = "0 0 0"  # of the wheel joints, as written (a rounded yaw tilts the axes)
+    legs: bool = False  # each wheel at the end of a one-joint leg <pos>_HFE (about y)
+    leg_length: float = 0.15  # from the HFE joint down to the wheel joint
 
     def origin(self, k: int) -> tuple[float, float, float, float]:
         """(x, y, z, azimuth) of roller k as written in the URDF (rounded)."""
@@ -116,9 +119,18 @@ def _inertial(mass: float, ixx: float, iyy: float, izz: float) -> str:
 def _wheel(name: str, e: MecanumExport, side: int, tilt_sign: int) -> str:
     """A wheel joint on the base, its hub link and its roller joints/links."""
     x, y = (e.x if name[1] == "F" else -e.x), side * e.y
-    parts = [f'''  <joint name="{name}_WHEEL_JNT" type="continuous">
-    <parent link="base_link"/><child link="{name}_WHEEL"/>
-    <origin xyz="{x} {y} 0" rpy="0 0 0"/><axis xyz="0 {side} 0"/>
+    parent, origin, parts = "base_link", f"{x} {y} 0", []
+    if e.legs:  # at HFE = 0 the wheel is where it is without legs
+        parts.append(f'''  <joint name="{name}_HFE" type="revolute">
+    <parent link="base_link"/><child link="{name}_LEG"/>
+    <origin xyz="{x} {y} {e.leg_length}" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-1.0" upper="1.0" effort="20" velocity="5"/>
+  </joint>
+  <link name="{name}_LEG">{_inertial(0.3, 3e-4, 3e-4, 1e-4)}</link>''')
+        parent, origin = f"{name}_LEG", f"0 0 {-e.leg_length}"
+    parts += [f'''  <joint name="{name}_WHEEL_JNT" type="continuous">
+    <parent link="{parent}"/><child link="{name}_WHEEL"/>
+    <origin xyz="{origin}" rpy="{e.wheel_rpy}"/><axis xyz="0 {side} 0"/>
   </joint>
   <link name="{name}_WHEEL">
     <visual><origin xyz="0 {0 if side > 0 else -0.02} 0" rpy="0 0 0"/>

@@ -1,0 +1,87 @@
+"""Every description `validate` accepts generates a package whose own tests pass — also when
+the URDF deviates from the IK's ideal layout within the tolerances, as CAD exports do: roller
+angles rounded in the rpy (134.977° for 135°), roller origins rounded to a few digits, the
+radius measured on meshes, wheel axes tilted by a rounded yaw or a `-1.57` roll. In fixed
+mode the controller evaluates the closed form; in posture mode it evaluates J(q) from the URDF
+chains, which differs from the closed form by what the tolerances accept (the real Mulinex
+quadrupeds' case): their generated GoogleTests must hold either way."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from exports import MecanumExport, differential_export, mecanum_export
+from generation_support import compile_and_run_core_tests
+
+from generator.diagnostics import Severity
+from generator.pipeline import Described, describe
+
+LEGS = ("LF", "LH", "RF", "RH")
+POSTURE_YAML = """  kinematics: posture
+joints: [LF_HFE, LH_HFE, RF_HFE, RH_HFE]
+postures:
+  crouch:
+    duration: 2.0
+    joints: {LF_HFE: 0.3, LH_HFE: -0.3, RF_HFE: 0.3, RH_HFE: -0.3}
+"""
+
+
+def _valid_with_deviations(robot_dir: Path) -> Described:
+    """Described without errors, with at least one tolerance warning (the CAD-like case)."""
+    result = describe(robot_dir)
+    assert result.ok, [d.format() for d in result.diagnostics if d.is_error]
+    warnings = [d.message for d in result.diagnostics if d.severity is Severity.WARNING]
+    assert any("within wheels." in w for w in warnings), warnings
+    return result
+
+
+def _mecanum(root: Path, export: MecanumExport, posture: bool) -> Path:
+    description = mecanum_export(root, export)
+    if posture:
+        description.write_text(description.read_text(encoding="utf-8") + POSTURE_YAML,
+                               encoding="utf-8")
+    return root
+
+
+CASES = {
+    "rounded_rollers_fixed": (MecanumExport(), False),
+    "tilted_axes_fixed": (MecanumExport(wheel_rpy="0 0 0.003"), False),
+    "rounded_rollers_posture": (MecanumExport(legs=True), True),
+    "tilted_axes_posture": (MecanumExport(legs=True, wheel_rpy="0 0 0.003"), True),
+}
+
+
+@pytest.mark.cpp
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_a_mecanum_cad_export_generates_a_package_whose_tests_pass(case: str,
+                                                                    tmp_path: Path) -> None:
+    export, posture = CASES[case]
+    robot_dir = _mecanum(tmp_path / "robot", export, posture)
+    result = _valid_with_deviations(robot_dir)
+    kin = result.kinematics
+    assert kin is not None
+    gap = float(np.max(np.abs(np.asarray(kin.controller_ik) - np.asarray(kin.ik))))
+    if posture:
+        # The controller's J(q_nominal) is not the closed form: the generated tests must not
+        # assume it is (they did, and failed on the real Mulinex by 2.3e-3 in 20).
+        assert kin.posture is not None and gap > 1e-6
+        assert np.all(np.abs(np.asarray(kin.controller_ik) - np.asarray(kin.ik))
+                      <= np.asarray(kin.bound))
+    else:
+        assert gap == 0.0
+    listed = compile_and_run_core_tests(robot_dir, "car", tmp_path)
+    assert "IkMatrixMatchesCasadi" in listed
+    if posture:
+        assert "NominalPostureIsTheFixedClosedFormWithinTheTolerances" in listed
+
+
+@pytest.mark.cpp
+def test_a_vendor_differential_base_with_rounded_rpy_generates_passing_tests(
+        tmp_path: Path) -> None:
+    robot_dir = tmp_path / "robot"
+    differential_export(robot_dir, rpy="-1.57 0 0")
+    _valid_with_deviations(robot_dir)
+    listed = compile_and_run_core_tests(robot_dir, "base", tmp_path)
+    assert "WheelRatesToTwistVectors" in listed
