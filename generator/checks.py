@@ -260,7 +260,8 @@ def check_nominal_posture(ctx: Context) -> Iterator[Diagnostic]:
 
 def check_sim_performance(ctx: Context) -> Iterator[Diagnostic]:
     sim = hardware.interface_set(ctx.data["hardware"]).name == "sim"
-    if sim and ctx.data["publish"]["performance"]:
+    # Only when asked for: the default (true) applies to the pi3hat interface set alone.
+    if sim and ctx.doc.get(("publish", "performance")) is True:
         yield ctx.warning(("publish", "performance"), "performance statistics come from the "
                           "pi3hat hardware; with the sim interface set ~/performance is not "
                           "published")

@@ -89,12 +89,14 @@ def validate(con: Console, args: argparse.Namespace) -> int:
 
 
 def kinematics(con: Console, args: argparse.Namespace) -> int:
-    result = describe(args.path)
+    # The geometry comes first when describing a robot: motor ids may be filled in later.
+    result = describe(args.path, hardware_errors_stop=False)
     robot, kin = result.robot, result.kinematics
     if robot is None or kin is None:
         con.diagnostics(result.diagnostics)
         return EXIT_INVALID
-    asked = posture_report.requested(robot, kin, (args.posture or []) if result.ok else [])
+    asked = posture_report.requested(robot, kin,
+                                     (args.posture or []) if result.geometry_ok else [])
     if args.json:
         out = report.kinematics_json(robot, kin, result.diagnostics)
         print(json.dumps({**out, **posture_report.json_sections(robot, kin, asked)}, indent=2))
@@ -110,7 +112,10 @@ def kinematics(con: Console, args: argparse.Namespace) -> int:
         svg = posture_plot.postures_svg(robot, kin, asked.results) if asked.results else \
             plot.wheel_layout_svg(robot, kin)
         report.write_text(args.plot, svg)
-    return EXIT_OK if result.ok else EXIT_INVALID
+    if result.deferred and not args.json:
+        con.say(f"note: {len(result.deferred)} error(s) of the hardware section above do not "
+                "affect the kinematics; `validate` and `generate` refuse them")
+    return EXIT_OK if result.geometry_ok else EXIT_INVALID
 
 
 def _render_all(con: Console, paths: list[Path], jobs: int = 1) -> list[OutputSet] | None:

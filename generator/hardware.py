@@ -81,6 +81,9 @@ class Profile:
     joint_states: tuple[str, ...] | None = None
     gazebo: Mapping[str, GazeboPlugin] | None = None  # ROS distro -> Gazebo system plugin
     launch_depends: tuple[str, ...] = ()  # run-time packages of its bring-up
+    # Its tag carries the motor table (ids, buses, gains, driver limits, resolutions): the
+    # rules of the plugin that reads them apply to this profile only.
+    motor_table: bool = False
 
     def plugin(self, distro: str, custom: str) -> str:
         return self.plugins.get(distro, custom)
@@ -99,7 +102,8 @@ PROFILES: Mapping[str, Profile] = {
         "pi3hat", {"humble": PI3HAT_PLUGIN, "jazzy": PI3HAT_PLUGIN}, "pi3hat",
         {"sim": "the pi3hat plugin runs every motor in moteus position mode: a controller of "
                 "the sim interface set writes only velocity or effort and leaves the position "
-                "command at 0 rad with the full KP gain; use `interfaces: pi3hat`"}),
+                "command at 0 rad with the full KP gain; use `interfaces: pi3hat`"},
+        motor_table=True),
     # gz_ros2_control (jazzy branch: src/gz_system.cpp, gz_hardware_plugins.xml) and its
     # Humble predecessor ign_ros2_control (humble branch: ign_hardware_plugins.xml) export
     # position/velocity/effort per joint only; GPIOs and other names are not simulated.

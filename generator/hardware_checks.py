@@ -9,6 +9,7 @@ cited there); this module only locates the values and words the messages.
 from __future__ import annotations
 
 import difflib
+import functools
 from collections.abc import Iterator
 from typing import Any
 
@@ -41,12 +42,27 @@ def _given(ctx: Context, path: PathKey) -> bool:
 
 
 def _at(ctx: Context, *paths: PathKey) -> tuple[PathKey, bool]:
-    """(path, at its key?) of the first of `paths` written in the file; else the first path,
-    reported at the nearest value written above it (the key to add is in its dotted path)."""
+    """(path, at its key?) of the first of `paths` written in the file; else the nearest
+    written section above the first (the message names the key to add there), or the top-level
+    section itself when the file has none of it."""
     for path in paths:
         if _given(ctx, path):
             return path, True
-    return paths[0], False
+    first = paths[0]
+    for n in range(len(first) - 1, 0, -1):
+        if _given(ctx, first[:n]):
+            return first[:n], True
+    return first[:1], False
+
+
+def _plugin_rule(check: Check) -> Check:
+    """A rule of the plugin that reads the motor table: run only for a profile whose tag
+    carries it (a mock or Gazebo description never hears of the pi3hat plugin)."""
+    @functools.wraps(check)
+    def run(ctx: Context) -> Iterator[Diagnostic]:
+        if _profile(ctx).motor_table:
+            yield from check(ctx)
+    return run
 
 
 def _value_at(ctx: Context, joint: str, *keys: str) -> PathKey:
@@ -142,8 +158,6 @@ def check_table_keys(ctx: Context) -> Iterator[Diagnostic]:
 
 def check_table_complete(ctx: Context) -> Iterator[Diagnostic]:
     """The pi3hat profile writes every motor's params: each must be known."""
-    if _profile(ctx).name != "pi3hat":
-        return
     table = _table(ctx)
     absent = [m.joint for m in table.motors if not _given(ctx, ("hardware", "motors", m.joint))]
     if absent:
@@ -230,7 +244,7 @@ def check_second_encoder_settings(ctx: Context) -> Iterator[Diagnostic]:
                     yield ctx.error(("hardware", "motors", name, "resolutions", key),
                                     f"{name} has no second encoder (not in "
                                     "second_encoder_joints); remove this resolution")
-    if _profile(ctx).name != "pi3hat":
+    if not _profile(ctx).motor_table:
         return
     for i, name in enumerate(ctx.data["second_encoder_joints"]):
         enc = hw.merged(h, name).get("second_encoder", {})
@@ -274,8 +288,9 @@ def check_limits(ctx: Context) -> Iterator[Diagnostic]:
                 at, at_key = _at(ctx, _value_at(ctx, m.joint, "limits", key),
                                  ("hardware", "motors", m.joint))
                 yield ctx.warning(at, f"{key} of joint {m.joint} is 0, which the plugin treats "
-                                  "as no limit (moteus nan); set a value just inside it (e.g. "
-                                  "0.001) to keep the limit", key=at_key)
+                                  f"as no limit (moteus nan); set hardware.motors.{m.joint}."
+                                  f"limits.{key} just inside it (e.g. 0.001) to keep the limit",
+                                  key=at_key)
 
 
 def check_resolutions(ctx: Context) -> Iterator[Diagnostic]:
@@ -304,8 +319,6 @@ def check_resolutions(ctx: Context) -> Iterator[Diagnostic]:
 def check_distributor_joints(ctx: Context) -> Iterator[Diagnostic]:
     """On Jazzy every <joint> of the tag must be a URDF joint that is not fixed: the
     generated macro adds a continuous joint for a distributor the URDF does not have."""
-    if _profile(ctx).name != "pi3hat":
-        return
     for i, name in enumerate(ctx.data["distributors"]):
         fact = ctx.facts.joints.get(name)
         if fact is not None and fact.type == "fixed":
@@ -324,14 +337,14 @@ CHECKS: tuple[Check, ...] = (
     check_mock_dynamics,
     check_sim_set_drops,
     check_table_keys,
-    check_table_complete,
-    check_ids,
-    check_distributor_bus,
-    check_transmissions,
+    _plugin_rule(check_table_complete),
+    _plugin_rule(check_ids),
+    _plugin_rule(check_distributor_bus),
+    _plugin_rule(check_transmissions),
     check_second_encoder_settings,
-    check_limits,
-    check_resolutions,
-    check_distributor_joints,
+    _plugin_rule(check_limits),
+    _plugin_rule(check_resolutions),
+    _plugin_rule(check_distributor_joints),
 )
 
 

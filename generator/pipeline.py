@@ -25,10 +25,20 @@ class Described:
     robot: Robot | None
     diagnostics: tuple[Diagnostic, ...]
     kinematics: Kinematics | None = None
+    # Errors of the hardware section that did not stop the model (describe's
+    # hardware_errors_stop=False); also in `diagnostics`.
+    deferred: tuple[Diagnostic, ...] = ()
 
     @property
     def ok(self) -> bool:
         return self.robot is not None and not has_errors(list(self.diagnostics))
+
+    @property
+    def geometry_ok(self) -> bool:
+        """Valid but for the deferred hardware errors: what `kinematics` needs."""
+        deferred = set(map(id, self.deferred))
+        return self.robot is not None and not has_errors(
+            [d for d in self.diagnostics if id(d) not in deferred])
 
 
 def resolve_description(path: Path) -> Path:
@@ -45,7 +55,10 @@ def discover(robots_dir: Path) -> list[Path]:
     return sorted(robots_dir.glob(f"*/{DESCRIPTION_FILE}"))
 
 
-def describe(path: Path) -> Described:
+def describe(path: Path, hardware_errors_stop: bool = True) -> Described:
+    """Load, check and model the description at `path`, then derive its kinematics. With
+    `hardware_errors_stop` False (the `kinematics` command) an incomplete hardware section is
+    reported but does not stop the model: the geometry does not depend on it."""
     source = resolve_description(path).resolve()
     doc, diagnostics = load_yaml(source)
     if diagnostics:
@@ -59,13 +72,15 @@ def describe(path: Path) -> Described:
     if facts is None:
         return Described(source, None, tuple(found))
     found += checks.check(doc, data, facts)
-    found += hardware_checks.check(doc, data, facts)
-    if has_errors(found):
-        return Described(source, None, tuple(found))
+    hardware = hardware_checks.check(doc, data, facts)
+    if has_errors(found) or (hardware_errors_stop and has_errors(hardware)):
+        return Described(source, None, tuple(found + hardware))
+    found += hardware
     robot = build(data, doc, facts, source)
     kinematics = derive(robot)
     found += kinematics.diagnostics
-    return Described(source, robot, tuple(found), kinematics)
+    deferred = tuple(d for d in hardware if d.is_error)
+    return Described(source, robot, tuple(found), kinematics, deferred)
 
 
 def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]) \

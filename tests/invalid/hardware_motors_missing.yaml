@@ -1,5 +1,5 @@
-# expect: 4:1 hardware.motor_defaults: every motor needs transmission, kp, kd for the pi3hat profile
-# expect: 4:1 hardware.motors: the pi3hat profile needs the id and bus of every motor
+# expect: 4:1 hardware: every motor needs transmission, kp, kd for the pi3hat profile
+# expect: 4:1 hardware: the pi3hat profile needs the id and bus of every motor
 # The pi3hat profile (the default) without a motor table.
 schema_version: 1
 name: quadruped
