@@ -59,10 +59,16 @@ def joint_paths(ctx: Context) -> Iterator[tuple[PathKey, str, str]]:
 
 def check_base_link(ctx: Context) -> Iterator[Diagnostic]:
     base = ctx.data["urdf"]["base_link"]
-    if base not in ctx.facts.links:
-        root = ctx.facts.root_link
-        hint = _suggest(base, sorted(ctx.facts.links)) or f"; its root link is {root!r}"
+    if base in ctx.facts.links:
+        return
+    root = ctx.facts.root_link
+    hint = _suggest(base, sorted(ctx.facts.links)) or f"; its root link is {root!r}"
+    if ctx.doc.get(("urdf", "base_link")) is not None:
         yield ctx.error(("urdf", "base_link"), f"link {base!r} is not in the URDF{hint}")
+    else:  # the default: the URDF's root link was renamed
+        yield ctx.facts.located(f"link {root}", f"link[{root}]", f"the root link is {root!r}, "
+                                f"not {base!r} (the default of urdf.base_link); rename it, or "
+                                f"set urdf.base_link: {root} in the description")
 
 
 def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
@@ -84,6 +90,12 @@ def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
             yield ctx.error(path, f"wheel joint {name!r} is {fact.type} with limits "
                             f"[{lim.lower:g}, {lim.upper:g}]; a wheel must spin freely: make it "
                             "continuous in the URDF")
+        elif role == "wheel" and fact.type == "revolute" and fact.limits is not None:
+            lim = fact.limits
+            yield ctx.facts.located(
+                f"joint {name}", f"joint[{name}]", f"wheel joint {name!r} is revolute with "
+                f"lower {lim.lower or 0:.6g} and upper {lim.upper or 0:.6g} (omitted limits are "
+                "0), so it cannot turn; make it continuous")
         elif role == "wheel" and fact.type == "prismatic":
             yield ctx.error(path, f"wheel joint {name!r} is prismatic; a wheel must be continuous")
 

@@ -53,6 +53,7 @@ from generator.wheel_geometry import (
     WheelGeometry,
     contact_point,
     contact_slip,
+    implausible,
     wheel_geometry,
     with_radius,
 )
@@ -589,6 +590,7 @@ def derive(robot: Robot) -> Kinematics:
                       f"{_axis_name(g.axis)}; its IK row is negated (handled automatically)",
                       Severity.INFO)
     _mesh_problems(robot, geometry, diags)
+    _implausible_wheels(robot, geometry, diags)
     _check_layout(robot, geometry, rows, diags)
     # A wheel at the wrong position makes every derived parameter meaningless: stop here.
     measured: dict[str, float] = {}
@@ -643,6 +645,16 @@ def _mesh_problems(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diag
             "make the file available or declare wheels.radius"
         diags.add(_wheel_path(g.wheel, robot), f"{problem} (the mesh of {used}); {then}",
                   Severity.WARNING)
+
+
+def _implausible_wheels(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags) -> None:
+    """Radius and position bounds, at the wheel joint in the URDF."""
+    for g in geometry:
+        joint = g.wheel.joint
+        for error, message in implausible(g):
+            diags.items.append(robot.facts.located(
+                f"joint {joint}", f"joint[{joint}]", f"wheel joint {joint}: {message}",
+                Severity.ERROR if error else Severity.WARNING))
 
 
 _KEY_OF: dict[str, PathKey] = {

@@ -11,10 +11,14 @@ from __future__ import annotations
 
 import contextlib
 import difflib
+import errno
+import hashlib
 import io
 import math
 import os
 import re
+import stat
+import tempfile
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,6 +27,7 @@ from typing import Any
 import yaml
 
 from generator.diagnostics import Diagnostic, Mark, display_path
+from generator.urdf_location import UrdfSource
 
 PathKey = tuple[str | int, ...]
 
@@ -459,36 +464,77 @@ def needs_xacro(text: str) -> bool:
     return bool(_XACRO_NAMESPACE.search(text)) or "${" in text or "$(" in text
 
 
+@dataclass(frozen=True)
+class Expanded:
+    """The URDF XML text of a urdf.file, and where its lines are shown (UrdfSource)."""
+
+    text: str
+    source: UrdfSource
+
+
 def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]) -> str:
+    """The URDF XML text of `file` (see `expand`)."""
+    return expand(file, args, packages).text
+
+
+def _file_problem(file: Path) -> str | None:
+    """Why `file` cannot be read as a URDF, in the words of its file-system case."""
+    shown = printable(display_path(file))[:200]
+    try:
+        mode = file.stat().st_mode
+    except OSError as exc:  # e.g. a name longer than the file system allows
+        if exc.errno == errno.ELOOP:
+            return f"{shown} is a symbolic link loop; point the link at a real file"
+        if isinstance(exc, FileNotFoundError):
+            broken = " (a symbolic link to a missing file)" if file.is_symlink() else ""
+            return f"there is no file {shown}{broken} (urdf.file is relative to the description)"
+        return f"cannot use {shown}: {exc.strerror}"
+    except ValueError:  # a NUL in the name
+        return f"cannot use {shown}: the name contains a NUL character"
+    if stat.S_ISDIR(mode):
+        return f"{shown} is a directory; give the .urdf or .xacro file inside it"
+    if not stat.S_ISREG(mode):
+        return f"{shown} is not a regular file (a FIFO, socket or device); give a URDF file"
+    if not os.access(file, os.R_OK):
+        return f"{shown} is not readable (permission denied); fix its permissions"
+    return None
+
+
+def expand(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]) -> Expanded:
     """The URDF XML text of `file`, expanded with xacro and `args` when it is a .xacro file
     or holds xacro markup (`needs_xacro`), whatever its name."""
-    try:
-        exists = file.is_file()
-    except OSError as exc:  # e.g. a name longer than the file system allows
-        raise UrdfLoadError(f"cannot use {printable(display_path(file))[:200]}: "
-                            f"{exc.strerror}") from exc
-    if not exists:
-        raise UrdfLoadError(f"there is no file {printable(display_path(file))} (urdf.file is "
-                            "relative to the description)")
+    problem = _file_problem(file)
+    if problem is not None:
+        raise UrdfLoadError(problem)
     if file.suffix != ".xacro":
         try:
             text = file.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
-            raise UrdfLoadError(f"cannot read {printable(str(file))}: "
+            raise UrdfLoadError(f"cannot read {printable(display_path(file))}: "
                                 f"{printable(str(exc))}") from exc
         if not needs_xacro(text):
-            return text
+            return Expanded(text, UrdfSource(file))
+    text, read = _run_xacro(file, args, packages)
+    return Expanded(text, UrdfSource(file, keep_expansion(file, args, text), read))
+
+
+def _run_xacro(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]) \
+        -> tuple[str, tuple[Path, ...]]:
+    """The expanded text and every file xacro read (`file` first)."""
     import xacro
 
     stderr = io.StringIO()
     cwd = os.getcwd()
     try:
+        xacro.all_includes = []
         with _xacro_find(packages), contextlib.redirect_stderr(stderr):
             doc = xacro.process_file(str(file), mappings=dict(args))
             _drop_comments(doc)
-            text = str(doc.toxml())
+            # xacro's own output format: one element per line, so diagnostics name lines.
+            text = str(doc.toprettyxml(indent="  "))
             doc.unlink()  # minidom trees are cyclic: free them now, not at the next GC pass
-            return text
+        included = (Path(f) for f in xacro.all_includes)
+        return text, tuple(dict.fromkeys((file, *included)))
     except Exception as exc:  # xacro raises many types (XacroException, ExpatError, NameError...)
         where = ""
         stack = [f for f in (xacro.filestack or []) if f]
@@ -498,6 +544,33 @@ def expand_urdf(file: Path, args: Mapping[str, str], packages: Mapping[str, Path
                             f"{printable(where)}") from exc
     finally:
         os.chdir(cwd)
+
+
+def cache_dir() -> Path:
+    """mulinex-gen's cache: $MULINEX_GEN_CACHE, else $XDG_CACHE_HOME/mulinex-gen."""
+    given = os.environ.get("MULINEX_GEN_CACHE")
+    if given:
+        return Path(given)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "mulinex-gen"
+
+
+def keep_expansion(file: Path, args: Mapping[str, str], text: str) -> Path | None:
+    """Write the xacro expansion of `file` where the user can open it (diagnostics name its
+    lines): one file per xacro file and arguments, replaced atomically. None when the cache
+    cannot be written (diagnostics then fall back to the xacro file)."""
+    key = hashlib.sha256(repr((str(file.resolve()), sorted(args.items()))).encode()).hexdigest()
+    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", file.name.removesuffix(".xacro"))[:80]
+    target = cache_dir() / "expanded" / f"{stem}-{key[:12]}.urdf"
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=".tmp-")
+        with os.fdopen(fd, "w", encoding="utf-8") as out:
+            out.write(text)
+        os.replace(tmp, target)
+    except OSError:
+        return None
+    return target
 
 
 def _drop_comments(node: Any) -> None:

@@ -12,7 +12,7 @@ from pathlib import Path
 from generator import checks, hardware_checks, schema
 from generator.diagnostics import Diagnostic, has_errors
 from generator.kinematics import Kinematics, derive
-from generator.load import SourceDoc, UrdfLoadError, UsageError, expand_urdf, load_yaml
+from generator.load import SourceDoc, UrdfLoadError, UsageError, expand, load_yaml
 from generator.model import Robot, build
 from generator.urdf import UrdfFacts, UrdfParseError, parse_urdf
 
@@ -78,10 +78,15 @@ def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]
     file = base / urdf["file"]
     packages = {name: (base / rel).resolve() for name, rel in urdf["packages"].items()}
     try:
-        return parse_urdf(expand_urdf(file, urdf["args"], packages))
-    except (UrdfLoadError, UrdfParseError) as exc:
+        expanded = expand(file, urdf["args"], packages)
+    except UrdfLoadError as exc:
         found.append(Diagnostic(doc.file, doc.mark(("urdf", "file")), "urdf.file",
                                 f"cannot load {urdf['file']!r}: {exc}"))
+        return None
+    try:
+        return parse_urdf(expanded.text, expanded.source)
+    except UrdfParseError as exc:
+        found.extend(expanded.source.diagnostic(p) for p in exc.problems)
         return None
 
 

@@ -9,21 +9,34 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import math
 import os
+import re
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cached_property, lru_cache
+from pathlib import Path
 from typing import Any
 
+from generator import urdf_values, urdf_xml
+from generator.diagnostics import Diagnostic, Mark, Severity
+from generator.urdf_location import UrdfSource
+from generator.urdf_values import MOVABLE
+from generator.urdf_xml import UrdfProblem, UrdfXml
+
 Vec3 = tuple[float, float, float]
-MOVABLE = ("revolute", "continuous", "prismatic")
 
 
 class UrdfParseError(Exception):
-    """The URDF text is not a robot model Pinocchio accepts."""
+    """The URDF text is not a robot model Pinocchio accepts; `problems` locates each reason
+    in the text that was parsed."""
+
+    def __init__(self, problems: Sequence[UrdfProblem]) -> None:
+        super().__init__("; ".join(f"line {p.mark.line}: {p.message}" for p in problems))
+        self.problems = tuple(problems)
 
 
 @dataclass(frozen=True)
@@ -89,9 +102,26 @@ class UrdfFacts:
     links: Mapping[str, LinkFact]
     xml_sha256: str
     xml: str = field(default="", repr=False, compare=False)
+    # Where each `link NAME` / `joint NAME` element starts in the text that was parsed.
+    marks: Mapping[str, Mark] = field(default_factory=dict, repr=False, compare=False)
+    source: UrdfSource = field(default=UrdfSource(Path("robot.urdf")), repr=False,
+                               compare=False)
+
+    def located(self, key: str, path: str, message: str,
+                severity: Severity = Severity.ERROR) -> Diagnostic:
+        """A diagnostic at the element `key` (`link NAME` / `joint NAME`) of the URDF."""
+        return self.source.diagnostic(UrdfProblem(self.marks.get(key, Mark(1, 1)), path,
+                                                  message, severity, element=key))
+
+    @cached_property
+    def _children(self) -> dict[str, list[JointFact]]:
+        out: dict[str, list[JointFact]] = {}
+        for joint in self.joints.values():
+            out.setdefault(joint.parent, []).append(joint)
+        return out
 
     def child_joints(self, link: str) -> list[JointFact]:
-        return [j for j in self.joints.values() if j.parent == link]
+        return list(self._children.get(link, ()))
 
     def subtree_joints(self, link: str) -> list[JointFact]:
         """Every joint below `link`, depth first in document order."""
@@ -102,16 +132,14 @@ class UrdfFacts:
         return out
 
 
+# The readers below run after urdf_values.check and urdfdom accepted the text: every number
+# is well-formed and finite, every joint has its parent and child.
+
+
 def _floats(text: str | None, n: int, default: float = 0.0) -> tuple[float, ...]:
     if text is None:
         return (default,) * n
-    parts = text.split()
-    if len(parts) != n:
-        raise UrdfParseError(f"expected {n} numbers, got {text!r}")
-    try:
-        return tuple(float(p) for p in parts)
-    except ValueError as exc:
-        raise UrdfParseError(f"expected numbers, got {text!r}") from exc
+    return tuple(float(p) for p in text.split())
 
 
 def _vec3(text: str | None, default: float = 0.0) -> Vec3:
@@ -128,26 +156,17 @@ def _origin(elem: ET.Element) -> tuple[Vec3, Vec3]:
 
 def _opt_float(elem: ET.Element, attr: str) -> float | None:
     text = elem.get(attr)
-    if text is None:
-        return None
-    try:
-        return float(text)
-    except ValueError as exc:
-        raise UrdfParseError(f"attribute {attr}={text!r} is not a number") from exc
+    return None if text is None else float(text)
 
 
 def _joint(elem: ET.Element) -> JointFact:
     name = elem.get("name", "")
     jtype = elem.get("type", "")
     parent, child = elem.find("parent"), elem.find("child")
-    if parent is None or child is None:
-        raise UrdfParseError(f"joint {name!r} needs <parent> and <child>")
     axis_el = elem.find("axis")
     # URDF: an omitted <axis> means (1, 0, 0).
     axis = _vec3((axis_el.get("xyz") if axis_el is not None else None) or "1 0 0")
-    norm = sum(a * a for a in axis) ** 0.5
-    if jtype in MOVABLE and norm == 0.0:
-        raise UrdfParseError(f"joint {name!r} has a zero axis")
+    norm = math.hypot(*axis)
     unit = (axis[0] / norm, axis[1] / norm, axis[2] / norm) if norm else axis
     lim_el = elem.find("limit")
     limits = None
@@ -160,7 +179,8 @@ def _joint(elem: ET.Element) -> JointFact:
                             limits.velocity)
     mimic = elem.find("mimic")
     xyz, rpy = _origin(elem)
-    return JointFact(name, jtype, parent.get("link", ""), child.get("link", ""), unit, xyz, rpy,
+    return JointFact(name, jtype, "" if parent is None else parent.get("link", ""),
+                     "" if child is None else child.get("link", ""), unit, xyz, rpy,
                      limits, mimic.get("joint") if mimic is not None else None)
 
 
@@ -190,27 +210,90 @@ def _shapes(link: ET.Element) -> tuple[Shape, ...]:
     return tuple(out)
 
 
-def parse_urdf(xml: str) -> UrdfFacts:
-    """Facts of a URDF document; raises UrdfParseError with the parser's message."""
+def _problem(doc: UrdfXml, elem: ET.Element, message: str) -> UrdfParseError:
+    name = elem.get("name")
+    path = f"{elem.tag}[{name}]" if name is not None else elem.tag
+    return UrdfParseError([UrdfProblem(doc.mark(elem), path, message,
+                                       element=f"{elem.tag} {name or ''}")])
+
+
+def _single_root(doc: UrdfXml, links: Mapping[str, LinkFact],
+                 joints: Mapping[str, JointFact]) -> str:
+    children = {j.child for j in joints.values()}
+    roots = [name for name in links if name not in children]
+    if len(roots) == 1:
+        return roots[0]
+    if not roots:
+        raise _problem(doc, doc.root, "the URDF has no root link (every link is the child of a "
+                       "joint); remove the joint that closes the loop")
+    second = next(e for e in doc.root.findall("link") if e.get("name") == roots[1])
+    raise _problem(doc, second, f"link {roots[1]!r} is a second root link besides "
+                   f"{roots[0]!r} (no joint has it as child); connect it with a joint")
+
+
+def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
+    """Facts of a URDF document; UrdfParseError with every problem located in `xml`: XML
+    syntax, implausible numbers, and whatever urdfdom (Pinocchio's parser) refuses or drops."""
     try:
-        root = ET.fromstring(xml)
-    except ET.ParseError as exc:
-        raise UrdfParseError(f"the URDF is not well-formed XML: {exc}") from exc
+        doc = urdf_xml.parse(xml)
+    except urdf_xml.XmlSyntaxError as exc:
+        raise UrdfParseError([UrdfProblem(exc.mark, "", f"the URDF is not well-formed XML: "
+                                          f"{exc}; fix the XML")]) from exc
+    root = doc.root
     if root.tag != "robot":
-        raise UrdfParseError(f"the root element is <{root.tag}>, expected <robot>")
+        raise _problem(doc, root, f"the root element is <{root.tag}>, expected <robot>; "
+                       "a URDF is a <robot name=...> element")
+    problems = urdf_values.check(doc)
+    if problems:
+        raise UrdfParseError(problems)
+    marks = {key: doc.mark(elem) for key, elem in urdf_values.elements(doc)}
     # Comments (xacro's banner names the input path) and whitespace are not the model: the
     # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
     ET.indent(root, space="")
-    xml = ET.tostring(root, encoding="unicode")
-    pinocchio_model(xml)  # the authoritative parse: refuses what Pinocchio cannot model
+    canonical = ET.tostring(root, encoding="unicode")
+    model, printed = _load_model(canonical)
+    refused = _urdfdom_problems(doc, printed)
+    if refused or model is None:
+        raise UrdfParseError(refused or [UrdfProblem(doc.mark(root), "robot", "Pinocchio "
+                                                     "cannot load the URDF")])
     links = {e.get("name", ""): LinkFact(e.get("name", ""), _shapes(e)) for e in root.iter("link")}
     joints = {j.name: j for j in (_joint(e) for e in root.findall("joint"))}
-    children = {j.child for j in joints.values()}
-    roots = [name for name in links if name not in children]
-    if len(roots) != 1:
-        raise UrdfParseError(f"the URDF must have exactly one root link, found {roots}")
-    return UrdfFacts(root.get("name", ""), roots[0], joints, links,
-                     hashlib.sha256(xml.encode()).hexdigest(), xml)
+    return UrdfFacts(root.get("name", ""), _single_root(doc, links, joints), joints, links,
+                     hashlib.sha256(canonical.encode()).hexdigest(), canonical, marks,
+                     source or UrdfSource(Path("robot.urdf")))
+
+
+_NAMED = re.compile(r"\b(link|joint)\s*\[([^\]]*)\]", re.IGNORECASE)
+_PARTS = ("inertial", "visual", "collision", "limit", "origin", "axis", "mimic", "dynamics")
+
+
+def _urdfdom_problems(doc: UrdfXml, printed: Sequence[str]) -> list[UrdfProblem]:
+    """urdfdom's `Error:` lines as problems at the element they name (`Link [base_link]`);
+    unnamed lines before a named one are its details, after the last one its consequences."""
+    found: list[UrdfProblem] = []
+    details: list[str] = []
+    for line in printed:
+        if not line.startswith("Error:"):
+            continue  # urdfdom's "at line N in link.cpp" continuation lines name its sources
+        text = " ".join(line.removeprefix("Error:").split())
+        named = _NAMED.search(text)
+        if named is None:
+            details.append(text)
+            continue
+        kind, name = named.group(1).lower(), named.group(2)
+        elem = next((e for e in doc.root.findall(kind) if e.get("name") == name), doc.root)
+        part = next((p for p in _PARTS if p in text.lower() and elem.find(p) is not None), None)
+        at = elem.find(part) if part is not None else None
+        cause = "; ".join([*details, text])
+        found.append(UrdfProblem(doc.mark(at if at is not None else elem),
+                                 f"{kind}[{name}]" + (f".{part}" if part else ""),
+                                 f"urdfdom cannot read it ({cause}), so Pinocchio's model would "
+                                 "lack it; fix the element", element=f"{kind} {name}"))
+        details = []
+    if details and not found:
+        found.append(UrdfProblem(doc.mark(doc.root), "robot", f"urdfdom cannot read the URDF "
+                                 f"({'; '.join(details)}); fix it"))
+    return found
 
 
 @contextlib.contextmanager
@@ -231,17 +314,26 @@ def _captured_stderr_fd() -> Iterator[list[str]]:
             lines.extend(line.strip() for line in text.splitlines() if line.strip())
 
 
-@lru_cache(maxsize=64)
-def pinocchio_model(xml: str) -> Any:
-    """The Pinocchio model of `xml`, cached per text (loading is the expensive part).
-    urdfdom's own error lines are quoted in the exception instead of leaking to stderr."""
+@lru_cache(maxsize=8)
+def _load_model(xml: str) -> tuple[Any, tuple[str, ...]]:
+    """The Pinocchio model of `xml` (None when refused) and the lines urdfdom printed, cached
+    per text (loading is the expensive part); nothing leaks to stderr."""
     import pinocchio as pin
 
     with _captured_stderr_fd() as printed:
         try:
-            return pin.buildModelFromXML(xml)
-        except (RuntimeError, ValueError) as exc:
-            failure: Exception = exc
-    causes = "; ".join(line.removeprefix("Error:").strip() for line in printed
-                       if "rror" in line)
-    raise UrdfParseError(f"Pinocchio cannot load the URDF: {causes or failure}") from failure
+            model = pin.buildModelFromXML(xml)
+        except (RuntimeError, ValueError):
+            model = None
+    return model, tuple(printed)
+
+
+def pinocchio_model(xml: str) -> Any:
+    """The Pinocchio model of a URDF `parse_urdf` accepted."""
+    model, printed = _load_model(xml)
+    if model is None:
+        causes = "; ".join(line.removeprefix("Error:").strip() for line in printed
+                           if "rror" in line)
+        raise UrdfParseError([UrdfProblem(Mark(1, 1), "robot", "Pinocchio cannot load the "
+                                          f"URDF: {causes or 'no reason given'}")])
+    return model

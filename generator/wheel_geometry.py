@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -67,6 +67,34 @@ def with_radius(g: WheelGeometry, radius: float) -> WheelGeometry:
     if g.radius is not None:
         return g
     return dataclasses.replace(g, contact=contact_point(g.center, g.up, radius))
+
+
+# What can be a wheel of a Mulinex-class robot: beyond the hard bounds it cannot (the IK
+# would use it as is), beyond the typical range it is probably a unit mistake.
+WHEEL_RADIUS_TYPICAL = (0.01, 0.5)  # [m]
+WHEEL_RADIUS_MAX = 2.0  # [m]
+WHEEL_DISTANCE_TYPICAL = 5.0  # [m] of the wheel centre from base_link
+WHEEL_DISTANCE_MAX = 50.0  # [m]
+
+
+def implausible(g: WheelGeometry) -> Iterator[tuple[bool, str]]:
+    """(is an error, message) for a wheel radius or position that cannot be (error) or is
+    unlikely to be (warning) a wheel's."""
+    low, high = WHEEL_RADIUS_TYPICAL
+    if g.radius is not None and (g.radius > WHEEL_RADIUS_MAX or g.radius < low / 10):
+        yield True, (f"its radius {g.radius:.6g} m ({g.radius_source}) cannot be a wheel's "
+                     f"(between {low / 10:g} and {WHEEL_RADIUS_MAX:g} m); fix the shape or its "
+                     "units, or declare wheels.radius")
+    elif g.radius is not None and not low <= g.radius <= high:
+        yield False, (f"its radius {g.radius:.6g} m ({g.radius_source}) is outside the typical "
+                      f"{low:g}..{high:g} m of a wheel; check the units")
+    distance = math.dist(g.center, (0.0, 0.0, 0.0))
+    if distance > WHEEL_DISTANCE_MAX:
+        yield True, (f"its centre is {distance:.6g} m from base_link, farther than "
+                     f"{WHEEL_DISTANCE_MAX:g} m, which no wheel is; fix the joint origins")
+    elif distance > WHEEL_DISTANCE_TYPICAL:
+        yield False, (f"its centre is {distance:.6g} m from base_link, beyond the typical "
+                      f"{WHEEL_DISTANCE_TYPICAL:g} m; check the units of the joint origins")
 
 
 class GeometryError(Exception):

@@ -1,10 +1,12 @@
 """The invalid corpus: every tests/invalid/*.yaml is refused with exactly the diagnostics
 its leading `# expect:` lines list, and never with a traceback.
 
-An expectation line is `# expect: LINE:COL PATH: FRAGMENT` (PATH `-` for a diagnostic of
-the whole file): the tool must report an error at exactly that line and column with exactly
-that dotted path, and a message containing FRAGMENT. The set of error diagnostics must equal
-the expected set (same count); warnings are not compared.
+An expectation line is `# expect: [FILE:]LINE:COL PATH: FRAGMENT` (PATH `-` for a diagnostic
+of the whole file; FILE, relative to the case, for a diagnostic located in a URDF or xacro
+file rather than the case itself): the tool must report an error at exactly that line and
+column of that file with exactly that dotted path, and a message containing FRAGMENT. A FILE
+belongs to the one case naming it, so its diagnostics are attributed to that case. The set
+of error diagnostics must equal the expected set (same count); warnings are not compared.
 
 The real command line (`python -m generator validate`) runs in a few subprocesses, each
 validating a share of the cases: one process per case would cost an interpreter start and
@@ -28,23 +30,26 @@ CORPUS = ROOT / "tests" / "invalid"
 CASES = sorted(CORPUS.glob("*.yaml"))
 EXAMPLES = ("omnicar", "omniquad", "quadruped", "skidsteer")
 
-EXPECT = re.compile(r"^# expect: (?P<line>\d+):(?P<col>\d+) (?P<path>\S+): (?P<fragment>.+)$")
+EXPECT = re.compile(r"^# expect: (?:(?P<file>[^\s:]+):)?(?P<line>\d+):(?P<col>\d+) (?P<path>\S+): "
+                    r"(?P<fragment>.+)$")
 DIAGNOSTIC = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<rest>.+)$")
 
 
 @dataclass(frozen=True)
 class Expected:
+    file: str
     line: int
     col: int
     path: str
     fragment: str
 
     def __str__(self) -> str:
-        return f"{self.line}:{self.col} {self.path or '-'}: ...{self.fragment}..."
+        return f"{self.file}:{self.line}:{self.col} {self.path or '-'}: ...{self.fragment}..."
 
 
 @dataclass(frozen=True)
 class Reported:
+    file: str
     line: int
     col: int
     path: str
@@ -52,7 +57,7 @@ class Reported:
     severity: str
 
     def __str__(self) -> str:
-        return f"{self.line}:{self.col} {self.path or '-'}: {self.message}"
+        return f"{self.file}:{self.line}:{self.col} {self.path or '-'}: {self.message}"
 
 
 @dataclass(frozen=True)
@@ -76,8 +81,20 @@ def expectations(case: Path) -> list[Expected]:
             m = EXPECT.match(line)
             assert m, f"{case.name}: malformed expectation {line!r}"
             path = "" if m["path"] == "-" else m["path"]
-            found.append(Expected(int(m["line"]), int(m["col"]), path, m["fragment"]))
+            file = label(case) if m["file"] is None else \
+                (case.parent / m["file"]).resolve().relative_to(ROOT).as_posix()
+            found.append(Expected(file, int(m["line"]), int(m["col"]), path, m["fragment"]))
     return found
+
+
+@cache
+def owners() -> dict[str, Path]:
+    """The case each reported file belongs to: its own, and the URDF files it expects."""
+    out: dict[str, Path] = {}
+    for case in CASES:
+        for file in {label(case), *(e.file for e in expectations(case))}:
+            assert out.setdefault(file, case) == case, f"{file} is expected by two cases"
+    return out
 
 
 def parse(line: str) -> tuple[str, Reported]:
@@ -92,7 +109,8 @@ def parse(line: str) -> tuple[str, Reported]:
     for level in ("warning", "info"):
         if message.startswith(f"{level}: "):
             severity, message = level, message.removeprefix(f"{level}: ")
-    return m["file"], Reported(int(m["line"]), int(m["col"]), path, message, severity)
+    return m["file"], Reported(m["file"], int(m["line"]), int(m["col"]), path, message,
+                               severity)
 
 
 @cache
@@ -116,9 +134,8 @@ def runs() -> dict[Path, Run]:
 
 
 def reported(case: Path) -> list[Reported]:
-    prefix = f"{label(case)}:"
-    return [parse(line)[1] for line in runs()[case].stderr.splitlines()
-            if line.startswith(prefix)]
+    found = (parse(line)[1] for line in runs()[case].stderr.splitlines())
+    return [d for d in found if owners().get(d.file) == case]
 
 
 def test_corpus_is_complete() -> None:
@@ -131,7 +148,7 @@ def test_corpus_is_complete() -> None:
 
 def test_only_diagnostics_are_printed() -> None:
     """Nothing validates (stdout is empty) and every stderr line is a case's diagnostic."""
-    labels = {label(c) for c in CASES}
+    labels = set(owners())
     for run in set(runs().values()):
         assert run.returncode == 1
         assert run.stdout == ""
@@ -150,7 +167,8 @@ def test_invalid_case(case: Path) -> None:
     assert len(errors) == len(expected), f"{case.name} reported:\n{listing}"
     unmatched = list(errors)
     for want in expected:
-        match = next((d for d in unmatched if (d.line, d.col, d.path) ==
-                      (want.line, want.col, want.path) and want.fragment in d.message), None)
+        match = next((d for d in unmatched if (d.file, d.line, d.col, d.path) ==
+                      (want.file, want.line, want.col, want.path) and want.fragment in d.message),
+                     None)
         assert match is not None, f"{case.name}: no diagnostic {want}; reported:\n{listing}"
         unmatched.remove(match)
