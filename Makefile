@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-$(shell cat pyproject.toml | cksum | cut -d' ' -f1)
 
-.PHONY: generate check validate test lint bench clean
+.PHONY: generate check validate test lint bench bench-urdf clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -30,3 +30,7 @@ clean:
 
 bench: $(STAMP)  ## control-loop + generation benchmarks -> benchmarks/results.json (~15 min)
 	$(PY) benchmarks/run.py
+	$(PY) benchmarks/large_urdf.py  # validate vs xacro time of a 1 MB and a 20 MB URDF
+
+bench-urdf: $(STAMP)  ## only the large-URDF benchmark
+	$(PY) benchmarks/large_urdf.py

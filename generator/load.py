@@ -423,7 +423,12 @@ def _fail(file: Path, mark: Mark, message: str) -> tuple[SourceDoc, list[Diagnos
 
 
 class UrdfLoadError(Exception):
-    """xacro or the file system refused the robot model; the message quotes the cause."""
+    """xacro or the file system refused the robot model; the message quotes the cause, and
+    `where` is the xacro file and position of the cause when it can be determined."""
+
+    def __init__(self, message: str, where: tuple[Path, Mark] | None = None) -> None:
+        super().__init__(message)
+        self.where = where
 
 
 @contextlib.contextmanager
@@ -541,9 +546,54 @@ def _run_xacro(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]
         if stack and Path(stack[-1]) != file:
             where = f" (in {display_path(Path(stack[-1]))})"
         raise UrdfLoadError(f"xacro failed: {printable(_xacro_detail(exc))}"
-                            f"{printable(where)}") from exc
+                            f"{printable(where)}", _xacro_where(exc, stack or [str(file)])) \
+            from exc
     finally:
         os.chdir(cwd)
+
+
+_COMMENT = re.compile(r"<!--.*?-->", re.DOTALL)
+_UNDEFINED = re.compile(r"""(?:name|property|argument|macro) ["']([\w:.-]+)["']""")
+
+
+def _xacro_where(exc: BaseException, stack: list[str]) -> tuple[Path, Mark] | None:
+    """Where in the xacro sources a failure is: expat's position for malformed XML, else the
+    first `${...}`/`$(...)` or macro call naming the undefined name the message quotes."""
+    from xml.parsers.expat import ExpatError
+
+    inner: BaseException | None = exc
+    while inner is not None and not isinstance(inner, ExpatError):
+        inner = getattr(inner, "exc", None) or inner.__cause__ or inner.__context__
+    file = Path(stack[-1])
+    if isinstance(inner, ExpatError):
+        return file, _clamped(file, Mark(inner.lineno, inner.offset + 1))
+    named = _UNDEFINED.search(_xacro_detail(exc))
+    if named is None:
+        return None
+    name = re.escape(named.group(1).removeprefix("xacro:"))
+    use = re.compile(rf"\$[{{(][^}})]*\b{name}\b|<xacro:{name}\b")
+    for path in dict.fromkeys([file, *map(Path, stack)]):
+        try:
+            text = path.read_text(encoding="utf-8", errors="replace")
+        except OSError:
+            continue
+        text = _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group()), text)  # keep offsets
+        found = use.search(text)
+        if found is not None:
+            before = text[: found.start()]
+            return path, Mark(before.count("\n") + 1, found.start() - (before.rfind("\n") + 1) + 1)
+    return None
+
+
+def _clamped(file: Path, mark: Mark) -> Mark:
+    """`mark` moved onto the last line when expat reports the end of the file past it."""
+    try:
+        lines = file.read_text(encoding="utf-8", errors="replace").splitlines() or [""]
+    except OSError:
+        return mark
+    if mark.line <= len(lines):
+        return mark
+    return Mark(len(lines), len(lines[-1]) + 1)
 
 
 def cache_dir() -> Path:

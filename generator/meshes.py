@@ -12,6 +12,7 @@ caller turns it into a warning.
 from __future__ import annotations
 
 import os
+import warnings
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -84,14 +85,22 @@ def _read(path: str, mtime_ns: int, size: int) -> np.ndarray:
     import trimesh
 
     try:
-        loaded: Any = trimesh.load(path, force="mesh", process=False)
-        points: np.ndarray = np.asarray(loaded.vertices, dtype=np.float64).reshape(-1, 3)
+        # A NaN vertex makes trimesh's readers warn through numpy: the MeshError below says it.
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            loaded: Any = trimesh.load(path, force="mesh", process=False)
+            points: np.ndarray = np.asarray(loaded.vertices, dtype=np.float64).reshape(-1, 3)
     except Exception as exc:  # trimesh and its readers raise many types for a bad file
         detail = " ".join(str(exc).split())[:200] or type(exc).__name__
         raise MeshError(f"mesh file {_shown(path)} cannot be read: {printable(detail)}") \
             from exc
-    if points.size == 0 or not np.all(np.isfinite(points)):
-        raise MeshError(f"mesh file {_shown(path)} has no usable vertices")
+    if points.size == 0:
+        raise MeshError(f"mesh file {_shown(path)} has no vertices (empty, truncated or not a "
+                        "mesh); export it again")
+    bad = int(np.count_nonzero(~np.isfinite(points).all(axis=1)))
+    if bad:
+        raise MeshError(f"mesh file {_shown(path)} has {bad} vertices that are not finite "
+                        "numbers (NaN or infinity); export it again")
     if path.lower().endswith(".dae"):
         points = points * _collada_unit(path)
     points.setflags(write=False)

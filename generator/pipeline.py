@@ -80,8 +80,11 @@ def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]
     try:
         expanded = expand(file, urdf["args"], packages)
     except UrdfLoadError as exc:
-        found.append(Diagnostic(doc.file, doc.mark(("urdf", "file")), "urdf.file",
-                                f"cannot load {urdf['file']!r}: {exc}"))
+        if exc.where is not None:  # in a xacro file: shown there
+            found.append(Diagnostic(exc.where[0], exc.where[1], "", str(exc)))
+        else:
+            found.append(Diagnostic(doc.file, doc.mark(("urdf", "file")), "urdf.file",
+                                    f"cannot load {urdf['file']!r}: {exc}"))
         return None
     try:
         return parse_urdf(expanded.text, expanded.source)

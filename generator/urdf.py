@@ -297,7 +297,7 @@ def _urdfdom_problems(doc: UrdfXml, printed: Sequence[str]) -> list[UrdfProblem]
 
 
 @contextlib.contextmanager
-def _captured_stderr_fd() -> Iterator[list[str]]:
+def captured_stderr_fd() -> Iterator[list[str]]:
     """Collect what C++ code (urdfdom) writes to file descriptor 2 while inside."""
     lines: list[str] = []
     sys.stderr.flush()
@@ -320,7 +320,7 @@ def _load_model(xml: str) -> tuple[Any, tuple[str, ...]]:
     per text (loading is the expensive part); nothing leaks to stderr."""
     import pinocchio as pin
 
-    with _captured_stderr_fd() as printed:
+    with captured_stderr_fd() as printed:
         try:
             model = pin.buildModelFromXML(xml)
         except (RuntimeError, ValueError):

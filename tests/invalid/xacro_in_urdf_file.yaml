@@ -1,4 +1,4 @@
-# expect: 7:9 urdf.file: cannot load 'urdf/xacro_markup.urdf': xacro failed: name 'wheel_radius' is not defined
+# expect: urdf/xacro_markup.urdf:19:50 -: xacro failed: name 'wheel_radius' is not defined
 # A file named .urdf that holds xacro markup (the xacro namespace, ${...}) is expanded with
 # xacro like a .xacro file: here its property is undefined.
 schema_version: 1
