@@ -104,8 +104,11 @@ def test_renamed_root_link_is_located_at_the_link(tmp_path: Path) -> None:
 
 def test_urdfdom_refusal_is_a_located_error(tmp_path: Path) -> None:
     robot = mutant(tmp_path, "skidsteer", 'type="continuous">', 'type="revolute">', 1)
-    found = errors(robot)  # the wheel macro: all four joints
-    assert len(found) == 4
+    xacro = robot / "urdf" / "skidsteer.urdf.xacro"
+    xacro.write_text(xacro.read_text().replace(
+        '<limit effort="${wheel_effort}" velocity="${wheel_velocity}"/>', ""))
+    found = errors(robot)  # urdfdom stops at the first joint it refuses
+    assert len(found) == 1
     assert ": joint[left_front_wheel_joint]: urdfdom cannot read it (Joint " \
         "[left_front_wheel_joint] is of type REVOLUTE but it does not specify limits" in found[0]
     kept = Path(found[0].split(":")[0])
