@@ -7,10 +7,10 @@ Measures (wall-clock seconds):
   process, cold (empty output dir) and warm (second run, every file unchanged);
 * ``fleet check``: ``mulinex-gen check --out TMP`` (up to date) as a fresh process;
 * N synthetic variants (N = 1, 10, 100, 1000) generated in one process through
-  generator.pipeline.describe + generator.assemble.outputs + generator.output.write: omnicar
-  clones with their own name and geometry (copied xacro with the wheel positions scaled, the
-  scaled driveshaft declared in robot.yaml), a distinct set per N, so no cache sees the same
-  URDF twice;
+  generator.pipeline.describe + generator.render.assemble.outputs +
+  generator.render.output.write: omnicar clones with their own name and geometry (copied
+  xacro with the wheel positions scaled, the scaled driveshaft declared in robot.yaml), a
+  distinct set per N, so no cache sees the same URDF twice;
 * peak RSS (resource.getrusage) of this process and of the largest child process;
 * where the time goes: imports of a fresh process (python -X importtime), a cProfile of the
   variants run (cumulative time of the pipeline stages, per robot), and pyinstrument's call tree
@@ -46,18 +46,18 @@ sys.path.insert(0, str(ROOT))
 # Pipeline stages to report from the profile: (label, module path suffix, function name).
 STAGES = [
     ("describe (load + schema + URDF + checks + kinematics)", "generator/pipeline.py", "describe"),
-    ("  YAML load", "generator/load.py", "load_yaml"),
-    ("  JSON Schema validation", "generator/schema.py", "validate"),
-    ("  xacro expansion", "generator/load.py", "expand_urdf"),
-    ("  URDF parse (Pinocchio + XML)", "generator/urdf.py", "parse_urdf"),
-    ("  semantic checks", "generator/checks.py", "check"),
-    ("  kinematics (Pinocchio geometry + CasADi)", "generator/kinematics.py", "derive"),
-    ("outputs (render everything in memory)", "generator/assemble.py", "outputs"),
-    ("  controller view model", "generator/view.py", "controller_view"),
-    ("  Jinja rendering", "generator/render.py", "render"),
-    ("  clang-format (subprocess)", "generator/render.py", "format_cpp"),
-    ("  wheel layout SVG (matplotlib)", "generator/plot.py", "wheel_layout_svg"),
-    ("write (atomic writes + manifest)", "generator/output.py", "write"),
+    ("  YAML load", "generator/source/load.py", "load_yaml"),
+    ("  JSON Schema validation", "generator/source/schema.py", "validate"),
+    ("  xacro expansion", "generator/source/load.py", "expand_urdf"),
+    ("  URDF parse (Pinocchio + XML)", "generator/source/urdf.py", "parse_urdf"),
+    ("  semantic checks", "generator/validate/checks.py", "check"),
+    ("  kinematics (Pinocchio geometry + CasADi)", "generator/kinematics/derive.py", "derive"),
+    ("outputs (render everything in memory)", "generator/render/assemble.py", "outputs"),
+    ("  controller view model", "generator/render/view.py", "controller_view"),
+    ("  Jinja rendering", "generator/render/environment.py", "render"),
+    ("  clang-format (subprocess)", "generator/render/environment.py", "format_cpp"),
+    ("  wheel layout SVG (matplotlib)", "generator/render/plot.py", "wheel_layout_svg"),
+    ("write (atomic writes + manifest)", "generator/render/output.py", "write"),
     ("  fsync", "~", "<built-in method posix.fsync>"),
     ("  subprocess.run", "subprocess.py", "run"),
 ]
@@ -105,7 +105,7 @@ def fleet(repeat: int, work: Path) -> dict[str, Any]:
         cold.append(timed_process(["generate", "--out", str(out)], ROOT, label="cold")[0])
         warm.append(timed_process(["generate", "--out", str(out)], ROOT, label="warm")[0])
         check.append(timed_process(["check", "--out", str(out)], ROOT, label="check")[0])
-    startup = [timed_process([], ROOT, [sys.executable, "-c", "import generator.cli"],
+    startup = [timed_process([], ROOT, [sys.executable, "-c", "import generator.cli.main"],
                              label="import")[0] for _ in range(repeat)]
     robots = len(sorted((ROOT / "robots").glob("*/robot.yaml")))
     return {"robots": robots, "generate_cold_s": summary(cold), "generate_warm_s": summary(warm),
@@ -156,7 +156,8 @@ def make_variants(base: Path, n: int, offset: int) -> list[Path]:
 
 
 def generate_in_process(paths: list[Path], out: Path) -> dict[str, float]:
-    from generator import assemble, output, pipeline
+    from generator import pipeline
+    from generator.render import assemble, output
 
     t0 = time.perf_counter()
     described = [pipeline.describe(p) for p in paths]
@@ -175,7 +176,7 @@ def generate_in_process(paths: list[Path], out: Path) -> dict[str, float]:
 
 def generate_parallel(paths: list[Path], out: Path) -> float:
     """`mulinex-gen generate -j 0` (one worker process per CPU) on `paths`, in this process."""
-    from generator.cli import main as cli_main
+    from generator.cli.main import main as cli_main
 
     t0 = time.perf_counter()
     code = cli_main(["generate", "--quiet", "--jobs", "0", "--out", str(out),
@@ -280,7 +281,11 @@ def probes(work: Path) -> dict[str, Any]:
     functions (each probe is skipped if the function it needs has gone)."""
     import pinocchio as pin
 
-    from generator import kinematics, load, output, pipeline, plot, render
+    from generator import pipeline
+    from generator.kinematics import derive as kinematics
+    from generator.render import environment as render
+    from generator.render import output, plot
+    from generator.source import load
 
     found: dict[str, Any] = {}
     d = pipeline.describe(ROOT / "robots" / "omnicar")
@@ -381,7 +386,7 @@ def cold_first_robot(work: Path) -> dict[str, float]:
         "import time, sys; t0 = time.perf_counter();"
         f"sys.path.insert(0, {str(ROOT)!r});"
         "from benchmarks.generation import generate_in_process, make_variants;"
-        "from pathlib import Path; import generator.pipeline, generator.assemble;"
+        "from pathlib import Path; import generator.pipeline, generator.render.assemble;"
         "t1 = time.perf_counter();"
         f"w = Path({str(work)!r});"
         "a = generate_in_process(make_variants(w / 'first1', 1, 80000), w / 'first_out1');"
@@ -414,7 +419,7 @@ def main(argv: list[str] | None = None) -> int:
         f = results["fleet"]
         step(f"  generate cold {f['generate_cold_s']['median']:.2f} s, warm "
              f"{f['generate_warm_s']['median']:.2f} s, check {f['check_s']['median']:.2f} s "
-             f"(import generator.cli alone {f['import_generator_cli_s']['median']:.2f} s)")
+             f"(import generator.cli.main alone {f['import_generator_cli_s']['median']:.2f} s)")
         results["imports_s"] = import_times(work)
         step("  imports in a fresh check process: " + ", ".join(
             f"{k} {v:.2f} s" for k, v in sorted(results["imports_s"].items(),

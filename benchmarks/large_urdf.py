@@ -75,8 +75,8 @@ def write_robot(directory: Path, megabytes: float) -> Path:
 
 def measure(description: Path) -> dict[str, float]:
     """Run in a fresh process: xacro time, validate time, peak RSS."""
-    from generator.load import expand
     from generator.pipeline import describe
+    from generator.source.load import expand
 
     start = time.perf_counter()
     expand(description.parent / "large.urdf.xacro", {}, {})

@@ -1,4 +1,5 @@
-"""The pipeline in one direction: load -> validate (schema, URDF semantics) -> model.
+"""The pipeline in one direction: load -> validate (schema, URDF semantics) -> model ->
+kinematics -> render; the one place that runs the stages in order.
 
 `describe(path)` is what every command starts from; it returns the model (or None) and
 every diagnostic found on the way, never raising for a problem in the user's files.
@@ -9,12 +10,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from generator import checks, hardware_checks, schema
-from generator.diagnostics import Diagnostic, has_errors
-from generator.kinematics import Kinematics, derive
-from generator.load import SourceDoc, UrdfLoadError, UsageError, expand, load_yaml
-from generator.model import Robot, build
-from generator.urdf import UrdfFacts, UrdfParseError, parse_urdf
+from generator.base.diagnostics import Diagnostic, has_errors
+from generator.kinematics.derive import Kinematics, derive
+from generator.model.robot import Robot, build
+from generator.render.assemble import robot_output
+from generator.render.output import OutputSet
+from generator.source import schema
+from generator.source.load import SourceDoc, UrdfLoadError, UsageError, expand, load_yaml
+from generator.source.urdf import UrdfFacts, UrdfParseError, parse_urdf
+from generator.validate import checks, hardware_checks
 
 DESCRIPTION_FILE = "robot.yaml"
 
@@ -102,10 +106,12 @@ def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]
                                     f"cannot load {urdf['file']!r}: {exc}"))
         return None
     try:
-        return parse_urdf(expanded.text, expanded.source)
+        facts = parse_urdf(expanded.text, expanded.source)
     except UrdfParseError as exc:
         found.extend(expanded.source.diagnostic(p) for p in exc.problems)
         return None
+    found.extend(facts.warnings)
+    return facts
 
 
 def robots_for_files(files: list[Path], robots_dir: Path) -> list[Path]:
@@ -124,3 +130,11 @@ def robots_for_files(files: list[Path], robots_dir: Path) -> list[Path]:
             return everyone
         found[owner] = names[owner]
     return sorted(found.values())
+
+
+def describe_and_render(path: Path) -> tuple[Described, OutputSet | None]:
+    """One robot from description to rendered files (a unit of work for a process pool)."""
+    result = describe(path)
+    if not result.ok or result.robot is None or result.kinematics is None:
+        return result, None
+    return result, robot_output(result.robot, result.kinematics)

@@ -11,5 +11,5 @@ def pytest_addoption(parser: pytest.Parser) -> None:
         action="store_true",
         default=False,
         help="tests/generation/test_golden.py: write the rendered files into generated/ "
-        "(through generator.output.write) instead of failing on a difference",
+        "(through generator.render.output.write) instead of failing on a difference",
     )

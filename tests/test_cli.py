@@ -13,7 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from generator import __version__, cli
+from generator import __version__
+from generator.cli import main as cli
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES_OK = [

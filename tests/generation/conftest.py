@@ -5,10 +5,10 @@ from __future__ import annotations
 import pytest
 from generation_support import CPP_REPORT, CPP_WALL, ROBOTS
 
-from generator.assemble import outputs
-from generator.diagnostics import Severity
-from generator.output import OutputSet
+from generator.base.diagnostics import Severity
 from generator.pipeline import Described, describe, discover
+from generator.render.assemble import outputs
+from generator.render.output import OutputSet
 
 
 @pytest.fixture(scope="session")

@@ -17,9 +17,9 @@ from typing import Any
 import pytest
 import yaml
 
-from generator import schema
-from generator.cli import main
+from generator.cli.main import main
 from generator.pipeline import discover
+from generator.source import schema
 
 ROOT = Path(__file__).resolve().parents[2]
 ROBOTS = ROOT / "robots"

@@ -15,7 +15,7 @@ import pytest
 from exports import MecanumExport, differential_export, mecanum_export
 from generation_support import compile_and_run_core_tests
 
-from generator.diagnostics import Severity
+from generator.base.diagnostics import Severity
 from generator.pipeline import Described, describe
 
 LEGS = ("LF", "LH", "RF", "RH")

@@ -27,10 +27,11 @@ from generation_support import (
 )
 
 import generator
-from generator import cli, commands
-from generator.assemble import describe_and_render, outputs
-from generator.output import MANIFEST, OutputSet
-from generator.pipeline import Described, describe, resolve_description
+from generator.cli import commands
+from generator.cli import main as cli
+from generator.pipeline import Described, describe, describe_and_render, resolve_description
+from generator.render.assemble import outputs
+from generator.render.output import MANIFEST, OutputSet
 
 ROBOT = "omnicar"
 MSGS = MESSAGE_PACKAGES[0]

@@ -39,8 +39,8 @@ from generation_support import (
 )
 
 from generator import __version__
-from generator.load import expand_urdf
-from generator.output import MANIFEST
+from generator.render.output import MANIFEST
+from generator.source.load import expand_urdf
 
 GPL_SCHEMA = Path(__file__).with_name("gpl_format.schema.json")
 DEPENDS = {"controller_interface", "hardware_interface", "pluginlib", "rclcpp",

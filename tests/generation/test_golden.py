@@ -1,12 +1,12 @@
 """The committed generated/ tree is exactly what the example robots render to (golden files).
 
 Every example robot is rendered in memory (pipeline.describe + assemble.outputs) and
-compared file by file with generated/ through generator.output.check. On a difference the
+compared file by file with generated/ through generator.render.output.check. On a difference the
 unified diff is printed with the command that updates the golden files:
 
     python -m pytest tests/generation/test_golden.py --update-golden
 
-which writes the rendered files through generator.output.write instead of failing
+which writes the rendered files through generator.render.output.write instead of failing
 (`mulinex-gen generate` does the same).
 """
 
@@ -17,8 +17,8 @@ from pathlib import Path
 import pytest
 from generation_support import GENERATED, MESSAGE_PACKAGES, ROBOT_NAMES, UPDATE_GOLDEN
 
-from generator import output
-from generator.output import MANIFEST, OutputSet
+from generator.render import output
+from generator.render.output import MANIFEST, OutputSet
 
 FOLDERS = (*ROBOT_NAMES, *MESSAGE_PACKAGES)
 

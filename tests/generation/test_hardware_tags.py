@@ -33,10 +33,9 @@ import pytest
 import yaml
 from generation_support import ROBOT_NAMES, ROBOTS
 
-from generator.assemble import describe_and_render
-from generator.load import expand_urdf
-from generator.pipeline import Described
-from generator.urdf import parse_urdf
+from generator.pipeline import Described, describe_and_render
+from generator.source.load import expand_urdf
+from generator.source.urdf import parse_urdf
 
 # profile variant -> hardware keys set on the example's description
 VARIANTS: dict[str, dict[str, Any]] = {

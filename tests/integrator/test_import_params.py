@@ -7,7 +7,7 @@ from typing import Any
 
 import pytest
 
-from generator.cli import main
+from generator.cli.main import main
 from generator.pipeline import describe
 
 REPO = Path(__file__).resolve().parents[2]

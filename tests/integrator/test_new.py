@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from generator.cli import main
+from generator.cli.main import main
 from generator.pipeline import describe
 
 REPO = Path(__file__).resolve().parents[2]

@@ -64,7 +64,7 @@ def run_cli(argv: Sequence[str], timeout: float = 5.0) -> CliRun:
     """`generator.cli.main(argv)` in this process with stdout/stderr captured as bytes
     (strict UTF-8 for stdout, backslashreplace for stderr: what a real process does) and a
     SIGALRM watchdog for hangs in Python code (see `hard_deadline` for hangs in C code)."""
-    from generator import cli
+    from generator.cli import main as cli
 
     out = io.TextIOWrapper(io.BytesIO(), encoding="utf-8", errors="strict", newline="\n")
     err = io.TextIOWrapper(io.BytesIO(), encoding="utf-8", errors="backslashreplace",

@@ -5,7 +5,7 @@ Two versions of omnicar alternate: A (the example) and B (drive none: no wheel k
 no docs/wheel_layout.svg, another description text). They live in robots_a/ and robots_b/,
 so the provenance line of every file differs too: each run rewrites every controller file,
 and A after B adds a file (the manifest then first lists it: output.write's interim
-manifest). Both versions are rendered in memory with generator.assemble to know every
+manifest). Both versions are rendered in memory with generator.render.assemble to know every
 file's two legal contents.
 
 Kill points are seeded: some uniform over a whole run, most a random 0-60 ms after the
@@ -32,9 +32,9 @@ from pathlib import Path
 import pytest
 from secutil import ROOT, copy_robot
 
-from generator.assemble import outputs
-from generator.output import MANIFEST
 from generator.pipeline import describe
+from generator.render.assemble import outputs
+from generator.render.output import MANIFEST
 
 KILLS = 22
 SEED = 20240612

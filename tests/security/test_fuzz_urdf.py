@@ -37,7 +37,7 @@ import pytest
 from secutil import DIAGNOSTIC, ROBOTS, ROOT, run_cli, stderr_problems
 
 from generator.pipeline import describe
-from generator.urdf import captured_stderr_fd
+from generator.source.urdf import captured_stderr_fd
 
 MUTANTS = int(os.environ.get("MULINEX_URDF_FUZZ_MUTANTS", "10"))
 SEED = 19

@@ -20,7 +20,7 @@ from pathlib import Path
 import pytest
 from secutil import copy_robot, run_cli, snapshot, snapshot_diff, stderr_problems
 
-from generator.output import MANIFEST
+from generator.render.output import MANIFEST
 
 ROBOT = "omnicar"
 MSGS = "pi3hat_moteus_int_msgs"

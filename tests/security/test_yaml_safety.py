@@ -15,8 +15,8 @@ import pytest
 import yaml
 from secutil import ROOT, copy_robot, run_cli, stderr_problems
 
-from generator import load
 from generator.pipeline import describe
+from generator.source import load
 
 # {s} is the sentinel path; each payload replaces the description value of omnicar.
 TAG_PAYLOADS = {

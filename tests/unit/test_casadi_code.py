@@ -12,7 +12,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from generator import casadi_code
+from generator.kinematics import casadi_code
 
 FLAGS = ["-std=c++17", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wconversion",
          "-Wshadow"]

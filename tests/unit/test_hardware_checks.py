@@ -1,5 +1,5 @@
-"""generator.hardware_checks: the rules of the plugin that reads the motor table apply to the
-profile whose tag carries it (pi3hat) and to no other; every diagnostic points at a key the
+"""generator.validate.hardware_checks: the rules of the plugin that reads the motor table apply
+to the profile whose tag carries it (pi3hat) and to no other; every diagnostic points at a key the
 file has, or at the section where the key it names is to be added. `kinematics` reports the
 geometry of a description whose motor table is not filled in yet."""
 
@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from generator.cli import main
-from generator.diagnostics import Severity
+from generator.base.diagnostics import Severity
+from generator.cli.main import main
 from generator.pipeline import describe
 
 # A mobile manipulator's torso: a prismatic lift whose URDF lower limit is 0 (as TIAGo's

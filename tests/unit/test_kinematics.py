@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from generator.cli import main
-from generator.kinematics import (
+from generator.cli.main import main
+from generator.kinematics.derive import (
     Parameters,
     WheelRow,
     _jacobian,

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from generator.diagnostics import Diagnostic, Mark
-from generator.load import (
+from generator.base.diagnostics import Diagnostic, Mark
+from generator.source.load import (
     MAX_DEPTH,
     MAX_FILE_BYTES,
     MAX_NODES,

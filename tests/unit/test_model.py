@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from generator.diagnostics import Severity
-from generator.model import Posture, Robot, Safety, Segment, TwistFilter, TwistLimits, Wheel
+from generator.base.diagnostics import Severity
+from generator.model.robot import Posture, Robot, Safety, Segment, TwistFilter, TwistLimits, Wheel
 from generator.pipeline import describe
 
 ROOT = Path(__file__).resolve().parents[2]

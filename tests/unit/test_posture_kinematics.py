@@ -15,17 +15,17 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from generator.chains import ChainBuilder, ChainError
-from generator.cli import main
-from generator.pipeline import describe
-from generator.posture_kinematics import (
+from generator.cli.main import main
+from generator.kinematics.chains import ChainBuilder, ChainError
+from generator.kinematics.posture import (
     PostureModel,
     _threshold,
     prove,
     random_postures,
 )
-from generator.urdf import pinocchio_model
-from generator.wheel_geometry import set_joint
+from generator.kinematics.wheel_geometry import set_joint
+from generator.pipeline import describe
+from generator.source.urdf import pinocchio_model
 
 REPO = Path(__file__).resolve().parents[2]
 ROBOTS = REPO / "robots"

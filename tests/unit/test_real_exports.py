@@ -20,14 +20,14 @@ from exports import (
     stl_binary,
 )
 
-from generator.cli import main
-from generator.diagnostics import Mark, Severity
-from generator.kinematics import NO_SLIP, _ik_at, _twists, slip_directions
-from generator.meshes import MeshError, MeshFiles
+from generator.base.diagnostics import Mark, Severity
+from generator.cli.main import main
+from generator.integrate.scaffold import scaffold
+from generator.kinematics.derive import NO_SLIP, _ik_at, _twists, slip_directions
+from generator.kinematics.tolerances import roller_angle
+from generator.kinematics.wheel_geometry import contact_slip
 from generator.pipeline import Described, describe
-from generator.scaffold import scaffold
-from generator.tolerances import roller_angle
-from generator.wheel_geometry import contact_slip
+from generator.source.meshes import MeshError, MeshFiles
 
 E = MecanumExport()
 
@@ -97,7 +97,8 @@ def test_mesh_filenames_resolve_like_ros_tools(tmp_path: Path) -> None:
     with pytest.raises(MeshError, match=r"unsupported format '\.ply' \(STL, DAE and OBJ"):
         files.vertices("w.ply")
     (tmp_path / "urdf/bad.stl").write_bytes(b"\0" * 10)
-    with pytest.raises(MeshError, match=r"mesh file .*/bad\.stl has no usable vertices$"):
+    with pytest.raises(MeshError, match=r"mesh file .*/bad\.stl has no vertices \(empty, "
+                                        r"truncated or not a mesh\); export it again$"):
         files.vertices("bad.stl")
 
 
@@ -270,8 +271,10 @@ def test_a_urdf_file_with_xacro_markup_is_expanded(tmp_path: Path) -> None:
     assert result.kinematics.params.radius == 0.04
     urdf.write_text(text.replace('radius="0.033"', 'radius="${undefined_r}"'))
     errors = [d for d in describe(path).diagnostics if d.is_error]
-    assert [d.path for d in errors] == ["urdf.file"]
-    assert "xacro failed" in errors[0].message and "undefined_r" in errors[0].message
+    # located in the file xacro read, at the first use of the undefined name
+    line = next(i for i, t in enumerate(urdf.read_text().splitlines(), 1) if "undefined_r" in t)
+    assert [(d.file, d.mark.line, d.path) for d in errors] == [(urdf, line, "")]
+    assert "undefined_r" in errors[0].message
 
 
 def test_a_wheel_of_mesh_rollers_only_is_measured_by_new(tmp_path: Path) -> None:

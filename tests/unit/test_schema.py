@@ -11,8 +11,8 @@ from typing import Any
 import jsonschema
 import pytest
 
-from generator import schema
-from generator.load import parse_yaml
+from generator.source import schema
+from generator.source.load import parse_yaml
 
 ROOT = Path(__file__).resolve().parents[2]
 MINIMAL = {"schema_version": 1, "name": "mini", "urdf": {"file": "mini.urdf"}}

@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 from xacro import substitution_args
 
-from generator.load import UrdfLoadError, expand_urdf
-from generator.urdf import JointFact, Limits, UrdfFacts, UrdfParseError, parse_urdf
+from generator.source.load import UrdfLoadError, expand_urdf
+from generator.source.urdf import JointFact, Limits, UrdfFacts, UrdfParseError, parse_urdf
 
 ROOT = Path(__file__).resolve().parents[2]
 ROBOTS = ROOT / "robots"

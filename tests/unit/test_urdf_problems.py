@@ -9,7 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from generator.diagnostics import display_path
+from generator.base.diagnostics import display_path
+from generator.base.diagnostics import Severity
 from generator.pipeline import describe
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -27,6 +28,11 @@ def mutant(tmp: Path, robot: str, old: str, new: str, count: int = -1) -> Path:
 def errors(robot_dir: Path) -> list[str]:
     result = describe(robot_dir)
     return [d.format(robot_dir) for d in result.diagnostics if d.is_error]
+
+
+def warnings(robot_dir: Path) -> list[str]:
+    result = describe(robot_dir)
+    return [d.format(robot_dir) for d in result.diagnostics if d.severity is Severity.WARNING]
 
 
 @pytest.fixture(autouse=True)
@@ -61,10 +67,16 @@ def test_nan_wheel_radius_property_points_at_its_definition(tmp_path: Path) -> N
 
 
 def test_negative_length_and_inertia(tmp_path: Path) -> None:
-    robot = mutant(tmp_path, "skidsteer", 'ixy="0.0" ixz="0.0"', 'ixy="5.0" ixz="0.0"', 1)
-    assert [e.split(" (")[0] for e in errors(robot)] == [
-        "urdf/skidsteer.urdf.xacro:45:3: link[base_link].inertial.inertia: the inertia matrix "
-        "is not positive semi-definite"]
+    robot = mutant(tmp_path, "skidsteer", 'ixx="', 'ixx="-', 1)
+    assert [e.split(" is a")[0] for e in errors(robot)] == [
+        "urdf/skidsteer.urdf.xacro:45:3: link[base_link].inertial.inertia.ixx: -0.087"]
+    # Off-diagonal terms that break the triangle inequality: vendor URDFs ship such matrices,
+    # which load everywhere and never reach the kinematics: a warning at the element.
+    odd = mutant(tmp_path / "c", "skidsteer", 'ixy="0.0" ixz="0.0"', 'ixy="5.0" ixz="0.0"', 1)
+    assert errors(odd) == []
+    assert [d.split(" (")[0] for d in warnings(odd)] == [
+        "urdf/skidsteer.urdf.xacro:45:3: link[base_link].inertial.inertia: warning: the inertia "
+        "matrix is not positive semi-definite"]
     robot = mutant(tmp_path / "b", "skidsteer", 'name="wheel_width" value="0.04"',
                    'name="wheel_width" value="-0.04"')
     assert "cylinder.length: -0.04 is not a valid length; it must be > 0" in errors(robot)[0]
@@ -83,12 +95,15 @@ def test_wheel_far_away_and_huge_radius_are_refused(tmp_path: Path) -> None:
 
 
 def test_revolute_wheel_that_cannot_turn(tmp_path: Path) -> None:
+    """A warning at the joint, not a refusal: vendor URDFs (Centauro) write wheels so, and
+    the controller and the hardware turn them."""
     robot = mutant(tmp_path, "skidsteer", 'type="continuous">',
                    'type="revolute"><limit effort="1" velocity="1"/>')
-    found = errors(robot)
+    assert errors(robot) == []
+    found = [w for w in warnings(robot) if "is revolute" in w]
     assert len(found) == 4
-    assert "is revolute with lower 0 and upper 0 (omitted limits are 0), so it cannot turn" \
-        in found[0]
+    assert "is revolute with lower 0 and upper 0 (omitted limits are 0): a simulator or a " \
+        "joint limiter would hold it still; make it continuous" in found[0]
 
 
 def test_renamed_root_link_is_located_at_the_link(tmp_path: Path) -> None:

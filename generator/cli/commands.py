@@ -1,0 +1,293 @@
+"""The CLI's commands: each runs pipeline stages and maps the outcome to an exit code.
+
+Exit codes: 0 success, 1 an invalid description (or out-of-date output), 2 a usage error.
+UsageError / OutputError raised here are turned into exit code 2 by cli.main.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing
+import os
+import sys
+import xml.etree.ElementTree as ET
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from generator.base import naming
+from generator.base.diagnostics import display_path
+from generator.cli import report
+from generator.cli.console import Console
+from generator.integrate import hardware_import, migrate
+from generator.integrate.description_view import DescriptionView
+from generator.integrate.scaffold import scaffold
+from generator.kinematics import posture_report
+from generator.pipeline import (
+    DESCRIPTION_FILE,
+    Described,
+    describe,
+    describe_and_render,
+    discover,
+    resolve_description,
+    robots_for_files,
+)
+from generator.render import output, plot, posture_plot
+from generator.render.assemble import combine
+from generator.render.environment import render
+from generator.render.output import OutputSet
+from generator.source import schema, schema_doc
+from generator.source.load import UrdfLoadError, UsageError, load_yaml
+from generator.source.urdf import UrdfParseError
+
+EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
+DEFAULT_ROBOTS = Path("robots")
+
+
+def _targets(paths: list[Path]) -> list[Path]:
+    """The descriptions to work on, each once: `robots/x` and `robots/x/robot.yaml` (or a
+    shell glob matching both) are one robot, reported and generated once."""
+    if not paths:
+        paths = discover(DEFAULT_ROBOTS)
+        if not paths:
+            raise UsageError("no robots/*/robot.yaml below the current directory; pass PATH")
+    unique: dict[Path, Path] = {}
+    for path in paths:
+        unique.setdefault(resolve_description(path).resolve(), path)
+    return list(unique.values())
+
+
+def _summary(result: Described) -> str:
+    robot = result.robot
+    assert robot is not None
+    wheels = robot.wheels
+    drive = f"{len(wheels.wheels)} wheels {wheels.drive}" if wheels.wheels else "no wheels"
+    return f"{display_path(result.source.parent)} ({drive}, {len(robot.joints)} joints)"
+
+
+def _describe_all(con: Console, paths: list[Path], show_info: bool = False) -> list[Described]:
+    results = [describe(p) for p in _targets(paths)]
+    con.diagnostics([d for r in results for d in r.diagnostics], show_info)
+    return results
+
+
+def validate(con: Console, args: argparse.Namespace) -> int:
+    results = _describe_all(con, args.paths)
+    if args.dump_model:
+        models = {r.robot.name: r.robot.to_json() for r in results if r.robot is not None}
+        print(json.dumps(models, indent=2))
+    else:
+        for result in results:
+            if result.ok:
+                con.ok(_summary(result))
+    return EXIT_OK if all(r.ok for r in results) else EXIT_INVALID
+
+
+def kinematics(con: Console, args: argparse.Namespace) -> int:
+    # The geometry comes first when describing a robot: motor ids may be filled in later.
+    result = describe(args.path, hardware_errors_stop=False)
+    robot, kin = result.robot, result.kinematics
+    if robot is None or kin is None:
+        con.diagnostics(result.diagnostics)
+        return EXIT_INVALID
+    asked = posture_report.requested(robot, kin,
+                                     (args.posture or []) if result.geometry_ok else [])
+    if args.json:
+        out = report.kinematics_json(robot, kin, result.diagnostics)
+        print(json.dumps({**out, **posture_report.json_sections(robot, kin, asked)}, indent=2))
+    else:
+        con.diagnostics(result.diagnostics, show_info=True)
+        con.say(report.kinematics_text(robot, kin))
+        for section in posture_report.text_sections(robot, kin, asked):
+            con.say(section)
+    if args.plot is not None:
+        if not kin.geometry:
+            raise UsageError(f"{robot.name} has no wheel kinematics to plot (drive: "
+                             f"{kin.drive})")
+        svg = posture_plot.postures_svg(robot, kin, asked.results) if asked.results else \
+            plot.wheel_layout_svg(robot, kin)
+        report.write_text(args.plot, svg)
+    if result.deferred and not args.json:
+        con.say(f"note: {len(result.deferred)} error(s) of the hardware section above do not "
+                "affect the kinematics; `validate` and `generate` refuse them")
+    return EXIT_OK if result.geometry_ok else EXIT_INVALID
+
+
+def _render_all(con: Console, paths: list[Path], jobs: int = 1) -> list[OutputSet] | None:
+    """Describe and render every robot, in `jobs` processes (0: one per CPU). Nothing is
+    returned when any description is invalid (so nothing gets written)."""
+    targets = _targets(paths)
+    workers = (os.cpu_count() or 1) if jobs == 0 else jobs
+    if workers > 1 and len(targets) > 1:
+        context = multiprocessing.get_context("fork")
+        with ProcessPoolExecutor(max_workers=min(workers, len(targets)),
+                                 mp_context=context) as pool:
+            done = list(pool.map(describe_and_render, targets,
+                                 chunksize=max(1, len(targets) // (4 * workers))))
+    else:
+        done = [describe_and_render(t) for t in targets]
+    con.diagnostics([d for result, _ in done for d in result.diagnostics])
+    if not all(result.ok for result, _ in done):
+        return None
+    sets = [s for _, s in done if s is not None]
+    return combine(sets, [r.robot.ros.messages_package for r, _ in done if r.robot is not None])
+
+
+def _folders(items: list[str]) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for path in items:
+        folder = path.split("/", 1)[0]
+        counts[folder] = counts.get(folder, 0) + 1
+    return counts
+
+
+def generate(con: Console, args: argparse.Namespace) -> int:
+    sets = _render_all(con, args.paths, args.jobs)
+    if sets is None:
+        con.problem("mulinex-gen: nothing written (fix the errors above)")
+        return EXIT_INVALID
+    result = output.write(args.out, sets)
+    for path in result.kept:
+        con.problem(f"kept: {args.out / path} (no longer generated, but modified by hand)")
+    for path in result.cleaned:
+        con.detail(f"  removed {args.out / path} (temporary file of an interrupted run)")
+    written, unchanged, removed = (_folders(x) for x in (result.written, result.unchanged,
+                                                         result.removed))
+    con.table([[f"{args.out}/{s.folder}", f"{len(s.files)} files",
+                f"{written.get(s.folder, 0)} written", f"{unchanged.get(s.folder, 0)} unchanged",
+                f"{removed.get(s.folder, 0)} removed"] for s in sets])
+    con.say(f"{args.out}: {len(result.written)} written, {len(result.unchanged)} unchanged, "
+            f"{len(result.removed)} removed")
+    for path in result.written:
+        con.detail(f"  wrote {args.out / path}")
+    return EXIT_OK
+
+
+def check(con: Console, args: argparse.Namespace) -> int:
+    paths = list(args.paths)
+    if args.changed_files:
+        paths = robots_for_files(paths, DEFAULT_ROBOTS)
+        if not paths:
+            con.say("no robot descriptions among the changed files")
+            return EXIT_OK
+    sets = _render_all(con, paths, args.jobs)
+    if sets is None:
+        return EXIT_INVALID
+    differences = output.check(args.out, sets)
+    for d in differences:
+        sys.stdout.write(d.diff)
+    if differences:
+        where = "" if args.out == Path("generated") else f" --out {args.out}"
+        names = "".join(f" {p}" for p in paths) if args.paths else ""
+        con.problem(f"mulinex-gen: {len(differences)} generated file(s) out of date in "
+                    f"{args.out}; run `mulinex-gen generate{names}{where}`")
+        return EXIT_INVALID
+    con.say(f"{args.out}: up to date ({sum(len(s.files) for s in sets)} files)")
+    return EXIT_OK
+
+
+def _pairs(items: list[str], what: str) -> dict[str, str]:
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise UsageError(f"{what} {item!r} is not KEY=VALUE")
+        out[key] = value
+    return out
+
+
+def _new_target(robots_dir: Path, name: str, force: bool) -> Path:
+    problem = naming.robot_name_problem(name)
+    if problem:
+        raise UsageError(f"robot name {name!r} {problem}")
+    target = robots_dir / name / DESCRIPTION_FILE
+    if target.exists() and not force:
+        raise UsageError(f"{target} exists; pass --force to overwrite it")
+    return target
+
+
+def _write_description(con: Console, target: Path, view: DescriptionView) -> Described:
+    output.atomic_write(target, render("description/robot.yaml.j2", v=view).encode("utf-8"))
+    con.say(f"wrote {display_path(target)}")
+    result = describe(target)
+    con.diagnostics(result.diagnostics)
+    if result.ok:
+        con.ok(_summary(result))
+    return result
+
+
+def new(con: Console, args: argparse.Namespace) -> int:
+    target = _new_target(args.robots_dir, args.name, args.force)
+    if not args.urdf.is_file():
+        raise UsageError(f"no URDF/xacro at {args.urdf}")
+    packages = {k: Path(v).resolve() for k, v in _pairs(args.package, "--package").items()}
+    try:
+        made = scaffold(args.name, args.urdf, _pairs(args.xacro_arg, "--xacro-arg"), packages,
+                        args.drive, target)
+    except (UrdfLoadError, UrdfParseError) as exc:
+        con.problem(f"{display_path(args.urdf)}: cannot load: {exc}")
+        return EXIT_INVALID
+    result = _write_description(con, target, made.view)
+    for guess in made.guesses:
+        con.problem(f"needs you: {guess}")
+    return EXIT_OK if result.ok and not made.guesses else EXIT_INVALID
+
+
+def import_params(con: Console, args: argparse.Namespace) -> int:
+    target = _new_target(args.robots_dir, args.name, args.force)
+    doc, problems = load_yaml(args.config)
+    if problems:
+        con.diagnostics(problems)
+        return EXIT_INVALID
+    packages = {k: Path(v).resolve() for k, v in _pairs(args.package, "--package").items()}
+    try:
+        made = migrate.import_params(doc, args.controller, args.name, args.urdf, packages, target)
+    except migrate.ImportError_ as exc:
+        con.problem(f"{display_path(args.config)}:1:1: {exc}")
+        return EXIT_INVALID
+    for name in made.unknown:
+        con.problem(f"not imported: {name} (no description key; listed at the end of the file)")
+    result = _write_description(con, target, made.view)
+    return EXIT_OK if result.ok else EXIT_INVALID
+
+
+def import_hardware(con: Console, args: argparse.Namespace) -> int:
+    target = resolve_description(args.path)
+    doc, problems = load_yaml(target)
+    if problems:
+        con.diagnostics(problems)
+        return EXIT_INVALID
+    if not args.source.is_file():
+        raise UsageError(f"no URDF/xacro at {args.source}")
+    packages = {k: Path(v).resolve() for k, v in _pairs(args.package, "--package").items()}
+    try:
+        made = hardware_import.import_hardware(doc, args.source.resolve(),
+                                               _pairs(args.xacro_arg, "--xacro-arg"),
+                                               packages, args.system)
+    except (UrdfLoadError, hardware_import.ImportError_, ET.ParseError) as exc:
+        con.problem(f"{display_path(args.source)}: cannot import: {exc}")
+        return EXIT_INVALID
+    for line in made.unmapped:
+        con.problem(f"not imported: {line}")
+    for line in made.notes:
+        con.detail(f"note: {line}")
+    if args.print_only:
+        sys.stdout.write(made.block)
+        return EXIT_OK
+    text = target.read_text(encoding="utf-8")
+    output.atomic_write(target, hardware_import.replace_block(text, doc, made.block)
+                        .encode("utf-8"))
+    con.say(f"wrote the hardware section of {display_path(target)}")
+    result = describe(target)
+    con.diagnostics(result.diagnostics)
+    if result.ok:
+        con.ok(_summary(result))
+    return EXIT_OK if result.ok else EXIT_INVALID
+
+
+def schema_cmd(con: Console, args: argparse.Namespace) -> int:
+    if args.markdown:
+        sys.stdout.write(schema_doc.markdown(schema.schema()))
+    else:
+        print(json.dumps(schema.schema(), indent=2))
+    return EXIT_OK

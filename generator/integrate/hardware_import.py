@@ -1,0 +1,443 @@
+"""`mulinex-gen import-hardware`: the hardware section of a description from an existing
+<ros2_control> tag of the pi3hat plugin (a URDF or xacro, today's param names).
+
+Every param of the tag lands in hardware.pi3hat / motor_defaults / motors / distributors,
+or is reported: older plugin versions' names (with today's name), params mulinex-gen never
+writes (the *_error resolutions carry over between motors in the plugin) and joints the
+description does not command. The robot.yaml keeps everything outside `hardware:`; inside
+it, the imported keys replace theirs and the other keys (system_name, sim_gains, ...) stay.
+
+Also home of the hardware lines `new` and `import-params` write into a fresh description.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections import Counter
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from generator.integrate.description_view import Item, yaml_value
+from generator.model import hardware as hw
+from generator.model.robot import hardware_motors
+from generator.source.load import SourceDoc, UrdfLoadError, expand_urdf
+from generator.source.schema import with_defaults
+from generator.source.urdf import UrdfParseError, parse_urdf
+
+# pi3hat joint param -> description key (dots: nested); the inverse of hardware.MOTOR_PARAMS
+MOTOR_KEYS = {"KP": "kp", "KD": "kd", "KI": "ki", "ilimit": "ilimit",
+              "iratelimit": "iratelimit", "max_position_slip": "max_position_slip",
+              "max_velocity_slip": "max_velocity_slip",
+              "enable_motor_temperature": "enable_motor_temperature",
+              "actuator_trasmission": "transmission", "position_offset": "position_offset",
+              "min_pos_limit": "limits.min_position", "max_pos_limit": "limits.max_position",
+              "max_velocity": "limits.max_velocity", "max_effort": "limits.max_effort"}
+# names of the plugin before its rewrite (Nov-Dec 2025) -> today's name
+OLD_NAMES = {"motor_transmission": "actuator_trasmission", "p_offset": "position_offset",
+             "max_vel": "max_velocity", "max_torque": "max_effort", "p_lim_max": "max_pos_limit",
+             "p_lim_min": "min_pos_limit", "i_limit": "ilimit",
+             "sec_enc_transmission": "second_encoder_trasmission",
+             "main_timeout": "timeout_ns", "can_timeout": "min_tx_wait_ns",
+             "rcv_timeout": "rx_baseline_wait_ns", "attitude": "request_attitude",
+             "b2imu_roll": "mounting_deg_roll", "b2imu_pitch": "mounting_deg_pitch",
+             "b2imu_yaw": "mounting_deg_yaw"}
+# 0 is the plugin's "no limit": left out, the description's default (the URDF limit) applies
+ZERO_IS_NONE = {"limits.min_position", "limits.max_position", "limits.max_velocity"}
+IGNORED_PARAMS = {"type", "id", "bus", "second_encoder_source", "second_encoder_trasmission"}
+SECOND_ENCODER_PARAMS = {param for _, param, _, _ in hw.SECOND_ENCODER_RESOLUTIONS}
+# the description's defaults of the motor keys (the limits default to the URDF's)
+DESCRIPTION_DEFAULTS = {key: default for key, _, default in hw.MOTOR_PARAMS
+                        if default is not None}
+NEVER_WRITTEN = {"position_error_res", "velocity_error_res", "torque_error_res",
+                 "switch_state", "lock_time", "boot_time"}
+# the keys import-hardware owns inside `hardware:` (the others are kept as they are)
+IMPORTED_KEYS = ("profile", "pi3hat", "motor_defaults", "motors", "distributors")
+
+
+class ImportError_(Exception):
+    """The file holds no <ros2_control> tag to import."""
+
+
+@dataclass(frozen=True)
+class Imported:
+    block: str  # the new `hardware:` section, YAML text
+    unmapped: tuple[str, ...]  # what could not be mapped, one line each
+    notes: tuple[str, ...]
+
+
+def fresh_description_items(sim: bool) -> tuple[Item, ...]:
+    """The hardware lines of a description written by `new` or `import-params`: the motor
+    table is not known yet, so the robot runs on mock hardware until it is."""
+    if sim:
+        return (Item("profile", '"gazebo"', "sim: velocity wheels, effort joints"),)
+    return (Item("profile", '"mock"', "until hardware.motors is filled (mulinex-gen "
+                 "import-hardware reads an existing <ros2_control> tag); then \"pi3hat\""),
+            Item("interfaces", '"pi3hat"', "pi3hat/moteus interfaces"))
+
+
+def _tag(xml: str, system: str | None) -> ET.Element:
+    root = ET.fromstring(xml)
+    tags = root.findall("ros2_control") if root.tag == "robot" else []
+    if root.tag == "ros2_control":
+        tags = [root]
+    if system is not None:
+        tags = [t for t in tags if t.get("name") == system]
+    pi3hat = [t for t in tags if (t.findtext("hardware/plugin") or "").strip()
+              == hw.PI3HAT_PLUGIN]
+    chosen = pi3hat or tags
+    if not chosen:
+        raise ImportError_("no <ros2_control> tag" + (f" named {system!r}" if system else "") +
+                           " in the file")
+    return chosen[0]
+
+
+def _params(element: ET.Element) -> dict[str, str]:
+    return {p.get("name", "").strip(): (p.text or "").strip() for p in element.findall("param")}
+
+
+def _number(text: str) -> float | int | None:
+    try:
+        value = float(text)
+    except ValueError:
+        return None
+    return int(value) if value.is_integer() and "." not in text and "e" not in text.lower() \
+        else value
+
+
+def _hardware_params(params: Mapping[str, str], unmapped: list[str]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for name, text in params.items():
+        value = _number(text)
+        if name not in hw.PI3HAT_HARDWARE_PARAMS:
+            unmapped.append(_why(f"<hardware> param {name}", name, "the plugin's on_init throws "
+                                 "for it"))
+        elif value is None:
+            unmapped.append(f"<hardware> param {name}: {text!r} is not a number")
+        elif name == "request_attitude":
+            out[name] = bool(value)
+        elif name.startswith("mounting_deg_"):
+            out[name] = float(value)
+        else:
+            out[name] = int(value)
+    return out
+
+
+def _why(what: str, name: str, otherwise: str) -> str:
+    if name in OLD_NAMES:
+        return f"{what}: the plugin's old name of {OLD_NAMES[name]}; today's plugin ignores it"
+    return f"{what}: not a param of the pi3hat plugin ({otherwise})"
+
+
+def _motor(name: str, params: Mapping[str, str], explicit: set[str], claimed: set[str],
+           second: bool, urdf: Mapping[str, float], unmapped: list[str],
+           notes: list[str]) -> dict[str, Any]:
+    """The description keys of one motor (flat: `limits.max_velocity`), leaving out what
+    equals the description's default (`urdf`: the limits the URDF gives); `explicit` are
+    the params the tag sets for this joint (the rest is carried over)."""
+    out: dict[str, Any] = {}
+    for key in ("id", "bus"):
+        value = _number(params.get(key, ""))
+        if isinstance(value, int):
+            out[key] = value
+    source = _number(params.get("second_encoder_source", "-1"))
+    encoder = _number(params.get("second_encoder_trasmission", "0"))
+    if second and isinstance(source, int) and source in (0, 1, 2):
+        out["second_encoder.source"] = source
+    if second and encoder:
+        out["second_encoder.transmission"] = float(encoder)
+    if not second and isinstance(source, int) and source in (0, 1, 2):
+        notes.append(f"joint {name}: second_encoder_source {source} left out (not in "
+                     "second_encoder_joints)")
+    defaults = {param: bits if state in claimed else 0
+                for _, param, state, bits in hw.MOTOR_RESOLUTIONS}
+    defaults |= {param: bits for _, param, _, bits in hw.SECOND_ENCODER_RESOLUTIONS}
+    keys = {param: key for key, param, _, _ in
+            (*hw.MOTOR_RESOLUTIONS, *(hw.SECOND_ENCODER_RESOLUTIONS if second else ()))}
+    for param, text in params.items():
+        value = _number(text)
+        if param in IGNORED_PARAMS or (param in SECOND_ENCODER_PARAMS and not second):
+            continue  # second-encoder resolutions of a joint without one are never read
+        if param in MOTOR_KEYS:
+            key = MOTOR_KEYS[param]
+            if value is None:
+                unmapped.append(f"joint {name} param {param}: {text!r} is not a number")
+            elif key in ZERO_IS_NONE and value == 0:
+                if key in urdf:
+                    out[key] = Implicit(urdf[key])
+                    if param in explicit:
+                        notes.append(f"joint {name}: {param} 0 (no limit) left out: the URDF "
+                                     "limit applies")
+            elif key == "enable_motor_temperature":
+                out[key] = True if value else Implicit(False)
+            else:
+                default = urdf.get(key, DESCRIPTION_DEFAULTS.get(key))
+                out[key] = Implicit(float(value)) if float(value) == default else float(value)
+        elif param in keys:
+            bits = int(value or 0)
+            out[f"resolutions.{keys[param]}"] = Implicit(bits) if bits == defaults[param] \
+                else bits
+        elif param in NEVER_WRITTEN:
+            unmapped.append(f"joint {name} param {param}: mulinex-gen does not write it (the "
+                            "plugin never resets it to 0 for the motors after this one)")
+        else:
+            unmapped.append(_why(f"joint {name} param {param}", param, "ignored by it"))
+    return out
+
+
+def _distributor(name: str, params: Mapping[str, str], unmapped: list[str]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    claimed = set(hw.DISTRIBUTOR_STATES)
+    for param, text in params.items():
+        value = _number(text)
+        if param in ("id", "bus") and isinstance(value, int):
+            if param == "id" or value != hw.DISTRIBUTOR_BUS:
+                out[param] = value
+        elif param in dict(hw.DISTRIBUTOR_RESOLUTIONS):
+            default = dict(hw.DISTRIBUTOR_RESOLUTIONS)[param] if param in claimed else 0
+            if value != default:
+                out[f"resolutions.{param}"] = int(value or 0)
+        elif param in NEVER_WRITTEN:
+            unmapped.append(f"distributor {name} param {param}: not written (the plugin parses "
+                            "it into the state field)")
+        elif param != "type":
+            unmapped.append(f"distributor {name} param {param}: not a distributor param")
+    return out
+
+
+@dataclass(frozen=True)
+class Implicit:
+    """A motor's value that equals the description's default: written only when
+    motor_defaults would otherwise give the motor another value."""
+
+    value: Any
+
+
+def _plain(value: Any) -> Any:
+    return value.value if isinstance(value, Implicit) else value
+
+
+def _shared(motors: dict[str, dict[str, Any]], key: str) -> Any:
+    """The value of `key` most motors give explicitly, when more than half and at least two
+    do."""
+    values = Counter(repr(m[key]) for m in motors.values()
+                     if key in m and not isinstance(m[key], Implicit))
+    if not values:
+        return None
+    text, count = values.most_common(1)[0]
+    if count < 2 or 2 * count <= len(motors):
+        return None
+    return next(m[key] for m in motors.values() if repr(m.get(key)) == text)
+
+
+def _factor(motors: dict[str, dict[str, Any]]) \
+        -> tuple[dict[str, Any], dict[str, dict[str, Any]]]:
+    """motor_defaults (values most motors share; second-encoder values: most of the motors
+    that have one, as motor_defaults.second_encoder applies to those only) and each motor's
+    overrides."""
+    keys = sorted({k for m in motors.values() for k in m} - {"id", "bus"})
+    encoders = {n: m for n, m in motors.items() if any(k.startswith("second_encoder.")
+                                                        for k in m)}
+    defaults = {}
+    for key in keys:
+        value = _shared(encoders if key.startswith("second_encoder.") else motors, key)
+        if value is not None:
+            defaults[key] = value
+    own = {name: {k: _plain(v) for k, v in m.items()
+                  if (k in defaults and repr(defaults[k]) != repr(_plain(v)))
+                  or (k not in defaults and not isinstance(v, Implicit))}
+           for name, m in motors.items()}
+    return defaults, own
+
+
+# the order of the keys of a motor in the schema (and in the written description)
+KEY_ORDER = ("id", "bus", "transmission", "kp", "kd", "ki", "ilimit", "iratelimit",
+             "position_offset", "max_position_slip", "max_velocity_slip",
+             "enable_motor_temperature", "limits", "second_encoder", "resolutions")
+
+
+SUB_ORDER = ("min_position", "max_position", "max_velocity", "max_effort", "source",
+             *(key for key, _, _, _ in (*hw.MOTOR_RESOLUTIONS, *hw.SECOND_ENCODER_RESOLUTIONS)),
+             *(key for key, _ in hw.DISTRIBUTOR_RESOLUTIONS), "transmission")
+
+
+def _rank(key: str) -> tuple[int, int]:
+    head, _, tail = key.partition(".")
+    return (KEY_ORDER.index(head) if head in KEY_ORDER else len(KEY_ORDER),
+            SUB_ORDER.index(tail) if tail in SUB_ORDER else -1)
+
+
+def _nest(flat: Mapping[str, Any]) -> dict[str, Any]:
+    """Flat keys (`limits.max_velocity`) as nested mappings, in the schema's order."""
+    out: dict[str, Any] = {}
+    for key, value in sorted(flat.items(), key=lambda kv: _rank(kv[0])):
+        head, _, tail = key.partition(".")
+        if tail:
+            out.setdefault(head, {})[tail] = value
+        else:
+            out[head] = value
+    return out
+
+
+def _flow(value: Any) -> str:
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k}: {_flow(v)}" for k, v in value.items()) + "}"
+    return yaml_value(value)
+
+
+KEEP_ORDER = ("profile", "interfaces", "system_name", "pi3hat", "mock", "custom", "sim_gains",
+              "motor_defaults", "motors", "distributors")
+
+
+def render_block(hardware: Mapping[str, Any], comment: str) -> str:
+    lines = ["hardware:"]
+    for key in sorted(hardware, key=lambda k: KEEP_ORDER.index(k) if k in KEEP_ORDER else 99):
+        value = hardware[key]
+        if key in ("motors", "distributors") and value:
+            lines.append(f"  {key}:")
+            lines += [f"    {name}: {_flow(entry)}" for name, entry in value.items()]
+        elif key == "profile":
+            lines.append(f"  profile: {yaml_value(value)}  # {comment}")
+        else:
+            lines.append(f"  {key}: {_flow(value)}")
+    return "\n".join(lines) + "\n"
+
+
+# What the plugin's one parser object per kind holds before the first joint: ActuatorConf's
+# and QueryFormatInfo's defaults (elem_info_parsers.hpp); a param a joint leaves out keeps
+# the value of the joint before.
+MOTOR_CARRIED = {**{param: "0" for param in MOTOR_KEYS},
+                 "second_encoder_trasmission": "0",
+                 **{param: "0" for _, param, _, _ in
+                    (*hw.MOTOR_RESOLUTIONS, *hw.SECOND_ENCODER_RESOLUTIONS)}}
+# QueryFormatInfo takes these only when non-zero (a 0 never resets them)
+EXTRAS = {param for _, param, _, _ in hw.SECOND_ENCODER_RESOLUTIONS}
+
+
+class Carried:
+    """The values one parser object of the plugin holds while it reads joint after joint."""
+
+    def __init__(self, start: Mapping[str, str], extras: set[str]) -> None:
+        self.values = dict(start)
+        self.extras = extras
+        self.last = ""
+
+    def take(self, name: str, own: Mapping[str, str], notes: list[str]) -> dict[str, str]:
+        """The params the plugin ends up with for this joint."""
+        inherited = [k for k, v in self.values.items() if k not in own and _number(v) != 0
+                     and self.last]
+        for key, value in own.items():
+            if key in self.values and not (key in self.extras and _number(value) == 0):
+                self.values[key] = value
+        if inherited:
+            notes.append(f"joint {name} leaves out {', '.join(sorted(inherited))}: the plugin "
+                         f"keeps the values of {self.last} (imported as such)")
+        self.last = name
+        return {**own, **self.values}
+
+
+def _urdf_limits(doc: SourceDoc, data: Mapping[str, Any]) -> dict[str, dict[str, float]]:
+    """Per joint, the limits the description defaults to (the URDF's): {} when the URDF
+    cannot be read (then every imported limit is written)."""
+    urdf = data["urdf"]
+    base = doc.file.parent
+    try:
+        facts = parse_urdf(expand_urdf(base / urdf["file"], urdf["args"],
+                                       {k: (base / v).resolve()
+                                        for k, v in urdf["packages"].items()}))
+    except (UrdfLoadError, UrdfParseError, KeyError, TypeError):
+        return {}
+    out: dict[str, dict[str, float]] = {}
+    for name, fact in facts.joints.items():
+        lim = fact.limits
+        row: dict[str, float] = {}
+        if fact.bounded and lim and lim.lower is not None and lim.upper is not None:
+            row |= {"limits.min_position": lim.lower, "limits.max_position": lim.upper}
+        if lim and lim.velocity:
+            row["limits.max_velocity"] = lim.velocity
+        if lim and lim.effort:
+            row["limits.max_effort"] = lim.effort
+        out[name] = row
+    return out
+
+
+def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
+                    packages: Mapping[str, Path], system: str | None) -> Imported:
+    """The new hardware section of the description `doc` from the tag in `source`."""
+    data = with_defaults(doc.data if isinstance(doc.data, dict) else {})
+    tag = _tag(expand_urdf(source, args, packages), system)
+    unmapped: list[str] = []
+    notes: list[str] = []
+    plugin = (tag.findtext("hardware/plugin") or "").strip()
+    if plugin != hw.PI3HAT_PLUGIN:
+        notes.append(f"the tag's plugin is {plugin!r}, not {hw.PI3HAT_PLUGIN}: its params were "
+                     "read with the pi3hat plugin's names")
+    hardware_section = tag.find("hardware")
+    pi3hat = _hardware_params(_params(hardware_section) if hardware_section is not None else {},
+                              unmapped)
+    motors = hardware_motors(data)
+    by_name = {m.name: m for m in motors}
+    claims = hw.claims(hw.INTERFACE_SETS["pi3hat"], motors, tuple(data["distributors"]))
+    states: dict[str, set[str]] = {}
+    for c in claims:
+        states.setdefault(c.component, set()).add(c.interface)
+    limits = _urdf_limits(doc, data)
+    found: dict[str, dict[str, Any]] = {}
+    distributors: dict[str, dict[str, Any]] = {}
+    motor_chain = Carried(MOTOR_CARRIED, EXTRAS)
+    distributor_chain = Carried({k: "0" for k, _ in hw.DISTRIBUTOR_RESOLUTIONS}, set())
+    for joint in tag.findall("joint"):
+        name, own = joint.get("name", ""), _params(joint)
+        if own.get("type") == "power_dist":
+            params = distributor_chain.take(name, own, notes)
+            if name not in data["distributors"]:
+                unmapped.append(f"distributor {name}: not in the description's distributors "
+                                "(add it there)")
+            distributors[name] = _nest(_distributor(name, params, unmapped))
+            continue
+        params = motor_chain.take(name, own, notes)
+        if name not in by_name:
+            unmapped.append(f"joint {name}: not a motor of the description (add it to joints "
+                            "or wheels.joints)")
+        else:
+            found[name] = _motor(name, params, set(own), states.get(name, set()),
+                                 by_name[name].second_encoder, limits.get(name, {}), unmapped,
+                                 notes)
+    missing = [m.name for m in motors if m.name not in found]
+    if missing:
+        notes.append(f"motors of the description without a <joint> in the tag: "
+                     f"{', '.join(missing)}")
+    defaults, overrides = _factor({m.name: found[m.name] for m in motors if m.name in found})
+    old = dict(doc.data.get("hardware") or {}) if isinstance(doc.data, dict) else {}
+    section = {k: v for k, v in old.items() if k not in IMPORTED_KEYS}
+    section["profile"] = "pi3hat"
+    if pi3hat:
+        section["pi3hat"] = pi3hat
+    if defaults:
+        section["motor_defaults"] = _nest(defaults)
+    section["motors"] = {name: _nest(entry) for name, entry in overrides.items()}
+    if distributors:
+        section["distributors"] = distributors
+    comment = f"imported from {source.name} (<ros2_control name=\"{tag.get('name', '')}\">)"
+    return Imported(render_block(section, comment), tuple(unmapped), tuple(notes))
+
+
+def replace_block(text: str, doc: SourceDoc, block: str) -> str:
+    """`text` (the description) with its top-level `hardware:` section replaced by `block`
+    (inserted before the wheels/joints keys when there is none)."""
+    lines = text.splitlines(keepends=True)
+    data = doc.data if isinstance(doc.data, dict) else {}
+    starts = sorted((doc.key_mark((k,)).line, k) for k in data)
+    if "hardware" in data:
+        first = doc.key_mark(("hardware",)).line
+        later = [line for line, _ in starts if line > first]
+        end = later[0] - 1 if later else len(lines)
+        while end - 1 > first - 1 and lines[end - 1].lstrip().startswith("#"):
+            end -= 1  # comments just above the next key belong to it
+        return "".join(lines[:first - 1]) + block + "".join(lines[end:])
+    after = [line for line, key in starts if key in ("wheels", "joints", "second_encoder_joints",
+                                                      "distributors", "homing", "command",
+                                                      "publish")]
+    at = after[0] - 1 if after else len(lines)
+    return "".join(lines[:at]) + block + "".join(lines[at:])

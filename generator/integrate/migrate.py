@@ -1,0 +1,302 @@
+"""`mulinex-gen import-params`: a description from an existing omni_controller parameter file.
+
+The hand-written Mulinex controller is configured by a ROS parameter file
+(`omni_controller: ros__parameters: {wheel_joints: ..., feet_type: ..., rest_duration: ...}`).
+Every parameter of today's controller (rest/stand transitions, wheel_mode, velocity_lpf.*,
+twist_max_*, safety.*) and of the seed's (homing_phases, homing_config) maps to a description
+key; parameters this tool does not know are reported, never silently dropped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from generator.integrate.description_view import (
+    DescriptionView,
+    Item,
+    modeline_for,
+    relative,
+    yaml_value,
+)
+from generator.integrate.hardware_import import fresh_description_items
+from generator.source.load import SourceDoc
+
+# Seed parameters handled by _view (the README's parameter table and the generated ones).
+KNOWN = frozenset({
+    "wheel_joints", "joints", "distributor_names", "second_encoder_joints", "feet_type",
+    "wheel_rad", "driveshaft_x", "driveshaft_y", "mecanum_angle", "track_width",
+    "input_frequency", "BestEffort_QOS", "sim", "pub_odom", "pub_performance", "homing_phases",
+    "homing_config", "twist_limits", "twist_max_x", "twist_max_y", "twist_max_z",
+    "deadline_misses_to_inactive", "deadline_qos", "sim_kp", "sim_kd", "wheel_mode",
+    "velocity_lpf", "joint_targets", "safety", "rest_duration", "stand_duration",
+})
+# safety.* parameters with the same name in the description's safety section.
+SAFETY = ("enabled", "temp_warning_threshold", "temp_critical_threshold",
+          "temp_recovery_hysteresis", "battery_min_voltage", "volt_recovery_hysteresis",
+          "ema_window_samples", "critical_strategy", "damping_duration", "heartbeat_timeout",
+          "heartbeat_topic")
+# the postures of today's controller: name -> what the posture ends with
+TRANSITIONS = {"rest": "0.0  # rest ends passive (kp_scale 0), as in omni_controller",
+               "stand": "1.0"}
+IK_DRIVES = ("mecanum", "differential")
+
+
+class ImportError_(Exception):
+    """The parameter file does not hold the controller's parameters."""
+
+
+@dataclass(frozen=True)
+class Imported:
+    view: DescriptionView
+    unknown: tuple[str, ...]  # dotted names of parameters that have no home
+    notes: tuple[str, ...]
+
+
+def _section(doc: SourceDoc, controller: str) -> dict[str, Any]:
+    data = doc.data if isinstance(doc.data, dict) else {}
+    for key in (controller, f"/{controller}", "/**"):
+        section = data.get(key)
+        if isinstance(section, dict) and isinstance(section.get("ros__parameters"), dict):
+            return dict(section["ros__parameters"])
+    keys = ", ".join(sorted(str(k) for k in data)) or "none"
+    raise ImportError_(f"no `{controller}: ros__parameters:` section (top-level keys: {keys}); "
+                       "pass --controller NAME")
+
+
+def _update_rate(doc: SourceDoc) -> int | None:
+    data = doc.data if isinstance(doc.data, dict) else {}
+    cm = data.get("controller_manager", {})
+    params = cm.get("ros__parameters", {}) if isinstance(cm, dict) else {}
+    rate = params.get("update_rate") if isinstance(params, dict) else None
+    return rate if isinstance(rate, int) and not isinstance(rate, bool) else None
+
+
+def _flatten(value: Any, prefix: str) -> list[str]:
+    if isinstance(value, dict) and value:
+        return [n for k, v in value.items() for n in _flatten(v, f"{prefix}.{k}")]
+    return [prefix]
+
+
+def _num(params: Mapping[str, Any], key: str) -> str | None:
+    value = params.get(key)
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return None
+    return yaml_value(float(value))
+
+
+def _items(params: Mapping[str, Any], pairs: list[tuple[str, str, str]]) -> tuple[Item, ...]:
+    """(seed key, description key, comment) -> items for the keys present."""
+    out = []
+    for seed, key, comment in pairs:
+        if seed in params:
+            out.append(Item(key, yaml_value(params[seed]), comment))
+    return tuple(out)
+
+
+def _wheels(params: Mapping[str, Any], drive: str) -> tuple[tuple[Item, ...], tuple[Item, ...]]:
+    joints = params.get("wheel_joints") or {}
+    order = ("LF", "LH", "RF", "RH") if drive == "mecanum" else ("LEFT", "RIGHT")
+    items = tuple(Item(k, yaml_value(joints[k]), f"wheel_joints.{k}") for k in order
+                  if k in joints)
+    geometry: list[Item] = []
+    if drive in IK_DRIVES:
+        radius = _num(params, "wheel_rad")
+        if radius:
+            geometry.append(Item("radius", radius, "wheel_rad"))
+    if drive == "mecanum":
+        x, y = _num(params, "driveshaft_x"), _num(params, "driveshaft_y")
+        if x and y:
+            geometry.append(Item("driveshaft", f"{{x: {x}, y: {y}}}", "driveshaft_x, driveshaft_y"))
+        angle = _num(params, "mecanum_angle")
+        if angle:
+            geometry.append(Item("mecanum_angle", angle, "mecanum_angle"))
+    if drive == "differential":
+        track = _num(params, "track_width")
+        if track:
+            geometry.append(Item("track_width", track, "track_width"))
+    return items, tuple(geometry)
+
+
+def _number(value: Any) -> float | None:
+    return float(value) if isinstance(value, int | float) and not isinstance(value, bool) \
+        else None
+
+
+def _flow(values: dict[str, float]) -> str:
+    return "{" + ", ".join(f"{k}: {yaml_value(v)}" for k, v in values.items()) + "}"
+
+
+def _seed_homing(params: Mapping[str, Any], joints: list[str],
+                 notes: list[str]) -> tuple[str, tuple[Item, ...]] | None:
+    """The seed's homing_phases / homing_config as a posture named homing (one phase: the
+    target qf; two: a waypoint qm, then qf; every joint, 0.0 where the seed defaults it)."""
+    phases = [p for p in (_number(x) for x in params.get("homing_phases") or []) if p]
+    if not phases or not joints:
+        return None
+    config = params.get("homing_config") or {}
+
+    def targets(key: str) -> dict[str, float]:
+        return {j: _number((config.get(j) or {}).get(key)) or 0.0 for j in joints}
+
+    if any("qi" in (config.get(j) or {}) for j in joints):
+        notes.append("homing_config.<joint>.qi not imported: the homing starts from the "
+                     "measured position")
+    keys: list[Item] = []
+    if len(phases) == 2:
+        keys.append(Item("waypoints", f"[{{duration: {yaml_value(phases[0])}, joints: "
+                     f"{_flow(targets('qm'))}}}]", "homing_phases[0], homing_config.<joint>.qm"))
+    keys += [Item("duration", yaml_value(phases[-1]), f"homing_phases[{len(phases) - 1}]"),
+             Item("joints", _flow(targets("qf")), "homing_config.<joint>.qf"),
+             Item("lock_wheels", "true", "the seed locks the wheels while homing")]
+    return "homing", tuple(keys)
+
+
+def _transitions(params: Mapping[str, Any], joints: list[str],
+                 notes: list[str]) -> list[tuple[str, tuple[Item, ...]]]:
+    """rest_duration / stand_duration with joint_targets.<joint>.q_rest / q_stand."""
+    targets = params.get("joint_targets") or {}
+    out: list[tuple[str, tuple[Item, ...]]] = []
+    for name, end_kp in TRANSITIONS.items():
+        duration = _number(params.get(f"{name}_duration"))
+        if duration is None or not joints:
+            continue
+        if duration <= 0:
+            notes.append(f"{name}_duration {duration:g}: no {name} posture (omni_controller "
+                         "has none either, or commands NaN for a cycle)")
+            continue
+        values = {j: _number((targets.get(j) or {}).get(f"q_{name}")) or 0.0 for j in joints}
+        out.append((name, (Item("duration", yaml_value(duration), f"{name}_duration"),
+                           Item("joints", _flow(values), f"joint_targets.<joint>.q_{name}"),
+                           Item("end_kp_scale", end_kp))))
+    return out
+
+
+def _postures(params: Mapping[str, Any], notes: list[str]) \
+        -> tuple[tuple[str, tuple[Item, ...]], ...]:
+    joints = [j for j in params.get("joints") or [] if isinstance(j, str)]
+    found = _transitions(params, joints, notes)
+    homing = _seed_homing(params, joints, notes)
+    return tuple(found + ([homing] if homing else []))
+
+
+def _safety(params: Mapping[str, Any]) -> tuple[tuple[Item, ...], tuple[Item, ...]]:
+    """(safety items, command items) from safety.*: the two reference timeouts are the
+    description's command.*_reference_timeout."""
+    safety = params.get("safety") if isinstance(params.get("safety"), dict) else {}
+    assert isinstance(safety, dict)
+    items = [Item(k, yaml_value(safety[k]), f"safety.{k}") for k in SAFETY if k in safety]
+    default = safety.get("default_config") or {}
+    config = {j: _number((v or {}).get("q")) for j, v in default.items() if isinstance(v, dict)}
+    if config:
+        items.append(Item("default_config", _flow({j: q for j, q in config.items()
+                                                    if q is not None}),
+                          "safety.default_config.<joint>.q"))
+    command = [Item(f"{k}_reference_timeout", yaml_value(float(safety[f"{k}_reference_timeout"])),
+                    f"safety.{k}_reference_timeout") for k in ("joints", "wheels")
+               if _number(safety.get(f"{k}_reference_timeout"))]
+    return tuple(items), tuple(command)
+
+
+def _known(key: str, value: Any) -> list[str]:
+    """Dotted names of the parameters below `key` this module does not map."""
+    if key == "safety" and isinstance(value, dict):
+        mapped = {*SAFETY, "default_config", "joints_reference_timeout",
+                  "wheels_reference_timeout"}
+        return [n for k, v in value.items() if k not in mapped for n in _flatten(v, f"safety.{k}")]
+    if key == "velocity_lpf" and isinstance(value, dict):
+        return [n for k, v in value.items() if k not in ("enabled", "cutoff_freq")
+                for n in _flatten(v, f"velocity_lpf.{k}")]
+    return []
+
+
+def _filter(params: Mapping[str, Any]) -> tuple[Item, ...]:
+    lpf = params.get("velocity_lpf") if isinstance(params.get("velocity_lpf"), dict) else {}
+    assert isinstance(lpf, dict)
+    values = [f"enabled: {yaml_value(bool(lpf['enabled']))}" if "enabled" in lpf else "",
+              f"cutoff_frequency: {yaml_value(float(lpf['cutoff_freq']))}"
+              if _number(lpf.get("cutoff_freq")) else ""]
+    shown = ", ".join(v for v in values if v)
+    return (Item("twist_filter", "{" + shown + "}", "velocity_lpf.enabled, velocity_lpf."
+                 "cutoff_freq"),) if shown else ()
+
+
+def _twist_limits(params: Mapping[str, Any], drive: str) -> tuple[Item, ...]:
+    """twist_max_x/y/z (today's names), else twist_limits.x/y/z (earlier generated ones)."""
+    raw = params.get("twist_limits")
+    nested: dict[str, Any] = raw if isinstance(raw, dict) else {}
+    out = []
+    for axis in "xyz" if drive == "mecanum" else "xz":
+        flat = _number(params.get(f"twist_max_{axis}"))
+        if flat is not None:
+            out.append(Item(axis, yaml_value(abs(flat)), f"twist_max_{axis}"))
+        elif _number(nested.get(axis)) is not None:
+            out.append(Item(axis, yaml_value(float(nested[axis])), f"twist_limits.{axis}"))
+    return tuple(out) if drive in IK_DRIVES else ()
+
+
+def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
+                  packages: Mapping[str, Path], target: Path) -> Imported:
+    params = _section(doc, controller)
+    drive = str(params.get("feet_type", "none"))
+    unknown = tuple(n for key, value in params.items() if key not in KNOWN
+                    for n in _flatten(value, key)) + tuple(
+        n for key, value in params.items() for n in _known(key, value))
+    notes: list[str] = []
+    if drive not in IK_DRIVES:
+        dropped = [k for k in ("wheel_rad", "driveshaft_x", "driveshaft_y", "mecanum_angle",
+                               "track_width") if k in params]
+        if dropped:
+            notes.append(f"{', '.join(dropped)} dropped: feet_type {drive} has no wheel IK")
+    wheel_items, geometry = _wheels(params, drive)
+    twist = _twist_limits(params, drive)
+    if drive in IK_DRIVES:
+        mode = params.get("wheel_mode")
+        if isinstance(mode, str):  # omni_controller takes anything but "direct" as ik
+            geometry += (Item("mode", yaml_value("direct" if mode == "direct" else "ik"),
+                              "wheel_mode"),)
+        geometry += _filter(params)
+    safety, timeouts = _safety(params)
+    sim = bool(params.get("sim", False))
+    gains = [f"{k}: {_num(params, 'sim_' + k)}" for k in ("kp", "kd") if _num(params, "sim_" + k)]
+    postures = _postures(params, notes)
+    rate = _update_rate(doc)
+    view = DescriptionView(
+        modeline=modeline_for(target),
+        header=(f"Imported by `mulinex-gen import-params` from {doc.file.name} "
+                f"(controller {controller}); each value names the parameter it came from.",),
+        name=name,
+        description=f"{name} (imported from {doc.file.name})",
+        urdf_file=relative(urdf, target),
+        urdf_args=(),
+        urdf_packages=tuple(Item(k, yaml_value(relative(v, target)))
+                            for k, v in sorted(packages.items())),
+        base_link=Item("base_link", '"base_link"'),
+        ros=(Item("controller_name", yaml_value(controller)),
+             *((Item("update_rate", str(rate), "controller_manager update_rate"),) if rate
+               else ())),
+        hardware=(*fresh_description_items(sim),
+                  *((Item("sim_gains", "{" + ", ".join(gains) + "}", "sim_kp, sim_kd"),)
+                    if gains else ())),
+        drive=Item("drive", yaml_value(drive), "feet_type"),
+        wheel_joints=wheel_items,
+        wheel_params=geometry,
+        twist_limits=twist,
+        joints=tuple(Item("", yaml_value(j)) for j in params.get("joints") or []),
+        second_encoder_joints=tuple(Item("", yaml_value(j))
+                                    for j in params.get("second_encoder_joints") or []),
+        distributors=tuple(Item("", yaml_value(d)) for d in params.get("distributor_names") or []),
+        postures=postures,
+        command=_items(params, [("input_frequency", "input_frequency", "input_frequency"),
+                                ("BestEffort_QOS", "best_effort_qos", "BestEffort_QOS"),
+                                ("deadline_misses_to_inactive", "deadline_misses_to_inactive",
+                                 "deadline_misses_to_inactive"),
+                                ("deadline_qos", "deadline_qos", "deadline_qos")]) + timeouts,
+        safety=safety,
+        publish=_items(params, [("pub_odom", "odometry", "pub_odom"),
+                                ("pub_performance", "performance", "pub_performance")]),
+        notes=tuple(f"not imported (no description key): {n}" for n in unknown) + tuple(notes),
+    )
+    return Imported(view, unknown, tuple(notes))

@@ -1,0 +1,260 @@
+"""`mulinex-gen new`: a first robot description guessed from a URDF/xacro.
+
+Guesses, each written down as a comment: the base link (named base_link, else the root),
+the drive wheels (continuous joints with a round child link and no actuated joints below;
+modelled rollers and passive casters recognised and left out), their positions from the
+contact points' quadrants, the drive type (mecanum when the wheels are built of rollers at
+about 45 degrees, else differential, none without wheels), and the remaining movable joints.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from generator.integrate.description_view import (
+    DescriptionView,
+    Item,
+    modeline_for,
+    relative,
+    yaml_value,
+)
+from generator.integrate.hardware_import import fresh_description_items
+from generator.kinematics.wheel_geometry import WheelGeometry, measure_wheel, round_shapes
+from generator.model.robot import Wheel
+from generator.source.load import expand_urdf
+from generator.source.meshes import MeshFiles
+from generator.source.urdf import JointFact, UrdfFacts, parse_urdf, pinocchio_model
+
+ROLLER_45 = 10.0  # degrees of slack around 45 for "mecanum rollers"
+
+
+@dataclass(frozen=True)
+class Candidate:
+    joint: JointFact
+    geometry: WheelGeometry
+
+
+@dataclass(frozen=True)
+class Scaffold:
+    view: DescriptionView
+    guesses: tuple[str, ...]  # what the user should review
+
+
+def _ancestors(facts: UrdfFacts, link: str) -> list[JointFact]:
+    by_child = {j.child: j for j in facts.joints.values()}
+    chain = []
+    while link in by_child:
+        joint = by_child[link]
+        chain.append(joint)
+        link = joint.parent
+    return chain
+
+
+def _is_wheel_like(facts: UrdfFacts, joint: JointFact) -> bool:
+    spins = joint.type == "continuous" or (joint.type == "revolute" and not joint.bounded)
+    if not spins or joint.mimic:
+        return False
+    shapes = round_shapes(facts, joint.child, np.asarray(joint.axis))
+    below = facts.subtree_joints(joint.child)
+    actuated = [j for j in below if j.movable and j.type != "continuous"]
+    rollers = [j for j in below if j.type == "continuous"]
+    return (bool(shapes) or bool(rollers)) and not actuated
+
+
+def _vertical_in_base(facts: UrdfFacts, base: str, joint: JointFact) -> bool:
+    """Is `joint`'s axis vertical in the base frame at the neutral posture (a caster swivel)?"""
+    import pinocchio as pin
+
+    model = pinocchio_model(facts.xml)
+    data = model.createData()
+    q = pin.neutral(model)
+    pin.forwardKinematics(model, data, q)
+    pin.updateFramePlacements(model, data)
+    base_m = data.oMf[model.getFrameId(base, pin.FrameType.BODY)]
+    child = data.oMf[model.getFrameId(joint.child, pin.FrameType.BODY)]
+    axis = base_m.rotation.T @ child.rotation @ np.asarray(joint.axis)
+    return abs(float(axis[2])) > 0.9
+
+
+def find_wheels(facts: UrdfFacts, base: str, meshes: MeshFiles | None = None) \
+        -> tuple[list[Candidate], list[str]]:
+    """Drive-wheel candidates and notes about joints left out (rollers, casters)."""
+    notes = []
+    wheel_like = [j for j in facts.joints.values() if _is_wheel_like(facts, j)]
+    names = {j.name for j in wheel_like}
+    found = []
+    for joint in wheel_like:
+        chain = _ancestors(facts, joint.parent)
+        if any(a.name in names for a in chain):
+            continue  # a roller of a wheel found above it
+        swivel = next((a for a in chain if a.type == "continuous"
+                       and _vertical_in_base(facts, base, a)), None)
+        if swivel is not None:
+            notes.append(f"{joint.name}: passive caster wheel (swivels about {swivel.name}); "
+                         "left out")
+            continue
+        probe = Wheel("?", joint.name, True)
+        geometry = measure_wheel(facts, base, probe, {}, set(), meshes)
+        found.append(Candidate(joint, geometry))
+        if geometry.rollers is not None:
+            notes.append(f"{joint.name}: {geometry.rollers.count} modelled rollers recognised "
+                         "(passive joints, left out)")
+    return found, notes
+
+
+def _roller_angle(g: WheelGeometry) -> float | None:
+    if g.rollers is None:
+        return None
+    c = g.rollers.contact_axis
+    return math.degrees(math.atan2(abs(c[1]), abs(c[0])))
+
+
+def _positions(candidates: list[Candidate], drive: str) -> tuple[dict[str, list[str]], list[str]]:
+    out: dict[str, list[str]] = {}
+    problems = []
+    if drive == "mecanum":
+        for c in candidates:
+            x, y = c.geometry.contact[0], c.geometry.contact[1]
+            key = ("L" if y > 0 else "R") + ("F" if x > 0 else "H")
+            out.setdefault(key, []).append(c.joint.name)
+        for key in ("LF", "LH", "RF", "RH"):
+            if len(out.get(key, [])) != 1:
+                problems.append(f"mecanum needs exactly one wheel at {key}, the URDF has "
+                                f"{len(out.get(key, []))}: set wheels.joints.{key} by hand")
+        return out, problems
+    out = {"LEFT": [], "RIGHT": []}
+    for c in sorted(candidates, key=lambda c: -c.geometry.contact[0]):  # front wheels first
+        out["LEFT" if c.geometry.contact[1] > 0 else "RIGHT"].append(c.joint.name)
+    out = {k: v for k, v in out.items() if v}
+    for key in ("LEFT", "RIGHT"):
+        if key not in out:
+            problems.append(f"no wheel on the {key.lower()} side (contact y "
+                            f"{'> 0' if key == 'LEFT' else '< 0'}); check wheels.joints")
+    return out, problems
+
+
+def _guess_drive(candidates: list[Candidate], requested: str | None) -> tuple[str, str]:
+    if requested:
+        return requested, "given with --drive"
+    if not candidates:
+        return "none", "guess: no drive wheels found"
+    angles = [_roller_angle(c.geometry) for c in candidates]
+    if len(candidates) == 4 and all(a is not None and abs(a - 45.0) < ROLLER_45 for a in angles):
+        return "mecanum", "guess: four wheels built of rollers at about 45 deg"
+    return "differential", f"guess: {len(candidates)} plain wheels; use --drive mecanum if they " \
+        "are mecanum wheels without modelled rollers"
+
+
+def _radius_item(candidates: list[Candidate]) -> tuple[Item, list[str]]:
+    """The radius measured from the URDF (shapes or meshes), or a TODO when it has none."""
+    radii = [c.geometry.radius for c in candidates]
+    if any(r is None for r in radii):
+        missing = [c.joint.name for c in candidates if c.geometry.radius is None]
+        problems = [p for c in candidates for _, p in c.geometry.problems]
+        why = f" ({problems[0]})" if problems else ""
+        return (Item("radius", "0.05", f"TODO: the URDF gives no radius for "
+                     f"{', '.join(missing)}{why}; measure it"),
+                ["wheels.radius: the URDF gives no radius; measure and set it"])
+    mean = round(sum(r for r in radii if r is not None) / len(radii), 12)
+    sources = sorted({c.geometry.radius_source for c in candidates})
+    return Item("radius", yaml_value(mean), f"measured in the URDF: {'; '.join(sources)} (remove "
+                "the key to derive it at every run)"), []
+
+
+def _kinematics_item(facts: UrdfFacts, candidates: list[Candidate], joints: set[str]) \
+        -> list[Item]:
+    """`kinematics: posture` when a joint of `joints` moves a wheel (wheels on legs)."""
+    moving = sorted({j.name for c in candidates for j in _ancestors(facts, c.joint.parent)
+                     if j.name in joints})
+    if not moving:
+        return []
+    shown = ", ".join(moving[:4]) + (" ..." if len(moving) > 4 else "")
+    return [Item("kinematics", '"posture"', f"guess: the wheels sit on actuated joints ({shown}): "
+                 "J(q) follows them; `fixed` evaluates the geometry once at the nominal posture")]
+
+
+def _limits_text(joint: JointFact) -> str:
+    lim = joint.limits
+    if joint.bounded and lim is not None:
+        unit = "m" if joint.type == "prismatic" else "rad"
+        return f"{joint.type}, limits [{lim.lower:g}, {lim.upper:g}] {unit}"
+    return joint.type
+
+
+def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Path],
+             drive: str | None, target: Path) -> Scaffold:
+    """The description of `urdf` to be written at `target` (robots/<name>/robot.yaml)."""
+    facts = parse_urdf(expand_urdf(urdf.resolve(), args, packages))
+    base = "base_link" if "base_link" in facts.links else facts.root_link
+    base_note = "the link named base_link" if base == "base_link" else \
+        "guess: the root link (no link is named base_link)"
+    candidates, notes = find_wheels(facts, base, MeshFiles(urdf.resolve().parent, packages))
+    drive, drive_note = _guess_drive(candidates, drive)
+    if drive == "none":
+        candidates = []
+    positions, problems = _positions(candidates, drive) if candidates else ({}, [])
+    wheel_names = {n for names in positions.values() for n in names}
+    rollers = {j.name for c in candidates for j in facts.subtree_joints(c.joint.child)}
+    passive = {j.name for j in facts.joints.values() if _is_wheel_like(facts, j)} - wheel_names
+    joints = [j for j in facts.joints.values() if j.movable and not j.mimic
+              and j.name not in wheel_names | rollers | passive]
+    if passive - rollers:
+        notes.append(f"left out wheel-like joints that are not drive wheels: "
+                     f"{', '.join(sorted(passive - rollers))}")
+    skipped = [j.name for j in facts.joints.values() if j.mimic]
+    if skipped:
+        notes.append(f"left out {len(skipped)} mimic joint(s) (not commandable): "
+                     f"{', '.join(skipped[:6])}{' ...' if len(skipped) > 6 else ''}")
+    by_joint = {c.joint.name: c.geometry for c in candidates}
+    wheel_items = []
+    for key, names in positions.items():
+        if drive == "mecanum" and len(names) == 1:
+            g = by_joint[names[0]]
+            wheel_items.append(Item(key, yaml_value(names[0]), f"guess: contact at "
+                                    f"({g.contact[0]:+.3f}, {g.contact[1]:+.3f}) m"))
+        else:
+            ys = ", ".join(f"{by_joint[n].contact[1]:+.3f}" for n in names)
+            wheel_items.append(Item(key, yaml_value(names), f"guess: contact y = {ys} m"))
+    params = []
+    if drive == "mecanum" and not any(c.geometry.rollers for c in candidates):
+        params.append(Item("mecanum_angle", "135.0", "guess: standard X pattern (no modelled "
+                           "rollers to derive it from); check the roller orientation"))
+    if drive != "none" and candidates:
+        radius, problem = _radius_item(candidates)
+        params.append(radius)
+        problems += problem
+        params += _kinematics_item(facts, candidates, {j.name for j in joints})
+    rel_urdf = relative(urdf, target)
+    view = DescriptionView(
+        modeline=modeline_for(target),
+        header=(f"Written by `mulinex-gen new` from {urdf.name}. Every guess is marked; review "
+                "them, then run `mulinex-gen validate`.",),
+        name=name,
+        description=f"{facts.robot_name or name} (described by mulinex-gen new)",
+        urdf_file=rel_urdf,
+        urdf_args=tuple(Item(k, yaml_value(v)) for k, v in sorted(args.items())),
+        urdf_packages=tuple(Item(k, yaml_value(relative(v, target)))
+                            for k, v in sorted(packages.items())),
+        base_link=Item("base_link", yaml_value(base), base_note),
+        ros=(Item("distro", '"jazzy"'), Item("controller_name", '"omni_controller"')),
+        hardware=fresh_description_items(sim=False),
+        drive=Item("drive", yaml_value(drive), drive_note),
+        wheel_joints=tuple(wheel_items),
+        wheel_params=tuple(params),
+        twist_limits=(Item("x", "0.5"), *((Item("y", "0.5"),) if drive == "mecanum" else ()),
+                      Item("z", "1.0")) if drive != "none" else (),
+        joints=tuple(Item("", yaml_value(j.name), _limits_text(j)) for j in joints),
+        second_encoder_joints=(),
+        distributors=(),
+        postures=(),
+        command=(Item("input_frequency", "100"), Item("best_effort_qos", "true")),
+        safety=(),
+        publish=(Item("odometry", "true" if drive != "none" else "false"),
+                 Item("performance", "true")),
+        notes=tuple(notes),
+    )
+    return Scaffold(view, tuple(problems))

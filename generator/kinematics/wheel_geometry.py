@@ -1,0 +1,402 @@
+"""Wheel geometry read from the URDF with Pinocchio, in the base_link frame.
+
+For every wheel: centre, ground contact point, signed spin axis, rolling direction, radius
+(from a cylinder/sphere, from modelled rollers, from the meshes of the wheel and its rollers,
+or declared) and — for mecanum wheels with modelled rollers — the axis of the roller touching
+the ground. The contact point is the lowest point of the wheel circle along the ground
+normal: centre - up * radius, `up` the base's z made perpendicular to the spin axis. Legged
+robots are evaluated at their nominal posture. Joints are looked up by name; Pinocchio's
+joint order and its nq = 2 encoding of continuous joints never leak out of this module.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from generator.kinematics.wheel_extent import MeshPart, mesh_extent, mesh_parts, roller_centre
+from generator.model.robot import Robot, Wheel
+from generator.source.meshes import MeshFiles
+from generator.source.urdf import JointFact, Shape, UrdfFacts, pinocchio_model
+
+Vec3 = tuple[float, float, float]
+ALIGNED = 0.99  # |cos| above which a cylinder counts as coaxial with a joint axis
+
+
+@dataclass(frozen=True)
+class Rollers:
+    count: int
+    contact_joint: str  # the roller touching the ground at the evaluated wheel angle
+    contact_axis: Vec3  # its axis, projected on the ground plane and normalised
+    radius: float | None  # outer wheel radius from roller centre distance + roller radius
+    roller_radius: float | None = None  # of the rollers themselves (largest), when known
+
+
+@dataclass(frozen=True)
+class WheelGeometry:
+    wheel: Wheel
+    center: Vec3
+    contact: Vec3  # centre - up * radius (the centre itself while the radius is unknown)
+    axis: Vec3  # signed spin axis of the joint
+    rolling: Vec3  # contact velocity direction for a positive joint rate: axis x up
+    radius: float | None  # from the URDF, None when it has no usable shape
+    radius_source: str  # "cylinder collision", "rollers", "mesh: roller_1.STL x10", or "none"
+    rollers: Rollers | None
+    up: Vec3 = (0.0, 0.0, 1.0)  # from the contact point towards the centre, unit
+    problems: tuple[tuple[str, str], ...] = ()  # (link, mesh file problem): warnings
+
+    @property
+    def sign(self) -> int:
+        """+1 when a positive joint rate drives the wheel forward (+x), else -1."""
+        return 1 if self.rolling[0] >= 0.0 else -1
+
+
+def contact_point(center: Vec3, up: Vec3, radius: float) -> Vec3:
+    """The lowest point of a wheel circle of `radius` about `center` along the ground normal."""
+    return _vec(np.asarray(center) - np.asarray(up) * radius)
+
+
+def with_radius(g: WheelGeometry, radius: float) -> WheelGeometry:
+    """`g` touching the ground at `radius` when the URDF gave it none (a declared radius).
+    A measured radius is the URDF's truth and is kept."""
+    if g.radius is not None:
+        return g
+    return dataclasses.replace(g, contact=contact_point(g.center, g.up, radius))
+
+
+# What can be a wheel of a Mulinex-class robot: beyond the hard bounds it cannot (the IK
+# would use it as is), beyond the typical range it is probably a unit mistake.
+WHEEL_RADIUS_TYPICAL = (0.01, 0.5)  # [m]
+WHEEL_RADIUS_MAX = 2.0  # [m]
+WHEEL_DISTANCE_TYPICAL = 5.0  # [m] of the wheel centre from base_link
+WHEEL_DISTANCE_MAX = 50.0  # [m]
+
+
+def implausible(g: WheelGeometry) -> Iterator[tuple[bool, str]]:
+    """(is an error, message) for a wheel radius or position that cannot be (error) or is
+    unlikely to be (warning) a wheel's."""
+    low, high = WHEEL_RADIUS_TYPICAL
+    if g.radius is not None and (g.radius > WHEEL_RADIUS_MAX or g.radius < low / 10):
+        yield True, (f"its radius {g.radius:.6g} m ({g.radius_source}) cannot be a wheel's "
+                     f"(between {low / 10:g} and {WHEEL_RADIUS_MAX:g} m); fix the shape or its "
+                     "units, or declare wheels.radius")
+    elif g.radius is not None and not low <= g.radius <= high:
+        yield False, (f"its radius {g.radius:.6g} m ({g.radius_source}) is outside the typical "
+                      f"{low:g}..{high:g} m of a wheel; check the units")
+    distance = math.dist(g.center, (0.0, 0.0, 0.0))
+    if distance > WHEEL_DISTANCE_MAX:
+        yield True, (f"its centre is {distance:.6g} m from base_link, farther than "
+                     f"{WHEEL_DISTANCE_MAX:g} m, which no wheel is; fix the joint origins")
+    elif distance > WHEEL_DISTANCE_TYPICAL:
+        yield False, (f"its centre is {distance:.6g} m from base_link, beyond the typical "
+                      f"{WHEEL_DISTANCE_TYPICAL:g} m; check the units of the joint origins")
+
+
+class GeometryError(Exception):
+    """The URDF cannot give the wheel geometry (e.g. a vertical wheel axis)."""
+
+
+def _vec(a: Any) -> Vec3:
+    """Rounded to 1e-12: generated files must not carry last-bit noise of the computation."""
+    return (round(float(a[0]), 12) + 0.0, round(float(a[1]), 12) + 0.0,
+            round(float(a[2]), 12) + 0.0)
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    n = float(np.linalg.norm(v))
+    if n < 1e-12:
+        raise GeometryError("a zero-length direction")
+    return np.asarray(v / n)
+
+
+def nominal_posture(robot: Robot) -> dict[str, float]:
+    """Joint positions for the geometry (see Robot.nominal_posture)."""
+    return robot.nominal_posture
+
+
+def set_joint(model: Any, q: np.ndarray, joint: str, value: float) -> None:
+    """Put joint `joint` of a Pinocchio model at `value` in configuration `q` (by name)."""
+    jid = model.getJointId(joint)
+    if jid >= model.njoints:
+        return  # fixed joints are frames, not configuration
+    jmodel = model.joints[jid]
+    if jmodel.nq == 2:  # continuous joints are (cos, sin)
+        q[jmodel.idx_q] = math.cos(value)
+        q[jmodel.idx_q + 1] = math.sin(value)
+    else:
+        q[jmodel.idx_q] = value
+
+
+class _Evaluator:
+    """Pinocchio model + data at one configuration, answering questions in base_link."""
+
+    def __init__(self, facts: UrdfFacts, base_link: str, posture: Mapping[str, float]) -> None:
+        import pinocchio as pin
+
+        self.pin = pin
+        self.facts = facts
+        self.model = pinocchio_model(facts.xml)
+        self.base_frame = self.model.getFrameId(base_link, pin.FrameType.BODY)
+        self.q = pin.neutral(self.model)
+        for name, value in posture.items():
+            self.set(name, value)
+        self.update()
+
+    def set(self, joint: str, value: float) -> None:
+        set_joint(self.model, self.q, joint, value)
+
+    def update(self) -> None:
+        self.data = self.model.createData()
+        self.pin.forwardKinematics(self.model, self.data, self.q)
+        self.pin.updateFramePlacements(self.model, self.data)
+        self.oMb = self.data.oMf[self.base_frame]
+
+    def link(self, name: str) -> Any:
+        """Placement of a link frame in base_link."""
+        fid = self.model.getFrameId(name, self.pin.FrameType.BODY)
+        return self.oMb.actInv(self.data.oMf[fid])
+
+    def point(self, link: str, local: Any) -> np.ndarray:
+        return np.asarray(self.link(link).act(np.asarray(local, dtype=float)))
+
+    def direction(self, link: str, local: Any) -> np.ndarray:
+        return np.asarray(self.link(link).rotation @ np.asarray(local, dtype=float))
+
+    def mesh_parts(self, link: str, meshes: MeshFiles) \
+            -> tuple[list[MeshPart], list[tuple[str, str]]]:
+        """The mesh instances of `link` and the links fixed to it, in base_link."""
+        links = [link, *(j.child for j in _fixed_descendants(self.facts, link))]
+        placements = {name: self.link(name) for name in links}
+        return mesh_parts(self.facts, links,
+                          lambda name: (np.asarray(placements[name].rotation),
+                                        np.asarray(placements[name].translation)), meshes)
+
+
+def _shape_axis(shape: Shape) -> np.ndarray:
+    import pinocchio as pin
+
+    return np.asarray(pin.rpy.rpyToMatrix(*shape.rpy) @ np.array([0.0, 0.0, 1.0]))
+
+
+def round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tuple[str, Shape]]:
+    """(link, shape) of spheres and cylinders coaxial with `axis_local` on `link` and on links
+    fixed to it; collision shapes before visual ones."""
+    found: list[tuple[str, Shape]] = []
+    for name in [link, *(j.child for j in _fixed_descendants(facts, link))]:
+        for shape in facts.links[name].shapes:
+            if shape.radius is None or shape.radius <= 0:
+                continue
+            coaxial = shape.kind == "cylinder" and name == link and \
+                abs(float(_shape_axis(shape) @ axis_local)) > ALIGNED
+            if shape.kind == "sphere" or coaxial:
+                found.append((name, shape))
+    found.sort(key=lambda item: (item[1].role != "collision", -(item[1].radius or 0.0)))
+    return found
+
+
+def _fixed_descendants(facts: UrdfFacts, link: str) -> list[JointFact]:
+    out: list[JointFact] = []
+    for joint in facts.child_joints(link):
+        if joint.type == "fixed":
+            out.append(joint)
+            out.extend(_fixed_descendants(facts, joint.child))
+    return out
+
+
+def _roller_joints(facts: UrdfFacts, wheel_link: str, motors: set[str]) -> list[JointFact]:
+    """Passive movable joints below the wheel link: modelled mecanum/omni rollers."""
+    return [j for j in facts.subtree_joints(wheel_link) if j.movable and j.name not in motors]
+
+
+def _up(axis: np.ndarray) -> np.ndarray:
+    """The base's up direction made perpendicular to the spin axis."""
+    z = np.array([0.0, 0.0, 1.0])
+    perpendicular = z - float(z @ axis) * axis
+    if float(np.linalg.norm(perpendicular)) < 0.1:
+        raise GeometryError("the wheel axis is (almost) vertical in base_link")
+    return _unit(perpendicular)
+
+
+def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
+                     origin: np.ndarray, axis: np.ndarray,
+                     meshes: MeshFiles | None) -> tuple[Rollers, np.ndarray]:
+    """Turn the wheel so that its lowest roller is straight below the axis, then read it."""
+    def centre(r: JointFact) -> np.ndarray:
+        shapes = round_shapes(ev.facts, r.child, np.asarray(r.axis))
+        if shapes:
+            return ev.point(shapes[0][0], shapes[0][1].xyz)
+        at = ev.point(r.child, (0.0, 0.0, 0.0))
+        parts = ev.mesh_parts(r.child, meshes)[0] if meshes is not None else []
+        return roller_centre(parts, at, _unit(ev.direction(r.child, r.axis)))
+
+    down = -_up(axis)
+    lowest = max(rollers, key=lambda r: float(centre(r) @ down))
+    u = centre(lowest) - origin
+    u = u - float(u @ axis) * axis
+    angle = math.atan2(float(np.cross(down, u) @ axis), float(down @ u))
+    ev.set(joint.name, -angle)
+    ev.update()
+    c = ev.direction(lowest.child, lowest.axis)
+    c = c - float(c @ np.array([0.0, 0.0, 1.0])) * np.array([0.0, 0.0, 1.0])
+    radii = []
+    for roller in rollers:
+        shapes = round_shapes(ev.facts, roller.child, np.asarray(roller.axis))
+        if shapes:
+            offset = centre(roller) - origin
+            distance = float(np.linalg.norm(offset - float(offset @ axis) * axis))
+            radii.append(distance + (shapes[0][1].radius or 0.0))
+    info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
+                   round(max(radii), 12) if radii else None)
+    return info, np.asarray(
+        origin + axis * float(np.mean([float((centre(r) - origin) @ axis) for r in rollers])))
+
+
+def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],
+                  motors: set[str], meshes: MeshFiles | None = None) -> WheelGeometry:
+    """Geometry of one wheel joint in `base_link` at `posture`; joints in `motors` are never
+    taken for rollers. Primitive shapes (a coaxial cylinder or sphere, roller cylinders)
+    give the radius first; without them the meshes of the wheel and its rollers do."""
+    ev = _Evaluator(facts, base_link, posture)
+    joint = facts.joints[wheel.joint]
+    axis = _unit(ev.direction(joint.child, joint.axis))
+    origin = ev.point(joint.child, (0.0, 0.0, 0.0))
+    rollers = _roller_joints(facts, joint.child, motors)
+    roller_info: Rollers | None = None
+    shapes = round_shapes(facts, joint.child, np.asarray(joint.axis))
+    problems: list[tuple[str, str]] = []
+    if rollers:
+        roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, meshes)
+        radius, source = roller_info.radius, "rollers"
+    elif shapes:
+        link, shape = shapes[0]
+        c = ev.point(link, shape.xyz)
+        center = origin + axis * float((c - origin) @ axis)
+        radius, source = shape.radius, f"{shape.kind} {shape.role}"
+    else:
+        center, radius, source = origin, None, "none"
+    if radius is None and meshes is not None:
+        radius, source, center, roller_info = _from_meshes(ev, joint, rollers, origin, axis,
+                                                           center, roller_info, meshes, problems)
+    up = _up(axis)
+    contact = center - up * (radius if radius is not None else 0.0)
+    rolling = np.cross(axis, up)
+    return WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling), radius,
+                         source if radius is not None else "none", roller_info, _vec(up),
+                         tuple(problems))
+
+
+def _from_meshes(ev: _Evaluator, joint: JointFact, rollers: list[JointFact], origin: np.ndarray,
+                 axis: np.ndarray, center: np.ndarray, roller_info: Rollers | None,
+                 meshes: MeshFiles, problems: list[tuple[str, str]]) \
+        -> tuple[float | None, str, np.ndarray, Rollers | None]:
+    """Radius, its source, the centre and the rollers, measured from the meshes of the wheel
+    link and its roller links (the vertices' largest distance from the spin axis)."""
+    hub, missing = ev.mesh_parts(joint.child, meshes)
+    problems += missing
+    roller_parts = []
+    for r in rollers:
+        parts, missing = ev.mesh_parts(r.child, meshes)
+        problems += missing
+        roller_parts.append((parts, ev.point(r.child, (0.0, 0.0, 0.0)),
+                             _unit(ev.direction(r.child, r.axis))))
+    extent = mesh_extent(hub, roller_parts, origin, axis)
+    if extent is None or problems:  # a missing part may be the one reaching farthest
+        return None, "none", center, roller_info
+    if roller_info is None:  # a plain wheel: the contact line is the tread's centre plane
+        center = origin + axis * extent.tread_offset
+    else:
+        roller_info = dataclasses.replace(roller_info, radius=extent.radius,
+                                          roller_radius=extent.roller_radius)
+    return extent.radius, extent.source, center, roller_info
+
+
+def mesh_files(robot: Robot) -> MeshFiles:
+    """Where `robot`'s URDF meshes are looked up: its packages, paths relative to its URDF."""
+    return MeshFiles(robot.urdf.file.resolve().parent,
+                     {k: v.resolve() for k, v in robot.urdf.packages.items()})
+
+
+def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
+    """Geometry of every wheel of `robot`, in its description order."""
+    posture = nominal_posture(robot)
+    motors = {m.name for m in robot.motors}
+    meshes = mesh_files(robot)
+    return [measure_wheel(robot.facts, robot.urdf.base_link, wheel, posture, motors, meshes)
+            for wheel in robot.wheels.wheels]
+
+
+class SlipProbe:
+    """Pinocchio's own velocity of wheel contact material points, on a free-flyer model of the
+    robot built once: the base moves with a planar twist (vx, vy, wz in base_link), the wheels
+    at given rates, and each contact point is a frame fixed to its wheel."""
+
+    def __init__(self, robot: Robot, wheel_joints: Sequence[str]) -> None:
+        import pinocchio as pin
+
+        self.pin = pin
+        self.model = pin.buildModelFromXML(robot.facts.xml, pin.JointModelFreeFlyer())
+        self.base_id = self.model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
+        self.ids = []
+        for joint in wheel_joints:
+            jid = self.model.getJointId(joint)
+            self.ids.append((jid, self.model.addFrame(pin.Frame(
+                f"{joint}_contact", jid, pin.SE3.Identity(), pin.FrameType.OP_FRAME))))
+
+    def at(self, posture: Mapping[str, float]) -> tuple[Any, Any, Any]:
+        """(q, data after forward kinematics, base_link's placement) at `posture`: the state
+        wheel_frames() and errors() work on."""
+        q = self.pin.neutral(self.model)
+        for name, value in posture.items():
+            set_joint(self.model, q, name, value)
+        data = self.model.createData()
+        self.pin.forwardKinematics(self.model, data, q)
+        self.pin.updateFramePlacements(self.model, data)
+        return q, data, data.oMf[self.base_id]
+
+    def wheel_frames(self, state: tuple[Any, Any, Any]) -> list[Any]:
+        """Each wheel joint's frame in base_link (Pinocchio's forward kinematics)."""
+        _, data, base = state
+        return [base.actInv(data.oMi[jid]) for jid, _ in self.ids]
+
+    def errors(self, state: tuple[Any, Any, Any], contacts: Sequence[Any],
+               directions: Sequence[Any],
+               motions: Sequence[tuple[Sequence[float], Sequence[float]]]) -> list[float]:
+        """For each (twist, rates) of `motions` and each wheel, the velocity [m/s] of the
+        material point at its contact (base_link) along the direction that must not slip.
+        The frame Jacobians are computed once for all motions."""
+        pin = self.pin
+        q, data, base = state
+        for (jid, fid), contact in zip(self.ids, contacts, strict=True):
+            world = base.act(np.asarray(contact, dtype=float))
+            self.model.frames[fid].placement = pin.SE3(np.eye(3), data.oMi[jid].actInv(world))
+        data = self.model.createData()
+        rows = []  # per wheel: no-slip direction (base frame) times the linear frame Jacobian
+        for (_, fid), direction in zip(self.ids, directions, strict=True):
+            jac = pin.computeFrameJacobian(self.model, data, q, fid,
+                                           pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+            rows.append(np.asarray(direction) @ (base.rotation.T @ jac[:3]))
+        errors: list[float] = []
+        for twist, rates in motions:
+            # The free-flyer velocity is the root link's, in its own frame (the world at q
+            # neutral): express the base twist there.
+            v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]),
+                                np.array([0.0, 0.0, twist[2]]))
+            v = np.zeros(self.model.nv)
+            v[:6] = base.act(v_base).vector
+            for (jid, _), rate in zip(self.ids, rates, strict=True):
+                v[self.model.joints[jid].idx_v] = rate
+            errors.extend(float(row @ v) for row in rows)
+        return errors
+
+
+def contact_slip(robot: Robot, geometry: list[WheelGeometry], directions: list[Vec3],
+                 motions: list[tuple[tuple[float, float, float], list[float]]]) -> list[float]:
+    """SlipProbe's errors at the nominal posture, the contacts where `geometry` puts them."""
+    probe = SlipProbe(robot, [g.wheel.joint for g in geometry])
+    return probe.errors(probe.at(nominal_posture(robot)), [g.contact for g in geometry],
+                        directions, motions)

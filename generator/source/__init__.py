@@ -1,0 +1,6 @@
+"""Stage 1 — the inputs, read with their source positions: robot.yaml with line/column
+marks (load), its JSON Schema (schema, schema_doc), the URDF expanded with xacro and parsed
+(urdf, urdf_xml, urdf_values, urdf_location) and the meshes it names (meshes).
+
+May use: generator.base.
+"""

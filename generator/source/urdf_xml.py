@@ -1,0 +1,89 @@
+"""The URDF XML with the source position of every element, and problems located in it.
+
+ElementTree keeps no line numbers, so the tree is built from expat's events, recording where
+each element starts. Attribute columns are found in the text only when a problem is reported
+(the line index is built once, on the first one), so a large valid URDF costs one pass.
+"""
+
+from __future__ import annotations
+
+import bisect
+import re
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from xml.parsers import expat
+
+from generator.base.diagnostics import Mark, Severity
+
+
+@dataclass(frozen=True)
+class UrdfProblem:
+    """A problem at a position of the URDF text, with a dotted path such as
+    `link[base_link].inertial.mass.value`."""
+
+    mark: Mark
+    path: str
+    message: str
+    severity: Severity = Severity.ERROR
+    element: str = ""  # `link base_link` / `joint j1`: the named element it belongs to
+    attribute: tuple[str, str] | None = None  # (name, value) when about an attribute
+
+
+class XmlSyntaxError(Exception):
+    def __init__(self, mark: Mark, message: str) -> None:
+        super().__init__(message)
+        self.mark = mark
+
+
+@dataclass
+class UrdfXml:
+    text: str
+    root: ET.Element
+    marks: dict[ET.Element, Mark]
+    _lines: list[int] = field(default_factory=list, repr=False)
+
+    def mark(self, elem: ET.Element, attribute: str | None = None) -> Mark:
+        """Where `elem` starts, or where its `attribute` is written."""
+        at = self.marks.get(elem, Mark(1, 1))
+        if attribute is None:
+            return at
+        if not self._lines:
+            self._lines = [0, *(m.end() for m in re.finditer("\n", self.text))]
+        start = self._lines[at.line - 1] + at.column - 1 if at.line <= len(self._lines) else 0
+        end = self.text.find(">", start)
+        found = re.compile(rf"\s{re.escape(attribute)}\s*=").search(
+            self.text, start, end if end >= 0 else len(self.text))
+        if found is None:
+            return at
+        offset = found.start() + 1
+        line = bisect.bisect_right(self._lines, offset)
+        return Mark(line, offset - self._lines[line - 1] + 1)
+
+
+def parse(text: str) -> UrdfXml:
+    """The element tree of `text`; XmlSyntaxError at expat's position when not well-formed.
+    Comments and processing instructions are dropped (they are not the model)."""
+    builder = ET.TreeBuilder()
+    marks: dict[ET.Element, Mark] = {}
+    parser = expat.ParserCreate()
+    parser.buffer_text = True
+    parser.ordered_attributes = False
+
+    def start(tag: str, attrs: dict[str, str]) -> None:
+        elem = builder.start(tag, attrs)
+        marks[elem] = Mark(parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+
+    def refuse_entity(*_: object) -> None:
+        raise XmlSyntaxError(Mark(parser.CurrentLineNumber, parser.CurrentColumnNumber + 1),
+                             "the URDF declares an XML entity; write the text out instead")
+
+    parser.StartElementHandler = start
+    parser.EndElementHandler = builder.end
+    parser.CharacterDataHandler = builder.data
+    parser.EntityDeclHandler = refuse_entity
+    try:
+        parser.Parse(text, True)
+    except expat.ExpatError as exc:
+        message = expat.ErrorString(exc.code) if exc.code is not None else str(exc)
+        raise XmlSyntaxError(Mark(exc.lineno, exc.offset + 1), message) from exc
+    return UrdfXml(text, builder.close(), marks)
