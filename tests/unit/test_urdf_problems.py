@@ -9,8 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from generator.base.diagnostics import display_path
-from generator.base.diagnostics import Severity
+from generator.base.diagnostics import Severity, display_path
 from generator.pipeline import describe
 
 ROOT = Path(__file__).resolve().parents[2]
