@@ -1,8 +1,9 @@
 """`mulinex-gen import-hardware`: the hardware section of a description from an existing
-<ros2_control> tag of the pi3hat plugin (a URDF or xacro, today's param names).
+<ros2_control> tag of the pi3hat plugin (a URDF or xacro; today's param names or those of
+the plugin before its rewrite, renamed by RENAMES with one note each).
 
 Every param of the tag lands in hardware.pi3hat / motor_defaults / motors / distributors,
-or is reported: older plugin versions' names (with today's name), params mulinex-gen never
+or is reported: old names without a counterpart today, params mulinex-gen never
 writes (the *_error resolutions carry over between motors in the plugin) and joints the
 description does not command. The robot.yaml keeps everything outside `hardware:`; inside
 it, the imported keys replace theirs and the other keys (system_name, sim_gains, ...) stay.
@@ -12,6 +13,7 @@ Also home of the hardware lines `new` and `import-params` write into a fresh des
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 from collections import Counter
 from collections.abc import Mapping
@@ -34,15 +36,55 @@ MOTOR_KEYS = {"KP": "kp", "KD": "kd", "KI": "ki", "ilimit": "ilimit",
               "actuator_trasmission": "transmission", "position_offset": "position_offset",
               "min_pos_limit": "limits.min_position", "max_pos_limit": "limits.max_position",
               "max_velocity": "limits.max_velocity", "max_effort": "limits.max_effort"}
-# names of the plugin before its rewrite (Nov-Dec 2025) -> today's name
-OLD_NAMES = {"motor_transmission": "actuator_trasmission", "p_offset": "position_offset",
-             "max_vel": "max_velocity", "max_torque": "max_effort", "p_lim_max": "max_pos_limit",
-             "p_lim_min": "min_pos_limit", "i_limit": "ilimit",
-             "sec_enc_transmission": "second_encoder_trasmission",
-             "main_timeout": "timeout_ns", "can_timeout": "min_tx_wait_ns",
-             "rcv_timeout": "rx_baseline_wait_ns", "attitude": "request_attitude",
-             "b2imu_roll": "mounting_deg_roll", "b2imu_pitch": "mounting_deg_pitch",
-             "b2imu_yaw": "mounting_deg_yaw"}
+
+
+@dataclass(frozen=True)
+class Rename:
+    """A param of the plugin before its rewrite (Nov-Dec 2025, commit 9143731 "clean old
+    interface" and after), read in that plugin's source and its set_motor_params.py."""
+
+    old: str
+    new: str | None  # today's param; None: today's plugin has no counterpart
+    meaning: str  # in the old plugin, with its unit
+    scale: float = 1.0  # old unit -> today's unit
+
+
+# One row per old name: the importer renames with it and its notes quote it.
+RENAMES: tuple[Rename, ...] = (
+    Rename("motor_transmission", "actuator_trasmission", "motor turns per joint turn"),
+    Rename("sec_enc_transmission", "second_encoder_trasmission",
+           "second-encoder turns per joint turn, 0: no second encoder"),
+    Rename("p_lim_max", "max_pos_limit", "upper joint position limit [rad], 0: none"),
+    Rename("p_lim_min", "min_pos_limit", "lower joint position limit [rad], 0: none"),
+    Rename("p_offset", "position_offset", "added to the measured joint position [rad]"),
+    Rename("max_vel", "max_velocity",
+           "joint velocity limit [rad/s] (servo.max_velocity, written by set_motor_params.py), "
+           "0: none"),
+    Rename("max_torque", "max_effort",
+           "joint torque limit [Nm]; the old plugin sent it over the transmission as moteus "
+           "maximum_torque (bounding the whole torque), today's clamps the feed-forward "
+           "torque to it"),
+    Rename("i_limit", "ilimit",
+           "integrator limit [Nm] at the joint (servo.pid_position.ilimit, written by "
+           "set_motor_params.py)"),
+    Rename("main_timeout", "timeout_ns", "pi3hat cycle timeout [ns]"),
+    Rename("can_timeout", "min_tx_wait_ns", "pi3hat minimum CAN transmit wait [ns]"),
+    Rename("rcv_timeout", "rx_extra_wait_ns", "pi3hat extra receive wait [ns]"),
+    Rename("attitude", "request_attitude", "1: read the pi3hat IMU's attitude"),
+    *(Rename(f"b2imu_{axis}", f"mounting_deg_{axis}",
+             f"IMU mounting {axis} [rad] (Eigen::AngleAxis; today in degrees)", 180 / math.pi)
+      for axis in ("roll", "pitch", "yaw")),
+    *(Rename(f"b2imu_pos_{axis}", None,
+             f"IMU position along the base's {axis} axis [m], read only by its commented-out "
+             "acceleration correction") for axis in "xyz"),
+    Rename("acc_correction", None,
+           "switch adding gravity back to the IMU acceleration in its own IMU processing "
+           "(today's plugin passes the pi3hat's attitude on as it is)"),
+)
+# the old plugin read these only with attitude 1
+ATTITUDE_ONLY = {row.old for row in RENAMES if row.old.startswith("b2imu_")} | {"acc_correction"}
+OLD_NAMES = {row.old: row for row in RENAMES}
+MOTOR_DESCRIPTION_KEYS = MOTOR_KEYS | {"second_encoder_trasmission": "second_encoder.transmission"}
 # 0 is the plugin's "no limit": left out, the description's default (the URDF limit) applies
 ZERO_IS_NONE = {"limits.min_position", "limits.max_position", "limits.max_velocity"}
 IGNORED_PARAMS = {"type", "id", "bus", "second_encoder_source", "second_encoder_trasmission"}
@@ -111,8 +153,8 @@ def _hardware_params(params: Mapping[str, str], unmapped: list[str]) -> dict[str
     for name, text in params.items():
         value = _number(text)
         if name not in hw.PI3HAT_HARDWARE_PARAMS:
-            unmapped.append(_why(f"<hardware> param {name}", name, "the plugin's on_init throws "
-                                 "for it"))
+            unmapped.append(_why(f"<hardware> param {name}", "the plugin's on_init throws for "
+                                 "it"))
         elif value is None:
             unmapped.append(f"<hardware> param {name}: {text!r} is not a number")
         elif name == "request_attitude":
@@ -124,10 +166,54 @@ def _hardware_params(params: Mapping[str, str], unmapped: list[str]) -> dict[str
     return out
 
 
-def _why(what: str, name: str, otherwise: str) -> str:
-    if name in OLD_NAMES:
-        return f"{what}: the plugin's old name of {OLD_NAMES[name]}; today's plugin ignores it"
+def _why(what: str, otherwise: str) -> str:
     return f"{what}: not a param of the pi3hat plugin ({otherwise})"
+
+
+def _scaled(text: str, scale: float) -> str:
+    value = _number(text)
+    return text if scale == 1.0 or value is None else repr(float(value) * scale)
+
+
+def _today(what: str, params: Mapping[str, str], renamed: Counter[str],
+           unmapped: list[str]) -> dict[str, str]:
+    """`params` under today's names: old names renamed (counted in `renamed`, for one note
+    per name), those without a counterpart reported; a today's name the tag also gives
+    wins over its old name."""
+    out = {name: text for name, text in params.items() if name not in OLD_NAMES}
+    unread = _number(params.get("attitude", "1")) == 0
+    for name, text in params.items():
+        row = OLD_NAMES.get(name)
+        if row is None:
+            continue
+        if unread and name in ATTITUDE_ONLY:
+            unmapped.append(f"{what} param {name}: not read by the old plugin (attitude is 0)")
+            continue
+        if row.new is None:
+            unmapped.append(f"{what} param {name}: the old plugin's {row.meaning}; today's "
+                            "plugin has no counterpart")
+        elif row.new in out:
+            unmapped.append(f"{what} param {name}: the plugin's old name of {row.new}, which "
+                            "the tag also gives (that value is imported)")
+        else:
+            out[row.new] = _scaled(text, row.scale)
+            renamed[name] += 1
+    return out
+
+
+def _rename_notes(renamed: Counter[str]) -> list[str]:
+    """One note per renamed old name, in the table's order."""
+    notes = []
+    for row in RENAMES:
+        if renamed[row.old] and row.new is not None:
+            key = MOTOR_DESCRIPTION_KEYS.get(row.new)
+            home = f"motor key {key}" if key else f"hardware.pi3hat.{row.new}"
+            scale = f", times {row.scale:.6g}" if row.scale != 1.0 else ""
+            count = renamed[row.old]
+            where = f"{count} joint{'s' if count > 1 else ''}" if key else "<hardware>"
+            notes.append(f"old param {row.old} -> {row.new} ({home}{scale}; {where}): "
+                         f"{row.meaning}")
+    return notes
 
 
 def _motor(name: str, params: Mapping[str, str], explicit: set[str], claimed: set[str],
@@ -169,6 +255,13 @@ def _motor(name: str, params: Mapping[str, str], explicit: set[str], claimed: se
                     if param in explicit:
                         notes.append(f"joint {name}: {param} 0 (no limit) left out: the URDF "
                                      "limit applies")
+            elif key == "limits.max_effort" and value == 0 and param not in explicit:
+                # never set: the plugin's parser default, not a calibration (older plugins
+                # had no effort limit at all)
+                if key in urdf:
+                    out[key] = Implicit(urdf[key])
+                    notes.append(f"joint {name}: the tag gives no max_effort (nor max_torque): "
+                                 "the URDF effort limit applies")
             elif key == "enable_motor_temperature":
                 out[key] = True if value else Implicit(False)
             else:
@@ -182,7 +275,7 @@ def _motor(name: str, params: Mapping[str, str], explicit: set[str], claimed: se
             unmapped.append(f"joint {name} param {param}: mulinex-gen does not write it (the "
                             "plugin never resets it to 0 for the motors after this one)")
         else:
-            unmapped.append(_why(f"joint {name} param {param}", param, "ignored by it"))
+            unmapped.append(_why(f"joint {name} param {param}", "ignored by it"))
     return out
 
 
@@ -304,6 +397,20 @@ def render_block(hardware: Mapping[str, Any], comment: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+RESOLUTION_PARAMS = {param for _, param, _, _ in
+                     (*hw.MOTOR_RESOLUTIONS, *hw.SECOND_ENCODER_RESOLUTIONS)}
+
+
+def _queries(tag: ET.Element, notes: list[str]) -> bool:
+    """Whether the tag's motors set query resolutions: the old plugin had none (its query
+    format was fixed), so for its tags the description's defaults apply."""
+    given = any(p.get("name", "").strip() in RESOLUTION_PARAMS for p in tag.iter("param"))
+    if not given:
+        notes.append("the tag sets no query resolution (the old plugin's format was fixed): "
+                     "the description's defaults apply")
+    return given
+
+
 # What the plugin's one parser object per kind holds before the first joint: ActuatorConf's
 # and QueryFormatInfo's defaults (elem_info_parsers.hpp); a param a joint leaves out keeps
 # the value of the joint before.
@@ -374,8 +481,9 @@ def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
         notes.append(f"the tag's plugin is {plugin!r}, not {hw.PI3HAT_PLUGIN}: its params were "
                      "read with the pi3hat plugin's names")
     hardware_section = tag.find("hardware")
-    pi3hat = _hardware_params(_params(hardware_section) if hardware_section is not None else {},
-                              unmapped)
+    renamed: Counter[str] = Counter()
+    given = _params(hardware_section) if hardware_section is not None else {}
+    pi3hat = _hardware_params(_today("<hardware>", given, renamed, unmapped), unmapped)
     motors = hardware_motors(data)
     by_name = {m.name: m for m in motors}
     claims = hw.claims(hw.INTERFACE_SETS["pi3hat"], motors, tuple(data["distributors"]))
@@ -387,8 +495,10 @@ def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
     distributors: dict[str, dict[str, Any]] = {}
     motor_chain = Carried(MOTOR_CARRIED, EXTRAS)
     distributor_chain = Carried({k: "0" for k, _ in hw.DISTRIBUTOR_RESOLUTIONS}, set())
+    queries = _queries(tag, notes)
     for joint in tag.findall("joint"):
-        name, own = joint.get("name", ""), _params(joint)
+        name = joint.get("name", "")
+        own = _today(f"joint {name}", _params(joint), renamed, unmapped)
         if own.get("type") == "power_dist":
             params = distributor_chain.take(name, own, notes)
             if name not in data["distributors"]:
@@ -396,7 +506,8 @@ def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
                                 "(add it there)")
             distributors[name] = _nest(_distributor(name, params, unmapped))
             continue
-        params = motor_chain.take(name, own, notes)
+        params = {k: v for k, v in motor_chain.take(name, own, notes).items()
+                  if queries or k not in RESOLUTION_PARAMS}
         if name not in by_name:
             unmapped.append(f"joint {name}: not a motor of the description (add it to joints "
                             "or wheels.joints)")
@@ -420,7 +531,8 @@ def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
     if distributors:
         section["distributors"] = distributors
     comment = f"imported from {source.name} (<ros2_control name=\"{tag.get('name', '')}\">)"
-    return Imported(render_block(section, comment), tuple(unmapped), tuple(notes))
+    return Imported(render_block(section, comment), tuple(unmapped),
+                    (*_rename_notes(renamed), *notes))
 
 
 def replace_block(text: str, doc: SourceDoc, block: str) -> str:

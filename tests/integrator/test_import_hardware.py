@@ -138,10 +138,11 @@ def test_a_tag_becomes_the_hardware_section(tmp_path: Path,
     }
     reported = [line for line in err.splitlines() if line.startswith("not imported: ")]
     assert reported == [
-        "not imported: <hardware> param main_timeout: the plugin's old name of timeout_ns; "
-        "today's plugin ignores it",
-        "not imported: joint LF_HFE param p_offset: the plugin's old name of position_offset; "
-        "today's plugin ignores it",
+        # an old name next to today's: today's value wins
+        "not imported: <hardware> param main_timeout: the plugin's old name of timeout_ns, "
+        "which the tag also gives (that value is imported)",
+        "not imported: joint LF_HFE param p_offset: the plugin's old name of position_offset, "
+        "which the tag also gives (that value is imported)",
         "not imported: joint LF_HFE param position_error_res: mulinex-gen does not write it (the "
         "plugin never resets it to 0 for the motors after this one)",
         "not imported: joint ARM_J1: not a motor of the description (add it to joints or "
@@ -222,3 +223,130 @@ def test_the_generated_tag_imports_back_to_the_same_hardware(tmp_path: Path, rob
         f'  <xacro:{robot}_ros2_control/>\n</robot>\n', encoding="utf-8")
     assert main(["import-hardware", str(copy), "--from", str(wrapper), "-q"]) == 0
     assert _hardware(copy) == _hardware(REPO / "robots" / robot)
+
+
+# A tag in the style of the plugin before its rewrite (the robots' 8DOF tags), written here:
+# old names only, no types, no resolutions, the IMU mounting in radians.
+OLD_TAG = README_TAG.split('      <param name="timeout_ns">')[0] + """\
+{hardware}    </hardware>
+{joints}  </ros2_control>
+</robot>
+"""
+
+OLD_JOINT = """\
+    <joint name="{name}">
+      <param name="id">{id}</param>
+      <param name="bus">3</param>
+      <param name="motor_transmission">9.0</param>
+      <param name="sec_enc_transmission">0.0</param>
+      <param name="KP">200</param>
+      <param name="KD">0.95</param>
+      <param name="KI">0.0</param>
+      <param name="i_limit">0.5</param>
+      <param name="p_lim_max">{limit}</param>
+      <param name="p_lim_min">-{limit}</param>
+      <param name="p_offset">{offset}</param>
+      <param name="max_vel">{velocity}</param>
+      <param name="max_torque">15.0</param>
+    </joint>
+"""
+OLD_HARDWARE = {"main_timeout": "1000000", "can_timeout": "40000", "rcv_timeout": "30000",
+                "attitude": "1", "b2imu_pos_x": "0.1", "b2imu_pos_y": "0", "b2imu_pos_z": "0",
+                "b2imu_roll": "0", "b2imu_pitch": "0", "b2imu_yaw": "1.5707963267948966",
+                "acc_correction": "1"}
+OLD_TAG = OLD_TAG.replace("{hardware}", "".join(
+    f'      <param name="{k}">{v}</param>\n' for k, v in OLD_HARDWARE.items()))
+OLD_TAG = OLD_TAG.replace("{joints}", OLD_JOINT.format(
+    name="LF_HFE", id=2, limit=2.0, offset=0.0, velocity=10.0) + OLD_JOINT.format(
+    name="LF_KFE", id=3, limit=2.5, offset=0.1059179, velocity=12.0))
+
+OLD_DESCRIPTION = DESCRIPTION.replace("second_encoder_joints: [LF_KFE]\ndistributors: [dist]\n", "")
+
+
+def _write_old(tmp_path: Path, tag_text: str) -> tuple[Path, Path]:
+    robot, tag = _write(tmp_path)
+    urdf = REPO / "robots/quadruped/urdf/quadruped.urdf.xacro"
+    (robot / "robot.yaml").write_text(OLD_DESCRIPTION.format(urdf=urdf), encoding="utf-8")
+    tag.write_text(tag_text, encoding="utf-8")
+    return robot, tag
+
+
+def test_an_old_tag_keeps_its_calibration_under_todays_names(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    robot, tag = _write_old(tmp_path, OLD_TAG)
+    assert main(["import-hardware", str(robot), "--from", str(tag), "-v"]) == 0
+    out, err = capsys.readouterr()
+    hardware = yaml.safe_load((robot / "robot.yaml").read_text(encoding="utf-8"))["hardware"]
+    assert hardware == {
+        "profile": "pi3hat", "system_name": "Bench",
+        # rcv_timeout was the old plugin's rx_extra_wait_ns; b2imu_yaw pi/2 rad is 90 degrees
+        "pi3hat": {"timeout_ns": 1000000, "min_tx_wait_ns": 40000, "rx_extra_wait_ns": 30000,
+                   "request_attitude": True, "mounting_deg_roll": 0.0,
+                   "mounting_deg_pitch": 0.0, "mounting_deg_yaw": 90.0},
+        # no resolutions: the old plugin's query format was fixed, the defaults apply
+        "motor_defaults": {"transmission": 9.0, "kp": 200.0, "kd": 0.95, "ilimit": 0.5,
+                           "limits": {"max_effort": 15.0}},
+        "motors": {"LF_HFE": {"id": 2, "bus": 3,
+                              "limits": {"min_position": -2.0, "max_position": 2.0,
+                                         "max_velocity": 10.0}},
+                   "LF_KFE": {"id": 3, "bus": 3, "position_offset": 0.1059179,
+                              "limits": {"min_position": -2.5, "max_position": 2.5,
+                                         "max_velocity": 12.0}}},
+    }
+    reported = [line for line in err.splitlines() if line.startswith("not imported: ")]
+    assert reported == [
+        f"not imported: <hardware> param b2imu_pos_{axis}: the old plugin's IMU position "
+        f"along the base's {axis} axis [m], read only by its commented-out acceleration "
+        "correction; today's plugin has no counterpart" for axis in "xyz"] + [
+        "not imported: <hardware> param acc_correction: the old plugin's switch adding "
+        "gravity back to the IMU acceleration in its own IMU processing (today's plugin "
+        "passes the pi3hat's attitude on as it is); today's plugin has no counterpart"]
+    renamed = [line.removeprefix("note: old param ").split(" (")[0]
+               for line in out.splitlines() if line.startswith("note: old param ")]
+    assert renamed == [
+        "motor_transmission -> actuator_trasmission", "sec_enc_transmission -> "
+        "second_encoder_trasmission", "p_lim_max -> max_pos_limit", "p_lim_min -> "
+        "min_pos_limit", "p_offset -> position_offset", "max_vel -> max_velocity",
+        "max_torque -> max_effort", "i_limit -> ilimit", "main_timeout -> timeout_ns",
+        "can_timeout -> min_tx_wait_ns", "rcv_timeout -> rx_extra_wait_ns",
+        "attitude -> request_attitude", "b2imu_roll -> mounting_deg_roll",
+        "b2imu_pitch -> mounting_deg_pitch", "b2imu_yaw -> mounting_deg_yaw"]
+    assert ("note: old param max_torque -> max_effort (motor key limits.max_effort; 2 joints): "
+            "joint torque limit [Nm]; the old plugin sent it over the transmission as moteus "
+            "maximum_torque (bounding the whole torque), today's clamps the feed-forward "
+            "torque to it\n") in out
+    assert ("note: old param b2imu_yaw -> mounting_deg_yaw (hardware.pi3hat.mounting_deg_yaw, "
+            "times 57.2958; <hardware>): IMU mounting yaw [rad] (Eigen::AngleAxis; today in "
+            "degrees)\n") in out
+    assert main(["validate", str(robot)]) == 0
+
+
+def test_an_old_tag_without_gains_and_limits_validates(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The robots' oldest tags (mulinex_urdf) give only id, bus and transmissions: the
+    limits the tag never sets are the URDF's, not the parser's 0; the IMU mounting of a
+    tag with attitude 0 was never read."""
+    joint = ('    <joint name="{name}">\n      <param name="id">{id}</param>\n'
+             '      <param name="bus">1</param>\n'
+             '      <param name="motor_transmission">9.0</param>\n'
+             '      <param name="sec_enc_transmission">0.0</param>\n    </joint>\n')
+    text = OLD_TAG.replace('<param name="attitude">1</param>', '<param name="attitude">0</param>')
+    head, tail = text.split("    <joint", 1)[0], "  </ros2_control>\n</robot>\n"
+    text = head + joint.format(name="LF_HFE", id=2) + joint.format(name="LF_KFE", id=3) + tail
+    robot, tag = _write_old(tmp_path, text)
+    assert main(["import-hardware", str(robot), "--from", str(tag), "-v"]) == 0
+    out, err = capsys.readouterr()
+    hardware = yaml.safe_load((robot / "robot.yaml").read_text(encoding="utf-8"))["hardware"]
+    assert hardware["pi3hat"] == {"timeout_ns": 1000000, "min_tx_wait_ns": 40000,
+                                  "rx_extra_wait_ns": 30000, "request_attitude": False}
+    assert hardware["motor_defaults"] == {"transmission": 9.0, "kp": 0.0, "kd": 0.0}
+    assert hardware["motors"] == {"LF_HFE": {"id": 2, "bus": 1}, "LF_KFE": {"id": 3, "bus": 1}}
+    assert [line for line in err.splitlines() if line.startswith("not imported: ")] == [
+        f"not imported: <hardware> param {name}: not read by the old plugin (attitude is 0)"
+        for name in ("b2imu_pos_x", "b2imu_pos_y", "b2imu_pos_z", "b2imu_roll", "b2imu_pitch",
+                     "b2imu_yaw", "acc_correction")]
+    assert ("note: joint LF_KFE: the tag gives no max_effort (nor max_torque): the URDF effort "
+            "limit applies\n") in out
+    assert ("note: the tag sets no query resolution (the old plugin's format was fixed): the "
+            "description's defaults apply\n") in out
+    assert main(["validate", str(robot)]) == 0
