@@ -20,7 +20,8 @@ from generator.parameters import Node, RosParameter, parameters, tree
 from generator.posture_kinematics_view import PostureKinematicsView, posture_kinematics_view
 from generator.posture_view import PostureView, SafetyView, postures_view, safety_view
 
-MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState")
+MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState",
+            "OmniMulinexCommand", "Counter")
 # The core's concept headers (include/<pkg>/core/<concept>.hpp, composed by core.hpp) and
 # GoogleTests (test/test_<name>.cpp); which of them a robot has is decided in _core_parts().
 CORE_CONCEPTS = ("robot", "params", "state_machine", "kinematics", "posture_functions",

@@ -11,6 +11,8 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/JointsStates.msg"
   "msg/PacketPass.msg"
   "msg/DistributorsState.msg"
+  "msg/OmniMulinexCommand.msg"
+  "msg/Counter.msg"
   DEPENDENCIES std_msgs
 )
 

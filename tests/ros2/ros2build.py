@@ -52,6 +52,27 @@ OMNIQUAD_JOINTS: tuple[str, ...] = (
     "RH_KFE",
 )
 
+#: The robots' definitions (CentroEPiaggio/docker_nuc_mulinex, src/pi3hat_moteus_int_msgs),
+#: fields only, typed here (the hash test and the field test compare against them).
+PI3HAT_REFERENCE_MSGS: dict[str, str] = {
+    "Counter": "std_msgs/Header header\nint32[] counter_try\nint32[] state_moviment\n"
+               "int32[] phase_test\n",
+    "DistributorsState": "std_msgs/Header header\nstring[] name\nfloat64[] current\n"
+                         "float64[] voltage\nfloat64[] temperature\n",
+    "JointsCommand": "std_msgs/Header header\nstring[] name\nfloat64[] position\n"
+                     "float64[] velocity\nfloat64[] effort\nfloat64[] kp_scale\n"
+                     "float64[] kd_scale\n",
+    "JointsStates": "std_msgs/Header header\nstring[] name\nfloat64[] position\n"
+                    "float64[] velocity\nfloat64[] effort\nfloat64[] current\n"
+                    "float64[] temperature\nfloat64[] sec_enc_pos\nfloat64[] sec_enc_vel\n"
+                    "float64[] voltage\nfloat64[] power\n",
+    "OmniMulinexCommand": "std_msgs/Header header\nfloat64 v_x # in the base frame\n"
+                          "float64 v_y\nfloat64 omega\nfloat64 height_rate\n",
+    "PacketPass": "std_msgs/Header header\nfloat64 valid\nfloat64 cycle_dur\n"
+                  "float64 write2read_dur\nstring[] name\nfloat64[] pack_loss\n",
+}
+
+
 MSG_PACKAGES_ENV_VAR = "MULINEX_ROS2_MSG_PACKAGES"
 
 
@@ -396,6 +417,45 @@ def parse_msg(
 ) -> dict[str, Any]:
     """Parse one .msg file with rosidl_adapter (see :func:`parse_msgs`)."""
     return parse_msgs([path], package_name, venv=venv)[0]
+
+
+_TYPE_HASH_SCRIPT = r"""
+import json, sys, tempfile
+from pathlib import Path
+from rosidl_adapter.msg import convert_msg_to_idl
+from rosidl_generator_type_description import generate_type_hash
+package, share, paths = sys.argv[1], Path(sys.argv[2]), sys.argv[3:]
+with tempfile.TemporaryDirectory() as tmp:
+    root = Path(tmp)
+    (root / "idl" / "msg").mkdir(parents=True)
+    tuples = []
+    for path in map(Path, paths):
+        idl = convert_msg_to_idl(path.parent.resolve(), package, Path(path.name),
+                                 root / "idl" / "msg")
+        tuples.append(f"{root / 'idl'}:msg/{idl.name}")
+    args = {"package_name": package, "output_dir": str(root / "out"), "idl_tuples": tuples,
+            "include_paths": [f"{d}:{share / d}" for d in ("std_msgs", "builtin_interfaces")]}
+    (root / "args.json").write_text(json.dumps(args))
+    hashes = {}
+    for written in generate_type_hash(str(root / "args.json")):
+        top = json.loads(Path(written).read_text())["type_hashes"][0]
+        hashes[top["type_name"].rsplit("/", 1)[1]] = top["hash_string"]
+print(json.dumps(hashes))
+"""
+
+
+def type_hashes(
+    paths: Sequence[Path], package_name: str, *, venv: Path | None = None
+) -> dict[str, str]:
+    """Message name -> RIHS01 type hash, as rosidl computes it in a package build: each .msg
+    converted to .idl by rosidl_adapter, hashed by rosidl_generator_type_description against
+    the venv's std_msgs and builtin_interfaces."""
+    venv = venv or ros2_venv()
+    share = ros2env.ament_prefix(venv) / "share"
+    hashes: dict[str, str] = _venv_python_json(
+        _TYPE_HASH_SCRIPT, [package_name, str(share), *(str(p) for p in paths)], venv
+    )
+    return hashes
 
 
 # --------------------------------------------------------------------------

@@ -11,6 +11,7 @@ from ros2build import (
     FIXTURE_MSG_PACKAGE,
     MSG_PACKAGE_DIRS,
     MSG_PACKAGE_IDS,
+    PI3HAT_REFERENCE_MSGS,
     InterfaceError,
     parse_msg,
     parse_msgs,
@@ -21,43 +22,8 @@ pytestmark = pytest.mark.ros2
 
 #: The messages of pi3hat_moteus_int_msgs, field by field (type, name).
 PI3HAT_MESSAGES: dict[str, list[tuple[str, str]]] = {
-    "JointsCommand": [
-        ("std_msgs/Header", "header"),
-        ("string[]", "name"),
-        ("float64[]", "position"),
-        ("float64[]", "velocity"),
-        ("float64[]", "effort"),
-        ("float64[]", "kp_scale"),
-        ("float64[]", "kd_scale"),
-    ],
-    "JointsStates": [
-        ("std_msgs/Header", "header"),
-        ("string[]", "name"),
-        ("float64[]", "position"),
-        ("float64[]", "velocity"),
-        ("float64[]", "effort"),
-        ("float64[]", "current"),
-        ("float64[]", "temperature"),
-        ("float64[]", "sec_enc_pos"),
-        ("float64[]", "sec_enc_vel"),
-        ("float64[]", "voltage"),
-        ("float64[]", "power"),
-    ],
-    "PacketPass": [
-        ("std_msgs/Header", "header"),
-        ("float64", "valid"),
-        ("float64", "cycle_dur"),
-        ("float64", "write2read_dur"),
-        ("string[]", "name"),
-        ("float64[]", "pack_loss"),
-    ],
-    "DistributorsState": [
-        ("std_msgs/Header", "header"),
-        ("string[]", "name"),
-        ("float64[]", "current"),
-        ("float64[]", "voltage"),
-        ("float64[]", "temperature"),
-    ],
+    name: [(line.split()[0], line.split()[1]) for line in text.splitlines()]
+    for name, text in PI3HAT_REFERENCE_MSGS.items()
 }
 
 PI3HAT_DIRS = [p for p in MSG_PACKAGE_DIRS if p.name == "pi3hat_moteus_int_msgs"]
