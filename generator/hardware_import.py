@@ -47,6 +47,7 @@ class Rename:
     new: str | None  # today's param; None: today's plugin has no counterpart
     meaning: str  # in the old plugin, with its unit
     scale: float = 1.0  # old unit -> today's unit
+    angle: bool = False  # wrapped to [-180, 180] degrees: the same rotation
 
 
 # One row per old name: the importer renames with it and its notes quote it.
@@ -72,7 +73,8 @@ RENAMES: tuple[Rename, ...] = (
     Rename("rcv_timeout", "rx_extra_wait_ns", "pi3hat extra receive wait [ns]"),
     Rename("attitude", "request_attitude", "1: read the pi3hat IMU's attitude"),
     *(Rename(f"b2imu_{axis}", f"mounting_deg_{axis}",
-             f"IMU mounting {axis} [rad] (Eigen::AngleAxis; today in degrees)", 180 / math.pi)
+             f"IMU mounting {axis} [rad] (Eigen::AngleAxis; today in degrees, wrapped to "
+             "+-180)", 180 / math.pi, angle=True)
       for axis in ("roll", "pitch", "yaw")),
     *(Rename(f"b2imu_pos_{axis}", None,
              f"IMU position along the base's {axis} axis [m], read only by its commented-out "
@@ -170,9 +172,12 @@ def _why(what: str, otherwise: str) -> str:
     return f"{what}: not a param of the pi3hat plugin ({otherwise})"
 
 
-def _scaled(text: str, scale: float) -> str:
+def _scaled(text: str, row: Rename) -> str:
     value = _number(text)
-    return text if scale == 1.0 or value is None else repr(float(value) * scale)
+    if row.scale == 1.0 or value is None:
+        return text
+    scaled = float(value) * row.scale
+    return repr(math.remainder(scaled, 360.0) if row.angle else scaled)
 
 
 def _today(what: str, params: Mapping[str, str], renamed: Counter[str],
@@ -196,7 +201,7 @@ def _today(what: str, params: Mapping[str, str], renamed: Counter[str],
             unmapped.append(f"{what} param {name}: the plugin's old name of {row.new}, which "
                             "the tag also gives (that value is imported)")
         else:
-            out[row.new] = _scaled(text, row.scale)
+            out[row.new] = _scaled(text, row)
             renamed[name] += 1
     return out
 

@@ -4,6 +4,7 @@ kept as it was."""
 
 from __future__ import annotations
 
+import math
 import shutil
 from pathlib import Path
 from typing import Any
@@ -252,7 +253,7 @@ OLD_JOINT = """\
 """
 OLD_HARDWARE = {"main_timeout": "1000000", "can_timeout": "40000", "rcv_timeout": "30000",
                 "attitude": "1", "b2imu_pos_x": "0.1", "b2imu_pos_y": "0", "b2imu_pos_z": "0",
-                "b2imu_roll": "0", "b2imu_pitch": "0", "b2imu_yaw": "1.5707963267948966",
+                "b2imu_roll": "0", "b2imu_pitch": "7.0", "b2imu_yaw": "1.5707963267948966",
                 "acc_correction": "1"}
 OLD_TAG = OLD_TAG.replace("{hardware}", "".join(
     f'      <param name="{k}">{v}</param>\n' for k, v in OLD_HARDWARE.items()))
@@ -279,10 +280,12 @@ def test_an_old_tag_keeps_its_calibration_under_todays_names(
     hardware = yaml.safe_load((robot / "robot.yaml").read_text(encoding="utf-8"))["hardware"]
     assert hardware == {
         "profile": "pi3hat", "system_name": "Bench",
-        # rcv_timeout was the old plugin's rx_extra_wait_ns; b2imu_yaw pi/2 rad is 90 degrees
+        # rcv_timeout was the old plugin's rx_extra_wait_ns; b2imu_yaw pi/2 rad is 90 degrees,
+        # b2imu_pitch 7 rad (more than a turn) the same rotation as 41.07 degrees
         "pi3hat": {"timeout_ns": 1000000, "min_tx_wait_ns": 40000, "rx_extra_wait_ns": 30000,
                    "request_attitude": True, "mounting_deg_roll": 0.0,
-                   "mounting_deg_pitch": 0.0, "mounting_deg_yaw": 90.0},
+                   "mounting_deg_pitch": math.remainder(math.degrees(7.0), 360),  # 41.07
+                   "mounting_deg_yaw": 90.0},
         # no resolutions: the old plugin's query format was fixed, the defaults apply
         "motor_defaults": {"transmission": 9.0, "kp": 200.0, "kd": 0.95, "ilimit": 0.5,
                            "limits": {"max_effort": 15.0}},
@@ -317,7 +320,7 @@ def test_an_old_tag_keeps_its_calibration_under_todays_names(
             "torque to it\n") in out
     assert ("note: old param b2imu_yaw -> mounting_deg_yaw (hardware.pi3hat.mounting_deg_yaw, "
             "times 57.2958; <hardware>): IMU mounting yaw [rad] (Eigen::AngleAxis; today in "
-            "degrees)\n") in out
+            "degrees, wrapped to +-180)\n") in out
     assert main(["validate", str(robot)]) == 0
 
 
