@@ -63,6 +63,36 @@ MOCK_PLUGIN = "mock_components/GenericSystem"
 
 
 @dataclass(frozen=True)
+class WorkspacePackage:
+    """A plugin package no ROS distribution releases: rosdep cannot install it, so the
+    generated package does not depend on it (mock and Gazebo runs do not need it) and its
+    README says where the robot's workspace gets it."""
+
+    name: str
+    repository: str
+    path: str  # the package's folder inside the repository
+
+
+# pi3hat_hw_interface is in no rosdistro index (humble, jazzy); its source is
+# CentroEPiaggio/Pi3hat_robotic_systems (top-level folder pi3hat_hw_interface).
+UNRELEASED: Mapping[str, WorkspacePackage] = {
+    "pi3hat_hw_interface": WorkspacePackage(
+        "pi3hat_hw_interface", "https://github.com/CentroEPiaggio/Pi3hat_robotic_systems",
+        "pi3hat_hw_interface"),
+}
+
+
+def _plugin_package(plugin: str) -> str:
+    package = plugin.split("/")[0] if "/" in plugin else ""
+    return package if package != "mock_components" and package.islower() else ""
+
+
+def workspace_packages(plugin: str) -> tuple[WorkspacePackage, ...]:
+    package = _plugin_package(plugin)
+    return (UNRELEASED[package],) if package in UNRELEASED else ()
+
+
+@dataclass(frozen=True)
 class GazeboPlugin:
     """The Gazebo system plugin that runs the controller_manager inside the simulator."""
 
@@ -86,11 +116,11 @@ class Profile:
         return self.plugins.get(distro, custom)
 
     def exec_depends(self, plugin: str) -> tuple[str, ...]:
-        """The packages a generated package needs at run time for this profile: the
-        plugin's (mock_components is part of hardware_interface) and the bring-up's."""
-        package = plugin.split("/")[0] if "/" in plugin else ""
-        own = (package,) if package and package != "mock_components" and \
-            package.islower() else ()
+        """The released packages a generated package needs at run time for this profile:
+        the plugin's (mock_components is part of hardware_interface; an UNRELEASED one comes
+        from the robot's workspace) and the bring-up's."""
+        package = _plugin_package(plugin)
+        own = (package,) if package and package not in UNRELEASED else ()
         return tuple(sorted({*own, *self.launch_depends}))
 
 

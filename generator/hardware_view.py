@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from generator import hardware as hw
+from generator.distros import DISTROS
 from generator.literals import yaml_double
 from generator.model import Robot
 
@@ -93,15 +94,11 @@ class HardwareView:
     mock: TagView  # the mock variant (also the tag of the mock URDF)
     gazebo: hw.GazeboPlugin | None
     clock_bridge: str  # ros_gz_bridge argument for /clock ("" without Gazebo)
-    exec_depends: tuple[str, ...]  # run-time packages of the profile
+    exec_depends: tuple[str, ...]  # run-time packages of the profile (released ones)
+    workspace_packages: tuple[hw.WorkspacePackage, ...]  # its unreleased ones
     motor_rows: tuple[MotorRow, ...]
     distributor_rows: tuple[tuple[str, str, str, str], ...]  # name, id, bus, resolutions
     bringup: tuple[BringupRow, ...]
-
-
-# gz.msgs (Harmonic, Jazzy) vs ignition.msgs (Fortress, Humble) for the /clock bridge
-CLOCK_BRIDGE = {"jazzy": "/clock@rosgraph_msgs/msg/Clock[gz.msgs.Clock",
-                "humble": "/clock@rosgraph_msgs/msg/Clock[ignition.msgs.Clock"}
 
 
 def _initial_position(robot: Robot, joint: str) -> str:
@@ -250,8 +247,9 @@ def hardware_view(robot: Robot, package: str) -> HardwareView:
         macro_params=params,
         controllers_file=f"$(find {package})/config/{robot.name}_controllers.yaml",
         variants=_variants(robot, mock), mock=mock, gazebo=h.gazebo,
-        clock_bridge=CLOCK_BRIDGE[robot.ros.distro] if h.gazebo else "",
+        clock_bridge=DISTROS[robot.ros.distro].clock_bridge if h.gazebo else "",
         exec_depends=hw.PROFILES[h.profile].exec_depends(h.plugin),
+        workspace_packages=hw.workspace_packages(h.plugin),
         motor_rows=tuple(_motor_row(m) for m in h.motors) if has_table else (),
         distributor_rows=tuple(
             (d.name, "" if d.id is None else str(d.id), str(d.bus),

@@ -1,7 +1,8 @@
 """Which template produces which output path, and when.
 
-The template tree mirrors the output tree: `__pkg__`, `__robot__` and `__msgpkg__` in a
-template path are replaced by the controller package, robot and message package names,
+The template tree mirrors the output tree: `__pkg__`, `__robot__`, `__controller__` and
+`__msgpkg__` in a template path are replaced by the controller package, robot, controller
+and message package names,
 and the `.j2` suffix is dropped. Conditions decide per robot which files exist.
 """
 
@@ -53,8 +54,11 @@ CONTROLLER: tuple[Entry, ...] = (
     Entry("controller/__pkg__/urdf/__robot___gazebo.urdf.xacro.j2",
           lambda v: v.hardware.gazebo is not None),
     Entry("controller/__pkg__/launch/__robot___control.launch.py.j2"),
+    Entry("controller/__pkg__/rviz/__robot__.rviz.j2"),
     Entry("controller/__pkg__/test/core_test_support.hpp.j2"),
     *(Entry(f"controller/__pkg__/test/test_{t}.cpp.j2", _test(t)) for t in CORE_TESTS),
+    Entry("controller/__pkg__/test/test_load___controller__.cpp.j2"),  # ros2_controllers'
+    Entry("controller/__pkg__/test/test___robot___bringup.py.j2"),  # launch_testing
     Entry("controller/__pkg__/README.md.j2"),
 )
 
@@ -70,7 +74,8 @@ POSTURES_SVG = "docs/wheel_postures.svg"  # wheels.kinematics: posture
 
 def controller_entries(view: ControllerView) -> list[tuple[Entry, str]]:
     """(entry, output path relative to generated/<robot>/) for one robot."""
-    names = {"__pkg__": view.package, "__robot__": view.robot}
+    names = {"__pkg__": view.package, "__robot__": view.robot,
+             "__controller__": view.controller_name}
     return [(e, e.output(names)) for e in CONTROLLER if e.condition is None or e.condition(view)]
 
 

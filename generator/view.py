@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from generator import __version__, controller_docs, hardware, naming
+from generator.bringup_view import BringupView, bringup_view
 from generator.hardware_view import HardwareView, hardware_rows, hardware_view
 from generator.kinematics import Kinematics, Vector
 from generator.literals import cpp_double, human, yaml_double
@@ -154,7 +155,7 @@ class ControllerView:
     core_concepts: tuple[str, ...]  # the core/<concept>.hpp headers this robot has
     core_tests: tuple[str, ...]  # its test/test_<name>.cpp files
     urdf_robot_name: str
-    urdf_body: str  # the robot's links and joints (canonical XML), for the mock URDF
+    bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
     macro: str  # prefix of the package's own preprocessor macros
     guards: dict[str, str]  # header file name -> include guard
 
@@ -223,17 +224,15 @@ def _portable_path(path: str, robot: Robot) -> str:
     return path
 
 
-def _urdf_body(robot: Robot) -> str:
-    """The links, joints (and any other elements but ros2_control) of the robot's URDF."""
+def _urdf_root(robot: Robot) -> ET.Element:
+    """The robot's URDF without its ros2_control tags, meshes machine independent."""
     root = ET.fromstring(robot.facts.xml)
     for old in root.findall("ros2_control"):
         root.remove(old)
     for mesh in root.iter("mesh"):
         if mesh.get("filename"):
             mesh.set("filename", _portable_path(mesh.get("filename", ""), robot))
-    ET.indent(root, space="  ", level=0)
-    return "\n".join("  " + ET.tostring(child, encoding="unicode").rstrip()
-                     for child in root)
+    return root
 
 
 def _core_parts(robot: Robot, names: tuple[str, ...]) -> tuple[str, ...]:
@@ -337,7 +336,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         core_concepts=_core_parts(robot, CORE_CONCEPTS),
         core_tests=_core_parts(robot, CORE_TESTS),
         urdf_robot_name=robot.facts.robot_name or robot.name,
-        urdf_body=_urdf_body(robot),
+        bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
         macro=package.upper(),
         guards={name: naming.header_guard(package, name) for name in
                 ("core.hpp", "ros2_compat.hpp", f"{package}.hpp",

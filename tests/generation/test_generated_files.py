@@ -342,14 +342,18 @@ def test_config_matches_the_parameter_definition(robot: str) -> None:
     d = DESCRIPTIONS[robot]
     controller = d["ros"]["controller_name"]
     data = config(robot)
-    assert set(data) == {"controller_manager", controller}
+    assert set(data) == {"controller_manager", "joint_state_broadcaster", controller}
     manager = data["controller_manager"]["ros__parameters"]
     assert type(manager["update_rate"]) is int
     assert manager["update_rate"] == d["ros"]["update_rate"]
-    assert manager[controller] == {"type": f"{pkg(robot)}/{class_name(robot)}"}
+    plugin = f"{pkg(robot)}/{class_name(robot)}"
+    assert manager[controller] == {"type": plugin}
     assert list(data[controller]) == ["ros__parameters"]
 
+    # `type` in the controller's own section is read by the spawner's --param-file, not
+    # declared by the controller
     values = flatten(data[controller]["ros__parameters"])
+    assert values.pop("type") == plugin
     names = runtime_names(gpl(robot)[pkg(robot)])
     assert sorted(set(values) - set(names)) == []
     required = sorted(n for n, leaf in names.items() if "default_value" not in leaf)
@@ -395,7 +399,11 @@ def test_package_xml(robot: str) -> None:
     assert {d.name for d in package.build_export_depends} == depends
     assert depends | {"controller_manager", "launch", "launch_ros"} <= \
         {d.name for d in package.exec_depends}
-    assert {d.name for d in package.test_depends} == {"ament_cmake_gtest"}
+    # the core's gtest, test_load_<controller> (gmock) and the launch_testing bringup test
+    assert {d.name for d in package.test_depends} == {
+        "ament_cmake_gtest", "ament_cmake_gmock", "ament_index_python", "controller_manager",
+        "controller_manager_msgs", "launch_testing", "launch_testing_ament_cmake", "rclpy",
+        "sensor_msgs", "tf2_ros_py"}
     assert DESCRIPTIONS[robot]["description"] in package.description
 
 
@@ -561,7 +569,7 @@ def comment(rel: str, text: str) -> str:
         return f"// {text}"
     if name.endswith((".xml", ".xacro", ".urdf", ".svg", ".md")):
         return f"<!-- {text} -->"
-    assert name.endswith((".yaml", ".py", ".msg", ".txt")) or name == ".clang-format", name
+    assert name.endswith((".yaml", ".py", ".msg", ".txt", ".rviz")) or name == ".clang-format", name
     return f"# {text}"
 
 

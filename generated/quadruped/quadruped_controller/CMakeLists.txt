@@ -61,7 +61,7 @@ install(
   RUNTIME DESTINATION bin
 )
 install(
-  DIRECTORY config launch urdf
+  DIRECTORY config launch rviz urdf
   DESTINATION share/${PROJECT_NAME}
 )
 
@@ -77,6 +77,19 @@ if(BUILD_TESTING)
   )
   target_include_directories(test_quadruped_core PRIVATE include test)
   target_compile_features(test_quadruped_core PRIVATE cxx_std_17)
+
+  # ros2_controllers' convention: the plugin loads into a controller_manager by its type.
+  find_package(ament_cmake_gmock REQUIRED)
+  find_package(controller_manager REQUIRED)
+  ament_add_gmock(test_load_omni_controller test/test_load_omni_controller.cpp)
+  target_compile_definitions(test_load_omni_controller PRIVATE
+    TEST_FILES_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}")
+  ament_target_dependencies(test_load_omni_controller controller_manager hardware_interface rclcpp)
+
+  # The mock bringup (launch/quadruped_control.launch.py use_mock_hardware:=true):
+  # controllers active, /joint_states of every joint, a transform for every link.
+  find_package(launch_testing_ament_cmake REQUIRED)
+  add_launch_test(test/test_quadruped_bringup.py TIMEOUT 180)
 endif()
 
 ament_export_targets(export_${PROJECT_NAME} HAS_LIBRARY_TARGET)

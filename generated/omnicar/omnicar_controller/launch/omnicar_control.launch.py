@@ -7,12 +7,25 @@ robot_state_publisher and ros2_control_node itself on urdf/omnicar_mock.urdf (th
 on mock_components/GenericSystem), so the controller runs without hardware; with
 start_controller_manager:=true robot_description_file:=<urdf> it does the same for any URDF
 that contains the <ros2_control> tag of urdf/omnicar.ros2_control.xacro.
+
+In every mode it spawns the joint_state_broadcaster first (joint_state_broadcaster:=false
+leaves it out, e.g. when the robot's bringup spawns one): it publishes /joint_states for the
+joints of the <ros2_control> tag and, as its extra_joints, the URDF's passive joints, so that
+robot_state_publisher has a transform for every link. rviz:=true opens RViz on the robot model
+and TF (rviz/omnicar.rviz).
+
+A spawner waits controller_manager_timeout:=<s> for the controller_manager (0: forever) and
+each spawner that fails (no controller_manager, a controller that does not load, configure or
+activate) ends the launch with a non-zero exit code: `ros2 launch` returns 1 when an exception
+is raised in the launch (launch/launch_service.py), a Shutdown action alone would return 0.
 """
 
 import os
 
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument, OpaqueFunction
+from launch.actions import DeclareLaunchArgument, OpaqueFunction, RegisterEventHandler
+from launch.conditions import IfCondition
+from launch.event_handlers import OnProcessExit
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.substitutions import FindPackageShare
@@ -21,6 +34,14 @@ PACKAGE = "omnicar_controller"
 CONTROLLER = "omni_controller"
 CONFIG = "config/omnicar_controllers.yaml"
 MOCK_URDF = "urdf/omnicar_mock.urdf"
+RVIZ_CONFIG = "rviz/omnicar.rviz"
+# (name, type) in spawn order; the type also goes on the command line where the spawner takes
+# --controller-type (ROS 2 Jazzy: no).
+SPAWNED = (
+    ("joint_state_broadcaster", "joint_state_broadcaster/JointStateBroadcaster"),
+    ("omni_controller", "omnicar_controller/OmnicarController"),
+)
+TYPE_OPTION = False
 
 
 def _flag(context, name):
@@ -48,16 +69,47 @@ def _controller_manager(context, config):
     ]
 
 
+def _spawner(name, kind, config):
+    arguments = [name, "--controller-manager", LaunchConfiguration("controller_manager"),
+                 "--controller-manager-timeout", LaunchConfiguration("controller_manager_timeout"),
+                 "--param-file", config]
+    if TYPE_OPTION:
+        arguments += ["--controller-type", kind]
+    condition = IfCondition(LaunchConfiguration("joint_state_broadcaster")) \
+        if name == SPAWNED[0][0] else None
+    return Node(package="controller_manager", executable="spawner", output="screen",
+                arguments=arguments, condition=condition)
+
+
+def _fail_on_error(name):
+    """OnProcessExit of a spawner: a non-zero exit (while the launch is not shutting down)
+    raises, which ends the launch with exit code 1 and the message as its reason."""
+    def check(event, context):
+        if event.returncode == 0 or context.is_shutdown:
+            return None
+        manager = LaunchConfiguration("controller_manager").perform(context)
+        timeout = LaunchConfiguration("controller_manager_timeout").perform(context)
+        raise RuntimeError(
+            f"the spawner of {name} exited with code {event.returncode}: no controller_manager "
+            f"{manager} answered within controller_manager_timeout:={timeout} s (start the "
+            f"robot's bringup, or use_mock_hardware:=true), or {name} could not be loaded, "
+            "configured or activated (see the spawner's log above)")
+    return check
+
+
 def generate_launch_description():
     config = PathJoinSubstitution([FindPackageShare(PACKAGE), CONFIG])
-    manager = LaunchConfiguration("controller_manager")
-    spawn = [
-        Node(package="controller_manager", executable="spawner", output="screen",
-             arguments=[CONTROLLER, "--controller-manager", manager, "--param-file", config]),
-    ]
+    spawners = [_spawner(name, kind, config) for name, kind in SPAWNED]
+    rviz = Node(package="rviz2", executable="rviz2", output="screen",
+                arguments=["-d", PathJoinSubstitution([FindPackageShare(PACKAGE), RVIZ_CONFIG])],
+                condition=IfCondition(LaunchConfiguration("rviz")))
     return LaunchDescription([
         DeclareLaunchArgument("controller_manager", default_value="/controller_manager",
                               description="The controller_manager node to load the controller into."),
+        DeclareLaunchArgument("controller_manager_timeout",
+                              default_value="30.0",
+                              description="Seconds each spawner waits for the controller_manager "
+                              "before the launch fails (0: wait forever)."),
         DeclareLaunchArgument("use_mock_hardware", default_value="false",
                               description="Start a controller_manager on mock hardware "
                               "(urdf/" + MOCK_URDF.split("/")[-1] + " unless robot_description_file)."),
@@ -65,6 +117,15 @@ def generate_launch_description():
                               description="Also start robot_state_publisher and ros2_control_node."),
         DeclareLaunchArgument("robot_description_file", default_value="",
                               description="URDF with the <ros2_control> tag (start_controller_manager)."),
+        DeclareLaunchArgument("joint_state_broadcaster", default_value="true",
+                              description="Spawn the joint_state_broadcaster (/joint_states of "
+                              "every joint, the passive ones included)."),
+        DeclareLaunchArgument("rviz", default_value="false",
+                              description="Open RViz with the robot model and TF."),
         OpaqueFunction(function=_controller_manager, args=[config]),
-        *spawn,
+        *(RegisterEventHandler(OnProcessExit(target_action=spawner,
+                                             on_exit=_fail_on_error(name)))
+          for spawner, (name, _) in zip(spawners, SPAWNED)),
+        *spawners,
+        rviz,
     ])
