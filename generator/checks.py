@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from generator import hardware, naming
-from generator.diagnostics import Diagnostic, Severity
+from generator.diagnostics import Diagnostic, Mark, Severity
 from generator.load import PathKey, SourceDoc, dotted
 from generator.render import XACRO_UNSAFE
 from generator.urdf import UrdfFacts
@@ -63,6 +65,48 @@ def check_base_link(ctx: Context) -> Iterator[Diagnostic]:
         root = ctx.facts.root_link
         hint = _suggest(base, sorted(ctx.facts.links)) or f"; its root link is {root!r}"
         yield ctx.error(("urdf", "base_link"), f"link {base!r} is not in the URDF{hint}")
+
+
+def _link_mark(ctx: Context, link: str) -> tuple[Path, Mark] | None:
+    """Where `<link name="link"` is written: the URDF file, then the other URDF/xacro files of
+    its folder and of the description's packages (what it may include)."""
+    urdf = ctx.doc.file.parent / ctx.data["urdf"]["file"]
+    folders = [urdf.parent, *(ctx.doc.file.parent / rel
+                              for rel in ctx.data["urdf"]["packages"].values())]
+    candidates = [urdf, *sorted(p for folder in folders if folder.is_dir()
+                                for p in folder.rglob("*")
+                                if p.suffix in (".xacro", ".urdf") and p != urdf)]
+    pattern = re.compile(r"<link\s+name\s*=\s*[\"']" + re.escape(link) + r"[\"']")
+    for path in candidates:
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError):
+            continue
+        found = pattern.search(text)
+        if found:
+            line = text.count("\n", 0, found.start()) + 1
+            return path, Mark(line, found.start() - text.rfind("\n", 0, found.start()))
+    return None
+
+
+def check_root_inertia(ctx: Context) -> Iterator[Diagnostic]:
+    """robot_state_publisher's kdl_parser: "The root link X has an inertia specified in the
+    URDF, but KDL does not support a root link with an inertia." on every start."""
+    root = ctx.facts.root_link
+    if not root or not ctx.facts.root_has_inertia:
+        return
+    message = (f"the root link {root!r} has an <inertial>: KDL (robot_state_publisher) ignores "
+               "it and warns on every start; add a root link without inertia, e.g. "
+               f'<link name="base_footprint"/> and a fixed joint base_footprint -> {root} '
+               "(the generated mock and Gazebo URDFs move the inertia to a fixed child link "
+               "instead, which keeps every frame)")
+    # INFO, not WARNING: every Mulinex description (and the examples) has it, the generated
+    # URDFs avoid it, and `generate`/`check` stay quiet; `validate --verbose` shows it.
+    at = _link_mark(ctx, root)
+    if at is None:
+        yield ctx._diag(("urdf", "file"), message, Severity.INFO, False)
+    else:
+        yield Diagnostic(at[0], at[1], "", message, Severity.INFO)
 
 
 def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
@@ -328,6 +372,7 @@ def check_packages(ctx: Context) -> Iterator[Diagnostic]:
 
 CHECKS: tuple[Check, ...] = (
     check_base_link,
+    check_root_inertia,
     check_joints_exist,
     check_roles,
     check_names,

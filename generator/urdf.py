@@ -89,6 +89,7 @@ class UrdfFacts:
     links: Mapping[str, LinkFact]
     xml_sha256: str
     xml: str = field(default="", repr=False, compare=False)
+    root_has_inertia: bool = False  # the root link has an <inertial> (KDL ignores it)
 
     def child_joints(self, link: str) -> list[JointFact]:
         return [j for j in self.joints.values() if j.parent == link]
@@ -209,8 +210,10 @@ def parse_urdf(xml: str) -> UrdfFacts:
     roots = [name for name in links if name not in children]
     if len(roots) != 1:
         raise UrdfParseError(f"the URDF must have exactly one root link, found {roots}")
+    inertia = any(e.get("name") == roots[0] and e.find("inertial") is not None
+                  for e in root.findall("link"))
     return UrdfFacts(root.get("name", ""), roots[0], joints, links,
-                     hashlib.sha256(xml.encode()).hexdigest(), xml)
+                     hashlib.sha256(xml.encode()).hexdigest(), xml, inertia)
 
 
 @contextlib.contextmanager
