@@ -77,6 +77,13 @@ def render(root: Path, robot: str, distro: str, profile: str) -> dict[str, str]:
     return _render(root, robot, distro, profile)[1]
 
 
+def mock(root: Path, robot: str) -> tuple[Any, dict[str, str]]:
+    """The robot on mock hardware (Jazzy): its model and rendered files."""
+    described, files = _render(root, robot, "jazzy", "mock")
+    assert described.robot is not None
+    return described.robot, files
+
+
 def file(files: dict[str, str], suffix: str) -> str:
     (name,) = [p for p in files if p.endswith(suffix)]
     return files[name]
@@ -213,9 +220,7 @@ def test_launch_description(workdir: Path, tmp_path: Path, robot: str, distro: s
 
 @pytest.mark.parametrize("robot", ROBOT_NAMES)
 def test_controllers_yaml_where_the_spawner_reads_it(workdir: Path, robot: str) -> None:
-    described, files = _render(workdir, robot, "jazzy", "mock")
-    model = described.robot
-    assert model is not None
+    model, files = mock(workdir, robot)
     config = yaml.safe_load(file(files, "_controllers.yaml"))
     manager = config["controller_manager"]["ros__parameters"]
     broadcaster = config["joint_state_broadcaster"]["ros__parameters"]
@@ -234,9 +239,7 @@ def test_controllers_yaml_where_the_spawner_reads_it(workdir: Path, robot: str) 
 
 @pytest.mark.parametrize("robot", ROBOT_NAMES)
 def test_mock_urdf_root_without_inertia(workdir: Path, robot: str) -> None:
-    described, files = _render(workdir, robot, "jazzy", "mock")
-    model = described.robot
-    assert model is not None
+    model, files = mock(workdir, robot)
     urdf = ET.fromstring(file(files, "_mock.urdf"))
     links = {e.get("name"): e for e in urdf.findall("link")}
     joints = urdf.findall("joint")
@@ -279,9 +282,7 @@ def test_package_xml_resolves_on_the_distro(workdir: Path, tmp_path: Path, distr
 
 @pytest.mark.parametrize("robot", ROBOT_NAMES)
 def test_ros2_controllers_test_convention(workdir: Path, robot: str) -> None:
-    described, files = _render(workdir, robot, "jazzy", "mock")
-    model = described.robot
-    assert model is not None
+    model, files = mock(workdir, robot)
     controller = model.ros.controller_name
     load = file(files, f"/test/test_load_{controller}.cpp")
     assert f'cm.load_controller("{controller}", ' in load
