@@ -51,7 +51,8 @@ class Build:
 
 def expected_tests(robot: str) -> list[str]:
     """`Suite.Name` of every TEST()/TEST_F() in the robot's test/test_*.cpp, in file order."""
-    files = sorted((package_dir(robot) / "test").glob("test_*.cpp"))
+    files = sorted(f for f in (package_dir(robot) / "test").glob("test_*.cpp")
+                   if not f.name.startswith("test_load_"))  # the ROS test of the plugin
     text = "\n".join(f.read_text(encoding="utf-8") for f in files)
     assert not OTHER_MACROS.search(text), (
         "the core tests use parametrised/typed tests; count their instances here")

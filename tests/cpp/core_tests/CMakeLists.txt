@@ -12,6 +12,8 @@ if(NOT DEFINED PACKAGE_DIR)
 endif()
 get_filename_component(PACKAGE_DIR "${PACKAGE_DIR}" ABSOLUTE)
 file(GLOB CORE_TEST_SOURCES "${PACKAGE_DIR}/test/test_*.cpp")
+# test_load_<controller>.cpp loads the plugin into a controller_manager: a ROS test
+list(FILTER CORE_TEST_SOURCES EXCLUDE REGEX "/test_load_[^/]*\\.cpp$")
 if(NOT CORE_TEST_SOURCES OR NOT IS_DIRECTORY "${PACKAGE_DIR}/include")
   message(FATAL_ERROR "${PACKAGE_DIR} has no test/test_*.cpp and include/")
 endif()
