@@ -91,6 +91,8 @@ foreach(robot IN LISTS ROBOTS)
   endif()
   if(CORE_TESTS)
     file(GLOB _tests "${_dir}/test/test_*.cpp")
+    # test_load_<controller>.cpp loads the plugin into a controller_manager: a ROS test
+    list(FILTER _tests EXCLUDE REGEX "/test_load_[^/]*\\.cpp$")
     add_executable(test_core_${robot} ${_tests})
     target_include_directories(test_core_${robot} PRIVATE "${_dir}/include" "${_dir}/test")
     target_link_libraries(test_core_${robot} PRIVATE GTest::gtest_main)
