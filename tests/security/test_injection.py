@@ -351,7 +351,7 @@ def inertness_problems(base: dict[str, bytes], got: dict[str, bytes]) -> list[st
             elif name.endswith((".xml", ".xacro", ".urdf", ".svg")):
                 if xml_shape(ET.fromstring(a)) != xml_shape(ET.fromstring(b)):
                     problems.append(f"{rel}: XML structure differs")
-            elif name.endswith(".yaml") or name == ".clang-format":
+            elif name.endswith((".yaml", ".rviz")) or name == ".clang-format":  # .rviz is YAML
                 if yaml.safe_load(a) != yaml.safe_load(b):
                     problems.append(f"{rel}: YAML data differs")
             elif name.endswith(".py"):
@@ -527,8 +527,10 @@ def test_all_directory_payloads_at_once_compile_with_the_core_tests(tmp_path: Pa
     out = tmp_path / "out"
     _generate(target, out)
     pkg = out / "skidsteer/skidsteer_controller"
+    core_tests = sorted(f for f in pkg.glob("test/test_*.cpp")
+                        if not f.name.startswith("test_load_"))  # that one needs ROS
     done = subprocess.run(["g++", "-std=c++17", "-fsyntax-only", f"-I{pkg / 'include'}",
-                           f"-I{pkg / 'test'}", *map(str, sorted(pkg.glob("test/test_*.cpp")))],
+                           f"-I{pkg / 'test'}", *map(str, core_tests)],
                           capture_output=True, text=True, check=False)
     assert done.returncode == 0, done.stderr[-3000:]
 
