@@ -1,5 +1,6 @@
 """Stage 3 — the one frozen, typed model later stages read: the robot (robot) and the
-hardware profiles with their motor table rules as data (hardware).
+hardware profiles with their motor table rules as data (hardware) and what differs
+between the ROS 2 distributions (distros).
 
 May use: generator.base, generator.source.
 """

@@ -18,6 +18,7 @@ from generator.kinematics.derive import Kinematics, Vector
 from generator.model import hardware
 from generator.model.robot import Robot
 from generator.render import controller_docs
+from generator.render.bringup_view import BringupView, bringup_view
 from generator.render.hardware_view import HardwareView, hardware_rows, hardware_view
 from generator.render.parameters import Node, RosParameter, parameters, tree
 from generator.render.posture_kinematics_view import PostureKinematicsView, posture_kinematics_view
@@ -158,7 +159,7 @@ class ControllerView:
     core_concepts: tuple[str, ...]  # the core/<concept>.hpp headers this robot has
     core_tests: tuple[str, ...]  # its test/test_<name>.cpp files
     urdf_robot_name: str
-    urdf_body: str  # the robot's links and joints (canonical XML), for the mock URDF
+    bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
     macro: str  # prefix of the package's own preprocessor macros
     guards: dict[str, str]  # header file name -> include guard
 
@@ -227,17 +228,15 @@ def _portable_path(path: str, robot: Robot) -> str:
     return path
 
 
-def _urdf_body(robot: Robot) -> str:
-    """The links, joints (and any other elements but ros2_control) of the robot's URDF."""
+def _urdf_root(robot: Robot) -> ET.Element:
+    """The robot's URDF without its ros2_control tags, meshes machine independent."""
     root = ET.fromstring(robot.facts.xml)
     for old in root.findall("ros2_control"):
         root.remove(old)
     for mesh in root.iter("mesh"):
         if mesh.get("filename"):
             mesh.set("filename", _portable_path(mesh.get("filename", ""), robot))
-    ET.indent(root, space="  ", level=0)
-    return "\n".join("  " + ET.tostring(child, encoding="unicode").rstrip()
-                     for child in root)
+    return root
 
 
 def _core_parts(robot: Robot, names: tuple[str, ...]) -> tuple[str, ...]:
@@ -341,7 +340,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         core_concepts=_core_parts(robot, CORE_CONCEPTS),
         core_tests=_core_parts(robot, CORE_TESTS),
         urdf_robot_name=robot.facts.robot_name or robot.name,
-        urdf_body=_urdf_body(robot),
+        bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
         macro=package.upper(),
         guards={name: naming.header_guard(package, name) for name in
                 ("core.hpp", "ros2_compat.hpp", f"{package}.hpp",

@@ -108,6 +108,7 @@ class UrdfFacts:
                                compare=False)
     # Located warnings about the URDF's numbers (urdf_values: what is odd but loads).
     warnings: tuple[Diagnostic, ...] = field(default=(), repr=False, compare=False)
+    root_has_inertia: bool = False  # the root link has an <inertial> (KDL ignores it)
 
     def located(self, key: str, path: str, message: str,
                 severity: Severity = Severity.ERROR) -> Diagnostic:
@@ -262,9 +263,12 @@ def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
     links = {e.get("name", ""): LinkFact(e.get("name", ""), _shapes(e)) for e in root.iter("link")}
     joints = {j.name: j for j in (_joint(e) for e in root.findall("joint"))}
     where = source or UrdfSource(Path("robot.urdf"))
-    return UrdfFacts(root.get("name", ""), _single_root(doc, links, joints), joints, links,
+    root_link = _single_root(doc, links, joints)
+    inertia = any(e.get("name") == root_link and e.find("inertial") is not None
+                  for e in root.findall("link"))
+    return UrdfFacts(root.get("name", ""), root_link, joints, links,
                      hashlib.sha256(canonical.encode()).hexdigest(), canonical, marks, where,
-                     tuple(where.diagnostic(p) for p in found if p not in problems))
+                     tuple(where.diagnostic(p) for p in found if p not in problems), inertia)
 
 
 _NAMED = re.compile(r"\b(link|joint)\s*\[([^\]]*)\]", re.IGNORECASE)

@@ -72,6 +72,22 @@ def check_base_link(ctx: Context) -> Iterator[Diagnostic]:
                                 f"set urdf.base_link: {root} in the description")
 
 
+def check_root_inertia(ctx: Context) -> Iterator[Diagnostic]:
+    """robot_state_publisher's kdl_parser: "The root link X has an inertia specified in the
+    URDF, but KDL does not support a root link with an inertia." on every start."""
+    root = ctx.facts.root_link
+    if not root or not ctx.facts.root_has_inertia:
+        return
+    message = (f"the root link {root!r} has an <inertial>: KDL (robot_state_publisher) ignores "
+               "it and warns on every start; add a root link without inertia, e.g. "
+               f'<link name="base_footprint"/> and a fixed joint base_footprint -> {root} '
+               "(the generated mock and Gazebo URDFs move the inertia to a fixed child link "
+               "instead, which keeps every frame)")
+    # INFO, not WARNING: every Mulinex description (and the examples) has it, the generated
+    # URDFs avoid it, and `generate`/`check` stay quiet; `validate --verbose` shows it.
+    yield ctx.facts.located(f"link {root}", f"link[{root}]", message, Severity.INFO)
+
+
 def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
     movable = sorted(n for n, j in ctx.facts.joints.items() if j.movable)
     for path, name, role in joint_paths(ctx):
@@ -346,6 +362,7 @@ def check_packages(ctx: Context) -> Iterator[Diagnostic]:
 
 CHECKS: tuple[Check, ...] = (
     check_base_link,
+    check_root_inertia,
     check_joints_exist,
     check_roles,
     check_names,
