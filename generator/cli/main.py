@@ -189,7 +189,7 @@ def _parser() -> argparse.ArgumentParser:
         parents=[common],
         help="print the JSON Schema of robot.yaml",
         description="Print the JSON Schema (draft 2020-12) of the description "
-        "format, or with --markdown the format reference included in README.",
+        "format, or with --markdown the format reference included in docs/format.md.",
     )
     sch.add_argument(
         "--markdown", action="store_true", help="print the format reference as a Markdown table"
