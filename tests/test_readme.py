@@ -38,8 +38,8 @@ def test_the_examples_are_real_descriptions() -> None:
 
 
 def test_every_linked_page_exists_and_the_readme_stays_short() -> None:
-    for text, base in [(README, REPO), *(((p.read_text(encoding="utf-8"), p.parent)
-                                         for p in (REPO / "docs").glob("*.md")))]:
+    for text, base in [(README, REPO), *((p.read_text(encoding="utf-8"), p.parent)
+                                         for p in (REPO / "docs").glob("*.md"))]:
         for target in re.findall(r"\]\(([^)#:]+)(?:#[^)]*)?\)", text):
             assert (base / target).exists(), target
     assert len(README.splitlines()) <= 200
