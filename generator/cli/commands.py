@@ -257,15 +257,18 @@ def import_hardware(con: Console, args: argparse.Namespace) -> int:
     if problems:
         con.diagnostics(problems)
         return EXIT_INVALID
-    if not args.source.is_file():
-        raise UsageError(f"no URDF/xacro at {args.source}")
+    for source in args.sources:
+        if not source.is_file():
+            raise UsageError(f"no URDF/xacro at {source}")
     packages = {k: Path(v).resolve() for k, v in _pairs(args.package, "--package").items()}
     try:
-        made = hardware_import.import_hardware(doc, args.source.resolve(),
+        made = hardware_import.import_hardware(doc, [s.resolve() for s in args.sources],
                                                _pairs(args.xacro_arg, "--xacro-arg"),
-                                               packages, args.system)
+                                               packages, args.system,
+                                               _pairs(args.joint, "--joint"))
     except (UrdfLoadError, hardware_import.ImportError_, ET.ParseError) as exc:
-        con.problem(f"{display_path(args.source)}: cannot import: {exc}")
+        names = ", ".join(display_path(s) for s in args.sources)
+        con.problem(f"{names}: cannot import: {exc}")
         return EXIT_INVALID
     for line in made.unmapped:
         con.problem(f"not imported: {line}")

@@ -173,14 +173,18 @@ def _parser() -> argparse.ArgumentParser:
         "distributors. What cannot be mapped is reported; the result is validated.",
     )
     imh.add_argument("path", type=Path, metavar="PATH", help="robot directory or robot.yaml")
-    imh.add_argument("--from", dest="source", type=Path, required=True, metavar="FILE",
-                     help="URDF or xacro with the <ros2_control> tag")
+    imh.add_argument("--from", dest="sources", type=Path, required=True, action="append",
+                     metavar="FILE", help="URDF or xacro with the <ros2_control> tag "
+                     "(repeatable: e.g. the legs' tag and the wheels' tag)")
     imh.add_argument("--xacro-arg", action="append", default=[], metavar="K=V",
                      help="xacro argument (repeatable)")
     imh.add_argument("--package", action="append", default=[], metavar="PKG=DIR",
                      help="resolve $(find PKG) to DIR (repeatable)")
     imh.add_argument("--system", metavar="NAME",
                      help="the <ros2_control name=...> to read (default: the pi3hat one)")
+    imh.add_argument("--joint", action="append", default=[], metavar="TAG=JOINT",
+                     help="read the tag's <joint name=TAG> as the description's JOINT "
+                     "(repeatable), e.g. LF_WHEEL=LF_WHEEL_JNT")
     imh.add_argument("--print", dest="print_only", action="store_true",
                      help="print the new hardware section instead of writing it")
 

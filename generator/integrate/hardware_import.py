@@ -13,10 +13,11 @@ Also home of the hardware lines `new` and `import-params` write into a fresh des
 
 from __future__ import annotations
 
+import difflib
 import math
 import xml.etree.ElementTree as ET
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -474,11 +475,17 @@ def _urdf_limits(doc: SourceDoc, data: Mapping[str, Any]) -> dict[str, dict[str,
     return out
 
 
-def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
-                    packages: Mapping[str, Path], system: str | None) -> Imported:
-    """The new hardware section of the description `doc` from the tag in `source`."""
+def import_hardware(doc: SourceDoc, sources: Sequence[Path], args: Mapping[str, str],
+                    packages: Mapping[str, Path], system: str | None,
+                    joint_names: Mapping[str, str] | None = None) -> Imported:
+    """The new hardware section of the description `doc` from the tags in `sources` (the
+    robots keep legs and wheels in separate tags: each is its own plugin instance, so values
+    carry over between the joints of one tag only; the first tag's <hardware> params are
+    used); `joint_names` maps a tag's joint name to the description's."""
+    renames = dict(joint_names or {})
     data = with_defaults(doc.data if isinstance(doc.data, dict) else {})
-    tag = _tag(expand_urdf(source, args, packages), system)
+    tags = [_tag(expand_urdf(source, args, packages), system) for source in sources]
+    tag = tags[0]
     unmapped: list[str] = []
     notes: list[str] = []
     plugin = (tag.findtext("hardware/plugin") or "").strip()
@@ -498,11 +505,42 @@ def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
     limits = _urdf_limits(doc, data)
     found: dict[str, dict[str, Any]] = {}
     distributors: dict[str, dict[str, Any]] = {}
+    for other, source in zip(tags[1:], sources[1:], strict=True):
+        section = other.find("hardware")
+        if section is not None and _params(section) != given:
+            notes.append(f"the <hardware> params of {source.name} differ from the first tag's, "
+                         "which are used")
+    tag_joints = {j.get("name") for t in tags for j in t.findall("joint")}
+    seen: set[str] = set()
+    for tag in tags:
+        _import_joints(tag, data, renames, seen, found, distributors, by_name, motors,
+                       tag_joints, states, limits, renamed, unmapped, notes)
+    for written in renames:  # --joint names the tag does not have
+        unmapped.append(f"--joint {written}={renames[written]}: the tag has no joint {written}")
+    return _section(doc, data, motors, found, distributors, pi3hat, sources, tags[0],
+                    unmapped, renamed, notes)
+
+
+def _import_joints(tag: ET.Element, data: Mapping[str, Any], renames: dict[str, str],
+                   seen: set[str], found: dict[str, dict[str, Any]],
+                   distributors: dict[str, dict[str, Any]], by_name: Mapping[str, hw.Motor],
+                   motors: Sequence[hw.Motor], tag_joints: set[str | None],
+                   states: Mapping[str, set[str]], limits: Mapping[str, dict[str, Any]],
+                   renamed: Counter[str], unmapped: list[str], notes: list[str]) -> None:
+    """The <joint>s of one tag: one parser chain (the plugin carries values from one joint
+    to the next within a tag)."""
     motor_chain = Carried(MOTOR_CARRIED, EXTRAS)
     distributor_chain = Carried({k: "0" for k, _ in hw.DISTRIBUTOR_RESOLUTIONS}, set())
     queries = _queries(tag, notes)
     for joint in tag.findall("joint"):
-        name = joint.get("name", "")
+        written = joint.get("name", "")
+        name = renames.pop(written, written)
+        if name != written:
+            notes.append(f"joint {written} of the tag read as {name} (--joint)")
+        if name in seen:
+            unmapped.append(f"joint {name}: in more than one tag; the first one is used")
+            continue
+        seen.add(name)
         own = _today(f"joint {name}", _params(joint), renamed, unmapped)
         if own.get("type") == "power_dist":
             params = distributor_chain.take(name, own, notes)
@@ -514,12 +552,23 @@ def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
         params = {k: v for k, v in motor_chain.take(name, own, notes).items()
                   if queries or k not in RESOLUTION_PARAMS}
         if name not in by_name:
-            unmapped.append(f"joint {name}: not a motor of the description (add it to joints "
-                            "or wheels.joints)")
+            near = difflib.get_close_matches(name, [m.name for m in motors
+                                                    if m.name not in tag_joints], n=1,
+                                             cutoff=0.6)
+            hint = f"; if it is {near[0]}, add --joint {name}={near[0]}" if near else \
+                " (add it to joints or wheels.joints)"
+            unmapped.append(f"joint {name}: not a motor of the description{hint}")
         else:
             found[name] = _motor(name, params, set(own), states.get(name, set()),
                                  by_name[name].second_encoder, limits.get(name, {}), unmapped,
                                  notes)
+
+
+def _section(doc: SourceDoc, data: Mapping[str, Any], motors: Sequence[hw.Motor],
+             found: dict[str, dict[str, Any]], distributors: dict[str, dict[str, Any]],
+             pi3hat: dict[str, Any], sources: Sequence[Path], tag: ET.Element,
+             unmapped: list[str], renamed: Counter[str], notes: list[str]) -> Imported:
+    """The hardware section written from what the tags gave."""
     missing = [m.name for m in motors if m.name not in found]
     if missing:
         notes.append(f"motors of the description without a <joint> in the tag: "
@@ -535,7 +584,8 @@ def import_hardware(doc: SourceDoc, source: Path, args: Mapping[str, str],
     section["motors"] = {name: _nest(entry) for name, entry in overrides.items()}
     if distributors:
         section["distributors"] = distributors
-    comment = f"imported from {source.name} (<ros2_control name=\"{tag.get('name', '')}\">)"
+    names = ", ".join(s.name for s in sources)
+    comment = f"imported from {names} (<ros2_control name=\"{tag.get('name', '')}\">)"
     return Imported(render_block(section, comment), tuple(unmapped),
                     (*_rename_notes(renamed), *notes))
 

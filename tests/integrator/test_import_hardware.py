@@ -353,3 +353,35 @@ def test_an_old_tag_without_gains_and_limits_validates(
     assert ("note: the tag sets no query resolution (the old plugin's format was fixed): the "
             "description's defaults apply\n") in out
     assert main(["validate", str(robot)]) == 0
+
+
+def test_legs_and_wheels_from_two_tags_with_renamed_joints(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The robots keep their legs' and their wheels' motors in separate tags, and name the
+    wheels otherwise than the URDF does: each tag is read with its own carry-over, `--joint`
+    renames, and a name the description lacks gets the rename it probably needs."""
+    robot, tag = _write_old(tmp_path, OLD_TAG.replace(OLD_JOINT.format(
+        name="LF_KFE", id=3, limit=2.5, offset=0.1059179, velocity=12.0), ""))
+    head, tail = OLD_TAG.split("    <joint", 1)[0], "  </ros2_control>\n</robot>\n"
+    knee = OLD_JOINT.format(name="LF_KNEE", id=3, limit=2.5, offset=0.1059179, velocity=12.0)
+    second = tmp_path / "knees.urdf.xacro"
+    second.write_text(head.replace("Bench", "Knees") + knee.replace(
+        '      <param name="max_torque">15.0</param>\n', "") + tail, encoding="utf-8")
+    assert main(["import-hardware", str(robot), "--from", str(tag), "--from", str(second),
+                 "--print"]) == 0
+    _, err = capsys.readouterr()
+    assert "not imported: joint LF_KNEE: not a motor of the description; if it is LF_KFE, " \
+        "add --joint LF_KNEE=LF_KFE\n" in err
+    assert main(["import-hardware", str(robot), "--from", str(tag), "--from", str(second),
+                 "--joint", "LF_KNEE=LF_KFE", "--joint", "RF_KNEE=RF_KFE", "-v"]) == 0
+    out, err = capsys.readouterr()
+    hardware = yaml.safe_load((robot / "robot.yaml").read_text(encoding="utf-8"))["hardware"]
+    assert hardware["motors"]["LF_KFE"]["id"] == 3
+    # its own tag sets no max_torque: not carried over from the first tag's LF_HFE (15 Nm),
+    # so the URDF's effort limit (20 Nm) applies: the key is left out
+    assert hardware["motors"]["LF_HFE"]["limits"]["max_effort"] == 15.0
+    assert "max_effort" not in hardware["motors"]["LF_KFE"].get("limits", {})
+    assert "max_effort" not in hardware["motor_defaults"].get("limits", {})
+    assert "note: joint LF_KNEE of the tag read as LF_KFE (--joint)\n" in out
+    assert "not imported: --joint RF_KNEE=RF_KFE: the tag has no joint RF_KNEE\n" in err
+    assert main(["validate", str(robot)]) == 0
