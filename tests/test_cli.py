@@ -135,7 +135,7 @@ def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
         ("RH_WHEEL_JNT", "wheel", False), ("LF_HFE", "joint", False),
         ("LF_KFE", "joint", True)]
     facts = m["urdf_facts"]
-    assert facts["root_link"] == "base_link"
+    assert facts["root_link"] == "base_footprint"  # above base_link, without inertia
     assert facts["joints"]["LF_HFE"]["limits"] == {
         "lower": -2.1, "upper": 2.1, "effort": 20.0, "velocity": 20.0}
     assert facts["joints"]["LF_WHEEL_JNT"]["axis"] == [0.0, -1.0, 0.0]

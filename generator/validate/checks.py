@@ -83,9 +83,9 @@ def check_root_inertia(ctx: Context) -> Iterator[Diagnostic]:
                f'<link name="base_footprint"/> and a fixed joint base_footprint -> {root} '
                "(the generated mock and Gazebo URDFs move the inertia to a fixed child link "
                "instead, which keeps every frame)")
-    # INFO, not WARNING: every Mulinex description (and the examples) has it, the generated
-    # URDFs avoid it, and `generate`/`check` stay quiet; `validate --verbose` shows it.
-    yield ctx.facts.located(f"link {root}", f"link[{root}]", message, Severity.INFO)
+    # A warning: the robot's own bring-up (robot_state_publisher on this URDF) prints it on
+    # every start; the generated mock and Gazebo URDFs avoid it.
+    yield ctx.facts.located(f"link {root}", f"link[{root}]", message, Severity.WARNING)
 
 
 def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:

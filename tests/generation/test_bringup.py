@@ -16,6 +16,7 @@
 from __future__ import annotations
 
 import importlib.util
+import re
 import shutil
 import sys
 import types
@@ -29,6 +30,7 @@ import pytest
 import yaml
 from generation_support import ROBOT_NAMES, ROBOTS
 
+from generator.base.diagnostics import Severity
 from generator.pipeline import Described, describe_and_render
 
 # Released packages the generated package.xml may name, per distro (rosdistro's
@@ -236,9 +238,33 @@ def test_controllers_yaml_where_the_spawner_reads_it(workdir: Path, robot: str) 
         assert len(extra) == 32  # the rollers
 
 
+FOOTPRINT = re.compile(r"  <!-- A root without inertia.*?</joint>\n", re.S)
+
+
+def _with_root_inertia(root: Path, robot: str) -> tuple[Any, dict[str, str], list[str]]:
+    """The robot with the examples' inertia-free root link removed, as most vendor URDFs
+    (and the real Mulinex) are: its model, mock files and warnings."""
+    target = root / "root-inertia" / robot
+    shutil.copytree(ROBOTS / robot, target, symlinks=True)
+    xacro = target / "urdf" / f"{robot}.urdf.xacro"
+    text = xacro.read_text(encoding="utf-8")
+    assert FOOTPRINT.search(text)
+    xacro.write_text(FOOTPRINT.sub("", text), encoding="utf-8")
+    described, rendered = describe_and_render(target / "robot.yaml")
+    assert rendered is not None and described.robot is not None
+    warnings = [d.format(target) for d in described.diagnostics
+                if d.severity is Severity.WARNING]
+    return described.robot, {p: b.decode("utf-8") for p, b in rendered.files.items()}, warnings
+
+
 @pytest.mark.parametrize("robot", ROBOT_NAMES)
 def test_mock_urdf_root_without_inertia(workdir: Path, robot: str) -> None:
-    model, files = mock(workdir, robot)
+    model, files, warnings = _with_root_inertia(workdir, robot)
+    source = (ROBOTS / robot / "urdf" / f"{robot}.urdf.xacro").read_text(encoding="utf-8")
+    line = source[:source.index('<link name="base_link">')].count("\n") + 1
+    assert [w.split(": KDL")[0] for w in warnings if "<inertial>" in w] == [
+        f"urdf/{robot}.urdf.xacro:{line}:3: link[base_link]: warning: the root link "
+        "'base_link' has an <inertial>"]
     urdf = ET.fromstring(file(files, "_mock.urdf"))
     links = {e.get("name"): e for e in urdf.findall("link")}
     joints = urdf.findall("joint")
@@ -298,11 +324,9 @@ def test_ros2_controllers_test_convention(workdir: Path, robot: str) -> None:
     assert '"use_mock_hardware": "true"' in bringup
 
 
-def test_validate_locates_the_root_inertia_warning(workdir: Path) -> None:
-    described, _ = _render(workdir, "skidsteer", "jazzy", "mock")
-    (warning,) = [d for d in described.diagnostics if "root link" in d.message]
-    assert not warning.is_error
-    assert warning.file.name == "skidsteer.urdf.xacro"
-    line = warning.file.read_text(encoding="utf-8").splitlines()[warning.mark.line - 1]
-    assert line[warning.mark.column - 1:].startswith('<link name="base_link"')
-    assert "base_footprint" in warning.message
+def test_a_root_link_without_inertia_gets_no_warning(workdir: Path) -> None:
+    """The examples' base_footprint root (the fix the warning gives): nothing to say, and the
+    mock URDF is the description's own tree."""
+    described, files = _render(workdir, "skidsteer", "jazzy", "mock")
+    assert [d for d in described.diagnostics if "<inertial>" in d.message] == []
+    assert "base_link_inertia" not in file(files, "_mock.urdf")

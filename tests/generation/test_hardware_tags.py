@@ -239,11 +239,10 @@ def test_gazebo_tag(workdir: Path, robot: str) -> None:
     complete = expand_urdf(share / f"{robot}_controller/urdf/{robot}_gazebo.urdf.xacro", {},
                            {f"{robot}_controller": share / f"{robot}_controller"})
     assert ET.tostring(ros2_control_parser_rules(complete)) == ET.tostring(tag)
-    # ... plus the fixed joint that carries the root link's inertia off the root (KDL)
-    root = model.facts.root_link
+    # ... and the robot's joints (the examples' root has no inertia to carry off it: nothing
+    # added; test_bringup covers a root with inertia)
     assert {j.attrib["name"] for j in ET.fromstring(complete).findall("joint")} == {
-        j.attrib["name"] for j in ET.fromstring(urdf).findall("joint")} | {
-        f"{root}_inertia_joint"}
+        j.attrib["name"] for j in ET.fromstring(urdf).findall("joint")}
 
 
 @pytest.mark.parametrize("interfaces", ["pi3hat", "sim"])

@@ -173,4 +173,10 @@
   <xacro:mecanum_wheel prefix="RF" x_reflect="1"  y_reflect="-1" axis_sign="-1"/>
   <xacro:mecanum_wheel prefix="RH" x_reflect="-1" y_reflect="-1" axis_sign="-1"/>
 
+  <!-- A root without inertia: KDL (robot_state_publisher) ignores a root link's inertia. -->
+  <link name="base_footprint"/>
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint"/>
+    <child link="base_link"/>
+  </joint>
 </robot>

@@ -63,4 +63,10 @@
   <xacro:mulinex_leg prefix="RH" parent="base_link" x_reflect="-1" y_reflect="-1" wheel_axis_sign="1"
                      hip_x="${hip_x}" hip_y="${hip_y}" hip_z="${hip_z}" feet="$(arg feet)"/>
 
+  <!-- A root without inertia: KDL (robot_state_publisher) ignores a root link's inertia. -->
+  <link name="base_footprint"/>
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint"/>
+    <child link="base_link"/>
+  </joint>
 </robot>

@@ -94,4 +94,10 @@
   <xacro:wheel side="right" pos="front" x_reflect="1"  y_reflect="-1"/>
   <xacro:wheel side="right" pos="rear"  x_reflect="-1" y_reflect="-1"/>
 
+  <!-- A root without inertia: KDL (robot_state_publisher) ignores a root link's inertia. -->
+  <link name="base_footprint"/>
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint"/>
+    <child link="base_link"/>
+  </joint>
 </robot>

@@ -60,10 +60,9 @@ JOINTS = (
     "RH_ROLLER_6",
     "RH_ROLLER_7",
 )
-ROOT = "base_link"
+ROOT = "base_footprint"
 LINKS = (
     "base_link",
-    "base_link_inertia",
     "LF_WHEEL",
     "LF_ROLLER_0_LINK",
     "LF_ROLLER_1_LINK",
@@ -100,6 +99,7 @@ LINKS = (
     "RH_ROLLER_5_LINK",
     "RH_ROLLER_6_LINK",
     "RH_ROLLER_7_LINK",
+    "base_footprint",
 )
 TIMEOUT = 60.0  # [s] for each condition
 

@@ -28,19 +28,12 @@
         <box size="0.6 0.42 0.12" />
       </geometry>
     </collision>
-  </link>
-  <link name="base_link_inertia">
     <inertial>
       <origin rpy="0 0 0" xyz="0 0 0" />
       <mass value="12.0" />
       <inertia ixx="0.19079999999999997" ixy="0.0" ixz="0.0" iyy="0.3744" iyz="0.0" izz="0.5364" />
     </inertial>
   </link>
-  <joint name="base_link_inertia_joint" type="fixed">
-    <parent link="base_link" />
-    <child link="base_link_inertia" />
-    <origin xyz="0 0 0" rpy="0 0 0" />
-  </joint>
   <joint name="LF_WHEEL_JNT" type="continuous">
     <parent link="base_link" />
     <child link="LF_WHEEL" />
@@ -1017,6 +1010,11 @@
       <inertia ixx="1.1100000000000002e-06" ixy="0.0" ixz="0.0" iyy="1.1100000000000002e-06" iyz="0.0" izz="7.2e-07" />
     </inertial>
   </link>
+  <link name="base_footprint" />
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint" />
+    <child link="base_link" />
+  </joint>
   <ros2_control name="Pi3Hat" type="system">
     <hardware>
       <plugin>mock_components/GenericSystem</plugin>

@@ -36,10 +36,9 @@ JOINTS = (
     "RH_KFE",
     "RH_WHEEL_JNT",
 )
-ROOT = "base_link"
+ROOT = "base_footprint"
 LINKS = (
     "base_link",
-    "base_link_inertia",
     "LF_UPPER_LEG",
     "LF_LOWER_LEG",
     "LF_WHEEL",
@@ -52,6 +51,7 @@ LINKS = (
     "RH_UPPER_LEG",
     "RH_LOWER_LEG",
     "RH_WHEEL",
+    "base_footprint",
 )
 TIMEOUT = 60.0  # [s] for each condition
 

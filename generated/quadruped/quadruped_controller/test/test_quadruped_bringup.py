@@ -36,10 +36,9 @@ JOINTS = (
     "RH_HFE",
     "RH_KFE",
 )
-ROOT = "base_link"
+ROOT = "base_footprint"
 LINKS = (
     "base_link",
-    "base_link_inertia",
     "LF_HIP",
     "LF_UPPER_LEG",
     "LF_LOWER_LEG",
@@ -56,6 +55,7 @@ LINKS = (
     "RH_UPPER_LEG",
     "RH_LOWER_LEG",
     "RH_FOOT",
+    "base_footprint",
 )
 TIMEOUT = 60.0  # [s] for each condition
 

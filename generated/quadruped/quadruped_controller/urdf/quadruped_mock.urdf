@@ -28,19 +28,12 @@
         <box size="0.5 0.3 0.1" />
       </geometry>
     </collision>
-  </link>
-  <link name="base_link_inertia">
     <inertial>
       <origin rpy="0 0 0" xyz="0 0 0" />
       <mass value="8.0" />
       <inertia ixx="0.06666666666666667" ixy="0.0" ixz="0.0" iyy="0.17333333333333334" iyz="0.0" izz="0.22666666666666666" />
     </inertial>
   </link>
-  <joint name="base_link_inertia_joint" type="fixed">
-    <parent link="base_link" />
-    <child link="base_link_inertia" />
-    <origin xyz="0 0 0" rpy="0 0 0" />
-  </joint>
   <joint name="LF_HAA" type="revolute">
     <parent link="base_link" />
     <child link="LF_HIP" />
@@ -477,6 +470,11 @@
       <inertia ixx="8.000000000000001e-06" ixy="0.0" ixz="0.0" iyy="8.000000000000001e-06" iyz="0.0" izz="8.000000000000001e-06" />
     </inertial>
   </link>
+  <link name="base_footprint" />
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint" />
+    <child link="base_link" />
+  </joint>
   <ros2_control name="Pi3Hat" type="system">
     <hardware>
       <plugin>mock_components/GenericSystem</plugin>

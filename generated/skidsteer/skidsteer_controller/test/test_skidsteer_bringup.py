@@ -28,14 +28,14 @@ JOINTS = (
     "right_front_wheel_joint",
     "right_rear_wheel_joint",
 )
-ROOT = "base_link"
+ROOT = "base_footprint"
 LINKS = (
     "base_link",
-    "base_link_inertia",
     "left_front_wheel",
     "left_rear_wheel",
     "right_front_wheel",
     "right_rear_wheel",
+    "base_footprint",
 )
 TIMEOUT = 60.0  # [s] for each condition
 

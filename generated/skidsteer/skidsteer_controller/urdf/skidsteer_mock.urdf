@@ -25,19 +25,12 @@
         <box size="0.6 0.3 0.12" />
       </geometry>
     </collision>
-  </link>
-  <link name="base_link_inertia">
     <inertial>
       <origin rpy="0 0 0" xyz="0 0 0" />
       <mass value="10.0" />
       <inertia ixx="0.08700000000000001" ixy="0.0" ixz="0.0" iyy="0.312" iyz="0.0" izz="0.375" />
     </inertial>
   </link>
-  <joint name="base_link_inertia_joint" type="fixed">
-    <parent link="base_link" />
-    <child link="base_link_inertia" />
-    <origin xyz="0 0 0" rpy="0 0 0" />
-  </joint>
   <joint name="left_front_wheel_joint" type="continuous">
     <parent link="base_link" />
     <child link="left_front_wheel" />
@@ -150,6 +143,11 @@
       <inertia ixx="0.00037916666666666676" ixy="0.0" ixz="0.0" iyy="0.00037916666666666676" iyz="0.0" izz="0.0006250000000000001" />
     </inertial>
   </link>
+  <link name="base_footprint" />
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint" />
+    <child link="base_link" />
+  </joint>
   <ros2_control name="Pi3Hat" type="system">
     <hardware>
       <plugin>mock_components/GenericSystem</plugin>
