@@ -11,12 +11,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from generator.base.diagnostics import Diagnostic, has_errors
+from generator.base.errors import UsageError
 from generator.kinematics.derive import Kinematics, derive
 from generator.model.robot import Robot, build
 from generator.render.assemble import robot_output
 from generator.render.output import OutputSet
 from generator.source import schema
-from generator.source.load import SourceDoc, UrdfLoadError, UsageError, expand, load_yaml
+from generator.source.load import SourceDoc, UrdfLoadError, expand, load_yaml
 from generator.source.urdf import UrdfFacts, UrdfParseError, parse_urdf
 from generator.validate import checks, hardware_checks
 

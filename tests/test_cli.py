@@ -186,3 +186,24 @@ def test_usage_error_process_contract() -> None:
     assert proc.stderr.splitlines() == [
         "mulinex-gen: error: no robot description at robots/nothing (expected a directory "
         "containing robot.yaml, or the file itself)"]
+
+
+def test_an_internal_error_is_exit_3_and_never_drift(capsys: pytest.CaptureFixture[str],
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    """A fault of the tool (here: rendering raises) is not an invalid description (1) nor,
+    for `check`, an out-of-date tree: exit 3 with "internal error", what failed and where."""
+    from generator.render import assemble
+
+    def broken(*_: object) -> None:
+        raise KeyError("v.posture_kinematics")
+    monkeypatch.setattr(assemble, "robot_output", broken)
+    monkeypatch.setattr("generator.pipeline.robot_output", broken)
+    code, out, err = run(capsys, "check", "robots/skidsteer")
+    assert code == 3
+    assert err.startswith("mulinex-gen: internal error in `check`: KeyError: "
+                          "'v.posture_kinematics' at pipeline.py:")
+    assert "out of date" not in out + err
+    assert "please report it" in err
+    monkeypatch.setenv("MULINEX_GEN_TRACEBACK", "1")
+    with pytest.raises(KeyError):
+        cli.main(["check", "robots/skidsteer"])

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from generator.base import naming
 from generator.base.diagnostics import display_path
+from generator.base.errors import UsageError
 from generator.cli import report
 from generator.cli.console import Console
 from generator.integrate import hardware_import, migrate
@@ -37,10 +38,10 @@ from generator.render.assemble import combine
 from generator.render.environment import render
 from generator.render.output import OutputSet
 from generator.source import schema, schema_doc
-from generator.source.load import UrdfLoadError, UsageError, load_yaml
+from generator.source.load import UrdfLoadError, load_yaml
 from generator.source.urdf import UrdfParseError
 
-EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
+EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 DEFAULT_ROBOTS = Path("robots")
 
 
@@ -242,7 +243,7 @@ def import_params(con: Console, args: argparse.Namespace) -> int:
     packages = {k: Path(v).resolve() for k, v in _pairs(args.package, "--package").items()}
     try:
         made = migrate.import_params(doc, args.controller, args.name, args.urdf, packages, target)
-    except migrate.ImportError_ as exc:
+    except migrate.MigrationError as exc:
         con.problem(f"{display_path(args.config)}:1:1: {exc}")
         return EXIT_INVALID
     for name in made.unknown:
@@ -266,7 +267,7 @@ def import_hardware(con: Console, args: argparse.Namespace) -> int:
                                                _pairs(args.xacro_arg, "--xacro-arg"),
                                                packages, args.system,
                                                _pairs(args.joint, "--joint"))
-    except (UrdfLoadError, hardware_import.ImportError_, ET.ParseError) as exc:
+    except (UrdfLoadError, hardware_import.HardwareImportError, ET.ParseError) as exc:
         names = ", ".join(display_path(s) for s in args.sources)
         con.problem(f"{names}: cannot import: {exc}")
         return EXIT_INVALID

@@ -9,15 +9,16 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import traceback
 from collections.abc import Callable, Sequence
 from functools import cache
 from pathlib import Path
 
 from generator import __version__
+from generator.base.errors import UsageError
 from generator.cli import commands
 from generator.cli.console import Console
 from generator.render.output import OutputError
-from generator.source.load import UsageError
 
 
 @cache
@@ -246,3 +247,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return commands.EXIT_OK
+    except Exception as exc:  # a fault of the tool: never exit 1 (invalid, or drift)
+        if os.environ.get("MULINEX_GEN_TRACEBACK"):
+            raise
+        print(internal_error(args.command, exc), file=sys.stderr)
+        return commands.EXIT_INTERNAL
+
+
+def internal_error(command: str, exc: BaseException) -> str:
+    """What failed and where, in a few lines: not the user's description (whose problems are
+    diagnostics), so neither exit 1 nor, for `check`, "out of date"."""
+    frames = traceback.extract_tb(exc.__traceback__)
+    where = next((f for f in reversed(frames) if "/generator/" in f.filename), None)
+    at = f" at {Path(where.filename).name}:{where.lineno} ({where.name})" if where else ""
+    return (f"mulinex-gen: internal error in `{command}`: {type(exc).__name__}: {exc}{at}\n"
+            "This is a fault of mulinex-gen, not of your description; please report it with "
+            "the command line, the description and this message (MULINEX_GEN_TRACEBACK=1 "
+            "prints the traceback).")

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from generator.base.errors import MulinexError
 from generator.integrate.description_view import Item, yaml_value
 from generator.model import hardware as hw
 from generator.model.robot import hardware_motors
@@ -101,7 +102,7 @@ NEVER_WRITTEN = {"position_error_res", "velocity_error_res", "torque_error_res",
 IMPORTED_KEYS = ("profile", "pi3hat", "motor_defaults", "motors", "distributors")
 
 
-class ImportError_(Exception):
+class HardwareImportError(MulinexError):
     """The file holds no <ros2_control> tag to import."""
 
 
@@ -133,8 +134,8 @@ def _tag(xml: str, system: str | None) -> ET.Element:
               == hw.PI3HAT_PLUGIN]
     chosen = pi3hat or tags
     if not chosen:
-        raise ImportError_("no <ros2_control> tag" + (f" named {system!r}" if system else "") +
-                           " in the file")
+        named = f" named {system!r}" if system else ""
+        raise HardwareImportError(f"no <ros2_control> tag{named} in the file")
     return chosen[0]
 
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from generator.base.errors import MulinexError
 from generator.integrate.description_view import (
     DescriptionView,
     Item,
@@ -44,7 +45,7 @@ TRANSITIONS = {"rest": "0.0  # rest ends passive (kp_scale 0), as in omni_contro
 IK_DRIVES = ("mecanum", "differential")
 
 
-class ImportError_(Exception):
+class MigrationError(MulinexError):
     """The parameter file does not hold the controller's parameters."""
 
 
@@ -62,7 +63,7 @@ def _section(doc: SourceDoc, controller: str) -> dict[str, Any]:
         if isinstance(section, dict) and isinstance(section.get("ros__parameters"), dict):
             return dict(section["ros__parameters"])
     keys = ", ".join(sorted(str(k) for k in data)) or "none"
-    raise ImportError_(f"no `{controller}: ros__parameters:` section (top-level keys: {keys}); "
+    raise MigrationError(f"no `{controller}: ros__parameters:` section (top-level keys: {keys}); "
                        "pass --controller NAME")
 
 

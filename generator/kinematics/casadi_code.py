@@ -18,6 +18,8 @@ from dataclasses import dataclass
 
 import casadi as ca
 
+from generator.base.errors import MulinexError
+
 _BODY = re.compile(r"^static int casadi_f0\(const casadi_real\*\* arg, casadi_real\*\* res, "
                    r"casadi_int\* iw, casadi_real\* w, int mem\) \{\n"
                    r"(?P<body>.*?)\n  return 0;\n\}", re.MULTILINE | re.DOTALL)
@@ -27,7 +29,7 @@ _PRE_C99 = re.compile(r"#if __STDC_VERSION__ < 199901L.*?#else\n(.*?)#endif\n", 
 _MATH = re.compile(r"(?<![\w:])(cos|sin|tan|sqrt|fabs|atan2|exp|log|pow|floor|ceil|fmin|fmax)\(")
 
 
-class CodegenError(Exception):
+class CodegenError(MulinexError):
     """CasADi's output is not in the form this module can embed."""
 
 

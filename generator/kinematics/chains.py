@@ -18,10 +18,11 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from generator.base.errors import MulinexError
 from generator.source.urdf import pinocchio_model
 
 
-class ChainError(Exception):
+class ChainError(MulinexError):
     """A joint on a wheel chain that the symbolic model cannot represent."""
 
 

@@ -16,11 +16,11 @@ from typing import Any
 
 import numpy as np
 
+from generator.base.errors import UsageError
 from generator.base.literals import human
 from generator.kinematics.derive import Kinematics, slip_directions
 from generator.kinematics.posture import Evaluated, PostureModel, build, posture_targets
 from generator.model.robot import Robot
-from generator.source.load import UsageError
 
 
 @dataclass(frozen=True)

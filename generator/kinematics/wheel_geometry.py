@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from generator.base.errors import MulinexError
 from generator.kinematics.wheel_extent import MeshPart, mesh_extent, mesh_parts, roller_centre
 from generator.model.robot import Robot, Wheel
 from generator.source.meshes import MeshFiles
@@ -97,7 +98,7 @@ def implausible(g: WheelGeometry) -> Iterator[tuple[bool, str]]:
                       f"{WHEEL_DISTANCE_TYPICAL:g} m; check the units of the joint origins")
 
 
-class GeometryError(Exception):
+class GeometryError(MulinexError):
     """The URDF cannot give the wheel geometry (e.g. a vertical wheel axis)."""
 
 

@@ -21,6 +21,7 @@ from typing import Any
 
 import jinja2
 
+from generator.base.errors import MulinexError
 from generator.base.literals import cpp_double
 from generator.base.resources import cache_dir, resource
 
@@ -29,7 +30,7 @@ CLANG_FORMAT_STYLE = TEMPLATES / "style.clang-format"
 CPP_SUFFIXES = (".hpp", ".cpp", ".h")
 
 
-class RenderError(Exception):
+class RenderError(MulinexError):
     """A template or the formatter failed: a bug in mulinex-gen, not in the description."""
 
 

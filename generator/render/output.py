@@ -27,11 +27,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from generator import __version__
+from generator.base.errors import MulinexError
 
 MANIFEST = ".mulinex-gen-manifest.json"
 
 
-class OutputError(Exception):
+class OutputError(MulinexError):
     """The output location is unsafe or unwritable (usage error)."""
 
 

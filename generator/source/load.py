@@ -27,6 +27,7 @@ from typing import Any
 import yaml
 
 from generator.base.diagnostics import Diagnostic, Mark, display_path
+from generator.base.errors import MulinexError, UsageError
 from generator.source.urdf_location import UrdfSource
 
 PathKey = tuple[str | int, ...]
@@ -50,10 +51,6 @@ _SCALAR_TAGS = {
     f"{_TAG}timestamp",  # kept as its text: dates are never meaningful here
 }
 _Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-
-
-class UsageError(Exception):
-    """A problem with how the tool was called (exit code 2), not with a description."""
 
 
 @dataclass(frozen=True)
@@ -422,7 +419,7 @@ def _fail(file: Path, mark: Mark, message: str) -> tuple[SourceDoc, list[Diagnos
 # --------------------------------------------------------------------------- URDF / xacro
 
 
-class UrdfLoadError(Exception):
+class UrdfLoadError(MulinexError):
     """xacro or the file system refused the robot model; the message quotes the cause, and
     `where` is the xacro file and position of the cause when it can be determined."""
 

@@ -25,13 +25,14 @@ from urllib.parse import unquote
 import numpy as np
 
 from generator.base.diagnostics import display_path
+from generator.base.errors import MulinexError
 from generator.source.load import printable
 
 FORMATS = (".stl", ".dae", ".obj")
 MAX_MESH_BYTES = 256 * 1024 * 1024  # a CAD wheel is a few MB; refuse what cannot be one
 
 
-class MeshError(Exception):
+class MeshError(MulinexError):
     """A mesh file that cannot be found or read; the message names the path looked for."""
 
 

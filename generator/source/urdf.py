@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from generator.base.diagnostics import Diagnostic, Mark, Severity
+from generator.base.errors import MulinexError
 from generator.source import urdf_values, urdf_xml
 from generator.source.urdf_location import UrdfSource
 from generator.source.urdf_values import MOVABLE
@@ -30,7 +31,7 @@ from generator.source.urdf_xml import UrdfProblem, UrdfXml
 Vec3 = tuple[float, float, float]
 
 
-class UrdfParseError(Exception):
+class UrdfParseError(MulinexError):
     """The URDF text is not a robot model Pinocchio accepts; `problems` locates each reason
     in the text that was parsed."""
 

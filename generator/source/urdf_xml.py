@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from xml.parsers import expat
 
 from generator.base.diagnostics import Mark, Severity
+from generator.base.errors import MulinexError
 
 
 @dataclass(frozen=True)
@@ -29,7 +30,7 @@ class UrdfProblem:
     attribute: tuple[str, str] | None = None  # (name, value) when about an attribute
 
 
-class XmlSyntaxError(Exception):
+class XmlSyntaxError(MulinexError):
     def __init__(self, mark: Mark, message: str) -> None:
         super().__init__(message)
         self.mark = mark
