@@ -178,6 +178,10 @@ def mecanum_export(root: Path, e: MecanumExport = MecanumExport(),
     {_inertial(1.3, 4e-3, 9e-3, 1.2e-2)}
   </link>
 {wheels}
+  <link name="base_footprint"/>
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint"/><child link="base_link"/>
+  </joint>
 </robot>
 ''', encoding="utf-8")
     description = root / "robot.yaml"

@@ -36,7 +36,7 @@ def test_example_validates(name: str) -> None:
     assert robot.name == name
     assert robot.source == ROBOTS / name / "robot.yaml"
     assert robot.source_label == f"robots/{name}/robot.yaml"
-    assert robot.facts.root_link == "base_link"
+    assert robot.facts.root_link == "base_footprint"  # the inertia-free root above base_link
     assert robot.facts.robot_name == name
     # motors: every wheel, then every joint, each with its own URDF fact
     assert [m.name for m in robot.motors] == [*robot.wheels.joints, *robot.joints]

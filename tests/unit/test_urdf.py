@@ -34,7 +34,7 @@ def approx(v: tuple[float, ...]) -> object:
 
 def test_omnicar_wheels() -> None:
     f = facts("omnicar")
-    assert (f.robot_name, f.root_link) == ("omnicar", "base_link")
+    assert (f.robot_name, f.root_link) == ("omnicar", "base_footprint")
     assert f.joints["LF_WHEEL_JNT"] == JointFact(
         name="LF_WHEEL_JNT", type="continuous", parent="base_link", child="LF_WHEEL",
         axis=(0.0, 1.0, 0.0), xyz=(0.235, 0.188, -0.03), rpy=(0.0, 0.0, 0.0),
@@ -54,7 +54,8 @@ def test_omnicar_wheels() -> None:
 
 def test_omnicar_rollers() -> None:
     f = facts("omnicar")
-    assert len(f.joints) == 4 * 9 and len(f.links) == 1 + 4 * 9
+    # + the inertia-free root base_footprint and its fixed joint
+    assert len(f.joints) == 1 + 4 * 9 and len(f.links) == 2 + 4 * 9
     rollers = [j.name for j in f.child_joints("RF_WHEEL")]
     assert rollers == [f"RF_ROLLER_{i}" for i in range(8)]
     assert [j.name for j in f.subtree_joints("base_link")][:3] == [
@@ -75,7 +76,7 @@ def test_omnicar_rollers() -> None:
 
 def test_omniquad_legs() -> None:
     f = facts("omniquad")
-    assert (f.robot_name, f.root_link) == ("omniquad", "base_link")
+    assert (f.robot_name, f.root_link) == ("omniquad", "base_footprint")
     hfe = f.joints["LF_HFE"]
     assert (hfe.type, hfe.parent, hfe.child, hfe.axis, hfe.xyz) == (
         "revolute", "base_link", "LF_UPPER_LEG", (0.0, 1.0, 0.0), (0.235, 0.15, 0.0))
@@ -84,8 +85,8 @@ def test_omniquad_legs() -> None:
     kfe = f.joints["RH_KFE"]
     assert (kfe.parent, kfe.child, kfe.xyz) == ("RH_UPPER_LEG", "RH_LOWER_LEG", (0.0, 0.0, -0.2))
     assert kfe.limits == Limits(-2.6, 2.6, 20.0, 20.0)
-    assert sorted(f.joints) == sorted(
-        f"{leg}_{j}" for leg in LEGS for j in ("HFE", "KFE", "WHEEL_JNT"))
+    assert sorted(f.joints) == sorted(["base_footprint_joint", *(
+        f"{leg}_{j}" for leg in LEGS for j in ("HFE", "KFE", "WHEEL_JNT"))])
 
 
 def test_omniquad_wheels() -> None:
@@ -113,7 +114,7 @@ def test_omniquad_point_feet() -> None:
 
 def test_quadruped() -> None:
     f = facts("quadruped")
-    assert len(f.joints) == 16
+    assert len(f.joints) == 17  # 12 leg joints, 4 feet, base_footprint_joint
     haa = f.joints["LH_HAA"]
     assert (haa.type, haa.axis, haa.xyz, haa.parent, haa.child) == (
         "revolute", (1.0, 0.0, 0.0), (-0.235, 0.15, 0.0), "base_link", "LH_HIP")
@@ -128,9 +129,11 @@ def test_quadruped() -> None:
 
 def test_skidsteer() -> None:
     f = facts("skidsteer")
-    assert sorted(f.joints) == sorted(
-        f"{side}_{pos}_wheel_joint" for side in ("left", "right") for pos in ("front", "rear"))
-    assert all(j.axis == (0.0, 1.0, 0.0) and j.type == "continuous" for j in f.joints.values())
+    wheels = sorted(f"{side}_{pos}_wheel_joint" for side in ("left", "right")
+                    for pos in ("front", "rear"))
+    assert sorted(f.joints) == ["base_footprint_joint", *wheels]
+    assert all(f.joints[j].axis == (0.0, 1.0, 0.0) and f.joints[j].type == "continuous"
+               for j in wheels)
     assert f.joints["left_rear_wheel_joint"].xyz == (-0.235, 0.175, -0.04)
     assert [(s.kind, s.radius, s.length) for s in f.links["left_rear_wheel"].shapes] == [
         ("cylinder", 0.05, 0.04)] * 2

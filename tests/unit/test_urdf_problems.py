@@ -4,6 +4,7 @@ xacro source line), never a traceback, never accepted when the model is invalid.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -108,8 +109,9 @@ def test_revolute_wheel_that_cannot_turn(tmp_path: Path) -> None:
 def test_renamed_root_link_is_located_at_the_link(tmp_path: Path) -> None:
     robot = mutant(tmp_path, "skidsteer", 'link name="base_link"', 'link name="base"')
     text = (robot / "urdf" / "skidsteer.urdf.xacro").read_text()
+    footprint = re.compile(r"  <!-- A root without inertia.*?</joint>\n", re.S)  # base is root
     (robot / "urdf" / "skidsteer.urdf.xacro").write_text(
-        text.replace('link="base_link"', 'link="base"'))
+        footprint.sub("", text).replace('link="base_link"', 'link="base"'))
     assert [e.split(" (line")[0] for e in errors(robot)] == [
         "urdf/skidsteer.urdf.xacro:45:3: link[base]: the root link is 'base', not 'base_link' "
         "(the default of urdf.base_link); rename it, or set urdf.base_link: base in the "
