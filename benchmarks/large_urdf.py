@@ -41,6 +41,7 @@ PAYLOAD = """  <link name="payload_{i}">
     <parent link="{parent}"/><child link="payload_{i}"/><origin xyz="0.001 0 0"/>
   </joint>
 """
+PAYLOAD_BYTES = len(PAYLOAD.format(i=5000, parent="payload_4999"))  # about, per payload link
 DESCRIPTION = """schema_version: 1
 name: large
 urdf: {file: large.urdf.xacro}

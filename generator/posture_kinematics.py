@@ -202,7 +202,8 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
     r = ca.SX.sym("r")
     nominal_posture = robot.nominal_posture
     nominal = tuple(float(nominal_posture.get(j, 0.0)) for j in joints)
-    builder = ChainBuilder(robot.facts.xml, robot.urdf.base_link, nominal_posture,
+    base = robot.urdf.base_link
+    builder = ChainBuilder(robot.facts.kinematic_xml(base), base, nominal_posture,
                            {j: q[i] for i, j in enumerate(joints)})
     frames: list[WheelFrame] = []
     rows, contacts, axes, slips = [], [], [], []

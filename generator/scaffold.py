@@ -63,7 +63,7 @@ def _vertical_in_base(facts: UrdfFacts, base: str, joint: JointFact) -> bool:
     """Is `joint`'s axis vertical in the base frame at the neutral posture (a caster swivel)?"""
     import pinocchio as pin
 
-    model = pinocchio_model(facts.xml)
+    model = pinocchio_model(facts.kinematic_xml(base))
     data = model.createData()
     q = pin.neutral(model)
     pin.forwardKinematics(model, data, q)

@@ -21,7 +21,7 @@ from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
 
-from generator import urdf_values, urdf_xml
+from generator import urdf_prune, urdf_values, urdf_xml
 from generator.diagnostics import Diagnostic, Mark, Severity
 from generator.urdf_location import UrdfSource
 from generator.urdf_values import MOVABLE
@@ -106,6 +106,18 @@ class UrdfFacts:
     marks: Mapping[str, Mark] = field(default_factory=dict, repr=False, compare=False)
     source: UrdfSource = field(default=UrdfSource(Path("robot.urdf")), repr=False,
                                compare=False)
+    # `xml` without the links no kinematics needs (urdf_prune), and those links.
+    pruned_xml: str = field(default="", repr=False, compare=False)
+    pruned: frozenset[str] = field(default=frozenset(), repr=False, compare=False)
+
+    def kinematic_xml(self, *keep: str) -> str:
+        """The URDF text to build Pinocchio's model from, with the links `keep` in it."""
+        if not self.pruned_xml:
+            return self.xml
+        if not self.pruned.intersection(keep):
+            return self.pruned_xml
+        root = ET.fromstring(self.xml)
+        return urdf_prune.kinematic_text(root, urdf_prune.left_out(root, keep))
 
     def located(self, key: str, path: str, message: str,
                 severity: Severity = Severity.ERROR) -> Diagnostic:
@@ -251,7 +263,12 @@ def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
     # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
     ET.indent(root, space="")
     canonical = ET.tostring(root, encoding="unicode")
-    model, printed = _load_model(canonical)
+    dropped = urdf_prune.left_out(root)
+    kinematic = urdf_prune.kinematic_text(root, dropped) if dropped else canonical
+    model, printed = _load_model(kinematic)
+    for chunk in urdf_prune.chunks(root, dropped):
+        part, lines = _build(chunk)
+        model, printed = (model if part is not None else None), printed + lines
     refused = _urdfdom_problems(doc, printed)
     if refused or model is None:
         raise UrdfParseError(refused or [UrdfProblem(doc.mark(root), "robot", "Pinocchio "
@@ -260,7 +277,7 @@ def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
     joints = {j.name: j for j in (_joint(e) for e in root.findall("joint"))}
     return UrdfFacts(root.get("name", ""), _single_root(doc, links, joints), joints, links,
                      hashlib.sha256(canonical.encode()).hexdigest(), canonical, marks,
-                     source or UrdfSource(Path("robot.urdf")))
+                     source or UrdfSource(Path("robot.urdf")), kinematic, dropped)
 
 
 _NAMED = re.compile(r"\b(link|joint)\s*\[([^\]]*)\]", re.IGNORECASE)
@@ -272,6 +289,9 @@ def _urdfdom_problems(doc: UrdfXml, printed: Sequence[str]) -> list[UrdfProblem]
     unnamed lines before a named one are its details, after the last one its consequences."""
     found: list[UrdfProblem] = []
     details: list[str] = []
+    named_elems: dict[tuple[str, str], ET.Element] = {}
+    for elem in doc.root:
+        named_elems.setdefault((elem.tag, elem.get("name", "")), elem)
     for line in printed:
         if not line.startswith("Error:"):
             continue  # urdfdom's "at line N in link.cpp" continuation lines name its sources
@@ -281,7 +301,7 @@ def _urdfdom_problems(doc: UrdfXml, printed: Sequence[str]) -> list[UrdfProblem]
             details.append(text)
             continue
         kind, name = named.group(1).lower(), named.group(2)
-        elem = next((e for e in doc.root.findall(kind) if e.get("name") == name), doc.root)
+        elem = named_elems.get((kind, name), doc.root)
         part = next((p for p in _PARTS if p in text.lower() and elem.find(p) is not None), None)
         at = elem.find(part) if part is not None else None
         cause = "; ".join([*details, text])
@@ -316,8 +336,13 @@ def captured_stderr_fd() -> Iterator[list[str]]:
 
 @lru_cache(maxsize=8)
 def _load_model(xml: str) -> tuple[Any, tuple[str, ...]]:
-    """The Pinocchio model of `xml` (None when refused) and the lines urdfdom printed, cached
-    per text (loading is the expensive part); nothing leaks to stderr."""
+    """`_build`, cached per text (loading is the expensive part)."""
+    return _build(xml)
+
+
+def _build(xml: str) -> tuple[Any, tuple[str, ...]]:
+    """The Pinocchio model of `xml` (None when refused) and the lines urdfdom printed;
+    nothing leaks to stderr."""
     import pinocchio as pin
 
     with captured_stderr_fd() as printed:

@@ -140,7 +140,7 @@ class _Evaluator:
 
         self.pin = pin
         self.facts = facts
-        self.model = pinocchio_model(facts.xml)
+        self.model = pinocchio_model(facts.kinematic_xml(base_link))
         self.base_frame = self.model.getFrameId(base_link, pin.FrameType.BODY)
         self.q = pin.neutral(self.model)
         for name, value in posture.items():
@@ -339,7 +339,8 @@ class SlipProbe:
         import pinocchio as pin
 
         self.pin = pin
-        self.model = pin.buildModelFromXML(robot.facts.xml, pin.JointModelFreeFlyer())
+        self.model = pin.buildModelFromXML(robot.facts.kinematic_xml(robot.urdf.base_link),
+                                            pin.JointModelFreeFlyer())
         self.base_id = self.model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
         self.ids = []
         for joint in wheel_joints:

@@ -1,0 +1,146 @@
+"""The part of a URDF that Pinocchio needs for the kinematics, and urdfdom's check of the rest.
+
+Pinocchio adds every frame with a linear search over the frames it has (`existFrame`), so
+building the model of a URDF with n links costs O(n^2): 20 MB of payload links took minutes.
+Links that hang off the root through fixed joints only, with no movable joint below them
+(payload, sensors, decoration), cannot change any wheel's geometry; they are left out of the
+kinematic model. urdfdom still reads every element: the links left out are parsed in chunks
+of CHUNK links on a stand-in root, so each chunk costs O(CHUNK^2) and all of them O(n).
+Pruning is done only on a well-formed tree (unique names, one parent per link, one root):
+anything else goes to urdfdom whole, which reports it.
+"""
+
+from __future__ import annotations
+
+import copy
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Iterator
+
+CHUNK = 500  # links per urdfdom check of the links left out
+STAND_IN = "mulinex_gen_stand_in_root"  # the root link of a chunk
+
+
+def _tree(root: ET.Element) -> tuple[str, dict[str, list[ET.Element]]] | None:
+    """(root link, link -> its child joints) of a well-formed tree, else None."""
+    links = [e.get("name", "") for e in root.findall("link")]
+    joints = root.findall("joint")
+    names = set(links)
+    if len(names) != len(links) or STAND_IN in names:
+        return None
+    children: dict[str, list[ET.Element]] = {}
+    parented: set[str] = set()
+    for joint in joints:
+        parent, child = joint.find("parent"), joint.find("child")
+        if parent is None or child is None:
+            return None
+        p, c = parent.get("link", ""), child.get("link", "")
+        if p not in names or c not in names or c in parented:
+            return None
+        parented.add(c)
+        children.setdefault(p, []).append(joint)
+    roots = names - parented
+    if len(roots) != 1 or len({j.get("name") for j in joints}) != len(joints):
+        return None
+    return roots.pop(), children
+
+
+def _child(joint: ET.Element) -> str:
+    child = joint.find("child")
+    return "" if child is None else child.get("link", "")
+
+
+def _needed(root_link: str, children: dict[str, list[ET.Element]],
+            keep: frozenset[str]) -> set[str]:
+    """Links with a movable joint or a kept link at or below them (iterative: chains of
+    thousands of links must not hit the recursion limit)."""
+    order, stack = [], [root_link]
+    while stack:
+        link = stack.pop()
+        order.append(link)
+        stack.extend(_child(j) for j in children.get(link, ()))
+    needed: set[str] = set()
+    for link in reversed(order):  # children before their parent
+        below = children.get(link, ())
+        if link in keep or any(j.get("type") != "fixed" or _child(j) in needed for j in below):
+            needed.add(link)
+    needed.add(root_link)
+    return needed
+
+
+def left_out(root: ET.Element, keep: Iterable[str] = ()) -> frozenset[str]:
+    """The links the kinematic model of `root` can do without (and `keep` stays in)."""
+    tree = _tree(root)
+    if tree is None:
+        return frozenset()
+    root_link, children = tree
+    needed = _needed(root_link, children, frozenset(keep))
+    out: set[str] = set()
+    stack = [root_link]
+    # Only the fixed region around the root is pruned: below a movable joint every link stays
+    # (the links fixed to a wheel are its meshes). There a fixed child that is not needed
+    # goes with its subtree.
+    while stack:
+        link = stack.pop()
+        for joint in children.get(link, ()):
+            child = _child(joint)
+            if joint.get("type") != "fixed":
+                continue
+            if child in needed:
+                stack.append(child)
+            else:
+                out.add(child)
+                out.update(_subtree(child, children))
+    return frozenset(out)
+
+
+def _subtree(link: str, children: dict[str, list[ET.Element]]) -> Iterator[str]:
+    stack = [link]
+    while stack:
+        for joint in children.get(stack.pop(), ()):
+            yield _child(joint)
+            stack.append(_child(joint))
+
+
+def kinematic_text(root: ET.Element, dropped: frozenset[str]) -> str:
+    """`root` serialised without the `dropped` links and the joints holding them."""
+    if not dropped:
+        return ET.tostring(root, encoding="unicode")
+    kept = ET.Element(root.tag, root.attrib)
+    kept.extend(e for e in root if not _is_dropped(e, dropped))
+    return ET.tostring(kept, encoding="unicode")
+
+
+def _is_dropped(elem: ET.Element, dropped: frozenset[str]) -> bool:
+    if elem.tag == "link":
+        return elem.get("name", "") in dropped
+    return elem.tag == "joint" and _child(elem) in dropped
+
+
+def chunks(root: ET.Element, dropped: frozenset[str]) -> Iterator[str]:
+    """URDF texts holding the `dropped` links (CHUNK at a time) with the joints holding them
+    on a stand-in root, and the document's materials, for urdfdom to read."""
+    materials = [e for e in root if e.tag == "material"]
+    holder = {_child(j): j for j in root.findall("joint") if _child(j) in dropped}
+    links = [e for e in root.findall("link") if e.get("name", "") in dropped]
+    for start in range(0, len(links), CHUNK):
+        part = links[start:start + CHUNK]
+        inside = {e.get("name", "") for e in part}
+        doc = ET.Element(root.tag, root.attrib)
+        doc.extend(materials)
+        ET.SubElement(doc, "link", name=STAND_IN)
+        doc.extend(part)
+        for link in part:
+            doc.append(_held(holder[link.get("name", "")], inside))
+        yield ET.tostring(doc, encoding="unicode")
+
+
+def _held(joint: ET.Element, inside: set[str]) -> ET.Element:
+    """`joint`, hung on the stand-in root when its parent link is in another chunk."""
+    parent = joint.find("parent")
+    if parent is not None and parent.get("link", "") in inside:
+        return joint
+    moved = copy.deepcopy(joint)
+    moved_parent = moved.find("parent")
+    assert moved_parent is not None  # _tree checked every joint has one
+    moved_parent.set("link", STAND_IN)
+    return moved
