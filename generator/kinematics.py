@@ -602,6 +602,7 @@ def derive(robot: Robot) -> Kinematics:
                       f"{_axis_name(g.axis)}; its IK row is negated (handled automatically)",
                       Severity.INFO)
     _mesh_problems(robot, geometry, diags)
+    _fallbacks(robot, geometry, diags)
     _implausible_wheels(robot, geometry, diags)
     _check_layout(robot, geometry, rows, diags)
     # A wheel at the wrong position makes every derived parameter meaningless: stop here.
@@ -662,6 +663,16 @@ def _mesh_problems(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diag
             "make the file available or declare wheels.radius"
         diags.add(_wheel_path(g.wheel, robot), f"{problem} (the mesh of {used}); {then}",
                   Severity.WARNING)
+
+
+def _fallbacks(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags) -> None:
+    """A wheel whose radius does not come from its rollers, at its link in the URDF."""
+    for g in geometry:
+        if g.fallback:
+            link = robot.facts.joints[g.wheel.joint].child
+            diags.items.append(robot.facts.located(
+                f"link {link}", f"link[{link}]", f"wheel joint {g.wheel.joint}: {g.fallback}",
+                Severity.WARNING))
 
 
 def _implausible_wheels(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags) -> None:

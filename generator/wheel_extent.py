@@ -38,6 +38,9 @@ class Extent:
     tread_offset: float  # along the axis from the joint origin: the tread's centre plane [m]
     source: str  # "mesh: roller_1.STL x10"
     roller_radius: float | None  # largest roller radius [m] (modelled rollers)
+    # What the roller meshes alone reach [m] and their source, when something else (the hub)
+    # reaches farther: the radius then does not come from the rollers, which touch the ground.
+    roller_reach: tuple[float, str] | None = None
 
 
 def _rpy_matrix(rpy: tuple[float, float, float]) -> np.ndarray:
@@ -117,4 +120,16 @@ def mesh_extent(hub: Sequence[MeshPart],
     tread = (float(along.min()) + float(along.max())) / 2.0
     own = [float(distances(p.points, at, roller_axis).max())
            for parts, at, roller_axis in rollers for p in parts]
-    return Extent(radius, tread, _source(reach, radius), round(max(own), 12) if own else None)
+    return Extent(radius, tread, _source(reach, radius), round(max(own), 12) if own else None,
+                  _roller_reach(reach[len(hub):], radius))
+
+
+def _roller_reach(reach: Sequence[tuple[MeshPart, float]], radius: float) \
+        -> tuple[float, str] | None:
+    """(reach, source) of the roller meshes when they fall short of `radius`."""
+    if not reach:
+        return None
+    rollers = round(max(far for _, far in reach), 12)
+    if rollers >= radius - SAME_REACH:
+        return None
+    return rollers, _source(reach, rollers)

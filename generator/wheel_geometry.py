@@ -49,6 +49,9 @@ class WheelGeometry:
     rollers: Rollers | None
     up: Vec3 = (0.0, 0.0, 1.0)  # from the contact point towards the centre, unit
     problems: tuple[tuple[str, str], ...] = ()  # (link, mesh file problem): warnings
+    # The radius does not come from where this wheel's URDF would normally give it (its
+    # rollers): both sources and the change, for a warning.
+    fallback: str = ""
 
     @property
     def sign(self) -> int:
@@ -279,23 +282,58 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
         radius, source = shape.radius, f"{shape.kind} {shape.role}"
     else:
         center, radius, source = origin, None, "none"
+    fallback = ""
     if radius is None and meshes is not None:
-        radius, source, center, roller_info = _from_meshes(ev, joint, rollers, origin, axis,
-                                                           center, roller_info, meshes, problems)
+        radius, source, center, roller_info, fallback = _from_meshes(
+            ev, joint, rollers, origin, axis, center, roller_info, meshes, problems)
     up = _up(axis)
     contact = center - up * (radius if radius is not None else 0.0)
     rolling = np.cross(axis, up)
     return WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling), radius,
                          source if radius is not None else "none", roller_info, _vec(up),
-                         tuple(problems))
+                         tuple(problems), fallback)
+
+
+def changed(radius: float, source: str, normal: float, normal_source: str) -> str:
+    """`radius m from source instead of normal m from normal_source (+x %)`."""
+    percent = (radius - normal) / normal * 100.0
+    return (f"radius {radius:.6g} m from {source.removeprefix('mesh: ')} instead of "
+            f"{normal:.6g} m from {normal_source.removeprefix('mesh: ')} "
+            f"({percent:+.1f} %)").replace("(-", "(\u2212")
+
+
+def _no_roller_shape(ev: _Evaluator, rollers: list[JointFact], origin: np.ndarray,
+                     axis: np.ndarray, radius: float, source: str) -> str:
+    """The fallback message of a wheel whose rollers give no radius (their cylinders are not
+    about their joint axes, or they have no shape): the radius comes from the hub."""
+    loose = []
+    for roller in rollers:
+        for shape in ev.facts.links[roller.child].shapes:
+            if shape.kind == "cylinder" and shape.radius is not None:
+                offset = ev.point(roller.child, shape.xyz) - origin
+                loose.append(float(np.linalg.norm(offset - float(offset @ axis) * axis))
+                             + shape.radius)
+    why = (f"the rollers' cylinders are not about their joint axes ({rollers[0].name}: "
+           f"{_axis_text(rollers[0].axis)}), so they are not measured as rollers"
+           if loose else "the rollers have no cylinder, sphere or mesh")
+    if loose:
+        text = changed(radius, source, max(loose), f"{len(rollers)} roller cylinders")
+    else:
+        text = f"radius {radius:.6g} m from {source.removeprefix('mesh: ')} instead of the rollers"
+    return f"{text}: {why}; fix the roller joint axes or shapes, or declare wheels.radius"
+
+
+def _axis_text(axis: Vec3) -> str:
+    return " ".join(f"{v:g}" for v in axis)
 
 
 def _from_meshes(ev: _Evaluator, joint: JointFact, rollers: list[JointFact], origin: np.ndarray,
                  axis: np.ndarray, center: np.ndarray, roller_info: Rollers | None,
                  meshes: MeshFiles, problems: list[tuple[str, str]]) \
-        -> tuple[float | None, str, np.ndarray, Rollers | None]:
-    """Radius, its source, the centre and the rollers, measured from the meshes of the wheel
-    link and its roller links (the vertices' largest distance from the spin axis)."""
+        -> tuple[float | None, str, np.ndarray, Rollers | None, str]:
+    """Radius, its source, the centre, the rollers and the fallback message, measured from
+    the meshes of the wheel link and its roller links (the vertices' largest distance from
+    the spin axis)."""
     hub, missing = ev.mesh_parts(joint.child, meshes)
     problems += missing
     roller_parts = []
@@ -306,13 +344,20 @@ def _from_meshes(ev: _Evaluator, joint: JointFact, rollers: list[JointFact], ori
                              _unit(ev.direction(r.child, r.axis))))
     extent = mesh_extent(hub, roller_parts, origin, axis)
     if extent is None or problems:  # a missing part may be the one reaching farthest
-        return None, "none", center, roller_info
+        return None, "none", center, roller_info, ""
     if roller_info is None:  # a plain wheel: the contact line is the tread's centre plane
         center = origin + axis * extent.tread_offset
     else:
         roller_info = dataclasses.replace(roller_info, radius=extent.radius,
                                           roller_radius=extent.roller_radius)
-    return extent.radius, extent.source, center, roller_info
+    if rollers and not any(parts for parts, _, _ in roller_parts):  # the hub alone
+        return extent.radius, extent.source, center, roller_info, _no_roller_shape(
+            ev, rollers, origin, axis, extent.radius, extent.source)
+    fallback = "" if extent.roller_reach is None else (
+        changed(extent.radius, extent.source, *extent.roller_reach) + ": the wheel reaches "
+        "beyond its rollers, which should touch the ground; check the meshes' origins and "
+        "scales")
+    return extent.radius, extent.source, center, roller_info, fallback
 
 
 def mesh_files(robot: Robot) -> MeshFiles:

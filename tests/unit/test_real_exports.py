@@ -97,7 +97,8 @@ def test_mesh_filenames_resolve_like_ros_tools(tmp_path: Path) -> None:
     with pytest.raises(MeshError, match=r"unsupported format '\.ply' \(STL, DAE and OBJ"):
         files.vertices("w.ply")
     (tmp_path / "urdf/bad.stl").write_bytes(b"\0" * 10)
-    with pytest.raises(MeshError, match=r"mesh file .*/bad\.stl has no usable vertices$"):
+    with pytest.raises(MeshError, match=r"mesh file .*/bad\.stl has no vertices \(empty, "
+                       r"truncated or not a mesh\); export it again$"):
         files.vertices("bad.stl")
 
 
@@ -270,7 +271,8 @@ def test_a_urdf_file_with_xacro_markup_is_expanded(tmp_path: Path) -> None:
     assert result.kinematics.params.radius == 0.04
     urdf.write_text(text.replace('radius="0.033"', 'radius="${undefined_r}"'))
     errors = [d for d in describe(path).diagnostics if d.is_error]
-    assert [d.path for d in errors] == ["urdf.file"]
+    # located at the first use of the undefined name in the file itself
+    assert [(d.file, d.mark.line, d.path) for d in errors] == [(urdf, 18, "")]
     assert "xacro failed" in errors[0].message and "undefined_r" in errors[0].message
 
 
