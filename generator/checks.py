@@ -16,7 +16,7 @@ from generator import hardware, naming
 from generator.diagnostics import Diagnostic, Severity
 from generator.load import PathKey, SourceDoc, dotted
 from generator.render import XACRO_UNSAFE
-from generator.urdf import UrdfFacts
+from generator.urdf import Limits, UrdfFacts
 
 
 @dataclass(frozen=True)
@@ -84,20 +84,36 @@ def check_joints_exist(ctx: Context) -> Iterator[Diagnostic]:
         elif fact.mimic:
             yield ctx.error(path, f"joint {name!r} mimics {fact.mimic!r} in the URDF and cannot "
                             "be commanded; list the joint it mimics instead")
-        elif role == "wheel" and fact.bounded:
-            lim = fact.limits
-            assert lim is not None
-            yield ctx.error(path, f"wheel joint {name!r} is {fact.type} with limits "
-                            f"[{lim.lower:g}, {lim.upper:g}]; a wheel must spin freely: make it "
-                            "continuous in the URDF")
         elif role == "wheel" and fact.type == "revolute" and fact.limits is not None:
-            lim = fact.limits
-            yield ctx.facts.located(
-                f"joint {name}", f"joint[{name}]", f"wheel joint {name!r} is revolute with "
-                f"lower {lim.lower or 0:.6g} and upper {lim.upper or 0:.6g} (omitted limits are "
-                "0), so it cannot turn; make it continuous")
+            message = f"wheel joint {name!r} {_revolute_wheel(fact.limits)}"
+            if fact.bounded:  # a joint that turns a little: perhaps the wrong joint listed
+                yield ctx.error(path, message)
+            else:
+                yield ctx.facts.located(f"joint {name}", f"joint[{name}]", message)
         elif role == "wheel" and fact.type == "prismatic":
             yield ctx.error(path, f"wheel joint {name!r} is prismatic; a wheel must be continuous")
+
+
+def _revolute_wheel(lim: Limits) -> str:
+    """Why a revolute wheel joint is refused, whatever its range: a driven wheel's angle grows
+    without end, URDF cannot write an unbounded revolute joint (urdfdom requires <limit> with
+    finite numbers, omitted lower/upper are 0), and ros2_control's joint limits (read from the
+    URDF; a continuous joint gets angle wraparound instead) and simulators stop a revolute
+    joint at its limits. `continuous` is the URDF type without position limits (Pinocchio: an
+    unbounded revolute joint)."""
+    lower, upper = lim.lower or 0.0, lim.upper or 0.0
+    if upper <= lower:
+        turns = (f"is revolute with lower {lower:.6g} and upper {upper:.6g} (omitted limits are "
+                 "0), so it cannot turn at all")
+    else:
+        span = upper - lower
+        turns = (f"is revolute with limits [{lower:.6g}, {upper:.6g}] rad, so it turns at most "
+                 f"{span:.3g} rad ({span / (2 * math.pi):.3g} turns) before its limits stop it "
+                 "(ros2_control's joint limiter reads them from the URDF, simulators enforce "
+                 "them)")
+    return (f"{turns}; a driven wheel turns without end and a URDF revolute joint is always "
+            "bounded: make it type=\"continuous\" in the URDF (its <limit effort velocity> "
+            "stays, lower/upper go)")
 
 
 def check_roles(ctx: Context) -> Iterator[Diagnostic]:

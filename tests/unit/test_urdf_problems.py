@@ -87,8 +87,22 @@ def test_revolute_wheel_that_cannot_turn(tmp_path: Path) -> None:
                    'type="revolute"><limit effort="1" velocity="1"/>')
     found = errors(robot)
     assert len(found) == 4
-    assert "is revolute with lower 0 and upper 0 (omitted limits are 0), so it cannot turn" \
-        in found[0]
+    assert "is revolute with lower 0 and upper 0 (omitted limits are 0), so it cannot turn " \
+        "at all; a driven wheel turns without end" in found[0]
+
+
+def test_revolute_wheel_with_a_huge_range_is_refused(tmp_path: Path) -> None:
+    robot = mutant(tmp_path, "skidsteer", 'type="continuous">',
+                   'type="revolute"><limit lower="-1e6" upper="1e6" effort="1" velocity="1"/>', 1)
+    found = [e for e in errors(robot) if "revolute" in e]  # the four wheels of the macro
+    assert len(found) == 4
+    assert found[0] == (
+        "robot.yaml:22:12: wheels.joints.LEFT[0]: wheel joint 'left_front_wheel_joint' is "
+        "revolute with limits [-1e+06, 1e+06] rad, so it turns at most 2e+06 rad (3.18e+05 "
+        "turns) before its limits stop it (ros2_control's joint limiter reads them from the "
+        "URDF, simulators enforce them); a driven wheel turns without end and a URDF revolute "
+        "joint is always bounded: make it type=\"continuous\" in the URDF (its <limit effort "
+        "velocity> stays, lower/upper go)")
 
 
 def test_renamed_root_link_is_located_at_the_link(tmp_path: Path) -> None:
