@@ -2,8 +2,10 @@
 
 A differential base with four wheels carries N payload links (inertial, visual, collision,
 each on a fixed joint) written out in a .urdf.xacro file of about SIZE megabytes. For each
-size, in a fresh process: the xacro expansion alone (`load.expand`), then the whole
-`validate` of a robot.yaml using it (xacro included), and the process's peak memory.
+size, in a fresh process: the whole `validate` of a robot.yaml using it (xacro included) and
+the process's peak memory at its end, then the expansion alone as the `xacro` command does it
+(`ratio` = validate / xacro) and as validate does it (`load.expand`, with the garbage
+collector paused: `/expand`).
 
     .venv/bin/python benchmarks/large_urdf.py            # 1 MB and 20 MB
     .venv/bin/python benchmarks/large_urdf.py --sizes 1  # one size
@@ -74,23 +76,36 @@ def write_robot(directory: Path, megabytes: float) -> Path:
     return directory / "robot.yaml"
 
 
+def run_xacro(file: Path) -> str:
+    """What the `xacro` command does with `file`: process it, print it pretty."""
+    import xacro
+
+    return str(xacro.process_file(str(file)).toprettyxml(indent="  "))
+
+
 def measure(description: Path) -> dict[str, float]:
-    """Run in a fresh process: xacro time, validate time, peak RSS."""
+    """Run in a fresh process: validate time, then xacro's and load.expand's time (after, so
+    the peak RSS is validate's), peak RSS."""
     from generator.load import expand
     from generator.pipeline import describe
 
-    start = time.perf_counter()
-    expand(description.parent / "large.urdf.xacro", {}, {})
-    xacro_s = time.perf_counter() - start
     start = time.perf_counter()
     result = describe(description)
     validate_s = time.perf_counter() - start
     errors = [d.format() for d in result.diagnostics if d.is_error]
     if errors:
         raise SystemExit("\n".join(errors[:5]))
-    return {"xacro_s": round(xacro_s, 3), "validate_s": round(validate_s, 3),
-            "ratio": round(validate_s / xacro_s, 2),
-            "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)}
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    del result
+    start = time.perf_counter()
+    run_xacro(description.parent / "large.urdf.xacro")
+    xacro_s = time.perf_counter() - start
+    start = time.perf_counter()
+    expand(description.parent / "large.urdf.xacro", {}, {})
+    expand_s = time.perf_counter() - start
+    return {"xacro_s": round(xacro_s, 3), "expand_s": round(expand_s, 3),
+            "validate_s": round(validate_s, 3), "ratio": round(validate_s / xacro_s, 2),
+            "ratio_expand": round(validate_s / expand_s, 2), "peak_rss_mb": round(peak, 1)}
 
 
 def run(sizes: list[float]) -> dict[str, dict[str, float]]:
@@ -116,11 +131,12 @@ def main() -> None:
         print(json.dumps(measure(args.measure)))
         return
     results = run(args.sizes)
-    print(f"{'size':>6} {'links':>7} {'xacro [s]':>10} {'validate [s]':>13} {'ratio':>6} "
-          f"{'peak [MB]':>10}")
+    print(f"{'size':>6} {'links':>7} {'xacro [s]':>10} {'expand [s]':>11} {'validate [s]':>13} "
+          f"{'ratio':>6} {'/expand':>8} {'peak [MB]':>10}")
     for size, r in results.items():
-        print(f"{size:>6} {r['links']:>7} {r['xacro_s']:>10} {r['validate_s']:>13} "
-              f"{r['ratio']:>6} {r['peak_rss_mb']:>10}")
+        print(f"{size:>6} {r['links']:>7} {r['xacro_s']:>10} {r['expand_s']:>11} "
+              f"{r['validate_s']:>13} {r['ratio']:>6} {r['ratio_expand']:>8} "
+              f"{r['peak_rss_mb']:>10}")
 
 
 if __name__ == "__main__":

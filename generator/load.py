@@ -12,6 +12,7 @@ from __future__ import annotations
 import contextlib
 import difflib
 import errno
+import gc
 import hashlib
 import io
 import math
@@ -505,6 +506,20 @@ def _file_problem(file: Path) -> str | None:
     return None
 
 
+@contextlib.contextmanager
+def paused_gc() -> Iterator[None]:
+    """No cyclic garbage collection inside: building a large XML tree allocates objects that
+    all stay alive, and every collection would traverse all of them (a third of the time of
+    a 20 MB URDF). The trees built inside are freed explicitly or are not cyclic."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 def expand(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]) -> Expanded:
     """The URDF XML text of `file`, expanded with xacro and `args` when it is a .xacro file
     or holds xacro markup (`needs_xacro`), whatever its name."""
@@ -532,7 +547,7 @@ def _run_xacro(file: Path, args: Mapping[str, str], packages: Mapping[str, Path]
     cwd = os.getcwd()
     try:
         xacro.all_includes = []
-        with _xacro_find(packages), contextlib.redirect_stderr(stderr):
+        with _xacro_find(packages), contextlib.redirect_stderr(stderr), paused_gc():
             doc = xacro.process_file(str(file), mappings=dict(args))
             _drop_comments(doc)
             # xacro's own output format: one element per line, so diagnostics name lines.

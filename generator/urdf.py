@@ -23,6 +23,7 @@ from typing import Any
 
 from generator import urdf_prune, urdf_values, urdf_xml
 from generator.diagnostics import Diagnostic, Mark, Severity
+from generator.load import paused_gc
 from generator.urdf_location import UrdfSource
 from generator.urdf_values import MOVABLE
 from generator.urdf_xml import UrdfProblem, UrdfXml
@@ -246,6 +247,11 @@ def _single_root(doc: UrdfXml, links: Mapping[str, LinkFact],
 def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
     """Facts of a URDF document; UrdfParseError with every problem located in `xml`: XML
     syntax, implausible numbers, and whatever urdfdom (Pinocchio's parser) refuses or drops."""
+    with paused_gc():
+        return _parse_urdf(xml, source)
+
+
+def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     try:
         doc = urdf_xml.parse(xml)
     except urdf_xml.XmlSyntaxError as exc:
@@ -261,12 +267,14 @@ def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
     marks = {key: doc.mark(elem) for key, elem in urdf_values.elements(doc)}
     # Comments (xacro's banner names the input path) and whitespace are not the model: the
     # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
-    ET.indent(root, space="")
-    canonical = ET.tostring(root, encoding="unicode")
+    # One space: each top-level element starts a line at "\n <", where it is cut.
+    ET.indent(root, space=" ")
+    pieces = urdf_prune.serialised(root)
+    canonical = pieces.text
     dropped = urdf_prune.left_out(root)
-    kinematic = urdf_prune.kinematic_text(root, dropped) if dropped else canonical
+    kinematic = urdf_prune.kinematic_text(root, dropped, pieces) if dropped else canonical
     model, printed = _load_model(kinematic)
-    for chunk in urdf_prune.chunks(root, dropped):
+    for chunk in urdf_prune.chunks(root, dropped, pieces):
         part, lines = _build(chunk)
         model, printed = (model if part is not None else None), printed + lines
     refused = _urdfdom_problems(doc, printed)

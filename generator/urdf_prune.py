@@ -13,11 +13,14 @@ anything else goes to urdfdom whole, which reports it.
 from __future__ import annotations
 
 import copy
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
 
 CHUNK = 500  # links per urdfdom check of the links left out
 STAND_IN = "mulinex_gen_stand_in_root"  # the root link of a chunk
+_TOP_LEVEL = re.compile(r"\n <(?!/)")  # where serialised() cuts
 
 
 def _tree(root: ET.Element) -> tuple[str, dict[str, list[ET.Element]]] | None:
@@ -101,13 +104,47 @@ def _subtree(link: str, children: dict[str, list[ET.Element]]) -> Iterator[str]:
             stack.append(_child(joint))
 
 
-def kinematic_text(root: ET.Element, dropped: frozenset[str]) -> str:
+@dataclass(frozen=True)
+class Serialised:
+    """`root` as ET.tostring writes it, cut at its top-level elements (each with its tail),
+    so the kinematic model and the chunks are assembled from the pieces without writing the
+    elements again."""
+
+    start: str  # `<robot name="...">` and root.text
+    parts: tuple[str, ...]  # one per top-level element
+    end: str
+
+    @property
+    def text(self) -> str:
+        return self.start + "".join(self.parts) + self.end
+
+
+def serialised(root: ET.Element) -> Serialised:
+    """`root`, indented by ET.indent(space=" "), written once and cut where its top-level
+    elements start: at "\n <" not followed by "/" (deeper ones are indented further, and
+    text or attributes cannot hold a "<"). Text between the elements would shift the cuts:
+    then each element is written alone (slower, same text)."""
+    text = ET.tostring(root, encoding="unicode")
+    starts = [m.start() for m in _TOP_LEVEL.finditer(text)]
+    end = text.rfind("\n</")
+    if len(starts) == len(root) and starts and end > starts[-1]:
+        parts = tuple(text[a:b] for a, b in zip(starts, [*starts[1:], end], strict=True))
+        return Serialised(text[:starts[0]], parts, text[end:])
+    shell = ET.tostring(ET.Element(root.tag, root.attrib), encoding="unicode",
+                        short_empty_elements=False)
+    close = f"</{root.tag}>"
+    return Serialised(shell.removesuffix(close) + (root.text or ""),
+                      tuple(ET.tostring(e, encoding="unicode") for e in root), close)
+
+
+def kinematic_text(root: ET.Element, dropped: frozenset[str],
+                   pieces: Serialised | None = None) -> str:
     """`root` serialised without the `dropped` links and the joints holding them."""
+    pieces = pieces or serialised(root)
     if not dropped:
-        return ET.tostring(root, encoding="unicode")
-    kept = ET.Element(root.tag, root.attrib)
-    kept.extend(e for e in root if not _is_dropped(e, dropped))
-    return ET.tostring(kept, encoding="unicode")
+        return pieces.text
+    return pieces.start + "".join(text for e, text in zip(root, pieces.parts, strict=True)
+                                  if not _is_dropped(e, dropped)) + pieces.end
 
 
 def _is_dropped(elem: ET.Element, dropped: frozenset[str]) -> bool:
@@ -116,31 +153,28 @@ def _is_dropped(elem: ET.Element, dropped: frozenset[str]) -> bool:
     return elem.tag == "joint" and _child(elem) in dropped
 
 
-def chunks(root: ET.Element, dropped: frozenset[str]) -> Iterator[str]:
+def chunks(root: ET.Element, dropped: frozenset[str], pieces: Serialised) -> Iterator[str]:
     """URDF texts holding the `dropped` links (CHUNK at a time) with the joints holding them
     on a stand-in root, and the document's materials, for urdfdom to read."""
-    materials = [e for e in root if e.tag == "material"]
+    text = dict(zip(map(id, root), pieces.parts, strict=True))
+    materials = "".join(text[id(e)] for e in root if e.tag == "material")
     holder = {_child(j): j for j in root.findall("joint") if _child(j) in dropped}
     links = [e for e in root.findall("link") if e.get("name", "") in dropped]
     for start in range(0, len(links), CHUNK):
         part = links[start:start + CHUNK]
         inside = {e.get("name", "") for e in part}
-        doc = ET.Element(root.tag, root.attrib)
-        doc.extend(materials)
-        ET.SubElement(doc, "link", name=STAND_IN)
-        doc.extend(part)
-        for link in part:
-            doc.append(_held(holder[link.get("name", "")], inside))
-        yield ET.tostring(doc, encoding="unicode")
+        held = (_held(holder[link.get("name", "")], inside, text) for link in part)
+        yield (pieces.start + materials + f'<link name="{STAND_IN}"/>'
+               + "".join(text[id(e)] for e in part) + "".join(held) + pieces.end)
 
 
-def _held(joint: ET.Element, inside: set[str]) -> ET.Element:
+def _held(joint: ET.Element, inside: set[str], text: dict[int, str]) -> str:
     """`joint`, hung on the stand-in root when its parent link is in another chunk."""
     parent = joint.find("parent")
     if parent is not None and parent.get("link", "") in inside:
-        return joint
+        return text[id(joint)]
     moved = copy.deepcopy(joint)
     moved_parent = moved.find("parent")
     assert moved_parent is not None  # _tree checked every joint has one
     moved_parent.set("link", STAND_IN)
-    return moved
+    return ET.tostring(moved, encoding="unicode")

@@ -170,6 +170,8 @@ def _inertia(c: _Checker, inertia: ET.Element | None, path: str) -> None:
     if any(v is None for v in found):
         return
     xx, xy, xz, yy, yz, zz = (v[0] for v in found if v is not None)
+    if xy == xz == yz == 0.0 and min(xx, yy, zz) >= 0.0:
+        return  # diagonal (most links): positive semi-definite, no eigenvalues needed
     matrix = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
     scale = float(np.max(np.abs(matrix)))
     if scale == 0.0:

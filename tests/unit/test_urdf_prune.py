@@ -93,3 +93,21 @@ def test_validate_time_grows_linearly(tmp_path: Path, monkeypatch: pytest.Monkey
     large = _validate_s(tmp_path / "large", 2000)
     # 4x the links: linear is 4x, the quadratic Pinocchio build was about 16x.
     assert large / small < 8.0
+
+
+@pytest.mark.parametrize("robot_dir", sorted((ROOT / "robots").glob("*/robot.yaml")),
+                         ids=lambda p: p.parent.name)
+def test_pieces_are_what_tostring_writes(robot_dir: Path) -> None:
+    result = describe(robot_dir)
+    assert result.robot is not None
+    root = ET.fromstring(result.robot.facts.xml)
+    pieces = urdf_prune.serialised(root)
+    assert len(pieces.parts) == len(root)  # cut, not written element by element
+    assert pieces.text == ET.tostring(root, encoding="unicode") == result.robot.facts.xml
+
+
+def test_text_between_elements_is_written_element_by_element() -> None:
+    root = ET.fromstring('<robot name="r">odd<link name="a"/>\n <link name="b"/>x</robot>')
+    pieces = urdf_prune.serialised(root)
+    assert pieces.parts == ('<link name="a" />\n ', '<link name="b" />x')
+    assert pieces.text == ET.tostring(root, encoding="unicode")
