@@ -313,14 +313,13 @@ def _no_roller_shape(ev: _Evaluator, rollers: list[JointFact], origin: np.ndarra
                 offset = ev.point(roller.child, shape.xyz) - origin
                 loose.append(float(np.linalg.norm(offset - float(offset @ axis) * axis))
                              + shape.radius)
-    why = (f"the rollers' cylinders are not about their joint axes ({rollers[0].name}: "
-           f"{_axis_text(rollers[0].axis)}), so they are not measured as rollers"
-           if loose else "the rollers have no cylinder, sphere or mesh")
-    if loose:
-        text = changed(radius, source, max(loose), f"{len(rollers)} roller cylinders")
-    else:
-        text = f"radius {radius:.6g} m from {source.removeprefix('mesh: ')} instead of the rollers"
-    return f"{text}: {why}; fix the roller joint axes or shapes, or declare wheels.radius"
+    fix = "fix the roller joint axes or shapes, or declare wheels.radius"
+    if not loose:
+        return (f"radius {radius:.6g} m from {source.removeprefix('mesh: ')} instead of the "
+                f"rollers: the rollers have no cylinder, sphere or mesh; {fix}")
+    return (f"{changed(radius, source, max(loose), f'{len(rollers)} roller cylinders')}: the "
+            f"rollers' cylinders are not about their joint axes ({rollers[0].name}: "
+            f"{_axis_text(rollers[0].axis)}), so they are not measured as rollers; {fix}")
 
 
 def _axis_text(axis: Vec3) -> str:
