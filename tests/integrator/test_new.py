@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import sysconfig
 from pathlib import Path
 
@@ -106,8 +107,20 @@ def test_new_on_tiago_a_differential_base_with_an_arm(tmp_path: Path) -> None:
 
 
 @pytest.mark.skipif(not ERD.is_dir(), reason="example-robot-data is a dev dependency")
-def test_new_on_centauro_wheels_on_legged_feet(tmp_path: Path) -> None:
-    urdf = ERD / "centauro_description/urdf/centauro.urdf"
+def test_new_on_centauro_wheels_on_legged_feet(tmp_path: Path,
+                                               capsys: pytest.CaptureFixture[str]) -> None:
+    shipped = ERD / "centauro_description/urdf/centauro.urdf"
+    # Its wheels are revolute without lower/upper (0, 0: "actually continuous", its comment
+    # says): refused at each wheel joint, with the fix.
+    code, _ = _new(tmp_path / "shipped", "centauro", shipped, [])
+    assert code == 1
+    refused = [line for line in capsys.readouterr().err.splitlines() if "cannot turn" in line]
+    assert [line.split(": ")[1] for line in refused] == [
+        f"joint[j_wheel_{i}]" for i in (1, 2, 3, 4)]
+    assert 'make it type="continuous" in the URDF' in refused[0]
+    urdf = tmp_path / "centauro.urdf"
+    urdf.write_text(re.sub(r'(<joint name="j_wheel_\d" type=)"revolute"', r'\1"continuous"',
+                           shipped.read_text(encoding="utf-8")), encoding="utf-8")
     code, data = _new(tmp_path, "centauro", urdf, [])
     assert code == 0
     wheels = data["wheels"]
