@@ -86,8 +86,17 @@ def test_new_rejects_a_bad_robot_name(tmp_path: Path) -> None:
 
 
 @pytest.mark.skipif(not ERD.is_dir(), reason="example-robot-data is a dev dependency")
-def test_new_on_tiago_a_differential_base_with_an_arm(tmp_path: Path) -> None:
-    urdf = ERD / "tiago_description/robots/tiago.urdf"
+def test_new_on_tiago_a_differential_base_with_an_arm(tmp_path: Path,
+                                                      capsys: pytest.CaptureFixture[str]) -> None:
+    shipped = ERD / "tiago_description/robots/tiago.urdf"
+    # Two caster links have |ixy| > sqrt(ixx iyy): no body has that inertia, it is refused.
+    assert main(["new", "tiago", "--urdf", str(shipped), "--robots-dir",
+                 str(tmp_path / "shipped")]) == 1
+    assert capsys.readouterr().err.count("the inertia matrix is not positive semi-definite") == 2
+    urdf = tmp_path / "tiago.urdf"
+    urdf.write_text(shipped.read_text(encoding="utf-8").replace(
+        'ixx="0.00000002371" ixy="0.00000006119"', 'ixx="0.00000002371" ixy="0"'),
+        encoding="utf-8")
     code, data = _new(tmp_path, "tiago", urdf, [])
     assert code == 0
     wheels = data["wheels"]
