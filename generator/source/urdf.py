@@ -23,7 +23,8 @@ from typing import Any
 
 from generator.base.diagnostics import Diagnostic, Mark, Severity
 from generator.base.errors import MulinexError
-from generator.source import urdf_values, urdf_xml
+from generator.source import urdf_prune, urdf_values, urdf_xml
+from generator.source.load import paused_gc
 from generator.source.urdf_location import UrdfSource
 from generator.source.urdf_values import MOVABLE
 from generator.source.urdf_xml import UrdfProblem, UrdfXml
@@ -110,6 +111,18 @@ class UrdfFacts:
     # Located warnings about the URDF's numbers (urdf_values: what is odd but loads).
     warnings: tuple[Diagnostic, ...] = field(default=(), repr=False, compare=False)
     root_has_inertia: bool = False  # the root link has an <inertial> (KDL ignores it)
+    # `xml` without the links no kinematics needs (urdf_prune), and those links.
+    pruned_xml: str = field(default="", repr=False, compare=False)
+    pruned: frozenset[str] = field(default=frozenset(), repr=False, compare=False)
+
+    def kinematic_xml(self, *keep: str) -> str:
+        """The URDF text to build Pinocchio's model from, with the links `keep` in it."""
+        if not self.pruned_xml:
+            return self.xml
+        if not self.pruned.intersection(keep):
+            return self.pruned_xml
+        root = ET.fromstring(self.xml)
+        return urdf_prune.kinematic_text(root, urdf_prune.left_out(root, keep))
 
     def located(self, key: str, path: str, message: str,
                 severity: Severity = Severity.ERROR) -> Diagnostic:
@@ -238,6 +251,11 @@ def _single_root(doc: UrdfXml, links: Mapping[str, LinkFact],
 def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
     """Facts of a URDF document; UrdfParseError with every problem located in `xml`: XML
     syntax, implausible numbers, and whatever urdfdom (Pinocchio's parser) refuses or drops."""
+    with paused_gc():
+        return _parse_urdf(xml, source)
+
+
+def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     try:
         doc = urdf_xml.parse(xml)
     except urdf_xml.XmlSyntaxError as exc:
@@ -254,9 +272,16 @@ def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
     marks = {key: doc.mark(elem) for key, elem in urdf_values.elements(doc)}
     # Comments (xacro's banner names the input path) and whitespace are not the model: the
     # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
-    ET.indent(root, space="")
-    canonical = ET.tostring(root, encoding="unicode")
-    model, printed = _load_model(canonical)
+    # One space: each top-level element starts a line at "\n <", where it is cut.
+    ET.indent(root, space=" ")
+    pieces = urdf_prune.serialised(root)
+    canonical = pieces.text
+    dropped = urdf_prune.left_out(root)
+    kinematic = urdf_prune.kinematic_text(root, dropped, pieces) if dropped else canonical
+    model, printed = _load_model(kinematic)
+    for chunk in urdf_prune.chunks(root, dropped, pieces):
+        part, lines = _build(chunk)
+        model, printed = (model if part is not None else None), printed + lines
     refused = _urdfdom_problems(doc, printed)
     if refused or model is None:
         raise UrdfParseError(refused or [UrdfProblem(doc.mark(root), "robot", "Pinocchio "
@@ -269,7 +294,8 @@ def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
                   for e in root.findall("link"))
     return UrdfFacts(root.get("name", ""), root_link, joints, links,
                      hashlib.sha256(canonical.encode()).hexdigest(), canonical, marks, where,
-                     tuple(where.diagnostic(p) for p in found if p not in problems), inertia)
+                     tuple(where.diagnostic(p) for p in found if p not in problems), inertia,
+                     kinematic, dropped)
 
 
 _NAMED = re.compile(r"\b(link|joint)\s*\[([^\]]*)\]", re.IGNORECASE)
@@ -281,6 +307,9 @@ def _urdfdom_problems(doc: UrdfXml, printed: Sequence[str]) -> list[UrdfProblem]
     unnamed lines before a named one are its details, after the last one its consequences."""
     found: list[UrdfProblem] = []
     details: list[str] = []
+    named_elems: dict[tuple[str, str], ET.Element] = {}
+    for elem in doc.root:
+        named_elems.setdefault((elem.tag, elem.get("name", "")), elem)
     for line in printed:
         if not line.startswith("Error:"):
             continue  # urdfdom's "at line N in link.cpp" continuation lines name its sources
@@ -290,7 +319,7 @@ def _urdfdom_problems(doc: UrdfXml, printed: Sequence[str]) -> list[UrdfProblem]
             details.append(text)
             continue
         kind, name = named.group(1).lower(), named.group(2)
-        elem = next((e for e in doc.root.findall(kind) if e.get("name") == name), doc.root)
+        elem = named_elems.get((kind, name), doc.root)
         part = next((p for p in _PARTS if p in text.lower() and elem.find(p) is not None), None)
         at = elem.find(part) if part is not None else None
         cause = "; ".join([*details, text])
@@ -325,8 +354,13 @@ def captured_stderr_fd() -> Iterator[list[str]]:
 
 @lru_cache(maxsize=8)
 def _load_model(xml: str) -> tuple[Any, tuple[str, ...]]:
-    """The Pinocchio model of `xml` (None when refused) and the lines urdfdom printed, cached
-    per text (loading is the expensive part); nothing leaks to stderr."""
+    """`_build`, cached per text (loading is the expensive part)."""
+    return _build(xml)
+
+
+def _build(xml: str) -> tuple[Any, tuple[str, ...]]:
+    """The Pinocchio model of `xml` (None when refused) and the lines urdfdom printed;
+    nothing leaks to stderr."""
     import pinocchio as pin
 
     with captured_stderr_fd() as printed:

@@ -171,6 +171,8 @@ def _inertia(c: _Checker, inertia: ET.Element | None, path: str) -> None:
     if any(v is None for v in found):
         return
     xx, xy, xz, yy, yz, zz = (v[0] for v in found if v is not None)
+    if xy == xz == yz == 0.0 and min(xx, yy, zz) >= 0.0:
+        return  # diagonal (most links): positive semi-definite, no eigenvalues needed
     matrix = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
     scale = float(np.max(np.abs(matrix)))
     if scale == 0.0:
@@ -183,14 +185,12 @@ def _inertia(c: _Checker, inertia: ET.Element | None, path: str) -> None:
                   negative[0])
         return
     smallest = float(np.linalg.eigvalsh(matrix / scale)[0]) * scale  # scaled: no overflow
-    # Vendor URDFs carry such matrices (TIAGo's antennas, Romeo's body in example-robot-data)
-    # and Pinocchio and ros2_control load them; only a simulator's dynamics use them, and the
-    # kinematics never do: a warning, not a refusal.
+    # Refused, though some vendor URDFs carry such matrices (TIAGo's casters in
+    # example-robot-data): the generated mock and Gazebo URDFs pass them to a simulator.
     if smallest < -1e-9 * scale:
         c.problem(inertia, path, f"the inertia matrix is not positive semi-definite (smallest "
-                  f"eigenvalue {shown(smallest)} kg m^2), which no body has; a simulator may "
-                  "refuse it or misbehave: check the signs and units of ixx..izz",
-                  severity=Severity.WARNING)
+                  f"eigenvalue {shown(smallest)} kg m^2), which no body has (a simulator "
+                  "refuses it); check the signs and units of ixx..izz")
 
 
 def _joint(c: _Checker, joint: ET.Element, path: str) -> None:

@@ -70,12 +70,10 @@ def test_negative_length_and_inertia(tmp_path: Path) -> None:
     robot = mutant(tmp_path, "skidsteer", 'ixx="', 'ixx="-', 1)
     assert [e.split(" is a")[0] for e in errors(robot)] == [
         "urdf/skidsteer.urdf.xacro:45:3: link[base_link].inertial.inertia.ixx: -0.087"]
-    # Off-diagonal terms that break the triangle inequality: vendor URDFs ship such matrices,
-    # which load everywhere and never reach the kinematics: a warning at the element.
+    # off-diagonal terms that break the triangle inequality
     odd = mutant(tmp_path / "c", "skidsteer", 'ixy="0.0" ixz="0.0"', 'ixy="5.0" ixz="0.0"', 1)
-    assert errors(odd) == []
-    assert [d.split(" (")[0] for d in warnings(odd)] == [
-        "urdf/skidsteer.urdf.xacro:45:3: link[base_link].inertial.inertia: warning: the inertia "
+    assert [e.split(" (")[0] for e in errors(odd)] == [
+        "urdf/skidsteer.urdf.xacro:45:3: link[base_link].inertial.inertia: the inertia "
         "matrix is not positive semi-definite"]
     robot = mutant(tmp_path / "b", "skidsteer", 'name="wheel_width" value="0.04"',
                    'name="wheel_width" value="-0.04"')
@@ -95,15 +93,26 @@ def test_wheel_far_away_and_huge_radius_are_refused(tmp_path: Path) -> None:
 
 
 def test_revolute_wheel_that_cannot_turn(tmp_path: Path) -> None:
-    """A warning at the joint, not a refusal: vendor URDFs (Centauro) write wheels so, and
-    the controller and the hardware turn them."""
     robot = mutant(tmp_path, "skidsteer", 'type="continuous">',
                    'type="revolute"><limit effort="1" velocity="1"/>')
-    assert errors(robot) == []
-    found = [w for w in warnings(robot) if "is revolute" in w]
+    found = errors(robot)
     assert len(found) == 4
-    assert "is revolute with lower 0 and upper 0 (omitted limits are 0): a simulator or a " \
-        "joint limiter would hold it still; make it continuous" in found[0]
+    assert "is revolute with lower 0 and upper 0 (omitted limits are 0), so it cannot turn " \
+        "at all; a driven wheel turns without end" in found[0]
+
+
+def test_revolute_wheel_with_a_huge_range_is_refused(tmp_path: Path) -> None:
+    robot = mutant(tmp_path, "skidsteer", 'type="continuous">',
+                   'type="revolute"><limit lower="-1e6" upper="1e6" effort="1" velocity="1"/>', 1)
+    found = [e for e in errors(robot) if "revolute" in e]  # the four wheels of the macro
+    assert len(found) == 4
+    assert found[0] == (
+        "robot.yaml:22:12: wheels.joints.LEFT[0]: wheel joint 'left_front_wheel_joint' is "
+        "revolute with limits [-1e+06, 1e+06] rad, so it turns at most 2e+06 rad (3.18e+05 "
+        "turns) before its limits stop it (ros2_control's joint limiter reads them from the "
+        "URDF, simulators enforce them); a driven wheel turns without end and a URDF revolute "
+        "joint is always bounded: make it type=\"continuous\" in the URDF (its <limit effort "
+        "velocity> stays, lower/upper go)")
 
 
 def test_renamed_root_link_is_located_at_the_link(tmp_path: Path) -> None:
