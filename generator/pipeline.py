@@ -9,16 +9,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from generator.base.diagnostics import Diagnostic, has_errors
-from generator.kinematics.derive import Kinematics, derive
-from generator.model.robot import Robot, build
-from generator.render.assemble import robot_output
+from generator.base.diagnostics import Diagnostic, Severity, has_errors
 from generator.render.output import OutputSet
-from generator.source import schema
 from generator.source.load import SourceDoc, UrdfLoadError, UsageError, expand, load_yaml
-from generator.source.urdf import UrdfFacts, UrdfParseError, parse_urdf
-from generator.validate import checks, hardware_checks
+
+if TYPE_CHECKING:  # the stages import CasADi, Pinocchio and Jinja: only when describing
+    from generator.kinematics.derive import Kinematics
+    from generator.model.robot import Robot
+    from generator.source.urdf import UrdfFacts
 
 DESCRIPTION_FILE = "robot.yaml"
 
@@ -63,6 +63,11 @@ def describe(path: Path, hardware_errors_stop: bool = True) -> Described:
     """Load, check and model the description at `path`, then derive its kinematics. With
     `hardware_errors_stop` False (the `kinematics` command) an incomplete hardware section is
     reported but does not stop the model: the geometry does not depend on it."""
+    from generator.kinematics.derive import derive
+    from generator.model.robot import build
+    from generator.source import schema
+    from generator.validate import checks, hardware_checks
+
     source = resolve_description(path).resolve()
     doc, diagnostics = load_yaml(source)
     if diagnostics:
@@ -89,6 +94,8 @@ def describe(path: Path, hardware_errors_stop: bool = True) -> Described:
 
 def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]) \
         -> UrdfFacts | None:
+    from generator.source.urdf import UrdfParseError, parse_urdf
+
     urdf = data["urdf"]
     assert isinstance(urdf, dict)
     if found:
@@ -134,7 +141,15 @@ def robots_for_files(files: list[Path], robots_dir: Path) -> list[Path]:
 
 def describe_and_render(path: Path) -> tuple[Described, OutputSet | None]:
     """One robot from description to rendered files (a unit of work for a process pool)."""
+    from generator.render.assemble import robot_output
+
     result = describe(path)
-    if not result.ok or result.robot is None or result.kinematics is None:
+    robot = result.robot
+    if not result.ok or robot is None or result.kinematics is None:
         return result, None
-    return result, robot_output(result.robot, result.kinematics)
+    made = robot_output(robot, result.kinematics)
+    if any(d.severity is not Severity.INFO for d in result.diagnostics):
+        # Warnings are printed by every run: without a record of its inputs the robot is
+        # described every time.
+        return result, OutputSet(made.folder, made.files)
+    return result, made

@@ -14,15 +14,12 @@ import sys
 import xml.etree.ElementTree as ET
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from generator.base import naming
 from generator.base.diagnostics import display_path
 from generator.cli import report
 from generator.cli.console import Console
-from generator.integrate import hardware_import, migrate
-from generator.integrate.description_view import DescriptionView
-from generator.integrate.scaffold import scaffold
-from generator.kinematics import posture_report
 from generator.pipeline import (
     DESCRIPTION_FILE,
     Described,
@@ -32,13 +29,14 @@ from generator.pipeline import (
     resolve_description,
     robots_for_files,
 )
-from generator.render import output, plot, posture_plot
-from generator.render.assemble import combine
-from generator.render.environment import render
+from generator.render import fresh, output
 from generator.render.output import OutputSet
-from generator.source import schema, schema_doc
 from generator.source.load import UrdfLoadError, UsageError, load_yaml
-from generator.source.urdf import UrdfParseError
+
+# The stages behind these import CasADi, Pinocchio, NumPy or Jinja: each command imports what
+# it uses, so that a `check` of unchanged robots starts as fast as the interpreter.
+if TYPE_CHECKING:
+    from generator.integrate.description_view import DescriptionView
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
 DEFAULT_ROBOTS = Path("robots")
@@ -84,6 +82,9 @@ def validate(con: Console, args: argparse.Namespace) -> int:
 
 
 def kinematics(con: Console, args: argparse.Namespace) -> int:
+    from generator.kinematics import posture_report
+    from generator.render import plot, posture_plot
+
     # The geometry comes first when describing a robot: motor ids may be filled in later.
     result = describe(args.path, hardware_errors_stop=False)
     robot, kin = result.robot, result.kinematics
@@ -113,24 +114,50 @@ def kinematics(con: Console, args: argparse.Namespace) -> int:
     return EXIT_OK if result.geometry_ok else EXIT_INVALID
 
 
-def _render_all(con: Console, paths: list[Path], jobs: int = 1) -> list[OutputSet] | None:
+def _render_all(con: Console, paths: list[Path], jobs: int = 1,
+                out: Path | None = None) -> list[OutputSet] | None:
     """Describe and render every robot, in `jobs` processes (0: one per CPU). Nothing is
-    returned when any description is invalid (so nothing gets written)."""
+    returned when any description is invalid (so nothing gets written). With `out`, a robot
+    whose folder there was generated from exactly its current inputs is taken from disk
+    (render/fresh.py) instead; not with --verbose, which shows what describing says."""
     targets = _targets(paths)
+    kept: dict[Path, OutputSet] = {}
+    if out is not None and not con.verbose:
+        for target in targets:
+            found = fresh.fresh_robot(out, resolve_description(target))
+            if found is not None:
+                kept[target] = found
+    done = _describe_and_render([t for t in targets if t not in kept], jobs)
+    con.diagnostics([d for result, _ in done for d in result.diagnostics])
+    if not all(result.ok for result, _ in done):
+        return None
+    described = {r.robot.ros.messages_package for r, _ in done if r.robot is not None}
+    sets = [s for _, s in done if s is not None] + list(kept.values())
+    packages = described | {p for s in kept.values() if (p := fresh.messages_package(s))}
+    return [*sorted(sets, key=lambda s: s.folder),
+            *(_messages(out, p, p in described) for p in sorted(packages))]
+
+
+def _describe_and_render(targets: list[Path], jobs: int) -> list[tuple[Described,
+                                                                       OutputSet | None]]:
     workers = (os.cpu_count() or 1) if jobs == 0 else jobs
     if workers > 1 and len(targets) > 1:
         context = multiprocessing.get_context("fork")
         with ProcessPoolExecutor(max_workers=min(workers, len(targets)),
                                  mp_context=context) as pool:
-            done = list(pool.map(describe_and_render, targets,
+            return list(pool.map(describe_and_render, targets,
                                  chunksize=max(1, len(targets) // (4 * workers))))
-    else:
-        done = [describe_and_render(t) for t in targets]
-    con.diagnostics([d for result, _ in done for d in result.diagnostics])
-    if not all(result.ok for result, _ in done):
-        return None
-    sets = [s for _, s in done if s is not None]
-    return combine(sets, [r.robot.ros.messages_package for r, _ in done if r.robot is not None])
+    return [describe_and_render(t) for t in targets]
+
+
+def _messages(out: Path | None, package: str, render_it: bool) -> OutputSet:
+    """A message package's output set: from disk when only unchanged robots use it."""
+    found = fresh.fresh_messages(out, package) if out is not None and not render_it else None
+    if found is not None:
+        return found
+    from generator.render.assemble import messages_output
+
+    return messages_output(package)
 
 
 def _folders(items: list[str]) -> dict[str, int]:
@@ -142,7 +169,7 @@ def _folders(items: list[str]) -> dict[str, int]:
 
 
 def generate(con: Console, args: argparse.Namespace) -> int:
-    sets = _render_all(con, args.paths, args.jobs)
+    sets = _render_all(con, args.paths, args.jobs, args.out)
     if sets is None:
         con.problem("mulinex-gen: nothing written (fix the errors above)")
         return EXIT_INVALID
@@ -170,7 +197,7 @@ def check(con: Console, args: argparse.Namespace) -> int:
         if not paths:
             con.say("no robot descriptions among the changed files")
             return EXIT_OK
-    sets = _render_all(con, paths, args.jobs)
+    sets = _render_all(con, paths, args.jobs, args.out)
     if sets is None:
         return EXIT_INVALID
     differences = output.check(args.out, sets)
@@ -207,6 +234,8 @@ def _new_target(robots_dir: Path, name: str, force: bool) -> Path:
 
 
 def _write_description(con: Console, target: Path, view: DescriptionView) -> Described:
+    from generator.render.environment import render
+
     output.atomic_write(target, render("description/robot.yaml.j2", v=view).encode("utf-8"))
     con.say(f"wrote {display_path(target)}")
     result = describe(target)
@@ -217,6 +246,9 @@ def _write_description(con: Console, target: Path, view: DescriptionView) -> Des
 
 
 def new(con: Console, args: argparse.Namespace) -> int:
+    from generator.integrate.scaffold import scaffold
+    from generator.source.urdf import UrdfParseError
+
     target = _new_target(args.robots_dir, args.name, args.force)
     if not args.urdf.is_file():
         raise UsageError(f"no URDF/xacro at {args.urdf}")
@@ -234,6 +266,8 @@ def new(con: Console, args: argparse.Namespace) -> int:
 
 
 def import_params(con: Console, args: argparse.Namespace) -> int:
+    from generator.integrate import migrate
+
     target = _new_target(args.robots_dir, args.name, args.force)
     doc, problems = load_yaml(args.config)
     if problems:
@@ -252,6 +286,8 @@ def import_params(con: Console, args: argparse.Namespace) -> int:
 
 
 def import_hardware(con: Console, args: argparse.Namespace) -> int:
+    from generator.integrate import hardware_import
+
     target = resolve_description(args.path)
     doc, problems = load_yaml(target)
     if problems:
@@ -289,6 +325,8 @@ def import_hardware(con: Console, args: argparse.Namespace) -> int:
 
 
 def schema_cmd(con: Console, args: argparse.Namespace) -> int:
+    from generator.source import schema, schema_doc
+
     if args.markdown:
         sys.stdout.write(schema_doc.markdown(schema.schema()))
     else:

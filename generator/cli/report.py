@@ -4,12 +4,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from generator.base.diagnostics import Diagnostic
 from generator.base.literals import human
-from generator.kinematics.derive import Kinematics
-from generator.model.robot import Robot
+
+if TYPE_CHECKING:  # types only: the kinematics stage imports CasADi
+    from generator.kinematics.derive import Kinematics
+    from generator.model.robot import Robot
 
 
 def _r(x: float, digits: int = 9) -> float:

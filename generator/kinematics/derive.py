@@ -28,6 +28,7 @@ import random
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
+from pathlib import Path
 from typing import Any
 
 import casadi as ca
@@ -57,6 +58,7 @@ from generator.kinematics.wheel_geometry import (
 )
 from generator.kinematics.wheel_physics import no_slip_rate
 from generator.model.robot import Robot, Wheel
+from generator.source import meshes
 from generator.source.load import PathKey, dotted
 
 Twist = tuple[float, float, float]
@@ -142,6 +144,8 @@ class Kinematics:
     # from the URDF chains in posture mode (they differ within `bound` on a CAD export).
     controller_ik: tuple[tuple[float, ...], ...] = ()
     controller_fk: tuple[tuple[float, ...], ...] = ()
+    # Every mesh file looked up for the geometry: an input of the robot (its manifest).
+    mesh_files: tuple[Path, ...] = ()
 
     @property
     def ok(self) -> bool:
@@ -585,6 +589,12 @@ def _tuples(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
 
 def derive(robot: Robot) -> Kinematics:
     """Geometry, parameters, closed-form IK/FK, checks and test vectors of `robot`'s wheels."""
+    with meshes.recording() as read:
+        kin = _derive(robot)
+    return dataclasses.replace(kin, mesh_files=tuple(dict.fromkeys(read)))
+
+
+def _derive(robot: Robot) -> Kinematics:
     diags = _Diags(robot)
     drive = robot.wheels.drive
     empty = Kinematics(drive, (), (), None, (), (), (), (), (), (), ())

@@ -2,7 +2,8 @@
 hardware_view, bringup_view, posture_view, posture_kinematics_view, parameters,
 controller_docs), the one
 Jinja environment (environment), which template makes which file (plan), the pictures (plot,
-posture_plot), every output set (assemble) and the atomic writes with a manifest (output).
+posture_plot), every output set (assemble), the atomic writes with a manifest (output) and
+what an output folder was generated from, to skip describing unchanged robots (fresh).
 
 May use: generator.base, generator.source, generator.model, generator.kinematics.
 """

@@ -7,7 +7,7 @@ from __future__ import annotations
 from generator.kinematics import posture_report
 from generator.kinematics.derive import Kinematics
 from generator.model.robot import Robot
-from generator.render import plan, plot, posture_plot
+from generator.render import fresh, plan, plot, posture_plot
 from generator.render.environment import format_cpp, render, xml_comment
 from generator.render.output import OutputSet
 from generator.render.view import controller_view, messages_view
@@ -32,7 +32,10 @@ def robot_output(robot: Robot, kin: Kinematics) -> OutputSet:
     if kin.posture is not None:
         svg = _with_provenance_comment(_postures_svg(robot, kin), view.provenance.line)
         files[plan.POSTURES_SVG] = svg.encode("utf-8")
-    return OutputSet(robot.name, files)
+    urdf = robot.facts.source.xacro_files or (robot.urdf.file,)
+    inputs = fresh.robot_inputs(robot.source, (*urdf, *kin.mesh_files), robot.urdf.packages,
+                                robot.ros.messages_package)
+    return OutputSet(robot.name, files, inputs)
 
 
 def _postures_svg(robot: Robot, kin: Kinematics) -> str:
@@ -45,7 +48,7 @@ def messages_output(package: str) -> OutputSet:
     view = messages_view(package)
     files = {path: render(entry.template, v=view).encode("utf-8")
              for entry, path in plan.message_entries(package)}
-    return OutputSet(package, files)
+    return OutputSet(package, files, fresh.messages_inputs(package))
 
 
 def outputs(robots: list[tuple[Robot, Kinematics]]) -> list[OutputSet]:

@@ -23,8 +23,10 @@ import json
 import os
 import re
 import tempfile
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from generator import __version__
 
@@ -39,10 +41,16 @@ class OutputError(Exception):
 class OutputSet:
     folder: str  # one path component below --out
     files: dict[str, bytes]  # path below the folder -> content (manifest excluded)
+    # What the files were generated from (render/fresh.py), recorded in the manifest; None:
+    # not recorded, so the next run describes the robot again.
+    inputs: Mapping[str, object] | None = None
+    # Read from disk and found to be what the manifest lists (render/fresh.py): `check` has
+    # nothing left to compare.
+    verified: bool = field(default=False, compare=False)
 
     def with_manifest(self) -> dict[str, bytes]:
-        entries = {p: _sha256(c) for p, c in self.files.items()}
-        return {**self.files, MANIFEST: _manifest_bytes(entries)}
+        entries = {p: sha256(c) for p, c in self.files.items()}
+        return {**self.files, MANIFEST: manifest_bytes(entries, self.inputs)}
 
 
 @dataclass
@@ -61,7 +69,7 @@ class Difference:
     diff: str
 
 
-def _safe_folder(out: Path, folder: str) -> Path:
+def safe_folder(out: Path, folder: str) -> Path:
     if not folder or folder in (".", "..") or "/" in folder or "\\" in folder \
             or not folder.isprintable():
         raise OutputError(f"unsafe output folder name {folder!r}")
@@ -80,7 +88,7 @@ def _safe_folder(out: Path, folder: str) -> Path:
     return target
 
 
-def _safe_file(folder: Path, rel: str) -> Path:
+def safe_file(folder: Path, rel: str) -> Path:
     parts = Path(rel).parts
     if Path(rel).is_absolute() or ".." in parts or not parts or "\0" in rel:
         raise OutputError(f"unsafe generated path {rel!r}")
@@ -100,31 +108,52 @@ def read_manifest(folder: Path) -> dict[str, str]:
     """path -> sha256 of what the last run generated here ({} when absent or unreadable).
 
     The manifest is the tool's own data but lives in the user's tree: whatever it says, no
-    entry leaves the folder (`_safe_file`), and only files whose bytes still have the listed
+    entry leaves the folder (`safe_file`), and only files whose bytes still have the listed
     hash are ever removed. A file inside the folder whose hash matches an entry cannot be
     told apart from a generated one: editing the manifest to list a file is a way to hand it
     to mulinex-gen. A manifest that is a symbolic link is not read.
     """
-    path = folder / MANIFEST
-    try:
-        if path.is_symlink():
-            return {}
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError, RecursionError):
-        return {}
-    files = data.get("files", {}) if isinstance(data, dict) else {}
+    data = read_manifest_data(folder)
+    files = data.get("files", {}) if data is not None else {}
     if not isinstance(files, dict):
         return {}
     return {k: v for k, v in files.items() if isinstance(k, str) and isinstance(v, str)}
 
 
-def _manifest_bytes(entries: dict[str, str]) -> bytes:
-    manifest = {"generator": "mulinex-gen", "version": __version__,
-                "files": dict(sorted(entries.items()))}
+def read_manifest_data(folder: Path) -> dict[str, Any] | None:
+    """The whole manifest of `folder` (None when absent, unreadable or a symbolic link)."""
+    path = folder / MANIFEST
+    try:
+        if path.is_symlink():
+            return None
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError, RecursionError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def manifest_bytes(entries: Mapping[str, str],
+                   inputs: Mapping[str, object] | None = None) -> bytes:
+    manifest: dict[str, object] = {"generator": "mulinex-gen", "version": __version__,
+                                   "files": dict(sorted(entries.items()))}
+    if inputs is not None:
+        manifest["inputs"] = inputs
     return (json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()
 
 
-def _sha256(content: bytes) -> str:
+def _without_inputs(manifest: bytes) -> object:
+    """A manifest as `check` compares it: the input record is a cache of the tool's, not
+    output (a refactored tool or another checkout re-describes, and finds the same files)."""
+    try:
+        data = json.loads(manifest)
+    except (ValueError, RecursionError):
+        return manifest
+    if isinstance(data, dict):
+        data.pop("inputs", None)
+    return data
+
+
+def sha256(content: bytes) -> str:
     return hashlib.sha256(content).hexdigest()
 
 
@@ -135,20 +164,38 @@ def _current(path: Path) -> bytes | None:
         return None
 
 
-def atomic_write(path: Path, content: bytes) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+def atomic_write(path: Path, content: bytes, sync: bool = True) -> None:
+    tmp = _stage(path, content, sync)
     try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(content)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
+
+
+def _stage(path: Path, content: bytes, sync: bool = False) -> str:
+    """`content` in a temporary file next to `path` (its name is what `_TEMP` matches)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(content)
+            if sync:
+                f.flush()
+                os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    return tmp
+
+
+def _discard(staged: list[tuple[str, Path]]) -> None:
+    for tmp, _ in staged:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
 
 
 # atomic_write's temporary files: `.<name>.<8 characters of mkstemp>.tmp`
@@ -164,12 +211,13 @@ class _Folder:
     files: dict[str, bytes]  # manifest excluded
     paths: dict[str, Path]
     old: dict[str, str]
+    inputs: Mapping[str, object] | None
 
 
 def _prepare(out: Path, output: OutputSet) -> _Folder:
-    folder = _safe_folder(out, output.folder)
+    folder = safe_folder(out, output.folder)
     old = read_manifest(folder)
-    paths = {rel: _safe_file(folder, rel) for rel in [*output.files, MANIFEST]}
+    paths = {rel: safe_file(folder, rel) for rel in [*output.files, MANIFEST]}
     for rel, path in paths.items():
         if path.is_symlink():
             raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
@@ -182,7 +230,7 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
         if current is not None and current != output.files[rel]:
             raise OutputError(f"{path} exists but mulinex-gen did not generate it (it is not "
                               f"in {folder / MANIFEST}); move it away to generate it")
-    return _Folder(output.folder, folder, dict(output.files), paths, old)
+    return _Folder(output.folder, folder, dict(output.files), paths, old, output.inputs)
 
 
 def write(out: Path, sets: list[OutputSet]) -> Report:
@@ -211,24 +259,37 @@ def write(out: Path, sets: list[OutputSet]) -> Report:
 
 
 def _write_folder(item: _Folder, report: Report) -> None:
-    entries = {rel: _sha256(content) for rel, content in item.files.items()}
+    entries = {rel: sha256(content) for rel, content in item.files.items()}
     manifest_path = item.paths[MANIFEST]
     added = {rel: h for rel, h in entries.items() if rel not in item.old}
-    if added:
-        atomic_write(manifest_path, _manifest_bytes({**item.old, **added}))
+    if added:  # flushed with the files below, before any of them is renamed into place
+        atomic_write(manifest_path, manifest_bytes({**item.old, **added}), sync=False)
     _remove_stale_temporaries(item, report)
-    for rel, content in sorted(item.files.items()):
-        path = item.paths[rel]
-        shown = f"{item.name}/{rel}"
-        if _current(path) == content:
-            report.unchanged.append(shown)
-        else:
-            atomic_write(path, content)
-            report.written.append(shown)
-    _remove_obsolete(item.folder, item.name, item.old, set(item.files), report)
-    final = _manifest_bytes(entries)
-    if _current(manifest_path) != final:
-        atomic_write(manifest_path, final)
+    pending: list[tuple[str, Path]] = []  # (temporary, target), not renamed yet
+    manifest: str | None = None
+    try:
+        for rel, content in sorted(item.files.items()):
+            path = item.paths[rel]
+            if _current(path) == content:
+                report.unchanged.append(f"{item.name}/{rel}")
+            else:
+                pending.append((_stage(path, content), path))
+                report.written.append(f"{item.name}/{rel}")
+        final = manifest_bytes(entries, item.inputs)
+        manifest = _stage(manifest_path, final) if _current(manifest_path) != final else None
+        if pending or manifest is not None or added:
+            # One flush of every staged file, then the renames: on a power loss a renamed
+            # file never has empty contents, at one sync per folder instead of one per file.
+            os.sync()
+        while pending:
+            os.replace(*pending[0])
+            pending.pop(0)
+        _remove_obsolete(item.folder, item.name, item.old, set(item.files), report)
+        if manifest is not None:  # last: once the folder holds what it lists
+            os.replace(manifest, manifest_path)
+    except BaseException:
+        _discard([*pending, *([(manifest, manifest_path)] if manifest is not None else [])])
+        raise
 
 
 def _remove_stale_temporaries(item: _Folder, report: Report) -> None:
@@ -236,7 +297,7 @@ def _remove_stale_temporaries(item: _Folder, report: Report) -> None:
     names: dict[Path, set[str]] = {}
     for rel in [*item.paths, *item.old]:
         try:
-            path = _safe_file(item.folder, rel)
+            path = safe_file(item.folder, rel)
         except OutputError:
             continue
         names.setdefault(path.parent, set()).add(path.name)
@@ -254,13 +315,13 @@ def _remove_obsolete(folder: Path, name: str, old: dict[str, str], new: set[str]
                      report: Report) -> None:
     for rel in sorted(set(old) - new - {MANIFEST}):
         try:
-            path = _safe_file(folder, rel)
+            path = safe_file(folder, rel)
         except OutputError:
             continue  # a manifest entry that would escape the folder is never acted upon
         content = _current(path)
         if content is None:
             continue
-        if _sha256(content) != old[rel]:
+        if sha256(content) != old[rel]:
             report.kept.append(f"{name}/{rel}")
             continue
         path.unlink()
@@ -275,23 +336,26 @@ def check(out: Path, sets: list[OutputSet]) -> list[Difference]:
     """What `write` would change, as unified diffs (empty when up to date)."""
     found: list[Difference] = []
     for output in sets:
-        folder = _safe_folder(out, output.folder)
+        if output.verified:
+            continue
+        folder = safe_folder(out, output.folder)
         files = output.with_manifest()
         for rel, content in sorted(files.items()):
-            path = _safe_file(folder, rel)
+            path = safe_file(folder, rel)
             current = _current(path)
             shown = f"{output.folder}/{rel}"
             if current is None:
                 found.append(Difference(shown, "missing", f"missing: {shown}\n"))
-            elif current != content:
+            elif current != content and (rel != MANIFEST or _without_inputs(current)
+                                         != _without_inputs(content)):
                 found.append(Difference(shown, "changed", _diff(shown, current, content)))
         old = read_manifest(folder)
         for rel in sorted(set(old) - set(files)):
             try:
-                current = _current(_safe_file(folder, rel))
+                current = _current(safe_file(folder, rel))
             except OutputError:
                 continue  # never looked at: write() would not act on it either
-            if current is not None and _sha256(current) == old[rel]:
+            if current is not None and sha256(current) == old[rel]:
                 shown = f"{output.folder}/{rel}"
                 found.append(Difference(shown, "obsolete", f"obsolete: {shown} "
                                         "(generated before, no longer produced)\n"))

@@ -11,10 +11,11 @@ caller turns it into a warning.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import warnings
 import xml.etree.ElementTree as ET
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -29,6 +30,22 @@ from generator.source.load import printable
 
 FORMATS = (".stl", ".dae", ".obj")
 MAX_MESH_BYTES = 256 * 1024 * 1024  # a CAD wheel is a few MB; refuse what cannot be one
+
+
+# The files `vertices` looked at while `recording()` is active (the inputs of one robot).
+_RECORDERS: list[list[Path]] = []
+
+
+@contextlib.contextmanager
+def recording() -> Iterator[list[Path]]:
+    """Collect every mesh file looked up inside (also those missing or refused): they are
+    inputs of the robot being described, recorded in its manifest."""
+    found: list[Path] = []
+    _RECORDERS.append(found)
+    try:
+        yield found
+    finally:
+        _RECORDERS.remove(found)
 
 
 class MeshError(Exception):
@@ -61,6 +78,8 @@ class MeshFiles:
     def vertices(self, filename: str) -> np.ndarray:
         """The (n, 3) vertices [m] of the mesh `filename` names, in the mesh's own frame."""
         path = self.resolve(filename)
+        for found in _RECORDERS:
+            found.append(path)
         shown = printable(display_path(path))[:300]
         try:
             stat = path.stat()
