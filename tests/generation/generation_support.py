@@ -133,3 +133,13 @@ def compile_and_run_core_tests(robot_dir: Path, name: str, tmp_path: Path) -> st
     assert run.returncode == 0, run.stdout[-6000:]
     return subprocess.run([str(build / "test_core"), "--gtest_list_tests"], capture_output=True,
                           text=True, check=True).stdout
+
+
+def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    """(exit code, stdout, stderr) of `mulinex-gen argv...` in-process."""
+    try:
+        code = main(list(argv))
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else 2
+    out, err = capsys.readouterr()
+    return code, out, err

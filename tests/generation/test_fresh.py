@@ -18,12 +18,11 @@ from pathlib import Path
 
 import pytest
 from exports import hub, stl_ascii
-from generation_support import ROBOTS
+from generation_support import ROBOTS, run
 
 import generator
 from generator.base.resources import resource
 from generator.cli import commands
-from generator.cli import main as cli
 from generator.pipeline import Described, describe_and_render
 from generator.render import environment, fresh, output
 from generator.render.output import MANIFEST, OutputSet
@@ -33,14 +32,6 @@ SKIDSTEER_WHEEL = ('<origin xyz="0 0 0" rpy="${pi/2} 0 0"/>\n        <geometry><
 MESH_WHEEL = '<origin xyz="0 -0.02 0" rpy="0 0 0"/><geometry><mesh filename="wheel.stl"/>' \
     '</geometry>'
 
-
-def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    try:
-        code = cli.main(list(argv))
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 2
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def edit(path: Path, old: str, new: str) -> None:

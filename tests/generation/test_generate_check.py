@@ -23,6 +23,7 @@ from generation_support import (
     ROBOT_NAMES,
     ROBOTS,
     read_tree,
+    run,
     snapshot,
 )
 
@@ -89,15 +90,6 @@ def generate_report(out: str) -> tuple[dict[str, tuple[int, ...]], tuple[object,
         assert written + unchanged == files, folder
     return rows, (summary[1], *totals)
 
-
-def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    """(exit code, stdout, stderr) of `mulinex-gen argv...` in-process."""
-    try:
-        code = cli.main(list(argv))
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 2
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def tree_of(sets: list[OutputSet]) -> dict[str, bytes]:
