@@ -7,17 +7,19 @@ UsageError / OutputError raised here are turned into exit code 2 by cli.main.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import multiprocessing
 import os
 import sys
 import xml.etree.ElementTree as ET
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from generator.base import naming
-from generator.base.diagnostics import display_path
+from generator.base.diagnostics import Diagnostic, display_path
 from generator.cli import report
 from generator.cli.console import Console
 from generator.pipeline import (
@@ -114,12 +116,31 @@ def kinematics(con: Console, args: argparse.Namespace) -> int:
     return EXIT_OK if result.geometry_ok else EXIT_INVALID
 
 
-def _render_all(con: Console, paths: list[Path], jobs: int = 1,
+@dataclass(frozen=True)
+class _Rendered:
+    """What the commands keep of one described robot (its model is dropped: memory stays flat
+    over many robots, and a worker process sends back little)."""
+
+    diagnostics: tuple[Diagnostic, ...]
+    ok: bool
+    messages_package: str | None
+    output: OutputSet | None  # spooled
+
+
+def _render_one(spool: Path, target: Path) -> _Rendered:
+    result, made = describe_and_render(target)
+    package = result.robot.ros.messages_package if result.robot is not None else None
+    return _Rendered(result.diagnostics, result.ok, package,
+                     output.spooled(spool, made) if made is not None else None)
+
+
+def _render_all(con: Console, paths: list[Path], spool: Path, jobs: int = 1,
                 out: Path | None = None) -> list[OutputSet] | None:
-    """Describe and render every robot, in `jobs` processes (0: one per CPU). Nothing is
-    returned when any description is invalid (so nothing gets written). With `out`, a robot
-    whose folder there was generated from exactly its current inputs is taken from disk
-    (render/fresh.py) instead; not with --verbose, which shows what describing says."""
+    """Describe and render every robot, in `jobs` processes (0: one per CPU), the files parked
+    in `spool`. Nothing is returned when any description is invalid (so nothing gets written).
+    With `out`, a robot whose folder there was generated from exactly its current inputs is
+    taken from disk (render/fresh.py) instead; not with --verbose, which shows what describing
+    says."""
     targets = _targets(paths)
     kept: dict[Path, OutputSet] = {}
     if out is not None and not con.verbose:
@@ -127,27 +148,27 @@ def _render_all(con: Console, paths: list[Path], jobs: int = 1,
             found = fresh.fresh_robot(out, resolve_description(target))
             if found is not None:
                 kept[target] = found
-    done = _describe_and_render([t for t in targets if t not in kept], jobs)
-    con.diagnostics([d for result, _ in done for d in result.diagnostics])
-    if not all(result.ok for result, _ in done):
+    done = _describe_and_render([t for t in targets if t not in kept], spool, jobs)
+    con.diagnostics([d for result in done for d in result.diagnostics])
+    if not all(result.ok for result in done):
         return None
-    described = {r.robot.ros.messages_package for r, _ in done if r.robot is not None}
-    sets = [s for _, s in done if s is not None] + list(kept.values())
+    described = {r.messages_package for r in done if r.messages_package is not None}
+    sets = [r.output for r in done if r.output is not None] + list(kept.values())
     packages = described | {p for s in kept.values() if (p := fresh.messages_package(s))}
     return [*sorted(sets, key=lambda s: s.folder),
             *(_messages(out, p, p in described) for p in sorted(packages))]
 
 
-def _describe_and_render(targets: list[Path], jobs: int) -> list[tuple[Described,
-                                                                       OutputSet | None]]:
+def _describe_and_render(targets: list[Path], spool: Path, jobs: int) -> list[_Rendered]:
     workers = (os.cpu_count() or 1) if jobs == 0 else jobs
+    work = functools.partial(_render_one, spool)
     if workers > 1 and len(targets) > 1:
         context = multiprocessing.get_context("fork")
         with ProcessPoolExecutor(max_workers=min(workers, len(targets)),
                                  mp_context=context) as pool:
-            return list(pool.map(describe_and_render, targets,
+            return list(pool.map(work, targets,
                                  chunksize=max(1, len(targets) // (4 * workers))))
-    return [describe_and_render(t) for t in targets]
+    return [work(t) for t in targets]
 
 
 def _messages(out: Path | None, package: str, render_it: bool) -> OutputSet:
@@ -169,7 +190,12 @@ def _folders(items: list[str]) -> dict[str, int]:
 
 
 def generate(con: Console, args: argparse.Namespace) -> int:
-    sets = _render_all(con, args.paths, args.jobs, args.out)
+    with output.Spool() as spool:
+        return _generate(con, args, spool.root)
+
+
+def _generate(con: Console, args: argparse.Namespace, spool: Path) -> int:
+    sets = _render_all(con, args.paths, spool, args.jobs, args.out)
     if sets is None:
         con.problem("mulinex-gen: nothing written (fix the errors above)")
         return EXIT_INVALID
@@ -197,10 +223,11 @@ def check(con: Console, args: argparse.Namespace) -> int:
         if not paths:
             con.say("no robot descriptions among the changed files")
             return EXIT_OK
-    sets = _render_all(con, paths, args.jobs, args.out)
-    if sets is None:
-        return EXIT_INVALID
-    differences = output.check(args.out, sets)
+    with output.Spool() as spool:
+        sets = _render_all(con, paths, spool.root, args.jobs, args.out)
+        if sets is None:
+            return EXIT_INVALID
+        differences = output.check(args.out, sets)
     for d in differences:
         sys.stdout.write(d.diff)
     if differences:

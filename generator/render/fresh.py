@@ -28,6 +28,7 @@ from generator.render.output import (
     MANIFEST,
     OutputError,
     OutputSet,
+    SpooledFiles,
     manifest_bytes,
     read_manifest_data,
     safe_file,
@@ -113,9 +114,9 @@ def _robot_name(description: Path) -> str | None:
     return name if isinstance(name, str) else None
 
 
-def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], dict[str, bytes]] | None:
-    """A folder's manifest and its files, when every file still has the listed bytes and the
-    manifest is exactly what the tool writes."""
+def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], SpooledFiles] | None:
+    """A folder's manifest and its files (read when needed), when every file still has the
+    listed bytes and the manifest is exactly what the tool writes."""
     try:
         folder = safe_folder(out, folder_name)
         data = read_manifest_data(folder)
@@ -125,22 +126,19 @@ def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], dict[str, byt
         inputs = data.get("inputs")
         if not isinstance(listed, dict) or not isinstance(inputs, dict):
             return None
-        files: dict[str, bytes] = {}
+        names: dict[str, str] = {}
         for rel, digest in listed.items():
             path = safe_file(folder, rel)
-            if path.is_symlink() or not path.is_file():
+            if path.is_symlink() or not path.is_file() or sha256(path.read_bytes()) != digest:
                 return None
-            content = path.read_bytes()
-            if sha256(content) != digest:
-                return None
-            files[rel] = content
+            names[rel] = os.fspath(path)
         if (folder / MANIFEST).read_bytes() != manifest_bytes(listed, inputs):
             return None
     except (OutputError, OSError, ValueError):
         return None
     if inputs.get("tool") != tool_fingerprint():
         return None
-    return inputs, files
+    return inputs, SpooledFiles(names, listed)
 
 
 def fresh_robot(out: Path, description: Path) -> OutputSet | None:

@@ -22,8 +22,9 @@ import hashlib
 import json
 import os
 import re
+import shutil
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -37,10 +38,61 @@ class OutputError(Exception):
     """The output location is unsafe or unwritable (usage error)."""
 
 
+class SpooledFiles(Mapping[str, bytes]):
+    """Rendered files parked in a spool folder, read back when written or compared: a run over
+    many robots then holds the names of their files, not their bytes (and a worker process
+    hands back names, not megabytes)."""
+
+    def __init__(self, names: Mapping[str, str], digests: Mapping[str, str] | None = None) \
+            -> None:
+        self._names = dict(names)  # path below the output folder -> spooled file
+        # Expected sha256 per path, for files read where another program may change them.
+        self._digests = dict(digests or {})
+
+    def __getitem__(self, rel: str) -> bytes:
+        with open(self._names[rel], "rb") as f:
+            content = f.read()
+        if rel in self._digests and sha256(content) != self._digests[rel]:
+            raise OutputError(f"{self._names[rel]} changed while mulinex-gen was running; "
+                              "run it again")
+        return content
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._names)
+
+    def __len__(self) -> int:
+        return len(self._names)
+
+
+class Spool:
+    """A private temporary folder for rendered files, removed on leaving the `with` block."""
+
+    def __init__(self) -> None:
+        self.root = Path(tempfile.mkdtemp(prefix="mulinex-gen-spool-"))
+
+    def __enter__(self) -> Spool:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        shutil.rmtree(self.root, ignore_errors=True)
+
+
+def spooled(root: Path, output: OutputSet) -> OutputSet:
+    """`output` with its files moved into the spool folder `root` (one subfolder per set)."""
+    where = Path(tempfile.mkdtemp(dir=root))
+    names = {}
+    for i, (rel, content) in enumerate(output.files.items()):
+        name = os.fspath(where / str(i))
+        with open(name, "wb") as f:
+            f.write(content)
+        names[rel] = name
+    return OutputSet(output.folder, SpooledFiles(names), output.inputs, output.verified)
+
+
 @dataclass(frozen=True)
 class OutputSet:
     folder: str  # one path component below --out
-    files: dict[str, bytes]  # path below the folder -> content (manifest excluded)
+    files: Mapping[str, bytes]  # path below the folder -> content (manifest excluded)
     # What the files were generated from (render/fresh.py), recorded in the manifest; None:
     # not recorded, so the next run describes the robot again.
     inputs: Mapping[str, object] | None = None
@@ -208,7 +260,7 @@ class _Folder:
 
     name: str
     folder: Path
-    files: dict[str, bytes]  # manifest excluded
+    files: Mapping[str, bytes]  # manifest excluded
     paths: dict[str, Path]
     old: dict[str, str]
     inputs: Mapping[str, object] | None
@@ -230,7 +282,7 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
         if current is not None and current != output.files[rel]:
             raise OutputError(f"{path} exists but mulinex-gen did not generate it (it is not "
                               f"in {folder / MANIFEST}); move it away to generate it")
-    return _Folder(output.folder, folder, dict(output.files), paths, old, output.inputs)
+    return _Folder(output.folder, folder, output.files, paths, old, output.inputs)
 
 
 def write(out: Path, sets: list[OutputSet]) -> Report:
