@@ -216,6 +216,89 @@ def variants(counts: list[int], work: Path) -> dict[str, Any]:
     return results
 
 
+# ---- issue 25 targets: ratios measured in this run ------------------------------------------
+
+_CLI_RSS = ("import resource, sys, time\n"
+            "from generator.cli.main import main\n"
+            "t = time.perf_counter(); code = main(sys.argv[1:]); t = time.perf_counter() - t\n"
+            "print(code, t, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)\n")
+
+
+def _cli_run(args: list[str]) -> tuple[float, float]:
+    """(seconds inside main, peak RSS [MB]) of the CLI in a fresh process."""
+    proc = subprocess.run([sys.executable, "-c", _CLI_RSS, *args], cwd=ROOT, check=True,
+                          capture_output=True, text=True)
+    code, seconds, rss = proc.stdout.splitlines()[-1].split()
+    if code != "0":
+        sys.exit(f"generation.py: mulinex-gen {' '.join(args[:2])} exited {code}")
+    return float(seconds), float(rss)
+
+
+def _syncs_per_robot(work: Path) -> float:
+    """os.fsync + os.sync calls of one robot's first write (with its message package)."""
+    from generator import pipeline
+    from generator.render import assemble, output
+
+    d = pipeline.describe(make_variants(work / "sync_variant", 1, 60000)[0])
+    sets = assemble.outputs([(d.robot, d.kinematics)])  # type: ignore[list-item]
+    count = [0]
+    real_fsync, real_sync = os.fsync, os.sync
+
+    def fsync(fd: Any) -> None:
+        count[0] += 1
+        real_fsync(fd)
+
+    def sync() -> None:
+        count[0] += 1
+        real_sync()
+
+    os.fsync, os.sync = fsync, sync
+    try:
+        output.write(work / "sync_out", sets)
+    finally:
+        os.fsync, os.sync = real_fsync, real_sync
+    return count[0] / 1.0
+
+
+def targets(work: Path, n: int, repeat: int, xacro_ms: float | None) -> dict[str, Any]:
+    """The issue-25 ratios: per variant vs one xacro expansion, `-j 2` vs `-j 1`, peak RSS of
+    10 vs n variants, a no-change `check` vs the CLI's start-up, its growth per robot."""
+    small = make_variants(work / "t_small", 10, 200000)
+    big = make_variants(work / "t_big", n, 210000)
+    big_j = make_variants(work / "t_big_j", n, 220000)  # new names and geometry: no cache
+    t_small, rss_small = _cli_run(["generate", "-q", "--out", str(work / "t_small_out"),
+                                   *map(str, small)])
+    t_big, rss_big = _cli_run(["generate", "-q", "--out", str(work / "t_big_out"),
+                               *map(str, big)])
+    t_big_j, _ = _cli_run(["generate", "-q", "-j", "2", "--out", str(work / "t_big_j_out"),
+                           *map(str, big_j)])
+    check_small = [_cli_run(["check", "--out", str(work / "t_small_out"), *map(str, small)])[0]
+                   for _ in range(repeat)]
+    check_big = [_cli_run(["check", "--out", str(work / "t_big_out"), *map(str, big)])[0]
+                 for _ in range(repeat)]
+    fleet_out = work / "t_fleet"
+    timed_process(["generate", "--out", str(fleet_out)], ROOT)
+    check = [timed_process(["check", "--out", str(fleet_out)], ROOT)[0] for _ in range(repeat)]
+    startup = [timed_process(["--version"], ROOT)[0] for _ in range(repeat)]
+    per_ms = t_big / n * 1000
+    found: dict[str, Any] = {
+        "variants": n, "per_variant_ms": per_ms, "per_variant_10_ms": t_small / 10 * 1000,
+        "xacro_expand_ms": xacro_ms,
+        "per_variant_over_xacro": per_ms / xacro_ms if xacro_ms else None,
+        "generate_j1_s": t_big, "generate_j2_s": t_big_j, "j2_speedup": t_big / t_big_j,
+        "peak_rss_10_mb": rss_small, f"peak_rss_{n}_mb": rss_big,
+        "peak_rss_ratio": rss_big / rss_small,
+        "fleet_check_s": statistics.median(check), "cli_startup_s": statistics.median(startup),
+        "check_over_startup": statistics.median(check) / statistics.median(startup),
+        "check_growth_ms_per_robot": (statistics.median(check_big) - statistics.median(
+            check_small)) / (n - 10) * 1000,
+        "syncs_per_robot_write": _syncs_per_robot(work),
+    }
+    for name in ("t_small", "t_big", "t_big_j", "t_small_out", "t_big_out", "t_big_j_out"):
+        shutil.rmtree(work / name, ignore_errors=True)
+    return found
+
+
 # ---- profiles -------------------------------------------------------------------------------
 
 def _match(func: tuple[str, int, str], suffix: str, name: str) -> bool:
@@ -407,6 +490,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--profile-robots", type=int, default=20,
                         help="variants in the profiled run (0: no profile)")
     parser.add_argument("--json", type=Path, help="write the results here")
+    parser.add_argument("--target-variants", type=int, default=1000,
+                        help="variants of the issue-25 targets run (0: skip it)")
     args = parser.parse_args(argv)
     counts = [int(x) for x in args.variants.split(",") if x]
 
@@ -432,6 +517,15 @@ def main(argv: list[str] | None = None) -> int:
         fr = results["first_robot"]
         step(f"  fresh interpreter: imports {fr['imports_s']:.2f} s, first robot "
              f"{fr['first_robot_s']:.2f} s, second robot {fr['second_robot_s']:.2f} s")
+        if args.target_variants > 10:
+            step(f"issue-25 targets: CLI generate of 10 and {args.target_variants} variants "
+                 "(-j 1, -j 2), no-change check vs start-up (fresh processes)")
+            xacro = results["probes"].get("xacro_expand_omnicar_ms")
+            results["targets"] = targets(work, args.target_variants, args.repeat,
+                                         xacro if isinstance(xacro, float) else None)
+            for key, value in results["targets"].items():
+                step(f"  {key}: {value:.3f}" if isinstance(value, float) else
+                     f"  {key}: {value}")
         step("variants in one process (describe + outputs + write):")
         results["variants"] = variants(counts, work)
         results["peak_rss_mb"] = peak_rss_mb(resource.RUSAGE_SELF)

@@ -413,7 +413,29 @@ def generation_entry(gen: dict[str, Any]) -> dict[str, Any]:
         "first_robot": gen.get("first_robot", {}),
         "probes": gen.get("probes", {}),
         "profile_stages": gen.get("profile", {}).get("stages", []),
+        "targets": gen.get("targets", {}),
     }
+
+
+def _print_targets(t: dict[str, Any]) -> None:
+    """The issue-25 ratios, each measured within this run."""
+    if not t:
+        return
+    n = t["variants"]
+    over = t.get("per_variant_over_xacro")
+    say(f"  per variant ({n}, one process): {t['per_variant_ms']:.0f} ms = "
+        f"{over or float('nan'):.2f}x one xacro expansion  target <= 1.5: "
+        f"{verdict(over is not None and over <= 1.5)}")
+    say(f"  generate -j 2 vs -j 1 ({n} variants): {t['j2_speedup']:.2f}x faster  target >= 1.5: "
+        f"{verdict(t['j2_speedup'] >= 1.5)}")
+    say(f"  peak RSS 10 vs {n} variants: {t['peak_rss_10_mb']:.0f} / "
+        f"{t[f'peak_rss_{n}_mb']:.0f} MB = {t['peak_rss_ratio']:.2f}  target <= 1.10: "
+        f"{verdict(t['peak_rss_ratio'] <= 1.10)}")
+    say(f"  no-change fleet check vs CLI start-up: {t['fleet_check_s']:.2f} / "
+        f"{t['cli_startup_s']:.2f} s = {t['check_over_startup']:.2f}  target <= 1.2: "
+        f"{verdict(t['check_over_startup'] <= 1.2)}; "
+        f"+{t['check_growth_ms_per_robot']:.1f} ms per unchanged robot")
+    say(f"  syncs per robot written: {t['syncs_per_robot_write']:.0f}")
 
 
 def verdict(ok: bool) -> str:
@@ -498,6 +520,7 @@ def print_table(results: dict[str, Any]) -> None:
             say(f"  {n:>5} variants in one process: {s:8.2f} s  ({per:6.1f} ms/robot){note}; "
                 f"generate -j 0: {par:.2f} s")
         say(f"  peak RSS: {gen['peak_rss_mb']:.0f} MB")
+        _print_targets(gen.get("targets", {}))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -238,10 +238,16 @@ def _cached_formats(targets: dict[str, str]) -> tuple[dict[str, str], Path | Non
     if directory is None:
         return found, None
     for path, text in targets.items():
-        entry = directory / hashlib.sha256((_format_key() + text).encode()).hexdigest()
-        with contextlib.suppress(OSError, UnicodeDecodeError):
-            found[path] = entry.read_text(encoding="utf-8")
+        with contextlib.suppress(OSError, UnicodeDecodeError), \
+                open(_entry(directory, text), encoding="utf-8") as f:
+            found[path] = f.read()
     return found, directory
+
+
+def _entry(directory: Path, text: str) -> str:
+    """A cache entry's path as a plain string: pathlib interns every name it parses, and a
+    run over many robots would keep every entry name it ever looked up."""
+    return os.path.join(directory, hashlib.sha256((_format_key() + text).encode()).hexdigest())
 
 
 CACHE_ENTRIES = 4000  # about 200 MB at most; beyond it new texts are formatted, not kept
@@ -258,10 +264,12 @@ def _cache_has_room(directory: Path) -> bool:
 def _remember(directory: Path | None, text: str, formatted: str) -> None:
     if directory is None or not _cache_has_room(directory):
         return
-    entry = directory / hashlib.sha256((_format_key() + text).encode()).hexdigest()
+    entry = _entry(directory, text)
+    head, name = os.path.split(entry)
+    tmp = os.path.join(head, f".{name}.{os.getpid()}.tmp")
     try:  # write-then-rename: a concurrent reader never sees half an entry
-        tmp = entry.with_name(f".{entry.name}.{os.getpid()}.tmp")
-        tmp.write_text(formatted, encoding="utf-8")
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(formatted)
         os.replace(tmp, entry)
     except OSError:
         pass

@@ -79,10 +79,10 @@ class Spool:
 
 def spooled(root: Path, output: OutputSet) -> OutputSet:
     """`output` with its files moved into the spool folder `root` (one subfolder per set)."""
-    where = Path(tempfile.mkdtemp(dir=root))
+    where = tempfile.mkdtemp(dir=root)  # a string: pathlib would intern every unique name
     names = {}
     for i, (rel, content) in enumerate(output.files.items()):
-        name = os.fspath(where / str(i))
+        name = os.path.join(where, str(i))
         with open(name, "wb") as f:
             f.write(content)
         names[rel] = name
