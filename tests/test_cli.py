@@ -189,7 +189,8 @@ def test_usage_error_process_contract() -> None:
 
 
 def test_an_internal_error_is_exit_3_and_never_drift(capsys: pytest.CaptureFixture[str],
-                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+                                                     monkeypatch: pytest.MonkeyPatch,
+                                                     tmp_path: Path) -> None:
     """A fault of the tool (here: rendering raises) is not an invalid description (1) nor,
     for `check`, an out-of-date tree: exit 3 with "internal error", what failed and where."""
     from generator.render import assemble
@@ -197,8 +198,8 @@ def test_an_internal_error_is_exit_3_and_never_drift(capsys: pytest.CaptureFixtu
     def broken(*_: object) -> None:
         raise KeyError("v.posture_kinematics")
     monkeypatch.setattr(assemble, "robot_output", broken)
-    monkeypatch.setattr("generator.pipeline.robot_output", broken)
-    code, out, err = run(capsys, "check", "robots/skidsteer")
+    # an empty --out: nothing recorded, so the robot is described and rendered
+    code, out, err = run(capsys, "check", "--out", str(tmp_path), "robots/skidsteer")
     assert code == 3
     assert err.startswith("mulinex-gen: internal error in `check`: KeyError: "
                           "'v.posture_kinematics' at pipeline.py:")
@@ -206,4 +207,4 @@ def test_an_internal_error_is_exit_3_and_never_drift(capsys: pytest.CaptureFixtu
     assert "please report it" in err
     monkeypatch.setenv("MULINEX_GEN_TRACEBACK", "1")
     with pytest.raises(KeyError):
-        cli.main(["check", "robots/skidsteer"])
+        cli.main(["check", "--out", str(tmp_path), "robots/skidsteer"])
