@@ -114,12 +114,10 @@ def _urdf_facts(doc: SourceDoc, data: dict[str, object], found: list[Diagnostic]
                                     f"cannot load {urdf['file']!r}: {exc}"))
         return None
     try:
-        facts = parse_urdf(expanded.text, expanded.source)
+        return parse_urdf(expanded.text, expanded.source)
     except UrdfParseError as exc:
         found.extend(expanded.source.diagnostic(p) for p in exc.problems)
         return None
-    found.extend(facts.warnings)
-    return facts
 
 
 def robots_for_files(files: list[Path], robots_dir: Path) -> list[Path]:

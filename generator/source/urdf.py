@@ -108,8 +108,6 @@ class UrdfFacts:
     marks: Mapping[str, Mark] = field(default_factory=dict, repr=False, compare=False)
     source: UrdfSource = field(default=UrdfSource(Path("robot.urdf")), repr=False,
                                compare=False)
-    # Located warnings about the URDF's numbers (urdf_values: what is odd but loads).
-    warnings: tuple[Diagnostic, ...] = field(default=(), repr=False, compare=False)
     root_has_inertia: bool = False  # the root link has an <inertial> (KDL ignores it)
     # `xml` without the links no kinematics needs (urdf_prune), and those links.
     pruned_xml: str = field(default="", repr=False, compare=False)
@@ -265,8 +263,7 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     if root.tag != "robot":
         raise _problem(doc, root, f"the root element is <{root.tag}>, expected <robot>; "
                        "a URDF is a <robot name=...> element")
-    found = urdf_values.check(doc)
-    problems = [p for p in found if p.severity is Severity.ERROR]
+    problems = urdf_values.check(doc)
     if problems:
         raise UrdfParseError(problems)
     marks = {key: doc.mark(elem) for key, elem in urdf_values.elements(doc)}
@@ -288,14 +285,12 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
                                                      "cannot load the URDF")])
     links = {e.get("name", ""): LinkFact(e.get("name", ""), _shapes(e)) for e in root.iter("link")}
     joints = {j.name: j for j in (_joint(e) for e in root.findall("joint"))}
-    where = source or UrdfSource(Path("robot.urdf"))
     root_link = _single_root(doc, links, joints)
     inertia = any(e.get("name") == root_link and e.find("inertial") is not None
                   for e in root.findall("link"))
     return UrdfFacts(root.get("name", ""), root_link, joints, links,
-                     hashlib.sha256(canonical.encode()).hexdigest(), canonical, marks, where,
-                     tuple(where.diagnostic(p) for p in found if p not in problems), inertia,
-                     kinematic, dropped)
+                     hashlib.sha256(canonical.encode()).hexdigest(), canonical, marks,
+                     source or UrdfSource(Path("robot.urdf")), inertia, kinematic, dropped)
 
 
 _NAMED = re.compile(r"\b(link|joint)\s*\[([^\]]*)\]", re.IGNORECASE)

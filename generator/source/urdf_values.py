@@ -16,7 +16,6 @@ from collections.abc import Callable, Iterator
 
 import numpy as np
 
-from generator.base.diagnostics import Severity
 from generator.source.load import printable
 from generator.source.urdf_xml import UrdfProblem, UrdfXml
 
@@ -70,10 +69,10 @@ class _Checker:
         self.owner = ""
 
     def problem(self, elem: ET.Element, path: str, message: str,
-                attribute: str | None = None, severity: Severity = Severity.ERROR) -> None:
+                attribute: str | None = None) -> None:
         value = elem.get(attribute) if attribute is not None else None
         self.problems.append(UrdfProblem(
-            self.doc.mark(elem, attribute), path, message, severity, element=self.owner,
+            self.doc.mark(elem, attribute), path, message, element=self.owner,
             attribute=(attribute, value) if attribute is not None and value is not None
             else None))
 

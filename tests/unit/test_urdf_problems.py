@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from generator.base.diagnostics import Severity, display_path
+from generator.base.diagnostics import display_path
 from generator.pipeline import describe
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -28,11 +28,6 @@ def mutant(tmp: Path, robot: str, old: str, new: str, count: int = -1) -> Path:
 def errors(robot_dir: Path) -> list[str]:
     result = describe(robot_dir)
     return [d.format(robot_dir) for d in result.diagnostics if d.is_error]
-
-
-def warnings(robot_dir: Path) -> list[str]:
-    result = describe(robot_dir)
-    return [d.format(robot_dir) for d in result.diagnostics if d.severity is Severity.WARNING]
 
 
 @pytest.fixture(autouse=True)
