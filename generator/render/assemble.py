@@ -22,7 +22,7 @@ def _with_provenance_comment(svg: str, line: str) -> str:
 
 def robot_output(robot: Robot, kin: Kinematics) -> OutputSet:
     view = controller_view(robot, kin)
-    texts = {path: render(entry.template, v=view)
+    texts = {path: render(entry.template, v=view, f=view.features)
              for entry, path in plan.controller_entries(view)}
     texts = format_cpp(texts)
     files = {path: text.encode("utf-8") for path, text in texts.items()}

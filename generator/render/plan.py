@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from generator.render.view import CORE_CONCEPTS, CORE_TESTS, MESSAGES, ControllerView
+from generator.render.view import CORE_CONCEPTS, CORE_TESTS, MESSAGES, ControllerView, has
 
 Condition = Callable[[ControllerView], bool]
 
@@ -28,12 +28,9 @@ class Entry:
         return path
 
 
-def _concept(name: str) -> Condition:
-    return lambda v: name in v.core_concepts
-
-
-def _test(name: str) -> Condition:
-    return lambda v: name in v.core_tests
+def _needs(feature: str | None) -> Condition | None:
+    """The condition of a file that exists when `feature` (model/features.py) is enabled."""
+    return None if feature is None else lambda v: has(v.features, feature)
 
 
 CONTROLLER: tuple[Entry, ...] = (
@@ -42,8 +39,8 @@ CONTROLLER: tuple[Entry, ...] = (
     Entry("controller/__pkg__/__pkg__.xml.j2"),
     Entry("controller/__pkg__/.clang-format.j2"),
     Entry("controller/__pkg__/include/__pkg__/core.hpp.j2"),
-    *(Entry(f"controller/__pkg__/include/__pkg__/core/{c}.hpp.j2", _concept(c))
-      for c in CORE_CONCEPTS),
+    *(Entry(f"controller/__pkg__/include/__pkg__/core/{c}.hpp.j2", _needs(need))
+      for c, need in CORE_CONCEPTS),
     Entry("controller/__pkg__/include/__pkg__/ros2_compat.hpp.j2"),
     Entry("controller/__pkg__/include/__pkg__/__pkg__.hpp.j2"),
     Entry("controller/__pkg__/src/__pkg__.cpp.j2"),
@@ -56,7 +53,7 @@ CONTROLLER: tuple[Entry, ...] = (
     Entry("controller/__pkg__/launch/__robot___control.launch.py.j2"),
     Entry("controller/__pkg__/rviz/__robot__.rviz.j2"),
     Entry("controller/__pkg__/test/core_test_support.hpp.j2"),
-    *(Entry(f"controller/__pkg__/test/test_{t}.cpp.j2", _test(t)) for t in CORE_TESTS),
+    *(Entry(f"controller/__pkg__/test/test_{t}.cpp.j2", _needs(need)) for t, need in CORE_TESTS),
     Entry("controller/__pkg__/test/test_load___controller__.cpp.j2"),  # ros2_controllers'
     Entry("controller/__pkg__/test/test___robot___bringup.py.j2"),  # launch_testing
     Entry("controller/__pkg__/README.md.j2"),

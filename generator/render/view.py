@@ -16,6 +16,7 @@ from generator.base import naming
 from generator.base.literals import cpp_double, human, yaml_double
 from generator.kinematics.derive import Kinematics, Vector
 from generator.model import hardware
+from generator.model.features import Features, features
 from generator.model.robot import Robot
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
@@ -27,12 +28,23 @@ from generator.render.posture_view import PostureView, SafetyView, postures_view
 MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState",
             "OmniMulinexCommand", "Counter")
 # The core's concept headers (include/<pkg>/core/<concept>.hpp, composed by core.hpp) and
-# GoogleTests (test/test_<name>.cpp); which of them a robot has is decided in _core_parts().
-CORE_CONCEPTS = ("robot", "params", "state_machine", "kinematics", "posture_functions",
-                 "posture_kinematics", "twist_filter", "references",
-                 "wheel_commands", "trajectory", "postures", "safety", "config")
-CORE_TESTS = ("state_machine", "config", "kinematics", "posture_kinematics", "twist",
-              "wheel_modes", "references", "postures", "safety")
+# GoogleTests (test/test_<name>.cpp), each with the feature (model/features.py) it needs.
+CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
+    ("features", None), ("robot", None), ("params", None), ("state_machine", None),
+    ("kinematics", "twist"), ("posture_functions", "posture_kinematics"),
+    ("posture_kinematics", "posture_kinematics"), ("twist_filter", "twist"),
+    ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
+    ("postures", "postures"), ("safety", "safety"), ("config", None))
+CORE_TESTS: tuple[tuple[str, str | None], ...] = (
+    ("state_machine", None), ("config", None), ("kinematics", "twist"),
+    ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
+    ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
+    ("safety", "safety"))
+
+
+def has(features: Features, feature: str | None) -> bool:
+    """Whether a part that needs `feature` (None: every robot) exists."""
+    return feature is None or bool(getattr(features, feature))
 
 
 @dataclass(frozen=True)
@@ -98,13 +110,10 @@ class ControllerView:
     update_rate: int
     messages_package: str
     message_headers: dict[str, str]
-    sim: bool  # the joints use the sim interface set (wheels velocity, joints effort)
     system_name: str  # the <ros2_control> tag's name
     hardware: HardwareView  # the profile's tags, hardware table and bring-up
     drive: str
-    has_ik: bool
-    mecanum: bool
-    differential: bool
+    features: Features  # what this controller has (model/features.py)
     motors: tuple[MotorView, ...]
     wheels: tuple[MotorView, ...]
     joints: tuple[MotorView, ...]
@@ -119,7 +128,6 @@ class ControllerView:
     postures: tuple[PostureView, ...]
     max_segments: int  # most segments (waypoints + target) of any posture
     safety: SafetyView | None  # None: no supervisor
-    has_wheel_modes: bool  # ik and direct wheel modes (robots with an IK)
     wheel_mode: str  # initial: ik | direct
     lpf_enabled: bool
     lpf_cutoff: str
@@ -139,9 +147,6 @@ class ControllerView:
     deadline_misses_to_inactive: int
     sim_kp: str
     sim_kd: str
-    pub_odom: bool
-    pub_performance: bool
-    pub_distributors: bool
     base_link: str
     ik_vectors: tuple[VectorView, ...]
     fk_vectors: tuple[VectorView, ...]
@@ -156,12 +161,54 @@ class ControllerView:
     parameters: tuple[RosParameter, ...]  # every ROS parameter (see parameters.py)
     parameter_tree: tuple[Node, ...]  # the same, nested by their dotted names
     has_layout_svg: bool
-    core_concepts: tuple[str, ...]  # the core/<concept>.hpp headers this robot has
-    core_tests: tuple[str, ...]  # its test/test_<name>.cpp files
     urdf_robot_name: str
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
     macro: str  # prefix of the package's own preprocessor macros
     guards: dict[str, str]  # header file name -> include guard
+
+    @property
+    def core_concepts(self) -> tuple[str, ...]:
+        """The core/<concept>.hpp headers this robot has."""
+        return tuple(c for c, need in CORE_CONCEPTS if has(self.features, need))
+
+    @property
+    def core_tests(self) -> tuple[str, ...]:
+        """Its test/test_<name>.cpp files."""
+        return tuple(t for t, need in CORE_TESTS if has(self.features, need))
+
+    # The old names of features, still read by the adapter's templates (src/, the adapter
+    # header, CMakeLists.txt, package.xml, README.md): thin aliases until they read `f`.
+    @property
+    def has_ik(self) -> bool:
+        return self.features.twist
+
+    @property
+    def has_wheel_modes(self) -> bool:
+        return self.features.wheel_modes
+
+    @property
+    def mecanum(self) -> bool:
+        return self.features.lateral
+
+    @property
+    def differential(self) -> bool:
+        return self.features.track_width
+
+    @property
+    def sim(self) -> bool:
+        return self.features.sim
+
+    @property
+    def pub_odom(self) -> bool:
+        return self.features.odometry
+
+    @property
+    def pub_performance(self) -> bool:
+        return self.features.performance
+
+    @property
+    def pub_distributors(self) -> bool:
+        return self.features.distributor_states
 
 
 @dataclass(frozen=True)
@@ -239,19 +286,6 @@ def _urdf_root(robot: Robot) -> ET.Element:
     return root
 
 
-def _core_parts(robot: Robot, names: tuple[str, ...]) -> tuple[str, ...]:
-    """The concept headers or tests of `names` this robot's core has."""
-    ik, wheels, joints = robot.wheels.has_ik, bool(robot.wheels.wheels), bool(robot.joints)
-    postures = joints and bool(robot.postures)
-    posture_kinematics = ik and joints and robot.wheels.kinematics == "posture"
-    present = {"posture_functions": posture_kinematics, "posture_kinematics": posture_kinematics,
-               "kinematics": ik, "twist_filter": ik, "twist": ik, "references": joints,
-               "wheel_commands": wheels, "wheel_modes": wheels,
-               "trajectory": joints and (postures or robot.safety.enabled),
-               "postures": postures, "safety": robot.safety.enabled}
-    return tuple(n for n in names if present.get(n, True))
-
-
 def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     motors = _motors(robot)
     commands, states = _interfaces(robot)
@@ -277,13 +311,10 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         update_rate=robot.ros.update_rate,
         messages_package=robot.ros.messages_package,
         message_headers={m: naming.message_header(m) for m in MESSAGES},
-        sim=robot.hardware.sim,
         system_name=robot.hardware.system_name,
         hardware=hardware_view(robot, package),
         drive=w.drive,
-        has_ik=w.has_ik,
-        mecanum=w.drive == "mecanum",
-        differential=w.drive == "differential",
+        features=features(robot),
         motors=motors,
         wheels=tuple(m for m in motors if m.wheel),
         joints=tuple(m for m in motors if not m.wheel),
@@ -299,7 +330,6 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         postures=postures,
         max_segments=max_segments,
         safety=safety,
-        has_wheel_modes=w.has_ik,
         wheel_mode=w.mode,
         lpf_enabled=w.twist_filter.enabled,
         lpf_cutoff=yaml_double(w.twist_filter.cutoff_frequency),
@@ -319,9 +349,6 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         deadline_misses_to_inactive=robot.command.deadline_misses_to_inactive,
         sim_kp=yaml_double(robot.hardware.sim_kp),
         sim_kd=yaml_double(robot.hardware.sim_kd),
-        pub_odom=robot.publish.odometry and w.has_ik,
-        pub_performance=robot.publish.performance and not robot.hardware.sim,
-        pub_distributors=bool(robot.distributors) and not robot.hardware.sim,
         base_link=robot.urdf.base_link,
         ik_vectors=_vectors(kin.ik_vectors),
         fk_vectors=_vectors(kin.fk_vectors),
@@ -337,15 +364,13 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         parameters=rows,
         parameter_tree=tree(rows),
         has_layout_svg=bool(kin.geometry),
-        core_concepts=_core_parts(robot, CORE_CONCEPTS),
-        core_tests=_core_parts(robot, CORE_TESTS),
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
         macro=package.upper(),
         guards={name: naming.header_guard(package, name) for name in
                 ("core.hpp", "ros2_compat.hpp", f"{package}.hpp",
                  "test/core_test_support.hpp",
-                 *(f"core/{concept}.hpp" for concept in CORE_CONCEPTS))},
+                 *(f"core/{concept}.hpp" for concept, _ in CORE_CONCEPTS))},
     )
 
 

@@ -355,10 +355,10 @@ private:
         }
       }
     }
-    if constexpr (HasJointsTimeout<Q>::value) {
+    if constexpr (features::kJoints) {
       p.joints_reference_timeout = 0.1;
     }
-    if constexpr (HasWheelsTimeout<Q>::value) {
+    if constexpr (features::kWheels) {
       p.wheels_reference_timeout = 0.1;
     }
     if constexpr (T::kSafety) {

@@ -1,5 +1,5 @@
 // Shared by the property harness and the allocation check: includes the robot's core
-// (selected by the MULINEX_* macros the CMakeLists.txt passes), detects what it has, and a
+// (selected by the MULINEX_* macros the CMakeLists.txt passes), what it has (its features.hpp), and a
 // small seeded random number generator.
 #ifndef MULINEX_PROPERTIES__COMMON_HPP_
 #define MULINEX_PROPERTIES__COMMON_HPP_
@@ -105,35 +105,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMax = std::numeric_limits<double>::max();
 constexpr double kControlPeriod = 0.002;  // controller_manager update rate 500 Hz
 
-// ---------------------------------------------------------------------------------------------
-// Feature detection: what this robot's core has (members are detected, never named directly).
-#define MULINEX_DETECT(NAME, EXPR)                             \
-  template <class T, class = void>                             \
-  struct NAME : std::false_type                                \
-  {                                                            \
-  };                                                           \
-  template <class T>                                           \
-  struct NAME<T, std::void_t<decltype(EXPR)>> : std::true_type \
-  {                                                            \
-  }
-MULINEX_DETECT(HasTwist, std::declval<T &>().has_twist);
-MULINEX_DETECT(HasReference, std::declval<T &>().reference);
-MULINEX_DETECT(HasWheelCommand, std::declval<T &>().wheel_command);
-MULINEX_DETECT(HasHeartbeats, std::declval<T &>().heartbeats);
-MULINEX_DETECT(HasWheelModes, std::declval<T &>().wheel_mode());
-MULINEX_DETECT(HasPostures, std::declval<T &>().postures);
-MULINEX_DETECT(HasPostureKinematics, std::declval<T &>().posture_kinematics());
-MULINEX_DETECT(HasSafety, std::declval<T &>().safety);
-MULINEX_DETECT(HasDefaultConfig, std::declval<T &>().safety.default_config);
-MULINEX_DETECT(HasWheelsTimeout, std::declval<T &>().wheels_reference_timeout);
-MULINEX_DETECT(HasJointsTimeout, std::declval<T &>().joints_reference_timeout);
-MULINEX_DETECT(HasSimEffort, std::declval<T &>().sim_effort);
-MULINEX_DETECT(HasSimGains, std::declval<T &>().sim_kp);
-MULINEX_DETECT(HasMecanum, std::declval<T &>().driveshaft_x);
-MULINEX_DETECT(HasTrackWidth, std::declval<T &>().track_width);
-MULINEX_DETECT(HasTemperature, std::declval<T &>().temperature);
-MULINEX_DETECT(HasVoltage, std::declval<T &>().distributor_voltage);
-#undef MULINEX_DETECT
+// What this robot's core has: the generator's decisions (core/features.hpp), never guessed.
+namespace features = ::MULINEX_NAMESPACE::core::features;
 
 struct NoUpdate
 {
@@ -181,18 +154,18 @@ struct Types
   using Commands = CommandsT;
   using Reference = typename ReferenceOf<InputsT>::type;
   using WheelCommand = typename WheelCommandOf<InputsT>::type;
-  static constexpr bool kIk = HasTwist<InputsT>::value;
-  static constexpr bool kJoints = HasReference<InputsT>::value;
-  static constexpr bool kWheelCommands = HasWheelCommand<InputsT>::value;
-  static constexpr bool kWheelModes = HasWheelModes<CoreT>::value;
-  static constexpr bool kPostures = HasPostures<ParamsT>::value;
-  static constexpr bool kPostureKinematics = HasPostureKinematics<CoreT>::value;  // J(q)
-  static constexpr bool kSafety = HasSafety<ParamsT>::value;
-  static constexpr bool kHeartbeat = HasHeartbeats<InputsT>::value;
-  static constexpr bool kStrategyJoints = HasDefaultConfig<ParamsT>::value;  // damping exists
-  static constexpr bool kTemperature = HasTemperature<StateT>::value;
-  static constexpr bool kVoltage = HasVoltage<StateT>::value;
-  static constexpr bool kSim = HasSimEffort<CommandsT>::value;
+  static constexpr bool kIk = features::kTwist;
+  static constexpr bool kJoints = features::kJoints;
+  static constexpr bool kWheelCommands = features::kWheels;
+  static constexpr bool kWheelModes = features::kWheelModes;
+  static constexpr bool kPostures = features::kPostures;
+  static constexpr bool kPostureKinematics = features::kPostureKinematics;  // J(q)
+  static constexpr bool kSafety = features::kSafety;
+  static constexpr bool kHeartbeat = features::kSafety;
+  static constexpr bool kStrategyJoints = features::kSafetyStrategy;  // damping exists
+  static constexpr bool kTemperature = features::kTelemetry;
+  static constexpr bool kVoltage = features::kTelemetry;
+  static constexpr bool kSim = features::kSim;
   static_assert(kJoints == (J > 0), "joint references exist iff the robot has joints");
   static_assert(kWheelCommands == (W > 0), "direct wheel commands exist iff the robot has wheels");
   static_assert(W + J == M, "motors are wheels then joints");

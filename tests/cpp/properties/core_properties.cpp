@@ -843,7 +843,7 @@ private:
            a.params.lpf_cutoff_freq == e.params.lpf_cutoff_freq &&
            a.params.twist_limit_x == e.params.twist_limit_x;
     }
-    if constexpr (HasWheelsTimeout<typename T::Params>::value) {
+    if constexpr (features::kWheels) {
       ok = ok && a.params.wheels_reference_timeout == e.params.wheels_reference_timeout;
     }
     if constexpr (T::kSafety) {

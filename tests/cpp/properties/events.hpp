@@ -157,13 +157,13 @@ public:
   template <class Q>
   static void randomize_timeouts(Q & p, Rng & r)
   {
-    if constexpr (HasWheelsTimeout<Q>::value) {
+    if constexpr (features::kWheels) {
       p.wheels_reference_timeout = timeout(r, p.wheels_reference_timeout);
     }
-    if constexpr (HasJointsTimeout<Q>::value) {
+    if constexpr (features::kJoints) {
       p.joints_reference_timeout = timeout(r, p.joints_reference_timeout);
     }
-    if constexpr (HasSimGains<Q>::value) {
+    if constexpr (features::kSim) {
       p.sim_kp = r.chance(0.1) ? 0.0 : r.uniform(0.0, 500.0);
       p.sim_kd = r.chance(0.1) ? 0.0 : r.uniform(0.0, 50.0);
     }
@@ -181,7 +181,7 @@ public:
         return k == 0 ? 0.0 : (k == 1 ? d : r.uniform(0.01, 8.0));  // 0: the axis disabled
       };
       p.twist_limit_x = draw_limit(p.twist_limit_x);
-      if constexpr (HasMecanum<Q>::value) {
+      if constexpr (features::kLateral) {
         p.twist_limit_y = draw_limit(p.twist_limit_y);
       } else if (r.chance(0.2)) {
         p.twist_limit_y = r.uniform(0.0, 3.0);  // differential: vy has no effect on the wheels
@@ -193,12 +193,12 @@ public:
           {p.lpf_cutoff_freq, r.uniform(0.05, 5.0), r.uniform(5.0, 200.0), 1e6, 1e-3}});
       p.wheel_mode_direct = r.chance(0.3);
     }
-    if constexpr (HasMecanum<Q>::value) {
+    if constexpr (features::kLateral) {
       p.driveshaft_x = r.uniform(0.02, 1.5);
       p.driveshaft_y = r.uniform(0.02, 1.5);
       p.mecanum_angle = r.chance(0.6) ? 135.0 : r.uniform(10.0, 170.0);
     }
-    if constexpr (HasTrackWidth<Q>::value) {
+    if constexpr (features::kTrackWidth) {
       p.track_width = r.uniform(0.05, 3.0);
     }
     (void)p;

@@ -2,7 +2,7 @@
 //
 // ROS-free core of the quadruped controller: the state machine (INACTIVE / ACTIVE / TRANSITION,
 // overridden by the safety supervisor) and the command assembly on fixed-size arrays. Each concept lives in
-// its own header under core/ (robot, params, state_machine, references, trajectory, postures, safety, config); this class wires them. C++17,
+// its own header under core/ (features, robot, params, state_machine, references, trajectory, postures, safety, config); this class wires them. C++17,
 // header-only. No heap allocation, no locks, no exceptions and no string handling in update();
 // the ros2_control adapter only copies interfaces in and out and moves messages.
 #ifndef QUADRUPED_CONTROLLER__CORE_HPP_
@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "quadruped_controller/core/features.hpp"
 #include "quadruped_controller/core/robot.hpp"
 #include "quadruped_controller/core/params.hpp"
 #include "quadruped_controller/core/state_machine.hpp"

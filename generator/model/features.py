@@ -1,0 +1,94 @@
+"""What a robot's controller has: every feature decided once, from the description.
+
+Templates, the output plan and the generated `core/features.hpp` read only this object;
+nothing downstream restates a condition. Each feature also names the ROS packages and
+message headers it needs, so the build files can be rendered from it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+from generator.model.robot import Robot, Wheels
+
+
+@dataclass(frozen=True)
+class Dependency:
+    """A ROS package a feature needs, and the C++ headers of its messages it includes."""
+
+    package: str
+    headers: tuple[str, ...] = ()
+
+
+# feature -> what it needs beyond the packages every controller depends on
+DEPENDENCIES: dict[str, tuple[Dependency, ...]] = {
+    "safety": (Dependency("std_msgs", ("std_msgs/msg/empty.hpp", "std_msgs/msg/u_int8.hpp")),),
+    "posture_kinematics": (Dependency("std_msgs", ("std_msgs/msg/u_int64.hpp",)),),
+    "twist": (Dependency("geometry_msgs", ("geometry_msgs/msg/twist.hpp",)),),
+    "odometry": (Dependency("geometry_msgs", ("geometry_msgs/msg/twist_stamped.hpp",)),),
+}
+
+
+@dataclass(frozen=True)
+class Features:
+    twist: bool  # the wheels follow a base twist through an IK (and report odometry)
+    wheels: bool  # the robot has wheels: direct wheel commands
+    wheel_modes: bool  # ik and direct wheel modes (wheels with an IK)
+    lateral: bool  # the drive has a lateral axis (vy is commandable)
+    track_width: bool  # the drive's geometry is a track width (two sides)
+    joints: bool  # the robot has joints: joint references
+    postures: bool  # posture transitions (the TRANSITION mode)
+    posture_kinematics: bool  # the IK follows the measured leg posture, J(q)
+    safety: bool  # the safety supervisor
+    safety_strategy: bool  # its critical strategy moves the joints (damping, default_config)
+    trajectory: bool  # joint trajectories (postures or the critical strategy)
+    holds_wheels: bool  # something holds the wheels at velocity 0 (TRANSITION or DAMPING)
+    wheel_lock: bool  # ... and there are wheels to lock where they stood
+    sim: bool  # the sim interface set (effort-driven joints)
+    telemetry: bool  # the hardware's motor and distributor telemetry (not sim)
+    odometry: bool  # ~/odom is published
+    performance: bool  # ~/performance is published
+    distributor_states: bool  # ~/distributors_state is published
+
+    def enabled(self) -> tuple[str, ...]:
+        return tuple(f.name for f in fields(self) if getattr(self, f.name))
+
+    @property
+    def dependencies(self) -> tuple[Dependency, ...]:
+        return tuple(d for name in self.enabled() for d in DEPENDENCIES.get(name, ()))
+
+    @property
+    def packages(self) -> tuple[str, ...]:
+        """The packages the enabled features need, sorted, each once."""
+        return tuple(sorted({d.package for d in self.dependencies}))
+
+    @property
+    def constants(self) -> tuple[tuple[str, bool], ...]:
+        """(C++ constant name, value) of every feature, for core/features.hpp."""
+        return tuple(("k" + f.name.title().replace("_", ""), getattr(self, f.name))
+                     for f in fields(self))
+
+
+def drive_features(wheels: Wheels) -> tuple[bool, bool, bool]:
+    """(twist, lateral, track_width) of the drive: the one place that reads the drive."""
+    return (wheels.has_ik, wheels.drive == "mecanum", wheels.drive == "differential")
+
+
+def features(robot: Robot) -> Features:
+    twist, lateral, track_width = drive_features(robot.wheels)
+    wheels, joints = bool(robot.wheels.wheels), bool(robot.joints)
+    postures = joints and bool(robot.postures)
+    safety = robot.safety.enabled
+    strategy = safety and joints
+    holds = postures or strategy
+    sim = robot.hardware.sim
+    return Features(
+        twist=twist, wheels=wheels, wheel_modes=twist and wheels, lateral=lateral,
+        track_width=track_width, joints=joints, postures=postures,
+        posture_kinematics=twist and joints and robot.wheels.kinematics == "posture",
+        safety=safety, safety_strategy=strategy, trajectory=joints and holds,
+        holds_wheels=holds, wheel_lock=wheels and holds, sim=sim, telemetry=not sim,
+        odometry=robot.publish.odometry and twist,
+        performance=robot.publish.performance and not sim,
+        distributor_states=bool(robot.distributors) and not sim,
+    )
