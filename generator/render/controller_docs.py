@@ -5,24 +5,24 @@ of the view stage: each line is decided here, the README template only prints th
 
 from __future__ import annotations
 
+from generator.model.features import Features
 from generator.model.robot import Robot
 
 
-def state_diagram(robot: Robot) -> str:
+def state_diagram(robot: Robot, f: Features) -> str:
     """A Mermaid stateDiagram-v2 of this controller's modes (and safety states)."""
-    w = robot.wheels
     stop = "emergency_srv"
-    if w.has_ik:
+    if f.twist:
         stop += f"<br/>{robot.command.deadline_misses_to_inactive} twist deadline misses (ik mode)"
     lines = ["stateDiagram-v2", "    [*] --> INACTIVE: on_activate",
              "    INACTIVE --> ACTIVE: activate_srv", f"    ACTIVE --> INACTIVE: {stop}"]
-    if robot.joints and robot.postures:
+    if f.postures:
         services = ", ".join(p.service for p in robot.postures)
         lines += [f"    INACTIVE --> TRANSITION: {services}",
                   f"    ACTIVE --> TRANSITION: {services}",
                   "    TRANSITION --> ACTIVE: posture reached",
                   "    TRANSITION --> INACTIVE: emergency_srv"]
-    if robot.safety.enabled:
+    if f.safety:
         lines += ["    state safety {", "        NORMAL --> WARNING: warm motor",
                   "        WARNING --> NORMAL: cooled (hysteresis)",
                   "        NORMAL --> CRITICAL", "        WARNING --> CRITICAL",
@@ -34,10 +34,8 @@ def state_diagram(robot: Robot) -> str:
     return "\n".join(lines)
 
 
-def differences(robot: Robot) -> tuple[str, ...]:
+def differences(f: Features) -> tuple[str, ...]:
     """What this controller does differently from omni_controller, as Markdown list items."""
-    w, sim, joints = robot.wheels, robot.hardware.sim, bool(robot.joints)
-    postures = joints and bool(robot.postures)
     out = [
         "- `update()` is real-time safe: fixed indices into the claimed interfaces (checked on "
         "activation), no strings, maps, heap allocation, exceptions or locks shared with the "
@@ -49,27 +47,27 @@ def differences(robot: Robot) -> tuple[str, ...]:
         "- Parameters are validated (generate_parameter_library validators and the core's "
         "checks) and tunable at run time; structural ones must match this package.",
     ]
-    if w.has_ik:
+    if f.twist:
         out += [
             "- `input_frequency` is a rate in Hz: the twist deadline is one period "
             "(omni_controller uses the value as milliseconds plus 5).",
             "- Twist limits are validated (>= 0; 0 disables an axis); activation and the end of a "
             "transition start from a zero twist (omni_controller may reuse a stale one).",
         ]
-    if w.drive == "mecanum":
+    if f.lateral:
         out.append("- The yaw term of the mecanum IK agrees with the physics for every roller "
                    "angle (omni_controller's `lx - ly cot(angle)` is right at 45/135 deg only).")
-    if postures:
+    if f.postures:
         out += [
             "- Postures are declared once (targets, waypoints, end gains, service) and checked "
             "against the URDF limits; durations must be > 0 (omni_controller commands NaN for a "
             "cycle when one is 0) and are stretched so no joint exceeds its URDF velocity limit; "
             "the trajectory's velocity is commanded as feed-forward (omni_controller sends 0).",
         ]
-        if w.has_ik:
+        if f.twist:
             out.append("- Twist deadline misses never stop a running transition (in "
                        "omni_controller the legs go limp midway).")
-    if sim and joints:
+    if f.sim and f.joints:
         out += [
             "- In sim, kp_scale and kd_scale scale the PD gains as on the hardware: legs are "
             "passive after a posture that ends with kp_scale 0, and INACTIVE damps them (omni_"
@@ -77,16 +75,16 @@ def differences(robot: Robot) -> tuple[str, ...]:
             "- `~/debug/joints_command` shows the position targets in sim too (omni_controller "
             "publishes 0, from which ik_controller then seeds its IK).",
         ]
-    if robot.safety.enabled:
+    if f.safety:
         out += [
             "- Safety: `ema_window_samples`, thresholds and durations are validated; "
             "`default_config` targets are read with the parameters, not every cycle; "
             "`~/emergency_srv` during DAMPING releases the motors (omni_controller ignores it).",
         ]
-        if sim:
+        if f.sim:
             out.append("- No under-voltage trip in sim, where no voltage is measured "
                        "(omni_controller trips because the unclaimed voltage reads 0).")
-    if w.wheels and w.has_ik:
+    if f.wheel_modes:
         out.append("- `~/set_wheel_mode` also restarts the twist filter from rest (omni_controller "
                    "keeps its state, stale after driving in direct mode); when both requests "
                    "arrive within one cycle, the last one wins.")

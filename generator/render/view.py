@@ -31,12 +31,14 @@ MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState",
 # GoogleTests (test/test_<name>.cpp), each with the feature (model/features.py) it needs.
 CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
     ("features", None), ("robot", None), ("params", None), ("state_machine", None),
+    ("counters", None), ("measured_state", None),
     ("kinematics", "twist"), ("posture_functions", "posture_kinematics"),
     ("posture_kinematics", "posture_kinematics"), ("twist_filter", "twist"),
     ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
-    ("postures", "postures"), ("safety", "safety"), ("config", None))
+    ("postures", "postures"), ("safety", "safety"), ("config", None),
+    ("posture_tracking", "posture_kinematics"), ("sim_effort", "sim"))
 CORE_TESTS: tuple[tuple[str, str | None], ...] = (
-    ("state_machine", None), ("config", None), ("kinematics", "twist"),
+    ("state_machine", None), ("measured_state", None), ("config", None), ("kinematics", "twist"),
     ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
     ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
     ("safety", "safety"))
@@ -298,6 +300,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     for wheel in w.wheels:
         positions.setdefault(wheel.position, []).append(wheel.joint)
     package = naming.controller_package(robot.name)
+    f = features(robot)
     return ControllerView(
         provenance=Provenance(__version__, robot.source_label),
         robot=robot.name,
@@ -314,7 +317,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         system_name=robot.hardware.system_name,
         hardware=hardware_view(robot, package),
         drive=w.drive,
-        features=features(robot),
+        features=f,
         motors=motors,
         wheels=tuple(m for m in motors if m.wheel),
         joints=tuple(m for m in motors if not m.wheel),
@@ -359,8 +362,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         kinematic_checks=tuple((c.name, c.ok, c.tolerance_text) for c in kin.checks),
         posture_kinematics=posture_kinematics_view(robot, kin),
         source_of=dict(p.sources) if p else {},
-        state_diagram=controller_docs.state_diagram(robot),
-        differences=controller_docs.differences(robot),
+        state_diagram=controller_docs.state_diagram(robot, f),
+        differences=controller_docs.differences(f),
         parameters=rows,
         parameter_tree=tree(rows),
         has_layout_svg=bool(kin.geometry),

@@ -81,6 +81,9 @@ REPLAY = re.compile(
 )
 
 
+FEATURE_FLAG = re.compile(r"inline constexpr bool (k\w+) = (true|false);")
+
+
 def core_text(robot: str) -> str:
     """Every header of the robot's generated core (core.hpp and core/*.hpp)."""
     include = CORES[robot].parent
@@ -89,7 +92,7 @@ def core_text(robot: str) -> str:
 
 @dataclass(frozen=True)
 class Features:
-    """What a generated core has, read from its headers (not from the harness' detection)."""
+    """What a generated core has, read from its core/features.hpp (the generator's decisions)."""
 
     twist: bool
     postures: bool
@@ -101,15 +104,16 @@ class Features:
 
     @classmethod
     def of(cls, robot: str) -> Features:
-        text = core_text(robot)
+        header = CORES[robot].parent / "core" / "features.hpp"
+        flags = dict(FEATURE_FLAG.findall(header.read_text(encoding="utf-8")))
         return cls(
-            twist="bool has_twist" in text,
-            postures="constexpr std::uint32_t posture_request(" in text,
-            wheel_modes="kRequestWheelModeDirect" in text,
-            safety="class SafetySupervisor" in text,
-            damping="class CriticalStrategyRun" in text,
-            distributors="kNumDistributors = 0;" not in text,
-            posture_kinematics="inline bool posture_moved(" in text,
+            twist=flags["kTwist"] == "true",
+            postures=flags["kPostures"] == "true",
+            wheel_modes=flags["kWheelModes"] == "true",
+            safety=flags["kSafety"] == "true",
+            damping=flags["kSafetyStrategy"] == "true",
+            distributors="kNumDistributors = 0;" not in core_text(robot),
+            posture_kinematics=flags["kPostureKinematics"] == "true",
         )
 
 
@@ -251,36 +255,36 @@ MUTANTS: dict[str, Mutant] = {
     ),
     "emergency_ignored_in_damping": Mutant(
         "quadruped",
-        (("core.hpp", "void apply_requests(",
+        (("core/safety.hpp", "void emergency(",
           "if (safety == SafetyState::kCritical || safety == SafetyState::kDamping) {",
           "if (safety == SafetyState::kCritical) {"),),
         "emergency_stops",
     ),
     "emergency_ignored_in_the_critical_cycle": Mutant(  # the core before the fix of 54129b3
         "omniquad",
-        (("core.hpp", "void apply_requests(",
+        (("core/safety.hpp", "void emergency(",
           "if (safety == SafetyState::kCritical || safety == SafetyState::kDamping) {",
           "if (safety == SafetyState::kDamping) {"),),
         "emergency_stops",
     ),
     "deadline_off_by_one": Mutant(
         "skidsteer",
-        (("core.hpp", "void apply_twist(",
-          "counters_.consecutive_deadline_misses >= config_.params.deadline_misses_to_inactive",
-          "counters_.consecutive_deadline_misses > config_.params.deadline_misses_to_inactive"),),
+        (("core/twist_filter.hpp", "bool step(",
+          "counters.consecutive_deadline_misses >= p.deadline_misses_to_inactive",
+          "counters.consecutive_deadline_misses > p.deadline_misses_to_inactive"),),
         "model_mode",
     ),
     "deadline_stop_during_transition": Mutant(
         "omniquad",
-        (("core.hpp", "void apply_twist(",
-          "mode_ == Mode::kActive && wheel_mode_ == WheelMode::kIk",
-          "mode_ != Mode::kInactive && wheel_mode_ == WheelMode::kIk"),),
+        (("core.hpp", "void step(",
+          "mode_ == Mode::kActive && wheels_.mode() == WheelMode::kIk",
+          "mode_ != Mode::kInactive && wheels_.mode() == WheelMode::kIk"),),
         "transition_diagram",
     ),
     "deadline_stop_in_direct_mode": Mutant(
         "skidsteer",
-        (("core.hpp", "void apply_twist(",
-          "mode_ == Mode::kActive && wheel_mode_ == WheelMode::kIk", "mode_ == Mode::kActive"),),
+        (("core.hpp", "void step(",
+          "mode_ == Mode::kActive && wheels_.mode() == WheelMode::kIk", "mode_ == Mode::kActive"),),
         "transition_diagram|model_mode",  # activate + the stop in one cycle: no visible change
     ),
     # ---- postures
@@ -292,13 +296,13 @@ MUTANTS: dict[str, Mutant] = {
     ),
     "transition_from_measured_in_active": Mutant(
         "omniquad",
-        (("core.hpp", "void start_transition(", "from[j] = mode_ == Mode::kActive",
-          "from[j] = mode_ == Mode::kTransition"),),
+        (("core/postures.hpp", "void start_from(", "from[j] = active ?",
+          "from[j] = active && false ?"),),
         "transition_starts_where_it_stands",
     ),
     "posture_end_gains_swapped": Mutant(
         "omniquad",
-        (("core.hpp", "void write_transition(",
+        (("core/postures.hpp", "bool write(",
           "out.kp_scale[m] = done ? target.end_kp_scale : 1.0;",
           "out.kp_scale[m] = done ? target.end_kd_scale : 1.0;"),),
         "posture_ends_at_target",
@@ -312,7 +316,7 @@ MUTANTS: dict[str, Mutant] = {
     "wheels_driven_during_transition": Mutant(
         "omniquad",
         (("core.hpp", "void write_transition(",
-          "write_wheels_held(kPostures[transition_.index()].lock_wheels, out);",
+          "write_wheels_held(transition_.locks_wheels(), out);",
           "write_active_wheels(now, out);"),),
         "transition_wheels_held",
     ),
@@ -324,8 +328,8 @@ MUTANTS: dict[str, Mutant] = {
     ),
     "reference_timeout_ignored": Mutant(
         "quadruped",
-        (("core.hpp", "if (reference_stale) {", "reference_.velocity.fill(0.0);",
-          "(void)reference_;"),),
+        (("core/references.hpp", "if (reference_stale) {", "targets_.velocity.fill(0.0);",
+          "(void)targets_;"),),
         "joint_commands_follow_reference",
     ),
     # ---- wheels: twist, filter, direct commands
@@ -337,25 +341,26 @@ MUTANTS: dict[str, Mutant] = {
     ),
     "filter_not_reset_on_activation": Mutant(
         "omnicar",
-        (("core.hpp", "void enter_active()", "filter_.reset();", "(void)filter_;"),),
+        (("core/twist_filter.hpp", "void activate(", "filter_.reset();", "(void)filter_;"),),
         "wheel_rates_follow_twist",
     ),
     "stale_ignores_clock_jump_back": Mutant(
         "skidsteer",
-        (("core.hpp", "bool twist_is_stale(",
-          "return !(age >= 0.0 && age <= config_.params.wheels_reference_timeout);",
-          "return !(age <= config_.params.wheels_reference_timeout);"),),
+        (("core/twist_filter.hpp", "bool stale(",
+          "return !(age >= 0.0 && age <= p.wheels_reference_timeout);",
+          "return !(age <= p.wheels_reference_timeout);"),),
         "stale_twist_stops_wheels|wheel_rates_follow_twist|counters",
     ),
     "direct_command_applied_when_inactive": Mutant(
         "omnicar",
-        (("core.hpp", "stamped in every state", "if (mode_ == Mode::kActive) {", "if (true) {"),),
+        (("core/wheel_commands.hpp", "stamped in every state", "if (mode == Mode::kActive) {",
+          "if (true || mode == Mode::kActive) {"),),
         "direct_wheels_follow_commands",
     ),
     # ---- safety supervisor
     "critical_leaves_the_mode": Mutant(
         "quadruped",
-        (("core.hpp", "case SafetyState::kCritical:", "mode_ = Mode::kInactive;", "(void)mode_;"),),
+        (("core.hpp", "bool write_safety(", "mode_ = Mode::kInactive;", "(void)mode_;"),),
         "critical_forces_inactive",
     ),
     "activation_allowed_in_warning": Mutant(
@@ -386,23 +391,24 @@ MUTANTS: dict[str, Mutant] = {
     ),
     "stopped_holds_the_joints": Mutant(
         "quadruped",
-        (("core.hpp", "case SafetyState::kStopped:", "write_inactive(out);",
-          "write_strategy(now, out);"),),
+        (("core/safety.hpp", "SafetyAction act(",
+          "case SafetyState::kStopped:\n        return SafetyAction::kRelease;",
+          "case SafetyState::kStopped:\n        return SafetyAction::kStrategy;"),),
         "stopped_released|inactive_released",
     ),
     # ---- wheel kinematics that follow the legs (wheels.kinematics: posture)
     "posture_never_reevaluated": Mutant(
         "omniquad",
-        (("core.hpp", "void track_posture()",
-          "if (posture_moved(q, evaluated_q_) || config_.params.wheel_rad != evaluated_radius_) {",
+        (("core/posture_tracking.hpp", "void step(",
+          "if (posture_moved(q, evaluated_q_) || p.wheel_rad != evaluated_radius_) {",
           "if (false && posture_moved(q, evaluated_q_)) {"),),
         "wheel_rates_follow_twist|wheel_rate_bound|counters",
     ),
     "posture_fallback_ignored": Mutant(
         "omniquad",
-        (("core.hpp", "void track_posture()",
-          "q[j] = legs_invalid_ ? commanded_legs_[j] : last_.position[kNumWheels + j];",
-          "q[j] = last_.position[kNumWheels + j];"),),
+        (("core/posture_tracking.hpp", "void step(",
+          "q[j] = legs_invalid_ ? commanded_legs_[j] : measured.position[kNumWheels + j];",
+          "q[j] = measured.position[kNumWheels + j];"),),
         "wheel_rates_follow_twist|wheel_rate_bound|counters",
     ),
     # ---- the allocation check
@@ -411,7 +417,7 @@ MUTANTS: dict[str, Mutant] = {
         (("core.hpp", "#define ", "#include <array>", "#include <array>\n#include <vector>"),
          ("core.hpp", "void update(double now,", "sanitize(measured);",
           "sanitize(measured);\n    std::vector<double> scratch(kNumMotors, 0.0);\n"
-          "    last_.position[0] += scratch[kNumMotors - 1];")),
+          "    input().position[0] += scratch[kNumMotors - 1];")),
         "alloc",
     ),
 }

@@ -70,6 +70,7 @@ if(BUILD_TESTING)
   # The ROS-free core, one test file per concept (with the kinematic test vectors of this robot).
   ament_add_gtest(test_omnicar_core
     test/test_state_machine.cpp
+    test/test_measured_state.cpp
     test/test_config.cpp
     test/test_kinematics.cpp
     test/test_twist.cpp

@@ -2,8 +2,9 @@
 //
 // Safety supervisor of the omnicar: the motor temperatures and the distributor
 // voltages through an exponential moving average, the age of the heartbeat; NORMAL -> WARNING ->
-// CRITICAL -> the critical strategy (DAMPING) -> STOPPED -> NORMAL. The core acts on the
-// state (core.hpp); this header decides it and runs the strategies. No allocation, no locks.
+// CRITICAL -> the critical strategy (DAMPING) -> STOPPED -> NORMAL. This header decides the
+// state, runs the strategies and tells the core what the state does to the motors (Safety);
+// the core forces INACTIVE and writes them. No allocation, no locks.
 #ifndef OMNICAR_CONTROLLER__CORE__SAFETY_HPP_
 #define OMNICAR_CONTROLLER__CORE__SAFETY_HPP_
 
@@ -15,6 +16,7 @@
 #include <limits>
 
 #include "omnicar_controller/core/params.hpp"
+#include "omnicar_controller/core/counters.hpp"
 #include "omnicar_controller/core/robot.hpp"
 #include "omnicar_controller/core/state_machine.hpp"
 
@@ -170,6 +172,101 @@ private:
   SafetyReadings readings_{};
   std::array<double, kNumMotors> temperature_{};
   std::array<double, kNumDistributors> voltage_{};
+};
+
+/// What the safety state does to the motors this cycle.
+enum class SafetyAction : std::uint8_t
+{
+  kNone = 0,      // NORMAL, WARNING (or switched off): the state machine writes them
+  kRelease = 1,   // released (INACTIVE)
+  kStrategy = 2,  // the critical strategy writes the joints, the wheels held (robots with joints)
+};
+
+/// The safety concept: the supervisor, the state it reported.
+class Safety
+{
+public:
+  /// on_activate, or switched off: NORMAL, the averages and the heartbeat forgotten.
+  void reset()
+  {
+    supervisor_.reset();
+    state_ = SafetyState::kNormal;
+  }
+
+  /// New parameters: switched off, it starts afresh when switched on again.
+  void configure(const SafetyParams & p)
+  {
+    if (!p.enabled) {
+      reset();
+    }
+  }
+
+  /// Sample the supervisor (when enabled) and remember the state it decided this cycle.
+  void step(
+    const SafetyParams & p, double now, std::uint32_t heartbeats, const State & measured,
+    Counters & counters)
+  {
+    if (!p.enabled) {
+      return;
+    }
+    if (heartbeats > 0U) {
+      supervisor_.heartbeat(now);
+    }
+    const SafetyState before = supervisor_.state();
+    state_ = supervisor_.sample(p, measured, now);
+    counters.safety_trips +=
+      (state_ == SafetyState::kCritical && before != SafetyState::kCritical) ? 1U : 0U;
+  }
+
+  /// An emergency request wins over anything else.
+  void emergency()
+  {
+    const SafetyState safety = supervisor_.state();
+    if (safety == SafetyState::kCritical || safety == SafetyState::kDamping) {
+      supervisor_.stop();  // the operator's stop ends the strategy: released now
+    }
+  }
+
+  /// CRITICAL stops; DAMPING cannot last; STOPPED releases.
+  SafetyAction act(const SafetyParams & p, double now, const State & measured)
+  {
+    if (!p.enabled) {
+      return SafetyAction::kNone;
+    }
+    switch (supervisor_.state()) {
+      case SafetyState::kCritical:
+        (void)now;
+        (void)measured;
+        supervisor_.stop();
+        return SafetyAction::kRelease;
+      case SafetyState::kDamping:
+        supervisor_.stop();
+        return SafetyAction::kRelease;
+      case SafetyState::kStopped:
+        return SafetyAction::kRelease;
+      case SafetyState::kNormal:
+      case SafetyState::kWarning:
+        break;
+    }
+    return SafetyAction::kNone;
+  }
+
+  /// After the cycle: the state to report; CRITICAL shows for the one cycle it lasts.
+  void settle()
+  {
+    if (state_ != SafetyState::kCritical) {
+      state_ = supervisor_.state();
+    }
+  }
+
+  /// The state reported after the last cycle, and the supervisor's own (what decisions read).
+  SafetyState state() const { return state_; }
+  SafetyState current() const { return supervisor_.state(); }
+  const SafetyReadings & readings() const { return supervisor_.readings(); }
+
+private:
+  SafetySupervisor supervisor_{};
+  SafetyState state_ = SafetyState::kNormal;
 };
 
 }  // namespace omnicar_controller::core

@@ -11,6 +11,7 @@
 #include <cstddef>
 
 #include "omniquad_controller/core/params.hpp"
+#include "omniquad_controller/core/references.hpp"
 #include "omniquad_controller/core/robot.hpp"
 #include "omniquad_controller/core/state_machine.hpp"
 #include "omniquad_controller/core/trajectory.hpp"
@@ -125,11 +126,46 @@ public:
     trajectory_.start(now, shape.profile, shape.segments, knots, p.postures[index].duration);
   }
 
+  /// -> TRANSITION from the measured (INACTIVE) or the last commanded (`active`) positions.
+  void start_from(
+    const Params & p, std::size_t index, double now, bool active, const JointTargets & commanded,
+    const State & measured)
+  {
+    Positions from{};
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      from[j] = active ? clamp(commanded.position[j], kLowerLimit[j], kUpperLimit[j])
+                       : measured_joint(measured, j);
+    }
+    start(p, index, now, from);
+  }
+
   /// Joint positions and rates at `now`; true once the posture is reached (positions exact).
   bool sample(double now, Positions & position, Positions & rate) const
   {
     return trajectory_.sample(now, position, rate);
   }
+
+  /// TRANSITION: the joints follow the trajectory (rates as feed-forward, kp/kd 1); at the
+  /// target the posture's end gains. True once reached, `position` where it ended.
+  bool write(const Params & p, double now, Commands & out, Positions & position) const
+  {
+    Positions rate{};
+    const bool done = sample(now, position, rate);
+    const PostureParams & target = p.postures[index_];
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      const std::size_t m = kNumWheels + j;
+      out.position[m] = position[j];
+      out.velocity[m] = rate[j];
+      out.effort[m] = 0.0;
+      out.kp_scale[m] = done ? target.end_kp_scale : 1.0;
+      out.kd_scale[m] = done ? target.end_kd_scale : 1.0;
+    }
+    return done;
+  }
+
+  /// The wheels are locked where they stood (kp_scale 1) during this transition, else damped.
+  bool locks_wheels() const { return kPostures[index_].lock_wheels; }
+  const PostureParams & end(const Params & p) const { return p.postures[index_]; }
 
   std::size_t index() const { return index_; }
   const Positions & target() const { return trajectory_.end(); }

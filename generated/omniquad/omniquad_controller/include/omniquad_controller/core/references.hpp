@@ -2,7 +2,7 @@
 //
 // Per-joint references of the omniquad's non-wheel joints: the JointsCommand message merged
 // by name in the subscription callback (names are matched there, once), applied by index in
-// update().
+// update(). The joint reference concept holds the targets ACTIVE commands and their age.
 #ifndef OMNIQUAD_CONTROLLER__CORE__REFERENCES_HPP_
 #define OMNIQUAD_CONTROLLER__CORE__REFERENCES_HPP_
 
@@ -12,7 +12,10 @@
 #include <cstdint>
 #include <string_view>
 
+#include "omniquad_controller/core/counters.hpp"
+#include "omniquad_controller/core/params.hpp"
 #include "omniquad_controller/core/robot.hpp"
+#include "omniquad_controller/core/state_machine.hpp"
 
 namespace omniquad_controller::core
 {
@@ -112,6 +115,91 @@ inline void apply_reference(const ReferenceUpdate & update, JointTargets & targe
     }
   }
 }
+
+/// The measured position of joint j, within its URDF limits.
+inline double measured_joint(const State & measured, std::size_t j)
+{
+  return clamp(measured.position[kNumWheels + j], kLowerLimit[j], kUpperLimit[j]);
+}
+
+class JointReferences
+{
+public:
+  /// on_activate: nothing received; the targets hold the measured positions.
+  void reset(const State & measured)
+  {
+    received_ = false;
+    hold(measured);
+  }
+
+  /// Targets := measured positions, zero velocity and effort, full gains: nothing jumps.
+  void hold(const State & measured)
+  {
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      targets_.position[j] = measured_joint(measured, j);
+      targets_.velocity[j] = 0.0;
+      targets_.effort[j] = 0.0;
+      targets_.kp_scale[j] = 1.0;
+      targets_.kd_scale[j] = 1.0;
+    }
+  }
+
+  /// Targets := a reached posture, at rest, with the posture's end gains.
+  void settle(const std::array<double, kNumJoints> & position, double kp_scale, double kd_scale)
+  {
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      targets_.position[j] = position[j];
+      targets_.velocity[j] = 0.0;
+      targets_.effort[j] = 0.0;
+      targets_.kp_scale[j] = kp_scale;
+      targets_.kd_scale[j] = kd_scale;
+    }
+  }
+
+  /// A new reference (~/joints_reference): ignored during a transition, not even stamped;
+  /// applied in ACTIVE only (INACTIVE snaps to the measured positions on activation).
+  void step(double now, const ReferenceUpdate * update, Mode mode)
+  {
+    if (update == nullptr || update->sequence == applied_) {
+      return;
+    }
+    applied_ = update->sequence;
+    if (mode != Mode::kTransition) {  // ignored during a transition, not even stamped
+      received_ = true;
+      last_time_ = now;
+    }
+    if (mode == Mode::kActive) {  // INACTIVE snaps to the measured positions on activation
+      apply_reference(*update, targets_);
+    }
+  }
+
+  /// ACTIVE: the targets within the joint limits; a stale reference holds its position.
+  void write(const Params & p, double now, Commands & out, Counters & counters)
+  {
+    const bool reference_stale = received_ && !(now - last_time_ <= p.joints_reference_timeout);
+    if (reference_stale) {  // hold the last position: no feed-forward
+      targets_.velocity.fill(0.0);
+      targets_.effort.fill(0.0);
+      ++counters.reference_timeouts;
+    }
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      const std::size_t m = kNumWheels + j;
+      out.position[m] = clamp(targets_.position[j], kLowerLimit[j], kUpperLimit[j]);
+      out.velocity[m] = clamp(targets_.velocity[j], -kVelocityLimit[j], kVelocityLimit[j]);
+      out.effort[m] = clamp(targets_.effort[j], -kEffortLimit[j], kEffortLimit[j]);
+      out.kp_scale[m] = clamp(targets_.kp_scale[j], 0.0, 1.0);
+      out.kd_scale[m] = clamp(targets_.kd_scale[j], 0.0, 1.0);
+    }
+  }
+
+  const JointTargets & targets() const { return targets_; }
+
+private:
+  JointTargets targets_{};
+  std::uint64_t applied_ = 0;
+  bool received_ = false;
+  double last_time_ = 0.0;
+};
 
 }  // namespace omniquad_controller::core
 

@@ -2,12 +2,17 @@
 //
 // The twist of the skidsteer before its IK: clamped to the twist limits (a limit of 0
 // disables that axis), then optionally low-pass filtered over the measured update period
-// (velocity_lpf.*): y = a x + (1 - a) y, a = dt wc / (1 + dt wc), wc = 2 pi cutoff.
+// (velocity_lpf.*): y = a x + (1 - a) y, a = dt wc / (1 + dt wc), wc = 2 pi cutoff. The twist
+// reference concept holds the last valid twist, its age and the deadline misses.
 #ifndef SKIDSTEER_CONTROLLER__CORE__TWIST_FILTER_HPP_
 #define SKIDSTEER_CONTROLLER__CORE__TWIST_FILTER_HPP_
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
+#include "skidsteer_controller/core/counters.hpp"
 #include "skidsteer_controller/core/kinematics.hpp"
 #include "skidsteer_controller/core/params.hpp"
 #include "skidsteer_controller/core/robot.hpp"
@@ -73,6 +78,103 @@ private:
   bool initialized_ = false;
   double last_ = 0.0;
   Twist y_{};
+};
+
+/// The twist reference (~/cmd_vel): the last valid twist within the limits, when it arrived,
+/// and the one the IK used after the filter.
+class TwistReference
+{
+public:
+  /// on_activate and ACTIVE entered: no old twist, a fresh filter.
+  void reset()
+  {
+    twist_ = Twist{};
+    applied_ = Twist{};
+    last_time_ = -std::numeric_limits<double>::infinity();
+    filter_.reset();
+  }
+
+  /// New parameters: new limits apply to the twist being held, too.
+  void configure(const Params & p)
+  {
+    twist_ = clamp_twist(p, twist_);
+    filter_.clamp_to(p);
+    if (!p.lpf_enabled) {
+      filter_.reset();
+    }
+  }
+
+  /// INACTIVE/TRANSITION -> ACTIVE: no old twist, the deadline count restarts, a fresh filter.
+  void activate(Counters & counters)
+  {
+    twist_ = Twist{};
+    last_time_ = -std::numeric_limits<double>::infinity();
+    counters.consecutive_deadline_misses = 0;
+    filter_.reset();
+  }
+
+  /// A new wheel mode: the twist and the filter start again from rest (its state would be
+  /// stale after direct driving), the deadline count restarts.
+  void restart(Counters & counters)
+  {
+    counters.consecutive_deadline_misses = 0;
+    twist_ = Twist{};
+    filter_.reset();
+  }
+
+  /// This cycle's twist (if one arrived) and deadline misses. True when the consecutive
+  /// misses reached deadline_misses_to_inactive this cycle (a driving robot then stops).
+  bool step(
+    const Params & p, double now, bool has_twist, const Twist & t, std::uint32_t misses,
+    Counters & counters)
+  {
+    if (has_twist) {
+      if (std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.wz)) {
+        twist_ = clamp_twist(p, t);
+        last_time_ = now;
+        counters.consecutive_deadline_misses = 0;
+      } else {
+        ++counters.rejected_twists;
+      }
+    }
+    if (misses == 0U) {
+      return false;
+    }
+    counters.deadline_misses += misses;
+    const std::uint32_t room =
+      std::numeric_limits<std::uint32_t>::max() - counters.consecutive_deadline_misses;
+    counters.consecutive_deadline_misses += std::min(room, misses);  // saturates
+    return counters.consecutive_deadline_misses >= p.deadline_misses_to_inactive;
+  }
+
+  /// The twist the IK follows in this ACTIVE cycle: zero once stale, then filtered (when enabled).
+  const Twist & apply(const Params & p, double now, Counters & counters)
+  {
+    if (stale(p, now)) {
+      twist_ = Twist{};
+      ++counters.stale_cycles;
+    }
+    applied_ = p.lpf_enabled ? filter_.step(p, now, twist_) : twist_;
+    return applied_;
+  }
+
+  /// The twist held (after validation and clamping; zero when stale) and the one last applied.
+  const Twist & twist() const { return twist_; }
+  const Twist & applied() const { return applied_; }
+
+private:
+  /// No twist for wheels_reference_timeout stops the wheels. A clock that jumped backwards
+  /// counts as stale.
+  bool stale(const Params & p, double now) const
+  {
+    const double age = now - last_time_;
+    return !(age >= 0.0 && age <= p.wheels_reference_timeout);
+  }
+
+  Twist twist_{};
+  Twist applied_{};
+  double last_time_ = -std::numeric_limits<double>::infinity();
+  TwistFilter filter_{};
 };
 
 }  // namespace skidsteer_controller::core

@@ -2,7 +2,8 @@
 //
 // Direct wheel commands of the skidsteer (~/direct_wheels_cmd, JointsCommand): per wheel by
 // name a velocity, kp_scale and kd_scale, merged in the subscription callback (names are matched
-// there, once) and applied by index in update() in the direct wheel mode.
+// there, once) and applied by index in update() in the direct wheel mode. The wheels concept
+// owns them, the wheel mode.
 #ifndef SKIDSTEER_CONTROLLER__CORE__WHEEL_COMMANDS_HPP_
 #define SKIDSTEER_CONTROLLER__CORE__WHEEL_COMMANDS_HPP_
 
@@ -12,7 +13,10 @@
 #include <cstdint>
 #include <string_view>
 
+#include "skidsteer_controller/core/counters.hpp"
+#include "skidsteer_controller/core/params.hpp"
 #include "skidsteer_controller/core/robot.hpp"
+#include "skidsteer_controller/core/state_machine.hpp"
 
 namespace skidsteer_controller::core
 {
@@ -100,6 +104,85 @@ inline WheelCommands stopped_wheels()
   c.kd_scale.fill(1.0);
   return c;
 }
+
+class Wheels
+{
+public:
+  /// on_activate: stopped, in the wheel mode of the parameters; no direct command received.
+  void reset(const Params & p)
+  {
+    mode_ = p.wheel_mode_direct ? WheelMode::kDirect : WheelMode::kIk;
+    commands_ = stopped_wheels();
+    received_ = false;
+  }
+
+  /// ACTIVE entered: no old wheel velocity (the direct gains are kept).
+  void activate() { commands_.velocity.fill(0.0); }
+
+  /// ~/set_wheel_mode: the wheel velocities are zeroed; the direct gains are kept.
+  void set_mode(WheelMode mode)
+  {
+    mode_ = mode;
+    commands_.velocity.fill(0.0);
+  }
+
+  WheelMode mode() const { return mode_; }
+
+  /// A new direct command (~/direct_wheels_cmd) is stamped in every mode, applied in ACTIVE only.
+  void step(double now, const WheelCommandUpdate * update, Mode mode)
+  {
+    if (update == nullptr || update->sequence == applied_) {
+      return;
+    }
+    applied_ = update->sequence;
+    received_ = true;  // stamped in every state, applied in ACTIVE only
+    last_time_ = now;
+    if (mode == Mode::kActive) {
+      apply_wheel_command(*update, commands_);
+    }
+  }
+
+  /// ACTIVE, IK mode: wheel rates, velocity-controlled (the position is unused: kp_scale 0).
+  static void write_rates(
+    const std::array<double, kNumWheels> & rates, const State & measured, Commands & out)
+  {
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      out.position[i] = measured.position[i];
+      out.velocity[i] = rates[i];
+      out.effort[i] = 0.0;
+      out.kp_scale[i] = 0.0;
+      out.kd_scale[i] = 1.0;
+    }
+  }
+
+  /// ACTIVE, direct mode: the direct commands within the wheel limits; stale ones stop.
+  void write_direct(
+    const Params & p, double now, const State & measured, Commands & out, Counters & counters)
+  {
+    const bool stale = received_ && !(now - last_time_ <= p.wheels_reference_timeout);
+    if (stale) {  // velocities zeroed, the gains kept
+      commands_.velocity.fill(0.0);
+      ++counters.wheel_command_timeouts;
+    }
+    for (std::size_t i = 0; i < kNumWheels; ++i) {
+      out.position[i] = measured.position[i];
+      out.velocity[i] =
+        clamp(commands_.velocity[i], -kWheelVelocityLimit[i], kWheelVelocityLimit[i]);
+      out.effort[i] = 0.0;
+      out.kp_scale[i] = clamp(commands_.kp_scale[i], 0.0, 1.0);
+      out.kd_scale[i] = clamp(commands_.kd_scale[i], 0.0, 1.0);
+    }
+  }
+
+  const WheelCommands & commands() const { return commands_; }
+
+private:
+  WheelMode mode_ = WheelMode::kIk;
+  WheelCommands commands_ = stopped_wheels();
+  std::uint64_t applied_ = 0;
+  bool received_ = false;
+  double last_time_ = 0.0;
+};
 
 }  // namespace skidsteer_controller::core
 
