@@ -9,6 +9,7 @@ import math
 from dataclasses import dataclass
 
 from generator.base.literals import cpp_double, yaml_double
+from generator.model.features import Features
 from generator.model.robot import Posture, Robot
 
 PROFILES = {"cosine": "kCosine", "quintic": "kQuintic"}
@@ -124,12 +125,12 @@ def postures_view(robot: Robot) -> tuple[tuple[PostureView, ...], int]:
     return tuple(posture_view(robot, p, i, most) for i, p in enumerate(robot.postures)), most
 
 
-def safety_view(robot: Robot) -> SafetyView | None:
-    """The supervisor's settings as literals; None when the description switches it off."""
+def safety_view(robot: Robot, f: Features) -> SafetyView | None:
+    """The supervisor's settings as literals; None when the robot has no supervisor."""
     s = robot.safety
-    if not s.enabled:
+    if not f.safety:
         return None
-    measured = not robot.hardware.sim
+    measured = f.telemetry
     return SafetyView(
         s.enabled, yaml_double(s.temp_warning_threshold), yaml_double(s.temp_critical_threshold),
         yaml_double(s.temp_recovery_hysteresis), yaml_double(s.battery_min_voltage),

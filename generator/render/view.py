@@ -294,13 +294,13 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     w = robot.wheels
     p = kin.params
     postures, max_segments = postures_view(robot)
-    safety = safety_view(robot)
+    f = features(robot)
+    safety = safety_view(robot, f)
     rows = parameters(robot, p, postures, safety)
     positions: dict[str, list[str]] = {}
     for wheel in w.wheels:
         positions.setdefault(wheel.position, []).append(wheel.joint)
     package = naming.controller_package(robot.name)
-    f = features(robot)
     return ControllerView(
         provenance=Provenance(__version__, robot.source_label),
         robot=robot.name,
