@@ -18,6 +18,7 @@ from generator import __version__
 from generator.base.errors import UsageError
 from generator.cli import commands
 from generator.cli.console import Console
+from generator.model import drives
 from generator.render.output import OutputError
 
 
@@ -142,7 +143,7 @@ def _parser() -> argparse.ArgumentParser:
         help="xacro argument (repeatable)",
     )
     new.add_argument(
-        "--drive", choices=("mecanum", "differential", "none"), help="drive type (default: guessed)"
+        "--drive", choices=drives.NAMES, help="drive type (default: guessed)"
     )
     _add_writer_options(new)
 

@@ -23,6 +23,7 @@ from generator.integrate.description_view import (
     yaml_value,
 )
 from generator.integrate.hardware_import import fresh_description_items
+from generator.model import drives
 from generator.source.load import SourceDoc
 
 # Seed parameters handled by _view (the README's parameter table and the generated ones).
@@ -42,7 +43,6 @@ SAFETY = ("enabled", "temp_warning_threshold", "temp_critical_threshold",
 # the postures of today's controller: name -> what the posture ends with
 TRANSITIONS = {"rest": "0.0  # rest ends passive (kp_scale 0), as in omni_controller",
                "stand": "1.0"}
-IK_DRIVES = ("mecanum", "differential")
 
 
 class MigrationError(MulinexError):
@@ -97,27 +97,25 @@ def _items(params: Mapping[str, Any], pairs: list[tuple[str, str, str]]) -> tupl
     return tuple(out)
 
 
-def _wheels(params: Mapping[str, Any], drive: str) -> tuple[tuple[Item, ...], tuple[Item, ...]]:
+def _wheels(params: Mapping[str, Any], kind: drives.Drive | None) \
+        -> tuple[tuple[Item, ...], tuple[Item, ...]]:
     joints = params.get("wheel_joints") or {}
-    order = ("LF", "LH", "RF", "RH") if drive == "mecanum" else ("LEFT", "RIGHT")
+    order = tuple(kind.positions) if kind else drives.UNDRIVEN_POSITIONS
     items = tuple(Item(k, yaml_value(joints[k]), f"wheel_joints.{k}") for k in order
                   if k in joints)
     geometry: list[Item] = []
-    if drive in IK_DRIVES:
-        radius = _num(params, "wheel_rad")
-        if radius:
-            geometry.append(Item("radius", radius, "wheel_rad"))
-    if drive == "mecanum":
-        x, y = _num(params, "driveshaft_x"), _num(params, "driveshaft_y")
-        if x and y:
-            geometry.append(Item("driveshaft", f"{{x: {x}, y: {y}}}", "driveshaft_x, driveshaft_y"))
-        angle = _num(params, "mecanum_angle")
-        if angle:
-            geometry.append(Item("mecanum_angle", angle, "mecanum_angle"))
-    if drive == "differential":
-        track = _num(params, "track_width")
-        if track:
-            geometry.append(Item("track_width", track, "track_width"))
+    if kind is None:
+        return items, ()
+    radius = _num(params, "wheel_rad")
+    if radius:
+        geometry.append(Item("radius", radius, "wheel_rad"))
+    for key, seeds in kind.seeds:
+        values = [v for v in (_num(params, s) for s in seeds) if v]
+        if len(values) < len(seeds):
+            continue
+        value = values[0] if len(values) == 1 else \
+            "{" + ", ".join(f"{a}: {v}" for a, v in zip("xy", values, strict=False)) + "}"
+        geometry.append(Item(key, value, ", ".join(seeds)))
     return items, tuple(geometry)
 
 
@@ -224,36 +222,36 @@ def _filter(params: Mapping[str, Any]) -> tuple[Item, ...]:
                  "cutoff_freq"),) if shown else ()
 
 
-def _twist_limits(params: Mapping[str, Any], drive: str) -> tuple[Item, ...]:
+def _twist_limits(params: Mapping[str, Any], kind: drives.Drive | None) -> tuple[Item, ...]:
     """twist_max_x/y/z (today's names), else twist_limits.x/y/z (earlier generated ones)."""
     raw = params.get("twist_limits")
     nested: dict[str, Any] = raw if isinstance(raw, dict) else {}
     out = []
-    for axis in "xyz" if drive == "mecanum" else "xz":
+    for axis in kind.axes if kind else "xz":
         flat = _number(params.get(f"twist_max_{axis}"))
         if flat is not None:
             out.append(Item(axis, yaml_value(abs(flat)), f"twist_max_{axis}"))
         elif _number(nested.get(axis)) is not None:
             out.append(Item(axis, yaml_value(float(nested[axis])), f"twist_limits.{axis}"))
-    return tuple(out) if drive in IK_DRIVES else ()
+    return tuple(out) if kind else ()
 
 
 def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
                   packages: Mapping[str, Path], target: Path) -> Imported:
     params = _section(doc, controller)
-    drive = str(params.get("feet_type", "none"))
+    drive = str(params.get("feet_type", drives.NONE))
     unknown = tuple(n for key, value in params.items() if key not in KNOWN
                     for n in _flatten(value, key)) + tuple(
         n for key, value in params.items() for n in _known(key, value))
     notes: list[str] = []
-    if drive not in IK_DRIVES:
-        dropped = [k for k in ("wheel_rad", "driveshaft_x", "driveshaft_y", "mecanum_angle",
-                               "track_width") if k in params]
+    kind = drives.drive(drive)
+    if kind is None:
+        dropped = [k for k in ("wheel_rad", *drives.SEEDS) if k in params]
         if dropped:
             notes.append(f"{', '.join(dropped)} dropped: feet_type {drive} has no wheel IK")
-    wheel_items, geometry = _wheels(params, drive)
-    twist = _twist_limits(params, drive)
-    if drive in IK_DRIVES:
+    wheel_items, geometry = _wheels(params, kind)
+    twist = _twist_limits(params, kind)
+    if kind:
         mode = params.get("wheel_mode")
         if isinstance(mode, str):  # omni_controller takes anything but "direct" as ik
             geometry += (Item("mode", yaml_value("direct" if mode == "direct" else "ik"),

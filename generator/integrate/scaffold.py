@@ -24,6 +24,7 @@ from generator.integrate.description_view import (
 )
 from generator.integrate.hardware_import import fresh_description_items
 from generator.kinematics.wheel_geometry import WheelGeometry, measure_wheel, round_shapes
+from generator.model import drives
 from generator.model.robot import Wheel
 from generator.source.load import expand_urdf
 from generator.source.meshes import MeshFiles
@@ -113,40 +114,41 @@ def _roller_angle(g: WheelGeometry) -> float | None:
     return math.degrees(math.atan2(abs(c[1]), abs(c[0])))
 
 
-def _positions(candidates: list[Candidate], drive: str) -> tuple[dict[str, list[str]], list[str]]:
-    out: dict[str, list[str]] = {}
-    problems = []
-    if drive == "mecanum":
+def _position(kind: drives.Drive, x: float, y: float) -> str:
+    """The drive's position of a contact point at (x, y): side, and end where it has ends."""
+    sx, sy = 1 if x > 0 else -1, 1 if y > 0 else -1
+    return next(p for p, (px, py) in kind.positions.items() if py == sy and px in (0, sx))
+
+
+def _positions(candidates: list[Candidate], kind: drives.Drive) \
+        -> tuple[dict[str, list[str]], list[str]]:
+    if not kind.grouped:
+        out: dict[str, list[str]] = {}
         for c in candidates:
-            x, y = c.geometry.contact[0], c.geometry.contact[1]
-            key = ("L" if y > 0 else "R") + ("F" if x > 0 else "H")
+            key = _position(kind, c.geometry.contact[0], c.geometry.contact[1])
             out.setdefault(key, []).append(c.joint.name)
-        for key in ("LF", "LH", "RF", "RH"):
-            if len(out.get(key, [])) != 1:
-                problems.append(f"mecanum needs exactly one wheel at {key}, the URDF has "
-                                f"{len(out.get(key, []))}: set wheels.joints.{key} by hand")
-        return out, problems
-    out = {"LEFT": [], "RIGHT": []}
+        return out, [f"{kind.name} needs exactly one wheel at {key}, the URDF has "
+                     f"{len(out.get(key, []))}: set wheels.joints.{key} by hand"
+                     for key in kind.positions if len(out.get(key, [])) != 1]
+    out = {k: [] for k in kind.positions}
     for c in sorted(candidates, key=lambda c: -c.geometry.contact[0]):  # front wheels first
-        out["LEFT" if c.geometry.contact[1] > 0 else "RIGHT"].append(c.joint.name)
+        out[_position(kind, c.geometry.contact[0], c.geometry.contact[1])].append(c.joint.name)
     out = {k: v for k, v in out.items() if v}
-    for key in ("LEFT", "RIGHT"):
-        if key not in out:
-            problems.append(f"no wheel on the {key.lower()} side (contact y "
-                            f"{'> 0' if key == 'LEFT' else '< 0'}); check wheels.joints")
-    return out, problems
+    return out, [f"no wheel on the {key.lower()} side (contact y {'> 0' if sy > 0 else '< 0'}); "
+                 "check wheels.joints" for key, (_, sy) in kind.positions.items()
+                 if key not in out]
 
 
 def _guess_drive(candidates: list[Candidate], requested: str | None) -> tuple[str, str]:
     if requested:
         return requested, "given with --drive"
     if not candidates:
-        return "none", "guess: no drive wheels found"
+        return drives.NONE, "guess: no drive wheels found"
     angles = [_roller_angle(c.geometry) for c in candidates]
     if len(candidates) == 4 and all(a is not None and abs(a - 45.0) < ROLLER_45 for a in angles):
-        return "mecanum", "guess: four wheels built of rollers at about 45 deg"
-    return "differential", f"guess: {len(candidates)} plain wheels; use --drive mecanum if they " \
-        "are mecanum wheels without modelled rollers"
+        return drives.Mecanum.name, "guess: four wheels built of rollers at about 45 deg"
+    return drives.Differential.name, f"guess: {len(candidates)} plain wheels; use --drive " \
+        "mecanum if they are mecanum wheels without modelled rollers"
 
 
 def _radius_item(candidates: list[Candidate]) -> tuple[Item, list[str]]:
@@ -194,9 +196,10 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
         "guess: the root link (no link is named base_link)"
     candidates, notes = find_wheels(facts, base, MeshFiles(urdf.resolve().parent, packages))
     drive, drive_note = _guess_drive(candidates, drive)
-    if drive == "none":
+    kind = drives.drive(drive)
+    if kind is None:
         candidates = []
-    positions, problems = _positions(candidates, drive) if candidates else ({}, [])
+    positions, problems = _positions(candidates, kind) if candidates and kind else ({}, [])
     wheel_names = {n for names in positions.values() for n in names}
     rollers = {j.name for c in candidates for j in facts.subtree_joints(c.joint.child)}
     passive = {j.name for j in facts.joints.values() if _is_wheel_like(facts, j)} - wheel_names
@@ -212,7 +215,7 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
     by_joint = {c.joint.name: c.geometry for c in candidates}
     wheel_items = []
     for key, names in positions.items():
-        if drive == "mecanum" and len(names) == 1:
+        if kind and not kind.grouped and len(names) == 1:
             g = by_joint[names[0]]
             wheel_items.append(Item(key, yaml_value(names[0]), f"guess: contact at "
                                     f"({g.contact[0]:+.3f}, {g.contact[1]:+.3f}) m"))
@@ -220,10 +223,10 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
             ys = ", ".join(f"{by_joint[n].contact[1]:+.3f}" for n in names)
             wheel_items.append(Item(key, yaml_value(names), f"guess: contact y = {ys} m"))
     params = []
-    if drive == "mecanum" and not any(c.geometry.rollers for c in candidates):
+    if kind and kind.rollers and not any(c.geometry.rollers for c in candidates):
         params.append(Item("mecanum_angle", "135.0", "guess: standard X pattern (no modelled "
                            "rollers to derive it from); check the roller orientation"))
-    if drive != "none" and candidates:
+    if kind and candidates:
         radius, problem = _radius_item(candidates)
         params.append(radius)
         problems += problem
@@ -245,15 +248,15 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
         drive=Item("drive", yaml_value(drive), drive_note),
         wheel_joints=tuple(wheel_items),
         wheel_params=tuple(params),
-        twist_limits=(Item("x", "0.5"), *((Item("y", "0.5"),) if drive == "mecanum" else ()),
-                      Item("z", "1.0")) if drive != "none" else (),
+        twist_limits=tuple(Item(a, "1.0" if a == "z" else "0.5") for a in kind.axes)
+        if kind else (),
         joints=tuple(Item("", yaml_value(j.name), _limits_text(j)) for j in joints),
         second_encoder_joints=(),
         distributors=(),
         postures=(),
         command=(Item("input_frequency", "100"), Item("best_effort_qos", "true")),
         safety=(),
-        publish=(Item("odometry", "true" if drive != "none" else "false"),
+        publish=(Item("odometry", "true" if kind else "false"),
                  Item("performance", "true")),
         notes=tuple(notes),
     )

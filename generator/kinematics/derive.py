@@ -23,10 +23,9 @@ generated controller uses, and the checks that prove they agree.
 from __future__ import annotations
 
 import dataclasses
-import math
 import random
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -36,6 +35,18 @@ import numpy as np
 
 from generator.base.diagnostics import Diagnostic, Severity
 from generator.kinematics import posture as pk
+from generator.kinematics.drives import (
+    FixedDrive,
+    Parameters,
+    WheelRow,
+    choose,
+    evaluate,
+    kinematics,
+    mean,
+    twist_symbols,
+    wheel_path,
+)
+from generator.kinematics.drives import rates as drive_rates
 from generator.kinematics.posture import PostureModel, Proof
 from generator.kinematics.tolerances import (
     PARAMETER,
@@ -43,8 +54,6 @@ from generator.kinematics.tolerances import (
     deviations,
     findings,
     jacobian_tolerance,
-    roller_angle,
-    snapped_angle,
 )
 from generator.kinematics.wheel_geometry import (
     GeometryError,
@@ -57,48 +66,13 @@ from generator.kinematics.wheel_geometry import (
     with_radius,
 )
 from generator.kinematics.wheel_physics import no_slip_rate
-from generator.model.robot import Robot, Wheel
+from generator.model.robot import Robot
 from generator.source import meshes
 from generator.source.load import PathKey, dotted
 
 Twist = tuple[float, float, float]
 NO_SLIP = 1e-6  # m/s, Pinocchio vs the CasADi physics at the same geometry (an identity)
 ROUND_TRIP = 1e-12
-
-
-@dataclass(frozen=True)
-class WheelRow:
-    """The structure of one IK row, fixed at generation time."""
-
-    position: str
-    joint: str
-    sign: int  # s: +1 when a positive joint rate drives forward
-    sx: int  # +1 front, -1 hind (mecanum)
-    sy: int  # +1 left, -1 right
-    rho: int  # sx * sy: the roller diagonal of the X pattern (mecanum), else 0
-
-
-@dataclass(frozen=True)
-class Parameters:
-    radius: float
-    driveshaft_x: float | None
-    driveshaft_y: float | None
-    mecanum_angle: float | None
-    track_width: float | None
-    sources: dict[str, str] = field(default_factory=dict)  # URDF | description | default
-    measured: dict[str, float] = field(default_factory=dict)  # the URDF's value of each key
-
-    @property
-    def kappa(self) -> float:
-        """Roller factor k = -cot(mecanum_angle); 1 for the standard 135 deg X pattern."""
-        assert self.mecanum_angle is not None
-        return -1.0 / math.tan(math.radians(self.mecanum_angle))
-
-    @property
-    def yaw_arm(self) -> float:
-        """The yaw coefficient of the mecanum IK: ly + k lx (= lx + ly at 135 deg)."""
-        assert self.driveshaft_x is not None and self.driveshaft_y is not None
-        return self.driveshaft_y + self.kappa * self.driveshaft_x
 
 
 @dataclass(frozen=True)
@@ -166,37 +140,17 @@ class _Diags:
         return any(d.is_error for d in self.items)
 
 
-def _wheel_path(wheel: Wheel, robot: Robot) -> PathKey:
-    names = robot.doc.get(("wheels", "joints", wheel.position))
-    if isinstance(names, list):
-        return ("wheels", "joints", wheel.position, names.index(wheel.joint))
-    return ("wheels", "joints", wheel.position)
-
-
 # --------------------------------------------------------------------------- parameters
 
 
-def _rows(robot: Robot, geometry: Sequence[WheelGeometry]) -> tuple[WheelRow, ...]:
+def _rows(drive: FixedDrive, geometry: Sequence[WheelGeometry]) -> tuple[WheelRow, ...]:
     rows = []
     for g in geometry:
         w = g.wheel
         sy = 1 if w.left else -1
-        sx = {"LF": 1, "RF": 1, "LH": -1, "RH": -1}.get(w.position, 0)
-        rho = sx * sy if robot.wheels.drive == "mecanum" else 0
-        rows.append(WheelRow(w.position, w.joint, g.sign, sx, sy, rho))
+        sx = drive.model.positions[w.position][0]
+        rows.append(WheelRow(w.position, w.joint, g.sign, sx, sy, drive.rho(sx, sy)))
     return tuple(rows)
-
-
-def _mean(values: Sequence[float]) -> float:
-    """Left-to-right mean, rounded: generated files must not depend on the CPU's SIMD path
-    (numpy dispatches its reductions at run time), so derived values drop float noise."""
-    return _exact(sum(values) / len(values))
-
-
-def _exact(x: float) -> float:
-    """Round to 1e-12 (a picometre, or 1e-12 rad): far below any tolerance, far above the
-    last-bit differences of different floating-point summation orders."""
-    return round(x, 12) + 0.0
 
 
 def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
@@ -210,7 +164,7 @@ def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequenc
         if wrong_side or wrong_end:
             where = {1: "left", -1: "right"}[row.sy] if row.sx == 0 else \
                 f"{'front' if row.sx > 0 else 'hind'} {'left' if row.sy > 0 else 'right'}"
-            diags.add(_wheel_path(g.wheel, robot),
+            diags.add(wheel_path(g.wheel, robot),
                       f"joint {g.wheel.joint} touches the ground at ({x:.3f}, {y:.3f}) in "
                       f"{robot.urdf.base_link}, which is not the {where} position "
                       f"{g.wheel.position}; assign the joints to the right positions")
@@ -219,46 +173,13 @@ def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequenc
 def _urdf_radius(geometry: Sequence[WheelGeometry]) -> float | None:
     """The mean measured radius (each wheel's deviation from the IK's is judged later)."""
     radii = [g.radius for g in geometry if g.radius is not None]
-    return _mean(radii) if len(radii) == len(geometry) else None
-
-
-def _mean_abs(values: Sequence[float]) -> float:
-    return _mean([abs(v) for v in values])
-
-
-def _roller_angle(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
-                  diags: _Diags) -> float | None:
-    """mecanum_angle implied by modelled rollers (None without them): the median over the
-    wheels, so that one mirrored wheel stands out instead of shifting the value."""
-    angles = []
-    for g, row in zip(geometry, rows, strict=True):
-        if g.rollers is None:
-            return None
-        measured = roller_angle(g, row.rho)
-        if measured is None:
-            diags.add(_wheel_path(g.wheel, robot), f"the contact roller of {g.wheel.joint} is "
-                      "parallel to the wheel axis; it cannot drive the wheel")
-            return None
-        angles.append(measured)
-    ordered = sorted(angles)
-    middle = len(ordered) // 2
-    return _exact(ordered[middle] if len(ordered) % 2 else
-                  (ordered[middle - 1] + ordered[middle]) / 2)
-
-
-def _choose(declared: float | None, urdf: float | None, key: str,
-            measured: dict[str, float]) -> tuple[float | None, str]:
-    """The declared value, else the URDF's; the URDF's is kept in `measured` (each wheel is
-    compared with the IK's value by the tolerance model)."""
-    if urdf is not None:
-        measured[key] = urdf
-    return (urdf, "URDF") if declared is None else (declared, "description")
+    return mean(radii) if len(radii) == len(geometry) else None
 
 
 def _radius(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags,
             measured: dict[str, float]) -> tuple[float, str] | None:
     """The radius the IK uses and its source; None (with an error) when there is none."""
-    radius, r_src = _choose(robot.wheels.radius, _urdf_radius(geometry), "radius", measured)
+    radius, r_src = choose(robot.wheels.radius, _urdf_radius(geometry), "radius", measured)
     if radius is None:
         missing = [g.wheel.joint for g in geometry if g.radius is None]
         diags.add(("wheels",), f"the URDF gives no radius for {', '.join(missing)} (no "
@@ -268,60 +189,7 @@ def _radius(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diags,
     return radius, r_src
 
 
-def _parameters(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
-                diags: _Diags, radius: float, sources: dict[str, str],
-                measured: dict[str, float]) -> Parameters | None:
-    w = robot.wheels
-    if w.drive == "mecanum":
-        return _mecanum_parameters(robot, geometry, rows, diags, radius, sources, measured)
-    lefts = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy > 0]
-    rights = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy < 0]
-    t_urdf = _exact(_mean(lefts) - _mean(rights))
-    track, sources["track_width"] = _choose(w.track_width, t_urdf, "track_width", measured)
-    return Parameters(radius, None, None, None, track, sources, measured)
-
-
-def _mecanum_parameters(robot: Robot, geometry: Sequence[WheelGeometry],
-                        rows: Sequence[WheelRow], diags: _Diags, radius: float,
-                        sources: dict[str, str], measured: dict[str, float]) \
-        -> Parameters | None:
-    w = robot.wheels
-    lx_urdf = _mean_abs([g.contact[0] for g in geometry])
-    ly_urdf = _mean_abs([g.contact[1] for g in geometry])
-    angle_urdf = _roller_angle(robot, geometry, rows, diags)
-    declared_angle = robot.doc.get(("wheels", "mecanum_angle"))
-    angle, a_src = _choose(None if declared_angle is None else float(declared_angle),
-                           angle_urdf, "mecanum_angle", measured)
-    if angle is not None and declared_angle is None:
-        angle = snapped_angle(angle, w.angle_tolerance)
-    if angle is None:
-        angle, a_src = w.mecanum_angle, "default"
-    if abs(math.sin(math.radians(angle))) < 0.1:
-        diags.add(("wheels", "mecanum_angle"), f"{angle:g} deg puts the rollers (almost) "
-                  "parallel to the wheel axis; mecanum angles are typically 45 or 135")
-        return None
-    kappa = -1.0 / math.tan(math.radians(angle))
-    if abs(kappa) < 0.1:  # the controller's make_config refuses these too
-        diags.add(("wheels", "mecanum_angle"), f"{angle:g} deg puts the contact rollers "
-                  "(almost) along the rolling direction: the base cannot move sideways and its "
-                  "lateral velocity is unobservable; use an angle at least 6 deg from 90")
-        return None
-    decl_x, decl_y = w.driveshaft if w.driveshaft else (None, None)
-    lx, x_src = _choose(decl_x, lx_urdf, "driveshaft_x", measured)
-    ly, y_src = _choose(decl_y, ly_urdf, "driveshaft_y", measured)
-    if abs(ly_urdf + kappa * lx_urdf) < 1e-6:
-        diags.add(("wheels", "mecanum_angle"), "with this roller angle and wheel layout the "
-                  "wheels cannot produce a yaw rate (ly + k lx = 0)")
-    sources.update(driveshaft_x=x_src, driveshaft_y=y_src, mecanum_angle=a_src)
-    return Parameters(radius, lx, ly, angle, None, sources, measured)
-
-
 # --------------------------------------------------------------------------- Jacobians
-
-
-@cache
-def _twist_symbols() -> tuple[ca.SX, ca.SX, ca.SX]:
-    return ca.SX.sym("vx"), ca.SX.sym("vy"), ca.SX.sym("wz")
 
 
 def _evalf(expr: ca.SX) -> np.ndarray:
@@ -329,74 +197,36 @@ def _evalf(expr: ca.SX) -> np.ndarray:
 
 
 def _jacobian(rates: list[ca.SX]) -> np.ndarray:
-    vx, vy, wz = _twist_symbols()
+    vx, vy, wz = twist_symbols()
     return _evalf(ca.jacobian(ca.vertcat(*rates), ca.vertcat(vx, vy, wz)))
-
-
-def roller_direction(row: WheelRow, angle: float) -> Vec3:
-    """Ground-projected axis of the contact roller implied by mecanum_angle (X pattern)."""
-    c = np.array([1.0, row.rho / math.tan(math.radians(angle)), 0.0])
-    c = c / np.linalg.norm(c)
-    return (float(c[0]), float(c[1]), 0.0)
 
 
 def slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
                     params: Parameters, drive: str) -> list[Vec3]:
     """Per wheel, the ground-plane direction that must not slip: the rolling direction, or
     for mecanum the contact roller axis (modelled rollers, else mecanum_angle's X pattern)."""
-    if drive != "mecanum":
-        return [g.rolling for g in geometry]
-    assert params.mecanum_angle is not None
-    return [g.rollers.contact_axis if g.rollers else roller_direction(row, params.mecanum_angle)
-            for g, row in zip(geometry, kin_rows, strict=True)]
+    return kinematics(drive).directions(kin_rows, geometry, params)
 
 
 def physical_rates(geometry: Sequence[WheelGeometry], directions: Sequence[Vec3],
                    radius: float, drive: str) -> list[ca.SX]:
     """Wheel rates that roll without slip, from the URDF geometry (CasADi SX)."""
-    twist = _twist_symbols()
+    twist = twist_symbols()
+    rollers = kinematics(drive).model.rollers
     return [no_slip_rate(g.contact[0], g.contact[1], g.radius if g.radius is not None else radius,
-                         g.rolling, c if drive == "mecanum" else None, twist)
+                         g.rolling, c if rollers else None, twist)
             for g, c in zip(geometry, directions, strict=True)]
 
 
 def closed_form_rates(rows: Sequence[WheelRow], params: Parameters, drive: str,
                       symbols: dict[str, Any] | None = None) -> list[ca.SX]:
-    """The controller's closed form; `symbols` overrides parameters with SX symbols."""
-    vx, vy, wz = _twist_symbols()
-    p: dict[str, Any] = {"r": params.radius, "lx": params.driveshaft_x,
-                         "ly": params.driveshaft_y, "t": params.track_width,
-                         "k": params.kappa if drive == "mecanum" else None}
-    p.update(symbols or {})
-    out = []
-    for row in rows:
-        if drive == "mecanum":
-            expr = vx - row.rho * p["k"] * vy - row.sy * (p["ly"] + p["k"] * p["lx"]) * wz
-        else:
-            expr = vx - row.sy * (p["t"] / 2) * wz
-        out.append(row.sign * expr / p["r"])
-    return out
+    """The controller's IK rows; `symbols` overrides geometry symbols with SX symbols."""
+    return drive_rates(kinematics(drive), rows, params, symbols)
 
 
 def closed_form_fk(rows: Sequence[WheelRow], params: Parameters, drive: str) -> np.ndarray:
-    """The controller's odometry: 3 x n, rows (vx, vy, wz)."""
-    n = len(rows)
-    fk = np.zeros((3, n))
-    r = params.radius
-    if drive == "mecanum":
-        k, arm = params.kappa, params.yaw_arm
-        for i, row in enumerate(rows):
-            fk[0, i] = row.sign * r / 4
-            fk[1, i] = -row.sign * row.rho * r / (4 * k)
-            fk[2, i] = -row.sign * row.sy * r / (4 * arm)
-        return fk
-    assert params.track_width is not None
-    for side in (1, -1):
-        members = [i for i, row in enumerate(rows) if row.sy == side]
-        for i in members:
-            fk[0, i] = rows[i].sign * r / (2 * len(members))
-            fk[2, i] = side * -rows[i].sign * r / (params.track_width * len(members))
-    return fk
+    """The controller's odometry: 3 x n, rows (vx, vy, wz), from its CasADi function."""
+    return evaluate(kinematics(drive), rows, params)[1]
 
 
 def _is_zero_polynomial(expr: ca.SX, variables: ca.SX, degree: int) -> bool:
@@ -417,21 +247,20 @@ def symbolic_identity(drive: str) -> CheckResult:
     """For the ideal layout (a rectangle; symbols r, lx, ly, k, track) the closed form equals
     the physical no-slip rate, for every position and both axis signs: r (physical - closed)
     is a zero polynomial in (vx, vy, wz, lx, ly, k, track)."""
-    vx, vy, wz = _twist_symbols()
+    vx, vy, wz = twist_symbols()
     lx, ly, k, t = (ca.SX.sym(n) for n in ("lx", "ly", "k", "t"))
     variables = ca.vertcat(vx, vy, wz, lx, ly, k, t)
     failed = []
+    kind = kinematics(drive)
+    symbols = {"r": 1, "lx": lx, "ly": ly, "k": k, "t": t}
     for position, sx, sy in (("LF", 1, 1), ("LH", -1, 1), ("RF", 1, -1), ("RH", -1, -1)):
         for sign in (1, -1):
-            rho = sx * sy if drive == "mecanum" else 0
-            row = WheelRow(position, position, sign, sx, sy, rho)
-            px, py = sx * lx, sy * (ly if drive == "mecanum" else t / 2)
+            row = WheelRow(position, position, sign, sx, sy, kind.rho(sx, sy))
             # r = 1, d = (sign, 0); the contact roller axis unnormalised: its norm cancels
-            roller = (1, -rho * k) if drive == "mecanum" else None
+            px, py, roller = kind.ideal(row, symbols)
             r_phys = no_slip_rate(px, py, 1, (sign, 0), roller, (vx, vy, wz))
             dummy = Parameters(1.0, 1.0, 1.0, 135.0, 1.0)
-            r_closed = closed_form_rates([row], dummy, drive,  # r = 1: the rate times r
-                                         {"r": 1, "lx": lx, "ly": ly, "k": k, "t": t})[0]
+            r_closed = closed_form_rates([row], dummy, drive, symbols)[0]  # r = 1: rate * r
             if not _is_zero_polynomial(r_phys - r_closed, variables, 3):
                 failed.append(f"{position} (s = {sign})")
     detail = ("r (physical - closed form) is the zero polynomial for every position and axis "
@@ -496,7 +325,7 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
                            "20 random twists within twist_limits, per wheel rate [rad/s]",
                            derived=True))
     twists = _twists(robot, 5, seed=2, disabled=1.0)
-    phys_fn = ca.Function("phys", list(_twist_symbols()), [ca.vertcat(*phys_rates)])
+    phys_fn = ca.Function("phys", list(twist_symbols()), [ca.vertcat(*phys_rates)])
     physical = [(t, [float(x) for x in np.array(phys_fn(*t)).ravel()]) for t in twists]
     closed = [(t, [float(x) for x in _ik_at(ik, t)]) for t in twists]
     # one Pinocchio model for both: the URDF physics' rates, then the IK's
@@ -512,15 +341,15 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
     out.append(CheckResult("pinocchio_no_slip", ok, err, bound,
                            "the IK's rates, contact-point velocity along the no-slip direction "
                            "in Pinocchio's model, 5 random twists [m/s]", derived=True))
-    target = np.eye(3) if drive == "mecanum" else np.diag([1.0, 0.0, 1.0])
+    columns = list(kinematics(drive).model.columns)
+    target = np.diag([1.0 if c in columns else 0.0 for c in range(3)])
     fk_err = float(np.max(np.abs(fk @ ik - target)))
     out.append(CheckResult("fk_times_ik_is_identity", fk_err <= ROUND_TRIP, fk_err, ROUND_TRIP,
                            "FK J = I (mecanum); identity on (vx, wz) (differential)"))
-    pinv = np.linalg.pinv(ik)
-    if drive == "mecanum":
-        pinv_err = float(np.max(np.abs(fk - pinv)))
-    else:  # per side average: equals the pseudo-inverse on the (vx, wz) columns
-        pinv_err = float(np.max(np.abs(fk[[0, 2]] - np.linalg.pinv(ik[:, [0, 2]]))))
+    # the pseudo-inverse on the observable columns; the FK's other rows are 0
+    pinv = np.zeros_like(fk)
+    pinv[columns] = np.linalg.pinv(ik[:, columns])
+    pinv_err = float(np.max(np.abs(fk - pinv)))
     out.append(CheckResult("fk_is_least_squares_pseudo_inverse", pinv_err <= 1e-9, pinv_err,
                            1e-9, "closed-form FK vs numpy pinv of the closed-form IK"))
     trip = max(float(np.max(np.abs(fk @ _ik_at(ik, t) - target @ np.asarray(t))))
@@ -537,7 +366,7 @@ def _slip_bounds(geometry: Sequence[WheelGeometry], directions: Sequence[Vec3], 
     for g, c, row in zip(geometry, directions, tol, strict=True):
         r = g.radius if g.radius is not None else radius
         d = g.rolling
-        gain = r * abs(c[0] * d[0] + c[1] * d[1]) if drive == "mecanum" else r
+        gain = r * abs(c[0] * d[0] + c[1] * d[1]) if kinematics(drive).model.rollers else r
         out.append(gain * float(row @ np.abs(np.asarray(twist))))
     return np.array(out)
 
@@ -555,13 +384,13 @@ def _diagnose_mismatch(robot: Robot, geometry: Sequence[WheelGeometry], ik: np.n
         cause = "its row has the opposite sign (the joint axis and the wheel position " \
             "disagree)" if flipped else f"columns {', '.join(bad)} differ " \
             f"(closed {np.round(ik[i], 4).tolist()} vs URDF {np.round(phys[i], 4).tolist()})"
-        diags.add(_wheel_path(g.wheel, robot), f"the IK row of {g.wheel.joint} does not match "
+        diags.add(wheel_path(g.wheel, robot), f"the IK row of {g.wheel.joint} does not match "
                   f"the URDF: {cause}; check the geometry keys, wheels.mecanum_angle and the URDF")
 
 
 def _vectors(robot: Robot, ik: np.ndarray, fk: np.ndarray) -> tuple[list[Vector], list[Vector]]:
     lim = robot.wheels.twist_limits
-    lateral = robot.wheels.drive == "mecanum"
+    lateral = kinematics(robot.wheels.drive).model.holonomic
     vy = lim.y if lateral else 0.0
     twists: list[Twist] = [(0.0, 0.0, 0.0), (lim.x, 0.0, 0.0), (0.0, vy, 0.0), (0.0, 0.0, lim.z),
                            (-0.5 * lim.x, 0.0, 0.5 * lim.z)]
@@ -605,10 +434,11 @@ def _derive(robot: Robot) -> Kinematics:
     except GeometryError as exc:
         diags.add(("wheels", "joints"), f"cannot read the wheel geometry from the URDF: {exc}")
         return Kinematics(drive, (), (), None, (), (), (), (), (), (), tuple(diags.items))
-    rows = _rows(robot, geometry)
+    kind = kinematics(drive)
+    rows = _rows(kind, geometry)
     for g, row in zip(geometry, rows, strict=True):
         if row.sign < 0:
-            diags.add(_wheel_path(g.wheel, robot), f"joint {g.wheel.joint} spins about "
+            diags.add(wheel_path(g.wheel, robot), f"joint {g.wheel.joint} spins about "
                       f"{_axis_name(g.axis)}; its IK row is negated (handled automatically)",
                       Severity.INFO)
     _mesh_problems(robot, geometry, diags)
@@ -621,17 +451,16 @@ def _derive(robot: Robot) -> Kinematics:
     params = None
     if chosen is not None:
         geometry = [with_radius(g, chosen[0]) for g in geometry]
-        params = _parameters(robot, geometry, rows, diags, chosen[0], {"radius": chosen[1]},
-                             measured)
+        params = kind.parameters(robot, geometry, rows, diags.add, chosen[0],
+                                 {"radius": chosen[1]}, measured)
     if params is None:
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
                           tuple(diags.items))
     _judge_deviations(robot, geometry, rows, params, diags)
     directions = slip_directions(rows, geometry, params, drive)
-    ik = _jacobian(closed_form_rates(rows, params, drive))
+    ik, fk = evaluate(kind, rows, params)  # the controller's function
     phys_rates = physical_rates(geometry, directions, params.radius, drive)
     phys = _jacobian(phys_rates)
-    fk = closed_form_fk(rows, params, drive)
     tol = jacobian_tolerance(robot, geometry, directions, params.radius)
     checks = _checks(robot, geometry, params.radius, ik, phys, phys_rates, fk, directions, tol)
     if not diags.failed:
@@ -671,7 +500,7 @@ def _mesh_problems(robot: Robot, geometry: Sequence[WheelGeometry], diags: _Diag
         then = "the declared wheels.radius is used" if robot.wheels.radius is not None else \
             "the radius comes from the wheel's primitive shapes" if g.radius is not None else \
             "make the file available or declare wheels.radius"
-        diags.add(_wheel_path(g.wheel, robot), f"{problem} (the mesh of {used}); {then}",
+        diags.add(wheel_path(g.wheel, robot), f"{problem} (the mesh of {used}); {then}",
                   Severity.WARNING)
 
 
@@ -711,7 +540,7 @@ def _judge_deviations(robot: Robot, geometry: Sequence[WheelGeometry], rows: Seq
     found = deviations(robot, geometry, [row.rho for row in rows], layout)
     for f in findings(found, layout, robot, geometry, params.measured):
         path = _KEY_OF[PARAMETER[f.quantity][0]] if f.declared else \
-            _wheel_path(f.worst.wheel, robot)
+            wheel_path(f.worst.wheel, robot)
         diags.add(path, f.message, Severity.ERROR if f.error else Severity.WARNING)
 
 

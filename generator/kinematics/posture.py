@@ -35,8 +35,10 @@ import casadi as ca
 import numpy as np
 
 from generator.kinematics.chains import ChainBuilder, ChainError, Pose, unit_up
+from generator.kinematics.drives import least_squares
 from generator.kinematics.wheel_geometry import SlipProbe, WheelGeometry
 from generator.kinematics.wheel_physics import no_slip_rate
+from generator.model import drives
 from generator.model.robot import Robot
 from generator.source.load import PathKey
 
@@ -50,7 +52,6 @@ ILL_CONDITIONED = 0.01
 THRESHOLD_ERROR = 1e-3
 SENSITIVITY_POSTURES = 100
 SENSITIVITY_SEED = 17
-COLUMNS = {"mecanum": (0, 1, 2), "differential": (0, 2)}
 
 
 @dataclass(frozen=True)
@@ -198,6 +199,7 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
     """The posture kinematics of `robot`, its wheels measured at the nominal posture as
     `geometry`, the IK's slip `directions` there (generator.kinematics.derive) and `radius`."""
     drive = robot.wheels.drive
+    kind = drives.DRIVES[drive]
     joints = tuple(robot.joints)
     q = ca.SX.sym("q", len(joints))
     r = ca.SX.sym("r")
@@ -218,7 +220,7 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
         held += [(joint, j) for j in chain if j not in joints]
         pose = builder.joint_frame(joint)
         center, axis = _local(pose, q, nominal, g)
-        roller = _roller(direction, g.axis, g.rolling) if drive == "mecanum" else None
+        roller = _roller(direction, g.axis, g.rolling) if kind.rollers else None
         frames.append(WheelFrame(joint, center, axis, roller))
         a = pose.direction(axis)
         up = unit_up(a)
@@ -232,7 +234,7 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
         axes.append(a)
         slips.append(c)
     ik = ca.vertcat(*rows)
-    fk, cond = _least_squares(ik, COLUMNS[drive], q, nominal)
+    fk, cond = _least_squares(ik, kind.columns, q, nominal)
     model = PostureModel(drive, joints, tuple(j for j in joints if j in moving), tuple(held),
                          tuple(frames),
                          q, r, ik, fk, cond, ca.horzcat(*contacts), ca.horzcat(*axes),
@@ -269,35 +271,11 @@ def _threshold(sensitivity: float) -> float:
             return float(f"{step * 10.0 ** exponent:.1g}")
     return float(f"{10.0 ** exponent:.1g}")
 
-def _inverse(n: ca.SX) -> tuple[ca.SX, ca.SX]:
-    """(adjugate, determinant) of a 2x2 or 3x3 SX matrix, in closed form."""
-    if n.shape[0] == 2:
-        det = n[0, 0] * n[1, 1] - n[0, 1] * n[1, 0]
-        adj = ca.vertcat(ca.horzcat(n[1, 1], -n[0, 1]), ca.horzcat(-n[1, 0], n[0, 0]))
-        return adj, det
-    cof = ca.SX(3, 3)
-    for i in range(3):
-        for j in range(3):
-            rows = [k for k in range(3) if k != i]
-            cols = [k for k in range(3) if k != j]
-            minor = n[rows[0], cols[0]] * n[rows[1], cols[1]] - \
-                n[rows[0], cols[1]] * n[rows[1], cols[0]]
-            cof[i, j] = (-1) ** (i + j) * minor
-    det = n[0, 0] * cof[0, 0] + n[0, 1] * cof[0, 1] + n[0, 2] * cof[0, 2]
-    return cof.T, det
-
-
 def _least_squares(ik: ca.SX, columns: Sequence[int], q: ca.SX,
                    nominal: Sequence[float]) -> tuple[ca.SX, ca.SX]:
     """(FK 3 x n, conditioning): the pseudo-inverse on `columns` (the others' rows are 0)."""
-    j = ik[:, list(columns)]
-    n = j.T @ j
+    fk, n, det = least_squares(ik, columns)
     n_nominal = ca.substitute(n, q, ca.SX(np.asarray(nominal, dtype=float).reshape(-1, 1)))
-    adj, det = _inverse(n)
-    fk_cols = (adj @ j.T) / det
-    fk = ca.SX(3, ik.shape[0])
-    for k, col in enumerate(columns):
-        fk[col, :] = fk_cols[k, :]
     diagonal = ca.SX(1.0)
     for k in range(n.shape[0]):
         diagonal = diagonal * n_nominal[k, k]
@@ -375,7 +353,7 @@ def _prove_one(probe: SlipProbe, model: PostureModel, ev: Evaluated,
         contacts.append(contact)
     motions = [(tuple(np.eye(3)[i]), list(ev.ik @ np.eye(3)[i])) for i in range(3)]
     slip = probe.errors(state, contacts, list(ev.slip_directions.T), motions)
-    cols = list(COLUMNS[model.drive])
+    cols = list(drives.DRIVES[model.drive].columns)
     fk_err = float(np.max(np.abs((ev.fk @ ev.ik)[np.ix_(cols, cols)] - np.eye(len(cols)))))
     return contact_err, max(abs(e) for e in slip), fk_err
 

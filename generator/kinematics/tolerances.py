@@ -28,6 +28,7 @@ import numpy as np
 
 from generator.kinematics.wheel_geometry import Vec3, WheelGeometry
 from generator.kinematics.wheel_physics import row_sensitivity
+from generator.model import drives
 from generator.model.robot import Robot, Wheel
 from generator.source.urdf import UrdfFacts
 
@@ -146,7 +147,7 @@ def deviations(robot: Robot, geometry: Sequence[WheelGeometry], rhos: Sequence[i
     out: list[Deviation] = []
     for g, rho in zip(geometry, rhos, strict=True):
         out += _radius(g, ik, w.geometry_tolerance)
-        if ik.drive == "mecanum":
+        if drives.DRIVES[ik.drive].rollers:  # corners of a rectangle, rollers
             out += _rectangle(g, ik, w.geometry_tolerance)
             out += _roller(g, rho, ik, w.angle_tolerance)
         else:
@@ -394,11 +395,13 @@ def jacobian_tolerance(robot: Robot, geometry: Sequence[WheelGeometry],
                        directions: Sequence[Vec3], radius: float) -> np.ndarray:
     """n x 3: how far each closed-form Jacobian entry may be from the URDF physics."""
     w = robot.wheels
+    kind = w.type
+    assert kind is not None
     tol = np.array([w.geometry_tolerance] * 3 + [math.radians(w.angle_tolerance)] * 2)
     rows = []
     for g, c in zip(geometry, directions, strict=True):
         r = g.radius if g.radius is not None else radius
-        roller = c if w.drive == "mecanum" else None
+        roller = c if kind.rollers else None
         sens = row_sensitivity(g.contact[0], g.contact[1], r, g.rolling[:2],
                                None if roller is None else roller[:2])
         rows.append(SAFETY * (sens @ tol))

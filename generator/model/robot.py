@@ -12,14 +12,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from generator.model import hardware
+from generator.model import drives, hardware
+from generator.model.drives import DriveGeometry
 from generator.source.load import SourceDoc
 from generator.source.urdf import JointFact, UrdfFacts
-
-MECANUM_POSITIONS = ("LF", "LH", "RF", "RH")
-DIFFERENTIAL_SIDES = ("LEFT", "RIGHT")
-DEFAULT_MECANUM_ANGLE = 135.0
-IK_DRIVES = ("mecanum", "differential")
 
 
 @dataclass(frozen=True)
@@ -62,7 +58,7 @@ class Hardware:
 
 @dataclass(frozen=True)
 class Wheel:
-    position: str  # LF | LH | RF | RH | LEFT | RIGHT
+    position: str  # one of the drive's positions (generator/model/drives.py)
     joint: str
     left: bool  # on the +y side of the base
 
@@ -82,12 +78,10 @@ class TwistFilter:
 
 @dataclass(frozen=True)
 class Wheels:
-    drive: str  # mecanum | differential | none
-    wheels: tuple[Wheel, ...]  # description order: LF, LH, RF, RH or LEFT group then RIGHT
+    drive: str  # a name of generator/model/drives.py's registry, or none
+    wheels: tuple[Wheel, ...]  # in the drive's position order, each position's joints in order
     radius: float | None  # declared; None = derive from the URDF
-    driveshaft: tuple[float, float] | None  # declared (x, y)
-    mecanum_angle: float  # degrees
-    track_width: float | None  # declared
+    geometry: DriveGeometry | None  # the drive's declared geometry (None: no IK)
     twist_limits: TwistLimits
     nominal_posture: Mapping[str, float]  # as declared; see Robot.nominal_posture
     geometry_tolerance: float  # [m]
@@ -97,8 +91,13 @@ class Wheels:
     kinematics: str = "fixed"  # fixed | posture (J(q) at the measured leg posture)
 
     @property
+    def type(self) -> drives.Drive | None:
+        """The drive's class in the registry; None without an IK."""
+        return drives.drive(self.drive)
+
+    @property
     def has_ik(self) -> bool:
-        return self.drive in ("mecanum", "differential")
+        return self.type is not None
 
     @property
     def joints(self) -> tuple[str, ...]:
@@ -235,15 +234,17 @@ def _plain(value: Any) -> Any:
 def wheels_from(data: Mapping[str, Any]) -> tuple[Wheel, ...]:
     """The wheel list in IK row order from a schema-valid `wheels.joints` mapping."""
     joints = data.get("joints") or {}
-    order = MECANUM_POSITIONS if data.get("drive") == "mecanum" else (
-        *DIFFERENTIAL_SIDES, *MECANUM_POSITIONS)
+    kind = drives.drive(data.get("drive"))
+    order = dict(kind.positions) if kind else {}
+    for other in reversed(drives.DRIVES.values()):  # no IK: at any position (sides first)
+        order.update({k: v for k, v in other.positions.items() if k not in order})
     out: list[Wheel] = []
-    for position in order:
+    for position, (_, sy) in order.items():
         names = joints.get(position)
         if names is None:
             continue
         for name in [names] if isinstance(names, str) else names:
-            out.append(Wheel(position, name, position in ("LF", "LH", "LEFT")))
+            out.append(Wheel(position, name, sy > 0))
     return tuple(out)
 
 
@@ -269,7 +270,7 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
         for role, names in (("wheel", [x.joint for x in wheels]), ("joint", joints))
         for name in names
     )
-    shaft = w.get("driveshaft")
+    kind = drives.drive(w["drive"])
     return Robot(
         name=data["name"],
         description=data["description"],
@@ -285,13 +286,11 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
             drive=w["drive"],
             wheels=wheels,
             radius=_opt(w.get("radius")),
-            driveshaft=(float(shaft["x"]), float(shaft["y"])) if shaft else None,
-            mecanum_angle=float(w.get("mecanum_angle", DEFAULT_MECANUM_ANGLE)),
-            track_width=_opt(w.get("track_width")),
+            geometry=kind.geometry(w) if kind else None,
             twist_limits=TwistLimits(*(float(w["twist_limits"][k]) for k in "xyz")),
             nominal_posture={k: float(v) for k, v in (w.get("nominal_posture") or {}).items()},
             geometry_tolerance=float(w["geometry_tolerance"]),
-            mode=str(w.get("mode", "ik")) if w["drive"] in IK_DRIVES else "direct",
+            mode=str(w.get("mode", "ik")) if kind else "direct",
             twist_filter=TwistFilter(bool(w.get("twist_filter", {}).get("enabled", False)),
                                      float(w.get("twist_filter", {}).get("cutoff_frequency",
                                                                          1.0))),

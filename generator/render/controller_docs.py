@@ -56,7 +56,7 @@ def differences(robot: Robot) -> tuple[str, ...]:
             "- Twist limits are validated (>= 0; 0 disables an axis); activation and the end of a "
             "transition start from a zero twist (omni_controller may reuse a stale one).",
         ]
-    if w.drive == "mecanum":
+    if w.type and w.type.rollers:
         out.append("- The yaw term of the mecanum IK agrees with the physics for every roller "
                    "angle (omni_controller's `lx - ly cot(angle)` is right at 45/135 deg only).")
     if postures:

@@ -14,7 +14,8 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from generator.base.literals import yaml_double
-from generator.kinematics.derive import Parameters
+from generator.kinematics.drives import Parameters
+from generator.model import drives
 from generator.model.robot import Robot
 from generator.render.posture_view import PostureView, SafetyView, limits_literals
 
@@ -110,7 +111,7 @@ def _structure(robot: Robot) -> Iterator[RosParameter]:
     for wheel in w.wheels:
         positions.setdefault(wheel.position, []).append(wheel.joint)
     for position, joints in positions.items():
-        if w.drive == "differential":
+        if w.type and w.type.grouped:
             yield RosParameter(f"wheel_joints.{position}", "string_array", _strings(joints),
                                f"Wheel joints on the {position} side.", STRUCTURAL,
                                (("unique<>", "null"),))
@@ -126,7 +127,7 @@ def _structure(robot: Robot) -> Iterator[RosParameter]:
                        _strings(robot.second_encoder_joints),
                        "Motor joints with a secondary encoder.", STRUCTURAL)
     yield RosParameter("feet_type", "string", json.dumps(w.drive), "Wheel IK type.", STRUCTURAL,
-                       (("one_of<>", '[["mecanum", "differential", "none"]]'),))
+                       (("one_of<>", json.dumps([list(drives.NAMES)])),))
     yield RosParameter("sim", "bool", _bool(robot.hardware.sim), "Simulation interfaces: "
                        "velocity wheels, effort joints with a PD law.", STRUCTURAL)
 
@@ -159,7 +160,7 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
                            validation=_gt0(), core="track_width",
                            note=f"[m] ({src.get('track_width')})")
     limits = {"x": w.twist_limits.x, "y": w.twist_limits.y, "z": w.twist_limits.z}
-    for axis in "xyz" if w.drive == "mecanum" else "xz":
+    for axis in w.type.axes if w.type else "xz":
         unit = "rad/s" if axis == "z" else "m/s"
         what = "angular.z" if axis == "z" else f"linear.{axis}"
         yield RosParameter(f"twist_max_{axis}", "double", yaml_double(limits[axis]),

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from generator.kinematics.derive import Kinematics, roller_direction
+from generator.kinematics.derive import Kinematics
+from generator.kinematics.drives import roller_direction
 from generator.model.robot import Robot
 from generator.render.environment import xml_text
 
@@ -62,6 +63,7 @@ def marker(color: str) -> str:
 
 
 def wheel_layout_svg(robot: Robot, kin: Kinematics) -> str:
+    rollers = bool(robot.wheels.type and robot.wheels.type.rollers)
     span = max((max(abs(g.contact[0]), abs(g.contact[1])) for g in kin.geometry), default=0.3)
     span = span or 0.3
     canvas = Canvas((min(WIDTH, HEIGHT) / 2 - MARGIN) / (1.5 * span))
@@ -79,7 +81,7 @@ def wheel_layout_svg(robot: Robot, kin: Kinematics) -> str:
         canvas.line((0.0, -t), (0.0, t), GREY, 1.0, ' stroke-dasharray="4 3"')
     for g, row in zip(kin.geometry, kin.rows, strict=True):
         x, y = g.contact[0], g.contact[1]
-        if kin.drive == "mecanum" and params is not None and params.mecanum_angle is not None:
+        if rollers and params is not None and params.mecanum_angle is not None:
             c = g.rollers.contact_axis if g.rollers else roller_direction(row, params.mecanum_angle)
             h = 0.45 * arm
             canvas.line((x - c[0] * h, y - c[1] * h), (x + c[0] * h, y + c[1] * h), ORANGE, 5.0,
@@ -103,7 +105,7 @@ def wheel_layout_svg(robot: Robot, kin: Kinematics) -> str:
         f"{xml_text(robot.urdf.base_link)})</text>",
         f'<text x="{WIDTH / 2:g}" y="40" font-size="11" text-anchor="middle" fill="{GREY}">'
         "blue: a positive joint rate drives this way"
-        + ("; orange: contact roller axis" if kin.drive == "mecanum" else "") + "</text>",
+        + ("; orange: contact roller axis" if rollers else "") + "</text>",
     ]
     legend = [f'<text x="12" y="{HEIGHT - 12 - 14 * (len(lines) - 1 - i)}" font-size="11" '
               f'font-family="DejaVu Sans Mono, monospace">{xml_text(line)}</text>'

@@ -20,20 +20,12 @@ from generator.kinematics.posture import (
     posture_targets,
     random_postures,
 )
+from generator.model import drives
 from generator.model.robot import Robot
+from generator.render.kinematics_view import FunctionView, function_view
 
 VECTOR_SEED = 7
 RANDOM_VECTORS = 6
-
-
-@dataclass(frozen=True)
-class FunctionView:
-    name: str
-    signature: str
-    instructions: int
-    inputs_text: str
-    outputs_text: str
-    body: str
 
 
 @dataclass(frozen=True)
@@ -89,9 +81,7 @@ def _functions(model: PostureModel) -> tuple[tuple[str, ...], tuple[FunctionView
                                   "ik[kNumWheels x 3], fk[3 x kNumWheels], conditioning"),
              "contact_points": ("q[kNumJoints], radius", "contacts[3 x kNumWheels]")}
     for name, (ins, outs) in texts.items():
-        e = casadi_code.emit(model.function(name))
-        helpers += [h for h in e.helpers if h not in helpers]
-        out.append(FunctionView(name, e.signature, e.instructions, ins, outs, e.body))
+        out.append(function_view(model.function(name), ins, outs, helpers))
     return tuple(helpers), tuple(out)
 
 
@@ -128,7 +118,7 @@ def posture_kinematics_view(robot: Robot, kin: Kinematics) -> PostureKinematicsV
     helpers, functions = _functions(model)
     rng = random.Random(VECTOR_SEED)
     lim = robot.wheels.twist_limits
-    lateral = 1.0 if model.drive == "mecanum" else 0.0
+    lateral = 1.0 if drives.DRIVES[model.drive].holonomic else 0.0
     vectors = []
     table = []
     for label, posture in _named(robot):

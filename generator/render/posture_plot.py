@@ -11,6 +11,7 @@ from collections.abc import Sequence
 from generator.base.literals import human
 from generator.kinematics.derive import Kinematics
 from generator.kinematics.posture_report import PostureResult
+from generator.model import drives
 from generator.model.robot import Robot
 from generator.render.environment import xml_text
 from generator.render.plot import Canvas, marker
@@ -20,6 +21,7 @@ BLUE, ORANGE, GREY, RED = "#1f77b4", "#ff7f0e", "#888888", "#d62728"
 
 
 def _panel(kin: Kinematics, result: PostureResult, left: float, scale: float) -> list[str]:
+    rollers = drives.DRIVES[kin.drive].rollers
     canvas = Canvas(scale, origin=(left + PANEL / 2, TOP + (HEIGHT - TOP - 60) / 2))
     metres = 1.0 / scale  # drawn lengths below are in pixels
     ev = result.ev
@@ -30,7 +32,7 @@ def _panel(kin: Kinematics, result: PostureResult, left: float, scale: float) ->
         x, y = float(ev.contacts[0, k]), float(ev.contacts[1, k])
         d = ev.axes[:, k]
         rolling = (d[1], -d[0])  # a x z, in the ground plane (the sign of a positive rate)
-        if kin.drive == "mecanum":
+        if rollers:
             c = ev.slip_directions[:, k] * 22.0 * metres
             canvas.line((x - c[0], y - c[1]), (x + c[0], y + c[1]), ORANGE, 5.0,
                         ' stroke-linecap="round" stroke-opacity="0.8"')
@@ -52,6 +54,7 @@ def _panel(kin: Kinematics, result: PostureResult, left: float, scale: float) ->
 
 
 def postures_svg(robot: Robot, kin: Kinematics, results: Sequence[PostureResult]) -> str:
+    rollers = drives.DRIVES[kin.drive].rollers
     """One panel per posture result, left to right."""
     span = max((max(abs(float(r.ev.contacts[0].max())), abs(float(r.ev.contacts[0].min())),
                     abs(float(r.ev.contacts[1].max())), abs(float(r.ev.contacts[1].min())))
@@ -76,6 +79,6 @@ def postures_svg(robot: Robot, kin: Kinematics, results: Sequence[PostureResult]
         "one scale)</text>",
         f'<text x="{width / 2:g}" y="34" font-size="11" text-anchor="middle" fill="{GREY}">'
         "blue: a positive joint rate drives this way"
-        + ("; orange: contact roller axis" if kin.drive == "mecanum" else "") + "</text>",
+        + ("; orange: contact roller axis" if rollers else "") + "</text>",
     ]
     return "\n".join([*head, *items, "</svg>"]) + "\n"

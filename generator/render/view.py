@@ -20,6 +20,12 @@ from generator.model.robot import Robot
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
 from generator.render.hardware_view import HardwareView, hardware_rows, hardware_view
+from generator.render.kinematics_view import (
+    DriveParamView,
+    FixedKinematicsView,
+    drive_params,
+    fixed_kinematics_view,
+)
 from generator.render.parameters import Node, RosParameter, parameters, tree
 from generator.render.posture_kinematics_view import PostureKinematicsView, posture_kinematics_view
 from generator.render.posture_view import PostureView, SafetyView, postures_view, safety_view
@@ -103,8 +109,10 @@ class ControllerView:
     hardware: HardwareView  # the profile's tags, hardware table and bring-up
     drive: str
     has_ik: bool
-    mecanum: bool
-    differential: bool
+    holonomic: bool  # the drive commands and observes a lateral velocity
+    grouped_positions: bool  # several wheel joints per position (string_array parameters)
+    fixed_kinematics: FixedKinematicsView | None  # the fixed IK/FK function (has_ik)
+    drive_params: tuple[DriveParamView, ...]  # the drive's geometry members of core::Params
     motors: tuple[MotorView, ...]
     wheels: tuple[MotorView, ...]
     joints: tuple[MotorView, ...]
@@ -282,8 +290,14 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         hardware=hardware_view(robot, package),
         drive=w.drive,
         has_ik=w.has_ik,
-        mecanum=w.drive == "mecanum",
-        differential=w.drive == "differential",
+        holonomic=bool(w.type and w.type.holonomic),
+        grouped_positions=bool(w.type and w.type.grouped),
+        fixed_kinematics=fixed_kinematics_view(kin),
+        drive_params=drive_params(kin, {"driveshaft_x": _opt(p.driveshaft_x if p else None),
+                                        "driveshaft_y": _opt(p.driveshaft_y if p else None),
+                                        "mecanum_angle": _opt(p.mecanum_angle if p else None),
+                                        "track_width": _opt(p.track_width if p else None)})
+        if w.has_ik else (),
         motors=motors,
         wheels=tuple(m for m in motors if m.wheel),
         joints=tuple(m for m in motors if not m.wheel),

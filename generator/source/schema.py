@@ -254,16 +254,19 @@ def _required_hint(doc: SourceDoc, path: PathKey, key: str, sub: dict[str, Any])
     if text != "see the schema":
         return text
     if path in (("wheels",), ("wheels", "joints")):
-        drive = doc.get(("wheels", "drive"))
-        if drive in _DRIVE_NEEDS:
-            return f"a {drive} drive needs {_DRIVE_NEEDS[drive]}"
+        needs = _drive_needs(doc.get(("wheels", "drive")))
+        if needs:
+            return needs
     return _prop_description(_subschema_at(path), key)
 
 
-_DRIVE_NEEDS = {
-    "mecanum": "the wheel joints LF, LH, RF and RH, one joint each",
-    "differential": "the wheel joints LEFT and RIGHT, a list of joints each",
-}
+def _drive_needs(drive: Any) -> str:
+    """What the schema says a description of `drive` must give ("" for none): the
+    description of the drive's conditional part (generator/model/drives.py writes them)."""
+    for part in schema()["properties"]["wheels"].get("allOf", []):
+        if part["if"]["properties"].get("drive", {}).get("const", None) == drive:
+            return str(part["then"].get("description", ""))
+    return ""
 
 
 def _subschema_at(path: PathKey) -> dict[str, Any]:

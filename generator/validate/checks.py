@@ -15,7 +15,7 @@ from typing import Any
 from generator.base import naming
 from generator.base.diagnostics import Diagnostic, Severity
 from generator.base.literals import XACRO_UNSAFE
-from generator.model import hardware
+from generator.model import drives, hardware
 from generator.source.load import PathKey, SourceDoc, dotted
 from generator.source.urdf import Limits, UrdfFacts
 
@@ -315,9 +315,10 @@ def check_sim_performance(ctx: Context) -> Iterator[Diagnostic]:
 def check_twist_limits(ctx: Context) -> Iterator[Diagnostic]:
     """A limit of 0 disables its axis; all of them 0 leaves a wheeled base that never moves."""
     wheels = ctx.data["wheels"]
-    if wheels["drive"] not in ("mecanum", "differential"):
+    kind = drives.drive(wheels["drive"])
+    if kind is None:
         return
-    axes = "xyz" if wheels["drive"] == "mecanum" else "xz"
+    axes = kind.axes
     if all(wheels["twist_limits"][a] == 0 for a in axes):
         yield ctx.warning(("wheels", "twist_limits"), f"every twist limit ({', '.join(axes)}) "
                           "is 0, which disables that axis: the wheels never move")

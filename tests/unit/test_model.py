@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from generator.base.diagnostics import Severity
+from generator.model.drives import DifferentialGeometry, MecanumGeometry
 from generator.model.robot import Posture, Robot, Safety, Segment, TwistFilter, TwistLimits, Wheel
 from generator.pipeline import describe
 
@@ -83,9 +84,7 @@ def test_omnicar() -> None:
     assert w.wheels == MECANUM_WHEELS
     assert w.joints == ("LF_WHEEL_JNT", "LH_WHEEL_JNT", "RF_WHEEL_JNT", "RH_WHEEL_JNT")
     assert w.radius == 0.05
-    assert w.driveshaft == (0.235, 0.188)
-    assert w.mecanum_angle == 135.0
-    assert w.track_width is None
+    assert w.geometry == MecanumGeometry((0.235, 0.188), 135.0)
     assert w.twist_limits == TwistLimits(1.0, 0.8, 1.5)
     assert w.geometry_tolerance == 0.001
     assert r.joints == ()
@@ -142,8 +141,8 @@ def test_omniquad() -> None:
     w = r.wheels
     assert w.drive == "mecanum"
     assert w.wheels == MECANUM_WHEELS
-    assert (w.radius, w.driveshaft, w.track_width) == (None, None, None)  # from the URDF
-    assert w.mecanum_angle == 135.0
+    assert w.radius is None  # from the URDF
+    assert w.geometry == MecanumGeometry(None, 135.0)
     assert w.twist_limits == TwistLimits(0.5, 0.5, 1.0)
     assert r.joints == ("LF_HFE", "LF_KFE", "LH_HFE", "LH_KFE",
                         "RF_HFE", "RF_KFE", "RH_HFE", "RH_KFE")
@@ -233,7 +232,8 @@ def test_skidsteer() -> None:
         Wheel("RIGHT", "right_front_wheel_joint", False),
         Wheel("RIGHT", "right_rear_wheel_joint", False),
     )
-    assert (w.radius, w.driveshaft, w.track_width) == (None, None, None)
+    assert w.radius is None
+    assert w.geometry == DifferentialGeometry(None)
     assert w.twist_limits == TwistLimits(1.2, 0.5, 2.0)  # y from the default
     assert r.joints == ()
     assert r.distributors == ()

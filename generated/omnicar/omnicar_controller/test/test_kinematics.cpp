@@ -20,34 +20,34 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   const auto & ik = c.config().kinematics.ik;
   EXPECT_NEAR(ik[0][0], 20.0, kTol);
   EXPECT_NEAR(ik[0][1], -19.999999999999996, kTol);
-  EXPECT_NEAR(ik[0][2], -8.459999999999999, kTol);
+  EXPECT_NEAR(ik[0][2], -8.459999999999997, kTol);
   EXPECT_NEAR(ik[1][0], 20.0, kTol);
   EXPECT_NEAR(ik[1][1], 19.999999999999996, kTol);
-  EXPECT_NEAR(ik[1][2], -8.459999999999999, kTol);
+  EXPECT_NEAR(ik[1][2], -8.459999999999997, kTol);
   EXPECT_NEAR(ik[2][0], -20.0, kTol);
   EXPECT_NEAR(ik[2][1], -19.999999999999996, kTol);
-  EXPECT_NEAR(ik[2][2], -8.459999999999999, kTol);
+  EXPECT_NEAR(ik[2][2], -8.459999999999997, kTol);
   EXPECT_NEAR(ik[3][0], -20.0, kTol);
   EXPECT_NEAR(ik[3][1], 19.999999999999996, kTol);
-  EXPECT_NEAR(ik[3][2], -8.459999999999999, kTol);
+  EXPECT_NEAR(ik[3][2], -8.459999999999997, kTol);
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & fk = c.config().kinematics.fk;
-  EXPECT_NEAR(fk[0][0], 0.0125, kTol);
-  EXPECT_NEAR(fk[0][1], 0.0125, kTol);
-  EXPECT_NEAR(fk[0][2], -0.0125, kTol);
-  EXPECT_NEAR(fk[0][3], -0.0125, kTol);
-  EXPECT_NEAR(fk[1][0], -0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[1][1], 0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[1][2], -0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[1][3], 0.012500000000000004, kTol);
-  EXPECT_NEAR(fk[2][0], -0.029550827423167857, kTol);
-  EXPECT_NEAR(fk[2][1], -0.029550827423167857, kTol);
-  EXPECT_NEAR(fk[2][2], -0.029550827423167857, kTol);
-  EXPECT_NEAR(fk[2][3], -0.029550827423167857, kTol);
+  EXPECT_NEAR(fk[0][0], 0.012499999999999999, kTol);
+  EXPECT_NEAR(fk[0][1], 0.012499999999999999, kTol);
+  EXPECT_NEAR(fk[0][2], -0.012499999999999999, kTol);
+  EXPECT_NEAR(fk[0][3], -0.012499999999999999, kTol);
+  EXPECT_NEAR(fk[1][0], -0.0125, kTol);
+  EXPECT_NEAR(fk[1][1], 0.0125, kTol);
+  EXPECT_NEAR(fk[1][2], -0.0125, kTol);
+  EXPECT_NEAR(fk[1][3], 0.0125, kTol);
+  EXPECT_NEAR(fk[2][0], -0.029550827423167853, kTol);
+  EXPECT_NEAR(fk[2][1], -0.029550827423167853, kTol);
+  EXPECT_NEAR(fk[2][2], -0.029550827423167853, kTol);
+  EXPECT_NEAR(fk[2][3], -0.029550827423167853, kTol);
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
@@ -76,38 +76,38 @@ TEST(Kinematics, TwistToWheelRatesVectors)
   }
   {
     const auto rates = c.wheel_rates({0.0, 0.0, 1.5});
-    EXPECT_NEAR(rates[0], -12.689999999999998, kTol);
-    EXPECT_NEAR(rates[1], -12.689999999999998, kTol);
-    EXPECT_NEAR(rates[2], -12.689999999999998, kTol);
-    EXPECT_NEAR(rates[3], -12.689999999999998, kTol);
+    EXPECT_NEAR(rates[0], -12.689999999999996, kTol);
+    EXPECT_NEAR(rates[1], -12.689999999999996, kTol);
+    EXPECT_NEAR(rates[2], -12.689999999999996, kTol);
+    EXPECT_NEAR(rates[3], -12.689999999999996, kTol);
   }
   {
     const auto rates = c.wheel_rates({-0.5, 0.0, 0.75});
     EXPECT_NEAR(rates[0], -16.345, kTol);
     EXPECT_NEAR(rates[1], -16.345, kTol);
-    EXPECT_NEAR(rates[2], 3.655000000000001, kTol);
-    EXPECT_NEAR(rates[3], 3.655000000000001, kTol);
+    EXPECT_NEAR(rates[2], 3.655000000000002, kTol);
+    EXPECT_NEAR(rates[3], 3.655000000000002, kTol);
   }
   {
     const auto rates =
       c.wheel_rates({-0.5240707458162173, 0.07076676047352293, -0.39013450035576236});
     EXPECT_NEAR(rates[0], -8.596212252785055, kTol);
-    EXPECT_NEAR(rates[1], -5.765541833844138, kTol);
+    EXPECT_NEAR(rates[1], -5.765541833844139, kTol);
     EXPECT_NEAR(rates[2], 12.366617579863636, kTol);
     EXPECT_NEAR(rates[3], 15.197287998804551, kTol);
   }
   {
     const auto rates =
       c.wheel_rates({0.20784007719238895, 0.20115248657288642, -1.3034134222805607});
-    EXPECT_NEAR(rates[0], 11.160629364883594, kTol);
+    EXPECT_NEAR(rates[0], 11.16062936488359, kTol);
     EXPECT_NEAR(rates[1], 19.206728827799047, kTol);
-    EXPECT_NEAR(rates[2], 2.8470262771880357, kTol);
+    EXPECT_NEAR(rates[2], 2.847026277188034, kTol);
     EXPECT_NEAR(rates[3], 10.893125740103489, kTol);
   }
   {
     const auto rates = c.wheel_rates({-0.9736640168902517, 0.539950531354336, -0.7219379570159771});
     EXPECT_NEAR(rates[0], -24.16469584853659, kTol);
-    EXPECT_NEAR(rates[1], -2.5666745943631533, kTol);
+    EXPECT_NEAR(rates[1], -2.566674594363154, kTol);
     EXPECT_NEAR(rates[2], 14.781864827073484, kTol);
     EXPECT_NEAR(rates[3], 36.379886081246916, kTol);
   }
@@ -122,10 +122,10 @@ TEST(Kinematics, TwistToWheelRatesVectors)
   {
     const auto rates =
       c.wheel_rates({0.6729229025487775, -0.03783486608106412, 0.4172044216324857});
-    EXPECT_NEAR(rates[0], 10.685605965586003, kTol);
-    EXPECT_NEAR(rates[1], 9.17221132234344, kTol);
-    EXPECT_NEAR(rates[2], -16.2313101363651, kTol);
-    EXPECT_NEAR(rates[3], -17.744704779607662, kTol);
+    EXPECT_NEAR(rates[0], 10.685605965586005, kTol);
+    EXPECT_NEAR(rates[1], 9.172211322343442, kTol);
+    EXPECT_NEAR(rates[2], -16.231310136365096, kTol);
+    EXPECT_NEAR(rates[3], -17.74470477960766, kTol);
   }
 }
 
@@ -134,31 +134,31 @@ TEST(Kinematics, WheelRatesToTwistVectors)
   const core::Core c;
   {
     const core::Twist t = c.base_twist({{1.0, 0.0, 0.0, 0.0}});
-    EXPECT_NEAR(t.vx, 0.0125, kTol);
-    EXPECT_NEAR(t.vy, -0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, -0.029550827423167857, kTol);
+    EXPECT_NEAR(t.vx, 0.012499999999999999, kTol);
+    EXPECT_NEAR(t.vy, -0.0125, kTol);
+    EXPECT_NEAR(t.wz, -0.029550827423167853, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 1.0, 0.0, 0.0}});
-    EXPECT_NEAR(t.vx, 0.0125, kTol);
-    EXPECT_NEAR(t.vy, 0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, -0.029550827423167857, kTol);
+    EXPECT_NEAR(t.vx, 0.012499999999999999, kTol);
+    EXPECT_NEAR(t.vy, 0.0125, kTol);
+    EXPECT_NEAR(t.wz, -0.029550827423167853, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 0.0, 1.0, 0.0}});
-    EXPECT_NEAR(t.vx, -0.0125, kTol);
-    EXPECT_NEAR(t.vy, -0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, -0.029550827423167857, kTol);
+    EXPECT_NEAR(t.vx, -0.012499999999999999, kTol);
+    EXPECT_NEAR(t.vy, -0.0125, kTol);
+    EXPECT_NEAR(t.wz, -0.029550827423167853, kTol);
   }
   {
     const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 1.0}});
-    EXPECT_NEAR(t.vx, -0.0125, kTol);
-    EXPECT_NEAR(t.vy, 0.012500000000000004, kTol);
-    EXPECT_NEAR(t.wz, -0.029550827423167857, kTol);
+    EXPECT_NEAR(t.vx, -0.012499999999999999, kTol);
+    EXPECT_NEAR(t.vy, 0.0125, kTol);
+    EXPECT_NEAR(t.wz, -0.029550827423167853, kTol);
   }
   {
     const core::Twist t = c.base_twist({{20.0, 20.0, -20.0, -20.0}});
-    EXPECT_NEAR(t.vx, 1.0, kTol);
+    EXPECT_NEAR(t.vx, 0.9999999999999999, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
@@ -166,28 +166,28 @@ TEST(Kinematics, WheelRatesToTwistVectors)
     const core::Twist t = c.base_twist(
       {{-15.999999999999998, 15.999999999999998, -15.999999999999998, 15.999999999999998}});
     EXPECT_NEAR(t.vx, 0.0, kTol);
-    EXPECT_NEAR(t.vy, 0.8000000000000002, kTol);
+    EXPECT_NEAR(t.vy, 0.7999999999999999, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
     const core::Twist t = c.base_twist(
-      {{-12.689999999999998, -12.689999999999998, -12.689999999999998, -12.689999999999998}});
+      {{-12.689999999999996, -12.689999999999996, -12.689999999999996, -12.689999999999996}});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
-    EXPECT_NEAR(t.wz, 1.5000000000000002, kTol);
+    EXPECT_NEAR(t.wz, 1.4999999999999998, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{-16.345, -16.345, 3.655000000000001, 3.655000000000001}});
+    const core::Twist t = c.base_twist({{-16.345, -16.345, 3.655000000000002, 3.655000000000002}});
     EXPECT_NEAR(t.vx, -0.5, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
-    EXPECT_NEAR(t.wz, 0.75, kTol);
+    EXPECT_NEAR(t.wz, 0.7499999999999999, kTol);
   }
   {
     const core::Twist t = c.base_twist(
-      {{-8.596212252785055, -5.765541833844138, 12.366617579863636, 15.197287998804551}});
+      {{-8.596212252785055, -5.765541833844139, 12.366617579863636, 15.197287998804551}});
     EXPECT_NEAR(t.vx, -0.5240707458162173, kTol);
-    EXPECT_NEAR(t.vy, 0.07076676047352293, kTol);
-    EXPECT_NEAR(t.wz, -0.3901345003557623, kTol);
+    EXPECT_NEAR(t.vy, 0.07076676047352287, kTol);
+    EXPECT_NEAR(t.wz, -0.39013450035576225, kTol);
   }
 }
 

@@ -268,10 +268,10 @@ TEST(PostureKinematics, NominalPostureIsTheFixedClosedFormWithinTheTolerances)
   core::PostureKinematics pk;
   ASSERT_TRUE(core::evaluate_posture_kinematics(core::kNominalPosture, kRadius, pk));
   const std::array<std::array<double, 3>, core::kNumWheels> closed_form{{
-    {-20.0, 19.999999999999996, 8.80086773916},
-    {-20.0, -19.999999999999996, 8.80086773916},
-    {20.0, 19.999999999999996, 8.80086773916},
-    {20.0, -19.999999999999996, 8.80086773916},
+    {-20.0, 19.999999999999996, 8.800867739159997},
+    {-20.0, -19.999999999999996, 8.800867739159997},
+    {20.0, 19.999999999999996, 8.800867739159997},
+    {20.0, -19.999999999999996, 8.800867739159997},
   }};
   const std::array<std::array<double, 3>, core::kNumWheels> bound{{
     {0.861799387799, 1.3853981634, 0.571198730294},

@@ -20,16 +20,16 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   const auto & ik = c.config().kinematics.ik;
   EXPECT_NEAR(ik[0][0], 20.0, kTol);
   EXPECT_NEAR(ik[0][1], 0.0, kTol);
-  EXPECT_NEAR(ik[0][2], -3.5, kTol);
+  EXPECT_NEAR(ik[0][2], -3.4999999999999996, kTol);
   EXPECT_NEAR(ik[1][0], 20.0, kTol);
   EXPECT_NEAR(ik[1][1], 0.0, kTol);
-  EXPECT_NEAR(ik[1][2], -3.5, kTol);
+  EXPECT_NEAR(ik[1][2], -3.4999999999999996, kTol);
   EXPECT_NEAR(ik[2][0], 20.0, kTol);
   EXPECT_NEAR(ik[2][1], 0.0, kTol);
-  EXPECT_NEAR(ik[2][2], 3.5, kTol);
+  EXPECT_NEAR(ik[2][2], 3.4999999999999996, kTol);
   EXPECT_NEAR(ik[3][0], 20.0, kTol);
   EXPECT_NEAR(ik[3][1], 0.0, kTol);
-  EXPECT_NEAR(ik[3][2], 3.5, kTol);
+  EXPECT_NEAR(ik[3][2], 3.4999999999999996, kTol);
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
@@ -76,10 +76,10 @@ TEST(Kinematics, TwistToWheelRatesVectors)
   }
   {
     const auto rates = c.wheel_rates({0.0, 0.0, 2.0});
-    EXPECT_NEAR(rates[0], -7.0, kTol);
-    EXPECT_NEAR(rates[1], -7.0, kTol);
-    EXPECT_NEAR(rates[2], 7.0, kTol);
-    EXPECT_NEAR(rates[3], 7.0, kTol);
+    EXPECT_NEAR(rates[0], -6.999999999999999, kTol);
+    EXPECT_NEAR(rates[1], -6.999999999999999, kTol);
+    EXPECT_NEAR(rates[2], 6.999999999999999, kTol);
+    EXPECT_NEAR(rates[3], 6.999999999999999, kTol);
   }
   {
     const auto rates = c.wheel_rates({-0.6, 0.0, 1.0});
@@ -99,8 +99,8 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     const auto rates = c.wheel_rates({0.24940809263086683, 0.0, -1.7378845630407476});
     EXPECT_NEAR(rates[0], 11.070757823259953, kTol);
     EXPECT_NEAR(rates[1], 11.070757823259953, kTol);
-    EXPECT_NEAR(rates[2], -1.09443411802528, kTol);
-    EXPECT_NEAR(rates[3], -1.09443411802528, kTol);
+    EXPECT_NEAR(rates[2], -1.094434118025279, kTol);
+    EXPECT_NEAR(rates[3], -1.094434118025279, kTol);
   }
   {
     const auto rates = c.wheel_rates({-1.168396820268302, 0.0, -0.9625839426879694});
@@ -165,10 +165,11 @@ TEST(Kinematics, WheelRatesToTwistVectors)
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{-7.0, -7.0, 7.0, 7.0}});
+    const core::Twist t = c.base_twist(
+      {{-6.999999999999999, -6.999999999999999, 6.999999999999999, 6.999999999999999}});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
-    EXPECT_NEAR(t.wz, 2.0000000000000004, kTol);
+    EXPECT_NEAR(t.wz, 2.0, kTol);
   }
   {
     const core::Twist t = c.base_twist({{-15.5, -15.5, -8.5, -8.5}});

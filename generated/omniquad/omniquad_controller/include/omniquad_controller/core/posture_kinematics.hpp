@@ -72,17 +72,12 @@ inline bool evaluate_posture_kinematics(
     return false;
   }
   out.q = q;
-  for (std::size_t i = 0; i < kNumWheels; ++i) {
-    for (std::size_t c = 0; c < 3; ++c) {
-      out.kin.ik[i][c] = ik[i + kNumWheels * c];
-      out.kin.fk[c][i] = fk[c + 3 * i];
-    }
-  }
+  unpack_kinematics(ik, fk, out.kin);
   return true;
 }
 
 /// J at the nominal posture for the parameters `p` (the radius is the only one J depends on;
-/// driveshaft_x/y and mecanum_angle are not used); nullptr or a static message.
+/// the fixed geometry's driveshaft_x driveshaft_y mecanum_angle are not used); nullptr or a static message.
 inline const char * make_posture_kinematics(const Params & p, Kinematics & kin) noexcept
 {
   if (!(std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0)) {

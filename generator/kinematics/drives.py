@@ -1,0 +1,415 @@
+"""The kinematics of each drive type: its no-slip rows as CasADi expressions of the
+controller's runtime parameters, the parameters derived from the URDF, and the fixed-geometry
+IK/FK function the controller evaluates (CasADi-generated C, like the posture kinematics).
+
+One class per drive of generator/model/drives.py's registry (`KINEMATICS`, same keys):
+* `runtime`: the core::Params members the function reads (the ROS parameters of the same
+  names), in the order of its input vector; `guards`: what the controller refuses first.
+* `rate(row, g, twist)`: the wheel rate of one IK row in the drive's geometry symbols g
+  (radius r, and lx, ly, k or the track t), `symbols(p)`: those from the runtime parameters.
+* `parameters(...)`: the geometry the IK uses, declared or measured in the URDF.
+
+The fixed function (`fixed_function`) stacks the rows of any number of wheels into J
+(n x 3) and inverts it on the drive's observable columns by least squares,
+(J^T J)^-1 J^T with the normal matrix inverted in closed form; the other rows of the FK are 0.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Any, ClassVar
+
+import casadi as ca
+import numpy as np
+
+from generator.kinematics.tolerances import roller_angle, snapped_angle
+from generator.kinematics.wheel_geometry import Vec3, WheelGeometry
+from generator.model import drives
+from generator.model.drives import DifferentialGeometry, MecanumGeometry
+from generator.model.robot import Robot, Wheel
+from generator.source.load import PathKey
+
+Report = Callable[[PathKey, str], None]  # an error at a description key
+Symbols = Mapping[str, Any]  # name -> SX (or a number)
+
+
+@dataclass(frozen=True)
+class WheelRow:
+    """The structure of one IK row, fixed at generation time."""
+
+    position: str
+    joint: str
+    sign: int  # s: +1 when a positive joint rate drives forward
+    sx: int  # +1 front, -1 hind (mecanum)
+    sy: int  # +1 left, -1 right
+    rho: int  # sx * sy: the roller diagonal of the X pattern (mecanum), else 0
+
+
+@dataclass(frozen=True)
+class Parameters:
+    radius: float
+    driveshaft_x: float | None
+    driveshaft_y: float | None
+    mecanum_angle: float | None
+    track_width: float | None
+    sources: dict[str, str] = field(default_factory=dict)  # URDF | description | default
+    measured: dict[str, float] = field(default_factory=dict)  # the URDF's value of each key
+
+    @property
+    def kappa(self) -> float:
+        """Roller factor k = -cot(mecanum_angle); 1 for the standard 135 deg X pattern."""
+        assert self.mecanum_angle is not None
+        return -1.0 / math.tan(math.radians(self.mecanum_angle))
+
+    @property
+    def yaw_arm(self) -> float:
+        """The yaw coefficient of the mecanum IK: ly + k lx (= lx + ly at 135 deg)."""
+        assert self.driveshaft_x is not None and self.driveshaft_y is not None
+        return self.driveshaft_y + self.kappa * self.driveshaft_x
+
+
+@dataclass(frozen=True)
+class Runtime:
+    """One runtime parameter of the fixed function: core::Params member and Parameters field."""
+
+    member: str
+    field: str
+    comment: str = ""  # after the member in core::Params
+
+
+@dataclass(frozen=True)
+class Sample:
+    """A value of a core::Params member for the drive's GoogleTest of make_config."""
+
+    member: str
+    value: str  # C++ literal
+    why: str
+
+
+@dataclass(frozen=True)
+class Guard:
+    """A parameter check of make_kinematics: C++ condition on `p` (core::Params) and the
+    static message when it does not hold (kPi is in scope)."""
+
+    condition: str
+    message: str
+
+
+RADIUS = Runtime("wheel_rad", "radius")
+RADIUS_GUARD = Guard("std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0",
+                     "wheel_rad must be a finite number > 0")
+
+
+# --------------------------------------------------------------------------- shared helpers
+
+
+def exact(x: float) -> float:
+    """Round to 1e-12 (a picometre, or 1e-12 rad): far below any tolerance, far above the
+    last-bit differences of different floating-point summation orders."""
+    return round(x, 12) + 0.0
+
+
+def mean(values: Sequence[float]) -> float:
+    """Left-to-right mean, rounded: generated files must not depend on the CPU's SIMD path
+    (numpy dispatches its reductions at run time), so derived values drop float noise."""
+    return exact(sum(values) / len(values))
+
+
+def mean_abs(values: Sequence[float]) -> float:
+    return mean([abs(v) for v in values])
+
+
+def choose(declared: float | None, urdf: float | None, key: str,
+           measured: dict[str, float]) -> tuple[float | None, str]:
+    """The declared value, else the URDF's; the URDF's is kept in `measured` (each wheel is
+    compared with the IK's value by the tolerance model)."""
+    if urdf is not None:
+        measured[key] = urdf
+    return (urdf, "URDF") if declared is None else (declared, "description")
+
+
+def wheel_path(wheel: Wheel, robot: Robot) -> PathKey:
+    names = robot.doc.get(("wheels", "joints", wheel.position))
+    if isinstance(names, list):
+        return ("wheels", "joints", wheel.position, names.index(wheel.joint))
+    return ("wheels", "joints", wheel.position)
+
+
+@cache
+def twist_symbols() -> tuple[ca.SX, ca.SX, ca.SX]:
+    return ca.SX.sym("vx"), ca.SX.sym("vy"), ca.SX.sym("wz")
+
+
+# --------------------------------------------------------------------------- the drives
+
+
+class FixedDrive:
+    """The kinematics of one drive type. Subclasses set the class attributes."""
+
+    model: ClassVar[drives.Drive]
+    runtime: ClassVar[tuple[Runtime, ...]]  # wheel_rad first
+    guards: ClassVar[tuple[Guard, ...]]
+    # make_config's GoogleTest: values refused (one at a time), then accepted; the values
+    # the posture kinematics ignore; the test's name
+    refused: ClassVar[tuple[Sample, ...]] = ()
+    accepted: ClassVar[tuple[Sample, ...]] = ()
+    unused_in_posture: ClassVar[tuple[Sample, ...]] = ()
+    refusal_test: ClassVar[str] = ""
+
+    def rho(self, sx: int, sy: int) -> int:
+        """The roller diagonal of a wheel at (sx, sy): 0 without rollers."""
+        return 0
+
+    def symbols(self, p: Symbols) -> dict[str, Any]:
+        """The geometry symbols of `rate` from the runtime parameters `p` (by member)."""
+        raise NotImplementedError
+
+    def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
+        raise NotImplementedError
+
+    def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
+        """(contact x, y, unnormalised roller axis or None) of `row` in the ideal layout."""
+        raise NotImplementedError
+
+    def directions(self, rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
+                   params: Parameters) -> list[Vec3]:
+        """Per wheel, the ground-plane direction that must not slip."""
+        return [g.rolling for g in geometry]
+
+    def parameters(self, robot: Robot, geometry: Sequence[WheelGeometry],
+                   rows: Sequence[WheelRow], report: Report, radius: float,
+                   sources: dict[str, str], measured: dict[str, float]) -> Parameters | None:
+        raise NotImplementedError
+
+
+def roller_direction(row: WheelRow, angle: float) -> Vec3:
+    """Ground-projected axis of the contact roller implied by mecanum_angle (X pattern)."""
+    c = np.array([1.0, row.rho / math.tan(math.radians(angle)), 0.0])
+    c = c / np.linalg.norm(c)
+    return (float(c[0]), float(c[1]), 0.0)
+
+
+class MecanumKinematics(FixedDrive):
+    """rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz), k = -cot(mecanum_angle)."""
+
+    model = drives.DRIVES["mecanum"]
+    runtime = (RADIUS, Runtime("driveshaft_x", "driveshaft_x"),
+               Runtime("driveshaft_y", "driveshaft_y"),
+               Runtime("mecanum_angle", "mecanum_angle", "degrees"))
+    guards = (
+        Guard("std::isfinite(p.driveshaft_x) && std::isfinite(p.driveshaft_y) && "
+              "p.driveshaft_x > 0.0 && p.driveshaft_y > 0.0",
+              "driveshaft_x and driveshaft_y must be finite numbers > 0"),
+        Guard("std::isfinite(p.mecanum_angle * kPi / 180.0) && "
+              "std::abs(std::sin(p.mecanum_angle * kPi / 180.0)) >= 0.1",
+              "mecanum_angle must be a finite angle in degrees, away from 0 and 180"),
+        # rollers (almost) along the rolling direction: vy is unobservable
+        Guard("std::abs(std::cos(p.mecanum_angle * kPi / 180.0) / "
+              "std::sin(p.mecanum_angle * kPi / 180.0)) >= 0.1",
+              "mecanum_angle must be at least 6 degrees away from 90"),
+        Guard("std::abs(p.driveshaft_y - std::cos(p.mecanum_angle * kPi / 180.0) / "
+              "std::sin(p.mecanum_angle * kPi / 180.0) * p.driveshaft_x) >= 1e-9",
+              "driveshaft_y + (-cot(mecanum_angle)) * driveshaft_x is 0: no yaw authority"),
+    )
+
+    refused = (Sample("mecanum_angle", "90.0", "rollers along the rolling direction: vy is "
+                      "unobservable"),
+               Sample("mecanum_angle", "179.9", "rollers along the wheel axis: no traction"))
+    accepted = (Sample("mecanum_angle", "45.0", ""),)
+    unused_in_posture = (Sample("mecanum_angle", "90.0", "not used: J(q) comes from the URDF "
+                                "chains"), Sample("driveshaft_x", "-1.0", ""))
+    refusal_test = "RejectsRollerAnglesThatLoseTheLateralAxis"
+
+    def rho(self, sx: int, sy: int) -> int:
+        return sx * sy
+
+    def symbols(self, p: Symbols) -> dict[str, Any]:
+        angle = p["mecanum_angle"] * (math.pi / 180.0)
+        return {"r": p["wheel_rad"], "lx": p["driveshaft_x"], "ly": p["driveshaft_y"],
+                "k": -ca.cos(angle) / ca.sin(angle)}
+
+    def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
+        vx, vy, wz = twist
+        return row.sign * (vx - row.rho * g["k"] * vy
+                           - row.sy * (g["ly"] + g["k"] * g["lx"]) * wz) / g["r"]
+
+    def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
+        return row.sx * g["lx"], row.sy * g["ly"], (1, -row.rho * g["k"])
+
+    def directions(self, rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
+                   params: Parameters) -> list[Vec3]:
+        """The contact roller axis: modelled rollers, else mecanum_angle's X pattern."""
+        assert params.mecanum_angle is not None
+        return [g.rollers.contact_axis if g.rollers else
+                roller_direction(row, params.mecanum_angle)
+                for g, row in zip(geometry, rows, strict=True)]
+
+    def parameters(self, robot: Robot, geometry: Sequence[WheelGeometry],
+                   rows: Sequence[WheelRow], report: Report, radius: float,
+                   sources: dict[str, str], measured: dict[str, float]) -> Parameters | None:
+        w = robot.wheels
+        assert isinstance(w.geometry, MecanumGeometry)
+        lx_urdf = mean_abs([g.contact[0] for g in geometry])
+        ly_urdf = mean_abs([g.contact[1] for g in geometry])
+        angle_urdf = _roller_angle(robot, geometry, rows, report)
+        declared_angle = robot.doc.get(("wheels", "mecanum_angle"))
+        angle, a_src = choose(None if declared_angle is None else float(declared_angle),
+                              angle_urdf, "mecanum_angle", measured)
+        if angle is not None and declared_angle is None:
+            angle = snapped_angle(angle, w.angle_tolerance)
+        if angle is None:
+            angle, a_src = w.geometry.mecanum_angle, "default"
+        if abs(math.sin(math.radians(angle))) < 0.1:
+            report(("wheels", "mecanum_angle"), f"{angle:g} deg puts the rollers (almost) "
+                   "parallel to the wheel axis; mecanum angles are typically 45 or 135")
+            return None
+        kappa = -1.0 / math.tan(math.radians(angle))
+        if abs(kappa) < 0.1:  # the controller's make_config refuses these too
+            report(("wheels", "mecanum_angle"), f"{angle:g} deg puts the contact rollers "
+                   "(almost) along the rolling direction: the base cannot move sideways and "
+                   "its lateral velocity is unobservable; use an angle at least 6 deg from 90")
+            return None
+        shaft = w.geometry.driveshaft
+        decl_x, decl_y = shaft if shaft else (None, None)
+        lx, x_src = choose(decl_x, lx_urdf, "driveshaft_x", measured)
+        ly, y_src = choose(decl_y, ly_urdf, "driveshaft_y", measured)
+        if abs(ly_urdf + kappa * lx_urdf) < 1e-6:
+            report(("wheels", "mecanum_angle"), "with this roller angle and wheel layout the "
+                   "wheels cannot produce a yaw rate (ly + k lx = 0)")
+        sources.update(driveshaft_x=x_src, driveshaft_y=y_src, mecanum_angle=a_src)
+        return Parameters(radius, lx, ly, angle, None, sources, measured)
+
+
+def _roller_angle(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
+                  report: Report) -> float | None:
+    """mecanum_angle implied by modelled rollers (None without them): the median over the
+    wheels, so that one mirrored wheel stands out instead of shifting the value."""
+    angles = []
+    for g, row in zip(geometry, rows, strict=True):
+        if g.rollers is None:
+            return None
+        measured = roller_angle(g, row.rho)
+        if measured is None:
+            report(wheel_path(g.wheel, robot), f"the contact roller of {g.wheel.joint} is "
+                   "parallel to the wheel axis; it cannot drive the wheel")
+            return None
+        angles.append(measured)
+    ordered = sorted(angles)
+    middle = len(ordered) // 2
+    return exact(ordered[middle] if len(ordered) % 2 else
+                 (ordered[middle - 1] + ordered[middle]) / 2)
+
+
+class DifferentialKinematics(FixedDrive):
+    """rate_i = s_i / r (vx - sy_i (track / 2) wz)."""
+
+    model = drives.DRIVES["differential"]
+    runtime = (RADIUS, Runtime("track_width", "track_width"))
+    guards = (Guard("std::isfinite(p.track_width) && p.track_width > 0.0",
+                    "track_width must be a finite number > 0"),)
+
+    def symbols(self, p: Symbols) -> dict[str, Any]:
+        return {"r": p["wheel_rad"], "t": p["track_width"]}
+
+    def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
+        vx, _, wz = twist
+        return row.sign * (vx - row.sy * (g["t"] / 2) * wz) / g["r"]
+
+    def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
+        return row.sx * g["lx"], row.sy * g["t"] / 2, None
+
+    def parameters(self, robot: Robot, geometry: Sequence[WheelGeometry],
+                   rows: Sequence[WheelRow], report: Report, radius: float,
+                   sources: dict[str, str], measured: dict[str, float]) -> Parameters | None:
+        assert isinstance(robot.wheels.geometry, DifferentialGeometry)
+        lefts = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy > 0]
+        rights = [g.contact[1] for g, row in zip(geometry, rows, strict=True) if row.sy < 0]
+        t_urdf = exact(mean(lefts) - mean(rights))
+        track, sources["track_width"] = choose(robot.wheels.geometry.track_width, t_urdf,
+                                               "track_width", measured)
+        return Parameters(radius, None, None, None, track, sources, measured)
+
+
+KINEMATICS: dict[str, FixedDrive] = {k.model.name: k for k in (MecanumKinematics(),
+                                                                DifferentialKinematics())}
+assert set(KINEMATICS) == set(drives.DRIVES), "every drive of the registry has kinematics"
+
+
+def kinematics(name: str) -> FixedDrive:
+    return KINEMATICS[name]
+
+
+# --------------------------------------------------------------------------- the function
+
+
+def rates(drive: FixedDrive, rows: Sequence[WheelRow], params: Parameters,
+          symbols: Symbols | None = None) -> list[ca.SX]:
+    """The rows' rates in the twist symbols at `params`; `symbols` overrides geometry
+    symbols (r, lx, ly, k, t) with SX symbols."""
+    g = {**drive.symbols(values(drive, params)), **(symbols or {})}
+    return [drive.rate(row, g, twist_symbols()) for row in rows]
+
+
+def values(drive: FixedDrive, params: Parameters) -> dict[str, float]:
+    """The runtime parameters of `drive` at `params`, by core::Params member."""
+    out = {}
+    for p in drive.runtime:
+        value = getattr(params, p.field)
+        assert value is not None, p.member
+        out[p.member] = float(value)
+    return out
+
+
+def inverse(n: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """(adjugate, determinant) of a 1x1, 2x2 or 3x3 SX matrix, in closed form."""
+    if n.shape[0] == 1:
+        return ca.SX.ones(1, 1), n[0, 0]
+    if n.shape[0] == 2:
+        det = n[0, 0] * n[1, 1] - n[0, 1] * n[1, 0]
+        adj = ca.vertcat(ca.horzcat(n[1, 1], -n[0, 1]), ca.horzcat(-n[1, 0], n[0, 0]))
+        return adj, det
+    cof = ca.SX(3, 3)
+    for i in range(3):
+        for j in range(3):
+            rows = [k for k in range(3) if k != i]
+            cols = [k for k in range(3) if k != j]
+            minor = n[rows[0], cols[0]] * n[rows[1], cols[1]] - \
+                n[rows[0], cols[1]] * n[rows[1], cols[0]]
+            cof[i, j] = (-1) ** (i + j) * minor
+    det = n[0, 0] * cof[0, 0] + n[0, 1] * cof[0, 1] + n[0, 2] * cof[0, 2]
+    return cof.T, det
+
+
+def least_squares(ik: ca.SX, columns: Sequence[int]) -> tuple[ca.SX, ca.SX, ca.SX]:
+    """(FK 3 x n, normal matrix N, det N): the pseudo-inverse of `ik` on `columns`, the
+    other rows 0."""
+    j = ik[:, list(columns)]
+    n = j.T @ j
+    adj, det = inverse(n)
+    fk_cols = (adj @ j.T) / det
+    fk = ca.SX(3, ik.shape[0])
+    for k, col in enumerate(columns):
+        fk[col, :] = fk_cols[k, :]
+    return fk, n, det
+
+
+def fixed_function(drive: FixedDrive, rows: Sequence[WheelRow]) -> ca.Function:
+    """fixed_kinematics(p[runtime]) -> (ik[n x 3], fk[3 x n]) for any number of rows."""
+    p = ca.SX.sym("p", len(drive.runtime))
+    g = drive.symbols({r.member: p[i] for i, r in enumerate(drive.runtime)})
+    twist = twist_symbols()
+    ik = ca.jacobian(ca.vertcat(*(drive.rate(row, g, twist) for row in rows)),
+                     ca.vertcat(*twist))
+    fk, _, _ = least_squares(ik, drive.model.columns)
+    return ca.Function("fixed_kinematics", [p], [ca.densify(ik), ca.densify(fk)])
+
+
+def evaluate(drive: FixedDrive, rows: Sequence[WheelRow],
+             params: Parameters) -> tuple[np.ndarray, np.ndarray]:
+    """(IK n x 3, FK 3 x n) of the fixed function at `params`: what the controller computes."""
+    v = values(drive, params)
+    ik, fk = fixed_function(drive, rows)([v[r.member] for r in drive.runtime])
+    return np.array(ik, dtype=float), np.array(fk, dtype=float)

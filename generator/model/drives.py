@@ -1,0 +1,142 @@
+"""The drive types: what each drive is in a description and in the model.
+
+One class per drive (its name, its wheel positions, which twist axes it can observe, the
+`wheels.*` keys only it accepts, its JSON-schema fragment and the typed model of its declared
+geometry); `DRIVES` is the registry. No other module compares a drive's name: it asks the
+registry (`drive(name)`) and reads the class. The kinematics of each drive (its no-slip rows
+as CasADi expressions) are generator/kinematics/drives.py's, keyed by the same names.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Any, ClassVar
+
+NONE = "none"  # wheels without an IK: only zeroed
+DEFAULT_MECANUM_ANGLE = 135.0
+
+
+@dataclass(frozen=True)
+class MecanumGeometry:
+    """The declared geometry of a mecanum base (None: derive from the URDF)."""
+
+    driveshaft: tuple[float, float] | None  # (x, y) [m]
+    mecanum_angle: float  # [deg]; the default when not declared (doc tells which)
+
+
+@dataclass(frozen=True)
+class DifferentialGeometry:
+    """The declared geometry of a differential (skid-steer) base."""
+
+    track_width: float | None  # [m]
+
+
+DriveGeometry = MecanumGeometry | DifferentialGeometry
+
+
+class Drive:
+    """A drive with an IK. Subclasses set the class attributes and `geometry`."""
+
+    name: ClassVar[str]
+    # position -> (sx, sy): +1 front / -1 hind (0: along the side), +1 left / -1 right;
+    # the order is the IK row order
+    positions: ClassVar[Mapping[str, tuple[int, int]]]
+    grouped: ClassVar[bool]  # several joints per position (a list), else exactly one
+    axes: ClassVar[str]  # the twist axes the wheels observe and command
+    rollers: ClassVar[bool]  # wheels of free rollers: nothing may slip along the contact roller
+    keys: ClassVar[tuple[str, ...]]  # wheels.* keys only this drive accepts
+    needs: ClassVar[str]  # what a description of this drive must give, for people
+    # wheels.* key <- the omni_controller (seed) parameters it is migrated from; two seeds
+    # make an {x, y} mapping
+    seeds: ClassVar[tuple[tuple[str, tuple[str, ...]], ...]]
+
+    @property
+    def holonomic(self) -> bool:
+        """The wheels can drive and observe a lateral velocity."""
+        return "y" in self.axes
+
+    @property
+    def columns(self) -> tuple[int, ...]:
+        """The observable columns (vx 0, vy 1, wz 2) of the IK."""
+        return tuple("xyz".index(a) for a in self.axes)
+
+    def left(self, position: str) -> bool:
+        return self.positions[position][1] > 0
+
+    def geometry(self, wheels: Mapping[str, Any]) -> DriveGeometry:
+        raise NotImplementedError
+
+    def schema(self) -> dict[str, Any]:
+        """The `allOf` entry of wheels in schemas/robot.schema.json for this drive."""
+        names = list(self.positions)
+        value = {"type": "array"} if self.grouped else {"type": "string"}
+        others = [k for d in DRIVES.values() if d is not self for k in d.keys
+                  if k not in self.keys]
+        return {"if": {"properties": {"drive": {"const": self.name}}, "required": ["drive"]},
+                "then": {"description": f"a {self.name} drive needs {self.needs}",
+                         "required": ["joints"], "properties": {
+                    "joints": {"required": names, "propertyNames": {"enum": names},
+                               "additionalProperties": value},
+                    **{k: {"not": {}} for k in dict.fromkeys(others)}}}}
+
+
+class Mecanum(Drive):
+    name = "mecanum"
+    positions = MappingProxyType({"LF": (1, 1), "LH": (-1, 1), "RF": (1, -1), "RH": (-1, -1)})
+    grouped = False
+    axes = "xyz"
+    rollers = True
+    keys = ("driveshaft", "mecanum_angle")
+    needs = "the wheel joints LF, LH, RF and RH, one joint each"
+    seeds = (("driveshaft", ("driveshaft_x", "driveshaft_y")),
+             ("mecanum_angle", ("mecanum_angle",)))
+
+    def geometry(self, wheels: Mapping[str, Any]) -> MecanumGeometry:
+        shaft = wheels.get("driveshaft")
+        return MecanumGeometry((float(shaft["x"]), float(shaft["y"])) if shaft else None,
+                               float(wheels.get("mecanum_angle", DEFAULT_MECANUM_ANGLE)))
+
+
+class Differential(Drive):
+    name = "differential"
+    positions = MappingProxyType({"LEFT": (0, 1), "RIGHT": (0, -1)})
+    grouped = True
+    axes = "xz"
+    rollers = False
+    keys = ("track_width",)
+    needs = "the wheel joints LEFT and RIGHT, a list of joints each"
+    seeds = (("track_width", ("track_width",)),)
+
+    def geometry(self, wheels: Mapping[str, Any]) -> DifferentialGeometry:
+        width = wheels.get("track_width")
+        return DifferentialGeometry(None if width is None else float(width))
+
+
+DRIVES: dict[str, Drive] = {d.name: d for d in (Mecanum(), Differential())}
+NAMES = (*DRIVES, NONE)  # what wheels.drive accepts
+# Every wheel position of every drive, in the order the description lists them
+POSITIONS = tuple(dict.fromkeys(p for d in DRIVES.values() for p in d.positions))
+
+
+# The seed parameters of every drive's geometry
+SEEDS = tuple(s for d in DRIVES.values() for _, names in d.seeds for s in names)
+# Where wheel joints of a drive without an IK are read from (as before the registry)
+UNDRIVEN_POSITIONS = tuple(p for d in DRIVES.values() if d.grouped for p in d.positions)
+
+
+def drive(name: str | None) -> Drive | None:
+    """The drive called `name`; None for `none` (or an unknown name: schema-invalid)."""
+    return DRIVES.get(name or NONE)
+
+
+def schema_fragments() -> list[dict[str, Any]]:
+    """The drive-dependent `allOf` of wheels: one entry per drive, then the keys that
+    apply to no drive without an IK."""
+    only_ik = [k for d in DRIVES.values() for k in d.keys]
+    return [*(d.schema() for d in DRIVES.values()),
+            {"if": {"not": {"properties": {"drive": {"enum": list(DRIVES)}},
+                            "required": ["drive"]}},
+             "then": {"properties": {k: {"not": {}} for k in dict.fromkeys(
+                 ["radius", *only_ik, "mode", "twist_filter", "kinematics"])}}}]

@@ -1,0 +1,78 @@
+"""What the templates see of the fixed-geometry wheel kinematics: the drive's runtime
+parameters, its parameter guards, and the CasADi-generated IK/FK function of the rows
+(generator/kinematics/drives.py), embedded the way the posture kinematics are.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+
+from generator.kinematics import casadi_code
+from generator.kinematics.derive import Kinematics
+from generator.kinematics.drives import Guard, Sample, fixed_function, kinematics
+
+
+@dataclass(frozen=True)
+class FunctionView:
+    name: str
+    signature: str
+    instructions: int
+    inputs_text: str
+    outputs_text: str
+    body: str
+
+
+@dataclass(frozen=True)
+class DriveParamView:
+    """One drive geometry member of core::Params (beside wheel_rad)."""
+
+    member: str
+    value: str  # C++ literal, this robot's value
+    comment: str  # after the member, or ""
+
+
+@dataclass(frozen=True)
+class FixedKinematicsView:
+    casadi_version: str
+    helpers: tuple[str, ...]
+    function: FunctionView
+    arguments: tuple[str, ...]  # core::Params members, in the function's input order
+    guards: tuple[Guard, ...]  # checked after wheel_rad, in order
+    rows: tuple[tuple[str, str], ...]  # (position, joint) per IK row
+    refused: tuple[Sample, ...]  # make_config refuses each (GoogleTest)
+    accepted: tuple[Sample, ...]  # and accepts these after them
+    unused_in_posture: tuple[Sample, ...]  # accepted in posture mode, where J(q) is used
+    refusal_test: str  # the GoogleTest's name
+
+
+def function_view(function: ca.Function, inputs_text: str, outputs_text: str,
+                  helpers: list[str]) -> FunctionView:
+    """The emitted C++ of `function`; its helpers are appended to `helpers` (once each)."""
+    e = casadi_code.emit(function)
+    helpers += [h for h in e.helpers if h not in helpers]
+    return FunctionView(e.name, e.signature, e.instructions, inputs_text, outputs_text, e.body)
+
+
+def drive_params(kin: Kinematics, value: dict[str, str]) -> tuple[DriveParamView, ...]:
+    """The drive's geometry members of core::Params with `value` by member ("" unknown)."""
+    kind = kinematics(kin.drive)
+    return tuple(DriveParamView(r.member, value.get(r.member, ""), r.comment)
+                 for r in kind.runtime[1:])
+
+
+def fixed_kinematics_view(kin: Kinematics) -> FixedKinematicsView | None:
+    if kin.params is None:
+        return None
+    kind = kinematics(kin.drive)
+    helpers: list[str] = []
+    members = tuple(r.member for r in kind.runtime)
+    function = function_view(fixed_function(kind, kin.rows),
+                             f"p[{len(members)}] = ({', '.join(members)})",
+                             "ik[kNumWheels x 3], fk[3 x kNumWheels]", helpers)
+    return FixedKinematicsView(
+        casadi_code.version(), tuple(helpers), function,
+        members, kind.guards,
+        tuple((r.position, r.joint) for r in kin.rows), kind.refused, kind.accepted,
+        kind.unused_in_posture, kind.refusal_test)
