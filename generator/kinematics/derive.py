@@ -1,11 +1,13 @@
-"""Stage 4 — wheel kinematics: the physical Jacobian from the URDF, the closed form the
-generated controller uses, and the checks that prove they agree.
+"""Stage 4 — wheel kinematics: the physical Jacobian from the URDF, the fixed-geometry IK/FK
+the generated controller evaluates, and the checks that prove they agree.
 
 * Physical (CasADi SX, from Pinocchio geometry, generator.kinematics.wheel_physics): a wheel with
   contact point p, signed spin axis a and radius r sees the contact velocity v_c = v + w x p.
   Differential wheel: rate = (v_c . d) / r with d = a x up. Mecanum wheel: no velocity along
   the contact roller axis c relative to the rollers, rate = (c . v_c) / (r c . d).
-* Closed form (CasADi SX, from the description's parameters, what `core.hpp` evaluates):
+* Closed form (each drive's no-slip rows in generator.kinematics.drives, CasADi SX of the
+  runtime parameters; `core/kinematics.hpp` evaluates their CasADi-generated C, IK and its
+  least-squares FK, for any number of wheels):
   mecanum  rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz),   k = -cot(mecanum_angle)
   diff     rate_i = s_i / r (vx - sy_i (track / 2) wz)
   with s_i = +-1 from the joint axis, sy_i = +1 on the left, rho_i = sx_i sy_i (X pattern).

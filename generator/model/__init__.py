@@ -1,7 +1,6 @@
 """Stage 3 — the one frozen, typed model later stages read: the robot (robot), the drive
-types (drives) and the
-hardware profiles with their motor table rules as data (hardware) and what differs
-between the ROS 2 distributions (distros).
+types as classes (drives), the hardware profiles with their motor table rules as data
+(hardware) and what differs between the ROS 2 distributions (distros).
 
 May use: generator.base, generator.source.
 """
