@@ -327,7 +327,7 @@ def build(generated: Path, robot: str) -> str:
                             "p.twist_limit_y = p.twist_limit_y * v.limit_scale;",
                             "p.twist_limit_z = p.twist_limit_z * v.limit_scale;"]
         urdf.append("for (std::size_t i = 0; i < core::kNumWheels; ++i) "
-                    "p.wheel_signs[core::kMotorNames[i]] = core::kWheelRows[i].sign;")
+                    "p.wheel_signs[core::kMotorNames[i]] = core::kWheelSigns[i];")
     if has_homing:
         core_variant.append("for (std::size_t k = 0; k < core::kPostures[kHomingPosture]."
                             "segments; ++k) p.postures[kHomingPosture].duration[k] = "

@@ -255,7 +255,9 @@ def symbolic_identity(drive: str) -> CheckResult:
     failed = []
     kind = kinematics(drive)
     symbols = {"r": 1, "lx": lx, "ly": ly, "k": k, "t": t}
-    for position, sx, sy in (("LF", 1, 1), ("LH", -1, 1), ("RF", 1, -1), ("RH", -1, -1)):
+    corners = [(f"{'front' if sx > 0 else 'hind'} {'left' if sy > 0 else 'right'}", sx, sy)
+               for sy in (1, -1) for sx in (1, -1)]  # every side and end of the rectangle
+    for position, sx, sy in corners:
         for sign in (1, -1):
             row = WheelRow(position, position, sign, sx, sy, kind.rho(sx, sy))
             # r = 1, d = (sign, 0); the contact roller axis unnormalised: its norm cancels

@@ -40,7 +40,7 @@ class FixedKinematicsView:
     function: FunctionView
     arguments: tuple[str, ...]  # core::Params members, in the function's input order
     guards: tuple[Guard, ...]  # checked after wheel_rad, in order
-    rows: tuple[tuple[str, str], ...]  # (position, joint) per IK row
+    rows: tuple[tuple[str, str, str], ...]  # (position, joint, sign +1.0 / -1.0) per IK row
     refused: tuple[Sample, ...]  # make_config refuses each (GoogleTest)
     accepted: tuple[Sample, ...]  # and accepts these after them
     unused_in_posture: tuple[Sample, ...]  # accepted in posture mode, where J(q) is used
@@ -74,5 +74,6 @@ def fixed_kinematics_view(kin: Kinematics) -> FixedKinematicsView | None:
     return FixedKinematicsView(
         casadi_code.version(), tuple(helpers), function,
         members, kind.guards,
-        tuple((r.position, r.joint) for r in kin.rows), kind.refused, kind.accepted,
+        tuple((r.position, r.joint, "1.0" if r.sign > 0 else "-1.0") for r in kin.rows),
+        kind.refused, kind.accepted,
         kind.unused_in_posture, kind.refusal_test)

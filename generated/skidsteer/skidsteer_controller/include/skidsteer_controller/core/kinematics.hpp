@@ -31,6 +31,10 @@ struct Kinematics
   std::array<std::array<double, kNumWheels>, 3> fk{};
 };
 
+/// Per wheel (core order), +1 when a positive joint rate drives the wheel forward, -1 when its
+/// joint spins the other way (read from the URDF; the IK rows hold it already).
+inline constexpr std::array<double, kNumWheels> kWheelSigns{{1.0, 1.0, 1.0, 1.0}};
+
 namespace generated::fixed_geometry
 {
 
