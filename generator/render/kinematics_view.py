@@ -40,6 +40,7 @@ class FixedKinematicsView:
     function: FunctionView
     arguments: tuple[str, ...]  # core::Params members, in the function's input order
     guards: tuple[Guard, ...]  # checked after wheel_rad, in order
+    needs_pi: bool  # a guard uses kPi
     rows: tuple[tuple[str, str, str], ...]  # (position, joint, sign +1.0 / -1.0) per IK row
     refused: tuple[Sample, ...]  # make_config refuses each (GoogleTest)
     accepted: tuple[Sample, ...]  # and accepts these after them
@@ -73,7 +74,7 @@ def fixed_kinematics_view(kin: Kinematics) -> FixedKinematicsView | None:
                              "ik[kNumWheels x 3], fk[3 x kNumWheels]", helpers)
     return FixedKinematicsView(
         casadi_code.version(), tuple(helpers), function,
-        members, kind.guards,
+        members, kind.guards, any("kPi" in g.condition for g in kind.guards),
         tuple((r.position, r.joint, "1.0" if r.sign > 0 else "-1.0") for r in kin.rows),
         kind.refused, kind.accepted,
         kind.unused_in_posture, kind.refusal_test)

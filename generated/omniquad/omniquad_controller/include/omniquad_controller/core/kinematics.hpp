@@ -300,7 +300,7 @@ inline const char * make_kinematics(const Params & p, Kinematics & kin)
   if (!(std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0)) {
     return "wheel_rad must be a finite number > 0";
   }
-  [[maybe_unused]] constexpr double kPi = 3.14159265358979323846;
+  constexpr double kPi = 3.14159265358979323846;
   if (!(std::isfinite(p.driveshaft_x) && std::isfinite(p.driveshaft_y) && p.driveshaft_x > 0.0 &&
         p.driveshaft_y > 0.0)) {
     return "driveshaft_x and driveshaft_y must be finite numbers > 0";
@@ -326,6 +326,13 @@ inline const char * make_kinematics(const Params & p, Kinematics & kin)
   const double * arg[1] = {parameters.data()};
   double * res[2] = {ik.data(), fk.data()};
   generated::fixed_geometry::fixed_kinematics(arg, res);
+  bool finite = true;
+  for (std::size_t i = 0; i < 3 * kNumWheels; ++i) {
+    finite = finite && std::isfinite(ik[i]) && std::isfinite(fk[i]);
+  }
+  if (!finite) {  // the guards above exclude it; a singular layout must not reach the wheels
+    return "the wheel kinematics are singular for these parameters";
+  }
   unpack_kinematics(ik, fk, kin);
   return nullptr;
 }

@@ -181,7 +181,6 @@ inline const char * make_kinematics(const Params & p, Kinematics & kin)
   if (!(std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0)) {
     return "wheel_rad must be a finite number > 0";
   }
-  [[maybe_unused]] constexpr double kPi = 3.14159265358979323846;
   if (!(std::isfinite(p.track_width) && p.track_width > 0.0)) {
     return "track_width must be a finite number > 0";
   }
@@ -191,6 +190,13 @@ inline const char * make_kinematics(const Params & p, Kinematics & kin)
   const double * arg[1] = {parameters.data()};
   double * res[2] = {ik.data(), fk.data()};
   generated::fixed_geometry::fixed_kinematics(arg, res);
+  bool finite = true;
+  for (std::size_t i = 0; i < 3 * kNumWheels; ++i) {
+    finite = finite && std::isfinite(ik[i]) && std::isfinite(fk[i]);
+  }
+  if (!finite) {  // the guards above exclude it; a singular layout must not reach the wheels
+    return "the wheel kinematics are singular for these parameters";
+  }
   unpack_kinematics(ik, fk, kin);
   return nullptr;
 }
