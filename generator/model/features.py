@@ -70,8 +70,11 @@ class Features:
 
 
 def drive_features(wheels: Wheels) -> tuple[bool, bool, bool]:
-    """(twist, lateral, track_width) of the drive: the one place that reads the drive."""
-    return (wheels.has_ik, wheels.drive == "mecanum", wheels.drive == "differential")
+    """(twist, lateral, track_width) of the drive, from its class in the registry."""
+    drive = wheels.type
+    if drive is None:
+        return (False, False, False)
+    return (True, drive.holonomic, "track_width" in drive.keys)
 
 
 def features(robot: Robot) -> Features:

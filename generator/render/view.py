@@ -21,6 +21,12 @@ from generator.model.robot import Robot
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
 from generator.render.hardware_view import HardwareView, hardware_rows, hardware_view
+from generator.render.kinematics_view import (
+    DriveParamView,
+    FixedKinematicsView,
+    drive_params,
+    fixed_kinematics_view,
+)
 from generator.render.parameters import Node, RosParameter, parameters, tree
 from generator.render.posture_kinematics_view import PostureKinematicsView, posture_kinematics_view
 from generator.render.posture_view import PostureView, SafetyView, postures_view, safety_view
@@ -116,6 +122,9 @@ class ControllerView:
     hardware: HardwareView  # the profile's tags, hardware table and bring-up
     drive: str
     features: Features  # what this controller has (model/features.py)
+    grouped_positions: bool  # several wheel joints per position (string_array parameters)
+    fixed_kinematics: FixedKinematicsView | None  # the fixed IK/FK function (twist)
+    drive_params: tuple[DriveParamView, ...]  # the drive's geometry members of core::Params
     motors: tuple[MotorView, ...]
     wheels: tuple[MotorView, ...]
     joints: tuple[MotorView, ...]
@@ -187,14 +196,6 @@ class ControllerView:
     @property
     def has_wheel_modes(self) -> bool:
         return self.features.wheel_modes
-
-    @property
-    def mecanum(self) -> bool:
-        return self.features.lateral
-
-    @property
-    def differential(self) -> bool:
-        return self.features.track_width
 
     @property
     def sim(self) -> bool:
@@ -318,6 +319,13 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         hardware=hardware_view(robot, package),
         drive=w.drive,
         features=f,
+        grouped_positions=bool(w.type and w.type.grouped),
+        fixed_kinematics=fixed_kinematics_view(kin),
+        drive_params=drive_params(kin, {"driveshaft_x": _opt(p.driveshaft_x if p else None),
+                                        "driveshaft_y": _opt(p.driveshaft_y if p else None),
+                                        "mecanum_angle": _opt(p.mecanum_angle if p else None),
+                                        "track_width": _opt(p.track_width if p else None)})
+        if f.twist else (),
         motors=motors,
         wheels=tuple(m for m in motors if m.wheel),
         joints=tuple(m for m in motors if not m.wheel),
