@@ -17,7 +17,7 @@ for which resolution, the distributor bus check).
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -35,6 +35,31 @@ SYSTEM_STATES = ("validity_loss", "cycle_duration")
 PI3HAT_SYSTEM = "Pi3Hat"
 
 
+# The core::State member each state interface fills, per component kind; the core::Commands
+# member each command interface is written from (the sim set's joints: the PD law's effort).
+STATE_MEMBERS: Mapping[str, Mapping[str, str]] = {
+    "joint": {"position": "position", "velocity": "velocity", "effort": "effort",
+              "temperature": "temperature", "q_current": "current",
+              "package_loss": "package_loss"},
+    "second_encoder": {s: f"second_encoder_{s}" for s in SECOND_ENCODER_STATES},
+    "distributor": {s: f"distributor_{s}" for s in DISTRIBUTOR_STATES},
+    "system": {s: s for s in SYSTEM_STATES},
+}
+COMMAND_MEMBERS: Mapping[str, str] = {
+    "position": "position", "velocity": "velocity", "effort": "effort",
+    "kp_scale_value": "kp_scale", "kd_scale_value": "kd_scale"}
+SIM_EFFORT = "sim_effort"
+
+
+@dataclass(frozen=True)
+class Field:
+    """One interface of a component and the core member it fills (state) or is written from
+    (command)."""
+
+    interface: str
+    member: str
+
+
 @dataclass(frozen=True)
 class InterfaceSet:
     """The interfaces a controller generated for this set claims."""
@@ -47,13 +72,33 @@ class InterfaceSet:
     distributor_states: tuple[str, ...]
     system: str  # component of the system states ("" when none)
     system_states: tuple[str, ...]
+    # Wheels velocity, joints effort from the core's PD law (sim_kp/sim_kd); nothing measured
+    # but position, velocity and effort.
+    sim: bool = False
 
+    def states(self, kind: str) -> tuple[Field, ...]:
+        """The state interfaces of one component of `kind` (joint | second_encoder |
+        distributor | system), in claim order, with their core::State members."""
+        names = {"joint": self.motor_states, "second_encoder": self.second_encoder_states,
+                 "distributor": self.distributor_states, "system": self.system_states}[kind]
+        return tuple(Field(n, STATE_MEMBERS[kind][n]) for n in names)
+
+    def commands(self, wheel: bool) -> tuple[Field, ...]:
+        """The command interfaces of a wheel or joint motor, with their core::Commands
+        members."""
+        names = self.wheel_commands if wheel else self.joint_commands
+        effort = SIM_EFFORT if self.sim else "effort"
+        return tuple(Field(n, effort if n == "effort" else COMMAND_MEMBERS[n]) for n in names)
+
+
+STATE_KINDS = ("joint", "second_encoder", "distributor", "system")  # claim order
 
 INTERFACE_SETS: Mapping[str, InterfaceSet] = {
     "pi3hat": InterfaceSet("pi3hat", HW_COMMANDS, HW_COMMANDS, HW_MOTOR_STATES,
                            SECOND_ENCODER_STATES, DISTRIBUTOR_STATES, PI3HAT_SYSTEM,
                            SYSTEM_STATES),
-    "sim": InterfaceSet("sim", ("velocity",), ("effort",), SIM_MOTOR_STATES, (), (), "", ()),
+    "sim": InterfaceSet("sim", ("velocity",), ("effort",), SIM_MOTOR_STATES, (), (), "", (),
+                        sim=True),
 }
 
 # --- profiles ------------------------------------------------------------------------------
@@ -114,6 +159,17 @@ class Profile:
     # Its tag carries the motor table (ids, buses, gains, driver limits, resolutions): the
     # rules of the plugin that reads them apply to this profile only.
     motor_table: bool = False
+    # Its <hardware> params, from the (defaulted) hardware section.
+    params: Callable[[Mapping[str, Any]], tuple[tuple[str, str], ...]] = lambda _: ()
+    # Its tag is mock_components/GenericSystem's: the macro needs no use_mock_hardware switch.
+    mock_only: bool = False
+    bringup_needs: str = ""  # what robot.yaml needs for it (the README's bring-up table)
+    bringup: str = ""  # how to bring it up; {launch} = the package's launch command
+
+    @property
+    def custom_plugin(self) -> bool:
+        """Its plugin is hardware.custom.plugin (the profile has no plugin of its own)."""
+        return not self.plugins
 
     def plugin(self, distro: str, custom: str) -> str:
         return self.plugins.get(distro, custom)
@@ -127,13 +183,33 @@ class Profile:
         return tuple(sorted({*own, *self.launch_depends}))
 
 
+def _param_text(value: Any) -> str:
+    """A <param> value as ros2_control reads it (booleans lower case)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)
+
+
+def mock_params(h: Mapping[str, Any]) -> tuple[tuple[str, str], ...]:
+    """GenericSystem's <hardware> params that are on."""
+    return tuple((k, "true") for k in ("calculate_dynamics", "disable_commands") if h["mock"][k])
+
+
+def _custom_params(h: Mapping[str, Any]) -> tuple[tuple[str, str], ...]:
+    return tuple((k, _param_text(v)) for k, v in sorted(h["custom"]["parameters"].items()))
+
+
 PROFILES: Mapping[str, Profile] = {
     "pi3hat": Profile(
         "pi3hat", {"humble": PI3HAT_PLUGIN, "jazzy": PI3HAT_PLUGIN}, "pi3hat",
         {"sim": "the pi3hat plugin runs every motor in moteus position mode: a controller of "
                 "the sim interface set writes only velocity or effort and leaves the position "
                 "command at 0 rad with the full KP gain; use `interfaces: pi3hat`"},
-        motor_table=True),
+        motor_table=True, params=lambda h: pi3hat_hardware_params(h["pi3hat"]),
+        bringup_needs="`profile: pi3hat` and the motor table",
+        bringup="on the robot, a ros2_control_node whose robot_description calls the macro "
+                "(the robot's bringup), then `{launch}`; or `{launch} "
+                "start_controller_manager:=true robot_description_file:=<robot.urdf>`"),
     # gz_ros2_control (jazzy branch: src/gz_system.cpp, gz_hardware_plugins.xml) and its
     # Humble predecessor ign_ros2_control (humble branch: ign_hardware_plugins.xml) export
     # position/velocity/effort per joint only; GPIOs and other names are not simulated.
@@ -146,9 +222,19 @@ PROFILES: Mapping[str, Profile] = {
                                        "ign_ros2_control::IgnitionROS2ControlPlugin"),
                 "jazzy": GazeboPlugin("gz_ros2_control-system",
                                       "gz_ros2_control::GazeboSimROS2ControlPlugin")},
-        launch_depends=("ros_gz_bridge", "ros_gz_sim")),
-    "mock": Profile("mock", {"humble": MOCK_PLUGIN, "jazzy": MOCK_PLUGIN}, "pi3hat", {}),
-    "custom": Profile("custom", {}, "pi3hat", {}),
+        launch_depends=("ros_gz_bridge", "ros_gz_sim"),
+        bringup_needs="`profile: gazebo` (sim interfaces)",
+        bringup="`{launch} sim_gazebo:=true`: Gazebo, robot_state_publisher, the spawned "
+                "robot, the /clock bridge and the spawners"),
+    "mock": Profile("mock", {"humble": MOCK_PLUGIN, "jazzy": MOCK_PLUGIN}, "pi3hat", {},
+                    params=mock_params, mock_only=True,
+                    bringup_needs="nothing: every package runs its own interfaces on "
+                                  "mock_components/GenericSystem",
+                    bringup="`{launch} use_mock_hardware:=true`"),
+    "custom": Profile("custom", {}, "pi3hat", {}, params=_custom_params,
+                      bringup_needs="`profile: custom` and custom.plugin",
+                      bringup="`{launch} start_controller_manager:=true "
+                              "robot_description_file:=<urdf>`"),
 }
 
 # --- pi3hat plugin params ------------------------------------------------------------------

@@ -57,7 +57,7 @@ class Hardware:
     @property
     def sim(self) -> bool:
         """The joints use the sim interface set (wheels velocity, joints effort)."""
-        return self.interfaces == "sim"
+        return hardware.INTERFACE_SETS[self.interfaces].sim
 
 
 @dataclass(frozen=True)
@@ -352,17 +352,9 @@ def _hardware(h: Mapping[str, Any], distro: str, motors: tuple[hardware.Motor, .
               distributors: tuple[str, ...], facts: UrdfFacts) -> Hardware:
     profile = hardware.PROFILES[h["profile"]]
     table = hardware.table(h, motors, distributors, facts.joints)
-    if profile.name == "pi3hat":
-        params = hardware.pi3hat_hardware_params(h["pi3hat"])
-    elif profile.name == "custom":
-        params = tuple((k, _param_text(v)) for k, v in sorted(h["custom"]["parameters"].items()))
-    else:
-        params = ()
-    mock = tuple((k, "true") for k in ("calculate_dynamics", "disable_commands")
-                 if h["mock"][k])
     return Hardware(profile.name, table.iset.name, h["system_name"],
                     profile.plugin(distro, h["custom"].get("plugin", "")),
-                    params if profile.name != "mock" else mock, mock, table.motors,
+                    profile.params(h), hardware.mock_params(h), table.motors,
                     table.distributors, profile.gazebo[distro] if profile.gazebo else None,
                     float(h["sim_gains"]["kp"]), float(h["sim_gains"]["kd"]))
 
@@ -370,8 +362,3 @@ def _hardware(h: Mapping[str, Any], distro: str, motors: tuple[hardware.Motor, .
 def _opt(value: Any) -> float | None:
     return None if value is None else float(value)
 
-
-def _param_text(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    return str(value)

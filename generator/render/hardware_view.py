@@ -83,6 +83,84 @@ class BringupRow:
 
 
 @dataclass(frozen=True)
+class FieldView:
+    """One interface of a component's block and the core::State / core::Commands member."""
+
+    member: str
+    offset: int  # its index within one component's block
+    # A failed read of a leg position makes the posture kinematics use the commanded posture.
+    leg_check: bool = False
+
+
+@dataclass(frozen=True)
+class InterfaceGroup:
+    """A block of claimed interfaces, `stride` per component, as the adapter indexes them."""
+
+    base: str  # C++ constant of its first index (kMotorStateBase, ...)
+    start: str  # C++ expression of that index
+    count: str  # core constant of its components ("" = one component: the system)
+    size: int  # components in this robot (0: the adapter reads or writes none)
+    motor: str  # C++ expression of the core index of the loop's component i
+    fields: tuple[FieldView, ...]
+
+    @property
+    def stride(self) -> int:
+        return len(self.fields)
+
+    @property
+    def end(self) -> str:
+        """C++ expression of the index after the block."""
+        return f"{self.base} + {self.stride}" + (f" * core::{self.count}" if self.count else "")
+
+
+def _groups(blocks: list[tuple[str, str, int, str, tuple[FieldView, ...]]]
+            ) -> tuple[InterfaceGroup, ...]:
+    """Consecutive blocks (base name, count, size, motor, fields), each starting where the one
+    before ends; blocks without fields are left out."""
+    out: list[InterfaceGroup] = []
+    for base, count, size, motor, fields in blocks:
+        if fields:
+            out.append(InterfaceGroup(base, out[-1].end if out else "0", count, size, motor,
+                                      fields))
+    return tuple(out)
+
+
+STATE_BLOCKS = {"joint": ("kMotorStateBase", "kNumMotors"),
+                "second_encoder": ("kSecondEncoderStateBase", "kNumSecondEncoders"),
+                "distributor": ("kDistributorStateBase", "kNumDistributors"),
+                "system": ("kSystemStateBase", "")}
+
+
+def state_groups(robot: Robot, legs_checked: bool) -> tuple[InterfaceGroup, ...]:
+    """The state interfaces in claim order (hw.claims), one block per component kind."""
+    iset = hw.INTERFACE_SETS[robot.hardware.interfaces]
+    sizes = {"joint": len(robot.motors),
+             "second_encoder": sum(m.second_encoder for m in robot.motors),
+             "distributor": len(robot.distributors), "system": 1}
+    blocks = []
+    for kind in hw.STATE_KINDS:
+        base, count = STATE_BLOCKS[kind]
+        fields = tuple(FieldView(f.member, k, legs_checked and kind == "joint" and
+                                 f.interface == "position")
+                       for k, f in enumerate(iset.states(kind)))
+        blocks.append((base, count, sizes[kind], "i", fields))
+    return _groups(blocks)
+
+
+def command_groups(robot: Robot) -> tuple[InterfaceGroup, ...]:
+    """The command interfaces in claim order: the wheels' block, then the joints'."""
+    iset = hw.INTERFACE_SETS[robot.hardware.interfaces]
+    wheels = sum(m.role == "wheel" for m in robot.motors)
+
+    def fields(wheel: bool) -> tuple[FieldView, ...]:
+        return tuple(FieldView(f.member, k) for k, f in enumerate(iset.commands(wheel)))
+
+    return _groups([("kWheelCommandBase", "kNumWheels", wheels, "i", fields(True)),
+                    ("kJointCommandBase", "kNumJoints", len(robot.motors) - wheels,
+                     "core::kNumWheels + i", fields(False))])
+
+
+@dataclass(frozen=True)
 class HardwareView:
     profile: str
     interfaces: str
@@ -91,6 +169,7 @@ class HardwareView:
     macro_params: str  # the params attribute of the xacro macro
     controllers_file: str  # the generated controllers YAML, as a xacro path ($(find ...))
     variants: tuple[Variant, ...]
+    mock_switch: bool  # use_mock_hardware="true" swaps the tag for the mock one
     mock: TagView  # the mock variant (also the tag of the mock URDF)
     gazebo: hw.GazeboPlugin | None
     clock_bridge: str  # ros_gz_bridge argument for /clock ("" without Gazebo)
@@ -99,6 +178,8 @@ class HardwareView:
     motor_rows: tuple[MotorRow, ...]
     distributor_rows: tuple[tuple[str, str, str, str], ...]  # name, id, bus, resolutions
     bringup: tuple[BringupRow, ...]
+    state_groups: tuple[InterfaceGroup, ...]  # core::State, read from the state interfaces
+    command_groups: tuple[InterfaceGroup, ...]  # written from core::Commands
 
 
 def _initial_position(robot: Robot, joint: str) -> str:
@@ -180,20 +261,20 @@ def _gazebo(robot: Robot) -> TagView:
 
 
 def _tag(robot: Robot) -> TagView:
-    h = robot.hardware
-    if h.profile == "pi3hat":
+    h, profile = robot.hardware, hw.PROFILES[robot.hardware.profile]
+    if profile.motor_table:
         return _pi3hat(robot)
-    if h.profile == "gazebo":
+    if profile.gazebo:
         return _gazebo(robot)
     return _listed(robot, h.plugin, h.parameters)
 
 
 def _variants(robot: Robot, mock: TagView) -> tuple[Variant, ...]:
-    h = robot.hardware
-    if h.profile == "mock":
+    h, profile = robot.hardware, hw.PROFILES[robot.hardware.profile]
+    if profile.mock_only:
         return (Variant("", mock, (), None),)
     joints = tuple(DistributorJoint(d.name, hw.distributor_link(d.name)) for d in h.distributors
-                   if h.profile == "pi3hat" and d.name not in robot.facts.joints)
+                   if profile.motor_table and d.name not in robot.facts.joints)
     return (Variant("unless", _tag(robot), joints, h.gazebo), Variant("if", mock, (), None))
 
 
@@ -217,27 +298,17 @@ def _motor_row(m: hw.MotorSettings) -> MotorRow:
 
 def _bringup(robot: Robot, package: str, name: str) -> tuple[BringupRow, ...]:
     launch = f"ros2 launch {package} {name}_control.launch.py"
-    here = robot.hardware.profile
-    return (
-        BringupRow("pi3hat", here == "pi3hat", "`profile: pi3hat` and the motor table",
-                   "on the robot, a ros2_control_node whose robot_description calls the macro "
-                   f"(the robot's bringup), then `{launch}`; or `{launch} "
-                   "start_controller_manager:=true robot_description_file:=<robot.urdf>`"),
-        BringupRow("gazebo", here == "gazebo", "`profile: gazebo` (sim interfaces)",
-                   f"`{launch} sim_gazebo:=true`: Gazebo, robot_state_publisher, the spawned "
-                   "robot, the /clock bridge and the spawners"),
-        BringupRow("mock", here == "mock", "nothing: every package runs its own interfaces on "
-                   "mock_components/GenericSystem", f"`{launch} use_mock_hardware:=true`"),
-        BringupRow("custom", here == "custom", "`profile: custom` and custom.plugin",
-                   f"`{launch} start_controller_manager:=true robot_description_file:=<urdf>`"),
-    )
+    here = hw.PROFILES[robot.hardware.profile]
+    return tuple(BringupRow(p.name, p is here, p.bringup_needs, p.bringup.format(launch=launch))
+                 for p in hw.PROFILES.values())
 
 
-def hardware_view(robot: Robot, package: str) -> HardwareView:
-    h = robot.hardware
+def hardware_view(robot: Robot, package: str, legs_checked: bool = False) -> HardwareView:
+    """`legs_checked`: the core's posture kinematics needs to know a leg position failed."""
+    h, profile = robot.hardware, hw.PROFILES[robot.hardware.profile]
     mock = _listed(robot, hw.MOCK_PLUGIN, h.mock_parameters)
     params = f"name:={h.system_name} use_mock_hardware:=false"
-    if any(d.name not in robot.facts.joints for d in h.distributors) and h.profile == "pi3hat":
+    if any(d.name not in robot.facts.joints for d in h.distributors) and profile.motor_table:
         params += f" distributor_parent:={robot.urdf.base_link}"
     if h.gazebo:  # a default with a space would split the params attribute: a property
         params += f" controllers_file:=${{{robot.name}_controllers_file}}"
@@ -248,13 +319,15 @@ def hardware_view(robot: Robot, package: str) -> HardwareView:
         controllers_file=f"$(find {package})/config/{robot.name}_controllers.yaml",
         variants=_variants(robot, mock), mock=mock, gazebo=h.gazebo,
         clock_bridge=DISTROS[robot.ros.distro].clock_bridge if h.gazebo else "",
-        exec_depends=hw.PROFILES[h.profile].exec_depends(h.plugin),
+        mock_switch=not profile.mock_only,
+        exec_depends=profile.exec_depends(h.plugin),
         workspace_packages=hw.workspace_packages(h.plugin),
         motor_rows=tuple(_motor_row(m) for m in h.motors) if has_table else (),
         distributor_rows=tuple(
             (d.name, "" if d.id is None else str(d.id), str(d.bus),
              ", ".join(f"{k} {b}" for k, b in d.resolutions.items() if b))
-            for d in h.distributors) if h.profile == "pi3hat" or any(
+            for d in h.distributors) if profile.motor_table or any(
                 d.id is not None for d in h.distributors) else (),
-        bringup=_bringup(robot, package, robot.name))
+        bringup=_bringup(robot, package, robot.name),
+        state_groups=state_groups(robot, legs_checked), command_groups=command_groups(robot))
 

@@ -20,7 +20,14 @@ from generator.model.robot import Robot
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
 from generator.render.hardware_view import HardwareView, hardware_rows, hardware_view
-from generator.render.parameters import Node, RosParameter, parameters, tree
+from generator.render.parameters import (
+    CoreParams,
+    Node,
+    RosParameter,
+    core_params,
+    parameters,
+    tree,
+)
 from generator.render.posture_kinematics_view import PostureKinematicsView, posture_kinematics_view
 from generator.render.posture_view import PostureView, SafetyView, postures_view, safety_view
 
@@ -155,6 +162,7 @@ class ControllerView:
     differences: tuple[str, ...]  # from omni_controller, Markdown list items
     parameters: tuple[RosParameter, ...]  # every ROS parameter (see parameters.py)
     parameter_tree: tuple[Node, ...]  # the same, nested by their dotted names
+    core_params: CoreParams  # core::Params, its defaults and checks, from the same rows
     has_layout_svg: bool
     core_concepts: tuple[str, ...]  # the core/<concept>.hpp headers this robot has
     core_tests: tuple[str, ...]  # its test/test_<name>.cpp files
@@ -279,7 +287,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         message_headers={m: naming.message_header(m) for m in MESSAGES},
         sim=robot.hardware.sim,
         system_name=robot.hardware.system_name,
-        hardware=hardware_view(robot, package),
+        hardware=hardware_view(robot, package,
+                               bool(_core_parts(robot, ("posture_kinematics",)))),
         drive=w.drive,
         has_ik=w.has_ik,
         mecanum=w.drive == "mecanum",
@@ -336,6 +345,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         differences=controller_docs.differences(robot),
         parameters=rows,
         parameter_tree=tree(rows),
+        core_params=core_params(robot, p, rows, postures, max_segments),
         has_layout_svg=bool(kin.geometry),
         core_concepts=_core_parts(robot, CORE_CONCEPTS),
         core_tests=_core_parts(robot, CORE_TESTS),

@@ -260,7 +260,7 @@ def check_safety(ctx: Context) -> Iterator[Diagnostic]:
         yield ctx.warning(("safety", "default_config"), "only the default_config strategy uses "
                           f"these targets; critical_strategy is {safety['critical_strategy']!r}",
                           key=True)
-    measured = hardware.interface_set(ctx.data["hardware"]).name != "sim"
+    measured = not hardware.interface_set(ctx.data["hardware"]).sim
     if not measured and safety["heartbeat_timeout"] <= 0:
         yield ctx.warning(("safety", "enabled"), "the sim interface set measures no temperature "
                           "or voltage and the heartbeat is off (heartbeat_timeout 0): the "
@@ -304,7 +304,7 @@ def check_nominal_posture(ctx: Context) -> Iterator[Diagnostic]:
 
 
 def check_sim_performance(ctx: Context) -> Iterator[Diagnostic]:
-    sim = hardware.interface_set(ctx.data["hardware"]).name == "sim"
+    sim = hardware.interface_set(ctx.data["hardware"]).sim
     # Only when asked for: the default (true) applies to the pi3hat interface set alone.
     if sim and ctx.doc.get(("publish", "performance")) is True:
         yield ctx.warning(("publish", "performance"), "performance statistics come from the "

@@ -82,7 +82,7 @@ def check_profile(ctx: Context) -> Iterator[Diagnostic]:
     h, profile = ctx.data["hardware"], _profile(ctx)
     iset = hw.interface_set(h)
     where, _ = _at(ctx, ("hardware", "interfaces"), ("hardware", "profile"))
-    if profile.name == "custom" and not h["custom"].get("plugin"):
+    if profile.custom_plugin and not h["custom"].get("plugin"):
         at, at_key = _at(ctx, ("hardware", "custom"), ("hardware", "profile"))
         yield ctx.error(at, "the custom profile needs its plugin: set hardware.custom.plugin "
                         "to the pluginlib name (pkg/Class)", key=at_key)
@@ -124,7 +124,7 @@ def check_mock_dynamics(ctx: Context) -> Iterator[Diagnostic]:
 
 
 def check_sim_set_drops(ctx: Context) -> Iterator[Diagnostic]:
-    if hw.interface_set(ctx.data["hardware"]).name != "sim":
+    if not hw.interface_set(ctx.data["hardware"]).sim:
         return
     for key, what in (("second_encoder_joints", "second-encoder"),
                       ("distributors", "distributor")):

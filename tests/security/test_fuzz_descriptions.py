@@ -210,6 +210,7 @@ def fuzz_half(seed: int, examples: int, base: Path) -> HalfResult:
                       max(arena.seconds, default=0.0), dict(arena.stats), failure)
 
 
+@pytest.mark.slow
 def test_fuzz_in_process(tmp_path: Path) -> None:
     """FUZZ_EXAMPLES mutants in two seeded halves: one in a spawned process, one here."""
     started = time.perf_counter()
@@ -269,6 +270,7 @@ def _subprocess_case(base: Path, pristine: Path, index: int, mutant: Mutant) -> 
     return None
 
 
+@pytest.mark.slow
 def test_fuzz_as_subprocesses(arena: Arena) -> None:
     draw = RandomDraw(20240611)
     mutants = [make_mutant(draw, arena.sentinel) for _ in range(SUBPROCESS_MUTANTS)]

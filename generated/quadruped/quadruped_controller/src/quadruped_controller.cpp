@@ -142,14 +142,18 @@ constexpr std::array<const char *, 88> kStateInterfaces{{
   "Pi3Hat/validity_loss",
   "Pi3Hat/cycle_duration",
 }};
-constexpr std::size_t kMotorStates = 6;
-constexpr std::size_t kMotorCommands = 5;
-constexpr std::size_t kSecondEncoderBase = core::kNumMotors * kMotorStates;
-constexpr std::size_t kDistributorBase = kSecondEncoderBase + 2 * core::kNumSecondEncoders;
-constexpr std::size_t kSystemBase = kDistributorBase + 3 * core::kNumDistributors;
-static_assert(kSystemBase + 2 == kStateInterfaces.size(), "state interface layout");
+// First index of each block of claimed interfaces (v.hardware.state_groups / command_groups).
+constexpr std::size_t kMotorStateBase = 0;
+constexpr std::size_t kSecondEncoderStateBase = kMotorStateBase + 6 * core::kNumMotors;
+constexpr std::size_t kDistributorStateBase =
+  kSecondEncoderStateBase + 2 * core::kNumSecondEncoders;
+constexpr std::size_t kSystemStateBase = kDistributorStateBase + 3 * core::kNumDistributors;
+constexpr std::size_t kWheelCommandBase = 0;
+constexpr std::size_t kJointCommandBase = kWheelCommandBase + 5 * core::kNumWheels;
+static_assert(kSystemStateBase + 2 == kStateInterfaces.size(), "state interface layout");
 static_assert(
-  core::kNumMotors * kMotorCommands == kCommandInterfaces.size(), "command interface layout");
+  kJointCommandBase + 5 * core::kNumJoints == kCommandInterfaces.size(),
+  "command interface layout");
 
 template <std::size_t N>
 std::vector<std::string> to_strings(const std::array<const char *, N> & names)
@@ -285,11 +289,11 @@ core::Params QuadrupedController::to_core(const Params & params)
   p.safety.battery_min_voltage = params.safety.battery_min_voltage;
   p.safety.volt_recovery_hysteresis = params.safety.volt_recovery_hysteresis;
   p.safety.ema_window_samples = static_cast<std::int64_t>(params.safety.ema_window_samples);
-  p.safety.critical_strategy = params.safety.critical_strategy == "stop"
-                                 ? core::CriticalStrategy::kStop
-                                 : (params.safety.critical_strategy == "default_config"
-                                      ? core::CriticalStrategy::kDefaultConfig
-                                      : core::CriticalStrategy::kDamping);
+  p.safety.critical_strategy =
+    params.safety.critical_strategy == "default_config"
+      ? core::CriticalStrategy::kDefaultConfig
+      : (params.safety.critical_strategy == "stop" ? core::CriticalStrategy::kStop
+                                                   : core::CriticalStrategy::kDamping);
   p.safety.damping_duration = params.safety.damping_duration;
   p.safety.heartbeat_timeout = params.safety.heartbeat_timeout;
   p.safety.default_config[0] = params.safety.default_config.LF_HAA.q;
@@ -581,38 +585,46 @@ void QuadrupedController::read_state()
     invalid += ok ? 0U : 1U;
   };
   for (std::size_t i = 0; i < core::kNumMotors; ++i) {
-    const std::size_t base = i * kMotorStates;
-    get(base + 0, s.position[i]);
-    get(base + 1, s.velocity[i]);
-    get(base + 2, s.effort[i]);
-    get(base + 3, s.temperature[i]);
-    get(base + 4, s.current[i]);
-    get(base + 5, s.package_loss[i]);
+    get(kMotorStateBase + 6 * i + 0, s.position[i]);
+    get(kMotorStateBase + 6 * i + 1, s.velocity[i]);
+    get(kMotorStateBase + 6 * i + 2, s.effort[i]);
+    get(kMotorStateBase + 6 * i + 3, s.temperature[i]);
+    get(kMotorStateBase + 6 * i + 4, s.current[i]);
+    get(kMotorStateBase + 6 * i + 5, s.package_loss[i]);
   }
   for (std::size_t i = 0; i < core::kNumSecondEncoders; ++i) {
-    get(kSecondEncoderBase + 2 * i, s.second_encoder_position[i]);
-    get(kSecondEncoderBase + 2 * i + 1, s.second_encoder_velocity[i]);
+    get(kSecondEncoderStateBase + 2 * i + 0, s.second_encoder_position[i]);
+    get(kSecondEncoderStateBase + 2 * i + 1, s.second_encoder_velocity[i]);
   }
   for (std::size_t i = 0; i < core::kNumDistributors; ++i) {
-    get(kDistributorBase + 3 * i, s.distributor_voltage[i]);
-    get(kDistributorBase + 3 * i + 1, s.distributor_current[i]);
-    get(kDistributorBase + 3 * i + 2, s.distributor_temperature[i]);
+    get(kDistributorStateBase + 3 * i + 0, s.distributor_voltage[i]);
+    get(kDistributorStateBase + 3 * i + 1, s.distributor_current[i]);
+    get(kDistributorStateBase + 3 * i + 2, s.distributor_temperature[i]);
   }
-  get(kSystemBase, s.validity_loss);
-  get(kSystemBase + 1, s.cycle_duration);
+  get(kSystemStateBase + 0, s.validity_loss);
+  get(kSystemStateBase + 1, s.cycle_duration);
   core_.add_invalid(invalid);
 }
 
 void QuadrupedController::write_commands(const core::Commands & c)
 {
   bool ok = true;
-  for (std::size_t i = 0; i < core::kNumMotors; ++i) {
-    const std::size_t base = i * kMotorCommands;
-    ok = compat::write(command_interfaces_[base + 0], c.position[i]) && ok;
-    ok = compat::write(command_interfaces_[base + 1], c.velocity[i]) && ok;
-    ok = compat::write(command_interfaces_[base + 2], c.effort[i]) && ok;
-    ok = compat::write(command_interfaces_[base + 3], c.kp_scale[i]) && ok;
-    ok = compat::write(command_interfaces_[base + 4], c.kd_scale[i]) && ok;
+  for (std::size_t i = 0; i < core::kNumJoints; ++i) {
+    ok = compat::write(
+           command_interfaces_[kJointCommandBase + 5 * i + 0], c.position[core::kNumWheels + i]) &&
+         ok;
+    ok = compat::write(
+           command_interfaces_[kJointCommandBase + 5 * i + 1], c.velocity[core::kNumWheels + i]) &&
+         ok;
+    ok = compat::write(
+           command_interfaces_[kJointCommandBase + 5 * i + 2], c.effort[core::kNumWheels + i]) &&
+         ok;
+    ok = compat::write(
+           command_interfaces_[kJointCommandBase + 5 * i + 3], c.kp_scale[core::kNumWheels + i]) &&
+         ok;
+    ok = compat::write(
+           command_interfaces_[kJointCommandBase + 5 * i + 4], c.kd_scale[core::kNumWheels + i]) &&
+         ok;
   }
   if (!ok) {
     ++write_failures_;

@@ -50,9 +50,15 @@ constexpr std::array<const char *, 12> kStateInterfaces{{
   "right_rear_wheel_joint/velocity",
   "right_rear_wheel_joint/effort",
 }};
-constexpr std::size_t kMotorStates = 3;
-static_assert(core::kNumMotors * kMotorStates == kStateInterfaces.size(), "state interface layout");
-static_assert(core::kNumMotors == kCommandInterfaces.size(), "command interface layout");
+// First index of each block of claimed interfaces (v.hardware.state_groups / command_groups).
+constexpr std::size_t kMotorStateBase = 0;
+constexpr std::size_t kWheelCommandBase = 0;
+constexpr std::size_t kJointCommandBase = kWheelCommandBase + 1 * core::kNumWheels;
+static_assert(
+  kMotorStateBase + 3 * core::kNumMotors == kStateInterfaces.size(), "state interface layout");
+static_assert(
+  kJointCommandBase + 1 * core::kNumJoints == kCommandInterfaces.size(),
+  "command interface layout");
 
 template <std::size_t N>
 std::vector<std::string> to_strings(const std::array<const char *, N> & names)
@@ -455,10 +461,9 @@ void SkidsteerController::read_state()
     invalid += ok ? 0U : 1U;
   };
   for (std::size_t i = 0; i < core::kNumMotors; ++i) {
-    const std::size_t base = i * kMotorStates;
-    get(base + 0, s.position[i]);
-    get(base + 1, s.velocity[i]);
-    get(base + 2, s.effort[i]);
+    get(kMotorStateBase + 3 * i + 0, s.position[i]);
+    get(kMotorStateBase + 3 * i + 1, s.velocity[i]);
+    get(kMotorStateBase + 3 * i + 2, s.effort[i]);
   }
   core_.add_invalid(invalid);
 }
@@ -466,10 +471,8 @@ void SkidsteerController::read_state()
 void SkidsteerController::write_commands(const core::Commands & c)
 {
   bool ok = true;
-  for (std::size_t i = 0; i < core::kNumMotors; ++i) {  // wheels: velocity; joints: PD effort
-    ok = compat::write(
-           command_interfaces_[i], i < core::kNumWheels ? c.velocity[i] : c.sim_effort[i]) &&
-         ok;
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+    ok = compat::write(command_interfaces_[kWheelCommandBase + 1 * i + 0], c.velocity[i]) && ok;
   }
   if (!ok) {
     ++write_failures_;

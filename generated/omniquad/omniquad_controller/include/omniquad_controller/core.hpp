@@ -229,38 +229,7 @@ private:
     for (std::size_t j = 0; j < kNumJoints; ++j) {
       legs_invalid_ = legs_invalid_ || !std::isfinite(in.position[kNumWheels + j]);
     }
-    keep_finite(in.position, last_.position);
-    keep_finite(in.velocity, last_.velocity);
-    keep_finite(in.effort, last_.effort);
-    keep_finite(in.temperature, last_.temperature);
-    keep_finite(in.current, last_.current);
-    keep_finite(in.package_loss, last_.package_loss);
-    keep_finite(in.second_encoder_position, last_.second_encoder_position);
-    keep_finite(in.second_encoder_velocity, last_.second_encoder_velocity);
-    keep_finite(in.distributor_voltage, last_.distributor_voltage);
-    keep_finite(in.distributor_current, last_.distributor_current);
-    keep_finite(in.distributor_temperature, last_.distributor_temperature);
-    keep_finite(in.validity_loss, last_.validity_loss);
-    keep_finite(in.cycle_duration, last_.cycle_duration);
-  }
-
-  void keep_finite(double in, double & last)
-  {
-    const bool ok = std::isfinite(in);
-    last = ok ? in : last;
-    counters_.invalid_state_values += ok ? 0U : 1U;
-  }
-
-  template <std::size_t N>
-  void keep_finite(const std::array<double, N> & in, std::array<double, N> & last)
-  {
-    std::uint64_t invalid = 0;  // branchless: the loop vectorises
-    for (std::size_t i = 0; i < N; ++i) {
-      const bool ok = std::isfinite(in[i]);
-      last[i] = ok ? in[i] : last[i];
-      invalid += ok ? 0U : 1U;
-    }
-    counters_.invalid_state_values += invalid;
+    counters_.invalid_state_values += core::sanitize(in, last_);
   }
 
   /// J at the nominal posture (construction) or at `q` (activation), accepted as it is.

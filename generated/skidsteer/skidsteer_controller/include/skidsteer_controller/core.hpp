@@ -168,31 +168,7 @@ private:
   }
 
   /// Non-finite measurements keep the last valid value (and are counted).
-  void sanitize(const State & in)
-  {
-    keep_finite(in.position, last_.position);
-    keep_finite(in.velocity, last_.velocity);
-    keep_finite(in.effort, last_.effort);
-  }
-
-  void keep_finite(double in, double & last)
-  {
-    const bool ok = std::isfinite(in);
-    last = ok ? in : last;
-    counters_.invalid_state_values += ok ? 0U : 1U;
-  }
-
-  template <std::size_t N>
-  void keep_finite(const std::array<double, N> & in, std::array<double, N> & last)
-  {
-    std::uint64_t invalid = 0;  // branchless: the loop vectorises
-    for (std::size_t i = 0; i < N; ++i) {
-      const bool ok = std::isfinite(in[i]);
-      last[i] = ok ? in[i] : last[i];
-      invalid += ok ? 0U : 1U;
-    }
-    counters_.invalid_state_values += invalid;
-  }
+  void sanitize(const State & in) { counters_.invalid_state_values += core::sanitize(in, last_); }
 
   void apply_requests(double now, std::uint32_t requests)
   {

@@ -50,22 +50,11 @@ struct Kinematics
 /// The IK/FK matrices of `p`; nullptr, or a static message naming the invalid parameter.
 inline const char * make_kinematics(const Params & p, Kinematics & kin)
 {
-  if (!(std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0)) {
-    return "wheel_rad must be a finite number > 0";
-  }
-  if (!(std::isfinite(p.driveshaft_x) && std::isfinite(p.driveshaft_y) && p.driveshaft_x > 0.0 &&
-        p.driveshaft_y > 0.0)) {
-    return "driveshaft_x and driveshaft_y must be finite numbers > 0";
-  }
+  // Each parameter's own rules hold (check_params): the angle is within [6, 174] deg, away
+  // from 90.
   constexpr double kPi = 3.14159265358979323846;
   const double angle = p.mecanum_angle * kPi / 180.0;
-  if (!(std::isfinite(angle) && std::abs(std::sin(angle)) >= 0.1)) {
-    return "mecanum_angle must be a finite angle in degrees, away from 0 and 180";
-  }
   const double k = -std::cos(angle) / std::sin(angle);  // roller factor -cot(angle): 1 at 135 deg
-  if (std::abs(k) < 0.1) {  // rollers (almost) along the rolling direction: vy is unobservable
-    return "mecanum_angle must be at least 6 degrees away from 90";
-  }
   const double arm = p.driveshaft_y + k * p.driveshaft_x;  // yaw arm: lx + ly at 135 deg
   if (std::abs(arm) < 1e-9) {
     return "driveshaft_y + (-cot(mecanum_angle)) * driveshaft_x is 0: no yaw authority";

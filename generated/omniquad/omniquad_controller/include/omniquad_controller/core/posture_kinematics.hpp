@@ -85,10 +85,7 @@ inline bool evaluate_posture_kinematics(
 /// driveshaft_x/y and mecanum_angle are not used); nullptr or a static message.
 inline const char * make_posture_kinematics(const Params & p, Kinematics & kin) noexcept
 {
-  if (!(std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0)) {
-    return "wheel_rad must be a finite number > 0";
-  }
-  PostureKinematics nominal{};
+  PostureKinematics nominal{};  // p.wheel_rad is a finite number > 0 (check_params)
   if (!evaluate_posture_kinematics(kNominalPosture, p.wheel_rad, nominal)) {
     return "the wheel kinematics are ill-conditioned at the nominal posture";
   }

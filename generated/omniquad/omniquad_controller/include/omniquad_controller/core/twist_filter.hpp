@@ -23,20 +23,6 @@ inline Twist clamp_twist(const Params & p, const Twist & t)
     clamp(t.wz, -p.twist_limit_z, p.twist_limit_z)};
 }
 
-/// nullptr, or a static message naming the invalid twist parameter.
-inline const char * check_twist(const Params & p)
-{
-  for (double limit : {p.twist_limit_x, p.twist_limit_y, p.twist_limit_z}) {
-    if (!(std::isfinite(limit) && limit >= 0.0)) {
-      return "twist_max_x/y/z must be finite numbers >= 0";
-    }
-  }
-  if (!(std::isfinite(p.lpf_cutoff_freq) && p.lpf_cutoff_freq > 0.0)) {
-    return "velocity_lpf.cutoff_freq must be a finite number > 0";
-  }
-  return nullptr;
-}
-
 /// First-order low-pass filter of the twist. A convex combination of its inputs, so it never
 /// leaves the limits its inputs respect.
 class TwistFilter

@@ -41,33 +41,6 @@ inline constexpr std::array<PostureShape, kNumPostures> kPostures{{
    "-> TRANSITION to homing at the next control cycle; ACTIVE when it is reached"},
 }};
 
-/// nullptr, or a static message naming the posture parameter that is invalid.
-inline const char * check_postures(const Params & p)
-{
-  for (std::size_t i = 0; i < kNumPostures; ++i) {
-    const PostureShape & shape = kPostures[i];
-    const PostureParams & q = p.postures[i];
-    for (std::size_t k = 0; k < shape.segments; ++k) {
-      if (!(std::isfinite(q.duration[k]) && q.duration[k] > 0.0)) {
-        return "a posture duration is not a finite number > 0";
-      }
-      for (std::size_t j = 0; j < kNumJoints; ++j) {
-        if (
-          shape.moves[k][j] &&
-          !(q.target[k][j] >= kLowerLimit[j] && q.target[k][j] <= kUpperLimit[j])) {
-          return "a posture target (joint_targets.<joint>.q_<posture>) is outside the URDF limits "
-                 "of its joint";
-        }
-      }
-    }
-    if (!(q.end_kp_scale >= 0.0 && q.end_kp_scale <= 1.0 && q.end_kd_scale >= 0.0 &&
-          q.end_kd_scale <= 1.0)) {
-      return "a posture's end_kp_scale or end_kd_scale is outside [0, 1]";
-    }
-  }
-  return nullptr;
-}
-
 /// The service's answer: a posture starts from INACTIVE or ACTIVE while the safety state
 /// allows it (NORMAL or WARNING); a running transition cannot be restarted or reversed.
 constexpr Reply decide_posture(bool data, Mode mode, SafetyState safety, std::size_t index)

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace quadruped_controller::core
 {
@@ -81,7 +83,8 @@ namespace posture
 inline constexpr std::size_t homing = 0;
 }  // namespace posture
 
-/// Measured values, copied in from the state interfaces every cycle.
+/// Measured values, copied in from the state interfaces every cycle (one member per state
+/// interface of a component: v.hardware.state_groups).
 struct State
 {
   std::array<double, kNumMotors> position{};
@@ -98,6 +101,47 @@ struct State
   double validity_loss = 0.0;
   double cycle_duration = 0.0;
 };
+
+/// `in` where it is finite, else `last` (kept); returns the count of non-finite values.
+inline std::uint64_t keep_finite(double in, double & last)
+{
+  const bool ok = std::isfinite(in);
+  last = ok ? in : last;
+  return ok ? 0U : 1U;
+}
+
+template <std::size_t N>
+inline std::uint64_t keep_finite(const std::array<double, N> & in, std::array<double, N> & last)
+{
+  std::uint64_t invalid = 0;  // branchless: the loop vectorises
+  for (std::size_t i = 0; i < N; ++i) {
+    const bool ok = std::isfinite(in[i]);
+    last[i] = ok ? in[i] : last[i];
+    invalid += ok ? 0U : 1U;
+  }
+  return invalid;
+}
+
+/// Copies the finite values of `in` into `last`, member by member (a non-finite value keeps
+/// the last one); returns how many were not finite.
+inline std::uint64_t sanitize(const State & in, State & last)
+{
+  std::uint64_t invalid = 0;
+  invalid += keep_finite(in.position, last.position);
+  invalid += keep_finite(in.velocity, last.velocity);
+  invalid += keep_finite(in.effort, last.effort);
+  invalid += keep_finite(in.temperature, last.temperature);
+  invalid += keep_finite(in.current, last.current);
+  invalid += keep_finite(in.package_loss, last.package_loss);
+  invalid += keep_finite(in.second_encoder_position, last.second_encoder_position);
+  invalid += keep_finite(in.second_encoder_velocity, last.second_encoder_velocity);
+  invalid += keep_finite(in.distributor_voltage, last.distributor_voltage);
+  invalid += keep_finite(in.distributor_current, last.distributor_current);
+  invalid += keep_finite(in.distributor_temperature, last.distributor_temperature);
+  invalid += keep_finite(in.validity_loss, last.validity_loss);
+  invalid += keep_finite(in.cycle_duration, last.cycle_duration);
+  return invalid;
+}
 
 /// What the controller commands this cycle, per motor (pi3hat/moteus semantics).
 struct Commands

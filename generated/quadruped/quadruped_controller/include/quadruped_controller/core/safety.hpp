@@ -22,34 +22,12 @@
 namespace quadruped_controller::core
 {
 
-/// nullptr, or a static message naming the safety parameter that is invalid.
+/// nullptr, or a static message naming the rule between safety parameters that is broken
+/// (each parameter's own rules: check_params).
 inline const char * check_safety(const SafetyParams & s)
 {
-  for (double x :
-       {s.temp_warning_threshold, s.temp_critical_threshold, s.temp_recovery_hysteresis,
-        s.battery_min_voltage, s.volt_recovery_hysteresis, s.heartbeat_timeout}) {
-    if (!std::isfinite(x)) {
-      return "safety thresholds must be finite numbers";
-    }
-  }
   if (!(s.temp_warning_threshold < s.temp_critical_threshold)) {
     return "safety.temp_warning_threshold must be below safety.temp_critical_threshold";
-  }
-  if (
-    s.temp_recovery_hysteresis < 0.0 || s.volt_recovery_hysteresis < 0.0 ||
-    s.heartbeat_timeout < 0.0) {
-    return "safety hysteresis values and heartbeat_timeout must be >= 0";
-  }
-  if (s.ema_window_samples < 1) {
-    return "safety.ema_window_samples must be >= 1";
-  }
-  if (!(std::isfinite(s.damping_duration) && s.damping_duration > 0.0)) {
-    return "safety.damping_duration must be a finite number > 0";
-  }
-  for (std::size_t j = 0; j < kNumJoints; ++j) {
-    if (!(s.default_config[j] >= kLowerLimit[j] && s.default_config[j] <= kUpperLimit[j])) {
-      return "a safety.default_config target is outside the URDF limits of its joint";
-    }
   }
   return nullptr;
 }

@@ -21,33 +21,16 @@ struct Config
   Kinematics kinematics{};
 };
 
-/// Validate `params` into `config`. Not real-time; on failure returns false, sets `error` to a
+/// Validate `params` into `config`: each parameter's rules, then the rules between parameters
+/// of the concepts that use them. Not real-time; on failure returns false, sets `error` to a
 /// static message and leaves `config` as it was.
 inline bool make_config(const Params & params, Config & config, const char ** error)
 {
   const Params & p = params;
   Config next;
-  const char * problem = nullptr;
-  if (!(std::isfinite(p.input_frequency) && p.input_frequency > 0.0)) {
-    problem = "input_frequency must be a finite number > 0";
-  } else if (p.deadline_misses_to_inactive < 1U) {
-    problem = "deadline_misses_to_inactive must be >= 1";
-  }
-  if (
-    problem == nullptr &&
-    !(std::isfinite(p.wheels_reference_timeout) && p.wheels_reference_timeout > 0.0)) {
-    problem = "safety.wheels_reference_timeout must be a finite number > 0";
-  }
-  if (problem == nullptr) {
-    problem = check_twist(p);
-  }
+  const char * problem = check_params(p);  // each parameter's own rules (params.hpp)
   if (problem == nullptr) {
     problem = make_kinematics(p, next.kinematics);
-  }
-  if (
-    problem == nullptr &&
-    !(std::isfinite(p.sim_kp) && std::isfinite(p.sim_kd) && p.sim_kp >= 0.0 && p.sim_kd >= 0.0)) {
-    problem = "sim_kp and sim_kd must be finite numbers >= 0";
   }
   if (problem != nullptr) {
     *error = problem;

@@ -49,12 +49,6 @@ struct Kinematics
 /// The IK/FK matrices of `p`; nullptr, or a static message naming the invalid parameter.
 inline const char * make_kinematics(const Params & p, Kinematics & kin)
 {
-  if (!(std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0)) {
-    return "wheel_rad must be a finite number > 0";
-  }
-  if (!(std::isfinite(p.track_width) && p.track_width > 0.0)) {
-    return "track_width must be a finite number > 0";
-  }
   std::array<double, 2> per_side{};  // wheels on the left (0) and right (1)
   for (const WheelRow & w : kWheelRows) {
     per_side[w.sy > 0.0 ? 0 : 1] += 1.0;

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace skidsteer_controller::core
 {
@@ -39,13 +41,45 @@ inline constexpr std::size_t right_rear_wheel_joint = 3;
 /// URDF velocity limits of the wheels (infinity where the URDF sets none).
 inline constexpr std::array<double, kNumWheels> kWheelVelocityLimit{{30.0, 30.0, 30.0, 30.0}};
 
-/// Measured values, copied in from the state interfaces every cycle.
+/// Measured values, copied in from the state interfaces every cycle (one member per state
+/// interface of a component: v.hardware.state_groups).
 struct State
 {
   std::array<double, kNumMotors> position{};
   std::array<double, kNumMotors> velocity{};
   std::array<double, kNumMotors> effort{};
 };
+
+/// `in` where it is finite, else `last` (kept); returns the count of non-finite values.
+inline std::uint64_t keep_finite(double in, double & last)
+{
+  const bool ok = std::isfinite(in);
+  last = ok ? in : last;
+  return ok ? 0U : 1U;
+}
+
+template <std::size_t N>
+inline std::uint64_t keep_finite(const std::array<double, N> & in, std::array<double, N> & last)
+{
+  std::uint64_t invalid = 0;  // branchless: the loop vectorises
+  for (std::size_t i = 0; i < N; ++i) {
+    const bool ok = std::isfinite(in[i]);
+    last[i] = ok ? in[i] : last[i];
+    invalid += ok ? 0U : 1U;
+  }
+  return invalid;
+}
+
+/// Copies the finite values of `in` into `last`, member by member (a non-finite value keeps
+/// the last one); returns how many were not finite.
+inline std::uint64_t sanitize(const State & in, State & last)
+{
+  std::uint64_t invalid = 0;
+  invalid += keep_finite(in.position, last.position);
+  invalid += keep_finite(in.velocity, last.velocity);
+  invalid += keep_finite(in.effort, last.effort);
+  return invalid;
+}
 
 /// What the controller commands this cycle, per motor (pi3hat/moteus semantics).
 struct Commands
