@@ -1,7 +1,9 @@
 """The controller's ROS parameters, one row each: name, type, this robot's default, meaning,
 validation, and where the core takes it. Part of the view stage. Every place that lists the
-parameters renders these rows — the generate_parameter_library definition, the adapter's copy
-into core::Params, the ready controllers.yaml and the README table — so they cannot drift.
+parameters renders these rows — the generate_parameter_library definition with its validators,
+core::Params (members, defaults) with each parameter's checks and messages, the adapter's copy
+into it, the ready controllers.yaml and the README table — so they cannot drift. Adding a
+parameter is one row.
 
 Names and meanings follow today's hand-written omni_controller (twist_max_*, wheel_mode,
 velocity_lpf.*, rest_duration, joint_targets.<joint>.q_rest, safety.*, ...).
@@ -26,7 +28,8 @@ RUNTIME = "runtime"  # tunable while running (handed over as a whole Config)
 @dataclass(frozen=True)
 class Rule:
     """One validator of a parameter, as generate_parameter_library names it and as the core
-    checks it: `cpp` holds for a valid value `{x}`, `text` completes "<name> must be ..."."""
+    checks it: `cpp` holds for a valid value `{x}` ("": the core's type already ensures it),
+    `text` completes "<name> must be ..."."""
 
     cpp: str
     text: str
@@ -65,11 +68,11 @@ def bounds(lower: str, upper: str) -> Rule:
 
 def one_of(values: tuple[str, ...]) -> Rule:
     """A string among `values`; the core holds it as an enumerator or a flag (always valid)."""
-    return Rule("true", f"one of {', '.join(values)}", ("one_of<>", f"[{_strings(values)}]"))
+    return Rule("", f"one of {', '.join(values)}", ("one_of<>", f"[{_strings(values)}]"))
 
 
 FINITE = Rule("std::isfinite({x})", "a finite number")
-UNIQUE = Rule("true", "unique", ("unique<>", "null"))
+UNIQUE = Rule("", "unique", ("unique<>", "null"))
 
 
 def within_joint_limits(index: int, lower: str, upper: str) -> Rule:
@@ -457,9 +460,10 @@ class CoreParams:
     enums: tuple[tuple[str, tuple[Choice, ...]], ...]  # (name, enumerators in value order)
 
 
-def _core_only(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
+def _core_only(rows: tuple[RosParameter, ...]) -> Iterator[RosParameter]:
     """Members the core has without a ROS parameter: vy's limit, 0 without a lateral axis."""
-    if kin is not None and robot.wheels.drive != "mecanum":
+    cores = {r.core for r in rows}
+    if "twist_limit_x" in cores and "twist_limit_y" not in cores:
         yield RosParameter("twist_max_y", "double", "0.0", "", rules=(gt_eq("0.0"),),
                            core="twist_limit_y", unit="m/s")
 
@@ -480,11 +484,11 @@ def _default_config(joint: int) -> str:
     return f"safety.default_config[{joint}]"
 
 
-def core_params(robot: Robot, kin: Parameters | None, rows: tuple[RosParameter, ...],
-                postures: tuple[PostureView, ...], max_segments: int) -> CoreParams:
+def core_params(robot: Robot, rows: tuple[RosParameter, ...], postures: tuple[PostureView, ...],
+                max_segments: int) -> CoreParams:
     """core::Params as the rows define it: members, defaults, checks and enums."""
     ordered = list(rows)
-    extra = tuple(_core_only(robot, kin))
+    extra = tuple(_core_only(rows))
     if extra:  # after twist_max_x, where the mecanum robots have theirs
         at = next(i for i, r in enumerate(ordered) if r.core == "twist_limit_x") + 1
         ordered[at:at] = extra
@@ -506,8 +510,7 @@ def core_params(robot: Robot, kin: Parameters | None, rows: tuple[RosParameter, 
                   for k in range(max_segments)),
             value(_gain(p.index, "kp")), value(_gain(p.index, "kd"))) for p in postures),
         tuple(CoreCheck(rule.check(f"p.{r.core}"), f"{r.name} must be {rule.text}")
-              for r in ordered if r.core and r.checked for rule in r.rules
-              if rule.cpp != "true"),
+              for r in ordered if r.core and r.checked for rule in r.rules if rule.cpp),
         tuple((r.enum, r.choices) for r in ordered if r.enum))
 
 

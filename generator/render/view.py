@@ -345,7 +345,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         differences=controller_docs.differences(robot),
         parameters=rows,
         parameter_tree=tree(rows),
-        core_params=core_params(robot, p, rows, postures, max_segments),
+        core_params=core_params(robot, rows, postures, max_segments),
         has_layout_svg=bool(kin.geometry),
         core_concepts=_core_parts(robot, CORE_CONCEPTS),
         core_tests=_core_parts(robot, CORE_TESTS),
