@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from generator.base.literals import yaml_double
 from generator.kinematics.derive import Parameters
 from generator.model.robot import Robot
-from generator.render.posture_view import STRATEGIES, PostureView, SafetyView, limits_literals
+from generator.render.posture_view import PostureView, SafetyView, limits_literals
 
 STRUCTURAL = "structural"  # read_only: on_configure fails when it differs from the generated one
 CONFIGURE = "configure"  # read when the controller is configured (QoS, subscriptions)
@@ -356,6 +356,11 @@ def _postures(postures: tuple[PostureView, ...]) -> Iterator[RosParameter]:
                                    core=_target(p.index, s.index, t.index))
 
 
+# What CRITICAL does (safety.critical_strategy): the values and the core's enumerators.
+CRITICAL_STRATEGIES = (Choice("damping", "kDamping"), Choice("default_config", "kDefaultConfig"),
+                       Choice("stop", "kStop"))
+
+
 def _safety(robot: Robot, s: SafetyView | None) -> Iterator[RosParameter]:
     if s is None:
         return
@@ -386,8 +391,8 @@ def _safety(robot: Robot, s: SafetyView | None) -> Iterator[RosParameter]:
                        core="safety.ema_window_samples", core_expr="static_cast<std::int64_t>({v})")
     yield RosParameter("safety.critical_strategy", "string", json.dumps(s.strategy),
                        "What CRITICAL does: damping, default_config or stop.",
-                       rules=(one_of(tuple(STRATEGIES)),), core="safety.critical_strategy",
-                       choices=tuple(Choice(k, e) for k, e in STRATEGIES.items()),
+                       rules=(one_of(tuple(c.value for c in CRITICAL_STRATEGIES)),),
+                       core="safety.critical_strategy", choices=CRITICAL_STRATEGIES,
                        enum="CriticalStrategy")
     yield RosParameter("safety.damping_duration", "double", s.damping_duration,
                        "Duration of the damping and default_config strategies [s].",

@@ -12,7 +12,6 @@ from generator.base.literals import cpp_double, yaml_double
 from generator.model.robot import Posture, Robot
 
 PROFILES = {"cosine": "kCosine", "quintic": "kQuintic"}
-STRATEGIES = {"damping": "kDamping", "default_config": "kDefaultConfig", "stop": "kStop"}
 
 
 @dataclass(frozen=True)
@@ -62,7 +61,6 @@ class SafetyView:
     volt_recovery_hysteresis: str
     ema_window_samples: int
     strategy: str
-    strategy_enum: str
     damping_duration: str
     heartbeat_timeout: str
     heartbeat: bool  # a heartbeat is watched (timeout > 0)
@@ -134,7 +132,7 @@ def safety_view(robot: Robot) -> SafetyView | None:
         s.enabled, yaml_double(s.temp_warning_threshold), yaml_double(s.temp_critical_threshold),
         yaml_double(s.temp_recovery_hysteresis), yaml_double(s.battery_min_voltage),
         yaml_double(s.volt_recovery_hysteresis), s.ema_window_samples, s.critical_strategy,
-        STRATEGIES[s.critical_strategy], yaml_double(s.damping_duration),
+        yaml_double(s.damping_duration),
         yaml_double(s.heartbeat_timeout), s.heartbeat_timeout > 0, s.heartbeat_topic,
         tuple(_target(robot, j, s.default_config[j]) for j in robot.joints),
         measured, measured and bool(robot.distributors))
