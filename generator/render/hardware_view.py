@@ -1,7 +1,9 @@
 """What the <ros2_control> templates see: each hardware profile as rows (plugin, params,
 components with their interfaces), the hardware table of the README and how to bring the
 robot up with each profile. One template fragment prints any TagView; nothing in the
-templates depends on which profile it is.
+templates depends on which profile it is. The claimed interfaces are also blocks of rows
+(state_groups, command_groups): core::State, its sanitising and the adapter's reads and
+writes are loops over them, with no fixed offsets.
 """
 
 from __future__ import annotations
