@@ -253,8 +253,8 @@ def test_description_change_is_reported_and_repaired(
     assert all(path.startswith(f"{ROBOT}/") for path in changed), changed
     lines = out.splitlines()
     assert "-    twist_max_x: 1.0  # [m/s]" in lines and "+    twist_max_x: 0.9  # [m/s]" in lines
-    assert "-  double twist_limit_x = 1.0;" in lines
-    assert "+  double twist_limit_x = 0.9;" in lines
+    assert "-  double twist_limit_x = 1.0;    // [m/s]" in lines
+    assert "+  double twist_limit_x = 0.9;    // [m/s]" in lines
     assert err == out_of_date(len(changed), f"mulinex-gen generate robots/{ROBOT}")
 
     code, out, err = run(capsys, "generate", f"robots/{ROBOT}")

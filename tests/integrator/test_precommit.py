@@ -75,7 +75,7 @@ def test_hook_fails_on_drift_and_passes_after_generate(tmp_path: Path) -> None:
     drift = _hook(work, "robots/omnicar/robot.yaml")
     assert drift.returncode == 1, drift.stdout + drift.stderr
     assert "Failed" in drift.stdout
-    assert "+  double twist_limit_x = 1.25;" in drift.stdout  # the diff is shown
+    assert "+  double twist_limit_x = 1.25;   // [m/s]" in drift.stdout  # the diff is shown
     assert "run `mulinex-gen generate" in drift.stdout
 
     # Only the robots whose files changed are checked: skidsteer is untouched and up to date.
