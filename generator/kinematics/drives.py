@@ -99,8 +99,6 @@ class Guard:
 
 
 RADIUS = Runtime("wheel_rad", "radius")
-RADIUS_GUARD = Guard("std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0",
-                     "wheel_rad must be a finite number > 0")
 
 
 # --------------------------------------------------------------------------- shared helpers
@@ -199,17 +197,9 @@ class MecanumKinematics(FixedDrive):
     runtime = (RADIUS, Runtime("driveshaft_x", "driveshaft_x"),
                Runtime("driveshaft_y", "driveshaft_y"),
                Runtime("mecanum_angle", "mecanum_angle", "degrees"))
+    # each parameter's own rules (finite, > 0, the roller angle) are check_params' (the
+    # parameter rows); what is left relates several of them
     guards = (
-        Guard("std::isfinite(p.driveshaft_x) && std::isfinite(p.driveshaft_y) && "
-              "p.driveshaft_x > 0.0 && p.driveshaft_y > 0.0",
-              "driveshaft_x and driveshaft_y must be finite numbers > 0"),
-        Guard("std::isfinite(p.mecanum_angle * kPi / 180.0) && "
-              "std::abs(std::sin(p.mecanum_angle * kPi / 180.0)) >= 0.1",
-              "mecanum_angle must be a finite angle in degrees, away from 0 and 180"),
-        # rollers (almost) along the rolling direction: vy is unobservable
-        Guard("std::abs(std::cos(p.mecanum_angle * kPi / 180.0) / "
-              "std::sin(p.mecanum_angle * kPi / 180.0)) >= 0.1",
-              "mecanum_angle must be at least 6 degrees away from 90"),
         Guard("std::abs(p.driveshaft_y - std::cos(p.mecanum_angle * kPi / 180.0) / "
               "std::sin(p.mecanum_angle * kPi / 180.0) * p.driveshaft_x) >= 1e-9",
               "driveshaft_y + (-cot(mecanum_angle)) * driveshaft_x is 0: no yaw authority"),
@@ -308,8 +298,7 @@ class DifferentialKinematics(FixedDrive):
 
     model = drives.DRIVES["differential"]
     runtime = (RADIUS, Runtime("track_width", "track_width"))
-    guards = (Guard("std::isfinite(p.track_width) && p.track_width > 0.0",
-                    "track_width must be a finite number > 0"),)
+    guards = ()
 
     def symbols(self, p: Symbols) -> dict[str, Any]:
         return {"r": p["wheel_rad"], "t": p["track_width"]}

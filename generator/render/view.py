@@ -27,7 +27,14 @@ from generator.render.kinematics_view import (
     drive_params,
     fixed_kinematics_view,
 )
-from generator.render.parameters import Node, RosParameter, parameters, tree
+from generator.render.parameters import (
+    CoreParams,
+    Node,
+    RosParameter,
+    core_params,
+    parameters,
+    tree,
+)
 from generator.render.posture_kinematics_view import PostureKinematicsView, posture_kinematics_view
 from generator.render.posture_view import PostureView, SafetyView, postures_view, safety_view
 
@@ -171,6 +178,7 @@ class ControllerView:
     differences: tuple[str, ...]  # from omni_controller, Markdown list items
     parameters: tuple[RosParameter, ...]  # every ROS parameter (see parameters.py)
     parameter_tree: tuple[Node, ...]  # the same, nested by their dotted names
+    core_params: CoreParams  # core::Params, its defaults and checks, from the same rows
     has_layout_svg: bool
     urdf_robot_name: str
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
@@ -316,7 +324,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         messages_package=robot.ros.messages_package,
         message_headers={m: naming.message_header(m) for m in MESSAGES},
         system_name=robot.hardware.system_name,
-        hardware=hardware_view(robot, package),
+        hardware=hardware_view(robot, package, f.posture_kinematics),
         drive=w.drive,
         features=f,
         grouped_positions=bool(w.type and w.type.grouped),
@@ -374,6 +382,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         differences=controller_docs.differences(f),
         parameters=rows,
         parameter_tree=tree(rows),
+        core_params=core_params(robot, rows, postures, max_segments),
         has_layout_svg=bool(kin.geometry),
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),

@@ -302,23 +302,7 @@ inline void unpack_kinematics(
 /// The IK/FK matrices of `p`; nullptr, or a static message naming the invalid parameter.
 inline const char * make_kinematics(const Params & p, Kinematics & kin)
 {
-  if (!(std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0)) {
-    return "wheel_rad must be a finite number > 0";
-  }
   constexpr double kPi = 3.14159265358979323846;
-  if (!(std::isfinite(p.driveshaft_x) && std::isfinite(p.driveshaft_y) && p.driveshaft_x > 0.0 &&
-        p.driveshaft_y > 0.0)) {
-    return "driveshaft_x and driveshaft_y must be finite numbers > 0";
-  }
-  if (!(std::isfinite(p.mecanum_angle * kPi / 180.0) &&
-        std::abs(std::sin(p.mecanum_angle * kPi / 180.0)) >= 0.1)) {
-    return "mecanum_angle must be a finite angle in degrees, away from 0 and 180";
-  }
-  if (!(std::abs(
-          std::cos(p.mecanum_angle * kPi / 180.0) / std::sin(p.mecanum_angle * kPi / 180.0)) >=
-        0.1)) {
-    return "mecanum_angle must be at least 6 degrees away from 90";
-  }
   if (!(std::abs(
           p.driveshaft_y - std::cos(p.mecanum_angle * kPi / 180.0) /
                              std::sin(p.mecanum_angle * kPi / 180.0) * p.driveshaft_x) >= 1e-9)) {

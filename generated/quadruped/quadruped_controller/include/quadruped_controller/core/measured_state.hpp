@@ -26,22 +26,11 @@ public:
     sanitize(in, counters);
   }
 
-  /// Take `in`, keeping the last valid value of anything that is not finite.
+  /// Take `in`, keeping the last valid value of anything that is not finite (core::sanitize,
+  /// a loop over the profile's state interface rows).
   void sanitize(const State & in, Counters & counters)
   {
-    keep_finite(in.position, last_.position, counters);
-    keep_finite(in.velocity, last_.velocity, counters);
-    keep_finite(in.effort, last_.effort, counters);
-    keep_finite(in.temperature, last_.temperature, counters);
-    keep_finite(in.current, last_.current, counters);
-    keep_finite(in.package_loss, last_.package_loss, counters);
-    keep_finite(in.second_encoder_position, last_.second_encoder_position, counters);
-    keep_finite(in.second_encoder_velocity, last_.second_encoder_velocity, counters);
-    keep_finite(in.distributor_voltage, last_.distributor_voltage, counters);
-    keep_finite(in.distributor_current, last_.distributor_current, counters);
-    keep_finite(in.distributor_temperature, last_.distributor_temperature, counters);
-    keep_finite(in.validity_loss, last_.validity_loss, counters);
-    keep_finite(in.cycle_duration, last_.cycle_duration, counters);
+    counters.invalid_state_values += core::sanitize(in, last_);
   }
 
   /// Written in place by the adapter (it keeps the previous value of what it cannot read).
@@ -49,26 +38,6 @@ public:
   const State & value() const { return last_; }
 
 private:
-  static void keep_finite(double in, double & last, Counters & counters)
-  {
-    const bool ok = std::isfinite(in);
-    last = ok ? in : last;
-    counters.invalid_state_values += ok ? 0U : 1U;
-  }
-
-  template <std::size_t N>
-  static void keep_finite(
-    const std::array<double, N> & in, std::array<double, N> & last, Counters & counters)
-  {
-    std::uint64_t invalid = 0;  // branchless: the loop vectorises
-    for (std::size_t i = 0; i < N; ++i) {
-      const bool ok = std::isfinite(in[i]);
-      last[i] = ok ? in[i] : last[i];
-      invalid += ok ? 0U : 1U;
-    }
-    counters.invalid_state_values += invalid;
-  }
-
   State last_{};
 };
 

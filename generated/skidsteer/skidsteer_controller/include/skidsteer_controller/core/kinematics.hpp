@@ -178,12 +178,6 @@ inline void unpack_kinematics(
 /// The IK/FK matrices of `p`; nullptr, or a static message naming the invalid parameter.
 inline const char * make_kinematics(const Params & p, Kinematics & kin)
 {
-  if (!(std::isfinite(p.wheel_rad) && p.wheel_rad > 0.0)) {
-    return "wheel_rad must be a finite number > 0";
-  }
-  if (!(std::isfinite(p.track_width) && p.track_width > 0.0)) {
-    return "track_width must be a finite number > 0";
-  }
   const std::array<double, 2> parameters{{p.wheel_rad, p.track_width}};
   std::array<double, 3 * kNumWheels> ik{};
   std::array<double, 3 * kNumWheels> fk{};
