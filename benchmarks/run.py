@@ -253,7 +253,7 @@ def _group(file: str) -> str:
         return "core.hpp (generated core)"
     if "/robots/bench_" in file:
         return "adapter (generated .cpp, pasted)"
-    if file.endswith("ros_fakes.hpp") or "pthread" in file or "gthr" in file or "mutex" in file:
+    if file.endswith(("ros_fakes.hpp", "realtime_buffer.hpp")) or "pthread" in file or "gthr" in file or "mutex" in file:
         return "RealtimeBuffer / mutex (hand-over)"
     if "harness.hpp" in file:
         return "harness (twist delivery, state perturbation)"

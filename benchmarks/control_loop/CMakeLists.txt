@@ -65,7 +65,8 @@ add_executable(control_loop_bench
   alloc_counter.cpp
   ${ROBOT_SOURCES})
 target_include_directories(control_loop_bench PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/robots" ${ROBOT_INCLUDES})
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/robots"
+  "${CMAKE_CURRENT_SOURCE_DIR}/../../tests/cpp/ros_api" ${ROBOT_INCLUDES})
 # -g only adds line tables (for callgrind --dump-instr=yes annotations); code is unchanged.
 target_compile_options(control_loop_bench PRIVATE -g -Wall -Wextra)
 target_link_libraries(control_loop_bench PRIVATE benchmark::benchmark)

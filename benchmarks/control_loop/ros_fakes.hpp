@@ -10,9 +10,12 @@
 #define MULINEX_BENCH__ROS_FAKES_HPP_
 
 #include <cstdint>
-#include <mutex>
 #include <string>
 #include <utility>
+
+// The RealtimeBuffer is the one of the suite's minimal ROS API (tests/cpp/ros_api/), which
+// the adapter compile test builds the generated adapters against.
+#include "realtime_tools/realtime_buffer.hpp"
 
 namespace bench
 {
@@ -61,47 +64,5 @@ namespace controller_interface
 {
 enum class return_type : std::uint8_t { OK = 0, ERROR = 1 };
 }  // namespace controller_interface
-
-namespace realtime_tools
-{
-/// The algorithm of realtime_tools::RealtimeBuffer (Humble/Jazzy): two heap buffers swapped
-/// under a try-lock in readFromRT(), a locked copy in writeFromNonRT().
-template <class T>
-class RealtimeBuffer
-{
-public:
-  RealtimeBuffer() : non_rt_(new T()), rt_(new T()) {}
-  ~RealtimeBuffer()
-  {
-    delete non_rt_;
-    delete rt_;
-  }
-  RealtimeBuffer(const RealtimeBuffer &) = delete;
-  RealtimeBuffer & operator=(const RealtimeBuffer &) = delete;
-
-  void writeFromNonRT(const T & data)
-  {
-    std::lock_guard<std::mutex> guard(mutex_);
-    *non_rt_ = data;
-    new_data_ = true;
-  }
-
-  T * readFromRT()
-  {
-    std::unique_lock<std::mutex> guard(mutex_, std::try_to_lock);
-    if (guard.owns_lock() && new_data_) {
-      std::swap(non_rt_, rt_);
-      new_data_ = false;
-    }
-    return rt_;
-  }
-
-private:
-  std::mutex mutex_;
-  T * non_rt_;
-  T * rt_;
-  bool new_data_ = false;
-};
-}  // namespace realtime_tools
 
 #endif  // MULINEX_BENCH__ROS_FAKES_HPP_

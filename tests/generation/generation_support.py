@@ -111,15 +111,19 @@ def snapshot(root: Path) -> dict[str, Entry]:
     return found
 
 
-def compile_and_run_core_tests(robot_dir: Path, name: str, tmp_path: Path) -> str:
-    """Generate `robot_dir` (it must be valid), build its core GoogleTests with the flags of
-    tests/cpp/core_tests (-Werror) and run them; returns --gtest_list_tests."""
+def generate_package(robot_dir: Path, name: str, tmp_path: Path) -> Path:
+    """Generate `robot_dir` (it must be valid) below tmp_path; returns its controller package."""
+    out = tmp_path / "generated"
+    assert main(["generate", "-q", "--out", str(out), str(robot_dir)]) == 0
+    return out / name / f"{name}_controller"
+
+
+def build_and_run_core_tests(package: Path, tmp_path: Path) -> str:
+    """Build a generated package's core GoogleTests with the flags of tests/cpp/core_tests
+    (-Werror) and run them; returns --gtest_list_tests."""
     cmake = shutil.which("cmake")
     if cmake is None:
         pytest.skip("cmake is not installed")
-    out = tmp_path / "generated"
-    assert main(["generate", "-q", "--out", str(out), str(robot_dir)]) == 0
-    package = out / name / f"{name}_controller"
     build = tmp_path / "build"
     generator = ["-G", "Ninja"] if shutil.which("ninja") else []
     steps = [[cmake, "-S", str(ROOT / "tests" / "cpp" / "core_tests"), "-B", str(build),
@@ -133,6 +137,14 @@ def compile_and_run_core_tests(robot_dir: Path, name: str, tmp_path: Path) -> st
     assert run.returncode == 0, run.stdout[-6000:]
     return subprocess.run([str(build / "test_core"), "--gtest_list_tests"], capture_output=True,
                           text=True, check=True).stdout
+
+
+def compile_and_run_core_tests(robot_dir: Path, name: str, tmp_path: Path) -> str:
+    """Generate `robot_dir` (it must be valid), build its core GoogleTests with the flags of
+    tests/cpp/core_tests (-Werror) and run them; returns --gtest_list_tests."""
+    if shutil.which("cmake") is None:
+        pytest.skip("cmake is not installed")
+    return build_and_run_core_tests(generate_package(robot_dir, name, tmp_path), tmp_path)
 
 
 def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

@@ -1,0 +1,186 @@
+"""Compiling a generated ros2_control adapter without ROS: the headers the suite writes per
+package (messages, generate_parameter_library's parameters) and the compiler command.
+
+The fixed ROS API (rclcpp, ros2_control, realtime_tools, pluginlib, std/geometry messages) is
+written by hand in tests/cpp/ros_api/; what depends on the robot is written here from the
+generated package's own inputs, the way rosidl and generate_parameter_library would:
+  * <package>/msg/<snake>.hpp from the generated .msg files and from the definitions of the
+    few std_msgs / geometry_msgs the adapter uses (rosidl_generator_cpp's struct shape:
+    std::vector<T> for T[], std::string, nested messages),
+  * <pkg>/<pkg>_parameters.hpp from src/<pkg>_parameters.yaml (namespace = the YAML root
+    key; nested groups become nested structs; a `ParamListener` with get_params()/is_old()).
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from generator.base import naming
+
+ROOT = Path(__file__).resolve().parents[2]
+ROS_API = ROOT / "tests" / "cpp" / "ros_api"
+FLAGS = ("-std=c++17", "-Wall", "-Wextra", "-Wpedantic", "-Werror")
+# The macro that selects the distro of the minimal API (hardware_interface/version.h).
+DISTROS = {"humble": (), "jazzy": ("-DROS_API_DISTRO_JAZZY",)}
+
+MSG_TYPES = {
+    "bool": "bool", "byte": "std::uint8_t", "char": "std::uint8_t",
+    "float32": "float", "float64": "double",
+    "int8": "std::int8_t", "uint8": "std::uint8_t", "int16": "std::int16_t",
+    "uint16": "std::uint16_t", "int32": "std::int32_t", "uint32": "std::uint32_t",
+    "int64": "std::int64_t", "uint64": "std::uint64_t", "string": "std::string",
+}
+# The standard messages the adapter uses, as their .msg definitions (rosidl writes their
+# headers the same way as the messages package's).
+STANDARD_MESSAGES = {
+    "std_msgs": {"Header": "builtin_interfaces/Time stamp\nstring frame_id", "Empty": "",
+                 "UInt8": "uint8 data", "UInt64": "uint64 data"},
+    "geometry_msgs": {"Vector3": "float64 x\nfloat64 y\nfloat64 z",
+                      "Twist": "Vector3 linear\nVector3 angular",
+                      "TwistStamped": "std_msgs/Header header\nTwist twist"},
+}
+PARAM_TYPES = {
+    "bool": "bool", "double": "double", "int": "int64_t", "string": "std::string",
+    "string_array": "std::vector<std::string>", "double_array": "std::vector<double>",
+    "int_array": "std::vector<int64_t>", "bool_array": "std::vector<bool>",
+}
+
+
+def _type(kind: str, package: str) -> tuple[str, str | None]:
+    """(C++ type, header to include) of a .msg field type."""
+    if kind in MSG_TYPES:
+        return MSG_TYPES[kind], None
+    pkg, name = kind.split("/") if "/" in kind else (package, kind)
+    return f"{pkg}::msg::{name}", f"{pkg}/msg/{naming.message_header(name)}"
+
+
+def message_header(package: str, name: str, definition: str) -> str:
+    """rosidl_generator_cpp's shape of a message: a struct with the fields and SharedPtrs."""
+    fields, includes = [], set()
+    for line in definition.splitlines():
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        kind, member = line.split()[:2]
+        cpp, include = _type(kind.removesuffix("[]"), package)
+        includes |= {include} if include else set()
+        fields.append(f"  std::vector<{cpp}> {member};" if kind.endswith("[]")
+                      else f"  {cpp} {member}{{}};")
+    guard = f"ROS_API__{package.upper()}__MSG__{naming.message_header(name)[:-4].upper()}_HPP_"
+    return "\n".join([
+        f"// Written by tests/generation/adapter_support.py from {package}/msg/{name}.msg.",
+        f"#ifndef {guard}", f"#define {guard}", "",
+        "#include <cstdint>", "#include <memory>", "#include <string>", "#include <vector>", "",
+        *[f'#include "{i}"' for i in sorted(includes)], "",
+        f"namespace {package}::msg", "{", f"struct {name}", "{",
+        f"  using SharedPtr = std::shared_ptr<{name}>;",
+        f"  using ConstSharedPtr = std::shared_ptr<const {name}>;",
+        *fields, "};", f"}}  // namespace {package}::msg", "", f"#endif  // {guard}", ""])
+
+
+def write_messages(package: str, messages: dict[str, str], out: Path) -> None:
+    folder = out / package / "msg"
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, definition in messages.items():
+        (folder / naming.message_header(name)).write_text(
+            message_header(package, name, definition), encoding="utf-8")
+
+
+def _cpp_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, list):
+        return "{" + ", ".join(_cpp_value(v) for v in value) + "}"
+    return repr(value)
+
+
+def _struct_name(key: str) -> str:
+    return "".join(part[:1].upper() + part[1:] for part in key.split("_"))
+
+
+def _members(group: dict[str, Any], indent: str) -> list[str]:
+    out: list[str] = []
+    for key, node in group.items():
+        assert not key.startswith("__map_"), "parameter maps are not modelled here"
+        if isinstance(node, dict) and "type" in node:
+            cpp = PARAM_TYPES[node["type"]]
+            default = node.get("default_value")
+            value = "{}" if default is None else "{" + _cpp_value(
+                float(default) if node["type"] == "double" else default) + "}"
+            out.append(f"{indent}{cpp} {key}{value};")
+        else:
+            out += [f"{indent}struct {_struct_name(key)}", f"{indent}{{",
+                    *_members(node, indent + "  "), f"{indent}}} {key};"]
+    return out
+
+
+def parameters_header(definition: Path) -> str:
+    """generate_parameter_library's <pkg>_parameters.hpp shape: Params + ParamListener."""
+    data = yaml.safe_load(definition.read_text(encoding="utf-8"))
+    ((namespace, root),) = data.items()
+    return "\n".join([
+        f"// Written by tests/generation/adapter_support.py from {definition.name}.",
+        "#pragma once", "", "#include <cstdint>", "#include <memory>", "#include <string>",
+        "#include <vector>", "", '#include "rclcpp/rclcpp.hpp"', "",
+        f"namespace {namespace}", "{", "struct Params", "{", *_members(root, "  "),
+        "  rclcpp::Time __stamp;", "};", "",
+        "class ParamListener", "{", "public:",
+        "  template <typename NodeT>",
+        '  explicit ParamListener(NodeT node, std::string const & prefix = "")',
+        "  : logger_(node->get_logger()), prefix_(prefix)", "  {", "  }",
+        "  Params get_params() const { return params_; }",
+        "  bool is_old(Params const & other) const { return params_.__stamp.nanoseconds() != "
+        "other.__stamp.nanoseconds(); }",
+        "  void refresh_dynamic_parameters() {}", "",
+        "private:", "  rclcpp::Logger logger_;", "  std::string prefix_;", "  Params params_;",
+        "};", f"}}  // namespace {namespace}", ""])
+
+
+@dataclass(frozen=True)
+class Compiled:
+    ok: bool
+    log: str
+
+
+def api_headers(package: Path, messages: Path, out: Path) -> Path:
+    """The per-package headers below `out` (returned, to put on the include path)."""
+    name = package.name
+    write_messages(messages.name, {m.stem: m.read_text(encoding="utf-8")
+                                   for m in sorted((messages / "msg").glob("*.msg"))}, out)
+    for standard, definitions in STANDARD_MESSAGES.items():
+        write_messages(standard, definitions, out)
+    (out / name).mkdir(parents=True, exist_ok=True)
+    (out / name / f"{name}_parameters.hpp").write_text(
+        parameters_header(package / "src" / f"{name}_parameters.yaml"), encoding="utf-8")
+    return out
+
+
+def compile_adapter(package: Path, messages: Path, distro: str, work: Path) -> Compiled:
+    """Compile src/<pkg>.cpp of a generated package against the minimal API of `distro`."""
+    compiler = shutil.which("g++") or shutil.which("c++")
+    if compiler is None:
+        return Compiled(False, "no C++ compiler")
+    include = api_headers(package, messages, work / "api")
+    cmd = [compiler, *FLAGS, *DISTROS[distro], f"-I{ROS_API}", f"-I{include}",
+           f"-I{package / 'include'}", "-c", str(package / "src" / f"{package.name}.cpp"),
+           "-o", str(work / f"adapter-{distro}.o")]
+    done = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    return Compiled(done.returncode == 0, " ".join(cmd) + "\n" + done.stdout + done.stderr)
+
+
+def messages_package(package: Path) -> str:
+    """The messages package the adapter includes (from its header's includes)."""
+    header = (package / "include" / package.name / f"{package.name}.hpp").read_text(
+        encoding="utf-8")
+    found = re.search(r'^#include "(\w+)/msg/joints_command\.hpp"', header, re.M)
+    assert found, "the adapter header includes no JointsCommand message"
+    return found.group(1)

@@ -1,0 +1,164 @@
+"""The generated ros2_control adapter (src/<pkg>.cpp with its header and ros2_compat.hpp)
+compiles warning-free (-std=c++17 -Wall -Wextra -Wpedantic -Werror) against the minimal ROS 2
+API of tests/cpp/ros_api/, for both distro branches of ros2_compat.hpp (Humble: get_value /
+void set_value; Jazzy: get_optional / bool set_value), for every example robot and for small
+synthetic robots built here from the examples with edits, covering feature combinations the
+examples miss. The synthetic robots' core GoogleTests are also built and run.
+
+All compiles run up front, two at a time (the machines have 2 cores).
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+from adapter_support import DISTROS, FLAGS, ROS_API, Compiled, compile_adapter, messages_package
+from generation_support import (
+    GENERATED,
+    ROBOT_NAMES,
+    ROBOTS,
+    build_and_run_core_tests,
+    generate_package,
+    package_dir,
+)
+
+pytestmark = pytest.mark.cpp
+
+WORKERS = 2
+
+
+def _sim_legs(d: dict[str, Any]) -> None:
+    """Legs on the gazebo profile: velocity wheels, PD-effort joints, posture kinematics."""
+    hw = d["hardware"]
+    d["hardware"] = {"profile": "gazebo", "sim_gains": {"kp": 40.0, "kd": 0.8},
+                     "motor_defaults": hw["motor_defaults"], "motors": hw["motors"]}
+    d.pop("second_encoder_joints", None)
+    d.pop("distributors", None)
+    d["safety"] = {"enabled": False}
+
+
+def _no_safety_postures(d: dict[str, Any]) -> None:
+    d["safety"] = {"enabled": False}
+
+
+def _differential_motors(d: dict[str, Any]) -> None:
+    """A differential base on real hardware: a motor table, the pi3hat interface set."""
+    hw = d["hardware"]
+    d["hardware"] = {"profile": "pi3hat", "system_name": "Pi3Hat",
+                     "motor_defaults": hw["motor_defaults"], "motors": hw["motors"]}
+
+
+def _mecanum_quiet(d: dict[str, Any]) -> None:
+    """No optional publisher: no odometry, performance or distributors."""
+    d["publish"] = {"odometry": False, "performance": False}
+    d["hardware"].pop("distributors", None)
+    d.pop("distributors", None)
+
+
+SYNTHETIC: dict[str, tuple[str, Callable[[dict[str, Any]], None]]] = {
+    "sim_legs": ("omniquad", _sim_legs),
+    "no_safety_postures": ("quadruped", _no_safety_postures),
+    "differential_motors": ("skidsteer", _differential_motors),
+    "mecanum_quiet": ("omnicar", _mecanum_quiet),
+}
+
+
+def synthetic_robot(name: str, root: Path) -> Path:
+    """robots/<base> copied to root/<name>, its robot.yaml renamed and edited."""
+    base, edit = SYNTHETIC[name]
+    robot_dir = root / name
+    shutil.copytree(ROBOTS / base, robot_dir)
+    description = robot_dir / "robot.yaml"
+    data = yaml.safe_load(description.read_text(encoding="utf-8"))
+    data["name"] = name
+    edit(data)
+    description.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    return robot_dir
+
+
+@pytest.fixture(scope="session")
+def synthetic_packages(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    root = tmp_path_factory.mktemp("synthetic")
+    return {name: generate_package(synthetic_robot(name, root / "robots"), name, root / name)
+            for name in SYNTHETIC}
+
+
+@pytest.fixture(scope="session")
+def adapter_builds(synthetic_packages: dict[str, Path],
+                   tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, str], Compiled]:
+    """(robot, distro) -> the compile of its adapter, for the examples and the synthetics."""
+    root = tmp_path_factory.mktemp("adapters")
+    packages = {robot: package_dir(robot) for robot in ROBOT_NAMES} | synthetic_packages
+    jobs = [(robot, distro) for robot in packages for distro in DISTROS]
+
+    def run(job: tuple[str, str]) -> Compiled:
+        robot, distro = job
+        package = packages[robot]
+        work = root / f"{robot}-{distro}"
+        work.mkdir()
+        return compile_adapter(package, package.parents[1] / messages_package(package), distro,
+                               work)
+
+    with ThreadPoolExecutor(max_workers=WORKERS) as pool:
+        return dict(zip(jobs, pool.map(run, jobs), strict=True))
+
+
+@pytest.mark.parametrize("distro", sorted(DISTROS))
+@pytest.mark.parametrize("robot", [*ROBOT_NAMES, *SYNTHETIC])
+def test_adapter_compiles(robot: str, distro: str,
+                          adapter_builds: dict[tuple[str, str], Compiled]) -> None:
+    built = adapter_builds[(robot, distro)]
+    assert built.ok, f"the {robot} adapter does not compile for {distro}:\n{built.log[-8000:]}"
+
+
+def test_the_examples_messages_package_is_the_golden_one() -> None:
+    for robot in ROBOT_NAMES:
+        assert (GENERATED / messages_package(package_dir(robot)) / "msg").is_dir(), robot
+
+
+@pytest.mark.parametrize("name", sorted(SYNTHETIC))
+def test_synthetic_robot_core_tests_pass(name: str, synthetic_packages: dict[str, Path],
+                                         tmp_path: Path) -> None:
+    listed = build_and_run_core_tests(synthetic_packages[name], tmp_path)
+    assert listed.count("\n  ") >= 10, listed
+
+
+# The minimal API must reject what the real one rejects, or the distro matrix proves nothing.
+API_MISUSE = {
+    "jazzy_get_value_is_deprecated": (
+        "jazzy", "double f(const hardware_interface::LoanedStateInterface & i) "
+        "{ return i.get_value(); }", "-Werror=deprecated-declarations"),
+    "jazzy_set_value_result_must_be_used": (
+        "jazzy", "void f(hardware_interface::LoanedCommandInterface & i) { i.set_value(1.0); }",
+        "-Werror=unused-result"),
+    "humble_has_no_get_optional": (
+        "humble", "bool f(const hardware_interface::LoanedStateInterface & i) "
+        "{ return i.get_optional<double>().has_value(); }", "get_optional"),
+    "log_arguments_are_format_checked": (
+        "humble", 'void f() { RCLCPP_INFO(rclcpp::Logger(), "%zu", 1.0); }',
+        "-Werror=format="),
+}
+
+
+@pytest.mark.parametrize("case", sorted(API_MISUSE))
+def test_the_minimal_api_rejects_misuse(case: str, tmp_path: Path) -> None:
+    distro, body, error = API_MISUSE[case]
+    compiler = shutil.which("g++")
+    if compiler is None:
+        pytest.skip("no C++ compiler")
+    source = tmp_path / "misuse.cpp"
+    source.write_text('#include "hardware_interface/loaned_command_interface.hpp"\n'
+                      '#include "hardware_interface/loaned_state_interface.hpp"\n'
+                      '#include "rclcpp/rclcpp.hpp"\n' + body + "\n", encoding="utf-8")
+    done = subprocess.run([compiler, *FLAGS, *DISTROS[distro], f"-I{ROS_API}", "-c",
+                           str(source), "-o", str(tmp_path / "misuse.o")],
+                          capture_output=True, text=True, check=False)
+    assert done.returncode != 0
+    assert error in done.stderr, done.stderr
