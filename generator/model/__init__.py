@@ -1,6 +1,6 @@
 """Stage 3 — the one frozen, typed model later stages read: the robot (robot) and the
-hardware profiles with their motor table rules as data (hardware) and what differs
-between the ROS 2 distributions (distros).
+hardware profiles with their motor table rules as data (hardware), what differs
+between the ROS 2 distributions (distros) and the controller's ROS endpoints (endpoints).
 
 May use: generator.base, generator.source.
 """

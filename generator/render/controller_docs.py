@@ -5,6 +5,7 @@ of the view stage: each line is decided here, the README template only prints th
 
 from __future__ import annotations
 
+from generator.model.endpoints import endpoint
 from generator.model.robot import Robot
 
 
@@ -74,20 +75,23 @@ def differences(robot: Robot) -> tuple[str, ...]:
             "- In sim, kp_scale and kd_scale scale the PD gains as on the hardware: legs are "
             "passive after a posture that ends with kp_scale 0, and INACTIVE damps them (omni_"
             "controller's sim ignores the scales and applies no torque in INACTIVE).",
-            "- `~/debug/joints_command` shows the position targets in sim too (omni_controller "
+            f"- `{endpoint('joints_command').name}` shows the position targets in sim too "
+            "(omni_controller "
             "publishes 0, from which ik_controller then seeds its IK).",
         ]
     if robot.safety.enabled:
         out += [
             "- Safety: `ema_window_samples`, thresholds and durations are validated; "
             "`default_config` targets are read with the parameters, not every cycle; "
-            "`~/emergency_srv` during DAMPING releases the motors (omni_controller ignores it).",
+            f"`{endpoint('emergency').name}` during DAMPING releases the motors (omni_controller "
+            "ignores it).",
         ]
         if sim:
             out.append("- No under-voltage trip in sim, where no voltage is measured "
                        "(omni_controller trips because the unclaimed voltage reads 0).")
     if w.wheels and w.has_ik:
-        out.append("- `~/set_wheel_mode` also restarts the twist filter from rest (omni_controller "
+        out.append(f"- `{endpoint('wheel_mode').name}` also restarts the twist filter from rest "
+                   "(omni_controller "
                    "keeps its state, stale after driving in direct mode); when both requests "
                    "arrive within one cycle, the last one wins.")
     return tuple(out)

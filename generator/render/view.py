@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -15,7 +16,7 @@ from generator import __version__
 from generator.base import naming
 from generator.base.literals import cpp_double, human, yaml_double
 from generator.kinematics.derive import Kinematics, Vector
-from generator.model import hardware
+from generator.model import endpoints, hardware
 from generator.model.robot import Robot
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
@@ -82,6 +83,48 @@ class InterfaceView:
     @property
     def full(self) -> str:
         return f"{self.prefix}/{self.name}"
+
+
+@dataclass(frozen=True)
+class EndpointView:
+    """One enabled row of generator/model/endpoints.py, its types resolved for this robot."""
+
+    key: str
+    name: str
+    direction: str
+    package: str
+    message: str
+    cpp_type: str  # pi3hat_moteus_int_msgs::msg::JointsStates
+    type: str  # what the adapter writes: the alias of a messages-package or service type
+    ros_type: str  # pi3hat_moteus_int_msgs/JointsStates
+    header: str  # pi3hat_moteus_int_msgs/msg/joints_states.hpp
+    qos: str
+    stamped: bool
+    switch: str
+    carries: tuple[str, ...]
+    name_from: str
+
+    @property
+    def short_direction(self) -> str:
+        """The README's direction column: sub | pub | srv."""
+        return {"subscription": "sub", "publisher": "pub"}.get(self.direction, "srv")
+
+
+def endpoint_view(e: endpoints.Endpoint, messages_package: str) -> EndpointView:
+    package = messages_package if e.package == endpoints.MESSAGES else e.package
+    kind = "srv" if e.direction == "service" else "msg"
+    cpp = f"{package}::{kind}::{e.message}"
+    aliased = package == messages_package or e.direction == "service"
+    return EndpointView(e.key, e.name, e.direction, package, e.message, cpp,
+                        e.message if aliased else cpp, f"{package}/{e.message}",
+                        f"{package}/{kind}/{naming.message_header(e.message)}", e.qos,
+                        e.stamped, e.switch, e.carries, e.name_from)
+
+
+# What every controller package depends on besides its interface packages, in the order
+# CMakeLists.txt finds them (client library, then ros2_control).
+CLIENT_DEPENDS = ("rclcpp", "rclcpp_lifecycle", "realtime_tools", "hardware_interface",
+                  "controller_interface", "pluginlib", "generate_parameter_library")
 
 
 @dataclass(frozen=True)
@@ -162,6 +205,82 @@ class ControllerView:
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
     macro: str  # prefix of the package's own preprocessor macros
     guards: dict[str, str]  # header file name -> include guard
+
+    # What decides the endpoints (generator.model.endpoints.Flags).
+    @property
+    def has_joints(self) -> bool:
+        return bool(self.joints)
+
+    @property
+    def has_wheels(self) -> bool:
+        return bool(self.wheels)
+
+    @property
+    def has_safety(self) -> bool:
+        return self.safety is not None
+
+    @property
+    def has_postures(self) -> bool:
+        return bool(self.postures)
+
+    @property
+    def has_posture_kinematics(self) -> bool:
+        return self.posture_kinematics is not None
+
+    @cached_property
+    def endpoints(self) -> tuple[EndpointView, ...]:
+        """The enabled rows of the endpoint table, in table order."""
+        return tuple(endpoint_view(e, self.messages_package) for e in endpoints.enabled(self))
+
+    @cached_property
+    def endpoint(self) -> dict[str, EndpointView]:
+        """Enabled endpoints by key: templates name an endpoint as `v.endpoint.twist.name`."""
+        return {e.key: e for e in self.endpoints}
+
+    @property
+    def publishers(self) -> tuple[EndpointView, ...]:
+        return tuple(e for e in self.endpoints if e.direction == "publisher")
+
+    @property
+    def subscriptions(self) -> tuple[EndpointView, ...]:
+        return tuple(e for e in self.endpoints if e.direction == "subscription")
+
+    @property
+    def services(self) -> tuple[EndpointView, ...]:
+        return tuple(e for e in self.endpoints if e.direction == "service")
+
+    @property
+    def documented_topics(self) -> tuple[EndpointView, ...]:
+        """The README's topic table: subscriptions, then publishers; the heartbeat only when
+        one is watched by default."""
+        heartbeat = self.safety is not None and self.safety.heartbeat
+        return tuple(e for e in self.subscriptions + self.publishers
+                     if e.key != "heartbeat" or heartbeat)
+
+    @property
+    def interface_headers(self) -> tuple[str, ...]:
+        return tuple(sorted({e.header for e in self.endpoints}))
+
+    @property
+    def interface_packages(self) -> tuple[str, ...]:
+        """The interface packages of the endpoints: standard ones sorted, then the robot's."""
+        packages = {e.package for e in self.endpoints} - {self.messages_package}
+        return (*sorted(packages), self.messages_package)
+
+    @property
+    def client_depends(self) -> tuple[str, ...]:
+        return CLIENT_DEPENDS
+
+    @property
+    def depends(self) -> tuple[str, ...]:
+        """package.xml's <depend>s, sorted."""
+        return tuple(sorted({*self.interface_packages, *CLIENT_DEPENDS}))
+
+    @property
+    def message_aliases(self) -> tuple[tuple[str, str], ...]:
+        """(alias, C++ type) of the messages package's types and of the service type."""
+        return tuple(sorted({(e.type, e.cpp_type) for e in self.endpoints
+                             if e.type != e.cpp_type}))
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ from typing import Any
 from generator.base import naming
 from generator.base.diagnostics import Diagnostic, Severity
 from generator.base.literals import XACRO_UNSAFE
-from generator.model import hardware
+from generator.model import endpoints, hardware
 from generator.source.load import PathKey, SourceDoc, dotted
 from generator.source.urdf import Limits, UrdfFacts
 
@@ -178,7 +178,8 @@ def check_names(ctx: Context) -> Iterator[Diagnostic]:
                         "rename it")
 
 
-RESERVED_SERVICES = ("activate_srv", "emergency_srv", "set_wheel_mode")
+# The controller's own services (generator/model/endpoints.py): no posture may take them.
+RESERVED_SERVICES = endpoints.reserved_services()
 
 
 def check_postures(ctx: Context) -> Iterator[Diagnostic]:
@@ -308,8 +309,8 @@ def check_sim_performance(ctx: Context) -> Iterator[Diagnostic]:
     # Only when asked for: the default (true) applies to the pi3hat interface set alone.
     if sim and ctx.doc.get(("publish", "performance")) is True:
         yield ctx.warning(("publish", "performance"), "performance statistics come from the "
-                          "pi3hat hardware; with the sim interface set ~/performance is not "
-                          "published")
+                          "pi3hat hardware; with the sim interface set "
+                          f"{endpoints.endpoint('performance').name} is not published")
 
 
 def check_twist_limits(ctx: Context) -> Iterator[Diagnostic]:

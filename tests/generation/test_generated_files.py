@@ -44,8 +44,7 @@ from generator.source.load import expand_urdf
 
 GPL_SCHEMA = Path(__file__).with_name("gpl_format.schema.json")
 DEPENDS = {"controller_interface", "hardware_interface", "pluginlib", "rclcpp",
-           "rclcpp_lifecycle", "realtime_tools", "geometry_msgs", "std_srvs",
-           "generate_parameter_library"}
+           "rclcpp_lifecycle", "realtime_tools", "std_srvs", "generate_parameter_library"}
 MOCK_PLUGIN = "mock_components/GenericSystem"
 ALL_FILES = sorted(p.relative_to(GENERATED).as_posix() for p in GENERATED.rglob("*")
                    if p.is_file() and p.name != MANIFEST)
@@ -391,6 +390,8 @@ def test_package_xml(robot: str) -> None:
     if described.get("safety", {}).get("enabled") or \
             described["wheels"].get("kinematics") == "posture":
         depends |= {"std_msgs"}  # ~/safety_state, the heartbeat, ~/ill_conditioned_cycles
+    if described["wheels"]["drive"] != "none":
+        depends |= {"geometry_msgs"}  # ~/twist_cmd, ~/odom
     assert package.name == pkg(robot)
     assert package.package_format == 3
     assert package.get_build_type() == "ament_cmake"

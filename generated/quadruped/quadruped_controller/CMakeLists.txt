@@ -13,7 +13,6 @@ endif()
 # Interfaces first, then the client library, then ros2_control: a missing dependency is then
 # reported at the first layer that is not installed.
 set(THIS_PACKAGE_DEPENDS
-  geometry_msgs
   std_msgs
   std_srvs
   pi3hat_moteus_int_msgs

@@ -12,7 +12,6 @@
 
   <depend>controller_interface</depend>
   <depend>generate_parameter_library</depend>
-  <depend>geometry_msgs</depend>
   <depend>hardware_interface</depend>
   <depend>pi3hat_moteus_int_msgs</depend>
   <depend>pluginlib</depend>

@@ -558,16 +558,12 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
     }));
 
   // Publishers: messages are sized once here; update() only writes values by index.
+  const std::vector<std::string> motors = to_strings(core::kMotorNames);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   joints_state_publisher_ =
     node->create_publisher<JointsStates>("~/joints_state", rclcpp::SystemDefaultsQoS());
   joints_state_rt_ =
     std::make_unique<realtime_tools::RealtimePublisher<JointsStates>>(joints_state_publisher_);
-  joints_command_publisher_ =
-    node->create_publisher<JointsCommand>("~/debug/joints_command", rclcpp::SystemDefaultsQoS());
-  joints_command_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<JointsCommand>>(joints_command_publisher_);
-  const std::vector<std::string> motors = to_strings(core::kMotorNames);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   joints_state_rt_->lock();
   {
     JointsStates & m = joints_state_rt_->msg_;
@@ -581,6 +577,10 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
     m.sec_enc_vel.assign(core::kNumMotors, nan);
   }
   joints_state_rt_->unlock();
+  joints_command_publisher_ =
+    node->create_publisher<JointsCommand>("~/debug/joints_command", rclcpp::SystemDefaultsQoS());
+  joints_command_rt_ =
+    std::make_unique<realtime_tools::RealtimePublisher<JointsCommand>>(joints_command_publisher_);
   joints_command_rt_->lock();
   {
     JointsCommand & m = joints_command_rt_->msg_;
@@ -597,19 +597,25 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
   performance_rt_ =
     std::make_unique<realtime_tools::RealtimePublisher<PacketPass>>(performance_publisher_);
   performance_rt_->lock();
-  performance_rt_->msg_.name = motors;
-  performance_rt_->msg_.pack_loss.assign(core::kNumMotors, 0.0);
-  performance_rt_->msg_.write2read_dur = nan;  // not reported by the hardware interface
+  {
+    PacketPass & m = performance_rt_->msg_;
+    m.name = motors;
+    m.pack_loss.assign(core::kNumMotors, 0.0);
+    m.write2read_dur = nan;  // not reported by the hardware interface
+  }
   performance_rt_->unlock();
   distributors_publisher_ =
     node->create_publisher<DistributorsState>("~/distributors_state", rclcpp::SystemDefaultsQoS());
   distributors_rt_ =
     std::make_unique<realtime_tools::RealtimePublisher<DistributorsState>>(distributors_publisher_);
   distributors_rt_->lock();
-  distributors_rt_->msg_.name = to_strings(core::kDistributorNames);
-  distributors_rt_->msg_.current.assign(core::kNumDistributors, 0.0);
-  distributors_rt_->msg_.voltage.assign(core::kNumDistributors, 0.0);
-  distributors_rt_->msg_.temperature.assign(core::kNumDistributors, 0.0);
+  {
+    DistributorsState & m = distributors_rt_->msg_;
+    m.name = to_strings(core::kDistributorNames);
+    m.current.assign(core::kNumDistributors, 0.0);
+    m.voltage.assign(core::kNumDistributors, 0.0);
+    m.temperature.assign(core::kNumDistributors, 0.0);
+  }
   distributors_rt_->unlock();
   safety_state_publisher_ =
     node->create_publisher<std_msgs::msg::UInt8>("~/safety_state", rclcpp::SystemDefaultsQoS());
@@ -867,13 +873,14 @@ void OmniquadController::publish(
     distributors_rt_->unlockAndPublish();
   }
   if (safety_state_rt_ && safety_state_rt_->trylock()) {
-    safety_state_rt_->msg_.data = static_cast<std::uint8_t>(core_.safety_state());
+    std_msgs::msg::UInt8 & m = safety_state_rt_->msg_;
+    m.data = static_cast<std::uint8_t>(core_.safety_state());
     safety_state_rt_->unlockAndPublish();
   }
-  if (
-    ill_conditioned_rt_ &&
-    ill_conditioned_rt_->trylock()) {  // cycles with the wheels stopped by an ill-conditioned J(q)
-    ill_conditioned_rt_->msg_.data = core_.counters().ill_conditioned_cycles;
+  if (ill_conditioned_rt_ && ill_conditioned_rt_->trylock()) {
+    std_msgs::msg::UInt64 & m = ill_conditioned_rt_->msg_;
+    // cycles with the wheels stopped by an ill-conditioned J(q)
+    m.data = core_.counters().ill_conditioned_cycles;
     ill_conditioned_rt_->unlockAndPublish();
   }
 }

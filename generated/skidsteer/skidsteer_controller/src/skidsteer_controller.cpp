@@ -276,16 +276,12 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
     }));
 
   // Publishers: messages are sized once here; update() only writes values by index.
+  const std::vector<std::string> motors = to_strings(core::kMotorNames);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   joints_state_publisher_ =
     node->create_publisher<JointsStates>("~/joints_state", rclcpp::SystemDefaultsQoS());
   joints_state_rt_ =
     std::make_unique<realtime_tools::RealtimePublisher<JointsStates>>(joints_state_publisher_);
-  joints_command_publisher_ =
-    node->create_publisher<JointsCommand>("~/debug/joints_command", rclcpp::SystemDefaultsQoS());
-  joints_command_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<JointsCommand>>(joints_command_publisher_);
-  const std::vector<std::string> motors = to_strings(core::kMotorNames);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   joints_state_rt_->lock();
   {
     JointsStates & m = joints_state_rt_->msg_;
@@ -295,6 +291,10 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
     m.effort.assign(core::kNumMotors, 0.0);
   }
   joints_state_rt_->unlock();
+  joints_command_publisher_ =
+    node->create_publisher<JointsCommand>("~/debug/joints_command", rclcpp::SystemDefaultsQoS());
+  joints_command_rt_ =
+    std::make_unique<realtime_tools::RealtimePublisher<JointsCommand>>(joints_command_publisher_);
   joints_command_rt_->lock();
   {
     JointsCommand & m = joints_command_rt_->msg_;
@@ -311,7 +311,10 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
   odom_rt_ = std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
     odom_publisher_);
   odom_rt_->lock();
-  odom_rt_->msg_.header.frame_id = "base_link";
+  {
+    geometry_msgs::msg::TwistStamped & m = odom_rt_->msg_;
+    m.header.frame_id = "base_link";
+  }
   odom_rt_->unlock();
   (void)nan;
 
@@ -502,9 +505,9 @@ void SkidsteerController::publish(
     joints_command_rt_->unlockAndPublish();
   }
   if (publish_odometry_ && odom_rt_ && odom_rt_->trylock()) {
-    const core::Twist odom = core_.odometry();
     geometry_msgs::msg::TwistStamped & m = odom_rt_->msg_;
     m.header.stamp = time;
+    const core::Twist odom = core_.odometry();
     m.twist.linear.x = odom.vx;
     m.twist.linear.y = odom.vy;
     m.twist.angular.z = odom.wz;

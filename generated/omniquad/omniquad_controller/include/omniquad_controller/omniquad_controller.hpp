@@ -20,15 +20,15 @@
 #include "rclcpp_lifecycle/state.hpp"
 #include "realtime_tools/realtime_buffer.hpp"
 #include "realtime_tools/realtime_publisher.hpp"
-#include "std_srvs/srv/set_bool.hpp"
-#include "std_msgs/msg/empty.hpp"
-#include "std_msgs/msg/u_int8.hpp"
-#include "std_msgs/msg/u_int64.hpp"
 #include "geometry_msgs/msg/twist.hpp"
+#include "pi3hat_moteus_int_msgs/msg/distributors_state.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
 #include "pi3hat_moteus_int_msgs/msg/packet_pass.hpp"
-#include "pi3hat_moteus_int_msgs/msg/distributors_state.hpp"
+#include "std_msgs/msg/empty.hpp"
+#include "std_msgs/msg/u_int64.hpp"
+#include "std_msgs/msg/u_int8.hpp"
+#include "std_srvs/srv/set_bool.hpp"
 
 #include "omniquad_controller/core.hpp"
 // generate_parameter_library >= 0.4 puts its header below the package name; older releases
@@ -64,10 +64,10 @@ public:
   static std::vector<std::string> state_interface_names();
 
 private:
+  using DistributorsState = pi3hat_moteus_int_msgs::msg::DistributorsState;
   using JointsCommand = pi3hat_moteus_int_msgs::msg::JointsCommand;
   using JointsStates = pi3hat_moteus_int_msgs::msg::JointsStates;
   using PacketPass = pi3hat_moteus_int_msgs::msg::PacketPass;
-  using DistributorsState = pi3hat_moteus_int_msgs::msg::DistributorsState;
   using SetBool = std_srvs::srv::SetBool;
 
   /// Structural parameters must equal what this package was generated for.
@@ -110,28 +110,24 @@ private:
   std::atomic<std::uint64_t> twist_published_{0};
   std::uint64_t applied_twist_sequence_ = 0;
   std::atomic<std::uint32_t> deadline_misses_{0};
-  rclcpp::Subscription<geometry_msgs::msg::Twist>::SharedPtr twist_subscription_;
   realtime_tools::RealtimeBuffer<core::ReferenceUpdate> reference_buffer_;
   core::ReferenceUpdate pending_reference_{};  // owned by the subscription callback
   std::atomic<std::uint64_t> applied_reference_sequence_{0};
   std::atomic<std::uint64_t> reference_published_{0};
   std::atomic<std::uint64_t> unknown_reference_names_{0};
-  rclcpp::Subscription<JointsCommand>::SharedPtr reference_subscription_;
   realtime_tools::RealtimeBuffer<core::WheelCommandUpdate> wheel_command_buffer_;
   core::WheelCommandUpdate pending_wheel_command_{};  // owned by the subscription callback
   std::atomic<std::uint64_t> applied_wheel_command_sequence_{0};
   std::atomic<std::uint64_t> wheel_command_published_{0};
-  rclcpp::Subscription<JointsCommand>::SharedPtr wheel_command_subscription_;
   std::atomic<std::uint32_t> heartbeats_{0};
-  rclcpp::Subscription<std_msgs::msg::Empty>::SharedPtr heartbeat_subscription_;
-  rclcpp::Publisher<std_msgs::msg::UInt8>::SharedPtr safety_state_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>> safety_state_rt_;
-  rclcpp::Publisher<std_msgs::msg::UInt64>::SharedPtr ill_conditioned_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt64>> ill_conditioned_rt_;
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;
 
+  rclcpp::Subscription<geometry_msgs::msg::Twist>::SharedPtr twist_subscription_;
+  rclcpp::Subscription<JointsCommand>::SharedPtr wheel_command_subscription_;
+  rclcpp::Subscription<JointsCommand>::SharedPtr reference_subscription_;
+  rclcpp::Subscription<std_msgs::msg::Empty>::SharedPtr heartbeat_subscription_;
   rclcpp::Publisher<JointsStates>::SharedPtr joints_state_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<JointsStates>> joints_state_rt_;
   rclcpp::Publisher<JointsCommand>::SharedPtr joints_command_publisher_;
@@ -140,6 +136,10 @@ private:
   std::unique_ptr<realtime_tools::RealtimePublisher<PacketPass>> performance_rt_;
   rclcpp::Publisher<DistributorsState>::SharedPtr distributors_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<DistributorsState>> distributors_rt_;
+  rclcpp::Publisher<std_msgs::msg::UInt8>::SharedPtr safety_state_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>> safety_state_rt_;
+  rclcpp::Publisher<std_msgs::msg::UInt64>::SharedPtr ill_conditioned_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt64>> ill_conditioned_rt_;
   std::atomic<bool> publish_odometry_{false};
   std::atomic<bool> publish_performance_{true};
   std::uint64_t write_failures_ = 0;

@@ -20,11 +20,11 @@
 #include "rclcpp_lifecycle/state.hpp"
 #include "realtime_tools/realtime_buffer.hpp"
 #include "realtime_tools/realtime_publisher.hpp"
-#include "std_srvs/srv/set_bool.hpp"
 #include "geometry_msgs/msg/twist.hpp"
 #include "geometry_msgs/msg/twist_stamped.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
+#include "std_srvs/srv/set_bool.hpp"
 
 #include "skidsteer_controller/core.hpp"
 // generate_parameter_library >= 0.4 puts its header below the package name; older releases
@@ -103,16 +103,16 @@ private:
   std::atomic<std::uint64_t> twist_published_{0};
   std::uint64_t applied_twist_sequence_ = 0;
   std::atomic<std::uint32_t> deadline_misses_{0};
-  rclcpp::Subscription<geometry_msgs::msg::Twist>::SharedPtr twist_subscription_;
   realtime_tools::RealtimeBuffer<core::WheelCommandUpdate> wheel_command_buffer_;
   core::WheelCommandUpdate pending_wheel_command_{};  // owned by the subscription callback
   std::atomic<std::uint64_t> applied_wheel_command_sequence_{0};
   std::atomic<std::uint64_t> wheel_command_published_{0};
-  rclcpp::Subscription<JointsCommand>::SharedPtr wheel_command_subscription_;
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;
 
+  rclcpp::Subscription<geometry_msgs::msg::Twist>::SharedPtr twist_subscription_;
+  rclcpp::Subscription<JointsCommand>::SharedPtr wheel_command_subscription_;
   rclcpp::Publisher<JointsStates>::SharedPtr joints_state_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<JointsStates>> joints_state_rt_;
   rclcpp::Publisher<JointsCommand>::SharedPtr joints_command_publisher_;

@@ -1,0 +1,176 @@
+"""The controller's ROS endpoints, one row each: every topic it publishes or subscribes and
+every service it offers, with its message, package dependency, QoS, the feature that enables
+it and the core snapshot fields it carries.
+
+Everything that names an endpoint reads this table: the adapter's declarations, creation and
+publishing (templates/controller/__pkg__/_endpoints.j2), the package's dependencies, the
+README's interface tables and the validator's reserved service names. Adding a topic is one
+row here, plus the fill code of its message in _endpoints.j2 when it carries new content.
+
+The posture services (`~/<posture>_srv`) are named by the description, the heartbeat topic by
+a parameter: their rows say so (`name_from`), and their names are not reserved.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal, Protocol
+
+Direction = Literal["publisher", "subscription", "service"]
+
+# The robot's messages package (ros.messages.package), which a row names by this placeholder.
+MESSAGES = "{messages}"
+
+
+class Flags(Protocol):
+    """What decides whether an endpoint exists (today: booleans of the controller view)."""
+
+    @property
+    def has_ik(self) -> bool: ...
+    @property
+    def has_joints(self) -> bool: ...
+    @property
+    def has_wheels(self) -> bool: ...
+    @property
+    def has_safety(self) -> bool: ...
+    @property
+    def has_posture_kinematics(self) -> bool: ...
+    @property
+    def has_wheel_modes(self) -> bool: ...
+    @property
+    def has_postures(self) -> bool: ...
+    @property
+    def pub_odom(self) -> bool: ...
+    @property
+    def pub_performance(self) -> bool: ...
+    @property
+    def pub_distributors(self) -> bool: ...
+
+
+# One function per feature, so that the Features model can take them over one by one.
+def always(_: Flags) -> bool:
+    return True
+
+
+def twist_input(f: Flags) -> bool:
+    return f.has_ik
+
+
+def joint_references(f: Flags) -> bool:
+    return f.has_joints
+
+
+def wheel_commands(f: Flags) -> bool:
+    return f.has_wheels
+
+
+def safety(f: Flags) -> bool:
+    return f.has_safety
+
+
+def posture_kinematics(f: Flags) -> bool:
+    return f.has_posture_kinematics
+
+
+def wheel_modes(f: Flags) -> bool:
+    return f.has_wheel_modes
+
+
+def postures(f: Flags) -> bool:
+    return f.has_postures
+
+
+def odometry(f: Flags) -> bool:
+    return f.pub_odom
+
+
+def performance(f: Flags) -> bool:
+    return f.pub_performance
+
+
+def distributors(f: Flags) -> bool:
+    return f.pub_distributors
+
+
+@dataclass(frozen=True)
+class Endpoint:
+    key: str  # C++ member stem: <key>_publisher_ / <key>_rt_ / <key>_subscription_
+    name: str  # the ROS name, relative to the controller's node ("~/..."); "" if name_from
+    direction: Direction
+    package: str  # the interface package (MESSAGES: the robot's messages package)
+    message: str  # the message or service type within the package
+    qos: str  # C++ expression of the QoS ("" for services: the default)
+    enabled: Callable[[Flags], bool]
+    carries: tuple[str, ...] = ()  # core::State / core::Commands fields it carries
+    stamped: bool = False  # has a std_msgs/Header stamped with the cycle's time
+    switch: str = ""  # the adapter's atomic<bool> that turns publishing on at runtime
+    name_from: str = ""  # the name is given elsewhere (a parameter, the description)
+
+    @property
+    def reserved(self) -> bool:
+        """A fixed service name a posture service must not take."""
+        return self.direction == "service" and not self.name_from
+
+    @property
+    def service_name(self) -> str:
+        return self.name.removeprefix("~/")
+
+
+DEFAULT_QOS = "rclcpp::SystemDefaultsQoS()"
+STATE = ("position", "velocity", "effort", "current", "temperature",
+         "second_encoder_position", "second_encoder_velocity")
+COMMANDS = ("position", "velocity", "effort", "kp_scale", "kd_scale")
+
+ENDPOINTS: tuple[Endpoint, ...] = (
+    # Inputs.
+    Endpoint("twist", "~/twist_cmd", "subscription", "geometry_msgs", "Twist",
+             "twist_qos", twist_input),
+    Endpoint("wheel_command", "~/direct_wheels_cmd", "subscription", MESSAGES, "JointsCommand",
+             DEFAULT_QOS, wheel_commands),
+    Endpoint("reference", "~/joints_reference", "subscription", MESSAGES, "JointsCommand",
+             DEFAULT_QOS, joint_references),
+    Endpoint("heartbeat", "", "subscription", "std_msgs", "Empty",
+             "rclcpp::QoS(rclcpp::KeepLast(1)).best_effort()", safety,
+             name_from="safety.heartbeat_topic"),
+    # Outputs, published every cycle from the snapshot of the core.
+    Endpoint("joints_state", "~/joints_state", "publisher", MESSAGES, "JointsStates",
+             DEFAULT_QOS, always, STATE, stamped=True),
+    Endpoint("joints_command", "~/debug/joints_command", "publisher", MESSAGES, "JointsCommand",
+             DEFAULT_QOS, always, COMMANDS, stamped=True),
+    Endpoint("performance", "~/performance", "publisher", MESSAGES, "PacketPass",
+             DEFAULT_QOS, performance, ("validity_loss", "cycle_duration", "package_loss"),
+             stamped=True, switch="publish_performance_"),
+    Endpoint("distributors", "~/distributors_state", "publisher", MESSAGES, "DistributorsState",
+             DEFAULT_QOS, distributors,
+             ("distributor_current", "distributor_voltage", "distributor_temperature"),
+             stamped=True),
+    Endpoint("safety_state", "~/safety_state", "publisher", "std_msgs", "UInt8",
+             DEFAULT_QOS, safety, ("safety_state",)),
+    Endpoint("ill_conditioned", "~/ill_conditioned_cycles", "publisher", "std_msgs", "UInt64",
+             DEFAULT_QOS, posture_kinematics, ("ill_conditioned_cycles",)),
+    Endpoint("odom", "~/odom", "publisher", "geometry_msgs", "TwistStamped",
+             DEFAULT_QOS, odometry, ("odometry",), stamped=True, switch="publish_odometry_"),
+    # Services (std_srvs/SetBool): answered from the published state, applied next cycle.
+    Endpoint("activate", "~/activate_srv", "service", "std_srvs", "SetBool", "", always),
+    Endpoint("emergency", "~/emergency_srv", "service", "std_srvs", "SetBool", "", always),
+    Endpoint("posture", "", "service", "std_srvs", "SetBool", "", postures,
+             name_from="postures.<name>.service"),
+    Endpoint("wheel_mode", "~/set_wheel_mode", "service", "std_srvs", "SetBool", "",
+             wheel_modes),
+)
+
+BY_KEY: dict[str, Endpoint] = {e.key: e for e in ENDPOINTS}
+
+
+def endpoint(key: str) -> Endpoint:
+    return BY_KEY[key]
+
+
+def reserved_services() -> tuple[str, ...]:
+    """Service names of the controller itself, in table order."""
+    return tuple(e.service_name for e in ENDPOINTS if e.reserved)
+
+
+def enabled(flags: Flags) -> tuple[Endpoint, ...]:
+    return tuple(e for e in ENDPOINTS if e.enabled(flags))
