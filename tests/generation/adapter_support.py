@@ -114,9 +114,9 @@ def _members(group: dict[str, Any], indent: str) -> list[str]:
         if isinstance(node, dict) and "type" in node:
             cpp = PARAM_TYPES[node["type"]]
             default = node.get("default_value")
-            value = "{}" if default is None else "{" + _cpp_value(
-                float(default) if node["type"] == "double" else default) + "}"
-            out.append(f"{indent}{cpp} {key}{value};")
+            value = "{}" if default is None else " = " + _cpp_value(
+                float(default) if node["type"] == "double" else default)
+            out.append(f"{indent}{cpp} {key}{value};")  # `= {...}`: as the library writes it
         else:
             out += [f"{indent}struct {_struct_name(key)}", f"{indent}{{",
                     *_members(node, indent + "  "), f"{indent}}} {key};"]
@@ -184,3 +184,28 @@ def messages_package(package: Path) -> str:
     found = re.search(r'^#include "(\w+)/msg/joints_command\.hpp"', header, re.M)
     assert found, "the adapter header includes no JointsCommand message"
     return found.group(1)
+
+
+SMOKE = ROOT / "tests" / "cpp" / "adapter_smoke" / "smoke.cpp"
+SANITIZE = ("-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-g", "-O0")
+
+
+def run_adapter(package: Path, messages: Path, class_name: str, work: Path) -> Compiled:
+    """Build the adapter with tests/cpp/adapter_smoke/smoke.cpp (sanitized, Jazzy API) and
+    run it through init, configure, activate, 500 cycles and deactivate."""
+    compiler = shutil.which("g++") or shutil.which("c++")
+    if compiler is None:
+        return Compiled(False, "no C++ compiler")
+    include = api_headers(package, messages, work / "api")
+    name = package.name
+    binary = work / "smoke"
+    cmd = [compiler, *FLAGS, *SANITIZE, *DISTROS["jazzy"], f"-I{ROS_API}", f"-I{include}",
+           f"-I{package / 'include'}", f'-DADAPTER_HEADER="{name}/{name}.hpp"',
+           f"-DADAPTER_CLASS={name}::{class_name}", str(SMOKE),
+           str(package / "src" / f"{name}.cpp"), "-o", str(binary), "-pthread"]
+    built = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    log = " ".join(cmd) + "\n" + built.stdout + built.stderr
+    if built.returncode != 0:
+        return Compiled(False, log)
+    ran = subprocess.run([str(binary)], capture_output=True, text=True, check=False, timeout=120)
+    return Compiled(ran.returncode == 0, log + ran.stdout + ran.stderr)

@@ -3,7 +3,9 @@ compiles warning-free (-std=c++17 -Wall -Wextra -Wpedantic -Werror) against the 
 API of tests/cpp/ros_api/, for both distro branches of ros2_compat.hpp (Humble: get_value /
 void set_value; Jazzy: get_optional / bool set_value), for every example robot and for small
 synthetic robots built here from the examples with edits, covering feature combinations the
-examples miss. The synthetic robots' core GoogleTests are also built and run.
+examples miss. Each adapter is also linked with tests/cpp/adapter_smoke/smoke.cpp and run,
+sanitized, through init, configure, activate, 500 update() cycles and deactivate. The
+synthetic robots' core GoogleTests are also built and run.
 
 All compiles run up front, two at a time (the machines have 2 cores).
 """
@@ -19,12 +21,21 @@ from typing import Any
 
 import pytest
 import yaml
-from adapter_support import DISTROS, FLAGS, ROS_API, Compiled, compile_adapter, messages_package
+from adapter_support import (
+    DISTROS,
+    FLAGS,
+    ROS_API,
+    Compiled,
+    compile_adapter,
+    messages_package,
+    run_adapter,
+)
 from generation_support import (
     GENERATED,
     ROBOT_NAMES,
     ROBOTS,
     build_and_run_core_tests,
+    class_name,
     generate_package,
     package_dir,
 )
@@ -95,7 +106,7 @@ def adapter_builds(synthetic_packages: dict[str, Path],
                    tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, str], Compiled]:
     """(robot, distro) -> the compile of its adapter, for the examples and the synthetics."""
     root = tmp_path_factory.mktemp("adapters")
-    packages = {robot: package_dir(robot) for robot in ROBOT_NAMES} | synthetic_packages
+    packages = _packages(synthetic_packages)
     jobs = [(robot, distro) for robot in packages for distro in DISTROS]
 
     def run(job: tuple[str, str]) -> Compiled:
@@ -103,11 +114,42 @@ def adapter_builds(synthetic_packages: dict[str, Path],
         package = packages[robot]
         work = root / f"{robot}-{distro}"
         work.mkdir()
-        return compile_adapter(package, package.parents[1] / messages_package(package), distro,
-                               work)
+        return compile_adapter(package, _messages(package), distro, work)
 
     with ThreadPoolExecutor(max_workers=WORKERS) as pool:
         return dict(zip(jobs, pool.map(run, jobs), strict=True))
+
+
+def _packages(synthetic: dict[str, Path]) -> dict[str, Path]:
+    return {robot: package_dir(robot) for robot in ROBOT_NAMES} | synthetic
+
+
+def _messages(package: Path) -> Path:
+    return package.parents[1] / messages_package(package)
+
+
+@pytest.fixture(scope="session")
+def adapter_runs(synthetic_packages: dict[str, Path],
+                 tmp_path_factory: pytest.TempPathFactory) -> dict[str, Compiled]:
+    """robot -> its adapter built with the smoke driver and run (sanitized)."""
+    root = tmp_path_factory.mktemp("adapter_runs")
+    packages = _packages(synthetic_packages)
+
+    def run(robot: str) -> Compiled:
+        work = root / robot
+        work.mkdir()
+        return run_adapter(packages[robot], _messages(packages[robot]), class_name(robot), work)
+
+    with ThreadPoolExecutor(max_workers=WORKERS) as pool:
+        return dict(zip(packages, pool.map(run, packages), strict=True))
+
+
+@pytest.mark.parametrize("robot", [*ROBOT_NAMES, *SYNTHETIC])
+def test_adapter_runs_the_controller_manager_sequence(
+        robot: str, adapter_runs: dict[str, Compiled]) -> None:
+    ran = adapter_runs[robot]
+    assert ran.ok, f"the {robot} adapter failed its smoke run:\n{ran.log[-8000:]}"
+    assert "500 cycles" in ran.log
 
 
 @pytest.mark.parametrize("distro", sorted(DISTROS))
