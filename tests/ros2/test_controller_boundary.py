@@ -21,6 +21,17 @@ pytestmark = pytest.mark.ros2
 ROBOTS = sorted(p.parent.name for p in (REPO_ROOT / "robots").glob("*/robot.yaml"))
 
 
+def interface_packages(package: Path) -> list[str]:
+    """The first layer of THIS_PACKAGE_DEPENDS: every package listed before rclcpp (the
+    interfaces of the controller's endpoints, which all must be found)."""
+    cmake = (package / "CMakeLists.txt").read_text(encoding="utf-8")
+    listed = re.search(r"set\(THIS_PACKAGE_DEPENDS\n(.*?)\)", cmake, re.DOTALL)
+    assert listed, "no THIS_PACKAGE_DEPENDS"
+    names = listed.group(1).split()
+    assert "std_srvs" in names and "pi3hat_moteus_int_msgs" in names, names
+    return names[:names.index("rclcpp")]
+
+
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_controller_configures_up_to_rclcpp(robot: str, ros2_venv: Path, tmp_path: Path,
                                             msg_prefix: Callable[[Path], Path]) -> None:
@@ -34,7 +45,9 @@ def test_controller_configures_up_to_rclcpp(robot: str, ros2_venv: Path, tmp_pat
     out = step.output
     assert not step.ok, "rclcpp was found: this environment can build more than expected"
     found = set(re.findall(r"Found (\w+): ", out))
-    assert {"ament_cmake", "geometry_msgs", "std_srvs", "pi3hat_moteus_int_msgs"} <= found, out
+    # std_msgs is found first as a dependency of the messages package: CMake reports it there
+    # without a "Found std_msgs:" line.
+    assert {"ament_cmake", *interface_packages(source)} - {"std_msgs"} <= found, out
     missing = sorted(set(re.findall(r"provided by \"(\w+)\"", out)))
     assert missing == ["rclcpp"], out
     print(f"{robot}_controller: found {sorted(found)}; stops at {missing[0]} (not on PyPI)")
