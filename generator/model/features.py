@@ -1,8 +1,8 @@
 """What a robot's controller has: every feature decided once, from the description.
 
 Templates, the output plan and the generated `core/features.hpp` read only this object;
-nothing downstream restates a condition. Each feature also names the ROS packages and
-message headers it needs, so the build files can be rendered from it.
+nothing downstream restates a condition. The ROS packages a feature needs follow from the
+endpoints it enables (generator/model/endpoints.py).
 """
 
 from __future__ import annotations
@@ -10,23 +10,6 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 from generator.model.robot import Robot, Wheels
-
-
-@dataclass(frozen=True)
-class Dependency:
-    """A ROS package a feature needs, and the C++ headers of its messages it includes."""
-
-    package: str
-    headers: tuple[str, ...] = ()
-
-
-# feature -> what it needs beyond the packages every controller depends on
-DEPENDENCIES: dict[str, tuple[Dependency, ...]] = {
-    "safety": (Dependency("std_msgs", ("std_msgs/msg/empty.hpp", "std_msgs/msg/u_int8.hpp")),),
-    "posture_kinematics": (Dependency("std_msgs", ("std_msgs/msg/u_int64.hpp",)),),
-    "twist": (Dependency("geometry_msgs", ("geometry_msgs/msg/twist.hpp",)),),
-    "odometry": (Dependency("geometry_msgs", ("geometry_msgs/msg/twist_stamped.hpp",)),),
-}
 
 
 @dataclass(frozen=True)
@@ -52,15 +35,6 @@ class Features:
 
     def enabled(self) -> tuple[str, ...]:
         return tuple(f.name for f in fields(self) if getattr(self, f.name))
-
-    @property
-    def dependencies(self) -> tuple[Dependency, ...]:
-        return tuple(d for name in self.enabled() for d in DEPENDENCIES.get(name, ()))
-
-    @property
-    def packages(self) -> tuple[str, ...]:
-        """The packages the enabled features need, sorted, each once."""
-        return tuple(sorted({d.package for d in self.dependencies}))
 
     @property
     def constants(self) -> tuple[tuple[str, bool], ...]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from generator.model import endpoints
 from generator.model.features import Features, features
 from tests.unit.test_model import model
 
@@ -32,12 +33,18 @@ def test_examples() -> None:
     assert "twist" not in enabled["quadruped"] and "safety_strategy" in enabled["quadruped"]
 
 
-def test_dependencies_follow_the_features() -> None:
+def test_endpoints_follow_the_features() -> None:
     none = Features(**{name: False for name in Features.__dataclass_fields__})
-    assert none.packages == ()
+    always = {e.key for e in endpoints.enabled(none)}
+    assert always == {"joints_state", "joints_command", "activate", "emergency"}
     safety = Features(**{**vars(none), "safety": True})
-    assert safety.packages == ("std_msgs",)
-    assert "std_msgs/msg/empty.hpp" in {h for d in safety.dependencies for h in d.headers}
+    assert {e.key for e in endpoints.enabled(safety)} - always == {"heartbeat", "safety_state"}
+    assert {e.package for e in endpoints.enabled(safety)} - {endpoints.MESSAGES} == {
+        "std_msgs", "std_srvs"}
+
+
+def test_every_endpoint_names_a_feature() -> None:
+    assert {e.feature for e in endpoints.ENDPOINTS} - {""} <= set(Features.__dataclass_fields__)
 
 
 def test_constants_name_every_feature() -> None:

@@ -66,7 +66,7 @@ private:
   Twist y_{};
 };
 
-/// The twist reference (~/cmd_vel): the last valid twist within the limits, when it arrived,
+/// The twist reference (~/twist_cmd): the last valid twist within the limits, when it arrived,
 /// and the one the IK used after the filter.
 class TwistReference
 {
