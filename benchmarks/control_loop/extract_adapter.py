@@ -118,9 +118,15 @@ def cpp_strings(items: list[str]) -> str:
 
 
 def controller_parameters(config: Path) -> dict[str, object]:
+    """The generated controller's section: the one the controller_manager loads with a type
+    other than the joint_state_broadcaster the file also configures."""
     data = yaml.safe_load(config.read_text(encoding="utf-8"))
+    manager = data.get("controller_manager", {}).get("ros__parameters", {})
     for key, value in data.items():
-        if key != "controller_manager" and isinstance(value, dict) and "ros__parameters" in value:
+        loaded = manager.get(key)
+        if (isinstance(loaded, dict) and not str(loaded.get("type", "")).startswith(
+                "joint_state_broadcaster/") and isinstance(value, dict)
+                and "ros__parameters" in value):
             return dict(value["ros__parameters"])
     raise ExtractError(f"{config}: no controller ros__parameters")
 

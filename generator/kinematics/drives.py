@@ -252,16 +252,11 @@ class MecanumKinematics(FixedDrive):
             angle = snapped_angle(angle, w.angle_tolerance)
         if angle is None:
             angle, a_src = w.geometry.mecanum_angle, "default"
-        if abs(math.sin(math.radians(angle))) < 0.1:
-            report(("wheels", "mecanum_angle"), f"{angle:g} deg puts the rollers (almost) "
-                   "parallel to the wheel axis; mecanum angles are typically 45 or 135")
+        problem = drives.Mecanum.angle_problem(angle)
+        if problem:
+            report(("wheels", "mecanum_angle"), problem)
             return None
         kappa = -1.0 / math.tan(math.radians(angle))
-        if abs(kappa) < 0.1:  # the controller's make_config refuses these too
-            report(("wheels", "mecanum_angle"), f"{angle:g} deg puts the contact rollers "
-                   "(almost) along the rolling direction: the base cannot move sideways and "
-                   "its lateral velocity is unobservable; use an angle at least 6 deg from 90")
-            return None
         shaft = w.geometry.driveshaft
         decl_x, decl_y = shaft if shaft else (None, None)
         lx, x_src = choose(decl_x, lx_urdf, "driveshaft_x", measured)

@@ -9,6 +9,7 @@ as CasADi expressions) are generator/kinematics/drives.py's, keyed by the same n
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -92,6 +93,25 @@ class Mecanum(Drive):
     needs = "the wheel joints LF, LH, RF and RH, one joint each"
     seeds = (("driveshaft", ("driveshaft_x", "driveshaft_y")),
              ("mecanum_angle", ("mecanum_angle",)))
+    # The roller angles the controller accepts (its parameter row renders both rules): within
+    # ANGLE_RANGE deg (rollers along the wheel axis give no traction) and |cot| >= MIN_COT
+    # (rollers along the rolling direction lose the lateral axis). Validation refuses the same.
+    ANGLE_RANGE = (6.0, 174.0)
+    MIN_COT = 0.1
+
+    @classmethod
+    def angle_problem(cls, angle: float) -> str:
+        """Why the controller would refuse a roller angle [deg]; "" when it accepts it."""
+        lo, hi = cls.ANGLE_RANGE
+        if not lo <= angle <= hi:
+            return (f"{angle:g} deg puts the rollers (almost) parallel to the wheel axis; the "
+                    f"controller accepts {lo:g} to {hi:g} deg (mecanum angles are typically "
+                    "45 or 135)")
+        if abs(math.cos(math.radians(angle)) / math.sin(math.radians(angle))) < cls.MIN_COT:
+            return (f"{angle:g} deg puts the contact rollers (almost) along the rolling "
+                    "direction: the base cannot move sideways and its lateral velocity is "
+                    "unobservable; use an angle at least 6 deg from 90")
+        return ""
 
     def geometry(self, wheels: Mapping[str, Any]) -> MecanumGeometry:
         shaft = wheels.get("driveshaft")

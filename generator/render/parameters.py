@@ -84,8 +84,9 @@ def within_joint_limits(index: int, lower: str, upper: str) -> Rule:
                 ("bounds<>", f"[{lower}, {upper}]") if lower and upper else None)
 
 
-# Rollers (almost) along the rolling direction make vy unobservable: |cot(angle)| >= 0.1.
-ROLLER_ANGLE = Rule("std::abs(std::tan({x} * 0.017453292519943295)) <= 10.0",
+# Rollers (almost) along the rolling direction make vy unobservable: |cot(angle)| >= MIN_COT.
+ROLLER_ANGLE = Rule(f"std::abs(std::tan({{x}} * 0.017453292519943295)) <= "
+                    f"{1.0 / drives.Mecanum.MIN_COT!r}",
                     "away from 90 (|tan| <= 10: rollers along the rolling direction lose the "
                     "lateral axis)")
 
@@ -264,7 +265,7 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
         yield RosParameter("mecanum_angle", "double", yaml_double(kin.mecanum_angle or 0.0),
                            "Angle between the wheel axis and the contact roller axis [deg]; "
                            f"135 = X pattern.{unused}",
-                           rules=(bounds("6.0", "174.0"), ROLLER_ANGLE),
+                           rules=(bounds(*map(repr, drives.Mecanum.ANGLE_RANGE)), ROLLER_ANGLE),
                            core="mecanum_angle", note=f"[deg] ({src.get('mecanum_angle')})",
                            unit="deg", checked=fixed)
     if kin.track_width is not None:

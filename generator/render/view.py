@@ -238,32 +238,6 @@ class ControllerView:
         """Its test/test_<name>.cpp files."""
         return tuple(t for t, need in CORE_TESTS if has(self.features, need))
 
-    # The old names of features, still read by the adapter's templates (src/, the adapter
-    # header, CMakeLists.txt, package.xml, README.md): thin aliases until they read `f`.
-    @property
-    def has_ik(self) -> bool:
-        return self.features.twist
-
-    @property
-    def has_wheel_modes(self) -> bool:
-        return self.features.wheel_modes
-
-    @property
-    def sim(self) -> bool:
-        return self.features.sim
-
-    @property
-    def pub_odom(self) -> bool:
-        return self.features.odometry
-
-    @property
-    def pub_performance(self) -> bool:
-        return self.features.performance
-
-    @property
-    def pub_distributors(self) -> bool:
-        return self.features.distributor_states
-
     @cached_property
     def endpoints(self) -> tuple[EndpointView, ...]:
         """The enabled rows of the endpoint table, in table order."""

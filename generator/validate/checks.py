@@ -353,11 +353,11 @@ def check_geometry_scale(ctx: Context) -> Iterator[Diagnostic]:
                             "for a wheel geometry value; give it in metres, or remove the key "
                             "to use the URDF value")
     angle = wheels.get("mecanum_angle")
-    if isinstance(angle, int | float) and abs(math.sin(math.radians(angle))) < 0.1:
-        # The kinematics refuses these too, but only after dividing by tan(angle), which is
-        # 0.0 for subnormal angles: decide here, before it runs.
-        yield ctx.error(("wheels", "mecanum_angle"), f"{angle:g} deg puts the rollers (almost) "
-                        "parallel to the wheel axis; mecanum angles are typically 45 or 135")
+    # The kinematics refuses these too, but only after dividing by tan(angle), which is 0.0
+    # for subnormal angles: decide here, before it runs.
+    problem = drives.Mecanum.angle_problem(angle) if isinstance(angle, int | float) else ""
+    if problem:
+        yield ctx.error(("wheels", "mecanum_angle"), problem)
 
 
 def check_packages(ctx: Context) -> Iterator[Diagnostic]:

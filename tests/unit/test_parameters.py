@@ -196,10 +196,7 @@ BOUNDED = [
     (("safety", "heartbeat_timeout"), "quadruped", "safety.heartbeat_timeout"),
     (("hardware", "sim_gains", "kp"), "skidsteer", "sim_kp"),
     (("hardware", "sim_gains", "kd"), "skidsteer", "sim_kd"),
-    pytest.param(("wheels", "mecanum_angle"), "omnicar", "mecanum_angle", marks=pytest.mark.xfail(
-        strict=True, reason="the schema admits (0, 180) deg, the parameter [6, 174]: the "
-        "generation refuses |sin| < 0.1 (below ~5.74 deg) but an angle in (5.74, 6) is "
-        "generated and then refused by bounds<> at startup")),
+    (("wheels", "mecanum_angle"), "omnicar", "mecanum_angle"),
 ]
 
 
