@@ -26,3 +26,22 @@ TEST(Config, RejectsInvalidParameters)
   p.wheel_rad = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(core::make_config(p, config, &error));
 }
+
+TEST(Config, PendingParametersWaitWhileMovingThenApplyOnce)
+{
+  core::Params p;
+  p.input_frequency = 42.0;
+  core::Config fresh;
+  const char * error = nullptr;
+  ASSERT_TRUE(core::make_config(p, fresh, &error));
+  core::Config active;
+  core::PendingConfig pending;
+  EXPECT_FALSE(pending.take(false, active));  // nothing offered
+  pending.offer(&fresh);
+  EXPECT_FALSE(pending.take(true, active));  // a trajectory runs: kept waiting
+  EXPECT_NE(active.params.input_frequency, 42.0);
+  pending.offer(nullptr);  // nothing new this cycle: still waiting
+  EXPECT_TRUE(pending.take(false, active));
+  EXPECT_EQ(active.params.input_frequency, 42.0);
+  EXPECT_FALSE(pending.take(false, active));  // taken once
+}

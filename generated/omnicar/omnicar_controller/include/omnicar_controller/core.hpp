@@ -144,16 +144,11 @@ private:
   /// New parameters apply at once, except while a trajectory runs (never change one midway).
   void apply_config(const Config * config)
   {
-    if (config != nullptr) {
-      pending_config_ = *config;
-      has_pending_config_ = true;
-    }
+    pending_.offer(config);
     const bool moving = false || safety_.current() == SafetyState::kDamping;
-    if (!has_pending_config_ || moving) {
+    if (!pending_.take(moving, config_)) {
       return;
     }
-    config_ = pending_config_;
-    has_pending_config_ = false;
     twist_.configure(config_.params);
     safety_.configure(config_.params.safety);
   }
@@ -248,8 +243,7 @@ private:
 
   // The composition: Core's own state, then one member per concept the features enable.
   Config config_;
-  Config pending_config_{};
-  bool has_pending_config_ = false;
+  PendingConfig pending_{};
   Mode mode_ = Mode::kInactive;
   Counters counters_{};
   MeasuredState measured_{};

@@ -41,6 +41,36 @@ inline bool make_config(const Params & params, Config & config, const char ** er
   return true;
 }
 
+/// New parameters wait here until the core may take them: at once, except while a trajectory
+/// runs (a trajectory never changes midway).
+class PendingConfig
+{
+public:
+  /// `config`: new parameters from make_config(), or nullptr when nothing arrived.
+  void offer(const Config * config)
+  {
+    if (config != nullptr) {
+      pending_ = *config;
+      has_pending_ = true;
+    }
+  }
+
+  /// Moves the waiting parameters into `active` unless `moving`; true when it did.
+  bool take(bool moving, Config & active)
+  {
+    if (!has_pending_ || moving) {
+      return false;
+    }
+    active = pending_;
+    has_pending_ = false;
+    return true;
+  }
+
+private:
+  Config pending_{};
+  bool has_pending_ = false;
+};
+
 }  // namespace quadruped_controller::core
 
 #endif  // QUADRUPED_CONTROLLER__CORE__CONFIG_HPP_
