@@ -162,7 +162,9 @@ def test_sigkill_leaves_old_or_new_files_and_the_next_run_recovers(
             how = f"{extra * 1000:.0f} ms into the writes"
         if proc.poll() is None:
             proc.send_signal(signal.SIGKILL)
-            assert proc.wait(timeout=30) == -signal.SIGKILL
+            # 0: the run ended between poll() and the signal (a busy machine): it finished first
+            assert proc.wait(timeout=30) in (0, -signal.SIGKILL), proc.returncode
+        if proc.returncode == -signal.SIGKILL:
             kills += 1
             log.append(f"run {runs}: killed {how}")
             problems = _problems(out, expected_a, expected_b)

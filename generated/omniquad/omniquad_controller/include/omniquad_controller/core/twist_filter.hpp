@@ -20,8 +20,10 @@
 namespace omniquad_controller::core
 {
 
-/// `t` within the twist limits of `p`.
-inline Twist clamp_twist(const Params & p, const Twist & t)
+/// `t` within the twist limits of `p`. Always inlined: called from three places, GCC keeps it
+/// out of line, and the call in TwistReference::step costs the cycle a spill of Core::step's
+/// registers (the bench's callgrind count on the omnicar: 738 instructions per cycle, 711 inlined).
+[[gnu::always_inline]] inline Twist clamp_twist(const Params & p, const Twist & t)
 {
   return {
     clamp(t.vx, -p.twist_limit_x, p.twist_limit_x), clamp(t.vy, -p.twist_limit_y, p.twist_limit_y),
