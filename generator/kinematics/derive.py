@@ -145,14 +145,42 @@ class _Diags:
 # --------------------------------------------------------------------------- parameters
 
 
-def _rows(drive: FixedDrive, geometry: Sequence[WheelGeometry]) -> tuple[WheelRow, ...]:
-    rows = []
-    for g in geometry:
-        w = g.wheel
-        sy = 1 if w.left else -1
-        sx = drive.model.positions[w.position][0]
-        rows.append(WheelRow(w.position, w.joint, g.sign, sx, sy, drive.rho(sx, sy)))
-    return tuple(rows)
+def _rows(drive: FixedDrive, geometry: Sequence[WheelGeometry],
+          radius: float = 1.0) -> tuple[WheelRow, ...]:
+    return tuple(drive.row(g, radius) for g in geometry)
+
+
+AXIS_NAMES = ("vx", "vy", "wz")
+
+
+def conditioning(ik: np.ndarray, columns: Sequence[int]) -> float:
+    """det N / prod diag N of N = J^T J on the observable columns: 1 for orthogonal columns,
+    0 when they are dependent; the posture kinematics' measure, scale-free per column."""
+    n = ik[:, list(columns)].T @ ik[:, list(columns)]
+    diagonal = float(np.prod(np.diag(n)))
+    return float(np.linalg.det(n)) / diagonal if diagonal > 0.0 else 0.0
+
+
+def lost_direction(ik: np.ndarray, columns: Sequence[int]) -> str:
+    """Why the layout cannot produce every observable twist component ("" when it can): the
+    twist direction the wheels do not see, by the conditioning the posture kinematics use."""
+    measure = conditioning(ik, columns)
+    if measure >= pk.ILL_CONDITIONED:
+        return ""
+    j = ik[:, list(columns)]
+    norms = np.linalg.norm(j, axis=0)
+    names = [AXIS_NAMES[c] for c in columns]
+    if np.any(norms <= 1e-12):
+        lost = " and ".join(n for n, v in zip(names, norms, strict=True) if v <= 1e-12)
+    else:
+        _, vectors = np.linalg.eigh((j / norms).T @ (j / norms))
+        v = vectors[:, 0] / norms  # the smallest eigenvalue's, in twist units
+        v = v / v[int(np.argmax(np.abs(v)))]
+        lost = " + ".join(f"{x:.3g} {n}" for x, n in zip(v, names, strict=True)
+                          if abs(x) > 1e-3).replace("+ -", "- ")
+    return (f"the wheels cannot produce or observe the twist {lost} (conditioning "
+            f"{measure:.3g} of J^T J < {pk.ILL_CONDITIONED:g}): their rolling directions "
+            "and positions leave it unconstrained; turn or move the wheels in the URDF")
 
 
 def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
@@ -160,6 +188,8 @@ def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequenc
     """Each wheel sits in the quadrant/side its position label says."""
     tol = robot.wheels.geometry_tolerance
     for g, row in zip(geometry, rows, strict=True):
+        if row.sy == 0:  # a freely named wheel (omni): anywhere the URDF puts it
+            continue
         x, y = g.contact[0], g.contact[1]
         wrong_side = y * row.sy <= tol
         wrong_end = row.sx != 0 and x * row.sx <= tol
@@ -259,7 +289,7 @@ def symbolic_identity(drive: str) -> CheckResult:
                for sy in (1, -1) for sx in (1, -1)]  # every side and end of the rectangle
     for position, sx, sy in corners:
         for sign in (1, -1):
-            row = WheelRow(position, position, sign, sx, sy, kind.rho(sx, sy))
+            row = kind.ideal_row(position, sign, sx, sy, symbols)
             # r = 1, d = (sign, 0); the contact roller axis unnormalised: its norm cancels
             px, py, roller = kind.ideal(row, symbols)
             r_phys = no_slip_rate(px, py, 1, (sign, 0), roller, (vx, vy, wz))
@@ -441,7 +471,7 @@ def _derive(robot: Robot) -> Kinematics:
     kind = kinematics(drive)
     rows = _rows(kind, geometry)
     for g, row in zip(geometry, rows, strict=True):
-        if row.sign < 0:
+        if row.sign < 0 and not kind.model.named:  # named wheels: the URDF's direction
             diags.add(wheel_path(g.wheel, robot), f"joint {g.wheel.joint} spins about "
                       f"{_axis_name(g.axis)}; its IK row is negated (handled automatically)",
                       Severity.INFO)
@@ -455,6 +485,7 @@ def _derive(robot: Robot) -> Kinematics:
     params = None
     if chosen is not None:
         geometry = [with_radius(g, chosen[0]) for g in geometry]
+        rows = _rows(kind, geometry, chosen[0])  # now with each wheel's contact and radius
         params = kind.parameters(robot, geometry, rows, diags.add, chosen[0],
                                  {"radius": chosen[1]}, measured)
     if params is None:
@@ -463,6 +494,11 @@ def _derive(robot: Robot) -> Kinematics:
     _judge_deviations(robot, geometry, rows, params, diags)
     directions = slip_directions(rows, geometry, params, drive)
     ik, fk = evaluate(kind, rows, params)  # the controller's function
+    lost = lost_direction(ik, kind.model.columns)
+    if lost:
+        diags.add(("wheels", "joints"), lost)
+        return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
+                          tuple(diags.items))
     phys_rates = physical_rates(geometry, directions, params.radius, drive)
     phys = _jacobian(phys_rates)
     tol = jacobian_tolerance(robot, geometry, directions, params.radius)

@@ -46,6 +46,10 @@ class WheelRow:
     sx: int  # +1 front, -1 hind (mecanum)
     sy: int  # +1 left, -1 right
     rho: int  # sx * sy: the roller diagonal of the X pattern (mecanum), else 0
+    # Drives whose wheels are named freely (omni): the wheel's own URDF geometry, rounded
+    contact: tuple[float, float] = (0.0, 0.0)  # (x, y) in base_link [m]
+    rolling: tuple[float, float] = (0.0, 0.0)  # unit, for a positive joint rate
+    scale: float = 1.0  # its radius / wheel_rad
 
 
 @dataclass(frozen=True)
@@ -160,6 +164,17 @@ class FixedDrive:
     def rho(self, sx: int, sy: int) -> int:
         """The roller diagonal of a wheel at (sx, sy): 0 without rollers."""
         return 0
+
+    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+        """The IK row of the wheel `g` (`radius`: the IK's, wheel_rad)."""
+        w = g.wheel
+        sy = 1 if w.left else -1
+        sx = self.model.positions[w.position][0]
+        return WheelRow(w.position, w.joint, g.sign, sx, sy, self.rho(sx, sy))
+
+    def ideal_row(self, position: str, sign: int, sx: int, sy: int, g: Symbols) -> WheelRow:
+        """A row at the corner (sx, sy) of the ideal layout (the symbolic identity)."""
+        return WheelRow(position, position, sign, sx, sy, self.rho(sx, sy))
 
     def symbols(self, p: Symbols) -> dict[str, Any]:
         """The geometry symbols of `rate` from the runtime parameters `p` (by member)."""
@@ -317,8 +332,44 @@ class DifferentialKinematics(FixedDrive):
         return Parameters(radius, None, None, None, track, sources, measured)
 
 
-KINEMATICS: dict[str, FixedDrive] = {k.model.name: k for k in (MecanumKinematics(),
-                                                                DifferentialKinematics())}
+class OmniKinematics(FixedDrive):
+    """rate_i = (d_i . (v + wz x p_i)) / (r s_i): p_i the contact point, d_i the rolling
+    direction for a positive joint rate, s_i the wheel's radius over wheel_rad, all the URDF's.
+    The rollers free the axial direction, so this is the only constraint per wheel."""
+
+    model = drives.DRIVES["omni"]
+    runtime = (RADIUS,)
+    guards = ()
+
+    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+        r = g.radius if g.radius is not None else radius
+        return WheelRow(g.wheel.position, g.wheel.joint, g.sign, 0, 0, 0,
+                        (exact(g.contact[0]), exact(g.contact[1])),
+                        (exact(g.rolling[0]), exact(g.rolling[1])), exact(r / radius))
+
+    def ideal_row(self, position: str, sign: int, sx: int, sy: int, g: Symbols) -> WheelRow:
+        return WheelRow(position, position, sign, sx, sy, 0, (sx * g["lx"], sy * g["ly"]),
+                        (sign, 0))
+
+    def symbols(self, p: Symbols) -> dict[str, Any]:
+        return {"r": p["wheel_rad"]}
+
+    def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
+        vx, vy, wz = twist
+        (px, py), (dx, dy) = row.contact, row.rolling
+        return (dx * (vx - wz * py) + dy * (vy + wz * px)) / (g["r"] * row.scale)
+
+    def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
+        return row.contact[0], row.contact[1], None
+
+    def parameters(self, robot: Robot, geometry: Sequence[WheelGeometry],
+                   rows: Sequence[WheelRow], report: Report, radius: float,
+                   sources: dict[str, str], measured: dict[str, float]) -> Parameters | None:
+        return Parameters(radius, None, None, None, None, sources, measured)
+
+
+KINEMATICS: dict[str, FixedDrive] = {k.model.name: k for k in (
+    MecanumKinematics(), DifferentialKinematics(), OmniKinematics())}
 assert set(KINEMATICS) == set(drives.DRIVES), "every drive of the registry has kinematics"
 
 

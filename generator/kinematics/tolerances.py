@@ -145,6 +145,8 @@ def deviations(robot: Robot, geometry: Sequence[WheelGeometry], rhos: Sequence[i
     """Every wheel's deviation from the IK layout that is larger than float noise."""
     w = robot.wheels
     out: list[Deviation] = []
+    if drives.DRIVES[ik.drive].named:  # the IK is each wheel's own URDF geometry
+        return out
     for g, rho in zip(geometry, rhos, strict=True):
         out += _radius(g, ik, w.geometry_tolerance)
         if drives.DRIVES[ik.drive].rollers:  # corners of a rectangle, rollers

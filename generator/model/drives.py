@@ -34,7 +34,14 @@ class DifferentialGeometry:
     track_width: float | None  # [m]
 
 
-DriveGeometry = MecanumGeometry | DifferentialGeometry
+@dataclass(frozen=True)
+class OmniGeometry:
+    """An omni base declares no geometry: each wheel's contact point, rolling direction and
+    radius are the URDF's."""
+
+
+DriveGeometry = MecanumGeometry | DifferentialGeometry | OmniGeometry
+WHEEL_NAME = "^[A-Z][A-Z0-9_]*$"  # a freely named wheel (drives with `named` positions)
 
 
 class Drive:
@@ -52,6 +59,10 @@ class Drive:
     # wheels.* key <- the omni_controller (seed) parameters it is migrated from; two seeds
     # make an {x, y} mapping
     seeds: ClassVar[tuple[tuple[str, tuple[str, ...]], ...]]
+    # The wheels are named freely (wheels.joints: {name: joint}, in IK row order, at least
+    # `min_wheels`) instead of at the fixed `positions`; where each sits is the URDF's.
+    named: ClassVar[bool] = False
+    min_wheels: ClassVar[int] = 0
 
     @property
     def holonomic(self) -> bool:
@@ -63,24 +74,33 @@ class Drive:
         """The observable columns (vx 0, vy 1, wz 2) of the IK."""
         return tuple("xyz".index(a) for a in self.axes)
 
+    @property
+    def article(self) -> str:
+        return "an" if self.name[0] in "aeiou" else "a"
+
     def left(self, position: str) -> bool:
-        return self.positions[position][1] > 0
+        return self.positions.get(position, (0, 0))[1] > 0
 
     def geometry(self, wheels: Mapping[str, Any]) -> DriveGeometry:
         raise NotImplementedError
 
     def schema(self) -> dict[str, Any]:
         """The `allOf` entry of wheels in schemas/robot.schema.json for this drive."""
-        names = list(self.positions)
-        value = {"type": "array"} if self.grouped else {"type": "string"}
         others = [k for d in DRIVES.values() if d is not self for k in d.keys
                   if k not in self.keys]
         return {"if": {"properties": {"drive": {"const": self.name}}, "required": ["drive"]},
-                "then": {"description": f"a {self.name} drive needs {self.needs}",
+                "then": {"description": f"{self.article} {self.name} drive needs {self.needs}",
                          "required": ["joints"], "properties": {
-                    "joints": {"required": names, "propertyNames": {"enum": names},
-                               "additionalProperties": value},
+                    "joints": self.joints_schema(),
                     **{k: {"not": {}} for k in dict.fromkeys(others)}}}}
+
+    def joints_schema(self) -> dict[str, Any]:
+        value = {"type": "array"} if self.grouped else {"type": "string"}
+        if self.named:
+            return {"minProperties": self.min_wheels, "additionalProperties": value}
+        names = list(self.positions)
+        return {"required": names, "propertyNames": {"enum": names},
+                "additionalProperties": value}
 
 
 class Mecanum(Drive):
@@ -134,7 +154,26 @@ class Differential(Drive):
         return DifferentialGeometry(None if width is None else float(width))
 
 
-DRIVES: dict[str, Drive] = {d.name: d for d in (Mecanum(), Differential())}
+class Omni(Drive):
+    """Omni wheels (rollers at 90 deg to the wheel plane) anywhere: each wheel constrains
+    only the velocity along its rolling direction at its contact point."""
+
+    name = "omni"
+    positions = MappingProxyType({})
+    named = True
+    min_wheels = 3
+    grouped = False
+    axes = "xyz"
+    rollers = False  # the contact roller is along the wheel axis: free, not a constraint
+    keys = ()
+    needs = "three or more wheel joints, named freely ({W1: joint, W2: joint, W3: joint})"
+    seeds = ()
+
+    def geometry(self, wheels: Mapping[str, Any]) -> OmniGeometry:
+        return OmniGeometry()
+
+
+DRIVES: dict[str, Drive] = {d.name: d for d in (Mecanum(), Differential(), Omni())}
 NAMES = (*DRIVES, NONE)  # what wheels.drive accepts
 # Every wheel position of every drive, in the order the description lists them
 POSITIONS = tuple(dict.fromkeys(p for d in DRIVES.values() for p in d.positions))
@@ -158,5 +197,7 @@ def schema_fragments() -> list[dict[str, Any]]:
     return [*(d.schema() for d in DRIVES.values()),
             {"if": {"not": {"properties": {"drive": {"enum": list(DRIVES)}},
                             "required": ["drive"]}},
-             "then": {"properties": {k: {"not": {}} for k in dict.fromkeys(
-                 ["radius", *only_ik, "mode", "twist_filter", "kinematics"])}}}]
+             "then": {"properties": {
+                 "joints": {"propertyNames": {"enum": list(POSITIONS)}},
+                 **{k: {"not": {}} for k in dict.fromkeys(
+                     ["radius", *only_ik, "mode", "twist_filter", "kinematics"])}}}}]

@@ -235,6 +235,8 @@ def wheels_from(data: Mapping[str, Any]) -> tuple[Wheel, ...]:
     """The wheel list in IK row order from a schema-valid `wheels.joints` mapping."""
     joints = data.get("joints") or {}
     kind = drives.drive(data.get("drive"))
+    if kind and kind.named:  # the description's names and order; the side is the URDF's
+        return tuple(Wheel(name, str(joint), False) for name, joint in joints.items())
     order = dict(kind.positions) if kind else {}
     for other in reversed(drives.DRIVES.values()):  # no IK: at any position (sides first)
         order.update({k: v for k, v in other.positions.items() if k not in order})

@@ -194,6 +194,8 @@ class ControllerView:
     lpf_cutoff: str
     joints_reference_timeout: str
     wheels_reference_timeout: str
+    # A small twist that moves the first wheel (C++ initialiser): the staleness test
+    first_wheel_twist: str
     # runtime tunables (defaults: this robot's values)
     wheel_radius: str
     driveshaft_x: str
@@ -370,6 +372,14 @@ def _urdf_root(robot: Robot) -> ET.Element:
     return root
 
 
+def _first_wheel_twist(kin: Kinematics) -> str:
+    """0.1 along the first twist axis the first IK row depends on (vx on the examples'
+    layouts; an omni wheel on the x axis rolls along y)."""
+    first = kin.ik[0] if kin.ik else (1.0, 0.0, 0.0)
+    axis = next((k for k, value in enumerate(first) if value != 0.0), 0)
+    return ", ".join("0.1" if k == axis else "0.0" for k in range(3))
+
+
 def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     motors = _motors(robot)
     commands, states = _interfaces(robot)
@@ -427,6 +437,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         lpf_cutoff=yaml_double(w.twist_filter.cutoff_frequency),
         joints_reference_timeout=yaml_double(robot.command.joints_reference_timeout),
         wheels_reference_timeout=yaml_double(robot.command.wheels_reference_timeout),
+        first_wheel_twist=_first_wheel_twist(kin),
         wheel_radius=yaml_double(p.radius if p else w.radius or 0.05),
         driveshaft_x=_opt(p.driveshaft_x if p else None),
         driveshaft_y=_opt(p.driveshaft_y if p else None),

@@ -313,6 +313,9 @@ def check_sim_performance(ctx: Context) -> Iterator[Diagnostic]:
                           f"{endpoints.endpoint('performance').name} is not published")
 
 
+TWIST_AXES = {"x": "linear.x (vx)", "y": "linear.y (vy)", "z": "angular.z (wz)"}
+
+
 def check_twist_limits(ctx: Context) -> Iterator[Diagnostic]:
     """A limit of 0 disables its axis; all of them 0 leaves a wheeled base that never moves."""
     wheels = ctx.data["wheels"]
@@ -323,6 +326,12 @@ def check_twist_limits(ctx: Context) -> Iterator[Diagnostic]:
     if all(wheels["twist_limits"][a] == 0 for a in axes):
         yield ctx.warning(("wheels", "twist_limits"), f"every twist limit ({', '.join(axes)}) "
                           "is 0, which disables that axis: the wheels never move")
+    for a in "xyz":
+        declared = ctx.doc.get(("wheels", "twist_limits", a))
+        if a not in axes and declared is not None and declared != 0:
+            yield ctx.error(("wheels", "twist_limits", a), f"a {kind.name} drive cannot "
+                            f"produce or observe {TWIST_AXES[a]}: its limit must be 0 or left "
+                            "out")
 
 
 def check_hardware_parameters(ctx: Context) -> Iterator[Diagnostic]:

@@ -11,7 +11,7 @@ from generator.pipeline import describe
 from generator.render.view import ControllerView, controller_view
 
 ROOT = Path(__file__).resolve().parents[2]
-EXAMPLES = ("omnicar", "omniquad", "quadruped", "skidsteer")
+EXAMPLES = ("kiwi", "omnicar", "omniquad", "quadruped", "skidsteer")
 
 
 @cache

@@ -51,7 +51,7 @@ CASES = [("differential", SKID_6, SKID), ("mecanum", MECANUM_3, MECANUM),
 def test_the_schema_is_the_registrys() -> None:
     wheels = schema.schema()["properties"]["wheels"]
     assert wheels["properties"]["drive"]["enum"] == list(drives.NAMES)
-    assert wheels["properties"]["joints"]["propertyNames"]["enum"] == list(drives.POSITIONS)
+    assert wheels["properties"]["joints"]["propertyNames"] == {"pattern": drives.WHEEL_NAME}
     assert wheels["allOf"] == drives.schema_fragments()
 
 

@@ -31,7 +31,7 @@ def model(name: str) -> Robot:
     return result.robot
 
 
-@pytest.mark.parametrize("name", ["omnicar", "omniquad", "quadruped", "skidsteer"])
+@pytest.mark.parametrize("name", ["kiwi", "omnicar", "omniquad", "quadruped", "skidsteer"])
 def test_example_validates(name: str) -> None:
     robot = model(name)
     assert robot.name == name
