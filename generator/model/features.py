@@ -19,6 +19,7 @@ class Features:
     wheel_modes: bool  # ik and direct wheel modes (wheels with an IK)
     lateral: bool  # the drive has a lateral axis (vy is commandable)
     track_width: bool  # the drive's geometry is a track width (two sides)
+    driveshaft: bool  # the drive's geometry is a driveshaft rectangle and a roller angle
     joints: bool  # the robot has joints: joint references
     postures: bool  # posture transitions (the TRANSITION mode)
     posture_kinematics: bool  # the IK follows the measured leg posture, J(q)
@@ -43,16 +44,17 @@ class Features:
                      for f in fields(self))
 
 
-def drive_features(wheels: Wheels) -> tuple[bool, bool, bool]:
-    """(twist, lateral, track_width) of the drive, from its class in the registry."""
+def drive_features(wheels: Wheels) -> tuple[bool, bool, bool, bool]:
+    """(twist, lateral, track_width, driveshaft) of the drive, from its class in the
+    registry."""
     drive = wheels.type
     if drive is None:
-        return (False, False, False)
-    return (True, drive.holonomic, "track_width" in drive.keys)
+        return (False, False, False, False)
+    return (True, drive.holonomic, "track_width" in drive.keys, "driveshaft" in drive.keys)
 
 
 def features(robot: Robot) -> Features:
-    twist, lateral, track_width = drive_features(robot.wheels)
+    twist, lateral, track_width, driveshaft = drive_features(robot.wheels)
     wheels, joints = bool(robot.wheels.wheels), bool(robot.joints)
     postures = joints and bool(robot.postures)
     safety = robot.safety.enabled
@@ -61,7 +63,7 @@ def features(robot: Robot) -> Features:
     sim = robot.hardware.sim
     return Features(
         twist=twist, wheels=wheels, wheel_modes=twist and wheels, lateral=lateral,
-        track_width=track_width, joints=joints, postures=postures,
+        track_width=track_width, driveshaft=driveshaft, joints=joints, postures=postures,
         posture_kinematics=twist and joints and robot.wheels.kinematics == "posture",
         safety=safety, safety_strategy=strategy, trajectory=joints and holds,
         holds_wheels=holds, wheel_lock=wheels and holds, sim=sim, telemetry=not sim,

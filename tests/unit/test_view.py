@@ -41,7 +41,7 @@ def test_claimed_interfaces() -> None:
         "left_front_wheel_joint/velocity", "left_rear_wheel_joint/velocity",
         "right_front_wheel_joint/velocity", "right_rear_wheel_joint/velocity"]
     assert s.motor_state_names == ("position", "velocity", "effort")
-    assert s.sim
+    assert s.features.sim
 
 
 def test_core_concepts_follow_the_features() -> None:

@@ -193,7 +193,7 @@ public:
           {p.lpf_cutoff_freq, r.uniform(0.05, 5.0), r.uniform(5.0, 200.0), 1e6, 1e-3}});
       p.wheel_mode_direct = r.chance(0.3);
     }
-    if constexpr (features::kLateral) {
+    if constexpr (features::kDriveshaft) {
       p.driveshaft_x = r.uniform(0.02, 1.5);
       p.driveshaft_y = r.uniform(0.02, 1.5);
       p.mecanum_angle = r.chance(0.6) ? 135.0 : r.uniform(10.0, 170.0);

@@ -13,6 +13,7 @@ inline constexpr bool kWheels = true;
 inline constexpr bool kWheelModes = true;
 inline constexpr bool kLateral = true;
 inline constexpr bool kTrackWidth = false;
+inline constexpr bool kDriveshaft = false;
 inline constexpr bool kJoints = false;
 inline constexpr bool kPostures = false;
 inline constexpr bool kPostureKinematics = false;

@@ -13,6 +13,7 @@ inline constexpr bool kWheels = false;
 inline constexpr bool kWheelModes = false;
 inline constexpr bool kLateral = false;
 inline constexpr bool kTrackWidth = false;
+inline constexpr bool kDriveshaft = false;
 inline constexpr bool kJoints = true;
 inline constexpr bool kPostures = true;
 inline constexpr bool kPostureKinematics = false;
