@@ -242,3 +242,108 @@ wheels:
   twist_limits: {{x: 0.22, y: 0.0, z: 2.84}}
 """, encoding="utf-8")
     return description
+
+
+@dataclass(frozen=True)
+class OmniExport:
+    """An omni base as a CAD exporter writes it: N wheels around the centre, every number of
+    the URDF rounded to `digits` decimals (yaws 2.094 for 120 deg), the wheels hub meshes
+    (ASCII STL, about the wheel link's y axis) with `rollers` modelled rollers each (passive
+    joints whose axes lie in the wheel plane, tangent to the wheel: omni rollers) or none."""
+
+    angles: tuple[float, ...] = (0.0, 120.0, 240.0)  # wheel directions from the centre [deg]
+    distance: float = 0.2  # of the wheel joint origins from the centre [m]
+    hub_radius: float = 0.04  # the hub mesh (the radius without modelled rollers)
+    rollers: int = 0
+    roller_centre: float = 0.04  # distance of the roller origins from the spin axis
+    roller_radius: float = 0.01
+    digits: int = 3
+
+    def joint(self, i: int) -> tuple[float, float, float]:
+        """(x, y, yaw) of wheel i's joint origin as written: the yaw turns the link's y axis
+        (the joint axis) outward."""
+        t = math.radians(self.angles[i])
+        r = round
+        return (r(self.distance * math.cos(t), self.digits),
+                r(self.distance * math.sin(t), self.digits), r(t - math.pi / 2, self.digits))
+
+    def roller(self, k: int) -> tuple[float, float, float]:
+        """(x, z, pitch) of roller k in its wheel link as written: its axis (the pitched z)
+        tangent to the wheel, in the wheel plane."""
+        phi = 2 * math.pi * k / self.rollers
+        r = round
+        return (r(self.roller_centre * math.cos(phi), self.digits),
+                r(-self.roller_centre * math.sin(phi), self.digits), r(phi, self.digits))
+
+    @property
+    def radius(self) -> float:
+        if not self.rollers:
+            return self.hub_radius
+        return max(math.hypot(x, z) for x, z, _ in map(self.roller, range(self.rollers))) + \
+            self.roller_radius
+
+    def row(self, i: int, radius: float) -> tuple[float, float, float]:
+        """Wheel i's no-slip row (d . (v + w x p)) / r from the rounded numbers: the axis a =
+        (-sin yaw, cos yaw), a positive rate drives the base along d = (a_y, -a_x)."""
+        x, y, yaw = self.joint(i)
+        d = (math.cos(yaw), math.sin(yaw))
+        return (d[0] / radius, d[1] / radius, (d[1] * x - d[0] * y) / radius)
+
+
+def omni_export(root: Path, e: OmniExport = OmniExport()) -> Path:
+    """Write the export under `root` (robot.yaml, urdf/, meshes/) and return robot.yaml."""
+    (root / "meshes").mkdir(parents=True, exist_ok=True)
+    (root / "meshes" / "hub.stl").write_text(stl_ascii(hub(e.hub_radius, 0.02)),
+                                             encoding="ascii")
+    (root / "urdf").mkdir(parents=True, exist_ok=True)
+    parts, names = [], []
+    for i in range(len(e.angles)):
+        x, y, yaw = e.joint(i)
+        name = f"wheel{i + 1}"
+        names.append(name)
+        parts.append(f'''  <joint name="{name}_joint" type="continuous">
+    <parent link="base_link"/><child link="{name}_link"/>
+    <origin xyz="{x} {y} 0" rpy="0 0 {yaw}"/><axis xyz="0 1 0"/>
+  </joint>
+  <link name="{name}_link">
+    <visual><origin xyz="0 -0.01 0" rpy="0 0 0"/>
+      <geometry><mesh filename="../meshes/hub.stl"/></geometry></visual>
+    {_inertial(0.1, 4e-5, 8e-5, 4e-5)}
+  </link>''')
+        for k in range(e.rollers):
+            rx, rz, pitch = e.roller(k)
+            parts.append(f'''  <joint name="{name}_roller{k + 1}_joint" type="continuous">
+    <parent link="{name}_link"/><child link="{name}_roller{k + 1}"/>
+    <origin xyz="{rx} 0 {rz}" rpy="0 {pitch} 0"/><axis xyz="0 0 1"/>
+  </joint>
+  <link name="{name}_roller{k + 1}">
+    <collision><geometry><cylinder length="0.012" radius="{e.roller_radius}"/></geometry>
+    </collision>
+    {_inertial(0.005, 2e-7, 2e-7, 2e-7)}
+  </link>''')
+    joined = "\n".join(parts)
+    (root / "urdf" / "omni.urdf").write_text(f'''<?xml version="1.0"?>
+<!-- exported from CAD: plain URDF, meshes, numbers rounded to {e.digits} decimals -->
+<robot name="omni">
+  <link name="base_link">
+    {_inertial(2.0, 2e-2, 2e-2, 4e-2)}
+  </link>
+{joined}
+  <link name="base_footprint"/>
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint"/><child link="base_link"/>
+  </joint>
+</robot>
+''', encoding="utf-8")
+    joints = ", ".join(f"W{i + 1}: {n}_joint" for i, n in enumerate(names))
+    description = root / "robot.yaml"
+    description.write_text(f"""schema_version: 1
+name: omni
+hardware: {{profile: mock}}
+urdf:
+  file: urdf/omni.urdf
+wheels:
+  drive: omni
+  joints: {{{joints}}}
+""", encoding="utf-8")
+    return description

@@ -4,7 +4,10 @@ angles rounded in the rpy (134.977° for 135°), roller origins rounded to a few
 radius measured on meshes, wheel axes tilted by a rounded yaw or a `-1.57` roll. In fixed
 mode the controller evaluates the closed form; in posture mode it evaluates J(q) from the URDF
 chains, which differs from the closed form by what the tolerances accept (the real Mulinex
-quadrupeds' case): their generated GoogleTests must hold either way."""
+quadrupeds' case): their generated GoogleTests must hold either way. An omni base's rows are
+its URDF's own geometry, rounded numbers and meshes included: its IK is exactly the physics of
+what the URDF says (no idealised layout to deviate from), and Pinocchio's no-slip residual at
+the contacts stays far inside the tolerance model's bound."""
 
 from __future__ import annotations
 
@@ -12,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from exports import MecanumExport, differential_export, mecanum_export
+from exports import MecanumExport, OmniExport, differential_export, mecanum_export, omni_export
 from generation_support import compile_and_run_core_tests
 
 from generator.base.diagnostics import Severity
@@ -85,3 +88,40 @@ def test_a_vendor_differential_base_with_rounded_rpy_generates_passing_tests(
     _valid_with_deviations(robot_dir)
     listed = compile_and_run_core_tests(robot_dir, "base", tmp_path)
     assert "WheelRatesToTwistVectors" in listed
+
+
+OMNI_CASES = {
+    "kiwi_hub_meshes": OmniExport(),
+    "four_unequal_rollers": OmniExport(angles=(10.0, 140.0, 250.0, 300.0), rollers=8),
+}
+# exact() (generator/kinematics/drives.py) rounds each contact coordinate and rolling
+# component to 1e-12; a row entry sums at most four such terms (|p| <= 0.2 m) over r >= 0.04 m
+ROUNDING = 4 * 1e-12 / 0.04
+
+
+@pytest.mark.parametrize("case", sorted(OMNI_CASES))
+def test_an_omni_cad_export_is_its_urdf_physics(case: str, tmp_path: Path) -> None:
+    export = OMNI_CASES[case]
+    omni_export(tmp_path, export)
+    result = describe(tmp_path)
+    assert result.ok, [d.format() for d in result.diagnostics if d.is_error]
+    assert not [d for d in result.diagnostics if d.severity is Severity.WARNING]
+    kin = result.kinematics
+    assert kin is not None and kin.params is not None
+    assert kin.params.radius == export.radius
+    expected = [export.row(i, export.radius) for i in range(len(export.angles))]
+    assert np.max(np.abs(np.asarray(kin.ik) - np.asarray(expected))) < ROUNDING
+    checks = {c.name: c for c in kin.checks}
+    assert all(c.ok for c in checks.values()), [c for c in checks.values() if not c.ok]
+    no_slip = checks["pinocchio_no_slip"]
+    assert no_slip.max_abs_error < 1e-9 < no_slip.tolerance  # far inside the bound
+    fk = np.asarray(kin.fk)
+    assert np.max(np.abs(fk @ np.asarray(kin.ik) - np.eye(3))) < 1e-12
+
+
+@pytest.mark.cpp
+def test_an_omni_cad_export_generates_a_package_whose_tests_pass(tmp_path: Path) -> None:
+    robot_dir = tmp_path / "robot"
+    omni_export(robot_dir, OMNI_CASES["four_unequal_rollers"])
+    listed = compile_and_run_core_tests(robot_dir, "omni", tmp_path)
+    assert "IkMatrixMatchesCasadi" in listed
