@@ -64,6 +64,7 @@ def marker(color: str) -> str:
 
 def wheel_layout_svg(robot: Robot, kin: Kinematics) -> str:
     rollers = bool(robot.wheels.type and robot.wheels.type.rollers)
+    named = bool(robot.wheels.type and robot.wheels.type.named)  # rows: the URDF's, unsigned
     span = max((max(abs(g.contact[0]), abs(g.contact[1])) for g in kin.geometry), default=0.3)
     span = span or 0.3
     canvas = Canvas((min(WIDTH, HEIGHT) / 2 - MARGIN) / (1.5 * span))
@@ -90,9 +91,9 @@ def wheel_layout_svg(robot: Robot, kin: Kinematics) -> str:
         canvas.dot((x, y), 3.5)
         first = y + (0.36 if y >= 0 else -0.29) * span  # labels clear of the arrows
         canvas.text((x, first), f"{row.position}  {g.wheel.joint}", 11)
-        canvas.text((x, first - 0.07 * span),
-                    f"sign {'+' if row.sign > 0 else '-'}1, axis ({g.axis[0]:+.2f}, "
-                    f"{g.axis[1]:+.2f}, {g.axis[2]:+.2f})", 10)
+        axis = f"axis ({g.axis[0]:+.2f}, {g.axis[1]:+.2f}, {g.axis[2]:+.2f})"
+        canvas.text((x, first - 0.07 * span), axis if named else
+                    f"sign {'+' if row.sign > 0 else '-'}1, {axis}", 10)
     lines = _legend(robot, kin)
     head = [
         '<?xml version="1.0" encoding="utf-8"?>',

@@ -94,6 +94,11 @@ class WheelRowView:
     sx: int
     sy: int
     rho: int
+    # for people (README): the sign as the IK applies it ("URDF" for freely named wheels,
+    # whose row is the URDF's rolling direction), the contact point and rolling direction
+    sign_text: str = ""
+    contact: str = ""
+    rolling: str = ""
 
 
 @dataclass(frozen=True)
@@ -372,6 +377,16 @@ def _urdf_root(robot: Robot) -> ET.Element:
     return root
 
 
+def _wheel_rows(robot: Robot, kin: Kinematics) -> tuple[WheelRowView, ...]:
+    named = bool(robot.wheels.type and robot.wheels.type.named)
+    return tuple(WheelRowView(
+        r.position, r.joint, r.sign, r.sx, r.sy, r.rho,
+        "URDF" if named else ("+1" if r.sign > 0 else "-1"),
+        f"({g.contact[0]:+.4f}, {g.contact[1]:+.4f})",
+        f"({g.rolling[0]:+.3f}, {g.rolling[1]:+.3f})") for r, g in zip(kin.rows, kin.geometry,
+                                                                         strict=True))
+
+
 def _first_wheel_twist(kin: Kinematics) -> str:
     """0.1 along the first twist axis the first IK row depends on (vx on the examples'
     layouts; an omni wheel on the x axis rolls along y)."""
@@ -420,8 +435,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         motors=motors,
         wheels=tuple(m for m in motors if m.wheel),
         joints=tuple(m for m in motors if not m.wheel),
-        wheel_rows=tuple(WheelRowView(r.position, r.joint, r.sign, r.sx, r.sy, r.rho)
-                         for r in kin.rows),
+        wheel_rows=_wheel_rows(robot, kin),
         wheel_positions=tuple((k, tuple(v)) for k, v in positions.items()),
         second_encoders=tuple(m for m in motors if m.second_encoder >= 0),
         distributors=robot.distributors,

@@ -1,7 +1,7 @@
 # yaml-language-server: $schema=../../schemas/robot.schema.json
 schema_version: 1
 name: kiwi
-description: Three-wheel omni ("kiwi") base, wheels 120 deg apart
+description: Three-wheel omni base (a kiwi drive), wheels 120 deg apart
 urdf:
   file: urdf/kiwi.urdf.xacro
 ros:

@@ -239,14 +239,16 @@ def seed_parameters(robot: str) -> dict[str, str]:
              "pub_odom": "bool", "pub_performance": "bool"}
     if drive != "none":
         for position in d["wheels"]["joints"]:
-            names[f"wheel_joints.{position}"] = "string" if drive == "mecanum" else "string_array"
+            names[f"wheel_joints.{position}"] = ("string_array" if drive == "differential"
+                                                  else "string")  # one joint per wheel
         names |= {"wheel_rad": "double", "wheel_mode": "string", "twist_max_x": "double",
                   "twist_max_z": "double", "velocity_lpf.enabled": "bool",
                   "velocity_lpf.cutoff_freq": "double",
                   "safety.wheels_reference_timeout": "double"}
+    if drive in ("mecanum", "omni"):
+        names["twist_max_y"] = "double"
     if drive == "mecanum":
-        names |= {"driveshaft_x": "double", "driveshaft_y": "double", "mecanum_angle": "double",
-                  "twist_max_y": "double"}
+        names |= {"driveshaft_x": "double", "driveshaft_y": "double", "mecanum_angle": "double"}
     if drive == "differential":
         names["track_width"] = "double"
     if d["joints"]:
@@ -477,8 +479,10 @@ def expand_ros2_control(robot: str, tmp_path: Path, mock: bool) -> ET.Element:
     return ET.fromstring(expand_urdf(wrapper, {}, {pkg(robot): package_dir(robot)}))
 
 
-PROFILE_PLUGINS = {"pi3hat": "pi3hat_hw_interface/MoteusPi3Hat_Interface",
-                   "gazebo": "ign_ros2_control/IgnitionSystem"}  # skidsteer is on Humble
+PROFILE_PLUGINS = {("pi3hat", "humble"): "pi3hat_hw_interface/MoteusPi3Hat_Interface",
+                   ("pi3hat", "jazzy"): "pi3hat_hw_interface/MoteusPi3Hat_Interface",
+                   ("gazebo", "humble"): "ign_ros2_control/IgnitionSystem",  # skidsteer
+                   ("gazebo", "jazzy"): "gz_ros2_control/GazeboSimSystem"}  # kiwi
 
 
 @pytest.mark.parametrize("mock", [True, False], ids=["mock", "hardware"])
@@ -494,7 +498,8 @@ def test_ros2_control_xacro_provides_what_the_adapter_claims(
     system = systems[0]
     assert system.attrib == {"name": d["hardware"]["system_name"], "type": "system"}
     plugins = [p.text for p in system.iter("plugin")]
-    assert plugins == [MOCK_PLUGIN if mock else PROFILE_PLUGINS[d["hardware"]["profile"]]]
+    profile = (d["hardware"]["profile"], d.get("ros", {}).get("distro", "jazzy"))  # the schema default
+    assert plugins == [MOCK_PLUGIN if mock else PROFILE_PLUGINS[profile]]
     # the macro adds a joint for each distributor the URDF lacks (the pi3hat profile's tag
     # has them as <joint>s), and the Gazebo system plugin in the gazebo profile
     others = Counter(child.tag for child in root if child.tag != "ros2_control")

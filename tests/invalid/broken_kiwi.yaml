@@ -3,7 +3,7 @@
 # A broken copy of robots/kiwi: a misspelt drive.
 schema_version: 1
 name: kiwi
-description: Three-wheel omni ("kiwi") base, wheels 120 deg apart
+description: Three-wheel omni base (a kiwi drive), wheels 120 deg apart
 urdf:
   file: ../../robots/kiwi/urdf/kiwi.urdf.xacro
 ros:

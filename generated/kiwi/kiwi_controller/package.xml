@@ -4,7 +4,7 @@
 <package format="3">
   <name>kiwi_controller</name>
   <version>1.0.0</version>
-  <description>Tailored ros2_control controller of kiwi: Three-wheel omni (&quot;kiwi&quot;) base, wheels 120 deg apart</description>
+  <description>Tailored ros2_control controller of kiwi: Three-wheel omni base (a kiwi drive), wheels 120 deg apart</description>
   <maintainer email="mulinex-gen@example.com">mulinex-gen</maintainer>
   <license>Apache-2.0</license>
 
