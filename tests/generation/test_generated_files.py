@@ -498,7 +498,8 @@ def test_ros2_control_xacro_provides_what_the_adapter_claims(
     system = systems[0]
     assert system.attrib == {"name": d["hardware"]["system_name"], "type": "system"}
     plugins = [p.text for p in system.iter("plugin")]
-    profile = (d["hardware"]["profile"], d.get("ros", {}).get("distro", "jazzy"))  # the schema default
+    distro = d.get("ros", {}).get("distro", "jazzy")  # the schema default
+    profile = (d["hardware"]["profile"], distro)
     assert plugins == [MOCK_PLUGIN if mock else PROFILE_PLUGINS[profile]]
     # the macro adds a joint for each distributor the URDF lacks (the pi3hat profile's tag
     # has them as <joint>s), and the Gazebo system plugin in the gazebo profile
