@@ -117,7 +117,8 @@ def _roller_angle(g: WheelGeometry) -> float | None:
 def _position(kind: drives.Drive, x: float, y: float) -> str:
     """The drive's position of a contact point at (x, y): side, and end where it has ends."""
     sx, sy = 1 if x > 0 else -1, 1 if y > 0 else -1
-    return next(p for p, (px, py) in kind.positions.items() if py == sy and px in (0, sx))
+    side = [(p, px) for p, (px, py) in kind.positions.items() if py == sy]
+    return next((p for p, px in side if px == sx), None) or next(p for p, px in side if px == 0)
 
 
 def _positions(candidates: list[Candidate], kind: drives.Drive) \
@@ -127,9 +128,11 @@ def _positions(candidates: list[Candidate], kind: drives.Drive) \
         for c in candidates:
             key = _position(kind, c.geometry.contact[0], c.geometry.contact[1])
             out.setdefault(key, []).append(c.joint.name)
-        return out, [f"{kind.name} needs exactly one wheel at {key}, the URDF has "
-                     f"{len(out.get(key, []))}: set wheels.joints.{key} by hand"
-                     for key in kind.positions if len(out.get(key, [])) != 1]
+        return out, [f"{kind.name} needs {'at most' if key in kind.optional else 'exactly'} "
+                     f"one wheel at {key}, the URDF has {len(out.get(key, []))}: set "
+                     f"wheels.joints.{key} by hand" for key in kind.positions
+                     if len(out.get(key, [])) != 1 and not (key in kind.optional
+                                                            and not out.get(key))]
     out = {k: [] for k in kind.positions}
     for c in sorted(candidates, key=lambda c: -c.geometry.contact[0]):  # front wheels first
         out[_position(kind, c.geometry.contact[0], c.geometry.contact[1])].append(c.joint.name)

@@ -285,8 +285,10 @@ def symbolic_identity(drive: str) -> CheckResult:
     failed = []
     kind = kinematics(drive)
     symbols = {"r": 1, "lx": lx, "ly": ly, "k": k, "t": t}
-    corners = [(f"{'front' if sx > 0 else 'hind'} {'left' if sy > 0 else 'right'}", sx, sy)
-               for sy in (1, -1) for sx in (1, -1)]  # every side and end of the rectangle
+    ends = {1: "front ", 0: "middle ", -1: "hind "}
+    spots = dict.fromkeys([(sx, sy) for sy in (1, -1) for sx in (1, -1)]  # the rectangle
+                          + list(kind.model.positions.values()))  # and the drive's own
+    corners = [(f"{ends[sx]}{'left' if sy > 0 else 'right'}", sx, sy) for sx, sy in spots]
     for position, sx, sy in corners:
         for sign in (1, -1):
             row = kind.ideal_row(position, sign, sx, sy, symbols)
@@ -577,7 +579,8 @@ def _judge_deviations(robot: Robot, geometry: Sequence[WheelGeometry], rows: Seq
     layout = IkLayout(robot.wheels.drive, params.radius, params.driveshaft_x,
                       params.driveshaft_y, params.mecanum_angle, params.track_width,
                       params.sources)
-    found = deviations(robot, geometry, [row.rho for row in rows], layout)
+    found = deviations(robot, geometry, [row.rho for row in rows], layout,
+                       [row.sx for row in rows])
     for f in findings(found, layout, robot, geometry, params.measured):
         path = _KEY_OF[PARAMETER[f.quantity][0]] if f.declared else \
             wheel_path(f.worst.wheel, robot)

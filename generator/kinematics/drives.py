@@ -206,7 +206,8 @@ def roller_direction(row: WheelRow, angle: float) -> Vec3:
 
 
 class MecanumKinematics(FixedDrive):
-    """rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz), k = -cot(mecanum_angle)."""
+    """rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz), k = -cot(mecanum_angle), at
+    the corners; a middle wheel (px = 0): s_i / r (vx - rho_i k vy - sy_i ly wz)."""
 
     model = drives.DRIVES["mecanum"]
     runtime = (RADIUS, Runtime("driveshaft_x", "driveshaft_x"),
@@ -229,7 +230,7 @@ class MecanumKinematics(FixedDrive):
     refusal_test = "RejectsRollerAnglesThatLoseTheLateralAxis"
 
     def rho(self, sx: int, sy: int) -> int:
-        return sx * sy
+        return drives.Mecanum.diagonal(sx, sy)
 
     def symbols(self, p: Symbols) -> dict[str, Any]:
         angle = p["mecanum_angle"] * (math.pi / 180.0)
@@ -238,8 +239,9 @@ class MecanumKinematics(FixedDrive):
 
     def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
         vx, vy, wz = twist
-        return row.sign * (vx - row.rho * g["k"] * vy
-                           - row.sy * (g["ly"] + g["k"] * g["lx"]) * wz) / g["r"]
+        # the yaw arm py + rho k px: sy (ly + k lx) at a corner, sy ly in the middle (px = 0)
+        arm = row.sy * (g["ly"] + g["k"] * g["lx"]) if row.sx else row.sy * g["ly"]
+        return row.sign * (vx - row.rho * g["k"] * vy - arm * wz) / g["r"]
 
     def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
         return row.sx * g["lx"], row.sy * g["ly"], (1, -row.rho * g["k"])
@@ -257,7 +259,8 @@ class MecanumKinematics(FixedDrive):
                    sources: dict[str, str], measured: dict[str, float]) -> Parameters | None:
         w = robot.wheels
         assert isinstance(w.geometry, MecanumGeometry)
-        lx_urdf = mean_abs([g.contact[0] for g in geometry])
+        lx_urdf = mean_abs([g.contact[0] for g, row in zip(geometry, rows, strict=True)
+                            if row.sx])  # the corners: a middle pair sits at x = 0
         ly_urdf = mean_abs([g.contact[1] for g in geometry])
         angle_urdf = _roller_angle(robot, geometry, rows, report)
         declared_angle = robot.doc.get(("wheels", "mecanum_angle"))

@@ -141,16 +141,18 @@ def rounded_rpy(facts: UrdfFacts, base_link: str, joint: str, tolerance_deg: flo
 
 
 def deviations(robot: Robot, geometry: Sequence[WheelGeometry], rhos: Sequence[int],
-               ik: IkLayout) -> list[Deviation]:
-    """Every wheel's deviation from the IK layout that is larger than float noise."""
+               ik: IkLayout, ends: Sequence[int] | None = None) -> list[Deviation]:
+    """Every wheel's deviation from the IK layout that is larger than float noise (`ends`:
+    each row's sx, 0 for a middle wheel; all corners when not given)."""
     w = robot.wheels
     out: list[Deviation] = []
     if drives.DRIVES[ik.drive].named:  # the IK is each wheel's own URDF geometry
         return out
-    for g, rho in zip(geometry, rhos, strict=True):
+    for g, rho, sx in zip(geometry, rhos, ends or [1] * len(geometry), strict=True):
         out += _radius(g, ik, w.geometry_tolerance)
-        if drives.DRIVES[ik.drive].rollers:  # corners of a rectangle, rollers
-            out += _rectangle(g, ik, w.geometry_tolerance)
+        if drives.DRIVES[ik.drive].rollers:  # corners of a rectangle (or its middle), rollers
+            out += _rectangle(g, ik, w.geometry_tolerance) if sx else \
+                _middle(g, ik, w.geometry_tolerance)
             out += _roller(g, rho, ik, w.angle_tolerance)
         else:
             out += _line(robot, g, ik, w.geometry_tolerance, w.angle_tolerance)
@@ -187,6 +189,16 @@ def _rectangle(g: WheelGeometry, ik: IkLayout, tol: float) -> list[Deviation]:
                       f"{percent(arm / (ik.ly + ik.kappa * x) - 1)} in the yaw column"),
             Deviation("contact_y", g.wheel, y, ik.ly, tol,
                       f"{percent(arm / (y + ik.kappa * ik.lx) - 1)} in the yaw column")]
+
+
+def _middle(g: WheelGeometry, ik: IkLayout, tol: float) -> list[Deviation]:
+    """A middle wheel (LM, RM): on the y axis of the base, at the rectangle's side."""
+    assert ik.lx is not None and ik.ly is not None
+    x, y = g.contact[0], abs(g.contact[1])
+    return [Deviation("contact_x_middle", g.wheel, abs(x), 0.0, tol,
+                      f"{percent(ik.ly / (ik.ly + ik.kappa * abs(x)) - 1)} in the yaw column"),
+            Deviation("contact_y", g.wheel, y, ik.ly, tol,
+                      f"{percent(ik.ly / y - 1)} in the yaw column")]
 
 
 def _roller(g: WheelGeometry, rho: int, ik: IkLayout, tol: float) -> list[Deviation]:
@@ -228,13 +240,15 @@ _FIX = {
                  "URDF or wheels.nominal_posture",
     "contact_y": "the four contacts must form a rectangle centred on base_link: check the "
                  "URDF or wheels.nominal_posture",
+    "contact_x_middle": "a middle pair (LM, RM) must touch the ground at x = 0 of base_link, "
+                        "between the corners: check the URDF or wheels.nominal_posture",
     "contact_line": "the wheels of a side must touch the ground on one line, the two lines "
                     "symmetric about the base's x axis: fix the URDF",
     "axis_tilt": "the IK assumes spin axes along +-y of base_link: fix the joint rpy in the URDF",
     "roller_angle": "the IK assumes one roller angle: fix the URDF's roller joints",
 }
 _MIRRORED = ("one wheel is mounted mirrored (X pattern: LF and RH rollers parallel, LH and RF "
-             "parallel): fix the URDF")
+             "parallel; a middle pair LM like LF, RM like RF): fix the URDF")
 _DECLARED_FIX = "remove the key to use the URDF value, or fix the URDF"
 # quantity -> (the IK parameter it is compared with, how the URDF value is named)
 PARAMETER = {"radius": ("radius", "wheel radius"),
@@ -353,6 +367,12 @@ def _contact_text(axis: str) -> Describe:
     return text
 
 
+def _middle_text(group: Sequence[Deviation], d: Deviation, ctx: _Context) -> str:
+    return (f"middle wheels touch the ground at |x| = {_span(group, '.6g')} m; the IK puts "
+            f"them at x = 0: {d.wheel.joint} is {length(d.delta)} off, {d.effect}; "
+            f"{_verdict(d)}")
+
+
 def _line_text(group: Sequence[Deviation], d: Deviation, ctx: _Context) -> str:
     shifts = [g.measured - g.ideal for g in group]
     sides = {g.wheel.left for g in group}
@@ -384,6 +404,7 @@ _DESCRIBE: dict[str, Describe] = {
     "radius": _radius_text,
     "contact_x": _contact_text("x"),
     "contact_y": _contact_text("y"),
+    "contact_x_middle": _middle_text,
     "contact_line": _line_text,
     "roller_angle": _roller_text,
     "axis_tilt": _tilt_text,

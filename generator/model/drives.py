@@ -63,6 +63,12 @@ class Drive:
     # `min_wheels`) instead of at the fixed `positions`; where each sits is the URDF's.
     named: ClassVar[bool] = False
     min_wheels: ClassVar[int] = 0
+    # positions a description may leave out (the others are required)
+    optional: ClassVar[tuple[str, ...]] = ()
+
+    @property
+    def required(self) -> tuple[str, ...]:
+        return tuple(p for p in self.positions if p not in self.optional)
 
     @property
     def holonomic(self) -> bool:
@@ -98,19 +104,25 @@ class Drive:
         value = {"type": "array"} if self.grouped else {"type": "string"}
         if self.named:
             return {"minProperties": self.min_wheels, "additionalProperties": value}
-        names = list(self.positions)
-        return {"required": names, "propertyNames": {"enum": names},
+        return {"required": list(self.required), "propertyNames": {"enum": list(self.positions)},
                 "additionalProperties": value}
 
 
 class Mecanum(Drive):
+    """Four wheels at the corners of a rectangle (LF, LH, RF, RH), rollers in the X pattern,
+    and optionally a middle pair (LM, RM: six wheels) on the y axis of the base, its rollers
+    like the front pair's."""
+
     name = "mecanum"
-    positions = MappingProxyType({"LF": (1, 1), "LH": (-1, 1), "RF": (1, -1), "RH": (-1, -1)})
+    positions = MappingProxyType({"LF": (1, 1), "LM": (0, 1), "LH": (-1, 1),
+                                  "RF": (1, -1), "RM": (0, -1), "RH": (-1, -1)})
+    optional = ("LM", "RM")
     grouped = False
     axes = "xyz"
     rollers = True
     keys = ("driveshaft", "mecanum_angle")
-    needs = "the wheel joints LF, LH, RF and RH, one joint each"
+    needs = ("the wheel joints LF, LH, RF and RH (and LM, RM for a middle pair), one joint "
+             "each")
     seeds = (("driveshaft", ("driveshaft_x", "driveshaft_y")),
              ("mecanum_angle", ("mecanum_angle",)))
     # The roller angles the controller accepts (its parameter row renders both rules): within
@@ -132,6 +144,12 @@ class Mecanum(Drive):
                     "direction: the base cannot move sideways and its lateral velocity is "
                     "unobservable; use an angle at least 6 deg from 90")
         return ""
+
+    @staticmethod
+    def diagonal(sx: int, sy: int) -> int:
+        """The roller diagonal rho of the wheel at (sx, sy): the X pattern sx sy at the
+        corners (LF, RH +1; LH, RF -1), the front pair's (sy) in the middle."""
+        return sx * sy if sx else sy
 
     def geometry(self, wheels: Mapping[str, Any]) -> MecanumGeometry:
         shaft = wheels.get("driveshaft")

@@ -1,4 +1,4 @@
-# expect: 9:3 wheels.joints: missing required key 'RH'; add `RH:` (a mecanum drive needs the wheel joints LF, LH, RF and RH, one joint each)
+# expect: 9:3 wheels.joints: missing required key 'RH'; add `RH:` (a mecanum drive needs the wheel joints LF, LH, RF and RH (and LM, RM for a middle pair), one joint each)
 # A mecanum drive with three wheels.
 schema_version: 1
 name: omnicar

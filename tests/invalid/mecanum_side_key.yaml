@@ -1,4 +1,4 @@
-# expect: 14:5 wheels.joints.LEFT: 'LEFT' is not allowed as a key here; use one of LF, LH, RF, RH; did you mean 'LF'?
+# expect: 14:5 wheels.joints.LEFT: 'LEFT' is not allowed as a key here; use one of LF, LM, LH, RF, RM, RH; did you mean 'LF'?
 # A differential side used in a mecanum drive.
 schema_version: 1
 name: omnicar

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from examples import EXAMPLES
 
 from generator.base.diagnostics import Severity
 from generator.model.drives import DifferentialGeometry, MecanumGeometry
@@ -31,7 +32,7 @@ def model(name: str) -> Robot:
     return result.robot
 
 
-@pytest.mark.parametrize("name", ["kiwi", "omnicar", "omniquad", "quadruped", "skidsteer"])
+@pytest.mark.parametrize("name", EXAMPLES)
 def test_example_validates(name: str) -> None:
     robot = model(name)
     assert robot.name == name

@@ -181,7 +181,7 @@ def test_a_mirrored_wheel_is_an_error_at_its_joint(tmp_path: Path) -> None:
         "rollers at 45.023..134.977\u00b0 (modelled, 32 joints); the IK uses 135\u00b0: "
         "LH_WHEEL_JNT is 90.0\u00b0 off, 200 % in the vy column; beyond wheels.angle_tolerance "
         "(0.5\u00b0): one wheel is mounted mirrored (X pattern: LF and RH rollers parallel, LH "
-        "and RF parallel): fix the URDF")]
+        "and RF parallel; a middle pair LM like LF, RM like RF): fix the URDF")]
 
 
 def test_a_missing_mesh_is_a_warning_and_the_declared_radius_is_used(tmp_path: Path) -> None:

@@ -1,0 +1,33 @@
+# expect: 26:30 wheels.joints.LMM: 'LMM' is not allowed as a key here; use one of LF, LM, LH, RF, RM, RH; did you mean 'LM'?
+# expect: 28:29 wheels.twist_limits.y: -0.8 is below the minimum 0
+# A broken copy of robots/hexacar: a misspelt middle position, a negative limit.
+schema_version: 1
+name: hexacar
+description: Six-wheel mecanum platform (modelled rollers, a middle pair LM/RM)
+urdf:
+  file: ../../robots/hexacar/urdf/hexacar.urdf.xacro
+ros:
+  distro: jazzy
+  controller_name: hexacar_controller
+hardware:
+  profile: gazebo
+  sim_gains: {kp: 40.0, kd: 0.8}
+  motor_defaults: {transmission: 9.0, kp: 20.0, kd: 0.95}
+  motors:
+    LF_WHEEL_JNT: {id: 1, bus: 1}
+    LM_WHEEL_JNT: {id: 2, bus: 1}
+    LH_WHEEL_JNT: {id: 3, bus: 1}
+    RF_WHEEL_JNT: {id: 4, bus: 2}
+    RM_WHEEL_JNT: {id: 5, bus: 2}
+    RH_WHEEL_JNT: {id: 6, bus: 2}
+wheels:
+  drive: mecanum
+  # the IK's row order is the drive's: LF, LM, LH, RF, RM, RH (wheel_joints.<POS>)
+  joints: {LF: LF_WHEEL_JNT, LMM: LM_WHEEL_JNT, LH: LH_WHEEL_JNT,
+           RF: RF_WHEEL_JNT, RM: RM_WHEEL_JNT, RH: RH_WHEEL_JNT}
+  twist_limits: {x: 1.0, y: -0.8, z: 1.5}
+safety:
+  enabled: false  # a simulated base: no temperatures or voltages to watch
+publish:
+  odometry: true
+  performance: false
