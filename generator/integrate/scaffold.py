@@ -4,12 +4,16 @@ Guesses, each written down as a comment: the base link (named base_link, else th
 the drive wheels (continuous joints with a round child link and no actuated joints below;
 modelled rollers and passive casters recognised and left out), their positions from the
 contact points' quadrants, the drive type (mecanum when the wheels are built of rollers at
-about 45 degrees, else differential, none without wheels), and the remaining movable joints.
+about 45 degrees to their spin axes, omni when the rollers lie in the wheel plane, at about 90
+degrees; else differential, none without wheels), and the remaining movable joints. Omni wheels
+(guessed, or `--drive omni` for a URDF without modelled rollers) are named after their joints
+and listed anticlockwise from the +x axis of the base: the IK's row order.
 """
 
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -30,7 +34,7 @@ from generator.source.load import expand_urdf
 from generator.source.meshes import MeshFiles
 from generator.source.urdf import JointFact, UrdfFacts, parse_urdf, pinocchio_model
 
-ROLLER_45 = 10.0  # degrees of slack around 45 for "mecanum rollers"
+ROLLER_SLACK = 10.0  # degrees around 45 (mecanum rollers) or 90 (omni rollers)
 
 
 @dataclass(frozen=True)
@@ -108,10 +112,26 @@ def find_wheels(facts: UrdfFacts, base: str, meshes: MeshFiles | None = None) \
 
 
 def _roller_angle(g: WheelGeometry) -> float | None:
+    """The angle [deg] between the contact roller's axis and the wheel's spin axis: 45 for
+    mecanum rollers, 90 for omni rollers (in the wheel plane); None without rollers."""
     if g.rollers is None:
         return None
-    c = g.rollers.contact_axis
-    return math.degrees(math.atan2(abs(c[1]), abs(c[0])))
+    c, a = np.asarray(g.rollers.contact_axis), np.asarray(g.axis)
+    cos = abs(float(c @ a)) / float(np.linalg.norm(c) * np.linalg.norm(a))
+    return math.degrees(math.acos(min(1.0, cos)))
+
+
+def _bearing(g: WheelGeometry) -> float:
+    """Direction [deg, 0..360) of the contact from the base centre, anticlockwise from +x."""
+    return math.degrees(math.atan2(g.contact[1], g.contact[0])) % 360.0
+
+
+def _wheel_name(joint: str) -> str:
+    """A wheel name from its joint: capitals, without the _WHEEL/_JOINT/_JNT suffixes."""
+    name = re.sub(r"[^A-Z0-9]+", "_", joint.upper()).strip("_")
+    for suffix in ("_JOINT", "_JNT", "_LINK", "_WHEEL"):
+        name = name.removesuffix(suffix)
+    return name
 
 
 def _position(kind: drives.Drive, x: float, y: float) -> str:
@@ -121,12 +141,45 @@ def _position(kind: drives.Drive, x: float, y: float) -> str:
     return next((p for p, px in side if px == sx), None) or next(p for p, px in side if px == 0)
 
 
+def _ends(candidates: list[Candidate], kind: drives.Drive) -> list[tuple[Candidate, str]]:
+    """Each wheel's position: by the quadrant of its contact, or front, middle and hind along
+    a side with as many wheels as the drive has positions there (a middle pair)."""
+    out = []
+    for sy in (1, -1):
+        side = sorted((c for c in candidates if (c.geometry.contact[1] > 0) == (sy > 0)),
+                      key=lambda c: -c.geometry.contact[0])
+        spots = sorted((p for p, (_, py) in kind.positions.items() if py == sy),
+                       key=lambda p: -kind.positions[p][0])  # front, middle, hind
+        if len(spots) > 2 and len(side) == len(spots):
+            out += list(zip(side, spots, strict=True))
+        else:
+            out += [(c, _position(kind, c.geometry.contact[0], c.geometry.contact[1]))
+                    for c in side]
+    return out
+
+
+def _named(candidates: list[Candidate], kind: drives.Drive) \
+        -> tuple[dict[str, list[str]], list[str]]:
+    """Freely named wheels (omni): anticlockwise from +x, named after their joints (W1, W2,
+    ... where those names would not be valid or unique)."""
+    ordered = sorted(candidates, key=lambda c: _bearing(c.geometry))
+    names = [_wheel_name(c.joint.name) for c in ordered]
+    if len(set(names)) < len(names) or not all(re.fullmatch(drives.WHEEL_NAME, n)
+                                               for n in names):
+        names = [f"W{i + 1}" for i in range(len(ordered))]
+    problems = [] if len(ordered) >= kind.min_wheels else [
+        f"{kind.article} {kind.name} drive needs at least {kind.min_wheels} wheels, the URDF "
+        f"has {len(ordered)}: check the wheels or choose another --drive"]
+    return {n: [c.joint.name] for n, c in zip(names, ordered, strict=True)}, problems
+
+
 def _positions(candidates: list[Candidate], kind: drives.Drive) \
         -> tuple[dict[str, list[str]], list[str]]:
+    if kind.named:
+        return _named(candidates, kind)
     if not kind.grouped:
         out: dict[str, list[str]] = {}
-        for c in candidates:
-            key = _position(kind, c.geometry.contact[0], c.geometry.contact[1])
+        for c, key in _ends(candidates, kind):
             out.setdefault(key, []).append(c.joint.name)
         return out, [f"{kind.name} needs {'at most' if key in kind.optional else 'exactly'} "
                      f"one wheel at {key}, the URDF has {len(out.get(key, []))}: set "
@@ -148,10 +201,22 @@ def _guess_drive(candidates: list[Candidate], requested: str | None) -> tuple[st
     if not candidates:
         return drives.NONE, "guess: no drive wheels found"
     angles = [_roller_angle(c.geometry) for c in candidates]
-    if len(candidates) == 4 and all(a is not None and abs(a - 45.0) < ROLLER_45 for a in angles):
-        return drives.Mecanum.name, "guess: four wheels built of rollers at about 45 deg"
-    return drives.Differential.name, f"guess: {len(candidates)} plain wheels; use --drive " \
-        "mecanum if they are mecanum wheels without modelled rollers"
+    n = len(candidates)
+    mecanum, omni = drives.DRIVES["mecanum"], drives.DRIVES["omni"]
+    if n in (4, 6) and all(a is not None and abs(a - 45.0) < ROLLER_SLACK for a in angles):
+        return mecanum.name, (f"guess: {n} wheels built of rollers at about 45 deg to their "
+                              "spin axes")
+    if n >= omni.min_wheels and all(a is not None and abs(a - 90.0) < ROLLER_SLACK
+                                    for a in angles):
+        return omni.name, (f"guess: {n} wheels built of rollers in the wheel plane (omni "
+                           "wheels)")
+    axes = [np.asarray(c.geometry.axis) for c in candidates]
+    parallel = all(abs(abs(float(a @ axes[0])) - 1.0) < 1e-6 for a in axes)
+    hint = "omni if they are omni wheels" if not parallel else \
+        "mecanum if they are mecanum wheels"
+    return drives.Differential.name, (f"guess: {n} plain wheels"
+                                      f"{'' if parallel else ' (spin axes not parallel)'}; use "
+                                      f"--drive {hint} without modelled rollers")
 
 
 def _radius_item(candidates: list[Candidate]) -> tuple[Item, list[str]]:
@@ -220,8 +285,11 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
     for key, names in positions.items():
         if kind and not kind.grouped and len(names) == 1:
             g = by_joint[names[0]]
-            wheel_items.append(Item(key, yaml_value(names[0]), f"guess: contact at "
-                                    f"({g.contact[0]:+.3f}, {g.contact[1]:+.3f}) m"))
+            where = f"guess: contact at ({g.contact[0]:+.3f}, {g.contact[1]:+.3f}) m"
+            if kind.named:
+                where += (f", {_bearing(g):.0f} deg anticlockwise from +x; the name is the "
+                          "joint's, the order the IK's")
+            wheel_items.append(Item(key, yaml_value(names[0]), where))
         else:
             ys = ", ".join(f"{by_joint[n].contact[1]:+.3f}" for n in names)
             wheel_items.append(Item(key, yaml_value(names), f"guess: contact y = {ys} m"))

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from exports import OmniExport, omni_export
 
 from generator.cli.main import main
 from generator.pipeline import describe
@@ -29,6 +30,14 @@ EXAMPLES = {
                   {"LEFT": ["left_front_wheel_joint", "left_rear_wheel_joint"],
                    "RIGHT": ["right_front_wheel_joint", "right_rear_wheel_joint"]}, 0),
     "quadruped": ([], "none", None, 12),
+    # omni wheels without modelled rollers: the user says so; named after the joints,
+    # anticlockwise from +x
+    "kiwi": (["--drive", "omni"], "omni", {"FRONT": "front_wheel_joint",
+                                           "LEFT": "left_wheel_joint",
+                                           "RIGHT": "right_wheel_joint"}, 0),
+    "hexacar": ([], "mecanum", {"LF": "LF_WHEEL_JNT", "LM": "LM_WHEEL_JNT", "LH": "LH_WHEEL_JNT",
+                                "RF": "RF_WHEEL_JNT", "RM": "RM_WHEEL_JNT",
+                                "RH": "RH_WHEEL_JNT"}, 0),
 }
 
 
@@ -65,7 +74,7 @@ def test_new_writes_the_schema_modeline_and_comments_every_guess(tmp_path: Path)
     assert first.startswith("# yaml-language-server: $schema=")
     schema = (target / "car" / first.split("$schema=", 1)[1]).resolve()
     assert schema == REPO / "schemas/robot.schema.json"
-    assert "drive: \"mecanum\"  # guess: four wheels built of rollers" in text
+    assert "drive: \"mecanum\"  # guess: 4 wheels built of rollers at about 45 deg" in text
     assert text.count("# guess: contact at") == 4
     assert "8 modelled rollers recognised" in text
 
@@ -159,3 +168,37 @@ def test_new_chooses_posture_kinematics_for_wheels_on_legs(tmp_path: Path) -> No
     assert "guess: the wheels sit on actuated joints (LF_HFE, LF_KFE, LH_HFE, LH_KFE ...)" in text
     code, data = _new(tmp_path, "car", ROBOTS / "omnicar/urdf/omnicar.urdf.xacro", [])
     assert code == 0 and "kinematics" not in data["wheels"]  # type: ignore[operator]
+
+
+def test_new_recognises_omni_wheels_by_their_rollers(tmp_path: Path) -> None:
+    """Rollers whose axes lie in the wheel plane (90 deg to the spin axis): omni wheels, at
+    any yaw, listed anticlockwise from +x with the layout guess commented per wheel."""
+    export = OmniExport(angles=(250.0, 10.0, 300.0, 140.0), rollers=8)  # URDF order != IK's
+    omni_export(tmp_path / "cad", export)
+    code, data = _new(tmp_path, "omni", tmp_path / "cad" / "urdf" / "omni.urdf", [])
+    assert code == 0
+    wheels = data["wheels"]
+    assert isinstance(wheels, dict) and wheels["drive"] == "omni"
+    assert wheels["joints"] == {"WHEEL2": "wheel2_joint", "WHEEL4": "wheel4_joint",
+                                "WHEEL1": "wheel1_joint", "WHEEL3": "wheel3_joint"}
+    assert wheels["radius"] == export.radius
+    text = (tmp_path / "omni" / "robot.yaml").read_text()
+    assert "# guess: 4 wheels built of rollers in the wheel plane (omni wheels)" in text
+    assert "WHEEL1: \"wheel1_joint\"  # guess: contact at (-0.068, -0.188) m, 250 deg " \
+        "anticlockwise from +x" in text
+    assert describe(tmp_path / "omni").ok
+
+
+def test_new_on_plain_omni_wheels_points_to_drive_omni(tmp_path: Path,
+                                                       capsys: pytest.CaptureFixture[str]) -> None:
+    """Without modelled rollers omni wheels look plain: the guess (differential) says why
+    it may be wrong, and validation then refuses the layout."""
+    urdf = ROBOTS / "kiwi" / "urdf" / "kiwi.urdf.xacro"
+    code, data = _new(tmp_path, "kiwi_plain", urdf, [])
+    assert code == 1
+    wheels = data["wheels"]
+    assert isinstance(wheels, dict) and wheels["drive"] == "differential"
+    text = (tmp_path / "kiwi_plain" / "robot.yaml").read_text()
+    assert "# guess: 3 plain wheels (spin axes not parallel); use --drive omni if they are " \
+        "omni wheels without modelled rollers" in text
+    assert "not the right position" in capsys.readouterr().err
