@@ -56,3 +56,15 @@ def test_parallel_wheels_lose_a_direction() -> None:
     assert "twist vx" in lost_direction(along_y, (0, 1, 2))
     collinear = np.array([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
     assert "twist wz" in lost_direction(collinear, (0, 1, 2))
+
+
+def test_an_ill_conditioned_layout_names_the_twist_it_barely_sees() -> None:
+    """Two wheels rolling along y almost on one line through the centre (yaw arms 0.5 and
+    0.51 m), one along x: N = J^T J = [[100, 0, 0], [0, 200, 101], [0, 101, 51.01]], so
+    det N / prod diag N = 100 / (100 * 200 * 51.01); the twist (0, -0.505, 1) moves the wheels
+    by only 0.05 rad/s."""
+    ik = np.array([[0.0, -10.0, -5.0], [0.0, -10.0, -5.1], [10.0, 0.0, 0.0]])
+    assert conditioning(ik, (0, 1, 2)) == pytest.approx(100.0 / (100.0 * 200.0 * 51.01),
+                                                        rel=1e-12)
+    assert "the twist -0.505 vy + 1 wz (conditioning 9.8e-05 of J^T J < 0.01)" in \
+        lost_direction(ik, (0, 1, 2))
