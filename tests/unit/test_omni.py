@@ -3,18 +3,32 @@ OmniKinematics) on robots/kiwi, against ros2_controllers' omni_wheel_drive_contr
 
 from __future__ import annotations
 
+import math
+from pathlib import Path
+
 import numpy as np
 import pytest
 from examples import ROOT
+from exports import OmniExport, omni_export
 
 from generator.kinematics.derive import Kinematics, conditioning, lost_direction
 from generator.pipeline import describe
 
-# ros2_controllers' omni_wheel_drive_controller for three wheels equally spaced, the first on
-# +x (wheel_offset 0), robot_radius 0.5, wheel_radius 0.1: its wheel rates for the twist
-# (vx, vy, wz) = (1, 1, 1), its wheels listed anticlockwise from +x. Its positive wheel rate
-# moves the contact clockwise about the centre.
+# ros2_controllers' omni_wheel_drive_controller (compute_and_set_wheel_velocities): N wheels
+# equally spaced anticlockwise, wheel i at theta_i = 2 pi i / N + wheel_offset, one
+# robot_radius R and wheel_radius r:
+#   rate_i = (sin(theta_i) vx - cos(theta_i) vy - R wz) / r
+# (its positive wheel rate moves the contact clockwise about the centre). For three wheels,
+# the first on +x (wheel_offset 0), R = 0.5, r = 0.1, the twist (1, 1, 1):
 REFERENCE_RATES = (-15.0, 8.660254037844386, -8.660254037844386)
+
+
+def reference_rates(n: int, offset: float, robot_radius: float, wheel_radius: float,
+                    twist: tuple[float, float, float]) -> list[float]:
+    vx, vy, wz = twist
+    return [(math.sin(2 * math.pi * i / n + offset) * vx
+             - math.cos(2 * math.pi * i / n + offset) * vy - robot_radius * wz) / wheel_radius
+            for i in range(n)]
 # The mapping to robots/kiwi: its row order is that controller's wheel order, and its joint
 # axes point outward, for which a positive rate also moves the contact clockwise (sign +1).
 ROW_OF_REFERENCE_WHEEL = (0, 1, 2)  # FRONT, LEFT, RIGHT
@@ -31,7 +45,30 @@ def kiwi() -> Kinematics:
 def test_the_kiwi_agrees_with_omni_wheel_drive_controller(kiwi: Kinematics) -> None:
     rates = np.array(kiwi.ik) @ np.array([1.0, 1.0, 1.0])
     mapped = [SIGN[i] * rates[row] for i, row in enumerate(ROW_OF_REFERENCE_WHEEL)]
+    assert reference_rates(3, 0.0, 0.5, 0.1, (1.0, 1.0, 1.0)) == pytest.approx(REFERENCE_RATES,
+                                                                             abs=1e-12)
+    # kiwi's rows are its URDF's (exact() rounds them to 1e-12; over r = 0.1, times |twist|)
     assert mapped == pytest.approx(REFERENCE_RATES, abs=1e-9)
+
+
+@pytest.mark.parametrize(("n", "offset_deg", "robot_radius", "wheel_radius"), [
+    (4, 0.0, 0.2, 0.02),  # the controller's own test configuration
+    (5, 18.0, 0.3, 0.05),
+])
+def test_equally_spaced_layouts_agree_with_omni_wheel_drive_controller(
+        n: int, offset_deg: float, robot_radius: float, wheel_radius: float,
+        tmp_path: Path) -> None:
+    """The same convention for N wheels, from a URDF written here (axes outward, as in that
+    controller: the same wheel order, sign +1), numbers unrounded."""
+    export = OmniExport(angles=tuple(offset_deg + 360.0 * i / n for i in range(n)),
+                        distance=robot_radius, hub_radius=wheel_radius, digits=15)
+    omni_export(tmp_path, export)
+    described = describe(tmp_path)
+    assert described.ok and described.kinematics is not None
+    twist = (0.4, -0.7, 1.3)
+    rates = np.array(described.kinematics.ik) @ np.array(twist)
+    expected = reference_rates(n, math.radians(offset_deg), robot_radius, wheel_radius, twist)
+    assert list(rates) == pytest.approx(expected, abs=1e-9)
 
 
 def test_the_kiwi_is_proved_and_well_conditioned(kiwi: Kinematics) -> None:
