@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 from exports import hub, stl_ascii
-from generation_support import ROBOTS, run
+from generation_support import ROBOT_NAMES, ROBOTS, run
 
 import generator
 from generator.base.resources import resource
@@ -148,7 +148,7 @@ def test_an_edited_template_is_out_of_date(
     readme = templates / "controller" / "__pkg__" / "README.md.j2"
     readme.write_text(readme.read_text(encoding="utf-8") + "One more line.\n", encoding="utf-8")
     out = _out_of_date(capsys, described)
-    assert len(described) == 4
+    assert len(described) == len(ROBOT_NAMES)
     assert "+One more line." in out
 
 
@@ -162,8 +162,9 @@ def test_another_tool_version_describes_and_reports_as_before(
         out = _out_of_date(capsys, described)
     finally:
         fresh.tool_fingerprint.cache_clear()
-    assert len(described) == 4
-    assert out.count(f"{MANIFEST} (on disk)") == 5  # every folder's manifest, nothing else
+    assert len(described) == len(ROBOT_NAMES)
+    # every folder's manifest (the robots' and the message package's), nothing else
+    assert out.count(f"{MANIFEST} (on disk)") == len(ROBOT_NAMES) + 1
     assert f'"version": "{generator.__version__}"' in out
 
 
