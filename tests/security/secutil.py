@@ -29,7 +29,7 @@ from typing import Any, Protocol, TypeVar
 import yaml
 
 ROOT = Path(__file__).resolve().parents[2]
-ROBOTS = ("omnicar", "omniquad", "quadruped", "skidsteer")
+ROBOTS = ("kiwi", "omnicar", "omniquad", "quadruped", "skidsteer")
 ORIGINALS: dict[str, bytes] = {r: (ROOT / "robots" / r / "robot.yaml").read_bytes() for r in ROBOTS}
 
 # file:line:col: — what every diagnostic line starts with.
@@ -541,7 +541,7 @@ class Mutant:
 
 # Cheapest first: hypothesis favours the first choices, and omnicar's xacro (modelled
 # rollers) costs four times the others to expand.
-BY_COST = ("skidsteer", "quadruped", "omniquad", "omnicar")
+BY_COST = ("kiwi", "skidsteer", "quadruped", "omniquad", "omnicar")
 
 
 def make_mutant(d: Draw, sentinel: Path, robots: Sequence[str] = BY_COST) -> Mutant:

@@ -84,7 +84,7 @@ class Arena:
 
 
 def make_arena(base: Path) -> Arena:
-    """Copies of the four examples and an --out holding a good generation of all of them."""
+    """Copies of the fuzzed examples and an --out holding a good generation of all of them."""
     base.mkdir(parents=True, exist_ok=True)
     robots = base / "robots"
     robots.mkdir()

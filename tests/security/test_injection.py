@@ -186,7 +186,8 @@ def _schema_patterns(node: Any, where: tuple[str, ...] = ()) -> Iterator[tuple[s
 
 # schema location of each pattern -> (path in skidsteer, a valid value, the key is the name)
 # schema path of the pattern -> (path in the description, a valid value, is a key); on
-# skidsteer, except the posture names, which need a robot with joints (omniquad).
+# skidsteer, except the posture names, which need a robot with joints (omniquad), and the
+# wheel names, free only on an omni drive (kiwi).
 PATTERNS: dict[tuple[str, ...], tuple[PathKey, str, bool]] = {
     ("properties", "name"): (("name",), "skidsteer", False),
     ("properties", "ros", "properties", "controller_name"):
@@ -209,18 +210,23 @@ PATTERNS: dict[tuple[str, ...], tuple[PathKey, str, bool]] = {
         (("postures", "stand", "service"), "stand_srv", False),
     ("properties", "safety", "properties", "heartbeat_topic"):
         (("safety", "heartbeat_topic"), "/nuc_heartbeat", False),
+    # the wheel names of an omni drive are free (capitals): on kiwi
+    ("properties", "wheels", "properties", "joints", "propertyNames"):
+        (("wheels", "joints", "FRONT"), "FRONT", True),
 }
 ON_OMNIQUAD = ("postures",)
+ON_KIWI = ("wheels",)
 
 
 def test_every_schema_pattern_is_enforced(tmp_path: Path) -> None:
     assert set(_schema_patterns(schema.schema())) == set(PATTERNS)  # a new pattern needs a case
     paths = {robot: copy_robot(robot, tmp_path / "robots") / "robot.yaml"
-             for robot in ("skidsteer", "omniquad")}
+             for robot in ("skidsteer", "omniquad", "kiwi")}
     (paths["skidsteer"].parent / "unused").mkdir()
     problems = []
     for (path, valid, key) in PATTERNS.values():
-        robot = "omniquad" if path[0] in ON_OMNIQUAD else "skidsteer"
+        robot = "omniquad" if path[0] in ON_OMNIQUAD else "kiwi" if path[0] in ON_KIWI else \
+            "skidsteer"
         yaml_path = paths[robot]
         for value, expect in [(valid, 0), (valid + "\n", 1), ("\n" + valid, 1),
                               (valid + "-x", 1), (valid + " ", 1), ("9" + valid, 1)]:
