@@ -254,6 +254,7 @@ class OmniExport:
     angles: tuple[float, ...] = (0.0, 120.0, 240.0)  # wheel directions from the centre [deg]
     distance: float = 0.2  # of the wheel joint origins from the centre [m]
     hub_radius: float = 0.04  # the hub mesh (the radius without modelled rollers)
+    hub_radii: tuple[float, ...] = ()  # per wheel instead (each its own mesh), no rollers
     rollers: int = 0
     roller_centre: float = 0.04  # distance of the roller origins from the spin axis
     roller_radius: float = 0.01
@@ -275,8 +276,14 @@ class OmniExport:
         return (r(self.roller_centre * math.cos(phi), self.digits),
                 r(-self.roller_centre * math.sin(phi), self.digits), r(phi, self.digits))
 
+    def wheel_radius(self, i: int) -> float:
+        return self.hub_radii[i] if self.hub_radii else self.radius
+
     @property
     def radius(self) -> float:
+        """The mean wheel radius (every wheel's, unless hub_radii differ)."""
+        if self.hub_radii:
+            return sum(self.hub_radii) / len(self.hub_radii)
         if not self.rollers:
             return self.hub_radius
         return max(math.hypot(x, z) for x, z, _ in map(self.roller, range(self.rollers))) + \
@@ -295,19 +302,23 @@ def omni_export(root: Path, e: OmniExport = OmniExport()) -> Path:
     (root / "meshes").mkdir(parents=True, exist_ok=True)
     (root / "meshes" / "hub.stl").write_text(stl_ascii(hub(e.hub_radius, 0.02)),
                                              encoding="ascii")
+    for i, r in enumerate(e.hub_radii):
+        (root / "meshes" / f"hub{i + 1}.stl").write_text(stl_ascii(hub(r, 0.02)),
+                                                         encoding="ascii")
     (root / "urdf").mkdir(parents=True, exist_ok=True)
     parts, names = [], []
     for i in range(len(e.angles)):
         x, y, yaw = e.joint(i)
         name = f"wheel{i + 1}"
         names.append(name)
+        mesh = f"hub{i + 1}.stl" if e.hub_radii else "hub.stl"
         parts.append(f'''  <joint name="{name}_joint" type="continuous">
     <parent link="base_link"/><child link="{name}_link"/>
     <origin xyz="{x} {y} 0" rpy="0 0 {yaw}"/><axis xyz="0 1 0"/>
   </joint>
   <link name="{name}_link">
     <visual><origin xyz="0 -0.01 0" rpy="0 0 0"/>
-      <geometry><mesh filename="../meshes/hub.stl"/></geometry></visual>
+      <geometry><mesh filename="../meshes/{mesh}"/></geometry></visual>
     {_inertial(0.1, 4e-5, 8e-5, 4e-5)}
   </link>''')
         for k in range(e.rollers):

@@ -487,7 +487,9 @@ def _derive(robot: Robot) -> Kinematics:
     params = None
     if chosen is not None:
         geometry = [with_radius(g, chosen[0]) for g in geometry]
-        rows = _rows(kind, geometry, chosen[0])  # now with each wheel's contact and radius
+        # now with each wheel's contact and radius: its ratio to the URDF's mean (a declared
+        # radius scales every wheel; without URDF radii, the declared one is every wheel's)
+        rows = _rows(kind, geometry, _urdf_radius(geometry) or chosen[0])
         params = kind.parameters(robot, geometry, rows, diags.add, chosen[0],
                                  {"radius": chosen[1]}, measured)
     if params is None:

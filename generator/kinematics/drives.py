@@ -166,7 +166,8 @@ class FixedDrive:
         return 0
 
     def row(self, g: WheelGeometry, radius: float) -> WheelRow:
-        """The IK row of the wheel `g` (`radius`: the IK's, wheel_rad)."""
+        """The IK row of the wheel `g` (`radius`: the URDF's mean wheel radius, each wheel's
+        ratio to it kept where the drive has per-wheel radii)."""
         w = g.wheel
         sy = 1 if w.left else -1
         sx = self.model.positions[w.position][0]
@@ -337,7 +338,8 @@ class DifferentialKinematics(FixedDrive):
 
 class OmniKinematics(FixedDrive):
     """rate_i = (d_i . (v + wz x p_i)) / (r s_i): p_i the contact point, d_i the rolling
-    direction for a positive joint rate, s_i the wheel's radius over wheel_rad, all the URDF's.
+    direction for a positive joint rate, s_i the wheel's radius over the mean of the URDF's
+    (r = wheel_rad: the mean, or the declared radius), all the URDF's.
     The rollers free the axial direction, so this is the only constraint per wheel."""
 
     model = drives.DRIVES["omni"]

@@ -146,8 +146,9 @@ def deviations(robot: Robot, geometry: Sequence[WheelGeometry], rhos: Sequence[i
     each row's sx, 0 for a middle wheel; all corners when not given)."""
     w = robot.wheels
     out: list[Deviation] = []
-    if drives.DRIVES[ik.drive].named:  # the IK is each wheel's own URDF geometry
-        return out
+    if drives.DRIVES[ik.drive].named:  # the IK is each wheel's own URDF geometry: only a
+        out = _scaled_radii(geometry, ik, w.geometry_tolerance)  # declared radius can differ
+        return [d for d in out if reported(d)]
     for g, rho, sx in zip(geometry, rhos, ends or [1] * len(geometry), strict=True):
         out += _radius(g, ik, w.geometry_tolerance)
         if drives.DRIVES[ik.drive].rollers:  # corners of a rectangle (or its middle), rollers
@@ -179,6 +180,19 @@ def _radius(g: WheelGeometry, ik: IkLayout, tol: float) -> list[Deviation]:
         return []
     return [Deviation("radius", g.wheel, g.radius, ik.radius, tol,
                       f"{percent(g.radius / ik.radius - 1)} in every column of its row")]
+
+
+def _scaled_radii(geometry: Sequence[WheelGeometry], ik: IkLayout, tol: float) \
+        -> list[Deviation]:
+    """Wheels of their own radii (omni): each is the IK radius times its ratio to the URDF's
+    mean, so they deviate only by a declared radius that is not that mean."""
+    radii = [g.radius for g in geometry if g.radius is not None]
+    if len(radii) != len(geometry):
+        return []
+    mean = sum(radii) / len(radii)
+    return [Deviation("radius", g.wheel, g.radius, ik.radius * g.radius / mean, tol,
+                      f"{percent(mean / ik.radius - 1)} in every column of its row")
+            for g in geometry if g.radius is not None]
 
 
 def _rectangle(g: WheelGeometry, ik: IkLayout, tol: float) -> list[Deviation]:

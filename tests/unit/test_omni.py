@@ -105,3 +105,29 @@ def test_an_ill_conditioned_layout_names_the_twist_it_barely_sees() -> None:
                                                         rel=1e-12)
     assert "the twist -0.505 vy + 1 wz (conditioning 9.8e-05 of J^T J < 0.01)" in \
         lost_direction(ik, (0, 1, 2))
+
+
+def test_wheels_of_different_radii_keep_their_ratios(tmp_path: Path) -> None:
+    """Each row over its own radius: wheel_rad is the mean (the runtime parameter scales all
+    wheels); a declared radius scales them too, and is judged against the URDF's mean."""
+    export = OmniExport(hub_radii=(0.04, 0.05, 0.06))
+    omni_export(tmp_path, export)
+    described = describe(tmp_path)
+    assert described.ok and described.kinematics is not None
+    kin = described.kinematics
+    assert kin.params is not None and kin.params.radius == pytest.approx(0.05, abs=1e-12)
+    assert [r.scale for r in kin.rows] == pytest.approx([0.8, 1.0, 1.2], abs=1e-12)
+    expected = [export.row(i, export.wheel_radius(i)) for i in range(3)]
+    assert np.max(np.abs(np.asarray(kin.ik) - np.asarray(expected))) < 1e-9
+    assert all(c.ok for c in kin.checks)
+    description = tmp_path / "robot.yaml"
+    description.write_text(description.read_text() + "  radius: 0.0505\n", encoding="utf-8")
+    declared = describe(tmp_path)
+    assert declared.ok and declared.kinematics is not None
+    # 0.0505 scales every wheel: rate = row / (0.0505 * ratio), 1 % below the URDF's
+    assert np.asarray(declared.kinematics.ik) == pytest.approx(
+        np.asarray(kin.ik) * 0.05 / 0.0505, abs=1e-9)
+    warnings = [d.message for d in declared.diagnostics if d.severity.name == "WARNING"]
+    assert warnings == ["0.0505 differs from the URDF wheel radius = 0.05 by 500 µm "
+                        "(wheel3_joint: 600 µm); every wheel rate is 0.99 % off; within "
+                        "wheels.geometry_tolerance (1.0 mm)"]
