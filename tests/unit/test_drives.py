@@ -44,8 +44,11 @@ SKID_6 = tuple(_row("differential", p, s) for p, s in (
 MECANUM_3 = tuple(_row("mecanum", p, 1) for p in ("LF", "LH", "RF"))
 MECANUM_6 = tuple(_row("mecanum", p, s) for p, s in (
     ("LF", 1), ("LF", -1), ("LH", 1), ("RF", -1), ("RH", 1), ("RH", -1)))
+# a six-wheel base: the corners and the middle pair LM, RM (right wheels about -y)
+MECANUM_MIDDLE = tuple(_row("mecanum", p, 1 if p[0] == "L" else -1)
+                       for p in ("LF", "LM", "LH", "RF", "RM", "RH"))
 CASES = [("differential", SKID_6, SKID), ("mecanum", MECANUM_3, MECANUM),
-         ("mecanum", MECANUM_6, MECANUM)]
+         ("mecanum", MECANUM_6, MECANUM), ("mecanum", MECANUM_MIDDLE, MECANUM)]
 
 
 def test_the_schema_is_the_registrys() -> None:
