@@ -203,7 +203,8 @@ def _guess_drive(candidates: list[Candidate], requested: str | None) -> tuple[st
     angles = [_roller_angle(c.geometry) for c in candidates]
     n = len(candidates)
     mecanum, omni = drives.DRIVES[drives.Mecanum.name], drives.DRIVES[drives.Omni.name]
-    if n in (len(mecanum.required), len(mecanum.positions)) and all(a is not None and abs(a - 45.0) < ROLLER_SLACK for a in angles):
+    if n in (len(mecanum.required), len(mecanum.positions)) and all(
+            a is not None and abs(a - 45.0) < ROLLER_SLACK for a in angles):
         return mecanum.name, (f"guess: {n} wheels built of rollers at about 45 deg to their "
                               "spin axes")
     if n >= omni.min_wheels and all(a is not None and abs(a - 90.0) < ROLLER_SLACK
