@@ -255,6 +255,9 @@ class OmniExport:
     distance: float = 0.2  # of the wheel joint origins from the centre [m]
     hub_radius: float = 0.04  # the hub mesh (the radius without modelled rollers)
     hub_radii: tuple[float, ...] = ()  # per wheel instead (each its own mesh), no rollers
+    legs: bool = False  # each wheel below a leg joint leg<i>_joint
+    leg_axis: str = "1 0 0"  # of the leg joints, in the wheel's frame (the spin axis is y)
+    leg_length: float = 0.1  # from the leg joint down to the wheel joint
     rollers: int = 0
     roller_centre: float = 0.04  # distance of the roller origins from the spin axis
     roller_radius: float = 0.01
@@ -312,9 +315,18 @@ def omni_export(root: Path, e: OmniExport = OmniExport()) -> Path:
         name = f"wheel{i + 1}"
         names.append(name)
         mesh = f"hub{i + 1}.stl" if e.hub_radii else "hub.stl"
+        parent, origin, rpy = "base_link", f"{x} {y} 0", f"0 0 {yaw}"
+        if e.legs:  # at leg<i>_joint = 0 the wheel is where it is without legs
+            parts.append(f'''  <joint name="leg{i + 1}_joint" type="revolute">
+    <parent link="base_link"/><child link="leg{i + 1}_link"/>
+    <origin xyz="{x} {y} {e.leg_length}" rpy="0 0 {yaw}"/><axis xyz="{e.leg_axis}"/>
+    <limit lower="-1.0" upper="1.0" effort="20" velocity="5"/>
+  </joint>
+  <link name="leg{i + 1}_link">{_inertial(0.2, 2e-4, 2e-4, 1e-4)}</link>''')
+            parent, origin, rpy = f"leg{i + 1}_link", f"0 0 {-e.leg_length}", "0 0 0"
         parts.append(f'''  <joint name="{name}_joint" type="continuous">
-    <parent link="base_link"/><child link="{name}_link"/>
-    <origin xyz="{x} {y} 0" rpy="0 0 {yaw}"/><axis xyz="0 1 0"/>
+    <parent link="{parent}"/><child link="{name}_link"/>
+    <origin xyz="{origin}" rpy="{rpy}"/><axis xyz="0 1 0"/>
   </joint>
   <link name="{name}_link">
     <visual><origin xyz="0 -0.01 0" rpy="0 0 0"/>
@@ -347,6 +359,14 @@ def omni_export(root: Path, e: OmniExport = OmniExport()) -> Path:
 </robot>
 ''', encoding="utf-8")
     joints = ", ".join(f"W{i + 1}: {n}_joint" for i, n in enumerate(names))
+    legs = [f"leg{i + 1}_joint" for i in range(len(names))] if e.legs else []
+    posture = f"""  kinematics: posture
+joints: [{", ".join(legs)}]
+postures:
+  crouch:
+    duration: 2.0
+    joints: {{{", ".join(f"{j}: 0.3" for j in legs)}}}
+""" if legs else ""
     description = root / "robot.yaml"
     description.write_text(f"""schema_version: 1
 name: omni
@@ -356,5 +376,5 @@ urdf:
 wheels:
   drive: omni
   joints: {{{joints}}}
-""", encoding="utf-8")
+{posture}""", encoding="utf-8")
     return description

@@ -93,6 +93,9 @@ def test_a_vendor_differential_base_with_rounded_rpy_generates_passing_tests(
 OMNI_CASES = {
     "kiwi_hub_meshes": OmniExport(),
     "four_unequal_rollers": OmniExport(angles=(10.0, 140.0, 250.0, 300.0), rollers=8),
+    # each wheel on a leg swinging it in and out (posture kinematics); the fixed rows are
+    # those at the nominal posture (crouch: every leg at 0.3 rad), not at the rounded joints
+    "legs_posture": OmniExport(legs=True),
 }
 # exact() (generator/kinematics/drives.py) rounds each contact coordinate and rolling
 # component to 1e-12; a row entry sums at most four such terms (|p| <= 0.2 m) over r >= 0.04 m
@@ -109,8 +112,13 @@ def test_an_omni_cad_export_is_its_urdf_physics(case: str, tmp_path: Path) -> No
     kin = result.kinematics
     assert kin is not None and kin.params is not None
     assert kin.params.radius == export.radius
-    expected = [export.row(i, export.radius) for i in range(len(export.angles))]
-    assert np.max(np.abs(np.asarray(kin.ik) - np.asarray(expected))) < ROUNDING
+    if not export.legs:
+        expected = [export.row(i, export.radius) for i in range(len(export.angles))]
+        assert np.max(np.abs(np.asarray(kin.ik) - np.asarray(expected))) < ROUNDING
+    else:  # J(q) from the chains: at the nominal posture the fixed rows, within the bound
+        assert kin.posture is not None
+        assert np.all(np.abs(np.asarray(kin.controller_ik) - np.asarray(kin.ik))
+                      <= np.asarray(kin.bound))
     checks = {c.name: c for c in kin.checks}
     assert all(c.ok for c in checks.values()), [c for c in checks.values() if not c.ok]
     no_slip = checks["pinocchio_no_slip"]
@@ -120,8 +128,12 @@ def test_an_omni_cad_export_is_its_urdf_physics(case: str, tmp_path: Path) -> No
 
 
 @pytest.mark.cpp
-def test_an_omni_cad_export_generates_a_package_whose_tests_pass(tmp_path: Path) -> None:
+@pytest.mark.parametrize("case", ["four_unequal_rollers", "legs_posture"])
+def test_an_omni_cad_export_generates_a_package_whose_tests_pass(case: str,
+                                                                 tmp_path: Path) -> None:
     robot_dir = tmp_path / "robot"
-    omni_export(robot_dir, OMNI_CASES["four_unequal_rollers"])
+    omni_export(robot_dir, OMNI_CASES[case])
     listed = compile_and_run_core_tests(robot_dir, "omni", tmp_path)
     assert "IkMatrixMatchesCasadi" in listed
+    if OMNI_CASES[case].legs:
+        assert "NominalPostureIsTheFixedClosedFormWithinTheTolerances" in listed
