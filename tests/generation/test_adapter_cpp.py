@@ -73,11 +73,19 @@ def _mecanum_quiet(d: dict[str, Any]) -> None:
     d.pop("distributors", None)
 
 
+def _omni_motors(d: dict[str, Any]) -> None:
+    """An omni base on real hardware, its safety supervisor on, filtered twist."""
+    _differential_motors(d)
+    d["safety"] = {"enabled": True}
+    d["wheels"]["twist_filter"] = {"enabled": True, "cutoff_frequency": 2.0}
+
+
 SYNTHETIC: dict[str, tuple[str, Callable[[dict[str, Any]], None]]] = {
     "sim_legs": ("omniquad", _sim_legs),
     "no_safety_postures": ("quadruped", _no_safety_postures),
     "differential_motors": ("skidsteer", _differential_motors),
     "mecanum_quiet": ("omnicar", _mecanum_quiet),
+    "omni_motors": ("kiwi", _omni_motors),
 }
 
 
