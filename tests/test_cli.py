@@ -18,6 +18,8 @@ from generator.cli import main as cli
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES_OK = [
+    "ok: robots/hexacar (6 wheels mecanum, 0 joints)",
+    "ok: robots/kiwi (3 wheels omni, 0 joints)",
     "ok: robots/omnicar (4 wheels mecanum, 0 joints)",
     "ok: robots/omniquad (4 wheels mecanum, 8 joints)",
     "ok: robots/quadruped (no wheels, 12 joints)",
