@@ -34,7 +34,14 @@ class DifferentialGeometry:
     track_width: float | None  # [m]
 
 
-DriveGeometry = MecanumGeometry | DifferentialGeometry
+@dataclass(frozen=True)
+class OmniGeometry:
+    """An omni base declares no geometry: each wheel's contact point, rolling direction and
+    radius are the URDF's."""
+
+
+DriveGeometry = MecanumGeometry | DifferentialGeometry | OmniGeometry
+WHEEL_NAME = "^[A-Z][A-Z0-9_]*$"  # a freely named wheel (drives with `named` positions)
 
 
 class Drive:
@@ -52,6 +59,16 @@ class Drive:
     # wheels.* key <- the omni_controller (seed) parameters it is migrated from; two seeds
     # make an {x, y} mapping
     seeds: ClassVar[tuple[tuple[str, tuple[str, ...]], ...]]
+    # The wheels are named freely (wheels.joints: {name: joint}, in IK row order, at least
+    # `min_wheels`) instead of at the fixed `positions`; where each sits is the URDF's.
+    named: ClassVar[bool] = False
+    min_wheels: ClassVar[int] = 0
+    # positions a description may leave out (the others are required)
+    optional: ClassVar[tuple[str, ...]] = ()
+
+    @property
+    def required(self) -> tuple[str, ...]:
+        return tuple(p for p in self.positions if p not in self.optional)
 
     @property
     def holonomic(self) -> bool:
@@ -63,34 +80,49 @@ class Drive:
         """The observable columns (vx 0, vy 1, wz 2) of the IK."""
         return tuple("xyz".index(a) for a in self.axes)
 
+    @property
+    def article(self) -> str:
+        return "an" if self.name[0] in "aeiou" else "a"
+
     def left(self, position: str) -> bool:
-        return self.positions[position][1] > 0
+        return self.positions.get(position, (0, 0))[1] > 0
 
     def geometry(self, wheels: Mapping[str, Any]) -> DriveGeometry:
         raise NotImplementedError
 
     def schema(self) -> dict[str, Any]:
         """The `allOf` entry of wheels in schemas/robot.schema.json for this drive."""
-        names = list(self.positions)
-        value = {"type": "array"} if self.grouped else {"type": "string"}
         others = [k for d in DRIVES.values() if d is not self for k in d.keys
                   if k not in self.keys]
         return {"if": {"properties": {"drive": {"const": self.name}}, "required": ["drive"]},
-                "then": {"description": f"a {self.name} drive needs {self.needs}",
+                "then": {"description": f"{self.article} {self.name} drive needs {self.needs}",
                          "required": ["joints"], "properties": {
-                    "joints": {"required": names, "propertyNames": {"enum": names},
-                               "additionalProperties": value},
+                    "joints": self.joints_schema(),
                     **{k: {"not": {}} for k in dict.fromkeys(others)}}}}
+
+    def joints_schema(self) -> dict[str, Any]:
+        value = {"type": "array"} if self.grouped else {"type": "string"}
+        if self.named:
+            return {"minProperties": self.min_wheels, "additionalProperties": value}
+        return {"required": list(self.required), "propertyNames": {"enum": list(self.positions)},
+                "additionalProperties": value}
 
 
 class Mecanum(Drive):
+    """Four wheels at the corners of a rectangle (LF, LH, RF, RH), rollers in the X pattern,
+    and optionally a middle pair (LM, RM: six wheels) on the y axis of the base, its rollers
+    like the front pair's."""
+
     name = "mecanum"
-    positions = MappingProxyType({"LF": (1, 1), "LH": (-1, 1), "RF": (1, -1), "RH": (-1, -1)})
+    positions = MappingProxyType({"LF": (1, 1), "LM": (0, 1), "LH": (-1, 1),
+                                  "RF": (1, -1), "RM": (0, -1), "RH": (-1, -1)})
+    optional = ("LM", "RM")
     grouped = False
     axes = "xyz"
     rollers = True
     keys = ("driveshaft", "mecanum_angle")
-    needs = "the wheel joints LF, LH, RF and RH, one joint each"
+    needs = ("the wheel joints LF, LH, RF and RH (and LM, RM for a middle pair), one joint "
+             "each")
     seeds = (("driveshaft", ("driveshaft_x", "driveshaft_y")),
              ("mecanum_angle", ("mecanum_angle",)))
     # The roller angles the controller accepts (its parameter row renders both rules): within
@@ -113,6 +145,12 @@ class Mecanum(Drive):
                     "unobservable; use an angle at least 6 deg from 90")
         return ""
 
+    @staticmethod
+    def diagonal(sx: int, sy: int) -> int:
+        """The roller diagonal rho of the wheel at (sx, sy): the X pattern sx sy at the
+        corners (LF, RH +1; LH, RF -1), the front pair's (sy) in the middle."""
+        return sx * sy if sx else sy
+
     def geometry(self, wheels: Mapping[str, Any]) -> MecanumGeometry:
         shaft = wheels.get("driveshaft")
         return MecanumGeometry((float(shaft["x"]), float(shaft["y"])) if shaft else None,
@@ -134,7 +172,26 @@ class Differential(Drive):
         return DifferentialGeometry(None if width is None else float(width))
 
 
-DRIVES: dict[str, Drive] = {d.name: d for d in (Mecanum(), Differential())}
+class Omni(Drive):
+    """Omni wheels (rollers at 90 deg to the wheel plane) anywhere: each wheel constrains
+    only the velocity along its rolling direction at its contact point."""
+
+    name = "omni"
+    positions = MappingProxyType({})
+    named = True
+    min_wheels = 3
+    grouped = False
+    axes = "xyz"
+    rollers = False  # the contact roller is along the wheel axis: free, not a constraint
+    keys = ()
+    needs = "three or more wheel joints, named freely ({W1: joint, W2: joint, W3: joint})"
+    seeds = ()
+
+    def geometry(self, wheels: Mapping[str, Any]) -> OmniGeometry:
+        return OmniGeometry()
+
+
+DRIVES: dict[str, Drive] = {d.name: d for d in (Mecanum(), Differential(), Omni())}
 NAMES = (*DRIVES, NONE)  # what wheels.drive accepts
 # Every wheel position of every drive, in the order the description lists them
 POSITIONS = tuple(dict.fromkeys(p for d in DRIVES.values() for p in d.positions))
@@ -158,5 +215,7 @@ def schema_fragments() -> list[dict[str, Any]]:
     return [*(d.schema() for d in DRIVES.values()),
             {"if": {"not": {"properties": {"drive": {"enum": list(DRIVES)}},
                             "required": ["drive"]}},
-             "then": {"properties": {k: {"not": {}} for k in dict.fromkeys(
-                 ["radius", *only_ik, "mode", "twist_filter", "kinematics"])}}}]
+             "then": {"properties": {
+                 "joints": {"propertyNames": {"enum": list(POSITIONS)}},
+                 **{k: {"not": {}} for k in dict.fromkeys(
+                     ["radius", *only_ik, "mode", "twist_filter", "kinematics"])}}}}]

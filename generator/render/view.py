@@ -94,6 +94,11 @@ class WheelRowView:
     sx: int
     sy: int
     rho: int
+    # for people (README): the sign as the IK applies it ("URDF" for freely named wheels,
+    # whose row is the URDF's rolling direction), the contact point and rolling direction
+    sign_text: str = ""
+    contact: str = ""
+    rolling: str = ""
 
 
 @dataclass(frozen=True)
@@ -194,6 +199,8 @@ class ControllerView:
     lpf_cutoff: str
     joints_reference_timeout: str
     wheels_reference_timeout: str
+    # A small twist that moves the first wheel (C++ initialiser): the staleness test
+    first_wheel_twist: str
     # runtime tunables (defaults: this robot's values)
     wheel_radius: str
     driveshaft_x: str
@@ -370,6 +377,24 @@ def _urdf_root(robot: Robot) -> ET.Element:
     return root
 
 
+def _wheel_rows(robot: Robot, kin: Kinematics) -> tuple[WheelRowView, ...]:
+    named = bool(robot.wheels.type and robot.wheels.type.named)
+    return tuple(WheelRowView(
+        r.position, r.joint, r.sign, r.sx, r.sy, r.rho,
+        "URDF" if named else ("+1" if r.sign > 0 else "-1"),
+        f"({g.contact[0]:+.4f}, {g.contact[1]:+.4f})",
+        f"({g.rolling[0]:+.3f}, {g.rolling[1]:+.3f})") for r, g in zip(kin.rows, kin.geometry,
+                                                                         strict=True))
+
+
+def _first_wheel_twist(kin: Kinematics) -> str:
+    """0.1 along the first twist axis the first IK row depends on (vx on the examples'
+    layouts; an omni wheel on the x axis rolls along y)."""
+    first = kin.ik[0] if kin.ik else (1.0, 0.0, 0.0)
+    axis = next((k for k, value in enumerate(first) if value != 0.0), 0)
+    return ", ".join("0.1" if k == axis else "0.0" for k in range(3))
+
+
 def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     motors = _motors(robot)
     commands, states = _interfaces(robot)
@@ -410,8 +435,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         motors=motors,
         wheels=tuple(m for m in motors if m.wheel),
         joints=tuple(m for m in motors if not m.wheel),
-        wheel_rows=tuple(WheelRowView(r.position, r.joint, r.sign, r.sx, r.sy, r.rho)
-                         for r in kin.rows),
+        wheel_rows=_wheel_rows(robot, kin),
         wheel_positions=tuple((k, tuple(v)) for k, v in positions.items()),
         second_encoders=tuple(m for m in motors if m.second_encoder >= 0),
         distributors=robot.distributors,
@@ -427,6 +451,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         lpf_cutoff=yaml_double(w.twist_filter.cutoff_frequency),
         joints_reference_timeout=yaml_double(robot.command.joints_reference_timeout),
         wheels_reference_timeout=yaml_double(robot.command.wheels_reference_timeout),
+        first_wheel_twist=_first_wheel_twist(kin),
         wheel_radius=yaml_double(p.radius if p else w.radius or 0.05),
         driveshaft_x=_opt(p.driveshaft_x if p else None),
         driveshaft_y=_opt(p.driveshaft_y if p else None),
