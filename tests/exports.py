@@ -201,19 +201,24 @@ wheels:
 """
 
 
-def differential_export(root: Path, rpy: str = "-1.57 0 0", suffix: str = ".urdf") -> Path:
+def differential_export(root: Path, rpy: str = "-1.57 0 0", suffix: str = ".urdf",
+                        rear_radius: float | None = None) -> Path:
     """A TurtleBot-style base: wheel joints rotated by `rpy` (axis z), cylinder wheels of
-    radius 0.033 at y = +-0.08, base_footprint below base_link."""
+    radius 0.033 at y = +-0.08, base_footprint below base_link; with `rear_radius` a second
+    wheel a side at x = -0.1 of that radius, its centre higher or lower so that every wheel
+    touches the ground at z = -0.010."""
     (root / "urdf").mkdir(parents=True, exist_ok=True)
     wheels = []
-    for side, y in (("left", 0.08), ("right", -0.08)):
-        wheels.append(f'''  <joint name="wheel_{side}_joint" type="continuous">
-    <parent link="base_link"/><child link="wheel_{side}_link"/>
-    <origin xyz="0.0 {y} 0.023" rpy="{rpy}"/><axis xyz="0 0 1"/>
+    spots = [("", 0.0, 0.033)] + ([("rear_", -0.1, rear_radius)] if rear_radius else [])
+    for (prefix, x, r), (side, y) in [(s, t) for s in spots
+                                      for t in (("left", 0.08), ("right", -0.08))]:
+        wheels.append(f'''  <joint name="{prefix}wheel_{side}_joint" type="continuous">
+    <parent link="base_link"/><child link="{prefix}wheel_{side}_link"/>
+    <origin xyz="{x} {y} {round(r - 0.010, 9)}" rpy="{rpy}"/><axis xyz="0 0 1"/>
   </joint>
-  <link name="wheel_{side}_link">
+  <link name="{prefix}wheel_{side}_link">
     <collision><origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder length="0.018" radius="0.033"/></geometry></collision>
+      <geometry><cylinder length="0.018" radius="{r}"/></geometry></collision>
     {_inertial(0.028, 1.1e-5, 1.1e-5, 2.1e-5)}
   </link>''')
     joined = "\n".join(wheels)
@@ -230,6 +235,9 @@ def differential_export(root: Path, rpy: str = "-1.57 0 0", suffix: str = ".urdf
 {joined}
 </robot>
 ''', encoding="utf-8")
+    rear = bool(rear_radius)
+    left = "wheel_left_joint" + (", rear_wheel_left_joint" if rear else "")
+    right = "wheel_right_joint" + (", rear_wheel_right_joint" if rear else "")
     description = root / "robot.yaml"
     description.write_text(f"""schema_version: 1
 name: base
@@ -238,7 +246,7 @@ urdf:
   file: urdf/base{suffix}
 wheels:
   drive: differential
-  joints: {{LEFT: [wheel_left_joint], RIGHT: [wheel_right_joint]}}
+  joints: {{LEFT: [{left}], RIGHT: [{right}]}}
   twist_limits: {{x: 0.22, y: 0.0, z: 2.84}}
 """, encoding="utf-8")
     return description

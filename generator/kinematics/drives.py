@@ -16,6 +16,7 @@ The fixed function (`fixed_function`) stacks the rows of any number of wheels in
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -49,7 +50,7 @@ class WheelRow:
     # Drives whose wheels are named freely (omni): the wheel's own URDF geometry, rounded
     contact: tuple[float, float] = (0.0, 0.0)  # (x, y) in base_link [m]
     rolling: tuple[float, float] = (0.0, 0.0)  # unit, for a positive joint rate
-    scale: float = 1.0  # its radius / wheel_rad
+    scale: float = 1.0  # its radius / the URDF's mean (drives with own radii), else 1
 
 
 @dataclass(frozen=True)
@@ -308,18 +309,24 @@ def _roller_angle(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequenc
 
 
 class DifferentialKinematics(FixedDrive):
-    """rate_i = s_i / r (vx - sy_i (track / 2) wz)."""
+    """rate_i = s_i / (r q_i) (vx - sy_i (track / 2) wz), q_i the wheel's radius over the
+    mean of the URDF's (1 when all are equal)."""
 
     model = drives.DRIVES["differential"]
     runtime = (RADIUS, Runtime("track_width", "track_width"))
     guards = ()
+
+    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+        own = g.radius / radius if g.radius is not None else 1.0  # its ratio to the mean
+        return dataclasses.replace(super().row(g, radius), scale=exact(own))
 
     def symbols(self, p: Symbols) -> dict[str, Any]:
         return {"r": p["wheel_rad"], "t": p["track_width"]}
 
     def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
         vx, _, wz = twist
-        return row.sign * (vx - row.sy * (g["t"] / 2) * wz) / g["r"]
+        r = g["r"] if row.scale == 1.0 else g["r"] * row.scale
+        return row.sign * (vx - row.sy * (g["t"] / 2) * wz) / r
 
     def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
         return row.sx * g["lx"], row.sy * g["t"] / 2, None

@@ -146,11 +146,14 @@ def deviations(robot: Robot, geometry: Sequence[WheelGeometry], rhos: Sequence[i
     each row's sx, 0 for a middle wheel; all corners when not given)."""
     w = robot.wheels
     out: list[Deviation] = []
-    if drives.DRIVES[ik.drive].named:  # the IK is each wheel's own URDF geometry: only a
-        out = _scaled_radii(geometry, ik, w.geometry_tolerance)  # declared radius can differ
+    kind = drives.DRIVES[ik.drive]
+    if kind.own_radii:  # each wheel its own radius: only a declared radius can differ
+        out += _scaled_radii(geometry, ik, w.geometry_tolerance)
+    if kind.named:  # the IK is each wheel's own URDF geometry
         return [d for d in out if reported(d)]
     for g, rho, sx in zip(geometry, rhos, ends or [1] * len(geometry), strict=True):
-        out += _radius(g, ik, w.geometry_tolerance)
+        if not kind.own_radii:
+            out += _radius(g, ik, w.geometry_tolerance)
         if drives.DRIVES[ik.drive].rollers:  # corners of a rectangle (or its middle), rollers
             out += _rectangle(g, ik, w.geometry_tolerance) if sx else \
                 _middle(g, ik, w.geometry_tolerance)
@@ -184,8 +187,8 @@ def _radius(g: WheelGeometry, ik: IkLayout, tol: float) -> list[Deviation]:
 
 def _scaled_radii(geometry: Sequence[WheelGeometry], ik: IkLayout, tol: float) \
         -> list[Deviation]:
-    """Wheels of their own radii (omni): each is the IK radius times its ratio to the URDF's
-    mean, so they deviate only by a declared radius that is not that mean."""
+    """Wheels of their own radii (omni, differential): each is the IK radius times its ratio
+    to the URDF's mean, so they deviate only by a declared radius that is not that mean."""
     radii = [g.radius for g in geometry if g.radius is not None]
     if len(radii) != len(geometry):
         return []

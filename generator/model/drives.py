@@ -65,6 +65,9 @@ class Drive:
     min_wheels: ClassVar[int] = 0
     # positions a description may leave out (the others are required)
     optional: ClassVar[tuple[str, ...]] = ()
+    # each wheel keeps its URDF radius (its ratio to the mean scales with wheel_rad), else the
+    # IK assumes one radius for all and judges each wheel's against it
+    own_radii: ClassVar[bool] = False
 
     @property
     def required(self) -> tuple[str, ...]:
@@ -164,6 +167,7 @@ class Differential(Drive):
     axes = "xz"
     rollers = False
     keys = ("track_width",)
+    own_radii = True  # several wheels a side, of different radii
     needs = "the wheel joints LEFT and RIGHT, a list of joints each"
     seeds = (("track_width", ("track_width",)),)
 
@@ -179,6 +183,7 @@ class Omni(Drive):
     name = "omni"
     positions = MappingProxyType({})
     named = True
+    own_radii = True
     min_wheels = 3
     grouped = False
     axes = "xyz"

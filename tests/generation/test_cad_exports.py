@@ -137,3 +137,29 @@ def test_an_omni_cad_export_generates_a_package_whose_tests_pass(case: str,
     assert "IkMatrixMatchesCasadi" in listed
     if OMNI_CASES[case].legs:
         assert "NominalPostureIsTheFixedClosedFormWithinTheTolerances" in listed
+
+
+def test_a_differential_base_with_wheels_of_two_radii_keeps_each(tmp_path: Path) -> None:
+    """Front wheels of 0.033 m, rear ones of 0.05 m (centres at their heights, one ground):
+    each row over its own radius, wheel_rad their mean; no radius deviation is reported."""
+    differential_export(tmp_path, rpy="-1.5707963267948966 0 0", rear_radius=0.05)
+    result = describe(tmp_path)
+    assert result.ok, [d.format() for d in result.diagnostics if d.is_error]
+    assert not [d for d in result.diagnostics if d.severity is Severity.WARNING]
+    kin = result.kinematics
+    assert kin is not None and kin.params is not None
+    assert kin.params.radius == pytest.approx(0.0415, abs=1e-12)
+    half = 0.08  # the track is 0.16 m
+    expected = [[1 / r, 0.0, -sy * half / r] for sy in (1, -1) for r in (0.033, 0.05)]
+    # the ratios are rounded to 1e-12 (exact()): below 1e-10 in rates of at most 30 rad/s
+    assert np.max(np.abs(np.asarray(kin.ik) - np.asarray(expected))) < 1e-9
+    assert all(c.ok for c in kin.checks)
+
+
+@pytest.mark.cpp
+def test_a_differential_base_with_wheels_of_two_radii_generates_passing_tests(
+        tmp_path: Path) -> None:
+    robot_dir = tmp_path / "robot"
+    differential_export(robot_dir, rpy="-1.5707963267948966 0 0", rear_radius=0.05)
+    listed = compile_and_run_core_tests(robot_dir, "base", tmp_path)
+    assert "IkMatrixMatchesCasadi" in listed
