@@ -4,6 +4,9 @@ physics, the layout is judged by the conditioning the posture kinematics use."""
 
 from __future__ import annotations
 
+import shutil
+from pathlib import Path
+
 import numpy as np
 import pytest
 from examples import ROOT
@@ -73,3 +76,34 @@ def test_six_rows_span_the_twist_and_rollers_along_the_rolling_direction_lose_vy
     assert conditioning(np.array(rows), (0, 1, 2)) > 0.9
     flat = np.array([[1.0, 0.0, row[2]] for row in rows])
     assert conditioning(flat, (0, 1, 2)) == 0.0
+
+
+def _hexacar_with(tmp_path: Path, old: str, new: str) -> list[str]:
+    robot = tmp_path / "hexacar"
+    shutil.copytree(ROOT / "robots" / "hexacar", robot)
+    xacro = robot / "urdf" / "hexacar.urdf.xacro"
+    text = xacro.read_text(encoding="utf-8")
+    assert text.count(old) == 1
+    xacro.write_text(text.replace(old, new), encoding="utf-8")
+    result = describe(robot)
+    return [f"{d.path}: {d.message}" for d in result.diagnostics if d.is_error]
+
+
+LM = '<xacro:mecanum_wheel prefix="LM" x_reflect="0"  y_reflect="1"  axis_sign="1"  s="1"/>'
+
+
+def test_a_middle_wheel_off_the_y_axis_is_an_error_at_its_joint(tmp_path: Path) -> None:
+    # x_reflect 0.02 puts LM at x = 0.02 * 0.35 = 7 mm: its yaw arm ly + k x = 0.227 m, the
+    # IK uses ly = 0.22 m (0.22 / 0.227 - 1 = -3.1 %)
+    errors = _hexacar_with(tmp_path, LM, LM.replace('x_reflect="0" ', 'x_reflect="0.02" '))
+    assert errors == [
+        "wheels.joints.LM: middle wheels touch the ground at |x| = 0.007 m; the IK puts them at "
+        "x = 0: LM_WHEEL_JNT is 7.0 mm off, 3.1 % in the yaw column; beyond "
+        "wheels.geometry_tolerance (1.0 mm): a middle pair (LM, RM) must touch the ground at "
+        "x = 0 of base_link, between the corners: check the URDF or wheels.nominal_posture"]
+
+
+def test_a_middle_wheel_with_the_hind_pair_rollers_is_mirrored(tmp_path: Path) -> None:
+    errors = _hexacar_with(tmp_path, LM, LM.replace('s="1"', 's="-1"'))
+    assert len(errors) == 1 and errors[0].startswith("wheels.joints.LM: rollers at 45.000")
+    assert "LM_WHEEL_JNT is 90.0\u00b0 off" in errors[0] and "a middle pair LM like LF" in errors[0]
