@@ -55,7 +55,7 @@ STAGES = [
     ("outputs (render everything in memory)", "generator/render/assemble.py", "outputs"),
     ("  controller view model", "generator/render/view.py", "controller_view"),
     ("  Jinja rendering", "generator/render/environment.py", "render"),
-    ("  clang-format (subprocess)", "generator/render/environment.py", "format_cpp"),
+    ("  clang-format (cache, else subprocess)", "generator/render/formatter.py", "format_cpp"),
     ("  wheel layout SVG (matplotlib)", "generator/render/plot.py", "wheel_layout_svg"),
     ("write (atomic writes + manifest)", "generator/render/output.py", "write"),
     ("  fsync", "~", "<built-in method posix.fsync>"),
@@ -367,7 +367,7 @@ def probes(work: Path) -> dict[str, Any]:
     from generator import pipeline
     from generator.kinematics import derive as kinematics
     from generator.render import environment as render
-    from generator.render import output, plot
+    from generator.render import formatter, output, plot
     from generator.source import load
 
     found: dict[str, Any] = {}
@@ -402,7 +402,7 @@ def probes(work: Path) -> dict[str, Any]:
         pin.buildModelFromXML = real
     found["pinocchio_models_built_per_describe"] = count[0]
     probe("wheel_layout_svg_ms", lambda: plot.wheel_layout_svg(robot, kin))
-    binary = getattr(render, "_clang_format_binary", None)
+    binary = getattr(formatter, "clang_format_binary", None)
     if binary is not None:
         exe = binary()
         probe("clang_format_process_startup_ms",
@@ -412,11 +412,11 @@ def probes(work: Path) -> dict[str, Any]:
         pkg = ROOT / "generated" / name
         cpp[name] = {str(p.relative_to(pkg)): p.read_text(encoding="utf-8")
                      for p in sorted(pkg.rglob("*")) if p.suffix in (".hpp", ".cpp")}
-    probe("format_cpp_one_robot_ms", lambda: render.format_cpp(cpp["omnicar"]))
+    probe("format_cpp_one_robot_ms", lambda: formatter.format_cpp(cpp["omnicar"]))
     every = {f"{r}/{p}": t for r, files in cpp.items() for p, t in files.items()}
-    probe("format_cpp_4_robots_one_call_ms", lambda: render.format_cpp(every))
+    probe("format_cpp_4_robots_one_call_ms", lambda: formatter.format_cpp(every))
     probe("format_cpp_4_robots_4_calls_ms",
-          lambda: [render.format_cpp(files) for files in cpp.values()])
+          lambda: [formatter.format_cpp(files) for files in cpp.values()])
     blobs = {f"f{i}.txt": bytes(8192) for i in range(16)}
     n = [0]
 

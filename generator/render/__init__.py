@@ -1,7 +1,8 @@
 """Stage 5 — from the model to files in memory, then to disk: what the templates see (view,
 hardware_view, bringup_view, posture_view, kinematics_view, posture_kinematics_view,
 parameters, controller_docs), the one
-Jinja environment (environment), which template makes which file (plan), the pictures (plot,
+Jinja environment (environment), clang-format and its cache of layouts (formatter), which
+template makes which file (plan), the pictures (plot,
 posture_plot), every output set (assemble), the atomic writes with a manifest (output) and
 what an output folder was generated from, to skip describing unchanged robots (fresh).
 

@@ -8,7 +8,8 @@ from generator.kinematics import posture_report
 from generator.kinematics.derive import Kinematics
 from generator.model.robot import Robot
 from generator.render import fresh, plan, plot, posture_plot
-from generator.render.environment import format_cpp, render, xml_comment
+from generator.render.environment import render, xml_comment
+from generator.render.formatter import format_cpp
 from generator.render.output import OutputSet
 from generator.render.view import controller_view, messages_view
 

@@ -3,20 +3,14 @@
 Templates are rendered into memory as (path, text) pairs. Every free-text value goes
 through the filter of its target language (C++ string, XML, YAML, Python, CMake), so user
 text is inert wherever it lands. Generated C++ is formatted with the pinned clang-format
-wheel and the committed `.clang-format`, so the bytes do not depend on the machine.
+wheel and the committed `.clang-format` (formatter), so the bytes do not depend on the machine.
 """
 
 from __future__ import annotations
 
-import contextlib
-import hashlib
-import os
 import re
-import subprocess
-import tempfile
 import unicodedata
 from functools import cache
-from pathlib import Path
 from typing import Any
 
 import jinja2
@@ -24,10 +18,9 @@ import jinja2
 from generator.base.errors import MulinexError
 from generator.base.literals import cpp_double
 from generator.base.resources import cache_dir, resource
+from generator.render.formatter import clang_format_style
 
 TEMPLATES = resource("templates")
-CLANG_FORMAT_STYLE = TEMPLATES / "style.clang-format"
-CPP_SUFFIXES = (".hpp", ".cpp", ".h")
 
 
 class RenderError(MulinexError):
@@ -202,11 +195,6 @@ def environment() -> jinja2.Environment:
     return env
 
 
-@cache
-def clang_format_style() -> str:
-    return CLANG_FORMAT_STYLE.read_text(encoding="utf-8").rstrip("\n")
-
-
 def render(template: str, **context: Any) -> str:
     try:
         text = environment().get_template(template).render(
@@ -214,93 +202,3 @@ def render(template: str, **context: Any) -> str:
     except jinja2.TemplateError as exc:
         raise RenderError(f"template {template}: {exc}") from exc
     return text if text.endswith("\n") else text + "\n"
-
-
-def _clang_format_binary() -> str:
-    import clang_format
-
-    return str(clang_format.get_executable("clang-format"))
-
-
-@cache
-def _format_key() -> str:
-    """What formatting depends on besides the text: the style and the formatter's version."""
-    import clang_format
-
-    binary = Path(_clang_format_binary())
-    version = getattr(clang_format, "__version__", "") or str(binary.stat().st_size)
-    return hashlib.sha256((clang_format_style() + "\0" + version).encode()).hexdigest()
-
-
-def _cached_formats(targets: dict[str, str]) -> tuple[dict[str, str], Path | None]:
-    """Already formatted texts, from the cache keyed by the sha256 of style, version, text."""
-    directory = cache_dir("clang-format")
-    found: dict[str, str] = {}
-    if directory is None:
-        return found, None
-    for path, text in targets.items():
-        with contextlib.suppress(OSError, UnicodeDecodeError), \
-                open(_entry(directory, text), encoding="utf-8") as f:
-            found[path] = f.read()
-    return found, directory
-
-
-def _entry(directory: Path, text: str) -> str:
-    """A cache entry's path as a plain string: pathlib interns every name it parses, and a
-    run over many robots would keep every entry name it ever looked up."""
-    return os.path.join(directory, hashlib.sha256((_format_key() + text).encode()).hexdigest())
-
-
-CACHE_ENTRIES = 4000  # about 200 MB at most; beyond it new texts are formatted, not kept
-
-
-@cache
-def _cache_has_room(directory: Path) -> bool:
-    try:
-        return sum(1 for _ in os.scandir(directory)) < CACHE_ENTRIES
-    except OSError:
-        return False
-
-
-def _remember(directory: Path | None, text: str, formatted: str) -> None:
-    if directory is None or not _cache_has_room(directory):
-        return
-    entry = _entry(directory, text)
-    head, name = os.path.split(entry)
-    tmp = os.path.join(head, f".{name}.{os.getpid()}.tmp")
-    try:  # write-then-rename: a concurrent reader never sees half an entry
-        with open(tmp, "w", encoding="utf-8") as f:
-            f.write(formatted)
-        os.replace(tmp, entry)
-    except OSError:
-        pass
-
-
-def format_cpp(files: dict[str, str]) -> dict[str, str]:
-    """clang-format every C++ file of `files` (path -> text), one process for all of them;
-    texts formatted before come from the cache (`check` and unchanged robots skip it)."""
-    targets = {p: t for p, t in files.items() if p.endswith(CPP_SUFFIXES)}
-    cached, directory = _cached_formats(targets)
-    todo = {p: t for p, t in targets.items() if p not in cached}
-    if not todo:
-        return {p: cached.get(p, t) for p, t in files.items()}
-    formatted = {**cached, **_run_clang_format(todo)}
-    for path, text in todo.items():
-        _remember(directory, text, formatted[path])
-    return {p: formatted.get(p, t) for p, t in files.items()}
-
-
-def _run_clang_format(targets: dict[str, str]) -> dict[str, str]:
-    with tempfile.TemporaryDirectory(prefix="mulinex-gen-fmt-") as tmp:
-        paths = []
-        for i, (path, text) in enumerate(sorted(targets.items())):
-            local = Path(tmp) / f"{i}{Path(path).suffix}"
-            local.write_text(text, encoding="utf-8")
-            paths.append((path, local))
-        cmd = [_clang_format_binary(), f"--style=file:{CLANG_FORMAT_STYLE}", "-i",
-               *(str(p) for _, p in paths)]
-        result = subprocess.run(cmd, capture_output=True, text=True, check=False,
-                                env={**os.environ, "LC_ALL": "C"})
-        if result.returncode != 0:
-            raise RenderError(f"clang-format failed: {result.stderr.strip()}")
-        return {path: local.read_text(encoding="utf-8") for path, local in paths}

@@ -1,0 +1,148 @@
+"""The clang-format cache keyed by the digit-masked text: a robot whose numbers differ from
+one formatted before gets exactly what clang-format gives for its own text, without running
+it; what the mask cannot stand for (`#if 0`, a change beyond whitespace, a damaged entry) is
+formatted as it is."""
+
+from __future__ import annotations
+
+import os
+import random
+import re
+from pathlib import Path
+
+import pytest
+
+from generator.pipeline import describe
+from generator.render import formatter, plan
+from generator.render.environment import render
+from generator.render.view import controller_view
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(autouse=True)
+def cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    monkeypatch.setenv("MULINEX_GEN_CACHE", str(tmp_path / "cache"))
+    return tmp_path / "cache" / "clang-format"
+
+
+@pytest.fixture
+def runs(monkeypatch: pytest.MonkeyPatch) -> list[int]:
+    """The number of texts of each clang-format process started."""
+    real = formatter.run_clang_format
+    count: list[int] = []
+
+    def counting(targets: dict[str, str]) -> dict[str, str]:
+        count.append(len(targets))
+        return real(targets)
+
+    monkeypatch.setattr(formatter, "run_clang_format", counting)
+    return count
+
+
+def unformatted_omnicar() -> dict[str, str]:
+    """The omnicar's C++ as the templates render it, before clang-format."""
+    described = describe(ROOT / "robots" / "omnicar")
+    assert described.robot is not None and described.kinematics is not None
+    view = controller_view(described.robot, described.kinematics)
+    return {path: render(entry.template, v=view, f=view.features)
+            for entry, path in plan.controller_entries(view)
+            if path.endswith(formatter.CPP_SUFFIXES)}
+
+
+def other_digits(text: str, seed: int) -> str:
+    """`text` with other digits where the cache key has a `1`: any digit inside a number or a
+    name, a digit 1-9 where a number starts (a zero there stays)."""
+    rng = random.Random(seed)
+
+    def other(m: re.Match[str]) -> str:
+        return str(rng.randint(1, 9)) if m["first"] else str(rng.randint(0, 9))
+
+    return re.sub(r"(?P<first>(?<![0-9A-Za-z_.])[1-9])|(?<=[0-9A-Za-z_.])[0-9]", other, text)
+
+
+def test_other_numbers_take_the_cached_layout_and_equal_clang_format(runs: list[int]) -> None:
+    texts = unformatted_omnicar()
+    assert len(texts) > 20
+    formatter.format_cpp(texts)
+    assert runs == [len(texts)]  # every file formatted, every layout cached
+    for seed in (1, 2):
+        variant = {p: other_digits(t, seed) for p, t in texts.items()}
+        assert variant != texts
+        runs.clear()
+        got = formatter.format_cpp(variant)
+        assert runs == []  # no clang-format process for the variant
+        assert got == formatter.run_clang_format(variant)
+
+
+def test_if_zero_keeps_its_own_layout(runs: list[int]) -> None:
+    # clang-format leaves the code of an `#if 0` block as it is and formats an `#if 1` block
+    zero, one = (f"#if {k}\nint   a =  2;\n#endif\n" for k in (0, 1))
+    assert formatter.run_clang_format({"a.cpp": zero})["a.cpp"] != \
+        formatter.run_clang_format({"a.cpp": one})["a.cpp"]
+    runs.clear()
+    for text in (zero, one):
+        assert formatter.format_cpp({"a.cpp": text}) == formatter.run_clang_format(
+            {"a.cpp": text})
+    assert runs == [1, 1, 1, 1]  # the second text was not taken from the first one's entry
+
+
+def test_a_change_beyond_whitespace_is_formatted_as_it_is(runs: list[int],
+                                                           cache: Path) -> None:
+    # clang-format adds `// namespace n2` at the end of a namespace: a digit the input lacks
+    text = "namespace n2 {\nint a = 2;\nint b = 3;\n}\n"
+    for _ in range(2):
+        got = formatter.format_cpp({"a.hpp": text})["a.hpp"]
+        assert got == formatter.run_clang_format({"a.hpp": text})["a.hpp"]
+        assert got.endswith("}  // namespace n2\n")
+    assert not any(cache.iterdir())  # nothing was kept
+    assert runs == [1, 1, 1, 1, 1, 1]  # masked, then as it is, then the reference, twice
+
+
+def test_a_damaged_entry_is_not_used(runs: list[int], cache: Path) -> None:
+    text = "int main(){return 2;}\n"
+    expected = formatter.run_clang_format({"a.cpp": text})["a.cpp"]
+    formatter.format_cpp({"a.cpp": text})
+    (entry,) = list(cache.iterdir())
+    entry.write_text("int main() { return 1 + 1; }\n", encoding="utf-8")
+    runs.clear()
+    assert formatter.format_cpp({"a.cpp": text.replace("2", "7")})["a.cpp"] == \
+        expected.replace("2", "7")
+    assert runs == [1]
+
+
+def test_other_files_pass_through() -> None:
+    files = {"a.txt": "x  =  1\n", "CMakeLists.txt": "project(x)\n"}
+    assert formatter.format_cpp(files) == files
+
+
+def test_mask_keeps_zeros_and_lengths() -> None:
+    text = "double x = 0.1250; // 90 deg\n#if 0\n#elif 30\nint v30 = 0x7F; // é 4\n"
+    assert formatter.masked(text) == "double x = 0.1111; // 11 deg\n#if 0\n#elif 11\n" \
+        "int v11 = 0x1F; // é 1\n"
+    layout = formatter.masked(text).replace("; //", ";  //")
+    assert formatter.unmasked(layout, text) == text.replace("; //", ";  //")
+
+
+def test_no_cache_directory_still_formats(monkeypatch: pytest.MonkeyPatch,
+                                          tmp_path: Path) -> None:
+    blocked = tmp_path / "file"
+    blocked.write_text("", encoding="utf-8")
+    monkeypatch.setenv("MULINEX_GEN_CACHE", os.fspath(blocked))
+    text = "int main(){return 2;}\n"
+    assert formatter.format_cpp({"a.cpp": text}) == formatter.run_clang_format({"a.cpp": text})
+
+
+def test_a_full_cache_drops_its_older_half(monkeypatch: pytest.MonkeyPatch, cache: Path,
+                                           runs: list[int]) -> None:
+    monkeypatch.setattr(formatter, "CACHE_ENTRIES", 4)
+    cache.mkdir(parents=True)
+    for i in range(5):
+        (cache / f"old{i}").write_text("x", encoding="utf-8")
+        os.utime(cache / f"old{i}", (1000 + i, 1000 + i))
+    text = "int main(){return 2;}\n"
+    formatter.format_cpp({"a.cpp": text})
+    assert sorted(p.name for p in cache.iterdir() if p.name.startswith("old")) == ["old3", "old4"]
+    runs.clear()
+    formatter.format_cpp({"a.cpp": text.replace("2", "5")})
+    assert runs == []  # the new layout was kept
