@@ -127,8 +127,9 @@ def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], SpooledFiles]
         if not isinstance(listed, dict) or not isinstance(inputs, dict):
             return None
         names: dict[str, str] = {}
+        checked: set[str] = set()
         for rel, digest in listed.items():
-            path = safe_file(folder, rel)
+            path = safe_file(folder, rel, checked)
             if path.is_symlink() or not path.is_file() or sha256(path.read_bytes()) != digest:
                 return None
             names[rel] = os.fspath(path)

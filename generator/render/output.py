@@ -141,7 +141,9 @@ def safe_folder(out: Path, folder: str) -> Path:
     return target
 
 
-def safe_file(folder: Path, rel: str) -> Path:
+def safe_file(folder: Path, rel: str, checked: set[str] | None = None) -> Path:
+    """`folder / rel` when it stays inside `folder` through real directories; `checked`
+    remembers the directories found safe, for the next files of the same folder."""
     parts = Path(rel).parts
     if Path(rel).is_absolute() or ".." in parts or not parts or "\0" in rel:
         raise OutputError(f"unsafe generated path {rel!r}")
@@ -149,6 +151,11 @@ def safe_file(folder: Path, rel: str) -> Path:
     probe = folder
     for part in parts[:-1]:
         probe = probe / part
+        if checked is not None:
+            key = os.fspath(probe)
+            if key in checked:
+                continue
+            checked.add(key)  # an unsafe directory raises below: nothing comes back to it
         if probe.is_symlink():
             raise OutputError(f"{probe} is a symbolic link; mulinex-gen does not write "
                               "through links")
@@ -270,7 +277,8 @@ class _Folder:
 def _prepare(out: Path, output: OutputSet) -> _Folder:
     folder = safe_folder(out, output.folder)
     old = read_manifest(folder)
-    paths = {rel: safe_file(folder, rel) for rel in [*output.files, MANIFEST]}
+    checked: set[str] = set()
+    paths = {rel: safe_file(folder, rel, checked) for rel in [*output.files, MANIFEST]}
     for rel, path in paths.items():
         if path.is_symlink():
             raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
@@ -286,63 +294,97 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
     return _Folder(output.folder, folder, output.files, paths, old, output.inputs)
 
 
+BATCH = 64  # output folders staged, then flushed by one sync, then renamed into place
+
+
 def write(out: Path, sets: list[OutputSet]) -> Report:
     """Write every output set below `out`.
 
     Every target is checked first (folders and paths inside `out`, no symbolic link on the
     way, no file in the way that the tool did not generate), so a refused location writes
-    nothing at all. Then per folder: a manifest that already lists the files this run adds
-    (a run killed half-way leaves no file the next run does not know), stale temporary
-    files of killed runs removed, changed files replaced atomically, obsolete ones removed,
-    the final manifest. Runs writing into the same folder at the same time are not supported.
+    nothing at all. Then by batches of folders: per folder a manifest that already lists the
+    files this run adds (a run killed half-way leaves no file the next run does not know),
+    stale temporary files of killed runs removed, every changed file staged next to its
+    target; one sync for the whole batch; then per folder the renames, obsolete files removed,
+    the final manifest. Only a batch's folders are held in memory at a time (checked again
+    just before they are written). Runs writing into the same folder at the same time are not
+    supported.
     """
     folders = [output.folder for output in sets]
     twice = sorted({f for f in folders if folders.count(f) > 1})
     if twice:
         raise OutputError(f"several descriptions generate {', '.join(twice)} below {out} "
                           "(robots with the same name); give each robot its own name")
-    prepared = [_prepare(out, output) for output in sets]
+    for output in sets:
+        _prepare(out, output)
     report = Report()
     try:
-        for item in prepared:
-            _write_folder(item, report)
+        for start in range(0, len(sets), BATCH):
+            _write_batch([_prepare(out, s) for s in sets[start:start + BATCH]], report)
     except OSError as exc:
         raise OutputError(f"cannot write {exc.filename or out}: {exc.strerror or exc}") from exc
     return report
 
 
-def _write_folder(item: _Folder, report: Report) -> None:
+@dataclass
+class _Staged:
+    """A folder's files staged, not renamed yet."""
+
+    item: _Folder
+    pending: list[tuple[str, Path]]  # (temporary, target)
+    manifest: str | None  # the final manifest's temporary file, when it changes
+    changed: bool  # something to flush before the renames
+
+
+def _write_batch(items: list[_Folder], report: Report) -> None:
+    staged: list[_Staged] = []
+    try:
+        for item in items:
+            staged.append(_Staged(item, [], None, False))  # before staging: discarded on error
+            _stage_folder(staged[-1], report)
+        if any(s.changed for s in staged):
+            # One flush of every staged file, then the renames: on a power loss a renamed
+            # file never has empty contents, at one sync per batch instead of one per file.
+            os.sync()
+        for s in staged:
+            _commit_folder(s, report)
+    except BaseException:
+        for s in staged:
+            _discard([*s.pending, *([(s.manifest, s.item.paths[MANIFEST])]
+                                    if s.manifest is not None else [])])
+        raise
+
+
+def _stage_folder(staged: _Staged, report: Report) -> None:
+    item = staged.item
     entries = {rel: sha256(content) for rel, content in item.files.items()}
     manifest_path = item.paths[MANIFEST]
     added = {rel: h for rel, h in entries.items() if rel not in item.old}
     if added:  # flushed with the files below, before any of them is renamed into place
         atomic_write(manifest_path, manifest_bytes({**item.old, **added}), sync=False)
     _remove_stale_temporaries(item, report)
-    pending: list[tuple[str, Path]] = []  # (temporary, target), not renamed yet
-    manifest: str | None = None
-    try:
-        for rel, content in sorted(item.files.items()):
-            path = item.paths[rel]
-            if _current(path) == content:
-                report.unchanged.append(f"{item.name}/{rel}")
-            else:
-                pending.append((_stage(path, content), path))
-                report.written.append(f"{item.name}/{rel}")
-        final = manifest_bytes(entries, item.inputs)
-        manifest = _stage(manifest_path, final) if _current(manifest_path) != final else None
-        if pending or manifest is not None or added:
-            # One flush of every staged file, then the renames: on a power loss a renamed
-            # file never has empty contents, at one sync per folder instead of one per file.
-            os.sync()
-        while pending:
-            os.replace(*pending[0])
-            pending.pop(0)
-        _remove_obsolete(item.folder, item.name, item.old, set(item.files), report)
-        if manifest is not None:  # last: once the folder holds what it lists
-            os.replace(manifest, manifest_path)
-    except BaseException:
-        _discard([*pending, *([(manifest, manifest_path)] if manifest is not None else [])])
-        raise
+    for rel, content in sorted(item.files.items()):
+        path = item.paths[rel]
+        if _current(path) == content:
+            report.unchanged.append(f"{item.name}/{rel}")
+        else:
+            staged.pending.append((_stage(path, content), path))
+            report.written.append(f"{item.name}/{rel}")
+    final = manifest_bytes(entries, item.inputs)
+    if _current(manifest_path) != final:
+        staged.manifest = _stage(manifest_path, final)
+    staged.changed = bool(added or staged.pending) or staged.manifest is not None
+
+
+def _commit_folder(staged: _Staged, report: Report) -> None:
+    item = staged.item
+    while staged.pending:
+        os.replace(*staged.pending[0])
+        staged.pending.pop(0)
+    _remove_obsolete(item.folder, item.name, item.old, set(item.files), report)
+    if staged.manifest is not None:  # last: once the folder holds what it lists
+        os.replace(staged.manifest, item.paths[MANIFEST])
+        staged.manifest = None
 
 
 def _remove_stale_temporaries(item: _Folder, report: Report) -> None:
