@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from generator.base import naming
-from generator.base.diagnostics import Diagnostic, display_path
+from generator.base.diagnostics import Diagnostic, Severity, display_path
 from generator.base.errors import UsageError
 from generator.cli import report
 from generator.cli.console import Console
@@ -128,10 +128,13 @@ class _Rendered:
     output: OutputSet | None  # spooled
 
 
-def _render_one(spool: Path, target: Path) -> _Rendered:
+def _render_one(spool: Path, keep_info: bool, target: Path) -> _Rendered:
+    """One robot described and rendered, its files in `spool`; its infos kept only when they
+    will be shown (they are most of what a robot leaves in memory)."""
     result, made = describe_and_render(target)
     package = result.robot.ros.messages_package if result.robot is not None else None
-    return _Rendered(result.diagnostics, result.ok, package,
+    shown = tuple(d for d in result.diagnostics if keep_info or d.severity is not Severity.INFO)
+    return _Rendered(shown, result.ok, package,
                      output.spooled(spool, made) if made is not None else None)
 
 
@@ -149,7 +152,8 @@ def _render_all(con: Console, paths: list[Path], spool: Path, jobs: int = 1,
             found = fresh.fresh_robot(out, resolve_description(target))
             if found is not None:
                 kept[target] = found
-    done = _describe_and_render([t for t in targets if t not in kept], spool, jobs)
+    done = _describe_and_render([t for t in targets if t not in kept], spool, jobs,
+                                con.verbose)
     con.diagnostics([d for result in done for d in result.diagnostics])
     if not all(result.ok for result in done):
         return None
@@ -160,9 +164,10 @@ def _render_all(con: Console, paths: list[Path], spool: Path, jobs: int = 1,
             *(_messages(out, p, p in described) for p in sorted(packages))]
 
 
-def _describe_and_render(targets: list[Path], spool: Path, jobs: int) -> list[_Rendered]:
+def _describe_and_render(targets: list[Path], spool: Path, jobs: int,
+                         keep_info: bool) -> list[_Rendered]:
     workers = (os.cpu_count() or 1) if jobs == 0 else jobs
-    work = functools.partial(_render_one, spool)
+    work = functools.partial(_render_one, spool, keep_info)
     if workers > 1 and len(targets) > 1:
         context = multiprocessing.get_context("fork")
         with ProcessPoolExecutor(max_workers=min(workers, len(targets)),
@@ -205,8 +210,8 @@ def _generate(con: Console, args: argparse.Namespace, spool: Path) -> int:
         con.problem(f"kept: {args.out / path} (no longer generated, but modified by hand)")
     for path in result.cleaned:
         con.detail(f"  removed {args.out / path} (temporary file of an interrupted run)")
-    written, unchanged, removed = (_folders(x) for x in (result.written, result.unchanged,
-                                                         result.removed))
+    written, unchanged = result.written.by_folder(), result.unchanged.by_folder()
+    removed = _folders(result.removed)
     con.table([[f"{args.out}/{s.folder}", f"{len(s.files)} files",
                 f"{written.get(s.folder, 0)} written", f"{unchanged.get(s.folder, 0)} unchanged",
                 f"{removed.get(s.folder, 0)} removed"] for s in sets])

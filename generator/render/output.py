@@ -24,7 +24,8 @@ import os
 import re
 import shutil
 import tempfile
-from collections.abc import Iterator, Mapping
+import zlib
+from collections.abc import ItemsView, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -40,29 +41,55 @@ class OutputError(MulinexError):
 
 
 class SpooledFiles(Mapping[str, bytes]):
-    """Rendered files parked in a spool folder, read back when written or compared: a run over
-    many robots then holds the names of their files, not their bytes (and a worker process
-    hands back names, not megabytes)."""
+    """Files on disk (parked in a spool folder, or an output folder found up to date), read
+    back when written or compared: a run over many robots then holds neither their bytes nor
+    a dictionary of their names, only one compressed listing per robot (memory stays flat,
+    and a worker process hands back a few hundred bytes)."""
 
     def __init__(self, names: Mapping[str, str], digests: Mapping[str, str] | None = None) \
             -> None:
-        self._names = dict(names)  # path below the output folder -> spooled file
-        # Expected sha256 per path, for files read where another program may change them.
-        self._digests = dict(digests or {})
+        # path below the output folder, file holding it, expected sha256 ("" when not
+        # checked; given for files read where another program may change them)
+        rows = [[rel, name, (digests or {}).get(rel, "")] for rel, name in names.items()]
+        self._listing = zlib.compress(json.dumps(rows).encode(), 1)
+        self._count = len(rows)
 
-    def __getitem__(self, rel: str) -> bytes:
-        with open(self._names[rel], "rb") as f:
+    def _rows(self) -> list[list[str]]:
+        rows: list[list[str]] = json.loads(zlib.decompress(self._listing))
+        return rows
+
+    @staticmethod
+    def _read(rel: str, name: str, digest: str) -> bytes:
+        with open(name, "rb") as f:
             content = f.read()
-        if rel in self._digests and sha256(content) != self._digests[rel]:
-            raise OutputError(f"{self._names[rel]} changed while mulinex-gen was running; "
-                              "run it again")
+        if digest and sha256(content) != digest:
+            raise OutputError(f"{name} changed while mulinex-gen was running; run it again")
         return content
 
+    def __getitem__(self, rel: str) -> bytes:
+        for row in self._rows():
+            if row[0] == rel:
+                return self._read(*row)
+        raise KeyError(rel)
+
     def __iter__(self) -> Iterator[str]:
-        return iter(self._names)
+        return iter([row[0] for row in self._rows()])
 
     def __len__(self) -> int:
-        return len(self._names)
+        return self._count
+
+    def items(self) -> ItemsView[str, bytes]:
+        return _SpooledItems(self)
+
+
+class _SpooledItems(ItemsView[str, bytes]):
+    """(path, content) pairs, the listing decompressed once."""
+
+    _mapping: SpooledFiles
+
+    def __iter__(self) -> Iterator[tuple[str, bytes]]:
+        for row in self._mapping._rows():
+            yield row[0], self._mapping._read(*row)
 
 
 class Spool:
@@ -106,10 +133,47 @@ class OutputSet:
         return {**self.files, MANIFEST: manifest_bytes(entries, self.inputs)}
 
 
+class Paths:
+    """Paths below --out (`folder/rel`), held compressed per folder: a run over many robots
+    reports every file it wrote without keeping a string per file."""
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __init__(self) -> None:
+        self._blocks: list[tuple[str, bytes, int]] = []  # folder, its paths, how many
+
+    def add(self, folder: str, rels: list[str]) -> None:
+        if rels:
+            self._blocks.append((folder, zlib.compress("\0".join(rels).encode(), 1), len(rels)))
+
+    def __iter__(self) -> Iterator[str]:
+        for folder, blob, _ in self._blocks:
+            for rel in zlib.decompress(blob).decode().split("\0"):
+                yield f"{folder}/{rel}"
+
+    def __len__(self) -> int:
+        return sum(n for _, _, n in self._blocks)
+
+    def by_folder(self) -> dict[str, int]:
+        counts: dict[str, int] = {}
+        for folder, _, n in self._blocks:
+            counts[folder] = counts.get(folder, 0) + n
+        return counts
+
+    def __add__(self, other: Iterable[str]) -> list[str]:
+        return [*self, *other]
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, list | Paths) and list(self) == list(other)
+
+    def __repr__(self) -> str:
+        return f"Paths({list(self)!r})"
+
+
 @dataclass
 class Report:
-    written: list[str] = field(default_factory=list)
-    unchanged: list[str] = field(default_factory=list)
+    written: Paths = field(default_factory=Paths)
+    unchanged: Paths = field(default_factory=Paths)
     removed: list[str] = field(default_factory=list)
     kept: list[str] = field(default_factory=list)  # obsolete but modified by hand: left alone
     cleaned: list[str] = field(default_factory=list)  # temporary files of a killed run
@@ -363,13 +427,17 @@ def _stage_folder(staged: _Staged, report: Report) -> None:
     if added:  # flushed with the files below, before any of them is renamed into place
         atomic_write(manifest_path, manifest_bytes({**item.old, **added}), sync=False)
     _remove_stale_temporaries(item, report)
+    written: list[str] = []
+    unchanged: list[str] = []
     for rel, content in sorted(item.files.items()):
         path = item.paths[rel]
         if _current(path) == content:
-            report.unchanged.append(f"{item.name}/{rel}")
+            unchanged.append(rel)
         else:
             staged.pending.append((_stage(path, content), path))
-            report.written.append(f"{item.name}/{rel}")
+            written.append(rel)
+    report.written.add(item.name, written)
+    report.unchanged.add(item.name, unchanged)
     final = manifest_bytes(entries, item.inputs)
     if _current(manifest_path) != final:
         staged.manifest = _stage(manifest_path, final)

@@ -39,7 +39,10 @@ def test_one_sync_per_batch(tmp_path: Path, syncs: dict[str, int],
                             monkeypatch: pytest.MonkeyPatch) -> None:
     report = output.write(tmp_path, sets(3))
     assert syncs == {"sync": 1, "fsync": 0}
+    assert list(report.written) == [f"robot{i}/{rel}" for i in range(3)
+                                    for rel in ("sub/y.txt", "x.txt")]
     assert len(report.written) == 6
+    assert report.written.by_folder() == {"robot0": 2, "robot1": 2, "robot2": 2}
     assert (tmp_path / "robot2" / "x.txt").read_bytes() == b"a2\n"
     monkeypatch.setattr(output, "BATCH", 2)
     output.write(tmp_path, sets(5, "b"))
