@@ -170,7 +170,11 @@ def _remember(directory: Path | None, key: str, layout: str) -> None:
 
 
 def run_clang_format(targets: Mapping[str, str]) -> dict[str, str]:
-    """clang-format itself on every text of `targets` (path -> text), in one process."""
+    """clang-format itself on every text of `targets` (path -> text), in one process; one
+    text goes through a pipe (no scratch files to create and remove)."""
+    if len(targets) == 1:
+        ((path, text),) = targets.items()
+        return {path: _clang_format(["--assume-filename=" + os.path.basename(path)], text)}
     with tempfile.TemporaryDirectory(prefix="mulinex-gen-fmt-") as tmp:
         paths = []
         for i, (path, text) in enumerate(sorted(targets.items())):
@@ -178,14 +182,18 @@ def run_clang_format(targets: Mapping[str, str]) -> dict[str, str]:
             with open(local, "w", encoding="utf-8") as f:
                 f.write(text)
             paths.append((path, local))
-        cmd = [clang_format_binary(), f"--style=file:{CLANG_FORMAT_STYLE}", "-i",
-               *(p for _, p in paths)]
-        result = subprocess.run(cmd, capture_output=True, text=True, check=False,
-                                env={**os.environ, "LC_ALL": "C"})
-        if result.returncode != 0:
-            raise FormatError(f"clang-format failed: {result.stderr.strip()}")
+        _clang_format(["-i", *(p for _, p in paths)])
         found = {}
         for path, local in paths:
             with open(local, encoding="utf-8") as f:
                 found[path] = f.read()
         return found
+
+
+def _clang_format(args: list[str], text: str | None = None) -> str:
+    cmd = [clang_format_binary(), f"--style=file:{CLANG_FORMAT_STYLE}", *args]
+    result = subprocess.run(cmd, input=text, capture_output=True, text=True, check=False,
+                            encoding="utf-8", env={**os.environ, "LC_ALL": "C"})
+    if result.returncode != 0:
+        raise FormatError(f"clang-format failed: {result.stderr.strip()}")
+    return result.stdout

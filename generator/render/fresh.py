@@ -139,7 +139,7 @@ def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], SpooledFiles]
         return None
     if inputs.get("tool") != tool_fingerprint():
         return None
-    return inputs, SpooledFiles(names, listed)
+    return inputs, SpooledFiles.of_files(names, listed)
 
 
 def fresh_robot(out: Path, description: Path) -> OutputSet | None:

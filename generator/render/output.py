@@ -40,28 +40,35 @@ class OutputError(MulinexError):
     """The output location is unsafe or unwritable (usage error)."""
 
 
-class SpooledFiles(Mapping[str, bytes]):
-    """Files on disk (parked in a spool folder, or an output folder found up to date), read
-    back when written or compared: a run over many robots then holds neither their bytes nor
-    a dictionary of their names, only one compressed listing per robot (memory stays flat,
-    and a worker process hands back a few hundred bytes)."""
+Row = tuple[str, str, str, int, int]  # path, file holding it, sha256 or "", offset, length
 
-    def __init__(self, names: Mapping[str, str], digests: Mapping[str, str] | None = None) \
-            -> None:
-        # path below the output folder, file holding it, expected sha256 ("" when not
-        # checked; given for files read where another program may change them)
-        rows = [[rel, name, (digests or {}).get(rel, "")] for rel, name in names.items()]
+
+class SpooledFiles(Mapping[str, bytes]):
+    """Files on disk (parked in a spool file, or an output folder found up to date), read back
+    when written or compared: a run over many robots then holds neither their bytes nor a
+    dictionary of their names, only one compressed listing per robot (memory stays flat, and
+    a worker process hands back a few hundred bytes)."""
+
+    def __init__(self, rows: list[Row]) -> None:
+        # offset -1: the whole file; a sha256 is given for files read where another program
+        # may change them
         self._listing = zlib.compress(json.dumps(rows).encode(), 1)
         self._count = len(rows)
 
-    def _rows(self) -> list[list[str]]:
-        rows: list[list[str]] = json.loads(zlib.decompress(self._listing))
-        return rows
+    @classmethod
+    def of_files(cls, names: Mapping[str, str], digests: Mapping[str, str]) -> SpooledFiles:
+        """Whole files (path -> file), each expected to have its sha256 of `digests`."""
+        return cls([(rel, name, digests[rel], -1, -1) for rel, name in names.items()])
+
+    def _rows(self) -> list[Row]:
+        return [tuple(row) for row in json.loads(zlib.decompress(self._listing))]
 
     @staticmethod
-    def _read(rel: str, name: str, digest: str) -> bytes:
+    def _read(rel: str, name: str, digest: str, offset: int, length: int) -> bytes:
         with open(name, "rb") as f:
-            content = f.read()
+            if offset >= 0:
+                f.seek(offset)
+            content = f.read(length)
         if digest and sha256(content) != digest:
             raise OutputError(f"{name} changed while mulinex-gen was running; run it again")
         return content
@@ -106,15 +113,18 @@ class Spool:
 
 
 def spooled(root: Path, output: OutputSet) -> OutputSet:
-    """`output` with its files moved into the spool folder `root` (one subfolder per set)."""
-    where = tempfile.mkdtemp(dir=root)  # a string: pathlib would intern every unique name
-    names = {}
-    for i, (rel, content) in enumerate(output.files.items()):
-        name = os.path.join(where, str(i))
-        with open(name, "wb") as f:
+    """`output` with its files moved into the spool folder `root`: one file per set, the
+    files one after the other (one file to create and remove per robot, not one per file:
+    removing files is slow on a file system that discards freed blocks)."""
+    fd, name = tempfile.mkstemp(dir=root)  # a string: pathlib would intern every unique name
+    rows: list[Row] = []
+    offset = 0
+    with os.fdopen(fd, "wb") as f:
+        for rel, content in output.files.items():
             f.write(content)
-        names[rel] = name
-    return OutputSet(output.folder, SpooledFiles(names), output.inputs, output.verified)
+            rows.append((rel, name, "", offset, len(content)))
+            offset += len(content)
+    return OutputSet(output.folder, SpooledFiles(rows), output.inputs, output.verified)
 
 
 @dataclass(frozen=True)

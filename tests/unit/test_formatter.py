@@ -146,3 +146,11 @@ def test_a_full_cache_drops_its_older_half(monkeypatch: pytest.MonkeyPatch, cach
     runs.clear()
     formatter.format_cpp({"a.cpp": text.replace("2", "5")})
     assert runs == []  # the new layout was kept
+
+
+def test_one_text_through_a_pipe_as_through_a_file() -> None:
+    texts = unformatted_omnicar()
+    path = max(texts, key=lambda p: len(texts[p]))  # the largest, the adapter
+    piped = formatter.run_clang_format({path: texts[path]})[path]
+    assert piped == formatter.run_clang_format({path: texts[path], "b.hpp": "int b;\n"})[path]
+    assert piped != texts[path]
