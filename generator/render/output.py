@@ -225,16 +225,16 @@ def safe_file(folder: Path, rel: str, checked: set[str] | None = None) -> Path:
     probe = folder
     for part in parts[:-1]:
         probe = probe / part
-        if checked is not None:
-            key = os.fspath(probe)
-            if key in checked:
-                continue
-            checked.add(key)  # an unsafe directory raises below: nothing comes back to it
+        key = os.fspath(probe)
+        if checked is not None and key in checked:
+            continue
         if probe.is_symlink():
             raise OutputError(f"{probe} is a symbolic link; mulinex-gen does not write "
                               "through links")
         if probe.exists() and not probe.is_dir():
             raise OutputError(f"{probe} is not a directory; move it away")
+        if checked is not None:
+            checked.add(key)
     return path
 
 
@@ -353,6 +353,8 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
     old = read_manifest(folder)
     checked: set[str] = set()
     paths = {rel: safe_file(folder, rel, checked) for rel in [*output.files, MANIFEST]}
+    if not folder.exists():  # a new folder: nothing in the way (safe_file checked the rest)
+        return _Folder(output.folder, folder, output.files, paths, old, output.inputs)
     for rel, path in paths.items():
         if path.is_symlink():
             raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
@@ -468,9 +470,10 @@ def _commit_folder(staged: _Staged, report: Report) -> None:
 def _remove_stale_temporaries(item: _Folder, report: Report) -> None:
     """Temporary files a killed run left next to the files it was writing."""
     names: dict[Path, set[str]] = {}
+    checked: set[str] = set()
     for rel in [*item.paths, *item.old]:
         try:
-            path = safe_file(item.folder, rel)
+            path = safe_file(item.folder, rel, checked)
         except OutputError:
             continue
         names.setdefault(path.parent, set()).add(path.name)
