@@ -20,12 +20,12 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
-import re
 import subprocess
 import tempfile
 from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
+from typing import Any
 
 from generator.base.errors import MulinexError
 from generator.base.resources import cache_dir, resource
@@ -34,8 +34,8 @@ CLANG_FORMAT_STYLE = resource("templates") / "style.clang-format"
 CPP_SUFFIXES = (".hpp", ".cpp", ".h")
 CACHE_ENTRIES = 4000  # about 200 MB at most; when full, the older half is removed
 
-_DIGITS = bytes.maketrans(b"0123456789", b"1111111111")
-_LEADING_ZERO = re.compile(rb"(?<![0-9A-Za-z_.])0")  # a zero that starts a number: kept
+# Bytes that continue a number or a name: a zero after one of them is masked.
+_CONTINUES = b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_."
 _WHITESPACE = b" \t\n\r\v\f"  # all clang-format moves
 
 
@@ -50,9 +50,24 @@ def clang_format_style() -> str:
 
 def masked(text: str) -> str:
     """`text` as the cache sees it: every digit a `1` but a zero that starts a number."""
+    import numpy as np  # loaded by the stages before rendering anyway
+
     # digits are ASCII: no byte of a multi-byte UTF-8 character is one
-    pieces = _LEADING_ZERO.split(text.encode("utf-8"))
-    return b"0".join(p.translate(_DIGITS) for p in pieces).decode("utf-8")
+    raw = np.frombuffer(text.encode("utf-8"), dtype=np.uint8)
+    digit = (raw >= ord("0")) & (raw <= ord("9"))
+    kept = raw == ord("0")
+    kept[1:] &= ~_continues()[raw[:-1]]
+    return np.where(digit & ~kept, np.uint8(ord("1")), raw).astype(np.uint8).tobytes() \
+        .decode("utf-8")
+
+
+@cache
+def _continues() -> Any:
+    import numpy as np
+
+    table = np.zeros(256, dtype=bool)
+    table[list(_CONTINUES)] = True
+    return table
 
 
 def unmasked(formatted: str, original: str) -> str:
