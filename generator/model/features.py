@@ -30,6 +30,9 @@ class Features:
     sim: bool  # the sim interface set (effort-driven joints)
     telemetry: bool  # the hardware's motor and distributor telemetry (not sim)
     odometry: bool  # ~/odom is published
+    twist_odometry: bool  # ... as today's geometry_msgs/TwistStamped body twist
+    pose_odometry: bool  # ... as nav_msgs/Odometry: the pose integrated on SE(2), covariances
+    odom_tf: bool  # ... and the odom -> base transform on /tf
     performance: bool  # ~/performance is published
     distributor_states: bool  # ~/distributors_state is published
 
@@ -59,13 +62,16 @@ def features(robot: Robot) -> Features:
     strategy = safety and joints
     holds = postures or strategy
     sim = robot.hardware.sim
+    odometry = robot.publish.odometry and twist
+    pose = odometry and robot.publish.pose
     return Features(
         twist=twist, wheels=wheels, wheel_modes=twist and wheels, lateral=lateral,
         track_width=track_width, joints=joints, postures=postures,
         posture_kinematics=twist and joints and robot.wheels.kinematics == "posture",
         safety=safety, safety_strategy=strategy, trajectory=joints and holds,
         holds_wheels=holds, wheel_lock=wheels and holds, sim=sim, telemetry=not sim,
-        odometry=robot.publish.odometry and twist,
+        odometry=odometry, twist_odometry=odometry and not pose, pose_odometry=pose,
+        odom_tf=pose and robot.odometry.enable_odom_tf,
         performance=robot.publish.performance and not sim,
         distributor_states=bool(robot.distributors) and not sim,
     )

@@ -163,8 +163,21 @@ class Command:
 
 @dataclass(frozen=True)
 class Publish:
-    odometry: bool
+    odometry: bool  # ~/odom is published (as a twist or a pose)
     performance: bool
+    pose: bool = False  # ~/odom is nav_msgs/Odometry (publish.odometry: pose), else TwistStamped
+
+
+@dataclass(frozen=True)
+class Odometry:
+    """The pose odometry's settings (the description's odometry section)."""
+
+    source: str = "position"  # position | velocity | open_loop
+    wheel_rate_noise: float = 0.05  # [rad/s], one standard deviation per wheel and cycle
+    odom_frame_id: str = "odom"
+    base_frame_id: str = ""  # "" = urdf.base_link
+    tf_frame_prefix: str = ""
+    enable_odom_tf: bool = True
 
 
 @dataclass(frozen=True)
@@ -197,6 +210,7 @@ class Robot:
     motors: tuple[MotorJoint, ...]
     facts: UrdfFacts = field(repr=False)
     doc: SourceDoc = field(repr=False, compare=False)
+    odometry: Odometry = Odometry()
 
     @property
     def nominal_posture(self) -> dict[str, float]:
@@ -308,11 +322,24 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
                         float(data["command"]["joints_reference_timeout"]),
                         float(data["command"]["wheels_reference_timeout"])),
         safety=_safety(data, facts, joints),
-        publish=Publish(bool(data["publish"]["odometry"]), bool(data["publish"]["performance"])),
+        publish=_publish(data["publish"]),
+        odometry=_odometry(data["odometry"]),
         motors=motors,
         facts=facts,
         doc=doc,
     )
+
+
+def _publish(cfg: Mapping[str, Any]) -> Publish:
+    """publish.odometry: true means twist, today's ~/odom."""
+    odometry = cfg["odometry"]
+    return Publish(odometry is not False, bool(cfg["performance"]), odometry == "pose")
+
+
+def _odometry(cfg: Mapping[str, Any]) -> Odometry:
+    return Odometry(str(cfg["source"]), float(cfg["wheel_rate_noise"]), str(cfg["odom_frame_id"]),
+                    str(cfg["base_frame_id"]), str(cfg["tf_frame_prefix"]),
+                    bool(cfg["enable_odom_tf"]))
 
 
 def _posture(name: str, cfg: Mapping[str, Any]) -> Posture:

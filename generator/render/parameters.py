@@ -324,11 +324,44 @@ def _command(robot: Robot) -> Iterator[RosParameter]:
                            "In ACTIVE, after a first ~/joints_reference: none for this long holds "
                            "the last position with velocity and effort 0 [s].", rules=_gt0(),
                            core="joints_reference_timeout", note="[s]", unit="s")
-    yield RosParameter("pub_odom", "bool", _bool(robot.publish.odometry and w.has_ik),
-                       "Publish ~/odom (TwistStamped) from the measured wheel velocities.")
+    if robot.publish.pose and w.has_ik:
+        yield RosParameter("pub_odom", "bool", _bool(robot.publish.odometry),
+                           "Publish ~/odom (nav_msgs/Odometry: the integrated pose, the twist "
+                           "and their covariances) and the odom transform.")
+        yield from _odometry(robot)
+    else:
+        yield RosParameter("pub_odom", "bool", _bool(robot.publish.odometry and w.has_ik),
+                           "Publish ~/odom (TwistStamped) from the measured wheel velocities.")
     yield RosParameter("pub_performance", "bool",
                        _bool(robot.publish.performance and not robot.hardware.sim),
                        "Publish ~/performance (CAN packet loss, cycle duration).")
+
+
+# Where the odometry's wheel rates come from (odometry.source): values and the core's enumerators.
+ODOMETRY_SOURCES = (Choice("position", "kPosition"), Choice("velocity", "kVelocity"),
+                    Choice("open_loop", "kOpenLoop"))
+
+
+def _odometry(robot: Robot) -> Iterator[RosParameter]:
+    o = robot.odometry
+    yield RosParameter("odometry.source", "string", json.dumps(o.source),
+                       "Wheel rates of the odometry: position (position deltas over each "
+                       "period), velocity (measured velocities) or open_loop (commands).",
+                       rules=(one_of(tuple(c.value for c in ODOMETRY_SOURCES)),),
+                       core="odometry_source", choices=ODOMETRY_SOURCES, enum="OdometrySource")
+    yield RosParameter("odometry.wheel_rate_noise", "double", yaml_double(o.wheel_rate_noise),
+                       "Standard deviation of one measured wheel rate [rad/s]; the covariances "
+                       "follow through the kinematics.", rules=(gt_eq("0.0"),),
+                       core="odometry_wheel_rate_noise", note="[rad/s]", unit="rad/s")
+    frames = (("odom_frame_id", o.odom_frame_id, "The odometry frame (~/odom header.frame_id)."),
+              ("base_frame_id", o.base_frame_id or robot.urdf.base_link,
+               "The robot frame (~/odom child_frame_id)."),
+              ("tf_frame_prefix", o.tf_frame_prefix,
+               "Prefix of both frames in ~/odom and /tf (several robots on one network)."))
+    for name, value, text in frames:
+        yield RosParameter(name, "string", json.dumps(value), text, CONFIGURE)
+    yield RosParameter("enable_odom_tf", "bool", _bool(o.enable_odom_tf),
+                       "Publish the odom -> base transform on /tf.", CONFIGURE)
 
 
 def _postures(postures: tuple[PostureView, ...]) -> Iterator[RosParameter]:

@@ -50,12 +50,13 @@ CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
     ("posture_kinematics", "posture_kinematics"), ("twist_filter", "twist"),
     ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
     ("postures", "postures"), ("safety", "safety"), ("config", None),
-    ("posture_tracking", "posture_kinematics"), ("sim_effort", "sim"))
+    ("posture_tracking", "posture_kinematics"), ("odometry", "pose_odometry"),
+    ("sim_effort", "sim"))
 CORE_TESTS: tuple[tuple[str, str | None], ...] = (
     ("state_machine", None), ("measured_state", None), ("config", None), ("kinematics", "twist"),
     ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
     ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
-    ("safety", "safety"))
+    ("safety", "safety"), ("odometry", "pose_odometry"))
 
 
 def has(features: Features, feature: str | None) -> bool:

@@ -28,5 +28,5 @@ wheels:
   twist_filter: {enabled: true, cutoff_frequency: 1.2}  # as docker_nuc_mulinex's omnicar_sim
 distributors: [dist_main]
 publish:
-  odometry: true
+  odometry: pose  # nav_msgs/Odometry and the odom -> base_link transform
   performance: true

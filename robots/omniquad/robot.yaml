@@ -74,5 +74,5 @@ safety:
   damping_duration: 3.0
   heartbeat_timeout: 1.0
 publish:
-  odometry: false
+  odometry: pose  # nav_msgs/Odometry with J(q) and the odom -> base_link transform
   performance: true

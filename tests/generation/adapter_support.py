@@ -44,7 +44,19 @@ STANDARD_MESSAGES = {
                  "UInt8": "uint8 data", "UInt64": "uint64 data"},
     "geometry_msgs": {"Vector3": "float64 x\nfloat64 y\nfloat64 z",
                       "Twist": "Vector3 linear\nVector3 angular",
-                      "TwistStamped": "std_msgs/Header header\nTwist twist"},
+                      "TwistStamped": "std_msgs/Header header\nTwist twist",
+                      "Point": "float64 x\nfloat64 y\nfloat64 z",
+                      "Quaternion": "float64 x\nfloat64 y\nfloat64 z\nfloat64 w",
+                      "Pose": "Point position\nQuaternion orientation",
+                      "PoseWithCovariance": "Pose pose\nfloat64[36] covariance",
+                      "TwistWithCovariance": "Twist twist\nfloat64[36] covariance",
+                      "Transform": "Vector3 translation\nQuaternion rotation",
+                      "TransformStamped": "std_msgs/Header header\nstring child_frame_id\n"
+                                          "Transform transform"},
+    "nav_msgs": {"Odometry": "std_msgs/Header header\nstring child_frame_id\n"
+                             "geometry_msgs/PoseWithCovariance pose\n"
+                             "geometry_msgs/TwistWithCovariance twist"},
+    "tf2_msgs": {"TFMessage": "geometry_msgs/TransformStamped[] transforms"},
 }
 PARAM_TYPES = {
     "bool": "bool", "double": "double", "int": "int64_t", "string": "std::string",
@@ -69,15 +81,19 @@ def message_header(package: str, name: str, definition: str) -> str:
         if not line:
             continue
         kind, member = line.split()[:2]
-        cpp, include = _type(kind.removesuffix("[]"), package)
+        array = re.fullmatch(r"([^\[]+)\[(\d*)\]", kind)  # T[] or T[N]
+        base, size = array.groups() if array else (kind, None)
+        cpp, include = _type(base, package)
         includes |= {include} if include else set()
-        fields.append(f"  std::vector<{cpp}> {member};" if kind.endswith("[]")
+        fields.append(f"  std::vector<{cpp}> {member};" if size == ""
+                      else f"  std::array<{cpp}, {size}> {member}{{}};" if size
                       else f"  {cpp} {member}{{}};")
     guard = f"ROS_API__{package.upper()}__MSG__{naming.message_header(name)[:-4].upper()}_HPP_"
     return "\n".join([
         f"// Written by tests/generation/adapter_support.py from {package}/msg/{name}.msg.",
         f"#ifndef {guard}", f"#define {guard}", "",
-        "#include <cstdint>", "#include <memory>", "#include <string>", "#include <vector>", "",
+        "#include <array>", "#include <cstdint>", "#include <memory>", "#include <string>",
+        "#include <vector>", "",
         *[f'#include "{i}"' for i in sorted(includes)], "",
         f"namespace {package}::msg", "{", f"struct {name}", "{",
         f"  using SharedPtr = std::shared_ptr<{name}>;",

@@ -12,8 +12,10 @@ from pathlib import Path
 import pytest
 
 from generator.model import endpoints
+from generator.model.features import features
 from generator.pipeline import discover
 from generator.validate import checks
+from tests.unit import examples
 
 ROOT = Path(__file__).resolve().parents[2]
 GENERATED = ROOT / "generated"
@@ -39,11 +41,27 @@ def test_reserved_services_are_the_fixed_service_rows() -> None:
     assert endpoints.reserved_services() == checks.RESERVED_SERVICES
 
 
+# Rows of one name that are alternatives: ~/odom is a TwistStamped or a nav_msgs/Odometry.
+ALTERNATIVES = {"twist_odometry", "pose_odometry"}
+
+
 def test_keys_and_names_are_unique() -> None:
     keys = [e.key for e in endpoints.ENDPOINTS]
-    names = [e.name for e in endpoints.ENDPOINTS if e.name]
-    assert len(set(keys)) == len(keys) and len(set(names)) == len(names)
+    features: dict[str, list[str]] = {}
+    for e in endpoints.ENDPOINTS:
+        if e.name:
+            features.setdefault(e.name, []).append(e.feature)
+    assert len(set(keys)) == len(keys)
+    assert all(len(f) == 1 or sorted(f) == sorted(ALTERNATIVES) for f in features.values())
     assert all(bool(e.name) != bool(e.name_from) for e in endpoints.ENDPOINTS)
+
+
+def test_the_odometry_alternatives_exclude_each_other() -> None:
+    for name in ("omnicar", "skidsteer"):  # a pose and a twist ~/odom
+        f = features(examples.robot(name))
+        assert not (f.twist_odometry and f.pose_odometry)
+        names = [e.name for e in endpoints.enabled(f)]
+        assert len(set(names)) == len(names)
 
 
 def test_every_name_in_the_tree_is_a_row() -> None:
@@ -81,11 +99,13 @@ def test_the_generated_package_carries_the_enabled_rows(robot: str) -> None:
     source = (package / "src" / f"{view.package}.cpp").read_text(encoding="utf-8")
     readme = (package / "README.md").read_text(encoding="utf-8")
     xml = (package / "package.xml").read_text(encoding="utf-8")
-    enabled = {e.key for e in view.endpoints}
+    enabled = {e.name for e in view.endpoints}  # a name of alternative rows: either one
     for e in endpoints.ENDPOINTS:
         if not e.name:
             continue
-        assert (f'"{e.name}"' in source) == (e.key in enabled), (robot, e.name)
-        assert (f"| `{e.name}` |" in readme) == (e.key in enabled), (robot, e.name)
+        assert (f'"{e.name}"' in source) == (e.name in enabled), (robot, e.name)
+        assert (f"| `{e.name}` |" in readme) == (e.name in enabled), (robot, e.name)
+    for e in view.endpoints:
+        assert f"<{e.type}>" in source, (robot, e.key)  # the enabled row's message
     for e in view.endpoints:
         assert f"<depend>{e.package}</depend>" in xml, (robot, e.package)

@@ -98,6 +98,8 @@ def test_defaults_of_a_minimal_description() -> None:
                    "damping_duration": 3.0, "heartbeat_timeout": 1.0,
                    "heartbeat_topic": "/nuc_heartbeat", "default_config": {}},
         "publish": {"odometry": False, "performance": True},
+        "odometry": {"source": "position", "wheel_rate_noise": 0.05, "odom_frame_id": "odom",
+                     "base_frame_id": "", "tf_frame_prefix": "", "enable_odom_tf": True},
     }
     assert MINIMAL == {"schema_version": 1, "name": "mini", "urdf": {"file": "mini.urdf"}}
     jsonschema.Draft202012Validator(schema.schema()).validate(schema.with_defaults(MINIMAL))

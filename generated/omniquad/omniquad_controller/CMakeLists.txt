@@ -14,8 +14,10 @@ endif()
 # reported at the first layer that is not installed.
 set(THIS_PACKAGE_DEPENDS
   geometry_msgs
+  nav_msgs
   std_msgs
   std_srvs
+  tf2_msgs
   pi3hat_moteus_int_msgs
   rclcpp
   rclcpp_lifecycle
@@ -79,6 +81,7 @@ if(BUILD_TESTING)
     test/test_references.cpp
     test/test_postures.cpp
     test/test_safety.cpp
+    test/test_odometry.cpp
   )
   target_include_directories(test_omniquad_core PRIVATE include test)
   target_compile_features(test_omniquad_core PRIVATE cxx_std_17)

@@ -90,4 +90,11 @@ omni_controller:
       heartbeat_timeout: 1.0  # [s]
       heartbeat_topic: "/nuc_heartbeat"
     pub_odom: true
+    odometry:
+      source: "position"
+      wheel_rate_noise: 0.05  # [rad/s]
+    odom_frame_id: "odom"
+    base_frame_id: "base_link"
+    tf_frame_prefix: ""
+    enable_odom_tf: true
     pub_performance: true

@@ -167,6 +167,11 @@ core::Params OmnicarController::to_core(const Params & params)
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
   p.wheels_reference_timeout = params.safety.wheels_reference_timeout;
+  p.odometry_source = params.odometry.source == "velocity"
+                        ? core::OdometrySource::kVelocity
+                        : (params.odometry.source == "open_loop" ? core::OdometrySource::kOpenLoop
+                                                                 : core::OdometrySource::kPosition);
+  p.odometry_wheel_rate_noise = params.odometry.wheel_rate_noise;
   p.safety.enabled = params.safety.enabled;
   p.safety.temp_warning_threshold = params.safety.temp_warning_threshold;
   p.safety.temp_critical_threshold = params.safety.temp_critical_threshold;
@@ -200,6 +205,7 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
   core_ = core::Core(config);
   publish_odometry_ = params_.pub_odom;
   publish_performance_ = params_.pub_performance;
+  publish_odom_tf_ = params_.enable_odom_tf;  // read on configure
   services_.clear();
 
   // ~/twist_cmd: deadline of one input period; misses are counted by the DDS event.
@@ -370,16 +376,29 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
     node->create_publisher<std_msgs::msg::UInt8>("~/safety_state", rclcpp::SystemDefaultsQoS());
   safety_state_rt_ = std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>>(
     safety_state_publisher_);
-  odom_publisher_ =
-    node->create_publisher<geometry_msgs::msg::TwistStamped>("~/odom", rclcpp::SystemDefaultsQoS());
-  odom_rt_ = std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
-    odom_publisher_);
-  odom_rt_->lock();
+  odom_pose_publisher_ =
+    node->create_publisher<nav_msgs::msg::Odometry>("~/odom", rclcpp::SystemDefaultsQoS());
+  odom_pose_rt_ = std::make_unique<realtime_tools::RealtimePublisher<nav_msgs::msg::Odometry>>(
+    odom_pose_publisher_);
+  odom_pose_rt_->lock();
   {
-    geometry_msgs::msg::TwistStamped & m = odom_rt_->msg_;
-    m.header.frame_id = "base_link";
+    nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
+    m.header.frame_id = params_.tf_frame_prefix + params_.odom_frame_id;
+    m.child_frame_id = params_.tf_frame_prefix + params_.base_frame_id;
   }
-  odom_rt_->unlock();
+  odom_pose_rt_->unlock();
+  odom_tf_publisher_ =
+    node->create_publisher<tf2_msgs::msg::TFMessage>("/tf", rclcpp::SystemDefaultsQoS());
+  odom_tf_rt_ = std::make_unique<realtime_tools::RealtimePublisher<tf2_msgs::msg::TFMessage>>(
+    odom_tf_publisher_);
+  odom_tf_rt_->lock();
+  {
+    tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
+    m.transforms.resize(1);  // odom -> base, the frames of ~/odom
+    m.transforms[0].header.frame_id = params_.tf_frame_prefix + params_.odom_frame_id;
+    m.transforms[0].child_frame_id = params_.tf_frame_prefix + params_.base_frame_id;
+  }
+  odom_tf_rt_->unlock();
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -611,14 +630,36 @@ void OmnicarController::publish(
     m.data = static_cast<std::uint8_t>(core_.safety_state());
     safety_state_rt_->unlockAndPublish();
   }
-  if (publish_odometry_ && odom_rt_ && odom_rt_->trylock()) {
-    geometry_msgs::msg::TwistStamped & m = odom_rt_->msg_;
+  if (publish_odometry_ && odom_pose_rt_ && odom_pose_rt_->trylock()) {
+    nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
     m.header.stamp = time;
-    const core::Twist odom = core_.odometry();
-    m.twist.linear.x = odom.vx;
-    m.twist.linear.y = odom.vy;
-    m.twist.angular.z = odom.wz;
-    odom_rt_->unlockAndPublish();
+    const core::Odometry & odom = core_.pose_odometry();
+    m.pose.pose.position.x = odom.pose().x;
+    m.pose.pose.position.y = odom.pose().y;
+    m.pose.pose.orientation.z = std::sin(0.5 * odom.pose().yaw);
+    m.pose.pose.orientation.w = std::cos(0.5 * odom.pose().yaw);
+    m.twist.twist.linear.x = odom.twist().vx;
+    m.twist.twist.linear.y = odom.twist().vy;
+    m.twist.twist.angular.z = odom.twist().wz;
+    for (std::size_t r = 0; r < 3; ++r) {  // (x, y, yaw) rows of the 6 x 6 row-major covariances
+      for (std::size_t q = 0; q < 3; ++q) {
+        m.pose.covariance[6 * core::kPlanarAxes[r] + core::kPlanarAxes[q]] =
+          odom.pose_covariance()[r][q];
+        m.twist.covariance[6 * core::kPlanarAxes[r] + core::kPlanarAxes[q]] =
+          odom.twist_covariance()[r][q];
+      }
+    }
+    odom_pose_rt_->unlockAndPublish();
+  }
+  if (publish_odom_tf_ && odom_tf_rt_ && odom_tf_rt_->trylock()) {
+    tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
+    const core::Pose2d & pose = core_.pose_odometry().pose();
+    m.transforms[0].header.stamp = time;
+    m.transforms[0].transform.translation.x = pose.x;
+    m.transforms[0].transform.translation.y = pose.y;
+    m.transforms[0].transform.rotation.z = std::sin(0.5 * pose.yaw);
+    m.transforms[0].transform.rotation.w = std::cos(0.5 * pose.yaw);
+    odom_tf_rt_->unlockAndPublish();
   }
 }
 

@@ -74,7 +74,14 @@ omni_controller:
           q: 0.0
         RH_KFE:
           q: 0.0
-    pub_odom: false
+    pub_odom: true
+    odometry:
+      source: "position"
+      wheel_rate_noise: 0.05  # [rad/s]
+    odom_frame_id: "odom"
+    base_frame_id: "base_link"
+    tf_frame_prefix: ""
+    enable_odom_tf: true
     pub_performance: true
     rest_duration: 5.0  # [s]
     rest_end_kp_scale: 0.0

@@ -318,6 +318,11 @@ core::Params OmniquadController::to_core(const Params & params)
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
   p.wheels_reference_timeout = params.safety.wheels_reference_timeout;
   p.joints_reference_timeout = params.safety.joints_reference_timeout;
+  p.odometry_source = params.odometry.source == "velocity"
+                        ? core::OdometrySource::kVelocity
+                        : (params.odometry.source == "open_loop" ? core::OdometrySource::kOpenLoop
+                                                                 : core::OdometrySource::kPosition);
+  p.odometry_wheel_rate_noise = params.odometry.wheel_rate_noise;
   p.postures[0].duration[0] = params.rest_duration;
   p.postures[0].end_kp_scale = params.rest_end_kp_scale;
   p.postures[0].end_kd_scale = params.rest_end_kd_scale;
@@ -401,6 +406,7 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
   core_ = core::Core(config);
   publish_odometry_ = params_.pub_odom;
   publish_performance_ = params_.pub_performance;
+  publish_odom_tf_ = params_.enable_odom_tf;  // read on configure
   services_.clear();
 
   // ~/twist_cmd: deadline of one input period; misses are counted by the DDS event.
@@ -629,6 +635,29 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
     "~/ill_conditioned_cycles", rclcpp::SystemDefaultsQoS());
   ill_conditioned_rt_ = std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::UInt64>>(
     ill_conditioned_publisher_);
+  odom_pose_publisher_ =
+    node->create_publisher<nav_msgs::msg::Odometry>("~/odom", rclcpp::SystemDefaultsQoS());
+  odom_pose_rt_ = std::make_unique<realtime_tools::RealtimePublisher<nav_msgs::msg::Odometry>>(
+    odom_pose_publisher_);
+  odom_pose_rt_->lock();
+  {
+    nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
+    m.header.frame_id = params_.tf_frame_prefix + params_.odom_frame_id;
+    m.child_frame_id = params_.tf_frame_prefix + params_.base_frame_id;
+  }
+  odom_pose_rt_->unlock();
+  odom_tf_publisher_ =
+    node->create_publisher<tf2_msgs::msg::TFMessage>("/tf", rclcpp::SystemDefaultsQoS());
+  odom_tf_rt_ = std::make_unique<realtime_tools::RealtimePublisher<tf2_msgs::msg::TFMessage>>(
+    odom_tf_publisher_);
+  odom_tf_rt_->lock();
+  {
+    tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
+    m.transforms.resize(1);  // odom -> base, the frames of ~/odom
+    m.transforms[0].header.frame_id = params_.tf_frame_prefix + params_.odom_frame_id;
+    m.transforms[0].child_frame_id = params_.tf_frame_prefix + params_.base_frame_id;
+  }
+  odom_tf_rt_->unlock();
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -901,6 +930,37 @@ void OmniquadController::publish(
     // cycles with the wheels stopped by an ill-conditioned J(q)
     m.data = core_.counters().ill_conditioned_cycles;
     ill_conditioned_rt_->unlockAndPublish();
+  }
+  if (publish_odometry_ && odom_pose_rt_ && odom_pose_rt_->trylock()) {
+    nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
+    m.header.stamp = time;
+    const core::Odometry & odom = core_.pose_odometry();
+    m.pose.pose.position.x = odom.pose().x;
+    m.pose.pose.position.y = odom.pose().y;
+    m.pose.pose.orientation.z = std::sin(0.5 * odom.pose().yaw);
+    m.pose.pose.orientation.w = std::cos(0.5 * odom.pose().yaw);
+    m.twist.twist.linear.x = odom.twist().vx;
+    m.twist.twist.linear.y = odom.twist().vy;
+    m.twist.twist.angular.z = odom.twist().wz;
+    for (std::size_t r = 0; r < 3; ++r) {  // (x, y, yaw) rows of the 6 x 6 row-major covariances
+      for (std::size_t q = 0; q < 3; ++q) {
+        m.pose.covariance[6 * core::kPlanarAxes[r] + core::kPlanarAxes[q]] =
+          odom.pose_covariance()[r][q];
+        m.twist.covariance[6 * core::kPlanarAxes[r] + core::kPlanarAxes[q]] =
+          odom.twist_covariance()[r][q];
+      }
+    }
+    odom_pose_rt_->unlockAndPublish();
+  }
+  if (publish_odom_tf_ && odom_tf_rt_ && odom_tf_rt_->trylock()) {
+    tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
+    const core::Pose2d & pose = core_.pose_odometry().pose();
+    m.transforms[0].header.stamp = time;
+    m.transforms[0].transform.translation.x = pose.x;
+    m.transforms[0].transform.translation.y = pose.y;
+    m.transforms[0].transform.rotation.z = std::sin(0.5 * pose.yaw);
+    m.transforms[0].transform.rotation.w = std::cos(0.5 * pose.yaw);
+    odom_tf_rt_->unlockAndPublish();
   }
 }
 

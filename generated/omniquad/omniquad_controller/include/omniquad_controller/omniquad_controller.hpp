@@ -21,6 +21,7 @@
 #include "realtime_tools/realtime_buffer.hpp"
 #include "realtime_tools/realtime_publisher.hpp"
 #include "geometry_msgs/msg/twist.hpp"
+#include "nav_msgs/msg/odometry.hpp"
 #include "pi3hat_moteus_int_msgs/msg/distributors_state.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
@@ -29,6 +30,7 @@
 #include "std_msgs/msg/u_int64.hpp"
 #include "std_msgs/msg/u_int8.hpp"
 #include "std_srvs/srv/set_bool.hpp"
+#include "tf2_msgs/msg/t_f_message.hpp"
 
 #include "omniquad_controller/core.hpp"
 // generate_parameter_library >= 0.4 puts its header below the package name; older releases
@@ -140,8 +142,13 @@ private:
   std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>> safety_state_rt_;
   rclcpp::Publisher<std_msgs::msg::UInt64>::SharedPtr ill_conditioned_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt64>> ill_conditioned_rt_;
-  std::atomic<bool> publish_odometry_{false};
+  rclcpp::Publisher<nav_msgs::msg::Odometry>::SharedPtr odom_pose_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<nav_msgs::msg::Odometry>> odom_pose_rt_;
+  rclcpp::Publisher<tf2_msgs::msg::TFMessage>::SharedPtr odom_tf_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<tf2_msgs::msg::TFMessage>> odom_tf_rt_;
+  std::atomic<bool> publish_odometry_{true};
   std::atomic<bool> publish_performance_{true};
+  std::atomic<bool> publish_odom_tf_{true};
   std::uint64_t write_failures_ = 0;
 };
 

@@ -24,6 +24,9 @@ inline constexpr bool kWheelLock = false;
 inline constexpr bool kSim = false;
 inline constexpr bool kTelemetry = true;
 inline constexpr bool kOdometry = true;
+inline constexpr bool kTwistOdometry = false;
+inline constexpr bool kPoseOdometry = true;
+inline constexpr bool kOdomTf = true;
 inline constexpr bool kPerformance = true;
 inline constexpr bool kDistributorStates = true;
 

@@ -21,6 +21,7 @@ struct Counters
   std::uint64_t transitions = 0;         // postures reached
   std::uint64_t safety_trips = 0;        // CRITICAL events
   std::uint64_t invalid_state_values = 0;  // non-finite measurements replaced by the last valid one
+  std::uint64_t odometry_rejections = 0;   // periods left out of the pose (implausible wheel rates)
   std::uint64_t ill_conditioned_cycles = 0;  // J(q) refused (wheels in a line): wheels stopped
   std::uint64_t posture_fallbacks =
     0;  // J evaluated at the commanded posture (invalid leg readings)

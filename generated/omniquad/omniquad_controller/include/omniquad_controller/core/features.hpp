@@ -23,7 +23,10 @@ inline constexpr bool kHoldsWheels = true;
 inline constexpr bool kWheelLock = true;
 inline constexpr bool kSim = false;
 inline constexpr bool kTelemetry = true;
-inline constexpr bool kOdometry = false;
+inline constexpr bool kOdometry = true;
+inline constexpr bool kTwistOdometry = false;
+inline constexpr bool kPoseOdometry = true;
+inline constexpr bool kOdomTf = true;
 inline constexpr bool kPerformance = true;
 inline constexpr bool kDistributorStates = true;
 

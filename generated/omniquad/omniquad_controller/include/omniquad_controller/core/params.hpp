@@ -17,6 +17,13 @@
 namespace omniquad_controller::core
 {
 
+enum class OdometrySource : std::uint8_t
+{
+  kPosition = 0,  // "position"
+  kVelocity = 1,  // "velocity"
+  kOpenLoop = 2,  // "open_loop"
+};
+
 enum class CriticalStrategy : std::uint8_t
 {
   kDamping = 0,        // "damping"
@@ -68,6 +75,8 @@ struct Params
   std::uint32_t deadline_misses_to_inactive = 10U;
   double wheels_reference_timeout = 0.5;  // [s]
   double joints_reference_timeout = 0.5;  // [s]
+  OdometrySource odometry_source = OdometrySource::kPosition;
+  double odometry_wheel_rate_noise = 0.05;  // [rad/s]
   std::array<PostureParams, kNumPostures> postures{{
     {{{5.0, 0.0}},
      {{{{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}}, {{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}}}},
@@ -116,6 +125,9 @@ inline const char * check_params(const Params & p)
   }
   if (!(std::isfinite(p.joints_reference_timeout) && p.joints_reference_timeout > 0.0)) {
     return "safety.joints_reference_timeout must be a finite number > 0.0";
+  }
+  if (!(std::isfinite(p.odometry_wheel_rate_noise) && p.odometry_wheel_rate_noise >= 0.0)) {
+    return "odometry.wheel_rate_noise must be a finite number >= 0.0";
   }
   if (!(std::isfinite(p.postures[0].duration[0]) && p.postures[0].duration[0] > 0.0)) {
     return "rest_duration must be a finite number > 0.0";

@@ -24,6 +24,9 @@ inline constexpr bool kWheelLock = false;
 inline constexpr bool kSim = false;
 inline constexpr bool kTelemetry = true;
 inline constexpr bool kOdometry = false;
+inline constexpr bool kTwistOdometry = false;
+inline constexpr bool kPoseOdometry = false;
+inline constexpr bool kOdomTf = false;
 inline constexpr bool kPerformance = true;
 inline constexpr bool kDistributorStates = true;
 

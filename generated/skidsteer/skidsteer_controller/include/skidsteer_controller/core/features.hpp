@@ -24,6 +24,9 @@ inline constexpr bool kWheelLock = false;
 inline constexpr bool kSim = true;
 inline constexpr bool kTelemetry = false;
 inline constexpr bool kOdometry = true;
+inline constexpr bool kTwistOdometry = true;
+inline constexpr bool kPoseOdometry = false;
+inline constexpr bool kOdomTf = false;
 inline constexpr bool kPerformance = false;
 inline constexpr bool kDistributorStates = false;
 
