@@ -35,8 +35,11 @@ class Endpoint:
     feature: str  # the Features field that enables it ("" always)
     carries: tuple[str, ...] = ()  # core::State / core::Commands fields it carries
     stamped: bool = False  # has a std_msgs/Header stamped with the cycle's time
-    switch: str = ""  # the adapter's atomic<bool> that turns publishing on at runtime
+    switch: str = ""  # the adapter's condition (atomic<bool>s) that turns publishing on at runtime
     name_from: str = ""  # the name is given elsewhere (a parameter, the description)
+    # Only where the distro's interface package ships the type (the adapter includes it under
+    # __has_include and creates the endpoint only then): the version that added it.
+    since: str = ""
 
     @property
     def reserved(self) -> bool:
@@ -83,11 +86,12 @@ ENDPOINTS: tuple[Endpoint, ...] = (
     Endpoint("odom", "~/odom", "publisher", "geometry_msgs", "TwistStamped",
              DEFAULT_QOS, "twist_odometry", ("odometry",), stamped=True,
              switch="publish_odometry_"),
+    # The pose odometry: at the controller rate or odom_publish_rate (odom_due, publish()).
     Endpoint("odom_pose", "~/odom", "publisher", "nav_msgs", "Odometry",
              DEFAULT_QOS, "pose_odometry", ("odometry",), stamped=True,
-             switch="publish_odometry_"),
+             switch="publish_odometry_ && odom_due"),
     Endpoint("odom_tf", "/tf", "publisher", "tf2_msgs", "TFMessage",
-             DEFAULT_QOS, "odom_tf", ("odometry",), switch="publish_odom_tf_"),
+             DEFAULT_QOS, "odom_tf", ("odometry",), switch="publish_odom_tf_ && odom_due"),
     # Services (std_srvs/SetBool): answered from the published state, applied next cycle.
     Endpoint("activate", "~/activate_srv", "service", "std_srvs", "SetBool", "", ""),
     Endpoint("emergency", "~/emergency_srv", "service", "std_srvs", "SetBool", "", ""),
@@ -95,6 +99,11 @@ ENDPOINTS: tuple[Endpoint, ...] = (
              name_from="postures.<name>.service"),
     Endpoint("wheel_mode", "~/set_wheel_mode", "service", "std_srvs", "SetBool", "",
              "wheel_modes"),
+    # The odometry's pose from now on (exactly known), applied at the next cycle.
+    Endpoint("reset_odometry", "~/reset_odometry", "service", "std_srvs", "Trigger", "",
+             "pose_odometry"),
+    Endpoint("set_odometry", "~/set_odometry", "service", "control_msgs", "SetOdometry", "",
+             "pose_odometry", since="control_msgs 5.8 (Jazzy; Humble's 4.x has none)"),
 )
 
 BY_KEY: dict[str, Endpoint] = {e.key: e for e in ENDPOINTS}

@@ -178,6 +178,7 @@ class Odometry:
     base_frame_id: str = ""  # "" = urdf.base_link
     tf_frame_prefix: str = ""
     enable_odom_tf: bool = True
+    publish_rate: float = 0.0  # [Hz] of ~/odom and /tf; 0 = every cycle (the controller's rate)
 
 
 @dataclass(frozen=True)
@@ -339,7 +340,7 @@ def _publish(cfg: Mapping[str, Any]) -> Publish:
 def _odometry(cfg: Mapping[str, Any]) -> Odometry:
     return Odometry(str(cfg["source"]), float(cfg["wheel_rate_noise"]), str(cfg["odom_frame_id"]),
                     str(cfg["base_frame_id"]), str(cfg["tf_frame_prefix"]),
-                    bool(cfg["enable_odom_tf"]))
+                    bool(cfg["enable_odom_tf"]), float(cfg["publish_rate"]))
 
 
 def _posture(name: str, cfg: Mapping[str, Any]) -> Posture:

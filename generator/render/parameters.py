@@ -357,11 +357,16 @@ def _odometry(robot: Robot) -> Iterator[RosParameter]:
               ("base_frame_id", o.base_frame_id or robot.urdf.base_link,
                "The robot frame (~/odom child_frame_id)."),
               ("tf_frame_prefix", o.tf_frame_prefix,
-               "Prefix of both frames in ~/odom and /tf (several robots on one network)."))
+               "Prefix of both frames in ~/odom and /tf (several robots on one network): "
+               "empty none, ~ the controller's namespace, else as given (a trailing / added)."))
     for name, value, text in frames:
         yield RosParameter(name, "string", json.dumps(value), text, CONFIGURE)
     yield RosParameter("enable_odom_tf", "bool", _bool(o.enable_odom_tf),
                        "Publish the odom -> base transform on /tf.", CONFIGURE)
+    yield RosParameter("odom_publish_rate", "double", yaml_double(o.publish_rate),
+                       "Rate of ~/odom and /tf [Hz]; 0: every cycle (the pose is integrated "
+                       "every cycle either way).", CONFIGURE, (gt_eq("0.0"),), note="[Hz]",
+                       unit="Hz", checked=False)
 
 
 def _postures(postures: tuple[PostureView, ...]) -> Iterator[RosParameter]:

@@ -131,6 +131,8 @@ class EndpointView:
     switch: str
     carries: tuple[str, ...]
     name_from: str
+    since: str  # only where the interface package ships it (see endpoints.Endpoint.since)
+    guard: str  # the macro the adapter's header defines when it does ("" = always there)
 
     @property
     def short_direction(self) -> str:
@@ -138,7 +140,7 @@ class EndpointView:
         return {"subscription": "sub", "publisher": "pub"}.get(self.direction, "srv")
 
 
-def endpoint_view(e: endpoints.Endpoint, messages_package: str) -> EndpointView:
+def endpoint_view(e: endpoints.Endpoint, messages_package: str, macro: str) -> EndpointView:
     package = messages_package if e.package == endpoints.MESSAGES else e.package
     kind = "srv" if e.direction == "service" else "msg"
     cpp = f"{package}::{kind}::{e.message}"
@@ -146,7 +148,8 @@ def endpoint_view(e: endpoints.Endpoint, messages_package: str) -> EndpointView:
     return EndpointView(e.key, e.name, e.direction, package, e.message, cpp,
                         e.message if aliased else cpp, f"{package}/{e.message}",
                         f"{package}/{kind}/{naming.message_header(e.message)}", e.qos,
-                        e.stamped, e.switch, e.carries, e.name_from)
+                        e.stamped, e.switch, e.carries, e.name_from, e.since,
+                        f"{macro}_HAS_{e.key.upper()}" if e.since else "")
 
 
 # What every controller package depends on besides its interface packages, in the order
@@ -242,7 +245,7 @@ class ControllerView:
     @cached_property
     def endpoints(self) -> tuple[EndpointView, ...]:
         """The enabled rows of the endpoint table, in table order."""
-        return tuple(endpoint_view(e, self.messages_package)
+        return tuple(endpoint_view(e, self.messages_package, self.macro)
                      for e in endpoints.enabled(self.features))
 
     @cached_property
@@ -272,7 +275,13 @@ class ControllerView:
 
     @property
     def interface_headers(self) -> tuple[str, ...]:
-        return tuple(sorted({e.header for e in self.endpoints}))
+        """The headers of the interfaces every distro ships."""
+        return tuple(sorted({e.header for e in self.endpoints if not e.since}))
+
+    @property
+    def guarded_endpoints(self) -> tuple[EndpointView, ...]:
+        """Endpoints whose interface only newer distros ship (included under __has_include)."""
+        return tuple(e for e in self.endpoints if e.since)
 
     @property
     def interface_packages(self) -> tuple[str, ...]:
@@ -293,7 +302,7 @@ class ControllerView:
     def message_aliases(self) -> tuple[tuple[str, str], ...]:
         """(alias, C++ type) of the messages package's types and of the service type."""
         return tuple(sorted({(e.type, e.cpp_type) for e in self.endpoints
-                             if e.type != e.cpp_type}))
+                             if e.type != e.cpp_type and not e.since}))
 
 
 @dataclass(frozen=True)

@@ -27,8 +27,9 @@ from generator.base import naming
 ROOT = Path(__file__).resolve().parents[2]
 ROS_API = ROOT / "tests" / "cpp" / "ros_api"
 FLAGS = ("-std=c++17", "-Wall", "-Wextra", "-Wpedantic", "-Werror")
-# The macro that selects the distro of the minimal API (hardware_interface/version.h).
-DISTROS = {"humble": (), "jazzy": ("-DROS_API_DISTRO_JAZZY",)}
+# The macro that selects the distro of the minimal API (hardware_interface/version.h), and the
+# interfaces only the newer distro ships (ros_api/jazzy: control_msgs/srv/SetOdometry).
+DISTROS = {"humble": (), "jazzy": ("-DROS_API_DISTRO_JAZZY", f"-I{ROS_API / 'jazzy'}")}
 
 MSG_TYPES = {
     "bool": "bool", "byte": "std::uint8_t", "char": "std::uint8_t",

@@ -37,7 +37,8 @@ def _tracked() -> list[Path]:
 
 
 def test_reserved_services_are_the_fixed_service_rows() -> None:
-    assert endpoints.reserved_services() == ("activate_srv", "emergency_srv", "set_wheel_mode")
+    assert endpoints.reserved_services() == ("activate_srv", "emergency_srv", "set_wheel_mode",
+                                             "reset_odometry", "set_odometry")
     assert endpoints.reserved_services() == checks.RESERVED_SERVICES
 
 

@@ -8,7 +8,16 @@ import pytest
 
 from generator.base.diagnostics import Severity
 from generator.model.drives import DifferentialGeometry, MecanumGeometry
-from generator.model.robot import Posture, Robot, Safety, Segment, TwistFilter, TwistLimits, Wheel
+from generator.model.robot import (
+    Odometry,
+    Posture,
+    Robot,
+    Safety,
+    Segment,
+    TwistFilter,
+    TwistLimits,
+    Wheel,
+)
 from generator.pipeline import describe
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -166,7 +175,8 @@ def test_omniquad() -> None:
     assert dict(r.safety.default_config) == {j: 0.0 for j in r.joints}
     assert (r.command.input_frequency, r.command.best_effort_qos,
             r.command.deadline_misses_to_inactive) == (100.0, True, 10)
-    assert (r.publish.odometry, r.publish.performance) == (False, True)
+    assert (r.publish.odometry, r.publish.pose, r.publish.performance) == (True, True, True)
+    assert r.odometry == Odometry()  # the defaults: position deltas, 0.05 rad/s, odom, /tf
     facts = r.facts.joints
     lf_hfe = facts["LF_HFE"].limits
     assert lf_hfe is not None

@@ -110,7 +110,7 @@ def test_posture_defaults_are_padded_rows() -> None:
     rest = cp.postures[0]
     assert rest.durations[1] == "0.0"  # a segment it does not have: unused
     assert len(cp.default_config) == len(v.joints) == 8
-    assert cp.enums[0][0] == "CriticalStrategy"
+    assert [e[0] for e in cp.enums] == ["OdometrySource", "CriticalStrategy"]
     assert [m.name for m in cp.safety][:3] == ["enabled", "temp_warning_threshold",
                                                "temp_critical_threshold"]
 

@@ -99,7 +99,8 @@ def test_defaults_of_a_minimal_description() -> None:
                    "heartbeat_topic": "/nuc_heartbeat", "default_config": {}},
         "publish": {"odometry": False, "performance": True},
         "odometry": {"source": "position", "wheel_rate_noise": 0.05, "odom_frame_id": "odom",
-                     "base_frame_id": "", "tf_frame_prefix": "", "enable_odom_tf": True},
+                     "base_frame_id": "", "tf_frame_prefix": "", "enable_odom_tf": True,
+                     "publish_rate": 0.0},
     }
     assert MINIMAL == {"schema_version": 1, "name": "mini", "urdf": {"file": "mini.urdf"}}
     jsonschema.Draft202012Validator(schema.schema()).validate(schema.with_defaults(MINIMAL))

@@ -41,7 +41,7 @@ def test_claimed_interfaces() -> None:
         "left_front_wheel_joint/velocity", "left_rear_wheel_joint/velocity",
         "right_front_wheel_joint/velocity", "right_rear_wheel_joint/velocity"]
     assert s.motor_state_names == ("position", "velocity", "effort")
-    assert s.sim
+    assert s.features.sim
 
 
 def test_core_concepts_follow_the_features() -> None:
@@ -52,7 +52,8 @@ def test_core_concepts_follow_the_features() -> None:
         *common, "references", "trajectory", "postures", "safety", "config")
     assert view("omniquad").core_tests == (
         "state_machine", "measured_state", "config", "kinematics", "posture_kinematics", "twist",
-        "wheel_modes", "references", "postures", "safety")
+        "wheel_modes", "references", "postures", "safety", "odometry")
+    assert "odometry" not in view("skidsteer").core_tests  # a twist ~/odom: no pose odometry
 
 
 def test_the_parameter_tree_nests_the_dotted_names() -> None:

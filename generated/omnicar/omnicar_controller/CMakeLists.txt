@@ -13,6 +13,7 @@ endif()
 # Interfaces first, then the client library, then ros2_control: a missing dependency is then
 # reported at the first layer that is not installed.
 set(THIS_PACKAGE_DEPENDS
+  control_msgs
   geometry_msgs
   nav_msgs
   std_msgs

@@ -97,4 +97,5 @@ omni_controller:
     base_frame_id: "base_link"
     tf_frame_prefix: ""
     enable_odom_tf: true
+    odom_publish_rate: 0.0  # [Hz]
     pub_performance: true

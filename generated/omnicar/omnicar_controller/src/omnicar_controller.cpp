@@ -206,6 +206,11 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
   publish_odometry_ = params_.pub_odom;
   publish_performance_ = params_.pub_performance;
   publish_odom_tf_ = params_.enable_odom_tf;  // read on configure
+  const std::string frame_prefix =
+    core::frame_prefix(params_.tf_frame_prefix, node->get_namespace());
+  odom_frame_ = frame_prefix + params_.odom_frame_id;
+  base_frame_ = frame_prefix + params_.base_frame_id;
+  odom_publish_period_ = params_.odom_publish_rate > 0.0 ? 1.0 / params_.odom_publish_rate : 0.0;
   services_.clear();
 
   // ~/twist_cmd: deadline of one input period; misses are counted by the DDS event.
@@ -313,6 +318,34 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
         request->data ? core::kRequestWheelModeDirect : core::kRequestWheelModeIk,
         core::decide_wheel_mode(request->data), response);
     }));
+  services_.push_back(node->create_service<Trigger>(
+    "~/reset_odometry", [this](
+                          const std::shared_ptr<Trigger::Request> /*request*/,
+                          std::shared_ptr<Trigger::Response> response) {
+      response->success = request_pose(core::Pose2d{});
+      response->message = response->success ? "the pose is the origin from the next cycle on"
+                                            : "refused: the controller is not active";
+    }));
+#ifdef OMNICAR_CONTROLLER_HAS_SET_ODOMETRY
+  services_.push_back(node->create_service<SetOdometry>(
+    "~/set_odometry", [this](
+                        const std::shared_ptr<SetOdometry::Request> request,
+                        std::shared_ptr<SetOdometry::Response> response) {
+      // A planar odometry: x, y and yaw are taken; z, roll and pitch must be 0.
+      const bool planar = request->z == 0.0 && request->roll == 0.0 && request->pitch == 0.0;
+      const bool finite =
+        std::isfinite(request->x) && std::isfinite(request->y) && std::isfinite(request->yaw);
+      if (!planar || !finite) {
+        response->success = false;
+        response->message =
+          "refused: x, y and yaw must be finite, z, roll and pitch 0 (a planar odometry)";
+        return;
+      }
+      response->success = request_pose({request->x, request->y, request->yaw});
+      response->message = response->success ? "the pose is set from the next cycle on"
+                                            : "refused: the controller is not active";
+    }));
+#endif
 
   // Publishers: messages are sized once here; update() only writes values by index.
   const std::vector<std::string> motors = to_strings(core::kMotorNames);
@@ -383,8 +416,8 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
   odom_pose_rt_->lock();
   {
     nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
-    m.header.frame_id = params_.tf_frame_prefix + params_.odom_frame_id;
-    m.child_frame_id = params_.tf_frame_prefix + params_.base_frame_id;
+    m.header.frame_id = odom_frame_;
+    m.child_frame_id = base_frame_;
   }
   odom_pose_rt_->unlock();
   odom_tf_publisher_ =
@@ -394,9 +427,9 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
   odom_tf_rt_->lock();
   {
     tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
-    m.transforms.resize(1);  // odom -> base, the frames of ~/odom
-    m.transforms[0].header.frame_id = params_.tf_frame_prefix + params_.odom_frame_id;
-    m.transforms[0].child_frame_id = params_.tf_frame_prefix + params_.base_frame_id;
+    m.transforms.resize(1);                         // odom -> base, the frames of ~/odom
+    m.transforms[0].header.frame_id = odom_frame_;  // the frames of ~/odom, one string each
+    m.transforms[0].child_frame_id = base_frame_;
   }
   odom_tf_rt_->unlock();
   (void)nan;
@@ -434,6 +467,19 @@ void OmnicarController::watch_parameters()
   config_buffer_.writeFromNonRT(input);
 }
 
+bool OmnicarController::request_pose(const core::Pose2d & pose)
+{
+  if (!active_.load(std::memory_order_acquire)) {
+    return false;
+  }
+  PoseInput input;
+  input.sequence = pose_sequence_.load(std::memory_order_relaxed) + 1;
+  input.pose = pose;
+  pose_buffer_.writeFromNonRT(input);
+  pose_sequence_.store(input.sequence, std::memory_order_release);
+  return true;
+}
+
 void OmnicarController::on_request(
   std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
 {
@@ -465,6 +511,8 @@ CallbackReturn OmnicarController::on_activate(const rclcpp_lifecycle::State & /*
   read_state();
   const core::State measured = core_.input();
   core_.reset(now, measured);
+  next_odom_publish_ = now;  // the pose at activation is published at once
+  applied_pose_sequence_ = pose_sequence_.load(std::memory_order_acquire);  // none from before
   requests_.store(0);
   deadline_misses_.store(0);
   heartbeats_.store(0);
@@ -527,6 +575,13 @@ controller_interface::return_type OmnicarController::update(
       in.config = &config->config;
     }
   }
+  if (pose_sequence_.load(std::memory_order_acquire) != applied_pose_sequence_) {
+    const PoseInput * pose = pose_buffer_.readFromRT();
+    if (pose != nullptr && pose->sequence != applied_pose_sequence_) {
+      applied_pose_sequence_ = pose->sequence;
+      in.pose = &pose->pose;
+    }
+  }
   core_.step(time.seconds(), in, commands_);
   write_commands(commands_);
   publish(time, core_.input(), commands_);
@@ -581,6 +636,14 @@ void OmnicarController::write_commands(const core::Commands & c)
 void OmnicarController::publish(
   const rclcpp::Time & time, const core::State & s, const core::Commands & c)
 {
+  // ~/odom and /tf: every cycle, or every odom_publish_period_ of the controller's time.
+  const bool odom_due = odom_publish_period_ <= 0.0 || time.seconds() >= next_odom_publish_;
+  if (odom_due && odom_publish_period_ > 0.0) {
+    next_odom_publish_ += odom_publish_period_;  // a steady rate where the period allows
+    if (next_odom_publish_ <= time.seconds()) {
+      next_odom_publish_ = time.seconds() + odom_publish_period_;  // late (a pause): restart
+    }
+  }
   if (joints_state_rt_ && joints_state_rt_->trylock()) {
     JointsStates & m = joints_state_rt_->msg_;
     m.header.stamp = time;
@@ -630,7 +693,7 @@ void OmnicarController::publish(
     m.data = static_cast<std::uint8_t>(core_.safety_state());
     safety_state_rt_->unlockAndPublish();
   }
-  if (publish_odometry_ && odom_pose_rt_ && odom_pose_rt_->trylock()) {
+  if (publish_odometry_ && odom_due && odom_pose_rt_ && odom_pose_rt_->trylock()) {
     nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
     m.header.stamp = time;
     const core::Odometry & odom = core_.pose_odometry();
@@ -651,7 +714,7 @@ void OmnicarController::publish(
     }
     odom_pose_rt_->unlockAndPublish();
   }
-  if (publish_odom_tf_ && odom_tf_rt_ && odom_tf_rt_->trylock()) {
+  if (publish_odom_tf_ && odom_due && odom_tf_rt_ && odom_tf_rt_->trylock()) {
     tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
     const core::Pose2d & pose = core_.pose_odometry().pose();
     m.transforms[0].header.stamp = time;

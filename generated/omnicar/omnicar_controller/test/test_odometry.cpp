@@ -20,7 +20,10 @@
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kPoseTol = 1e-9;  // [m], [rad]: rounding over a few thousand steps
+// [m], [rad] for the paths of at most 200 periods below: rounding_bound() gives at most a
+// few 1e-11 there, and a period lost or counted twice would leave at least 1e-3 (0.1 m/s for
+// 10 ms), so 1e-9 separates the two by orders of magnitude either way.
+constexpr double kPoseTol = 1e-9;
 
 core::Config config_with(core::OdometrySource source)
 {
@@ -88,22 +91,84 @@ struct Drive
   }
 };
 
+struct Bound
+{
+  double position = 0.0;  // [m]
+  double yaw = 0.0;       // [rad]
+};
+
+/// What rounding alone can leave between n periods of `tw` integrated by the core and the
+/// closed-form arc, from the arithmetic (eps = 2^-52, K wheels), per period:
+///  * a wheel rate from a position delta carries up to 3 eps P / dt (P the largest wheel
+///    position reached: the accumulated reading is rounded once, the delta once, the
+///    previous reading once); from a velocity, nothing; the IK that made the rates and the
+///    FK that maps them back add 2 K eps |rate|;
+///  * the FK maps a rate error to at most |F|_inf times it (its largest row sum);
+///  * the clock: now += dt rounds by eps now, and the periods telescope to the final time;
+///  * the exponential map and the composition add 8 eps (|pose| + |u|) to x and y, and the
+///    yaw sum and its wrap 2 eps pi;
+/// and a yaw error moves every later position by at most the path length driven.
+Bound rounding_bound(
+  const core::Core & c, const core::Twist & tw, const std::array<double, core::kNumWheels> & rates,
+  std::size_t n, bool from_positions)
+{
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double k = static_cast<double>(core::kNumWheels);
+  const double t = static_cast<double>(n) * kPeriod;
+  double f_inf = 0.0;
+  double p_max = 0.0;
+  double rate_max = 0.0;
+  for (std::size_t r = 0; r < 3; ++r) {
+    double row = 0.0;
+    for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+      row += std::abs(c.kinematics().fk[r][i]);
+    }
+    f_inf = std::max(f_inf, row);
+  }
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+    p_max = std::max(p_max, std::abs(measured().position[i]) + std::abs(rates[i]) * t);
+    rate_max = std::max(rate_max, std::abs(rates[i]));
+  }
+  const double speed = std::hypot(tw.vx, tw.vy);
+  const double length = speed * t;  // the path driven, and the largest |pose|
+  const double twist = std::max(speed, std::abs(tw.wz));
+  const double rate_error =
+    (from_positions ? 3.0 * eps * p_max / kPeriod : 0.0) + 2.0 * k * eps * rate_max;
+  const double step_error = f_inf * rate_error * kPeriod + eps * t * twist * kPeriod;
+  Bound b;
+  b.yaw =
+    static_cast<double>(n) * (step_error + 2.0 * eps * kPi) + eps * kPi;  // + the closed form's own
+  b.position = static_cast<double>(n) * (step_error + 8.0 * eps * (length + twist * kPeriod)) +
+               b.yaw * length + 8.0 * eps * std::max(length, 1.0);
+  return b;
+}
+
 /// Drives `tw` for `n` periods from each measured source and checks the closed-form pose.
 void expect_exact(const core::Twist & tw, std::size_t n)
 {
   for (const core::OdometrySource source :
        {core::OdometrySource::kPosition, core::OdometrySource::kVelocity}) {
+    const bool from_positions = source == core::OdometrySource::kPosition;
     Drive d(config_with(source));
     const auto rates = d.c.wheel_rates(tw);
     d.cycles(rates, n / 2);
-    expect_pose(d.c.pose_odometry().pose(), closed_form(tw, static_cast<double>(n / 2) * kPeriod));
+    const Bound half = rounding_bound(d.c, tw, rates, n / 2, from_positions);
+    const core::Pose2d want_half = closed_form(tw, static_cast<double>(n / 2) * kPeriod);
+    EXPECT_NEAR(d.c.pose_odometry().pose().x, want_half.x, half.position);
+    EXPECT_NEAR(d.c.pose_odometry().pose().y, want_half.y, half.position);
+    EXPECT_NEAR(yaw_error(d.c.pose_odometry().pose().yaw, want_half.yaw), 0.0, half.yaw);
     d.cycles(rates, n - n / 2);
+    const Bound bound = rounding_bound(d.c, tw, rates, n, from_positions);
     const core::Pose2d want = closed_form(tw, static_cast<double>(n) * kPeriod);
-    expect_pose(d.c.pose_odometry().pose(), want);
     const core::Pose2d & got = d.c.pose_odometry().pose();
-    std::cout << "[ odometry ] |pose error| after " << n
-              << " periods: " << std::hypot(got.x - want.x, got.y - want.y) << " m, "
-              << std::abs(yaw_error(got.yaw, want.yaw)) << " rad\n";
+    EXPECT_NEAR(got.x, want.x, bound.position);
+    EXPECT_NEAR(got.y, want.y, bound.position);
+    EXPECT_NEAR(yaw_error(got.yaw, want.yaw), 0.0, bound.yaw);
+    std::cout << "[ odometry ] " << (from_positions ? "position" : "velocity") << " twist ("
+              << tw.vx << ", " << tw.vy << ", " << tw.wz << ") " << n << " periods: |pose error| "
+              << std::hypot(got.x - want.x, got.y - want.y) << " m (bound " << bound.position
+              << "), " << std::abs(yaw_error(got.yaw, want.yaw)) << " rad (bound " << bound.yaw
+              << ")\n";
     EXPECT_EQ(d.c.counters().odometry_rejections, 0U);
   }
 }
@@ -350,4 +415,54 @@ TEST(Odometry, MonteCarloNeesIsWithinTheChiSquareBounds)
   }
   // 95 % bounds: a consistent filter leaves about one checkpoint in 20 outside.
   EXPECT_GE(inside, kChecks - 2U);
+}
+
+TEST(Odometry, SetPoseAppliesAfterThePeriodAndIsExactlyKnown)
+{
+  // ~/set_odometry (or ~/reset_odometry, the origin) hands the core a pose: it is the pose
+  // published in that cycle, with covariance 0, and the drive continues from it.
+  const core::Twist tw{0.4, 0.1, 0.3};
+  Drive d(config_with(core::OdometrySource::kPosition));
+  const auto rates = d.c.wheel_rates(tw);
+  d.cycles(rates, 50);
+  EXPECT_GT(d.c.pose_odometry().pose_covariance()[0][0], 0.0);
+  const core::Pose2d set{-1.5, 2.0, 3.0 * kPi};  // the yaw wraps to pi
+  core::Inputs in;
+  in.pose = &set;
+  d.now += kPeriod;
+  for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+    d.s.position[i] += rates[i] * kPeriod;
+  }
+  d.c.update(d.now, d.s, in, d.out);
+  expect_pose(d.c.pose_odometry().pose(), {-1.5, 2.0, kPi}, 0.0);
+  for (const auto & row : d.c.pose_odometry().pose_covariance()) {
+    for (const double value : row) {
+      EXPECT_EQ(value, 0.0);
+    }
+  }
+  d.cycles(rates, 100);
+  // From the set pose, the same arc: the closed form rotated by the set yaw, moved to it.
+  const core::Pose2d arc = closed_form(tw, 100.0 * kPeriod);
+  const double c = std::cos(kPi);
+  const double s = std::sin(kPi);
+  expect_pose(
+    d.c.pose_odometry().pose(),
+    {-1.5 + c * arc.x - s * arc.y, 2.0 + s * arc.x + c * arc.y, core::wrap_yaw(kPi + arc.yaw)});
+}
+
+TEST(Odometry, FramePrefixIsTheSameWithAndWithoutANamespace)
+{
+  // ~/odom's header.frame_id / child_frame_id and /tf's transform take the one prefix the
+  // adapter computes on configure: none, the namespace (~) or the given one, always with one
+  // trailing '/' and no leading one (tf2 frame ids never start with '/').
+  EXPECT_EQ(core::frame_prefix("", "/"), "");
+  EXPECT_EQ(core::frame_prefix("", "/robot1"), "");  // no prefix asked for: none, namespace or not
+  EXPECT_EQ(core::frame_prefix("~", "/"), "");       // the global namespace: no prefix
+  EXPECT_EQ(core::frame_prefix("~", "/robot1"), "robot1/");
+  EXPECT_EQ(core::frame_prefix("~", "/fleet/robot1"), "fleet/robot1/");
+  for (const char * given : {"robot1", "/robot1", "robot1/", "/robot1/"}) {
+    EXPECT_EQ(core::frame_prefix(given, "/"), "robot1/") << given;
+    EXPECT_EQ(core::frame_prefix(given, "/elsewhere"), "robot1/")
+      << given;  // as given, not the namespace
+  }
 }

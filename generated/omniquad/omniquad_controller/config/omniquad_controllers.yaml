@@ -82,6 +82,7 @@ omni_controller:
     base_frame_id: "base_link"
     tf_frame_prefix: ""
     enable_odom_tf: true
+    odom_publish_rate: 0.0  # [Hz]
     pub_performance: true
     rest_duration: 5.0  # [s]
     rest_end_kp_scale: 0.0

@@ -407,6 +407,11 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
   publish_odometry_ = params_.pub_odom;
   publish_performance_ = params_.pub_performance;
   publish_odom_tf_ = params_.enable_odom_tf;  // read on configure
+  const std::string frame_prefix =
+    core::frame_prefix(params_.tf_frame_prefix, node->get_namespace());
+  odom_frame_ = frame_prefix + params_.odom_frame_id;
+  base_frame_ = frame_prefix + params_.base_frame_id;
+  odom_publish_period_ = params_.odom_publish_rate > 0.0 ? 1.0 / params_.odom_publish_rate : 0.0;
   services_.clear();
 
   // ~/twist_cmd: deadline of one input period; misses are counted by the DDS event.
@@ -566,6 +571,34 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
         request->data ? core::kRequestWheelModeDirect : core::kRequestWheelModeIk,
         core::decide_wheel_mode(request->data), response);
     }));
+  services_.push_back(node->create_service<Trigger>(
+    "~/reset_odometry", [this](
+                          const std::shared_ptr<Trigger::Request> /*request*/,
+                          std::shared_ptr<Trigger::Response> response) {
+      response->success = request_pose(core::Pose2d{});
+      response->message = response->success ? "the pose is the origin from the next cycle on"
+                                            : "refused: the controller is not active";
+    }));
+#ifdef OMNIQUAD_CONTROLLER_HAS_SET_ODOMETRY
+  services_.push_back(node->create_service<SetOdometry>(
+    "~/set_odometry", [this](
+                        const std::shared_ptr<SetOdometry::Request> request,
+                        std::shared_ptr<SetOdometry::Response> response) {
+      // A planar odometry: x, y and yaw are taken; z, roll and pitch must be 0.
+      const bool planar = request->z == 0.0 && request->roll == 0.0 && request->pitch == 0.0;
+      const bool finite =
+        std::isfinite(request->x) && std::isfinite(request->y) && std::isfinite(request->yaw);
+      if (!planar || !finite) {
+        response->success = false;
+        response->message =
+          "refused: x, y and yaw must be finite, z, roll and pitch 0 (a planar odometry)";
+        return;
+      }
+      response->success = request_pose({request->x, request->y, request->yaw});
+      response->message = response->success ? "the pose is set from the next cycle on"
+                                            : "refused: the controller is not active";
+    }));
+#endif
 
   // Publishers: messages are sized once here; update() only writes values by index.
   const std::vector<std::string> motors = to_strings(core::kMotorNames);
@@ -642,8 +675,8 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
   odom_pose_rt_->lock();
   {
     nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
-    m.header.frame_id = params_.tf_frame_prefix + params_.odom_frame_id;
-    m.child_frame_id = params_.tf_frame_prefix + params_.base_frame_id;
+    m.header.frame_id = odom_frame_;
+    m.child_frame_id = base_frame_;
   }
   odom_pose_rt_->unlock();
   odom_tf_publisher_ =
@@ -653,9 +686,9 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
   odom_tf_rt_->lock();
   {
     tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
-    m.transforms.resize(1);  // odom -> base, the frames of ~/odom
-    m.transforms[0].header.frame_id = params_.tf_frame_prefix + params_.odom_frame_id;
-    m.transforms[0].child_frame_id = params_.tf_frame_prefix + params_.base_frame_id;
+    m.transforms.resize(1);                         // odom -> base, the frames of ~/odom
+    m.transforms[0].header.frame_id = odom_frame_;  // the frames of ~/odom, one string each
+    m.transforms[0].child_frame_id = base_frame_;
   }
   odom_tf_rt_->unlock();
   (void)nan;
@@ -693,6 +726,19 @@ void OmniquadController::watch_parameters()
   config_buffer_.writeFromNonRT(input);
 }
 
+bool OmniquadController::request_pose(const core::Pose2d & pose)
+{
+  if (!active_.load(std::memory_order_acquire)) {
+    return false;
+  }
+  PoseInput input;
+  input.sequence = pose_sequence_.load(std::memory_order_relaxed) + 1;
+  input.pose = pose;
+  pose_buffer_.writeFromNonRT(input);
+  pose_sequence_.store(input.sequence, std::memory_order_release);
+  return true;
+}
+
 void OmniquadController::on_request(
   std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
 {
@@ -724,6 +770,8 @@ CallbackReturn OmniquadController::on_activate(const rclcpp_lifecycle::State & /
   read_state();
   const core::State measured = core_.input();
   core_.reset(now, measured);
+  next_odom_publish_ = now;  // the pose at activation is published at once
+  applied_pose_sequence_ = pose_sequence_.load(std::memory_order_acquire);  // none from before
   requests_.store(0);
   deadline_misses_.store(0);
   heartbeats_.store(0);
@@ -792,6 +840,13 @@ controller_interface::return_type OmniquadController::update(
     if (config != nullptr && config->sequence != applied_config_sequence_) {
       applied_config_sequence_ = config->sequence;
       in.config = &config->config;
+    }
+  }
+  if (pose_sequence_.load(std::memory_order_acquire) != applied_pose_sequence_) {
+    const PoseInput * pose = pose_buffer_.readFromRT();
+    if (pose != nullptr && pose->sequence != applied_pose_sequence_) {
+      applied_pose_sequence_ = pose->sequence;
+      in.pose = &pose->pose;
     }
   }
   core_.step(time.seconds(), in, commands_);
@@ -872,6 +927,14 @@ void OmniquadController::write_commands(const core::Commands & c)
 void OmniquadController::publish(
   const rclcpp::Time & time, const core::State & s, const core::Commands & c)
 {
+  // ~/odom and /tf: every cycle, or every odom_publish_period_ of the controller's time.
+  const bool odom_due = odom_publish_period_ <= 0.0 || time.seconds() >= next_odom_publish_;
+  if (odom_due && odom_publish_period_ > 0.0) {
+    next_odom_publish_ += odom_publish_period_;  // a steady rate where the period allows
+    if (next_odom_publish_ <= time.seconds()) {
+      next_odom_publish_ = time.seconds() + odom_publish_period_;  // late (a pause): restart
+    }
+  }
   if (joints_state_rt_ && joints_state_rt_->trylock()) {
     JointsStates & m = joints_state_rt_->msg_;
     m.header.stamp = time;
@@ -931,7 +994,7 @@ void OmniquadController::publish(
     m.data = core_.counters().ill_conditioned_cycles;
     ill_conditioned_rt_->unlockAndPublish();
   }
-  if (publish_odometry_ && odom_pose_rt_ && odom_pose_rt_->trylock()) {
+  if (publish_odometry_ && odom_due && odom_pose_rt_ && odom_pose_rt_->trylock()) {
     nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
     m.header.stamp = time;
     const core::Odometry & odom = core_.pose_odometry();
@@ -952,7 +1015,7 @@ void OmniquadController::publish(
     }
     odom_pose_rt_->unlockAndPublish();
   }
-  if (publish_odom_tf_ && odom_tf_rt_ && odom_tf_rt_->trylock()) {
+  if (publish_odom_tf_ && odom_due && odom_tf_rt_ && odom_tf_rt_->trylock()) {
     tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
     const core::Pose2d & pose = core_.pose_odometry().pose();
     m.transforms[0].header.stamp = time;

@@ -282,11 +282,17 @@ omniquad_controller:
   tf_frame_prefix:
     type: string
     default_value: ""
-    description: "Prefix of both frames in ~/odom and /tf (several robots on one network). (read on configure)"
+    description: "Prefix of both frames in ~/odom and /tf (several robots on one network): empty none, ~ the controller's namespace, else as given (a trailing / added). (read on configure)"
   enable_odom_tf:
     type: bool
     default_value: true
     description: "Publish the odom -> base transform on /tf. (read on configure)"
+  odom_publish_rate:
+    type: double
+    default_value: 0.0
+    description: "Rate of ~/odom and /tf [Hz]; 0: every cycle (the pose is integrated every cycle either way). (read on configure)"
+    validation:
+      gt_eq<>: [0.0]
   pub_performance:
     type: bool
     default_value: true

@@ -258,6 +258,9 @@ public:
   Logger get_logger() const { return logger_; }
   Clock::SharedPtr get_clock() { return clock_; }
   Time now() const { return clock_->now(); }
+  /// "/" unless a test puts the node under a namespace (as a launch file's namespace= does).
+  const char * get_namespace() const { return namespace_.c_str(); }
+  std::string namespace_ = "/";
 
   template <class MessageT, class CallbackT>
   typename Subscription<MessageT>::SharedPtr create_subscription(

@@ -45,7 +45,9 @@ struct Inputs
   const ReferenceUpdate * reference = nullptr;  // null when nothing new arrived
   const WheelCommandUpdate * wheel_command = nullptr;  // ~/direct_wheels_cmd, null when nothing new
   std::uint32_t heartbeats = 0;                        // heartbeat messages since the last cycle
-  const Config * config = nullptr;                     // new parameters, null when unchanged
+  const Pose2d * pose =
+    nullptr;  // ~/set_odometry or ~/reset_odometry: the pose from now on, null when none
+  const Config * config = nullptr;  // new parameters, null when unchanged
 };
 
 /// The controller's state machine, composing the concepts. Owned by the real-time thread.
@@ -150,6 +152,9 @@ public:
     odometry_.step(
       config_.params, kinematics(), posture_.kinematics().conditioned, now, measured_.value(), out,
       counters_);
+    if (in.pose != nullptr) {
+      odometry_.set(*in.pose);  // after this period's step: the pose published this cycle
+    }
   }
 
   /// Inverse kinematics: wheel rates [rad/s] for a twist (no clamping).

@@ -30,7 +30,13 @@
 #include "std_msgs/msg/u_int64.hpp"
 #include "std_msgs/msg/u_int8.hpp"
 #include "std_srvs/srv/set_bool.hpp"
+#include "std_srvs/srv/trigger.hpp"
 #include "tf2_msgs/msg/t_f_message.hpp"
+// control_msgs/SetOdometry (~/set_odometry) only where the distro ships it: control_msgs 5.8 (Jazzy; Humble's 4.x has none).
+#if __has_include("control_msgs/srv/set_odometry.hpp")
+#include "control_msgs/srv/set_odometry.hpp"
+#define OMNIQUAD_CONTROLLER_HAS_SET_ODOMETRY 1
+#endif
 
 #include "omniquad_controller/core.hpp"
 // generate_parameter_library >= 0.4 puts its header below the package name; older releases
@@ -71,6 +77,10 @@ private:
   using JointsStates = pi3hat_moteus_int_msgs::msg::JointsStates;
   using PacketPass = pi3hat_moteus_int_msgs::msg::PacketPass;
   using SetBool = std_srvs::srv::SetBool;
+  using Trigger = std_srvs::srv::Trigger;
+#ifdef OMNIQUAD_CONTROLLER_HAS_SET_ODOMETRY
+  using SetOdometry = control_msgs::srv::SetOdometry;
+#endif
 
   /// Structural parameters must equal what this package was generated for.
   bool check_structure(const Params & params) const;
@@ -83,6 +93,8 @@ private:
     const rclcpp::Time & time, const core::State & state, const core::Commands & commands);
   void on_request(
     std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response);
+  /// ~/set_odometry and ~/reset_odometry: the pose from the next cycle on (false: not active).
+  bool request_pose(const core::Pose2d & pose);
 
   std::shared_ptr<ParamListener> param_listener_;
   Params params_;
@@ -122,6 +134,18 @@ private:
   std::atomic<std::uint64_t> applied_wheel_command_sequence_{0};
   std::atomic<std::uint64_t> wheel_command_published_{0};
   std::atomic<std::uint32_t> heartbeats_{0};
+  struct PoseInput
+  {
+    std::uint64_t sequence = 0;
+    core::Pose2d pose{};
+  };
+  realtime_tools::RealtimeBuffer<PoseInput> pose_buffer_;  // ~/set_odometry, ~/reset_odometry
+  std::atomic<std::uint64_t> pose_sequence_{0};
+  std::uint64_t applied_pose_sequence_ = 0;
+  std::string odom_frame_;  // tf_frame_prefix (under the namespace) + odom_frame_id, on configure
+  std::string base_frame_;  // ... + base_frame_id: the same in the odometry and the transform
+  double odom_publish_period_ = 0.0;  // [s], 0: every cycle
+  double next_odom_publish_ = 0.0;    // [s] controller time of the next odometry and transform
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "omniquad_controller/core/counters.hpp"
 #include "omniquad_controller/core/kinematics.hpp"
@@ -37,12 +38,34 @@ using Covariance3 = std::array<std::array<double, 3>, 3>;
 /// The rows of x, y and yaw in a ROS 6 x 6 covariance (x, y, z, roll, pitch, yaw).
 inline constexpr std::array<std::size_t, 3> kPlanarAxes{{0, 1, 5}};
 
+/// The prefix of the odometry's frames (tf_frame_prefix) under the controller's namespace
+/// `ns`: "" none, "~" the namespace ("/robot1" -> "robot1/", "/" -> ""), anything else as
+/// given; a leading '/' is dropped and a trailing one added, so that "robot1", "/robot1" and
+/// "robot1/" name the same frames in ~/odom and in /tf. Not real-time (configure).
+inline std::string frame_prefix(const std::string & prefix, const std::string & ns)
+{
+  std::string p = prefix == "~" ? ns : prefix;
+  while (!p.empty() && p.front() == '/') {
+    p.erase(0, 1);
+  }
+  if (!p.empty() && p.back() != '/') {
+    p += '/';
+  }
+  return p;
+}
+
 /// A measured rate beyond this many times the wheel's URDF velocity limit is a glitch.
 inline constexpr double kImplausibleRateFactor = 2.0;
 /// Below this |rotation| per step, the exponential map's coefficients are their Taylor series
 /// (the closed-form derivatives lose digits to cancellation; the series' next term is below
 /// 1e-17 here).
 inline constexpr double kSeriesBelow = 1e-2;
+
+/// `yaw` in [-pi, pi] (std::remainder by 2 pi: exact, no accumulated rounding).
+inline double wrap_yaw(double yaw)
+{
+  return std::remainder(yaw, 2.0 * 3.14159265358979323846);
+}
 
 /// The coefficients of the exponential map on SE(2) at rotation `th`: a = sin(th)/th,
 /// b = (1 - cos(th))/th and their derivatives, continuous through th = 0.
@@ -112,7 +135,7 @@ inline void compose_exp(
   cov = next;
   pose.x += c * dx - s * dy;
   pose.y += s * dx + c * dy;
-  pose.yaw = std::remainder(pose.yaw + u[2], 2.0 * 3.14159265358979323846);
+  pose.yaw = wrap_yaw(pose.yaw + u[2]);
 }
 
 /// F diag(sigma^2) F^T: the covariance of the FK twist of wheel rates with independent noise.
@@ -148,6 +171,7 @@ public:
   void set(const Pose2d & pose)
   {
     pose_ = pose;
+    pose_.yaw = wrap_yaw(pose.yaw);
     pose_cov_ = Covariance3{};
   }
 
