@@ -140,10 +140,13 @@ def _members(group: dict[str, Any], indent: str) -> list[str]:
     return out
 
 
-def parameters_header(definition: Path) -> str:
-    """generate_parameter_library's <pkg>_parameters.hpp shape: Params + ParamListener."""
+def parameters_header(definition: Path, values: dict[str, Any] | None = None) -> str:
+    """generate_parameter_library's <pkg>_parameters.hpp shape: Params + ParamListener;
+    `values` (top-level name -> value) stand for parameters a launch file would set."""
     data = yaml.safe_load(definition.read_text(encoding="utf-8"))
     ((namespace, root),) = data.items()
+    for name, value in (values or {}).items():
+        root[name]["default_value"] = value
     return "\n".join([
         f"// Written by tests/generation/adapter_support.py from {definition.name}.",
         "#pragma once", "", "#include <cstdint>", "#include <memory>", "#include <string>",
@@ -168,7 +171,8 @@ class Compiled:
     log: str
 
 
-def api_headers(package: Path, messages: Path, out: Path) -> Path:
+def api_headers(package: Path, messages: Path, out: Path,
+                values: dict[str, Any] | None = None) -> Path:
     """The per-package headers below `out` (returned, to put on the include path)."""
     name = package.name
     write_messages(messages.name, {m.stem: m.read_text(encoding="utf-8")
@@ -177,7 +181,7 @@ def api_headers(package: Path, messages: Path, out: Path) -> Path:
         write_messages(standard, definitions, out)
     (out / name).mkdir(parents=True, exist_ok=True)
     (out / name / f"{name}_parameters.hpp").write_text(
-        parameters_header(package / "src" / f"{name}_parameters.yaml"), encoding="utf-8")
+        parameters_header(package / "src" / f"{name}_parameters.yaml", values), encoding="utf-8")
     return out
 
 
@@ -226,3 +230,38 @@ def run_adapter(package: Path, messages: Path, class_name: str, work: Path) -> C
         return Compiled(False, log)
     ran = subprocess.run([str(binary)], capture_output=True, text=True, check=False, timeout=120)
     return Compiled(ran.returncode == 0, log + ran.stdout + ran.stderr)
+
+
+ODOMETRY = ROOT / "tests" / "cpp" / "adapter_smoke" / "odometry.cpp"
+# The namespaces the odometry driver runs under, with the frames it must then find in ~/odom
+# and in /tf alike (tf_frame_prefix "~": the controller's namespace).
+ODOMETRY_RUNS = (("/", "odom", "{base}"), ("/robot1", "robot1/odom", "robot1/{base}"),
+                 ("/fleet/robot2", "fleet/robot2/odom", "fleet/robot2/{base}"))
+
+
+def run_odometry(package: Path, messages: Path, class_name: str, base_link: str,
+                 posture_kinematics: bool, distro: str, work: Path) -> Compiled:
+    """Build the adapter with tests/cpp/adapter_smoke/odometry.cpp (sanitized, tf_frame_prefix
+    "~") and run it under each of ODOMETRY_RUNS' namespaces."""
+    compiler = shutil.which("g++") or shutil.which("c++")
+    if compiler is None:
+        return Compiled(False, "no C++ compiler")
+    include = api_headers(package, messages, work / "api", {"tf_frame_prefix": "~"})
+    name = package.name
+    binary = work / "odometry"
+    cmd = [compiler, *FLAGS, *SANITIZE, *DISTROS[distro], f"-I{ROS_API}", f"-I{include}",
+           f"-I{package / 'include'}", f'-DADAPTER_HEADER="{name}/{name}.hpp"',
+           f"-DADAPTER_CLASS={name}::{class_name}", f"-DCORE_NS={name}::core",
+           *(["-DPOSTURE_KINEMATICS"] if posture_kinematics else []), str(ODOMETRY),
+           str(package / "src" / f"{name}.cpp"), "-o", str(binary), "-pthread"]
+    built = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    log = " ".join(cmd) + "\n" + built.stdout + built.stderr
+    if built.returncode != 0:
+        return Compiled(False, log)
+    ok = True
+    for namespace, odom, base in ODOMETRY_RUNS:
+        ran = subprocess.run([str(binary), namespace, odom, base.format(base=base_link)],
+                             capture_output=True, text=True, check=False, timeout=120)
+        ok = ok and ran.returncode == 0
+        log += ran.stdout + ran.stderr
+    return Compiled(ok, log)

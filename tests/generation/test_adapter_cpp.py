@@ -29,6 +29,7 @@ from adapter_support import (
     compile_adapter,
     messages_package,
     run_adapter,
+    run_odometry,
 )
 from generation_support import (
     GENERATED,
@@ -160,6 +161,57 @@ def test_adapter_compiles(robot: str, distro: str,
     assert built.ok, f"the {robot} adapter does not compile for {distro}:\n{built.log[-8000:]}"
 
 
+def _pose_odometry(package: Path) -> bool:
+    return (package / "include" / package.name / "core" / "odometry.hpp").is_file()
+
+
+# The examples that publish nav_msgs/Odometry (publish.odometry: pose).
+POSE_ODOMETRY = [r for r in ROBOT_NAMES if _pose_odometry(package_dir(r))]
+
+
+@pytest.fixture(scope="session")
+def odometry_runs(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, str], Compiled]:
+    """(robot, distro) -> tests/cpp/adapter_smoke/odometry.cpp run against its adapter."""
+    root = tmp_path_factory.mktemp("odometry_runs")
+
+    def run(job: tuple[str, str]) -> Compiled:
+        robot, distro = job
+        package = package_dir(robot)
+        params = yaml.safe_load((package / "src" / f"{package.name}_parameters.yaml")
+                                .read_text(encoding="utf-8"))
+        (root_params,) = params.values()
+        work = root / f"{robot}-{distro}"
+        work.mkdir()
+        posture = (package / "include" / package.name / "core" / "posture_kinematics.hpp")
+        return run_odometry(package, _messages(package), class_name(robot),
+                            root_params["base_frame_id"]["default_value"], posture.is_file(),
+                            distro, work)
+
+    jobs = [(robot, distro) for robot in POSE_ODOMETRY for distro in DISTROS]
+    with ThreadPoolExecutor(max_workers=WORKERS) as pool:
+        return dict(zip(jobs, pool.map(run, jobs), strict=True))
+
+
+def test_the_wheeled_examples_publish_pose_odometry() -> None:
+    assert POSE_ODOMETRY == ["omnicar", "omniquad"]
+
+
+@pytest.mark.parametrize("distro", sorted(DISTROS))
+@pytest.mark.parametrize("robot", POSE_ODOMETRY)
+def test_odometry_frames_pose_and_services(robot: str, distro: str,
+                                           odometry_runs: dict[tuple[str, str], Compiled]) -> None:
+    """~/odom and /tf name the same frames under no namespace, one and two levels of it
+    (tf_frame_prefix "~"), carry the closed-form pose of the driven arc and the covariances in
+    the 6 x 6 layout; ~/reset_odometry and, on Jazzy only, ~/set_odometry apply."""
+    ran = odometry_runs[(robot, distro)]
+    assert ran.ok, f"the {robot} odometry run failed for {distro}:\n{ran.log[-8000:]}"
+    assert ran.log.count("/tf robot1/odom -> robot1/base_link") == 1, ran.log[-3000:]
+    assert ran.log.count("/tf fleet/robot2/odom -> fleet/robot2/base_link") == 1
+    applied = "~/reset_odometry and ~/set_odometry applied"
+    assert ran.log.count(applied) == (3 if distro == "jazzy" else 0), ran.log[-3000:]
+    assert ran.log.count("no control_msgs/SetOdometry") == (3 if distro == "humble" else 0)
+
+
 def test_the_examples_messages_package_is_the_golden_one() -> None:
     for robot in ROBOT_NAMES:
         assert (GENERATED / messages_package(package_dir(robot)) / "msg").is_dir(), robot
@@ -183,6 +235,8 @@ API_MISUSE = {
     "humble_has_no_get_optional": (
         "humble", "bool f(const hardware_interface::LoanedStateInterface & i) "
         "{ return i.get_optional<double>().has_value(); }", "get_optional"),
+    "humble_has_no_set_odometry": (  # control_msgs 4.x: SetOdometry came with 5.8 (Jazzy)
+        "humble", '#include "control_msgs/srv/set_odometry.hpp"', "set_odometry.hpp"),
     "log_arguments_are_format_checked": (
         "humble", 'void f() { RCLCPP_INFO(rclcpp::Logger(), "%zu", 1.0); }',
         "-Werror=format="),

@@ -10,8 +10,10 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <map>
 #include <string>
 #include <type_traits>
+#include <typeinfo>
 #include <utility>
 
 #include "builtin_interfaces/msg/time.hpp"
@@ -276,8 +278,19 @@ public:
   typename Service<ServiceT>::SharedPtr create_service(
     const std::string & service_name, CallbackT && callback, const QoS & /*qos*/ = ServicesQoS())
   {
-    return std::make_shared<Service<ServiceT>>(
+    auto service = std::make_shared<Service<ServiceT>>(
       service_name, typename Service<ServiceT>::Callback(std::forward<CallbackT>(callback)));
+    remember(service_name, service);
+    return service;
+  }
+
+  /// What a test reaches as the node's graph would: the entity the adapter created under
+  /// `name` with type T (the last one), or null.
+  template <class T>
+  std::shared_ptr<T> find(const std::string & name) const
+  {
+    const auto it = entities_.find(name + "|" + typeid(T).name());
+    return it == entities_.end() ? nullptr : std::static_pointer_cast<T>(it->second);
   }
 
   template <class DurationRepT, class DurationT, class CallbackT>
@@ -287,9 +300,17 @@ public:
     return std::make_shared<WallTimer<std::decay_t<CallbackT>>>(std::forward<CallbackT>(callback));
   }
 
+protected:
+  template <class T>
+  void remember(const std::string & name, const std::shared_ptr<T> & entity)
+  {
+    entities_[name + "|" + typeid(T).name()] = entity;
+  }
+
 private:
   Logger logger_;
   Clock::SharedPtr clock_ = std::make_shared<Clock>();
+  std::map<std::string, std::shared_ptr<void>> entities_;
 };
 }  // namespace rclcpp
 

@@ -46,7 +46,9 @@ public:
     const std::string & topic_name, const rclcpp::QoS & /*qos*/,
     const rclcpp::PublisherOptions & /*options*/ = rclcpp::PublisherOptions())
   {
-    return std::make_shared<LifecyclePublisher<MessageT>>(topic_name);
+    auto publisher = std::make_shared<LifecyclePublisher<MessageT>>(topic_name);
+    remember(topic_name, std::static_pointer_cast<rclcpp::Publisher<MessageT>>(publisher));
+    return publisher;
   }
 };
 }  // namespace rclcpp_lifecycle
