@@ -58,8 +58,11 @@ COMMANDS = ("position", "velocity", "effort", "kp_scale", "kd_scale")
 
 ENDPOINTS: tuple[Endpoint, ...] = (
     # Inputs.
+    # ~/twist_cmd: one of the two (command.twist_stamped).
     Endpoint("twist", "~/twist_cmd", "subscription", "geometry_msgs", "Twist",
-             "twist_qos", "twist"),
+             "twist_qos", "plain_twist"),
+    Endpoint("twist_stamped", "~/twist_cmd", "subscription", "geometry_msgs", "TwistStamped",
+             "twist_qos", "stamped_twist"),
     Endpoint("wheel_command", "~/direct_wheels_cmd", "subscription", MESSAGES, "JointsCommand",
              DEFAULT_QOS, "wheels"),
     Endpoint("reference", "~/joints_reference", "subscription", MESSAGES, "JointsCommand",

@@ -29,6 +29,8 @@ class Features:
     wheel_lock: bool  # ... and there are wheels to lock where they stood
     sim: bool  # the sim interface set (effort-driven joints)
     telemetry: bool  # the hardware's motor and distributor telemetry (not sim)
+    plain_twist: bool  # ~/twist_cmd is a geometry_msgs/Twist (omni_controller's)
+    stamped_twist: bool  # ... a geometry_msgs/TwistStamped, its stamp's age checked
     odometry: bool  # ~/odom is published
     twist_odometry: bool  # ... as today's geometry_msgs/TwistStamped body twist
     pose_odometry: bool  # ... as nav_msgs/Odometry: the pose integrated on SE(2), covariances
@@ -70,6 +72,8 @@ def features(robot: Robot) -> Features:
         posture_kinematics=twist and joints and robot.wheels.kinematics == "posture",
         safety=safety, safety_strategy=strategy, trajectory=joints and holds,
         holds_wheels=holds, wheel_lock=wheels and holds, sim=sim, telemetry=not sim,
+        plain_twist=twist and not robot.command.twist_stamped,
+        stamped_twist=twist and robot.command.twist_stamped,
         odometry=odometry, twist_odometry=odometry and not pose, pose_odometry=pose,
         odom_tf=pose and robot.odometry.enable_odom_tf,
         performance=robot.publish.performance and not sim,

@@ -159,6 +159,7 @@ class Command:
     deadline_qos: bool
     joints_reference_timeout: float  # [s]
     wheels_reference_timeout: float  # [s]
+    twist_stamped: bool = False  # ~/twist_cmd is a TwistStamped (its stamp's age checked)
 
 
 @dataclass(frozen=True)
@@ -321,7 +322,8 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
                         int(data["command"]["deadline_misses_to_inactive"]),
                         bool(data["command"]["deadline_qos"]),
                         float(data["command"]["joints_reference_timeout"]),
-                        float(data["command"]["wheels_reference_timeout"])),
+                        float(data["command"]["wheels_reference_timeout"]),
+                        bool(data["command"]["twist_stamped"])),
         safety=_safety(data, facts, joints),
         publish=_publish(data["publish"]),
         odometry=_odometry(data["odometry"]),

@@ -254,6 +254,11 @@ class ControllerView:
         return {e.key: e for e in self.endpoints}
 
     @property
+    def twist_input(self) -> EndpointView | None:
+        """~/twist_cmd's row, plain or stamped (None without a twist)."""
+        return self.endpoint.get("twist") or self.endpoint.get("twist_stamped")
+
+    @property
     def publishers(self) -> tuple[EndpointView, ...]:
         return tuple(e for e in self.endpoints if e.direction == "publisher")
 

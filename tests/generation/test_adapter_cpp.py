@@ -74,11 +74,21 @@ def _mecanum_quiet(d: dict[str, Any]) -> None:
     d.pop("distributors", None)
 
 
+def _stamped_nav(d: dict[str, Any]) -> None:
+    """What nav2 on Jazzy expects: a TwistStamped command, the pose at 20 Hz under a fixed
+    frame prefix, no transform (robot_localization publishes it)."""
+    d.setdefault("command", {})["twist_stamped"] = True
+    d["publish"] = {"odometry": "pose", "performance": False}
+    d["odometry"] = {"source": "velocity", "publish_rate": 20.0, "tf_frame_prefix": "robot1",
+                     "enable_odom_tf": False, "base_frame_id": "base_footprint"}
+
+
 SYNTHETIC: dict[str, tuple[str, Callable[[dict[str, Any]], None]]] = {
     "sim_legs": ("omniquad", _sim_legs),
     "no_safety_postures": ("quadruped", _no_safety_postures),
     "differential_motors": ("skidsteer", _differential_motors),
     "mecanum_quiet": ("omnicar", _mecanum_quiet),
+    "stamped_nav": ("omnicar", _stamped_nav),
 }
 
 

@@ -5,6 +5,7 @@ generated adapter, package.xml and README carry exactly the enabled rows."""
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import subprocess
 from pathlib import Path
@@ -42,8 +43,9 @@ def test_reserved_services_are_the_fixed_service_rows() -> None:
     assert endpoints.reserved_services() == checks.RESERVED_SERVICES
 
 
-# Rows of one name that are alternatives: ~/odom is a TwistStamped or a nav_msgs/Odometry.
-ALTERNATIVES = {"twist_odometry", "pose_odometry"}
+# Rows of one name that are alternatives (by their features): ~/odom is a TwistStamped or a
+# nav_msgs/Odometry, ~/twist_cmd a Twist or a TwistStamped.
+ALTERNATIVES = ({"twist_odometry", "pose_odometry"}, {"plain_twist", "stamped_twist"})
 
 
 def test_keys_and_names_are_unique() -> None:
@@ -53,16 +55,21 @@ def test_keys_and_names_are_unique() -> None:
         if e.name:
             features.setdefault(e.name, []).append(e.feature)
     assert len(set(keys)) == len(keys)
-    assert all(len(f) == 1 or sorted(f) == sorted(ALTERNATIVES) for f in features.values())
+    assert all(len(f) == 1 or set(f) in ALTERNATIVES for f in features.values())
     assert all(bool(e.name) != bool(e.name_from) for e in endpoints.ENDPOINTS)
 
 
-def test_the_odometry_alternatives_exclude_each_other() -> None:
+def test_the_alternatives_exclude_each_other() -> None:
     for name in ("omnicar", "skidsteer"):  # a pose and a twist ~/odom
         f = features(examples.robot(name))
         assert not (f.twist_odometry and f.pose_odometry)
+        assert f.plain_twist and not f.stamped_twist  # the examples: omni_controller's Twist
         names = [e.name for e in endpoints.enabled(f)]
         assert len(set(names)) == len(names)
+    stamped = dataclasses.replace(
+        features(examples.robot("omnicar")), plain_twist=False, stamped_twist=True)
+    rows = {e.name: e.message for e in endpoints.enabled(stamped)}
+    assert rows["~/twist_cmd"] == "TwistStamped" and rows["~/odom"] == "Odometry"
 
 
 def test_every_name_in_the_tree_is_a_row() -> None:
