@@ -130,7 +130,8 @@ def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
     assert (m["hardware"]["motors"][0]["id"], m["hardware"]["motors"][0]["bus"]) == (9, 3)
     assert m["command"] == {"input_frequency": 100.0, "best_effort_qos": True,
                             "deadline_misses_to_inactive": 10, "deadline_qos": True,
-                            "joints_reference_timeout": 0.5, "wheels_reference_timeout": 0.5}
+                            "joints_reference_timeout": 0.5, "wheels_reference_timeout": 0.5,
+                            "twist_stamped": False}
     assert [(x["name"], x["role"], x["second_encoder"]) for x in m["motors"]][3:6] == [
         ("RH_WHEEL_JNT", "wheel", False), ("LF_HFE", "joint", False),
         ("LF_KFE", "joint", True)]

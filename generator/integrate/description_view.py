@@ -55,6 +55,7 @@ class DescriptionView:
     safety: tuple[Item, ...]
     publish: tuple[Item, ...]
     notes: tuple[str, ...] = field(default=())  # comment lines at the end
+    odometry: tuple[Item, ...] = field(default=())  # the pose odometry (publish.odometry: pose)
 
 
 def modeline_for(target: Path) -> str:

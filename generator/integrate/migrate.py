@@ -34,6 +34,8 @@ KNOWN = frozenset({
     "homing_config", "twist_limits", "twist_max_x", "twist_max_y", "twist_max_z",
     "deadline_misses_to_inactive", "deadline_qos", "sim_kp", "sim_kd", "wheel_mode",
     "velocity_lpf", "joint_targets", "safety", "rest_duration", "stand_duration",
+    "odometry", "odom_frame_id", "base_frame_id", "tf_frame_prefix", "enable_odom_tf",
+    "odom_publish_rate",
 })
 # safety.* parameters with the same name in the description's safety section.
 SAFETY = ("enabled", "temp_warning_threshold", "temp_critical_threshold",
@@ -95,6 +97,47 @@ def _items(params: Mapping[str, Any], pairs: list[tuple[str, str, str]]) -> tupl
         if seed in params:
             out.append(Item(key, yaml_value(params[seed]), comment))
     return tuple(out)
+
+
+# The pose odometry's parameters (a generated controller's; omni_controller has none):
+# seed key -> the key of the description's odometry section.
+ODOMETRY = (("odometry.source", "source"), ("odometry.wheel_rate_noise", "wheel_rate_noise"),
+            ("odom_frame_id", "odom_frame_id"), ("base_frame_id", "base_frame_id"),
+            ("tf_frame_prefix", "tf_frame_prefix"), ("enable_odom_tf", "enable_odom_tf"),
+            ("odom_publish_rate", "publish_rate"))
+
+
+def _flat(params: Mapping[str, Any], dotted: str) -> Any:
+    node: Any = params
+    for part in dotted.split("."):
+        if not isinstance(node, Mapping) or part not in node:
+            return None
+        node = node[part]
+    return node
+
+
+def _pose_odometry(params: Mapping[str, Any]) -> bool:
+    """A generated controller with pose odometry wrote odometry.source; omni_controller's
+    pub_odom is the TwistStamped ~/odom (the migration default)."""
+    return _flat(params, "odometry.source") is not None
+
+
+def _publish(params: Mapping[str, Any]) -> tuple[Item, ...]:
+    items = _items(params, [("pub_odom", "odometry", "pub_odom"),
+                            ("pub_performance", "performance", "pub_performance")])
+    if not _pose_odometry(params):
+        return items
+    return tuple(Item(i.key, '"pose"', "pub_odom with odometry.source: nav_msgs/Odometry")
+                 if i.key == "odometry" and params.get("pub_odom") else i for i in items)
+
+
+def _odometry(params: Mapping[str, Any]) -> tuple[Item, ...]:
+    if not _pose_odometry(params):
+        return ()
+    # base_frame_id is written resolved: urdf.base_link (the import's "base_link") is the default
+    return tuple(Item(key, yaml_value(value), seed) for seed, key in ODOMETRY
+                 if (value := _flat(params, seed)) is not None
+                 and not (key == "base_frame_id" and value == "base_link"))
 
 
 def _wheels(params: Mapping[str, Any], kind: drives.Drive | None) \
@@ -205,6 +248,9 @@ def _known(key: str, value: Any) -> list[str]:
         mapped = {*SAFETY, "default_config", "joints_reference_timeout",
                   "wheels_reference_timeout"}
         return [n for k, v in value.items() if k not in mapped for n in _flatten(v, f"safety.{k}")]
+    if key == "odometry" and isinstance(value, dict):
+        return [n for k, v in value.items() if k not in ("source", "wheel_rate_noise")
+                for n in _flatten(v, f"odometry.{k}")]
     if key == "velocity_lpf" and isinstance(value, dict):
         return [n for k, v in value.items() if k not in ("enabled", "cutoff_freq")
                 for n in _flatten(v, f"velocity_lpf.{k}")]
@@ -294,8 +340,8 @@ def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
                                  "deadline_misses_to_inactive"),
                                 ("deadline_qos", "deadline_qos", "deadline_qos")]) + timeouts,
         safety=safety,
-        publish=_items(params, [("pub_odom", "odometry", "pub_odom"),
-                                ("pub_performance", "performance", "pub_performance")]),
+        publish=_publish(params),
+        odometry=_odometry(params),
         notes=tuple(f"not imported (no description key): {n}" for n in unknown) + tuple(notes),
     )
     return Imported(view, unknown, tuple(notes))
