@@ -55,6 +55,17 @@ def differences(f: Features) -> tuple[str, ...]:
             "- Twist limits are validated (>= 0; 0 disables an axis); activation and the end of a "
             "transition start from a zero twist (omni_controller may reuse a stale one).",
         ]
+    if f.pose_odometry:
+        out.append(f"- `{endpoint('odom_pose').name}` is a nav_msgs/Odometry with the pose "
+                   "integrated on SE(2) and covariances from the kinematics"
+                   + (f", and the transform is on `{endpoint('odom_tf').name}`" if f.odom_tf
+                      else "")
+                   + " (publish.odometry: pose; omni_controller publishes the body twist as "
+                   "a TwistStamped, which `publish.odometry: twist` keeps).")
+    if f.stamped_twist:
+        out.append(f"- `{endpoint('twist_stamped').name}` is a geometry_msgs/TwistStamped "
+                   "(command.twist_stamped), its stamp's age checked against "
+                   "`safety.wheels_reference_timeout` (omni_controller takes a Twist).")
     if f.lateral:
         out.append("- The yaw term of the mecanum IK agrees with the physics for every roller "
                    "angle (omni_controller's `lx - ly cot(angle)` is right at 45/135 deg only).")

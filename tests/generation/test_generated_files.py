@@ -392,6 +392,10 @@ def test_package_xml(robot: str) -> None:
         depends |= {"std_msgs"}  # ~/safety_state, the heartbeat, ~/ill_conditioned_cycles
     if described["wheels"]["drive"] != "none":
         depends |= {"geometry_msgs"}  # ~/twist_cmd, ~/odom
+    if described.get("publish", {}).get("odometry") == "pose":
+        # ~/odom as nav_msgs/Odometry, /tf, ~/set_odometry (control_msgs: the package is in
+        # both distros, its SetOdometry only in Jazzy's), ~/reset_odometry (std_srvs)
+        depends |= {"nav_msgs", "tf2_msgs", "control_msgs"}
     assert package.name == pkg(robot)
     assert package.package_format == 3
     assert package.get_build_type() == "ament_cmake"
