@@ -242,11 +242,12 @@ ODOMETRY_RUNS = (("/", "odom", "{base}"), ("/robot1", "robot1/odom", "robot1/{ba
 def run_odometry(package: Path, messages: Path, class_name: str, base_link: str,
                  posture_kinematics: bool, distro: str, work: Path) -> Compiled:
     """Build the adapter with tests/cpp/adapter_smoke/odometry.cpp (sanitized, tf_frame_prefix
-    "~") and run it under each of ODOMETRY_RUNS' namespaces."""
+    "~", odom_publish_rate 50 Hz) and run it under each of ODOMETRY_RUNS' namespaces."""
     compiler = shutil.which("g++") or shutil.which("c++")
     if compiler is None:
         return Compiled(False, "no C++ compiler")
-    include = api_headers(package, messages, work / "api", {"tf_frame_prefix": "~"})
+    include = api_headers(package, messages, work / "api",
+                          {"tf_frame_prefix": "~", "odom_publish_rate": 50.0})
     name = package.name
     binary = work / "odometry"
     cmd = [compiler, *FLAGS, *SANITIZE, *DISTROS[distro], f"-I{ROS_API}", f"-I{include}",

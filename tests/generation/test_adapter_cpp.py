@@ -211,11 +211,14 @@ def test_the_wheeled_examples_publish_pose_odometry() -> None:
 def test_odometry_frames_pose_and_services(robot: str, distro: str,
                                            odometry_runs: dict[tuple[str, str], Compiled]) -> None:
     """~/odom and /tf name the same frames under no namespace, one and two levels of it
-    (tf_frame_prefix "~"), carry the closed-form pose of the driven arc and the covariances in
-    the 6 x 6 layout; ~/reset_odometry and, on Jazzy only, ~/set_odometry apply."""
+    (tf_frame_prefix "~"), come at odom_publish_rate, carry the closed-form pose of the driven
+    arc and the covariances in the 6 x 6 layout; ~/reset_odometry and, on Jazzy only,
+    ~/set_odometry apply."""
     ran = odometry_runs[(robot, distro)]
     assert ran.ok, f"the {robot} odometry run failed for {distro}:\n{ran.log[-8000:]}"
     assert ran.log.count("/tf robot1/odom -> robot1/base_link") == 1, ran.log[-3000:]
+    # odom_publish_rate 50 Hz at 500 Hz for 500 cycles: the first cycle, then every tenth
+    assert ran.log.count("~/odom published 51 times, /tf 51 times in 500 cycles") == 3
     assert ran.log.count("/tf fleet/robot2/odom -> fleet/robot2/base_link") == 1
     applied = "~/reset_odometry and ~/set_odometry applied"
     assert ran.log.count(applied) == (3 if distro == "jazzy" else 0), ran.log[-3000:]

@@ -3,8 +3,9 @@
 // (nav_msgs/Odometry) and the odom -> base transform on /tf. Built by
 // tests/generation/test_adapter_cpp.py with -DADAPTER_HEADER, -DADAPTER_CLASS, -DCORE_NS
 // (-DPOSTURE_KINEMATICS for wheels on legs) and the package's tf_frame_prefix set to "~" (the namespace); run as `odometry <namespace>
-// <odom frame> <base frame>` with the frames it must find. The measured wheels turn at the
-// IK rates of one twist for a second; then:
+// The measured wheels turn at the IK rates of one twist for a second (500 cycles); then:
+//  * ~/odom and /tf were published 51 times: at the first cycle, then every 20 ms exactly
+//    (10 cycles of 2 ms, the controller's clock in whole nanoseconds);
 //  * the frames of ~/odom and of the transform are the expected strings, the same in both;
 //  * the transform is the pose of ~/odom, the pose the closed-form arc of the twist;
 //  * the covariances sit in the (x, y, yaw) rows of the 6 x 6 layout, z / roll / pitch 0;
@@ -113,7 +114,8 @@ int main(int argc, char ** argv)
     return 1;
   }
   const nav_msgs::msg::Odometry & o = odom->last_;
-  check(odom->count_ == static_cast<std::size_t>(cycles), "~/odom is not published every cycle (odom_publish_rate 0)");
+  std::printf("adapter odometry: ~/odom published %zu times, /tf %zu times in %d cycles\n", odom->count_, tf->count_, cycles);
+  check(odom->count_ == 1U + static_cast<std::size_t>(cycles) / 10U, "~/odom is not published at 50 Hz (odom_publish_rate)");
   check(tf->count_ == odom->count_, "/tf is not published with ~/odom");
   check(tf->last_.transforms.size() == 1, "/tf carries not exactly one transform");
   if (tf->last_.transforms.size() != 1) {
@@ -150,11 +152,17 @@ int main(int argc, char ** argv)
 
   // Reset and set: applied in the next cycle.
   int k = cycles;
-  const auto next = [&]() {
-    ++k;
-    (void)controller.update(rclcpp::Time(static_cast<std::int64_t>(k) * 2000000), rclcpp::Duration::from_seconds(dt));
+  const auto next = [&]() {  // cycles up to the next ~/odom (at most one period of 50 Hz)
+    const std::size_t published = odom->count_;
+    for (int n = 0; n < 10 && odom->count_ == published; ++n) {
+      ++k;
+      (void)controller.update(rclcpp::Time(static_cast<std::int64_t>(k) * 2000000), rclcpp::Duration::from_seconds(dt));
+    }
+    check(odom->count_ == published + 1U, "no ~/odom within 20 ms");
   };
-  // The wheels keep turning: the pose set is the one published in the cycle it is applied in.
+  // The wheels stand (position deltas of 0) until the next ~/odom, up to 9 cycles after the one
+  // that applies the pose; its covariance restarts from 0 (9 periods of rate noise since).
+  const double driven_variance = o.pose.covariance[0];
   const auto reset = node->find<rclcpp::Service<std_srvs::srv::Trigger>>("~/reset_odometry");
   check(reset != nullptr, "no ~/reset_odometry");
   if (reset != nullptr) {
@@ -163,7 +171,7 @@ int main(int argc, char ** argv)
     check(response->success, "~/reset_odometry refused");
     next();
     check(odom->last_.pose.pose.position.x == 0.0 && odom->last_.pose.pose.position.y == 0.0 &&
-            odom->last_.pose.pose.orientation.z == 0.0 && odom->last_.pose.covariance[0] == 0.0,
+            odom->last_.pose.pose.orientation.z == 0.0 && odom->last_.pose.covariance[0] < 0.1 * driven_variance,
           "~/reset_odometry did not put the pose at the origin");
   }
 #if __has_include("control_msgs/srv/set_odometry.hpp")  // as the adapter decides

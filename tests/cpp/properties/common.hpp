@@ -166,6 +166,7 @@ struct Types
   static constexpr bool kTemperature = features::kTelemetry;
   static constexpr bool kVoltage = features::kTelemetry;
   static constexpr bool kSim = features::kSim;
+  static constexpr bool kPoseOdometry = features::kPoseOdometry;  // the SE(2) pose, covariances
   static_assert(kJoints == (J > 0), "joint references exist iff the robot has joints");
   static_assert(kWheelCommands == (W > 0), "direct wheel commands exist iff the robot has wheels");
   static_assert(W + J == M, "motors are wheels then joints");

@@ -19,6 +19,9 @@
 //                             it aborts the strategy: STOPPED
 //   finite_commands           every command (and sim_effort) finite
 //   gain_scales_range         kp_scale and kd_scale in [0, 1]
+//   finite_pose               pose odometry: pose, twist and both covariances finite whatever
+//                             was measured, yaw in [-pi, pi], variances >= 0, covariances
+//                             symmetric
 //   joint_position_limits     joint positions within [kLowerLimit, kUpperLimit], every mode
 //   joint_velocity_limits     |joint velocity| <= kVelocityLimit, every mode
 //   joint_effort_limits       |joint effort| (and |sim_effort|) <= kEffortLimit
@@ -466,6 +469,32 @@ private:
     }
     check_sim(out);
     check_wheel_bound(core, out);
+    check_pose(core);
+  }
+
+  void check_pose(const CoreT & core)
+  {
+    if constexpr (T::kPoseOdometry) {
+      const auto & odom = core.pose_odometry();
+      const auto & pose = odom.pose();
+      const auto & twist = odom.twist();
+      bool ok = std::isfinite(pose.x) && std::isfinite(pose.y) && std::abs(pose.yaw) <= 3.14159265358979323846 &&
+                std::isfinite(twist.vx) && std::isfinite(twist.vy) && std::isfinite(twist.wz);
+      for (std::size_t r = 0; r < 3; ++r) {
+        ok = ok && odom.pose_covariance()[r][r] >= 0.0 && odom.twist_covariance()[r][r] >= 0.0;
+        for (std::size_t q = 0; q < 3; ++q) {
+          ok = ok && std::isfinite(odom.pose_covariance()[r][q]) && std::isfinite(odom.twist_covariance()[r][q]) &&
+               odom.pose_covariance()[r][q] == odom.pose_covariance()[q][r] &&
+               odom.twist_covariance()[r][q] == odom.twist_covariance()[q][r];
+        }
+      }
+      if (!ok) {
+        violation("finite_pose", "pose (%.17g, %.17g, %.17g), twist (%.17g, %.17g, %.17g), var x %.17g", pose.x, pose.y,
+                  pose.yaw, twist.vx, twist.vy, twist.wz, odom.pose_covariance()[0][0]);
+      }
+    } else {
+      (void)core;
+    }
   }
 
   void check_sim(const CommandsT & out)

@@ -210,7 +210,11 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
     core::frame_prefix(params_.tf_frame_prefix, node->get_namespace());
   odom_frame_ = frame_prefix + params_.odom_frame_id;
   base_frame_ = frame_prefix + params_.base_frame_id;
-  odom_publish_period_ = params_.odom_publish_rate > 0.0 ? 1.0 / params_.odom_publish_rate : 0.0;
+  // In whole nanoseconds of the controller's clock: the publishing cycles are exact, not rounded sums.
+  odom_publish_period_ns_ =
+    params_.odom_publish_rate > 0.0
+      ? static_cast<std::int64_t>(std::llround(std::min(1e9 / params_.odom_publish_rate, 1e18)))
+      : 0;
   services_.clear();
 
   // ~/twist_cmd: deadline of one input period; misses are counted by the DDS event.
@@ -511,7 +515,7 @@ CallbackReturn OmnicarController::on_activate(const rclcpp_lifecycle::State & /*
   read_state();
   const core::State measured = core_.input();
   core_.reset(now, measured);
-  next_odom_publish_ = now;  // the pose at activation is published at once
+  next_odom_publish_ns_ = get_node()->now().nanoseconds();  // the first cycle publishes
   applied_pose_sequence_ = pose_sequence_.load(std::memory_order_acquire);  // none from before
   requests_.store(0);
   deadline_misses_.store(0);
@@ -636,12 +640,13 @@ void OmnicarController::write_commands(const core::Commands & c)
 void OmnicarController::publish(
   const rclcpp::Time & time, const core::State & s, const core::Commands & c)
 {
-  // ~/odom and /tf: every cycle, or every odom_publish_period_ of the controller's time.
-  const bool odom_due = odom_publish_period_ <= 0.0 || time.seconds() >= next_odom_publish_;
-  if (odom_due && odom_publish_period_ > 0.0) {
-    next_odom_publish_ += odom_publish_period_;  // a steady rate where the period allows
-    if (next_odom_publish_ <= time.seconds()) {
-      next_odom_publish_ = time.seconds() + odom_publish_period_;  // late (a pause): restart
+  // ~/odom and /tf: every cycle, or every odom_publish_period_ns_ of the controller's time.
+  const bool odom_due = odom_publish_period_ns_ <= 0 || time.nanoseconds() >= next_odom_publish_ns_;
+  if (odom_due && odom_publish_period_ns_ > 0) {
+    next_odom_publish_ns_ += odom_publish_period_ns_;  // a steady rate where the period allows
+    if (next_odom_publish_ns_ <= time.nanoseconds()) {
+      next_odom_publish_ns_ =
+        time.nanoseconds() + odom_publish_period_ns_;  // late (a pause): restart
     }
   }
   if (joints_state_rt_ && joints_state_rt_->trylock()) {

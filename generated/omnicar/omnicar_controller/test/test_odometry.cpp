@@ -345,10 +345,16 @@ TEST(Odometry, TwistCovarianceIsFSigmaFt)
   for (std::size_t r = 0; r < 3; ++r) {
     for (std::size_t q = 0; q < 3; ++q) {
       double want = 0.0;
+      double magnitude = 0.0;  // sum of |terms|: the rounding of K products and sums scales with it
       for (std::size_t i = 0; i < core::kNumWheels; ++i) {
         want += fk[r][i] * var * fk[q][i];
+        magnitude += std::abs(fk[r][i] * var * fk[q][i]);
       }
-      EXPECT_NEAR(d.c.pose_odometry().twist_covariance()[r][q], want, 1e-15);
+      // Two orders of the same K products and sums: each side rounds by at most (K + 2) eps of
+      // the magnitude.
+      const double tol = 2.0 * static_cast<double>(core::kNumWheels + 2) *
+                         std::numeric_limits<double>::epsilon() * magnitude;
+      EXPECT_NEAR(d.c.pose_odometry().twist_covariance()[r][q], want, tol);
     }
   }
 }
@@ -362,7 +368,9 @@ TEST(Odometry, PoseCovarianceGrowsWithTheDistanceDriven)
     d.cycles(rates, 10);
     const core::Covariance3 & p = d.c.pose_odometry().pose_covariance();
     EXPECT_GT(trace_xy(p), last);
-    EXPECT_NEAR(p[0][1], p[1][0], 1e-18);
+    EXPECT_EQ(p[0][1], p[1][0]);  // exactly symmetric (one triangle computed, mirrored)
+    EXPECT_EQ(p[0][2], p[2][0]);
+    EXPECT_EQ(p[1][2], p[2][1]);
     EXPECT_GE(p[2][2], 0.0);
     last = trace_xy(p);
   }

@@ -138,8 +138,8 @@ private:
   std::uint64_t applied_pose_sequence_ = 0;
   std::string odom_frame_;  // tf_frame_prefix (under the namespace) + odom_frame_id, on configure
   std::string base_frame_;  // ... + base_frame_id: the same in the odometry and the transform
-  double odom_publish_period_ = 0.0;  // [s], 0: every cycle
-  double next_odom_publish_ = 0.0;    // [s] controller time of the next odometry and transform
+  std::int64_t odom_publish_period_ns_ = 0;  // 0: every cycle
+  std::int64_t next_odom_publish_ns_ = 0;    // controller time of the next odometry and transform
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;

@@ -122,7 +122,7 @@ inline void compose_exp(
   fu[2] = {0.0, 0.0, 1.0};
   Covariance3 next{};
   for (std::size_t r = 0; r < 3; ++r) {
-    for (std::size_t q = 0; q < 3; ++q) {
+    for (std::size_t q = r; q < 3; ++q) {  // the upper triangle, mirrored: exactly symmetric
       double sum = 0.0;
       for (std::size_t i = 0; i < 3; ++i) {
         for (std::size_t j = 0; j < 3; ++j) {
@@ -130,6 +130,7 @@ inline void compose_exp(
         }
       }
       next[r][q] = sum;
+      next[q][r] = sum;
     }
   }
   cov = next;
