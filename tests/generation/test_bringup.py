@@ -43,6 +43,9 @@ COMMON = {
     "launch_testing_ament_cmake", "pluginlib", "rclcpp", "rclcpp_lifecycle", "rclpy",
     "realtime_tools", "robot_state_publisher", "ros_gz_bridge", "ros_gz_sim", "rviz2",
     "sensor_msgs", "std_msgs", "std_srvs", "tf2_ros_py", "xacro",
+    # the pose odometry: nav_msgs and tf2_msgs (ros2/common_interfaces, ros2/geometry2) and
+    # control_msgs (ros-controls/control_msgs: 4.x in Humble, 5.x in Jazzy) are in both
+    "control_msgs", "nav_msgs", "tf2_msgs",
 }
 DISTRO_PACKAGES = {"humble": COMMON | {"ign_ros2_control"}, "jazzy": COMMON | {"gz_ros2_control"}}
 GAZEBO_PACKAGE = {"humble": "ign_ros2_control", "jazzy": "gz_ros2_control"}

@@ -41,9 +41,9 @@ CORE = f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/params.hpp"
 SVG = f"{ROBOT}/docs/wheel_layout.svg"
 # What the robot no longer produces once remove_wheels() took its wheels away.
 WITHOUT_WHEELS = (SVG, *(f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/{h}.hpp"
-                        for h in ("kinematics", "twist_filter", "wheel_commands")),
+                        for h in ("kinematics", "twist_filter", "wheel_commands", "odometry")),
                   *(f"{ROBOT}/{ROBOT}_controller/test/test_{t}.cpp"
-                    for t in ("kinematics", "twist", "wheel_modes")))
+                    for t in ("kinematics", "twist", "wheel_modes", "odometry")))
 
 
 def _golden_files(folder: str) -> list[str]:
