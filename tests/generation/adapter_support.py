@@ -27,8 +27,9 @@ from generator.base import naming
 ROOT = Path(__file__).resolve().parents[2]
 ROS_API = ROOT / "tests" / "cpp" / "ros_api"
 FLAGS = ("-std=c++17", "-Wall", "-Wextra", "-Wpedantic", "-Werror")
-# The macro that selects the distro of the minimal API (hardware_interface/version.h).
-DISTROS = {"humble": (), "jazzy": ("-DROS_API_DISTRO_JAZZY",)}
+# The macro that selects the distro of the minimal API (hardware_interface/version.h), and the
+# interfaces only the newer distro ships (ros_api/jazzy: control_msgs/srv/SetOdometry).
+DISTROS = {"humble": (), "jazzy": ("-DROS_API_DISTRO_JAZZY", f"-I{ROS_API / 'jazzy'}")}
 
 MSG_TYPES = {
     "bool": "bool", "byte": "std::uint8_t", "char": "std::uint8_t",
@@ -44,7 +45,19 @@ STANDARD_MESSAGES = {
                  "UInt8": "uint8 data", "UInt64": "uint64 data"},
     "geometry_msgs": {"Vector3": "float64 x\nfloat64 y\nfloat64 z",
                       "Twist": "Vector3 linear\nVector3 angular",
-                      "TwistStamped": "std_msgs/Header header\nTwist twist"},
+                      "TwistStamped": "std_msgs/Header header\nTwist twist",
+                      "Point": "float64 x\nfloat64 y\nfloat64 z",
+                      "Quaternion": "float64 x\nfloat64 y\nfloat64 z\nfloat64 w",
+                      "Pose": "Point position\nQuaternion orientation",
+                      "PoseWithCovariance": "Pose pose\nfloat64[36] covariance",
+                      "TwistWithCovariance": "Twist twist\nfloat64[36] covariance",
+                      "Transform": "Vector3 translation\nQuaternion rotation",
+                      "TransformStamped": "std_msgs/Header header\nstring child_frame_id\n"
+                                          "Transform transform"},
+    "nav_msgs": {"Odometry": "std_msgs/Header header\nstring child_frame_id\n"
+                             "geometry_msgs/PoseWithCovariance pose\n"
+                             "geometry_msgs/TwistWithCovariance twist"},
+    "tf2_msgs": {"TFMessage": "geometry_msgs/TransformStamped[] transforms"},
 }
 PARAM_TYPES = {
     "bool": "bool", "double": "double", "int": "int64_t", "string": "std::string",
@@ -69,15 +82,19 @@ def message_header(package: str, name: str, definition: str) -> str:
         if not line:
             continue
         kind, member = line.split()[:2]
-        cpp, include = _type(kind.removesuffix("[]"), package)
+        array = re.fullmatch(r"([^\[]+)\[(\d*)\]", kind)  # T[] or T[N]
+        base, size = array.groups() if array else (kind, None)
+        cpp, include = _type(base, package)
         includes |= {include} if include else set()
-        fields.append(f"  std::vector<{cpp}> {member};" if kind.endswith("[]")
+        fields.append(f"  std::vector<{cpp}> {member};" if size == ""
+                      else f"  std::array<{cpp}, {size}> {member}{{}};" if size
                       else f"  {cpp} {member}{{}};")
     guard = f"ROS_API__{package.upper()}__MSG__{naming.message_header(name)[:-4].upper()}_HPP_"
     return "\n".join([
         f"// Written by tests/generation/adapter_support.py from {package}/msg/{name}.msg.",
         f"#ifndef {guard}", f"#define {guard}", "",
-        "#include <cstdint>", "#include <memory>", "#include <string>", "#include <vector>", "",
+        "#include <array>", "#include <cstdint>", "#include <memory>", "#include <string>",
+        "#include <vector>", "",
         *[f'#include "{i}"' for i in sorted(includes)], "",
         f"namespace {package}::msg", "{", f"struct {name}", "{",
         f"  using SharedPtr = std::shared_ptr<{name}>;",
@@ -123,10 +140,13 @@ def _members(group: dict[str, Any], indent: str) -> list[str]:
     return out
 
 
-def parameters_header(definition: Path) -> str:
-    """generate_parameter_library's <pkg>_parameters.hpp shape: Params + ParamListener."""
+def parameters_header(definition: Path, values: dict[str, Any] | None = None) -> str:
+    """generate_parameter_library's <pkg>_parameters.hpp shape: Params + ParamListener;
+    `values` (top-level name -> value) stand for parameters a launch file would set."""
     data = yaml.safe_load(definition.read_text(encoding="utf-8"))
     ((namespace, root),) = data.items()
+    for name, value in (values or {}).items():
+        root[name]["default_value"] = value
     return "\n".join([
         f"// Written by tests/generation/adapter_support.py from {definition.name}.",
         "#pragma once", "", "#include <cstdint>", "#include <memory>", "#include <string>",
@@ -151,7 +171,8 @@ class Compiled:
     log: str
 
 
-def api_headers(package: Path, messages: Path, out: Path) -> Path:
+def api_headers(package: Path, messages: Path, out: Path,
+                values: dict[str, Any] | None = None) -> Path:
     """The per-package headers below `out` (returned, to put on the include path)."""
     name = package.name
     write_messages(messages.name, {m.stem: m.read_text(encoding="utf-8")
@@ -160,7 +181,7 @@ def api_headers(package: Path, messages: Path, out: Path) -> Path:
         write_messages(standard, definitions, out)
     (out / name).mkdir(parents=True, exist_ok=True)
     (out / name / f"{name}_parameters.hpp").write_text(
-        parameters_header(package / "src" / f"{name}_parameters.yaml"), encoding="utf-8")
+        parameters_header(package / "src" / f"{name}_parameters.yaml", values), encoding="utf-8")
     return out
 
 
@@ -209,3 +230,39 @@ def run_adapter(package: Path, messages: Path, class_name: str, work: Path) -> C
         return Compiled(False, log)
     ran = subprocess.run([str(binary)], capture_output=True, text=True, check=False, timeout=120)
     return Compiled(ran.returncode == 0, log + ran.stdout + ran.stderr)
+
+
+ODOMETRY = ROOT / "tests" / "cpp" / "adapter_smoke" / "odometry.cpp"
+# The namespaces the odometry driver runs under, with the frames it must then find in ~/odom
+# and in /tf alike (tf_frame_prefix "~": the controller's namespace).
+ODOMETRY_RUNS = (("/", "odom", "{base}"), ("/robot1", "robot1/odom", "robot1/{base}"),
+                 ("/fleet/robot2", "fleet/robot2/odom", "fleet/robot2/{base}"))
+
+
+def run_odometry(package: Path, messages: Path, class_name: str, base_link: str,
+                 posture_kinematics: bool, distro: str, work: Path) -> Compiled:
+    """Build the adapter with tests/cpp/adapter_smoke/odometry.cpp (sanitized, tf_frame_prefix
+    "~", odom_publish_rate 50 Hz) and run it under each of ODOMETRY_RUNS' namespaces."""
+    compiler = shutil.which("g++") or shutil.which("c++")
+    if compiler is None:
+        return Compiled(False, "no C++ compiler")
+    include = api_headers(package, messages, work / "api",
+                          {"tf_frame_prefix": "~", "odom_publish_rate": 50.0})
+    name = package.name
+    binary = work / "odometry"
+    cmd = [compiler, *FLAGS, *SANITIZE, *DISTROS[distro], f"-I{ROS_API}", f"-I{include}",
+           f"-I{package / 'include'}", f'-DADAPTER_HEADER="{name}/{name}.hpp"',
+           f"-DADAPTER_CLASS={name}::{class_name}", f"-DCORE_NS={name}::core",
+           *(["-DPOSTURE_KINEMATICS"] if posture_kinematics else []), str(ODOMETRY),
+           str(package / "src" / f"{name}.cpp"), "-o", str(binary), "-pthread"]
+    built = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    log = " ".join(cmd) + "\n" + built.stdout + built.stderr
+    if built.returncode != 0:
+        return Compiled(False, log)
+    ok = True
+    for namespace, odom, base in ODOMETRY_RUNS:
+        ran = subprocess.run([str(binary), namespace, odom, base.format(base=base_link)],
+                             capture_output=True, text=True, check=False, timeout=120)
+        ok = ok and ran.returncode == 0
+        log += ran.stdout + ran.stderr
+    return Compiled(ok, log)

@@ -90,7 +90,7 @@ def test_defaults_of_a_minimal_description() -> None:
         "postures": {},
         "command": {"input_frequency": 100, "best_effort_qos": True, "deadline_qos": True,
                     "deadline_misses_to_inactive": 10, "joints_reference_timeout": 0.5,
-                    "wheels_reference_timeout": 0.5},
+                    "wheels_reference_timeout": 0.5, "twist_stamped": False},
         "safety": {"enabled": True, "temp_warning_threshold": 50.0,
                    "temp_critical_threshold": 57.0, "temp_recovery_hysteresis": 5.0,
                    "battery_min_voltage": 24.0, "volt_recovery_hysteresis": 1.0,
@@ -98,6 +98,9 @@ def test_defaults_of_a_minimal_description() -> None:
                    "damping_duration": 3.0, "heartbeat_timeout": 1.0,
                    "heartbeat_topic": "/nuc_heartbeat", "default_config": {}},
         "publish": {"odometry": False, "performance": True},
+        "odometry": {"source": "position", "wheel_rate_noise": 0.05, "odom_frame_id": "odom",
+                     "base_frame_id": "", "tf_frame_prefix": "", "enable_odom_tf": True,
+                     "publish_rate": 0.0},
     }
     assert MINIMAL == {"schema_version": 1, "name": "mini", "urdf": {"file": "mini.urdf"}}
     jsonschema.Draft202012Validator(schema.schema()).validate(schema.with_defaults(MINIMAL))

@@ -24,7 +24,12 @@ inline constexpr bool kHoldsWheels = false;
 inline constexpr bool kWheelLock = false;
 inline constexpr bool kSim = true;
 inline constexpr bool kTelemetry = false;
+inline constexpr bool kPlainTwist = true;
+inline constexpr bool kStampedTwist = false;
 inline constexpr bool kOdometry = true;
+inline constexpr bool kTwistOdometry = true;
+inline constexpr bool kPoseOdometry = false;
+inline constexpr bool kOdomTf = false;
 inline constexpr bool kPerformance = false;
 inline constexpr bool kDistributorStates = false;
 

@@ -24,7 +24,12 @@ inline constexpr bool kHoldsWheels = true;
 inline constexpr bool kWheelLock = false;
 inline constexpr bool kSim = false;
 inline constexpr bool kTelemetry = true;
+inline constexpr bool kPlainTwist = false;
+inline constexpr bool kStampedTwist = false;
 inline constexpr bool kOdometry = false;
+inline constexpr bool kTwistOdometry = false;
+inline constexpr bool kPoseOdometry = false;
+inline constexpr bool kOdomTf = false;
 inline constexpr bool kPerformance = true;
 inline constexpr bool kDistributorStates = true;
 
