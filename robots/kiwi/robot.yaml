@@ -23,5 +23,5 @@ wheels:
 safety:
   enabled: false  # a simulated base: no temperatures or voltages to watch
 publish:
-  odometry: true
+  odometry: pose  # nav_msgs/Odometry from the three omni wheels, and the transform
   performance: false

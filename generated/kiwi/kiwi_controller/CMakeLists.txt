@@ -13,8 +13,11 @@ endif()
 # Interfaces first, then the client library, then ros2_control: a missing dependency is then
 # reported at the first layer that is not installed.
 set(THIS_PACKAGE_DEPENDS
+  control_msgs
   geometry_msgs
+  nav_msgs
   std_srvs
+  tf2_msgs
   pi3hat_moteus_int_msgs
   rclcpp
   rclcpp_lifecycle
@@ -74,6 +77,7 @@ if(BUILD_TESTING)
     test/test_kinematics.cpp
     test/test_twist.cpp
     test/test_wheel_modes.cpp
+    test/test_odometry.cpp
   )
   target_include_directories(test_kiwi_core PRIVATE include test)
   target_compile_features(test_kiwi_core PRIVATE cxx_std_17)

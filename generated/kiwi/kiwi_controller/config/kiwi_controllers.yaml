@@ -39,6 +39,14 @@ kiwi_controller:
     safety:
       wheels_reference_timeout: 0.5  # [s]
     pub_odom: true
+    odometry:
+      source: "position"
+      wheel_rate_noise: 0.05  # [rad/s]
+    odom_frame_id: "odom"
+    base_frame_id: "base_link"
+    tf_frame_prefix: ""
+    enable_odom_tf: true
+    odom_publish_rate: 0.0  # [Hz]
     pub_performance: false
     sim_kp: 40.0
     sim_kd: 0.8

@@ -151,6 +151,11 @@ core::Params KiwiController::to_core(const Params & params)
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
   p.wheels_reference_timeout = params.safety.wheels_reference_timeout;
+  p.odometry_source = params.odometry.source == "velocity"
+                        ? core::OdometrySource::kVelocity
+                        : (params.odometry.source == "open_loop" ? core::OdometrySource::kOpenLoop
+                                                                 : core::OdometrySource::kPosition);
+  p.odometry_wheel_rate_noise = params.odometry.wheel_rate_noise;
   p.sim_kp = params.sim_kp;
   p.sim_kd = params.sim_kd;
   return p;
@@ -172,6 +177,16 @@ CallbackReturn KiwiController::on_configure(const rclcpp_lifecycle::State & /*pr
   core_ = core::Core(config);
   publish_odometry_ = params_.pub_odom;
   publish_performance_ = params_.pub_performance;
+  publish_odom_tf_ = params_.enable_odom_tf;  // read on configure
+  const std::string frame_prefix =
+    core::frame_prefix(params_.tf_frame_prefix, node->get_namespace());
+  odom_frame_ = frame_prefix + params_.odom_frame_id;
+  base_frame_ = frame_prefix + params_.base_frame_id;
+  // In whole nanoseconds of the controller's clock: the publishing cycles are exact, not rounded sums.
+  odom_publish_period_ns_ =
+    params_.odom_publish_rate > 0.0
+      ? static_cast<std::int64_t>(std::llround(std::min(1e9 / params_.odom_publish_rate, 1e18)))
+      : 0;
   services_.clear();
 
   // ~/twist_cmd: deadline of one input period; misses are counted by the DDS event.
@@ -267,6 +282,34 @@ CallbackReturn KiwiController::on_configure(const rclcpp_lifecycle::State & /*pr
         request->data ? core::kRequestWheelModeDirect : core::kRequestWheelModeIk,
         core::decide_wheel_mode(request->data), response);
     }));
+  services_.push_back(node->create_service<Trigger>(
+    "~/reset_odometry", [this](
+                          const std::shared_ptr<Trigger::Request> /*request*/,
+                          std::shared_ptr<Trigger::Response> response) {
+      response->success = request_pose(core::Pose2d{});
+      response->message = response->success ? "the pose is the origin from the next cycle on"
+                                            : "refused: the controller is not active";
+    }));
+#ifdef KIWI_CONTROLLER_HAS_SET_ODOMETRY
+  services_.push_back(node->create_service<SetOdometry>(
+    "~/set_odometry", [this](
+                        const std::shared_ptr<SetOdometry::Request> request,
+                        std::shared_ptr<SetOdometry::Response> response) {
+      // A planar odometry: x, y and yaw are taken; z, roll and pitch must be 0.
+      const bool planar = request->z == 0.0 && request->roll == 0.0 && request->pitch == 0.0;
+      const bool finite =
+        std::isfinite(request->x) && std::isfinite(request->y) && std::isfinite(request->yaw);
+      if (!planar || !finite) {
+        response->success = false;
+        response->message =
+          "refused: x, y and yaw must be finite, z, roll and pitch 0 (a planar odometry)";
+        return;
+      }
+      response->success = request_pose({request->x, request->y, request->yaw});
+      response->message = response->success ? "the pose is set from the next cycle on"
+                                            : "refused: the controller is not active";
+    }));
+#endif
 
   // Publishers: messages are sized once here; update() only writes values by index.
   const std::vector<std::string> motors = to_strings(core::kMotorNames);
@@ -299,16 +342,29 @@ CallbackReturn KiwiController::on_configure(const rclcpp_lifecycle::State & /*pr
     m.kd_scale.assign(core::kNumMotors, 0.0);
   }
   joints_command_rt_->unlock();
-  odom_publisher_ =
-    node->create_publisher<geometry_msgs::msg::TwistStamped>("~/odom", rclcpp::SystemDefaultsQoS());
-  odom_rt_ = std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
-    odom_publisher_);
-  odom_rt_->lock();
+  odom_pose_publisher_ =
+    node->create_publisher<nav_msgs::msg::Odometry>("~/odom", rclcpp::SystemDefaultsQoS());
+  odom_pose_rt_ = std::make_unique<realtime_tools::RealtimePublisher<nav_msgs::msg::Odometry>>(
+    odom_pose_publisher_);
+  odom_pose_rt_->lock();
   {
-    geometry_msgs::msg::TwistStamped & m = odom_rt_->msg_;
-    m.header.frame_id = "base_link";
+    nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
+    m.header.frame_id = odom_frame_;
+    m.child_frame_id = base_frame_;
   }
-  odom_rt_->unlock();
+  odom_pose_rt_->unlock();
+  odom_tf_publisher_ =
+    node->create_publisher<tf2_msgs::msg::TFMessage>("/tf", rclcpp::SystemDefaultsQoS());
+  odom_tf_rt_ = std::make_unique<realtime_tools::RealtimePublisher<tf2_msgs::msg::TFMessage>>(
+    odom_tf_publisher_);
+  odom_tf_rt_->lock();
+  {
+    tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
+    m.transforms.resize(1);                         // odom -> base, the frames of ~/odom
+    m.transforms[0].header.frame_id = odom_frame_;  // the frames of ~/odom, one string each
+    m.transforms[0].child_frame_id = base_frame_;
+  }
+  odom_tf_rt_->unlock();
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -343,6 +399,19 @@ void KiwiController::watch_parameters()
   config_buffer_.writeFromNonRT(input);
 }
 
+bool KiwiController::request_pose(const core::Pose2d & pose)
+{
+  if (!active_.load(std::memory_order_acquire)) {
+    return false;
+  }
+  PoseInput input;
+  input.sequence = pose_sequence_.load(std::memory_order_relaxed) + 1;
+  input.pose = pose;
+  pose_buffer_.writeFromNonRT(input);
+  pose_sequence_.store(input.sequence, std::memory_order_release);
+  return true;
+}
+
 void KiwiController::on_request(
   std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response)
 {
@@ -374,6 +443,8 @@ CallbackReturn KiwiController::on_activate(const rclcpp_lifecycle::State & /*pre
   read_state();
   const core::State measured = core_.input();
   core_.reset(now, measured);
+  next_odom_publish_ns_ = get_node()->now().nanoseconds();  // the first cycle publishes
+  applied_pose_sequence_ = pose_sequence_.load(std::memory_order_acquire);  // none from before
   requests_.store(0);
   deadline_misses_.store(0);
   published_mode_.store(core::Mode::kInactive);
@@ -431,6 +502,13 @@ controller_interface::return_type KiwiController::update(
       in.config = &config->config;
     }
   }
+  if (pose_sequence_.load(std::memory_order_acquire) != applied_pose_sequence_) {
+    const PoseInput * pose = pose_buffer_.readFromRT();
+    if (pose != nullptr && pose->sequence != applied_pose_sequence_) {
+      applied_pose_sequence_ = pose->sequence;
+      in.pose = &pose->pose;
+    }
+  }
   core_.step(time.seconds(), in, commands_);
   write_commands(commands_);
   publish(time, core_.input(), commands_);
@@ -470,6 +548,15 @@ void KiwiController::write_commands(const core::Commands & c)
 void KiwiController::publish(
   const rclcpp::Time & time, const core::State & s, const core::Commands & c)
 {
+  // ~/odom and /tf: every cycle, or every odom_publish_period_ns_ of the controller's time.
+  const bool odom_due = odom_publish_period_ns_ <= 0 || time.nanoseconds() >= next_odom_publish_ns_;
+  if (odom_due && odom_publish_period_ns_ > 0) {
+    next_odom_publish_ns_ += odom_publish_period_ns_;  // a steady rate where the period allows
+    if (next_odom_publish_ns_ <= time.nanoseconds()) {
+      next_odom_publish_ns_ =
+        time.nanoseconds() + odom_publish_period_ns_;  // late (a pause): restart
+    }
+  }
   if (joints_state_rt_ && joints_state_rt_->trylock()) {
     JointsStates & m = joints_state_rt_->msg_;
     m.header.stamp = time;
@@ -492,14 +579,36 @@ void KiwiController::publish(
     }
     joints_command_rt_->unlockAndPublish();
   }
-  if (publish_odometry_ && odom_rt_ && odom_rt_->trylock()) {
-    geometry_msgs::msg::TwistStamped & m = odom_rt_->msg_;
+  if (publish_odometry_ && odom_due && odom_pose_rt_ && odom_pose_rt_->trylock()) {
+    nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
     m.header.stamp = time;
-    const core::Twist odom = core_.odometry();
-    m.twist.linear.x = odom.vx;
-    m.twist.linear.y = odom.vy;
-    m.twist.angular.z = odom.wz;
-    odom_rt_->unlockAndPublish();
+    const core::Odometry & odom = core_.pose_odometry();
+    m.pose.pose.position.x = odom.pose().x;
+    m.pose.pose.position.y = odom.pose().y;
+    m.pose.pose.orientation.z = std::sin(0.5 * odom.pose().yaw);
+    m.pose.pose.orientation.w = std::cos(0.5 * odom.pose().yaw);
+    m.twist.twist.linear.x = odom.twist().vx;
+    m.twist.twist.linear.y = odom.twist().vy;
+    m.twist.twist.angular.z = odom.twist().wz;
+    for (std::size_t r = 0; r < 3; ++r) {  // (x, y, yaw) rows of the 6 x 6 row-major covariances
+      for (std::size_t q = 0; q < 3; ++q) {
+        m.pose.covariance[6 * core::kPlanarAxes[r] + core::kPlanarAxes[q]] =
+          odom.pose_covariance()[r][q];
+        m.twist.covariance[6 * core::kPlanarAxes[r] + core::kPlanarAxes[q]] =
+          odom.twist_covariance()[r][q];
+      }
+    }
+    odom_pose_rt_->unlockAndPublish();
+  }
+  if (publish_odom_tf_ && odom_due && odom_tf_rt_ && odom_tf_rt_->trylock()) {
+    tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
+    const core::Pose2d & pose = core_.pose_odometry().pose();
+    m.transforms[0].header.stamp = time;
+    m.transforms[0].transform.translation.x = pose.x;
+    m.transforms[0].transform.translation.y = pose.y;
+    m.transforms[0].transform.rotation.z = std::sin(0.5 * pose.yaw);
+    m.transforms[0].transform.rotation.w = std::cos(0.5 * pose.yaw);
+    odom_tf_rt_->unlockAndPublish();
   }
 }
 

@@ -119,7 +119,42 @@ kiwi_controller:
   pub_odom:
     type: bool
     default_value: true
-    description: "Publish ~/odom (TwistStamped) from the measured wheel velocities."
+    description: "Publish ~/odom (nav_msgs/Odometry: the integrated pose, the twist and their covariances) and the odom transform."
+  odometry:
+    source:
+      type: string
+      default_value: "position"
+      description: "Wheel rates of the odometry: position (position deltas over each period), velocity (measured velocities) or open_loop (commands)."
+      validation:
+        one_of<>: [["position", "velocity", "open_loop"]]
+    wheel_rate_noise:
+      type: double
+      default_value: 0.05
+      description: "Standard deviation of one measured wheel rate [rad/s]; the covariances follow through the kinematics."
+      validation:
+        gt_eq<>: [0.0]
+  odom_frame_id:
+    type: string
+    default_value: "odom"
+    description: "The odometry frame (~/odom header.frame_id). (read on configure)"
+  base_frame_id:
+    type: string
+    default_value: "base_link"
+    description: "The robot frame (~/odom child_frame_id). (read on configure)"
+  tf_frame_prefix:
+    type: string
+    default_value: ""
+    description: "Prefix of both frames in ~/odom and /tf (several robots on one network): empty none, ~ the controller's namespace, else as given (a trailing / added). (read on configure)"
+  enable_odom_tf:
+    type: bool
+    default_value: true
+    description: "Publish the odom -> base transform on /tf. (read on configure)"
+  odom_publish_rate:
+    type: double
+    default_value: 0.0
+    description: "Rate of ~/odom and /tf [Hz]; 0: every cycle (the pose is integrated every cycle either way). (read on configure)"
+    validation:
+      gt_eq<>: [0.0]
   pub_performance:
     type: bool
     default_value: false

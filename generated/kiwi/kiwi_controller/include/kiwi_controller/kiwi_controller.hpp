@@ -21,10 +21,17 @@
 #include "realtime_tools/realtime_buffer.hpp"
 #include "realtime_tools/realtime_publisher.hpp"
 #include "geometry_msgs/msg/twist.hpp"
-#include "geometry_msgs/msg/twist_stamped.hpp"
+#include "nav_msgs/msg/odometry.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
 #include "std_srvs/srv/set_bool.hpp"
+#include "std_srvs/srv/trigger.hpp"
+#include "tf2_msgs/msg/t_f_message.hpp"
+// control_msgs/SetOdometry (~/set_odometry) only where the distro ships it: control_msgs 5.8 (Jazzy; Humble's 4.x has none).
+#if __has_include("control_msgs/srv/set_odometry.hpp")
+#include "control_msgs/srv/set_odometry.hpp"
+#define KIWI_CONTROLLER_HAS_SET_ODOMETRY 1
+#endif
 
 #include "kiwi_controller/core.hpp"
 // generate_parameter_library >= 0.4 puts its header below the package name; older releases
@@ -63,6 +70,10 @@ private:
   using JointsCommand = pi3hat_moteus_int_msgs::msg::JointsCommand;
   using JointsStates = pi3hat_moteus_int_msgs::msg::JointsStates;
   using SetBool = std_srvs::srv::SetBool;
+  using Trigger = std_srvs::srv::Trigger;
+#ifdef KIWI_CONTROLLER_HAS_SET_ODOMETRY
+  using SetOdometry = control_msgs::srv::SetOdometry;
+#endif
 
   /// Structural parameters must equal what this package was generated for.
   bool check_structure(const Params & params) const;
@@ -75,6 +86,8 @@ private:
     const rclcpp::Time & time, const core::State & state, const core::Commands & commands);
   void on_request(
     std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response);
+  /// ~/set_odometry and ~/reset_odometry: the pose from the next cycle on (false: not active).
+  bool request_pose(const core::Pose2d & pose);
 
   std::shared_ptr<ParamListener> param_listener_;
   Params params_;
@@ -107,6 +120,18 @@ private:
   core::WheelCommandUpdate pending_wheel_command_{};  // owned by the subscription callback
   std::atomic<std::uint64_t> applied_wheel_command_sequence_{0};
   std::atomic<std::uint64_t> wheel_command_published_{0};
+  struct PoseInput
+  {
+    std::uint64_t sequence = 0;
+    core::Pose2d pose{};
+  };
+  realtime_tools::RealtimeBuffer<PoseInput> pose_buffer_;  // ~/set_odometry, ~/reset_odometry
+  std::atomic<std::uint64_t> pose_sequence_{0};
+  std::uint64_t applied_pose_sequence_ = 0;
+  std::string odom_frame_;  // tf_frame_prefix (under the namespace) + odom_frame_id, on configure
+  std::string base_frame_;  // ... + base_frame_id: the same in the odometry and the transform
+  std::int64_t odom_publish_period_ns_ = 0;  // 0: every cycle
+  std::int64_t next_odom_publish_ns_ = 0;    // controller time of the next odometry and transform
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;
@@ -117,10 +142,13 @@ private:
   std::unique_ptr<realtime_tools::RealtimePublisher<JointsStates>> joints_state_rt_;
   rclcpp::Publisher<JointsCommand>::SharedPtr joints_command_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<JointsCommand>> joints_command_rt_;
-  rclcpp::Publisher<geometry_msgs::msg::TwistStamped>::SharedPtr odom_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>> odom_rt_;
+  rclcpp::Publisher<nav_msgs::msg::Odometry>::SharedPtr odom_pose_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<nav_msgs::msg::Odometry>> odom_pose_rt_;
+  rclcpp::Publisher<tf2_msgs::msg::TFMessage>::SharedPtr odom_tf_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<tf2_msgs::msg::TFMessage>> odom_tf_rt_;
   std::atomic<bool> publish_odometry_{true};
   std::atomic<bool> publish_performance_{false};
+  std::atomic<bool> publish_odom_tf_{true};
   std::uint64_t write_failures_ = 0;
 };
 

@@ -21,6 +21,7 @@ struct Counters
   std::uint64_t transitions = 0;         // postures reached
   std::uint64_t safety_trips = 0;        // CRITICAL events
   std::uint64_t invalid_state_values = 0;  // non-finite measurements replaced by the last valid one
+  std::uint64_t odometry_rejections = 0;   // periods left out of the pose (implausible wheel rates)
 };
 
 }  // namespace kiwi_controller::core

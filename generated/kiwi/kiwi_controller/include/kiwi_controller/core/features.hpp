@@ -27,9 +27,9 @@ inline constexpr bool kTelemetry = false;
 inline constexpr bool kPlainTwist = true;
 inline constexpr bool kStampedTwist = false;
 inline constexpr bool kOdometry = true;
-inline constexpr bool kTwistOdometry = true;
-inline constexpr bool kPoseOdometry = false;
-inline constexpr bool kOdomTf = false;
+inline constexpr bool kTwistOdometry = false;
+inline constexpr bool kPoseOdometry = true;
+inline constexpr bool kOdomTf = true;
 inline constexpr bool kPerformance = false;
 inline constexpr bool kDistributorStates = false;
 

@@ -17,6 +17,13 @@
 namespace kiwi_controller::core
 {
 
+enum class OdometrySource : std::uint8_t
+{
+  kPosition = 0,  // "position"
+  kVelocity = 1,  // "velocity"
+  kOpenLoop = 2,  // "open_loop"
+};
+
 /// The parameters the core uses, one member per row of generator/render/parameters.py;
 /// defaults are this robot's values.
 struct Params
@@ -31,6 +38,8 @@ struct Params
   double input_frequency = 100.0;  // [Hz]
   std::uint32_t deadline_misses_to_inactive = 10U;
   double wheels_reference_timeout = 0.5;  // [s]
+  OdometrySource odometry_source = OdometrySource::kPosition;
+  double odometry_wheel_rate_noise = 0.05;  // [rad/s]
   double sim_kp = 40.0;
   double sim_kd = 0.8;
 };
@@ -62,6 +71,9 @@ inline const char * check_params(const Params & p)
   }
   if (!(std::isfinite(p.wheels_reference_timeout) && p.wheels_reference_timeout > 0.0)) {
     return "safety.wheels_reference_timeout must be a finite number > 0.0";
+  }
+  if (!(std::isfinite(p.odometry_wheel_rate_noise) && p.odometry_wheel_rate_noise >= 0.0)) {
+    return "odometry.wheel_rate_noise must be a finite number >= 0.0";
   }
   if (!(std::isfinite(p.sim_kp) && p.sim_kp >= 0.0)) {
     return "sim_kp must be a finite number >= 0.0";
