@@ -35,7 +35,7 @@ KNOWN = frozenset({
     "deadline_misses_to_inactive", "deadline_qos", "sim_kp", "sim_kd", "wheel_mode",
     "velocity_lpf", "joint_targets", "safety", "rest_duration", "stand_duration",
     "odometry", "odom_frame_id", "base_frame_id", "tf_frame_prefix", "enable_odom_tf",
-    "odom_publish_rate",
+    "odom_publish_rate", "on_stream_loss",
 })
 # safety.* parameters with the same name in the description's safety section.
 SAFETY = ("enabled", "temp_warning_threshold", "temp_critical_threshold",
@@ -129,6 +129,15 @@ def _publish(params: Mapping[str, Any]) -> tuple[Item, ...]:
         return items
     return tuple(Item(i.key, '"pose"', "pub_odom with odometry.source: nav_msgs/Odometry")
                  if i.key == "odometry" and params.get("pub_odom") else i for i in items)
+
+
+def _stream_loss(params: Mapping[str, Any]) -> tuple[Item, ...]:
+    """A generated controller's on_stream_loss as it is; omni_controller's behaviour otherwise
+    (the robots' joystick expects INACTIVE after a twist stream loss)."""
+    if "on_stream_loss" in params:
+        return (Item("on_stream_loss", yaml_value(params["on_stream_loss"]), "on_stream_loss"),)
+    return (Item("on_stream_loss", '"inactive"', "omni_controller's behaviour: INACTIVE until "
+                 "~/activate_srv after a twist stream loss"),)
 
 
 def _odometry(params: Mapping[str, Any]) -> tuple[Item, ...]:
@@ -338,7 +347,8 @@ def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
                                 ("BestEffort_QOS", "best_effort_qos", "BestEffort_QOS"),
                                 ("deadline_misses_to_inactive", "deadline_misses_to_inactive",
                                  "deadline_misses_to_inactive"),
-                                ("deadline_qos", "deadline_qos", "deadline_qos")]) + timeouts,
+                                ("deadline_qos", "deadline_qos", "deadline_qos")])
+        + _stream_loss(params) + timeouts,
         safety=safety,
         publish=_publish(params),
         odometry=_odometry(params),

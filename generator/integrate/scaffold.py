@@ -256,6 +256,25 @@ def _limits_text(joint: JointFact) -> str:
     return joint.type
 
 
+def _on_legs(facts: UrdfFacts, candidates: list[Candidate], joints: list[JointFact]) -> bool:
+    """A wheel sits on an actuated joint (a leg)."""
+    names = {j.name for j in joints}
+    return any(j.name in names for c in candidates for j in _ancestors(facts, c.joint.parent))
+
+
+def _stream_loss_item(wheels: bool, legs: bool) -> list[Item]:
+    """ros2_controllers' stream loss (brake to zero, resume) for a new robot without legs; a
+    robot with legs gets omni_controller's (INACTIVE until ~/activate_srv)."""
+    if not wheels:
+        return []
+    if legs:
+        return [Item("on_stream_loss", '"inactive"', "guess: the robot has legs; INACTIVE until "
+                     "~/activate_srv after a twist stream loss (stop brakes and resumes)")]
+    return [Item("on_stream_loss", '"stop"', "no legs: brake to zero after a twist stream loss "
+                 "and resume when twists return (ros2_controllers); inactive waits for "
+                 "~/activate_srv")]
+
+
 def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Path],
              drive: str | None, target: Path) -> Scaffold:
     """The description of `urdf` to be written at `target` (robots/<name>/robot.yaml)."""
@@ -326,7 +345,9 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
         second_encoder_joints=(),
         distributors=(),
         postures=(),
-        command=(Item("input_frequency", "100"), Item("best_effort_qos", "true")),
+        command=(Item("input_frequency", "100"), Item("best_effort_qos", "true"),
+                 *_stream_loss_item(bool(kind and candidates), _on_legs(facts, candidates,
+                                                                        joints))),
         safety=(),
         publish=(Item("odometry", "true" if kind else "false"),
                  Item("performance", "true")),

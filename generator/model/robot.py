@@ -160,6 +160,7 @@ class Command:
     joints_reference_timeout: float  # [s]
     wheels_reference_timeout: float  # [s]
     twist_stamped: bool = False  # ~/twist_cmd is a TwistStamped (its stamp's age checked)
+    on_stream_loss: str = "inactive"  # inactive (omni_controller) | stop (ros2_controllers)
 
 
 @dataclass(frozen=True)
@@ -325,7 +326,8 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
                         bool(data["command"]["deadline_qos"]),
                         float(data["command"]["joints_reference_timeout"]),
                         float(data["command"]["wheels_reference_timeout"]),
-                        bool(data["command"]["twist_stamped"])),
+                        bool(data["command"]["twist_stamped"]),
+                        str(data["command"]["on_stream_loss"])),
         safety=_safety(data, facts, joints),
         publish=_publish(data["publish"]),
         odometry=_odometry(data["odometry"]),

@@ -13,7 +13,7 @@ from generator.model.robot import Robot
 def state_diagram(robot: Robot, f: Features) -> str:
     """A Mermaid stateDiagram-v2 of this controller's modes (and safety states)."""
     stop = "emergency_srv"
-    if f.twist:
+    if f.twist and robot.command.on_stream_loss == "inactive":
         stop += f"<br/>{robot.command.deadline_misses_to_inactive} twist deadline misses (ik mode)"
     lines = ["stateDiagram-v2", "    [*] --> INACTIVE: on_activate",
              "    INACTIVE --> ACTIVE: activate_srv", f"    ACTIVE --> INACTIVE: {stop}"]

@@ -294,6 +294,10 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
                        cpp_default=_bool(w.mode == "direct"))
 
 
+# What a twist stream loss does (command.on_stream_loss): the values and the core's enumerators.
+STREAM_LOSS = (Choice("inactive", "kInactive"), Choice("stop", "kStop"))
+
+
 def _command(robot: Robot) -> Iterator[RosParameter]:
     c, w = robot.command, robot.wheels
     yield RosParameter("input_frequency", "int", str(int(c.input_frequency)),
@@ -312,6 +316,11 @@ def _command(robot: Robot) -> Iterator[RosParameter]:
                        "controller INACTIVE.", rules=(gt_eq("1", "std::uint32_t"),),
                        core="deadline_misses_to_inactive", cpp_type="std::uint32_t",
                        core_expr="static_cast<std::uint32_t>(std::max<std::int64_t>(1, {v}))")
+    yield RosParameter("on_stream_loss", "string", json.dumps(c.on_stream_loss),
+                       "What deadline_misses_to_inactive consecutive misses do: inactive "
+                       "(INACTIVE until ~/activate_srv) or stop (brake to zero, resume when "
+                       "twists return).", rules=(one_of(tuple(s.value for s in STREAM_LOSS)),),
+                       core="on_stream_loss", choices=STREAM_LOSS, enum="StreamLoss")
     if w.wheels:
         yield RosParameter("safety.wheels_reference_timeout", "double",
                            yaml_double(c.wheels_reference_timeout),

@@ -217,6 +217,7 @@ class ControllerView:
     best_effort_qos: bool
     deadline_qos: bool
     deadline_misses_to_inactive: int
+    on_stream_loss: str  # inactive | stop
     sim_kp: str
     sim_kd: str
     base_link: str
@@ -479,6 +480,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         best_effort_qos=robot.command.best_effort_qos,
         deadline_qos=robot.command.deadline_qos,
         deadline_misses_to_inactive=robot.command.deadline_misses_to_inactive,
+        on_stream_loss=robot.command.on_stream_loss,
         sim_kp=yaml_double(robot.hardware.sim_kp),
         sim_kd=yaml_double(robot.hardware.sim_kd),
         base_link=robot.urdf.base_link,

@@ -170,6 +170,18 @@ def test_new_chooses_posture_kinematics_for_wheels_on_legs(tmp_path: Path) -> No
     assert code == 0 and "kinematics" not in data["wheels"]  # type: ignore[operator]
 
 
+def test_new_stops_on_stream_loss_without_legs(tmp_path: Path) -> None:
+    """A new robot without legs brakes and resumes (ros2_controllers); one on legs keeps
+    omni_controller's INACTIVE; one without wheels has no twist to lose."""
+    expected = {"omnicar": "stop", "skidsteer": "stop", "kiwi": "stop", "omniquad": "inactive",
+                "quadruped": None}
+    for robot, want in expected.items():
+        code, data = _new(tmp_path, f"{robot}_loss", ROBOTS / robot / "urdf" /
+                          f"{robot}.urdf.xacro", EXAMPLES[robot][0])
+        assert code == 0, robot
+        assert data["command"].get("on_stream_loss") == want, robot  # type: ignore[attr-defined]
+
+
 def test_new_recognises_omni_wheels_by_their_rollers(tmp_path: Path) -> None:
     """Rollers whose axes lie in the wheel plane (90 deg to the spin axis): omni wheels, at
     any yaw, listed anticlockwise from +x with the layout guess commented per wheel."""

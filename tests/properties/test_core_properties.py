@@ -161,7 +161,7 @@ def expected_causes(f: Features) -> dict[str, list[str]]:
     causes = ["emergencies"]
     safety: list[str] = []
     if f.twist:
-        causes.append("deadline_stops")
+        causes += ["deadline_stops", "stream_stops"]
     if f.postures:
         causes += ["emergency_in_transition", "postures_completed", "postures_stretched"]
     if f.safety:
@@ -273,6 +273,18 @@ MUTANTS: dict[str, Mutant] = {
           "counters.consecutive_deadline_misses >= p.deadline_misses_to_inactive",
           "counters.consecutive_deadline_misses > p.deadline_misses_to_inactive"),),
         "model_mode",
+    ),
+    "stream_loss_stop_keeps_the_filter": Mutant(  # stop must brake at once, not filter down
+        "omnicar",
+        (("core/twist_filter.hpp", "bool step(", "    filter_.reset();\n    return false;",
+          "    return false;"),),
+        "wheel_rates_follow_twist",
+    ),
+    "stream_loss_stop_deactivates": Mutant(
+        "skidsteer",
+        (("core/twist_filter.hpp", "bool step(",
+          "if (p.on_stream_loss == StreamLoss::kInactive) {", "if (true) {"),),
+        "model_mode|transition_diagram",
     ),
     "deadline_stop_during_transition": Mutant(
         "omniquad",

@@ -92,13 +92,15 @@ def test_core_params_members_follow_the_rows() -> None:
         ("double", "lpf_cutoff_freq", "1.0"), ("bool", "wheel_mode_direct", "false"),
         ("double", "input_frequency", "100.0"),
         ("std::uint32_t", "deadline_misses_to_inactive", "10U"),
+        ("StreamLoss", "on_stream_loss", "StreamLoss::kInactive"),
         ("double", "wheels_reference_timeout", "0.5"), ("double", "sim_kp", "40.0"),
         ("double", "sim_kd", "0.8")]
     # vy's limit is the core's only (differential: no twist_max_y parameter) and checked
     assert "twist_max_y" not in {r.name for r in view("skidsteer").parameters}
     assert any(c.condition == "std::isfinite(p.twist_limit_y) && p.twist_limit_y >= 0.0"
                for c in cp.checks)
-    assert cp.safety == () and cp.postures == () and cp.enums == ()
+    assert cp.safety == () and cp.postures == ()
+    assert [name for name, _ in cp.enums] == ["StreamLoss"]
 
 
 def test_posture_defaults_are_padded_rows() -> None:
@@ -110,7 +112,7 @@ def test_posture_defaults_are_padded_rows() -> None:
     rest = cp.postures[0]
     assert rest.durations[1] == "0.0"  # a segment it does not have: unused
     assert len(cp.default_config) == len(v.joints) == 8
-    assert [e[0] for e in cp.enums] == ["OdometrySource", "CriticalStrategy"]
+    assert [e[0] for e in cp.enums] == ["StreamLoss", "OdometrySource", "CriticalStrategy"]
     assert [m.name for m in cp.safety][:3] == ["enabled", "temp_warning_threshold",
                                                "temp_critical_threshold"]
 
@@ -209,6 +211,7 @@ def test_the_schema_admits_only_values_the_row_accepts(path: tuple[str, ...], ro
 @pytest.mark.parametrize(("path", "robot", "name"), [
     (("safety", "critical_strategy"), "quadruped", "safety.critical_strategy"),
     (("wheels", "mode"), "omnicar", "wheel_mode"),
+    (("command", "on_stream_loss"), "omnicar", "on_stream_loss"),
 ])
 def test_the_schema_enum_is_the_rows_one_of(path: tuple[str, ...], robot: str,
                                             name: str) -> None:
@@ -221,3 +224,12 @@ def test_a_description_strategy_is_a_core_enumerator() -> None:
     row = _row("safety.critical_strategy", "quadruped")
     assert [c.value for c in row.choices] == _schema(("safety", "critical_strategy"))["enum"]
     assert [c.enumerator for c in row.choices] == ["kDamping", "kDefaultConfig", "kStop"]
+
+
+def test_a_description_stream_loss_is_a_core_enumerator() -> None:
+    row = _row("on_stream_loss", "omnicar")
+    assert [c.value for c in row.choices] == _schema(("command", "on_stream_loss"))["enum"]
+    assert [c.enumerator for c in row.choices] == ["kInactive", "kStop"]
+    # today's examples keep omni_controller's behaviour, and the schema's default is it
+    assert (row.default, row.when) == ('"inactive"', "runtime")
+    assert _schema(("command", "on_stream_loss"))["default"] == "inactive"

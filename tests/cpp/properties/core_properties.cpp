@@ -42,7 +42,8 @@
 //                             to its targets (stretched); wheels held at velocity 0
 //   transition_diagram        every mode change has its cause: I->A activate (NORMAL); ->T a
 //                             posture (not CRITICAL/DAMPING/STOPPED); T->A the trajectory time;
-//                             A->I emergency, deadline (IK mode) or CRITICAL; T->I emergency or
+//                             A->I emergency, deadline (IK mode, on_stream_loss inactive; stop
+//                             brakes to zero in ACTIVE) or CRITICAL; T->I emergency or
 //                             CRITICAL (never the deadline)
 //   model_mode, model_wheel_mode, model_safety_state   the core's state equals the model's
 //   critical_forces_inactive  CRITICAL => INACTIVE that same cycle
@@ -154,6 +155,7 @@ struct Stats
   std::uint64_t emergency_in_transition = 0;
   std::uint64_t emergency_aborts = 0;
   std::uint64_t deadline_stops = 0;
+  std::uint64_t stream_stops = 0;  // on_stream_loss stop: a driving robot braked by a loss
   std::uint64_t critical_stops = 0;  // ACTIVE or TRANSITION -> INACTIVE by CRITICAL
   std::uint64_t postures_started = 0;
   std::uint64_t postures_completed = 0;
@@ -778,6 +780,7 @@ private:
   {
     if constexpr (T::kIk) {
       return in.deadline_misses > 0U && core.wheel_mode() == WheelMode::kIk &&
+             core.config().params.on_stream_loss == StreamLoss::kInactive &&
              core.counters().consecutive_deadline_misses >=
                core.config().params.deadline_misses_to_inactive;
     } else {
@@ -866,6 +869,7 @@ private:
     const auto & e = model_.config;
     bool ok = a.input_period == e.input_period &&
               a.params.deadline_misses_to_inactive == e.params.deadline_misses_to_inactive &&
+              a.params.on_stream_loss == e.params.on_stream_loss &&
               a.params.input_frequency == e.params.input_frequency;
     if constexpr (T::kIk) {
       ok = ok && a.params.lpf_enabled == e.params.lpf_enabled &&
@@ -907,11 +911,12 @@ private:
   {
     const auto & k = core.counters();
     const ModelT & m = model_;
-    const std::array<std::pair<const char *, std::array<std::uint64_t, 2>>, 12> pairs{{
+    const std::array<std::pair<const char *, std::array<std::uint64_t, 2>>, 13> pairs{{
       {"rejected_twists", {{k.rejected_twists, m.rejected_twists}}},
       {"deadline_misses", {{k.deadline_misses, m.total_misses}}},
       {"consecutive_deadline_misses", {{k.consecutive_deadline_misses, m.consecutive_misses}}},
       {"stale_cycles", {{k.stale_cycles, m.stale_cycles}}},
+      {"stream_losses", {{k.stream_losses, m.stream_losses}}},
       {"wheel_command_timeouts", {{k.wheel_command_timeouts, m.wheel_command_timeouts}}},
       {"reference_timeouts", {{k.reference_timeouts, m.reference_timeouts}}},
       {"transitions", {{k.transitions, m.transitions}}},
@@ -948,6 +953,7 @@ private:
     }
     s.emergency_aborts += cause.emergency_abort ? 1U : 0U;
     s.deadline_stops += cause.deadline ? 1U : 0U;
+    s.stream_stops += cause.stream_stop ? 1U : 0U;
     s.critical_stops += cause.critical && b.mode != Mode::kInactive ? 1U : 0U;
     if (cause.posture < P) {
       ++s.postures_started;
@@ -1134,11 +1140,12 @@ private:
       s.safety_cycles[4]);
     std::printf(
       "  causes emergencies %" PRIu64 " emergency_in_transition %" PRIu64
-      " emergency_aborts %" PRIu64 " deadline_stops %" PRIu64 " critical_stops %" PRIu64
+      " emergency_aborts %" PRIu64 " deadline_stops %" PRIu64 " stream_stops %" PRIu64
+      " critical_stops %" PRIu64
       " postures_started %" PRIu64 " postures_completed %" PRIu64 " postures_stretched %" PRIu64
       "\n",
       s.emergencies, s.emergency_in_transition, s.emergency_aborts, s.deadline_stops,
-      s.critical_stops, s.postures_started, s.postures_completed, s.postures_stretched);
+      s.stream_stops, s.critical_stops, s.postures_started, s.postures_completed, s.postures_stretched);
     std::printf(
       "  safety_causes critical_temperature %" PRIu64 " critical_voltage %" PRIu64
       " critical_heartbeat %" PRIu64 " strategy_damping_done %" PRIu64

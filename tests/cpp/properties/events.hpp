@@ -128,6 +128,9 @@ public:
     if (r.chance(0.3)) {
       p.deadline_misses_to_inactive = static_cast<std::uint32_t>(1 + r.below(60));
     }
+    if constexpr (T::kIk) {
+      p.on_stream_loss = r.chance(0.5) ? StreamLoss::kStop : StreamLoss::kInactive;
+    }
     randomize_wheels(p, r);
     randomize_timeouts(p, r);
     randomize_postures(p, r);

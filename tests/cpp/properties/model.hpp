@@ -137,6 +137,7 @@ public:
     bool wheel_switch = false;
     std::size_t posture = P;  // the posture started this cycle (P: none)
     bool deadline = false;    // consecutive misses reached the threshold in ACTIVE, IK mode
+    bool stream_stop = false;  // on_stream_loss stop: a stream loss braked the twist to zero
     bool transition_done = false;
     bool critical = false;  // the supervisor tripped this cycle
     bool critical_temperature = false;
@@ -214,6 +215,7 @@ public:
   std::uint64_t total_misses = 0;
   std::uint64_t consecutive_misses = 0;  // saturates at 2^32 - 1, as the core's 32-bit counter
   std::uint64_t stale_cycles = 0;
+  std::uint64_t stream_losses = 0;  // on_stream_loss stop: losses braked (once per gap)
   std::uint64_t wheel_command_timeouts = 0;
   std::uint64_t reference_timeouts = 0;
   std::uint64_t transitions = 0;
@@ -641,14 +643,28 @@ private:
       }
       if (in.deadline_misses > 0U) {
         total_misses += in.deadline_misses;
+        const std::uint64_t before = consecutive_misses;
         consecutive_misses = std::min<std::uint64_t>(
           consecutive_misses + in.deadline_misses, std::numeric_limits<std::uint32_t>::max());
-        // Only a driving robot stops: not in a transition, not in the direct wheel mode.
-        if (
-          mode == Mode::kActive && wheel_mode == WheelMode::kIk &&
-          consecutive_misses >= config.params.deadline_misses_to_inactive) {
-          cause.deadline = true;
-          mode = Mode::kInactive;
+        const std::uint64_t budget = config.params.deadline_misses_to_inactive;
+        if (consecutive_misses >= budget) {
+          if (config.params.on_stream_loss == StreamLoss::kInactive) {
+            // Only a driving robot stops: not in a transition, not in the direct wheel mode.
+            if (mode == Mode::kActive && wheel_mode == WheelMode::kIk) {
+              cause.deadline = true;
+              mode = Mode::kInactive;
+            }
+          } else {
+            // stop (ros2_controllers): the twist and the filter drop to rest, in any mode;
+            // the next valid twist drives again. One loss per gap.
+            if (before < budget) {
+              ++stream_losses;
+              cause.stream_stop = mode == Mode::kActive && wheel_mode == WheelMode::kIk;
+            }
+            twist = {};
+            last_twist_time = -kInf;
+            filter_started = false;
+          }
         }
       }
     } else {

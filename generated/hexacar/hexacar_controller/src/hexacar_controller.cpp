@@ -168,6 +168,8 @@ core::Params HexacarController::to_core(const Params & params)
   p.input_frequency = static_cast<double>(params.input_frequency);
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
+  p.on_stream_loss =
+    params.on_stream_loss == "stop" ? core::StreamLoss::kStop : core::StreamLoss::kInactive;
   p.wheels_reference_timeout = params.safety.wheels_reference_timeout;
   p.sim_kp = params.sim_kp;
   p.sim_kd = params.sim_kd;

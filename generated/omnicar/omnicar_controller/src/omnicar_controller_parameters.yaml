@@ -132,6 +132,12 @@ omnicar_controller:
     description: "Consecutive twist deadline misses in ACTIVE (ik mode) that make the controller INACTIVE."
     validation:
       gt_eq<>: [1]
+  on_stream_loss:
+    type: string
+    default_value: "inactive"
+    description: "What deadline_misses_to_inactive consecutive misses do: inactive (INACTIVE until ~/activate_srv) or stop (brake to zero, resume when twists return)."
+    validation:
+      one_of<>: [["inactive", "stop"]]
   safety:
     wheels_reference_timeout:
       type: double

@@ -27,10 +27,22 @@ core::Config config_with_filter(bool enabled, double cutoff = 1.0)
   return config;
 }
 
-/// ACTIVE at t = 0.01 with the twist filter off: the IK sees the clamped twist itself.
-core::Core unfiltered(core::Commands & out)
+core::Config config_with_loss(core::StreamLoss loss, bool filtered = false)
 {
-  core::Core c(config_with_filter(false));
+  core::Params p;
+  p.lpf_enabled = filtered;
+  p.on_stream_loss = loss;
+  core::Config config;
+  const char * error = nullptr;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+  return config;
+}
+
+/// ACTIVE at t = 0.01 with the twist filter off (the IK sees the clamped twist itself) and
+/// on_stream_loss `loss`.
+core::Core unfiltered(core::Commands & out, core::StreamLoss loss = core::StreamLoss::kInactive)
+{
+  core::Core c(config_with_loss(loss));
   c.reset(0.0, measured());
   core::Inputs in;
   in.requests = core::kRequestActivate;
@@ -134,6 +146,81 @@ TEST(Deadline, ConsecutiveMissesMakeInactive)
   c.update(0.5, measured(), miss, out);
   EXPECT_EQ(c.mode(), core::Mode::kInactive);
   expect_inactive(out);
+}
+
+TEST(StreamLoss, InactiveWaitsForActivate)
+{
+  core::Commands out;
+  core::Core c = unfiltered(out, core::StreamLoss::kInactive);
+  core::Inputs drive;
+  drive.has_twist = true;
+  drive.twist = {1.0, 0.0, 0.0};
+  c.update(0.02, measured(), drive, out);
+  core::Inputs loss;
+  loss.deadline_misses = 10;  // the whole budget in one cycle
+  c.update(0.03, measured(), loss, out);
+  EXPECT_EQ(c.mode(), core::Mode::kInactive);
+  expect_inactive(out);
+  c.update(0.04, measured(), drive, out);  // the stream returns: still INACTIVE (omni_controller)
+  EXPECT_EQ(c.mode(), core::Mode::kInactive);
+  expect_inactive(out);
+  EXPECT_EQ(c.counters().stream_losses, 0U);
+  core::Inputs activate = drive;
+  activate.requests = core::kRequestActivate;
+  c.update(0.05, measured(), activate, out);
+  c.update(0.06, measured(), drive, out);
+  EXPECT_EQ(c.mode(), core::Mode::kActive);
+  EXPECT_NEAR(out.velocity[0], 20.0, kTol);
+  EXPECT_NEAR(out.velocity[1], 20.0, kTol);
+  EXPECT_NEAR(out.velocity[2], -20.0, kTol);
+  EXPECT_NEAR(out.velocity[3], -20.0, kTol);
+}
+
+TEST(StreamLoss, StopBrakesToZeroAndResumes)
+{
+  // Wheel rates of the IK vector's twist scaled by `scale` (tolerance kTol: rounding of the IK).
+  const auto expect_rates = [](const core::Commands & out, double scale, bool filtered) {
+    EXPECT_NEAR(out.velocity[0], scale * 20.0, kTol) << filtered;
+    EXPECT_NEAR(out.velocity[1], scale * 20.0, kTol) << filtered;
+    EXPECT_NEAR(out.velocity[2], scale * -20.0, kTol) << filtered;
+    EXPECT_NEAR(out.velocity[3], scale * -20.0, kTol) << filtered;
+  };
+  for (const bool filtered : {false, true}) {
+    const core::Config config = config_with_loss(core::StreamLoss::kStop, filtered);
+    core::Core c(config);
+    core::Commands out;
+    c.reset(0.0, measured());
+    core::Inputs start;
+    start.requests = core::kRequestActivate;
+    c.update(0.01, measured(), start, out);
+    core::Inputs drive;
+    drive.has_twist = true;
+    drive.twist = {1.0, 0.0, 0.0};
+    c.update(0.02, measured(), drive, out);
+    EXPECT_NE(out.velocity[0], 0.0);
+    core::Inputs miss;
+    miss.deadline_misses = 1;
+    for (int k = 1; k < 10; ++k) {  // within the budget: still driving
+      c.update(0.02 + 0.0001 * k, measured(), miss, out);
+      EXPECT_NE(out.velocity[0], 0.0) << k;
+    }
+    c.update(0.03, measured(), miss, out);  // the budget reached: zero at once, not filtered down
+    EXPECT_EQ(c.mode(), core::Mode::kActive) << filtered;
+    for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+      EXPECT_EQ(out.velocity[i], 0.0) << filtered << " wheel " << i;
+    }
+    EXPECT_EQ(c.counters().stream_losses, 1U);
+    c.update(0.04, measured(), miss, out);  // the same gap goes on: one loss
+    EXPECT_EQ(out.velocity[0], 0.0);
+    EXPECT_EQ(c.counters().stream_losses, 1U);
+    c.update(0.05, measured(), drive, out);  // the stream returns: driving again, no activate
+    EXPECT_EQ(c.mode(), core::Mode::kActive);
+    // The filter starts again from rest: one step of 0.01 s, a = dt wc / (1 + dt wc).
+    const double wc = 2.0 * 3.14159265358979323846 * config.params.lpf_cutoff_freq;
+    expect_rates(out, filtered ? 0.01 * wc / (1.0 + 0.01 * wc) : 1.0, filtered);
+    EXPECT_EQ(c.counters().consecutive_deadline_misses, 0U);
+    EXPECT_EQ(c.counters().stream_losses, 1U);
+  }
 }
 
 TEST(Deadline, FreshTwistResetsTheCount)

@@ -316,6 +316,8 @@ core::Params OmniquadController::to_core(const Params & params)
   p.input_frequency = static_cast<double>(params.input_frequency);
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
+  p.on_stream_loss =
+    params.on_stream_loss == "stop" ? core::StreamLoss::kStop : core::StreamLoss::kInactive;
   p.wheels_reference_timeout = params.safety.wheels_reference_timeout;
   p.joints_reference_timeout = params.safety.joints_reference_timeout;
   p.odometry_source = params.odometry.source == "velocity"

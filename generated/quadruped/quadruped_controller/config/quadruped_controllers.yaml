@@ -27,6 +27,7 @@ omni_controller:
     BestEffort_QOS: true
     deadline_qos: true
     deadline_misses_to_inactive: 10
+    on_stream_loss: "inactive"
     safety:
       joints_reference_timeout: 0.5  # [s]
       enabled: true

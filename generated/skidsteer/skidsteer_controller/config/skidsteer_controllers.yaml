@@ -35,6 +35,7 @@ skid_controller:
     BestEffort_QOS: true
     deadline_qos: true
     deadline_misses_to_inactive: 10
+    on_stream_loss: "inactive"
     safety:
       wheels_reference_timeout: 0.5  # [s]
     pub_odom: true

@@ -156,6 +156,8 @@ TEST(StateMachine, EveryStateAndEvent)
   };
   constexpr bool kPostures = false;
   constexpr bool kIk = true;
+  // A stream loss deactivates a driving robot only with on_stream_loss: inactive (stop brakes).
+  const bool kLossDeactivates = core::Params{}.on_stream_loss == core::StreamLoss::kInactive;
   const Row rows[] = {
     {M::kInactive, Event::kActivate, M::kActive},
     {M::kInactive, Event::kEmergency, M::kInactive},
@@ -167,7 +169,7 @@ TEST(StateMachine, EveryStateAndEvent)
     {M::kActive, Event::kActivate, M::kActive},
     {M::kActive, Event::kEmergency, M::kInactive},
     {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
-    {M::kActive, Event::kDeadlineMisses, kIk ? M::kInactive : M::kActive},
+    {M::kActive, Event::kDeadlineMisses, kIk && kLossDeactivates ? M::kInactive : M::kActive},
     {M::kActive, Event::kTwist, M::kActive},
     {M::kActive, Event::kReference, M::kActive},
     {M::kActive, Event::kWheelMode, M::kActive},

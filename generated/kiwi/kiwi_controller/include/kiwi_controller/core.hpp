@@ -106,10 +106,11 @@ public:
   {
     apply_config(in.config);
     apply_requests(now, in.requests);
-    // Only a driving robot stops: never in the middle of a transition, never in direct mode.
-    const bool deadline_stop =
+    // A stream loss (on_stream_loss: inactive) stops only a driving robot: never in the middle of
+    // a transition, never in direct mode. With stop, twist_.step() has braked the twist itself.
+    const bool to_inactive =
       twist_.step(config_.params, now, in.has_twist, in.twist, in.deadline_misses, counters_);
-    if (deadline_stop && mode_ == Mode::kActive && wheels_.mode() == WheelMode::kIk) {
+    if (to_inactive && mode_ == Mode::kActive && wheels_.mode() == WheelMode::kIk) {
       mode_ = Mode::kInactive;
     }
     wheels_.step(now, in.wheel_command, mode_);

@@ -17,6 +17,12 @@
 namespace kiwi_controller::core
 {
 
+enum class StreamLoss : std::uint8_t
+{
+  kInactive = 0,  // "inactive"
+  kStop = 1,      // "stop"
+};
+
 enum class OdometrySource : std::uint8_t
 {
   kPosition = 0,  // "position"
@@ -37,6 +43,7 @@ struct Params
   bool wheel_mode_direct = false;
   double input_frequency = 100.0;  // [Hz]
   std::uint32_t deadline_misses_to_inactive = 10U;
+  StreamLoss on_stream_loss = StreamLoss::kInactive;
   double wheels_reference_timeout = 0.5;  // [s]
   OdometrySource odometry_source = OdometrySource::kPosition;
   double odometry_wheel_rate_noise = 0.05;  // [rad/s]

@@ -110,8 +110,11 @@ public:
     filter_.reset();
   }
 
-  /// This cycle's twist (if one arrived) and deadline misses. True when the consecutive
-  /// misses reached deadline_misses_to_inactive this cycle (a driving robot then stops).
+  /// This cycle's twist (if one arrived) and deadline misses. A stream loss is the consecutive
+  /// misses reaching deadline_misses_to_inactive: with on_stream_loss inactive, step() returns
+  /// true ("to inactive": a driving robot goes INACTIVE until ~/activate_srv); with stop, it
+  /// drops the twist held and the filter's state (the wheels brake to zero this cycle, the
+  /// loss counted in stream_losses) and returns false: the next valid twist drives again.
   bool step(
     const Params & p, double now, bool has_twist, const Twist & t, std::uint32_t misses,
     Counters & counters)
@@ -131,8 +134,21 @@ public:
     counters.deadline_misses += misses;
     const std::uint32_t room =
       std::numeric_limits<std::uint32_t>::max() - counters.consecutive_deadline_misses;
+    const std::uint32_t before = counters.consecutive_deadline_misses;
     counters.consecutive_deadline_misses += std::min(room, misses);  // saturates
-    return counters.consecutive_deadline_misses >= p.deadline_misses_to_inactive;
+    if (counters.consecutive_deadline_misses < p.deadline_misses_to_inactive) {
+      return false;
+    }
+    if (p.on_stream_loss == StreamLoss::kInactive) {
+      return true;
+    }
+    if (before < p.deadline_misses_to_inactive) {
+      ++counters.stream_losses;  // one loss, however long the gap
+    }
+    twist_ = Twist{};
+    last_time_ = -std::numeric_limits<double>::infinity();
+    filter_.reset();
+    return false;
   }
 
   /// The twist the IK follows in this ACTIVE cycle: zero once stale, then filtered (when enabled).

@@ -17,6 +17,12 @@
 namespace omniquad_controller::core
 {
 
+enum class StreamLoss : std::uint8_t
+{
+  kInactive = 0,  // "inactive"
+  kStop = 1,      // "stop"
+};
+
 enum class OdometrySource : std::uint8_t
 {
   kPosition = 0,  // "position"
@@ -73,6 +79,7 @@ struct Params
   bool wheel_mode_direct = false;
   double input_frequency = 100.0;  // [Hz]
   std::uint32_t deadline_misses_to_inactive = 10U;
+  StreamLoss on_stream_loss = StreamLoss::kInactive;
   double wheels_reference_timeout = 0.5;  // [s]
   double joints_reference_timeout = 0.5;  // [s]
   OdometrySource odometry_source = OdometrySource::kPosition;

@@ -15,7 +15,8 @@ struct Counters
   std::uint64_t rejected_twists = 0;  // NaN/Inf twists, ignored
   std::uint64_t deadline_misses = 0;  // total DDS deadline misses
   std::uint32_t consecutive_deadline_misses = 0;
-  std::uint64_t stale_cycles = 0;            // cycles in ACTIVE with a stale twist (wheels stopped)
+  std::uint64_t stream_losses = 0;  // twist stream losses braked to zero (on_stream_loss: stop)
+  std::uint64_t stale_cycles = 0;   // cycles in ACTIVE with a stale twist (wheels stopped)
   std::uint64_t wheel_command_timeouts = 0;  // cycles in ACTIVE (direct) with stale wheel commands
   std::uint64_t reference_timeouts = 0;  // cycles in ACTIVE holding joints after a stale reference
   std::uint64_t transitions = 0;         // postures reached

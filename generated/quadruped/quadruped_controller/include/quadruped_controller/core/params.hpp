@@ -17,6 +17,12 @@
 namespace quadruped_controller::core
 {
 
+enum class StreamLoss : std::uint8_t
+{
+  kInactive = 0,  // "inactive"
+  kStop = 1,      // "stop"
+};
+
 enum class CriticalStrategy : std::uint8_t
 {
   kDamping = 0,        // "damping"
@@ -57,6 +63,7 @@ struct Params
 {
   double input_frequency = 100.0;  // [Hz]
   std::uint32_t deadline_misses_to_inactive = 10U;
+  StreamLoss on_stream_loss = StreamLoss::kInactive;
   double joints_reference_timeout = 0.5;  // [s]
   std::array<PostureParams, kNumPostures> postures{{
     {{{3.0}},

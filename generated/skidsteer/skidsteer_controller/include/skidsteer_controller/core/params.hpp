@@ -17,6 +17,12 @@
 namespace skidsteer_controller::core
 {
 
+enum class StreamLoss : std::uint8_t
+{
+  kInactive = 0,  // "inactive"
+  kStop = 1,      // "stop"
+};
+
 /// The parameters the core uses, one member per row of generator/render/parameters.py;
 /// defaults are this robot's values.
 struct Params
@@ -31,6 +37,7 @@ struct Params
   bool wheel_mode_direct = false;
   double input_frequency = 100.0;  // [Hz]
   std::uint32_t deadline_misses_to_inactive = 10U;
+  StreamLoss on_stream_loss = StreamLoss::kInactive;
   double wheels_reference_timeout = 0.5;  // [s]
   double sim_kp = 40.0;
   double sim_kd = 0.8;
