@@ -101,6 +101,7 @@ class Features:
     damping: bool  # a safety strategy on joints (damping / default_config)
     distributors: bool
     posture_kinematics: bool = False  # wheels.kinematics: posture
+    pose_odometry: bool = False  # publish.odometry: pose
 
     @classmethod
     def of(cls, robot: str) -> Features:
@@ -114,6 +115,7 @@ class Features:
             damping=flags["kSafetyStrategy"] == "true",
             distributors="kNumDistributors = 0;" not in core_text(robot),
             posture_kinematics=flags["kPostureKinematics"] == "true",
+            pose_odometry=flags["kPoseOdometry"] == "true",
         )
 
 
@@ -179,6 +181,8 @@ def expected_causes(f: Features) -> dict[str, list[str]]:
     if f.postures:
         timeouts.append("stale_reference_cycles")
     out = {"causes": causes, "safety_causes": safety, "timeouts": timeouts}
+    if f.pose_odometry and f.twist:  # the measurement mirroring the command
+        out["mirror"] = ["sequences", "cycles"]
     if f.posture_kinematics:  # (refused J's are rare on the omniquad: tested in C++ elsewhere)
         out["posture"] = ["evaluations", "fallbacks"]
     return out
@@ -273,6 +277,12 @@ MUTANTS: dict[str, Mutant] = {
           "counters.consecutive_deadline_misses >= p.deadline_misses_to_inactive",
           "counters.consecutive_deadline_misses > p.deadline_misses_to_inactive"),),
         "model_mode",
+    ),
+    "odometry_euler": Mutant(  # the pose by Euler steps, not the exponential map (a control
+        "omnicar",             # period turns by < 1e-2 rad: the series' branch)
+        (("core/odometry.hpp", "inline ExpCoefficients exp_coefficients(",
+          "k.b = th / 2.0 *", "k.b = 0.0 * th / 2.0 *"),),
+        "mirrored_pose_is_the_twist_integral",
     ),
     "stream_loss_stop_keeps_the_filter": Mutant(  # stop must brake at once, not filter down
         "omnicar",

@@ -74,6 +74,12 @@ enum class CriticalStrategy : std::uint8_t
   kDefaultConfig = 1,
   kStop = 2,
 };
+enum class OdometrySource : std::uint8_t
+{
+  kPosition = 0,
+  kVelocity = 1,
+  kOpenLoop = 2,
+};
 enum class Profile : std::uint8_t
 {
   kCosine = 0,

@@ -22,6 +22,8 @@
 //   finite_pose               pose odometry: pose, twist and both covariances finite whatever
 //                             was measured, yaw in [-pi, pi], variances >= 0, covariances
 //                             symmetric
+//   mirrored_pose_is_the_twist_integral   pose odometry, measurement mirroring the command
+//                             (run_mirror): the pose is the commanded twist integrated
 //   joint_position_limits     joint positions within [kLowerLimit, kUpperLimit], every mode
 //   joint_velocity_limits     |joint velocity| <= kVelocityLimit, every mode
 //   joint_effort_limits       |joint effort| (and |sim_effort|) <= kEffortLimit
@@ -156,6 +158,10 @@ struct Stats
   std::uint64_t emergency_aborts = 0;
   std::uint64_t deadline_stops = 0;
   std::uint64_t stream_stops = 0;  // on_stream_loss stop: a driving robot braked by a loss
+  std::uint64_t mirror_sequences = 0;  // mirrored measurements (pose odometry)
+  std::uint64_t mirror_cycles = 0;
+  double mirror_position_error = 0.0;  // the largest |pose - integral of the commanded twist|
+  double mirror_yaw_error = 0.0;
   std::uint64_t critical_stops = 0;  // ACTIVE or TRANSITION -> INACTIVE by CRITICAL
   std::uint64_t postures_started = 0;
   std::uint64_t postures_completed = 0;
@@ -207,7 +213,11 @@ public:
   {
     const std::uint64_t robot = fnv1a(MULINEX_ROBOT);
     for (std::uint64_t k = opt_.first; k < opt_.first + opt_.sequences; ++k) {
-      if (!run_sequence(k, mix(mix(opt_.seed, robot), k))) {
+      bool ok = run_sequence(k, mix(mix(opt_.seed, robot), k));
+      if (ok && k % kMirrorEvery == 0) {
+        ok = run_mirror(k, mix(mix(opt_.seed, robot ^ 0x6d6972726f72ULL), k));
+      }
+      if (!ok) {
         ++stats_.failed_sequences;
         if (stats_.failed_sequences >= opt_.max_failures) {
           std::printf("stopping after %" PRIu64 " failing sequences\n", stats_.failed_sequences);
@@ -222,6 +232,118 @@ public:
 
 private:
   // -------------------------------------------------------------------------------------------
+  // mirrored_pose_is_the_twist_integral: with the measurement mirroring the command (each
+  // cycle the wheels report the velocities commanded the cycle before, their positions
+  // advanced by them over the period), the pose is the commanded twist integrated: the
+  // twist the IK followed (core.applied_twist(); vy dropped by a base without lateral motion),
+  // held over the next period, through the exponential map on SE(2) in long double. Tolerance
+  // 1e-9 m and rad, from the arithmetic: at most 1,000 periods of >= 1 ms, positions below
+  // 200 rad, so a rate from a position delta carries <= 3 eps 200 / 1e-3 = 1.3e-10 rad/s, under
+  // 1e-13 m per period through the FK; a period lost or counted twice leaves >= 1e-6.
+  static constexpr std::uint64_t kMirrorEvery = 10;
+  static constexpr double kMirrorTol = 1e-9;
+
+  bool run_mirror(std::uint64_t index, std::uint64_t seed)
+  {
+    if constexpr (T::kPoseOdometry && T::kIk) {
+      Rng r(seed);
+      index_ = index;
+      cycle_ = 0;
+      ConfigT config = CoreT::default_config();
+      typename T::Params p = config.params;
+      p.odometry_source = r.chance(0.5) ? OdometrySource::kPosition : OdometrySource::kVelocity;
+      p.lpf_enabled = r.chance(0.5);
+      if constexpr (T::kSafety) {
+        p.safety.enabled = false;  // zero telemetry would read as an empty battery
+      }
+      const char * error = nullptr;
+      if (!make_config(p, config, &error)) {
+        violation("mirrored_pose_is_the_twist_integral", "make_config: %s", error);
+        report_failure();
+        return false;
+      }
+      double now = r.pick(std::array<double, 3>{{0.0, 12.5, 1.7e9}});
+      StateT state{};
+      CoreT core(config);
+      core.reset(now, state);
+      CommandsT out{};
+      long double x = 0.0L, y = 0.0L, yaw = 0.0L;
+      std::array<long double, 3> held{{0.0L, 0.0L, 0.0L}};  // the twist commanded last cycle
+      const std::uint64_t cycles = 50 + r.below(950);
+      const double lim[3] = {config.params.twist_limit_x, config.params.twist_limit_y, config.params.twist_limit_z};
+      for (std::uint64_t c = 0; c < cycles; ++c) {
+        cycle_ = c;
+        const double dt = kControlPeriod * (r.chance(0.1) ? r.uniform(0.5, 3.0) : 1.0);
+        const double before = now;
+        now += dt;
+        const double period = now - before;  // what the core measures
+        for (std::size_t i = 0; i < M; ++i) {
+          if (i < W) {
+            state.velocity[i] = out.velocity[i];
+            state.position[i] += out.velocity[i] * period;
+          } else {
+            state.position[i] = out.position[i];
+            state.velocity[i] = out.velocity[i];
+          }
+        }
+        InputsT in{};
+        if (c == 0) {
+          in.requests = kRequestActivate;
+        }
+        if (r.chance(0.2)) {
+          in.has_twist = true;
+          in.twist.vx = r.uniform(-lim[0], lim[0]);
+          in.twist.vy = r.uniform(-lim[1], lim[1]);
+          in.twist.wz = r.chance(0.1) ? 0.0 : r.uniform(-lim[2], lim[2]);
+        }
+        core.update(now, state, in, out);
+        ++stats_.mirror_cycles;
+        // the reference: the twist held over this period
+        const long double th = held[2] * period;
+        const long double ux = held[0] * period, uy = held[1] * period;
+        long double s = 1.0L, k = 0.0L;
+        if (std::fabs(th) < 1e-6L) {
+          s = 1.0L - th * th / 6.0L;
+          k = th / 2.0L - th * th * th / 24.0L;
+        } else {
+          s = std::sin(th) / th;
+          k = (1.0L - std::cos(th)) / th;
+        }
+        const long double dx = s * ux - k * uy, dy = k * ux + s * uy;
+        x += std::cos(yaw) * dx - std::sin(yaw) * dy;
+        y += std::sin(yaw) * dx + std::cos(yaw) * dy;
+        yaw += th;
+        const auto & applied = core.applied_twist();
+        held = {{applied.vx, features::kLateral ? applied.vy : 0.0, applied.wz}};
+        const auto & pose = core.pose_odometry().pose();
+        const double de = std::hypot(static_cast<double>(pose.x - x), static_cast<double>(pose.y - y));
+        const double dyaw = std::abs(std::remainder(static_cast<double>(pose.yaw - yaw), 2.0 * std::acos(-1.0)));
+        stats_.mirror_position_error = std::max(stats_.mirror_position_error, de);
+        stats_.mirror_yaw_error = std::max(stats_.mirror_yaw_error, dyaw);
+        if (!(de <= kMirrorTol && dyaw <= kMirrorTol) || core.mode() != Mode::kActive ||
+            core.counters().odometry_rejections != 0U) {
+          violation(
+            "mirrored_pose_is_the_twist_integral",
+            "pose (%.17g, %.17g, %.17g), integral of the commanded twist (%.17g, %.17g, %.17g): "
+            "%.3g m, %.3g rad; source %s, filter %s, mode %s, rejected periods %" PRIu64,
+            pose.x, pose.y, pose.yaw, static_cast<double>(x), static_cast<double>(y),
+            static_cast<double>(std::remainder(yaw, 2.0L * std::acos(-1.0L))), de, dyaw,
+            p.odometry_source == OdometrySource::kPosition ? "position" : "velocity",
+            p.lpf_enabled ? "on" : "off", name_of(core.mode()),
+            static_cast<std::uint64_t>(core.counters().odometry_rejections));
+          report_failure();
+          return false;
+        }
+      }
+      ++stats_.mirror_sequences;
+      return true;
+    } else {
+      (void)index;
+      (void)seed;
+      return true;
+    }
+  }
+
   bool run_sequence(std::uint64_t index, std::uint64_t seed)
   {
     Rng r(seed);
@@ -1146,6 +1268,10 @@ private:
       "\n",
       s.emergencies, s.emergency_in_transition, s.emergency_aborts, s.deadline_stops,
       s.stream_stops, s.critical_stops, s.postures_started, s.postures_completed, s.postures_stretched);
+    std::printf(
+      "  mirror sequences %" PRIu64 " cycles %" PRIu64 " largest_position_error %.3g"
+      " largest_yaw_error %.3g\n",
+      s.mirror_sequences, s.mirror_cycles, s.mirror_position_error, s.mirror_yaw_error);
     std::printf(
       "  safety_causes critical_temperature %" PRIu64 " critical_voltage %" PRIu64
       " critical_heartbeat %" PRIu64 " strategy_damping_done %" PRIu64
