@@ -182,6 +182,13 @@ TEST(StreamLoss, StopBrakesToZeroAndResumes)
     EXPECT_NEAR(out.velocity[1], scale * 8.66025403784, kTol) << filtered;
     EXPECT_NEAR(out.velocity[2], scale * -8.66025403784, kTol) << filtered;
   };
+  const auto moving = [](const core::Commands & out) {  // the IK vector's twist is not 0
+    bool any = false;
+    for (std::size_t i = 0; i < core::kNumWheels; ++i) {
+      any = any || out.velocity[i] != 0.0;
+    }
+    return any;
+  };
   for (const bool filtered : {false, true}) {
     const core::Config config = config_with_loss(core::StreamLoss::kStop, filtered);
     core::Core c(config);
@@ -194,12 +201,12 @@ TEST(StreamLoss, StopBrakesToZeroAndResumes)
     drive.has_twist = true;
     drive.twist = {1.0, 0.0, 0.0};
     c.update(0.02, measured(), drive, out);
-    EXPECT_NE(out.velocity[0], 0.0);
+    EXPECT_TRUE(moving(out));
     core::Inputs miss;
     miss.deadline_misses = 1;
     for (int k = 1; k < 10; ++k) {  // within the budget: still driving
       c.update(0.02 + 0.0001 * k, measured(), miss, out);
-      EXPECT_NE(out.velocity[0], 0.0) << k;
+      EXPECT_TRUE(moving(out)) << k;
     }
     c.update(0.03, measured(), miss, out);  // the budget reached: zero at once, not filtered down
     EXPECT_EQ(c.mode(), core::Mode::kActive) << filtered;
@@ -208,7 +215,7 @@ TEST(StreamLoss, StopBrakesToZeroAndResumes)
     }
     EXPECT_EQ(c.counters().stream_losses, 1U);
     c.update(0.04, measured(), miss, out);  // the same gap goes on: one loss
-    EXPECT_EQ(out.velocity[0], 0.0);
+    EXPECT_FALSE(moving(out));
     EXPECT_EQ(c.counters().stream_losses, 1U);
     c.update(0.05, measured(), drive, out);  // the stream returns: driving again, no activate
     EXPECT_EQ(c.mode(), core::Mode::kActive);
