@@ -80,12 +80,20 @@ def _omni_motors(d: dict[str, Any]) -> None:
     d["wheels"]["twist_filter"] = {"enabled": True, "cutoff_frequency": 2.0}
 
 
+def _direct_wheels(d: dict[str, Any]) -> None:
+    """The wheels start in the direct mode (~/direct_wheels_cmd), not the IK mode: the
+    generated tests of the twist path must switch to the IK mode, not assume it."""
+    d["wheels"]["mode"] = "direct"
+
+
 SYNTHETIC: dict[str, tuple[str, Callable[[dict[str, Any]], None]]] = {
     "sim_legs": ("omniquad", _sim_legs),
     "no_safety_postures": ("quadruped", _no_safety_postures),
     "differential_motors": ("skidsteer", _differential_motors),
     "mecanum_quiet": ("omnicar", _mecanum_quiet),
     "omni_motors": ("kiwi", _omni_motors),
+    "direct_mecanum": ("omnicar", _direct_wheels),
+    "direct_differential": ("skidsteer", _direct_wheels),
 }
 
 
@@ -178,6 +186,11 @@ def test_synthetic_robot_core_tests_pass(name: str, synthetic_packages: dict[str
                                          tmp_path: Path) -> None:
     listed = build_and_run_core_tests(synthetic_packages[name], tmp_path)
     assert listed.count("\n  ") >= 10, listed
+    if name.startswith("direct_"):  # they ran in a core that starts in the direct mode
+        params = synthetic_packages[name] / "include" / f"{name}_controller" / "core" / "params.hpp"
+        assert "  bool wheel_mode_direct = true;\n" in params.read_text(encoding="utf-8")
+        assert "StartsInTheDeclaredModeAndFollowsItsInput" in listed
+        assert "EveryStateAndEvent" in listed
 
 
 # The minimal API must reject what the real one rejects, or the distro matrix proves nothing.

@@ -100,11 +100,13 @@ enum class Event
   kWheelMode,
 };
 
-/// A core (filter off, so the IK sees the twist itself) in `mode` at t = 1.
-core::Core in_mode(core::Mode mode)
+/// A core (filter off, so the IK sees the twist itself) in `mode` at t = 1, its wheels in
+/// `wheels` (the initial wheel mode of the parameters).
+core::Core in_mode(core::Mode mode, core::WheelMode wheels)
 {
   core::Params p;
   p.lpf_enabled = false;
+  p.wheel_mode_direct = wheels == core::WheelMode::kDirect;
   core::Config config;
   const char * error = nullptr;
   EXPECT_TRUE(core::make_config(p, config, &error)) << error;
@@ -117,6 +119,7 @@ core::Core in_mode(core::Mode mode)
   }
   c.update(1.0, measured(), in, out);
   EXPECT_EQ(c.mode(), mode);
+  EXPECT_EQ(c.wheel_mode(), wheels);
   return c;
 }
 
@@ -145,7 +148,9 @@ core::Mode after(core::Core & c, Event event)
       break;
     }
     case Event::kWheelMode:
-      in.requests = core::kRequestWheelModeDirect;
+      // to the other wheel mode
+      in.requests = c.wheel_mode() == core::WheelMode::kIk ? core::kRequestWheelModeDirect
+                                                           : core::kRequestWheelModeIk;
       break;
   }
   c.update(1.002, measured(), in, out);
@@ -170,26 +175,31 @@ TEST(StateMachine, EveryStateAndEvent)
     M to;
   };
   constexpr bool kPostures = false;
-  constexpr bool kIk = true;
-  const Row rows[] = {
-    {M::kInactive, Event::kActivate, M::kActive},
-    {M::kInactive, Event::kEmergency, M::kInactive},
-    {M::kInactive, Event::kPosture, kPostures ? M::kTransition : M::kInactive},
-    {M::kInactive, Event::kDeadlineMisses, M::kInactive},
-    {M::kInactive, Event::kTwist, M::kInactive},
-    {M::kInactive, Event::kReference, M::kInactive},
-    {M::kInactive, Event::kWheelMode, M::kInactive},
-    {M::kActive, Event::kActivate, M::kActive},
-    {M::kActive, Event::kEmergency, M::kInactive},
-    {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
-    {M::kActive, Event::kDeadlineMisses, kIk ? M::kInactive : M::kActive},
-    {M::kActive, Event::kTwist, M::kActive},
-    {M::kActive, Event::kReference, M::kActive},
-    {M::kActive, Event::kWheelMode, M::kActive},
-  };
-  for (const Row & row : rows) {
-    core::Core c = in_mode(row.from);
-    EXPECT_EQ(after(c, row.event), row.to)
-      << core::to_string(row.from) << " event " << static_cast<int>(row.event);
+  // Both wheel modes, whichever the description starts in: deadline misses deactivate in the
+  // IK mode only.
+  for (const core::WheelMode wheels : {core::WheelMode::kIk, core::WheelMode::kDirect}) {
+    const bool ik = wheels == core::WheelMode::kIk;
+    const Row rows[] = {
+      {M::kInactive, Event::kActivate, M::kActive},
+      {M::kInactive, Event::kEmergency, M::kInactive},
+      {M::kInactive, Event::kPosture, kPostures ? M::kTransition : M::kInactive},
+      {M::kInactive, Event::kDeadlineMisses, M::kInactive},
+      {M::kInactive, Event::kTwist, M::kInactive},
+      {M::kInactive, Event::kReference, M::kInactive},
+      {M::kInactive, Event::kWheelMode, M::kInactive},
+      {M::kActive, Event::kActivate, M::kActive},
+      {M::kActive, Event::kEmergency, M::kInactive},
+      {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
+      {M::kActive, Event::kDeadlineMisses, ik ? M::kInactive : M::kActive},
+      {M::kActive, Event::kTwist, M::kActive},
+      {M::kActive, Event::kReference, M::kActive},
+      {M::kActive, Event::kWheelMode, M::kActive},
+    };
+    for (const Row & row : rows) {
+      core::Core c = in_mode(row.from, wheels);
+      EXPECT_EQ(after(c, row.event), row.to)
+        << core::to_string(row.from) << " event " << static_cast<int>(row.event)
+        << (ik ? " (ik)" : " (direct)");
+    }
   }
 }

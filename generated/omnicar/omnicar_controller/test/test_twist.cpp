@@ -27,13 +27,14 @@ core::Config config_with_filter(bool enabled, double cutoff = 1.0)
   return config;
 }
 
-/// ACTIVE at t = 0.01 with the twist filter off: the IK sees the clamped twist itself.
+/// ACTIVE at t = 0.01 in the IK wheel mode with the twist filter off: the IK sees the clamped
+/// twist itself.
 core::Core unfiltered(core::Commands & out)
 {
   core::Core c(config_with_filter(false));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   c.update(0.01, measured(), in, out);
   return c;
 }
@@ -184,7 +185,7 @@ TEST(Twist, ALimitOfZeroDisablesItsAxis)
   core::Core c(config);
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(0.01, measured(), in, out);
   in = core::Inputs{};
@@ -203,7 +204,7 @@ TEST(TwistFilter, FirstOrderStepOverTheMeasuredPeriod)
   core::Core c(config_with_filter(true, cutoff));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(1.0, measured(), in, out);  // the first ACTIVE cycle starts the filter at rest
   EXPECT_EQ(c.applied_twist().vx, 0.0);
@@ -234,7 +235,7 @@ TEST(TwistFilter, ALongGapOrAClockJumpRestartsIt)
   core::Core c(config_with_filter(true, 0.5));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(1.0, measured(), in, out);
   in = core::Inputs{};

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <cstdint>
 
 #include "omniquad_controller/core.hpp"
 
@@ -30,13 +31,20 @@ inline core::State measured()
   return s;
 }
 
-/// A core that has been reset at t = 0 and taken to ACTIVE at t = 0.01.
-inline core::Core active_core(core::Commands & out)
+/// The wheel mode the description starts in (wheels.mode: ik).
+inline constexpr core::WheelMode kDeclaredWheelMode = core::WheelMode::kIk;
+
+/// Activation in the IK wheel mode, for the tests of the twist path: the robot starts in it.
+inline constexpr std::uint32_t kRequestActivateIk = core::kRequestActivate;
+
+/// A core that has been reset at t = 0 and taken to ACTIVE at t = 0.01 (`requests`: with
+/// the activation), in the wheel mode of the parameters unless `requests` switches it.
+inline core::Core active_core(core::Commands & out, std::uint32_t requests = core::kRequestActivate)
 {
   core::Core c;
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = requests;
   c.update(0.01, measured(), in, out);
   return c;
 }

@@ -188,13 +188,14 @@ const PostureVector & vector(const char * label)
   return kVectors[0];
 }
 
-/// A core reset at t = 0 and taken to ACTIVE at t = 0.01 with the joints measured at `q`.
+/// A core reset at t = 0 and taken to ACTIVE (IK wheel mode) at t = 0.01 with the joints
+/// measured at `q`.
 core::Core active_at(const std::array<double, core::kNumJoints> & q, core::Commands & out)
 {
   core::Core c;
   c.reset(0.0, at_posture(q));
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   c.update(0.01, at_posture(q), in, out);
   return c;
 }
@@ -438,7 +439,7 @@ TEST(PostureKinematics, ANewWheelRadiusReEvaluatesJ)
   const char * error = nullptr;
   ASSERT_TRUE(core::make_config(p, config, &error)) << error;
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   in.config = &config;
   c.update(0.01, at_posture(a.q), in, out);
   const core::Inputs drive = driving(a.twist);

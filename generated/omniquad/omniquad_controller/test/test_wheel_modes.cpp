@@ -117,14 +117,42 @@ TEST(WheelModes, StaleDirectCommandsStopTheWheelsAndKeepTheGains)
 TEST(WheelModes, InitialModeComesFromTheParameters)
 {
   core::Params p;
-  EXPECT_EQ(p.wheel_mode_direct, false);
-  p.wheel_mode_direct = true;
-  core::Config config;
-  const char * error = nullptr;
-  ASSERT_TRUE(core::make_config(p, config, &error)) << error;
-  core::Core c(config);
-  c.reset(0.0, measured());
-  EXPECT_EQ(c.wheel_mode(), core::WheelMode::kDirect);
+  EXPECT_EQ(p.wheel_mode_direct, false);  // wheels.mode: ik
+  for (const bool direct : {true, false}) {
+    p.wheel_mode_direct = direct;
+    core::Config config;
+    const char * error = nullptr;
+    ASSERT_TRUE(core::make_config(p, config, &error)) << error;
+    core::Core c(config);
+    c.reset(0.0, measured());
+    EXPECT_EQ(c.wheel_mode(), direct ? core::WheelMode::kDirect : core::WheelMode::kIk);
+  }
+}
+
+TEST(WheelModes, StartsInTheDeclaredModeAndFollowsItsInput)
+{
+  core::Commands out;
+  core::Core c = active_core(out);
+  ASSERT_EQ(c.mode(), core::Mode::kActive);
+  EXPECT_EQ(c.wheel_mode(), kDeclaredWheelMode);
+  core::Inputs in;
+  in.has_twist = true;
+  in.twist = {0.1, 0.0, 0.0};
+  c.update(0.02, measured(), in, out);
+  const core::WheelCommandUpdate update = command({}, 1.0);
+  in = core::Inputs{};
+  in.wheel_command = &update;
+  c.update(0.03, measured(), in, out);  // the twist is still fresh, the direct command new
+  if (kDeclaredWheelMode == core::WheelMode::kIk) {
+    EXPECT_NEAR(out.velocity[0], c.wheel_rates(c.applied_twist())[0], kTol);
+    EXPECT_NE(out.velocity[0], 0.0);  // driven by the twist
+    EXPECT_EQ(out.kp_scale[0], 0.0);
+  } else {
+    EXPECT_EQ(
+      out.velocity[0], std::min(1.0, core::kWheelVelocityLimit[0]));  // by the direct command
+    EXPECT_EQ(out.kp_scale[0], 0.25);
+    EXPECT_EQ(out.kd_scale[0], 0.75);
+  }
 }
 
 TEST(WheelModes, DeadlineMissesDoNotDeactivateInDirectMode)
@@ -141,7 +169,8 @@ TEST(WheelModes, DeadlineMissesDoNotDeactivateInDirectMode)
 TEST(WheelModes, SwitchingZeroesTheWheelsAndRestartsTheDeadlineCount)
 {
   core::Commands out;
-  core::Core c = active_core(out);
+  core::Core c = active_core(out, kRequestActivateIk);
+  ASSERT_EQ(c.wheel_mode(), core::WheelMode::kIk);
   core::Inputs in;
   in.has_twist = true;
   in.twist = {0.1, 0.0, 0.1};

@@ -203,33 +203,35 @@ TEST(StateMachine, EveryStateAndEvent)
     M to;
   };
   constexpr bool kPostures = true;
-  constexpr bool kIk = false;
-  const Row rows[] = {
-    {M::kInactive, Event::kActivate, M::kActive},
-    {M::kInactive, Event::kEmergency, M::kInactive},
-    {M::kInactive, Event::kPosture, kPostures ? M::kTransition : M::kInactive},
-    {M::kInactive, Event::kDeadlineMisses, M::kInactive},
-    {M::kInactive, Event::kTwist, M::kInactive},
-    {M::kInactive, Event::kReference, M::kInactive},
-    {M::kInactive, Event::kWheelMode, M::kInactive},
-    {M::kActive, Event::kActivate, M::kActive},
-    {M::kActive, Event::kEmergency, M::kInactive},
-    {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
-    {M::kActive, Event::kDeadlineMisses, kIk ? M::kInactive : M::kActive},
-    {M::kActive, Event::kTwist, M::kActive},
-    {M::kActive, Event::kReference, M::kActive},
-    {M::kActive, Event::kWheelMode, M::kActive},
-    {M::kTransition, Event::kActivate, M::kTransition},
-    {M::kTransition, Event::kEmergency, M::kInactive},
-    {M::kTransition, Event::kPosture, M::kTransition},
-    {M::kTransition, Event::kDeadlineMisses, M::kTransition},
-    {M::kTransition, Event::kTwist, M::kTransition},
-    {M::kTransition, Event::kReference, M::kTransition},
-    {M::kTransition, Event::kWheelMode, M::kTransition},
-  };
-  for (const Row & row : rows) {
-    core::Core c = in_mode(row.from);
-    EXPECT_EQ(after(c, row.event), row.to)
-      << core::to_string(row.from) << " event " << static_cast<int>(row.event);
+  {
+    constexpr bool ik = false;
+    const Row rows[] = {
+      {M::kInactive, Event::kActivate, M::kActive},
+      {M::kInactive, Event::kEmergency, M::kInactive},
+      {M::kInactive, Event::kPosture, kPostures ? M::kTransition : M::kInactive},
+      {M::kInactive, Event::kDeadlineMisses, M::kInactive},
+      {M::kInactive, Event::kTwist, M::kInactive},
+      {M::kInactive, Event::kReference, M::kInactive},
+      {M::kInactive, Event::kWheelMode, M::kInactive},
+      {M::kActive, Event::kActivate, M::kActive},
+      {M::kActive, Event::kEmergency, M::kInactive},
+      {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
+      {M::kActive, Event::kDeadlineMisses, ik ? M::kInactive : M::kActive},
+      {M::kActive, Event::kTwist, M::kActive},
+      {M::kActive, Event::kReference, M::kActive},
+      {M::kActive, Event::kWheelMode, M::kActive},
+      {M::kTransition, Event::kActivate, M::kTransition},
+      {M::kTransition, Event::kEmergency, M::kInactive},
+      {M::kTransition, Event::kPosture, M::kTransition},
+      {M::kTransition, Event::kDeadlineMisses, M::kTransition},
+      {M::kTransition, Event::kTwist, M::kTransition},
+      {M::kTransition, Event::kReference, M::kTransition},
+      {M::kTransition, Event::kWheelMode, M::kTransition},
+    };
+    for (const Row & row : rows) {
+      core::Core c = in_mode(row.from);
+      EXPECT_EQ(after(c, row.event), row.to)
+        << core::to_string(row.from) << " event " << static_cast<int>(row.event);
+    }
   }
 }
