@@ -24,7 +24,8 @@ import os
 import re
 import shutil
 import tempfile
-from collections.abc import Iterator, Mapping
+import zlib
+from collections.abc import ItemsView, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -39,30 +40,63 @@ class OutputError(MulinexError):
     """The output location is unsafe or unwritable (usage error)."""
 
 
+Row = tuple[str, str, str, int, int]  # path, file holding it, sha256 or "", offset, length
+
+
 class SpooledFiles(Mapping[str, bytes]):
-    """Rendered files parked in a spool folder, read back when written or compared: a run over
-    many robots then holds the names of their files, not their bytes (and a worker process
-    hands back names, not megabytes)."""
+    """Files on disk (parked in a spool file, or an output folder found up to date), read back
+    when written or compared: a run over many robots then holds neither their bytes nor a
+    dictionary of their names, only one compressed listing per robot (memory stays flat, and
+    a worker process hands back a few hundred bytes)."""
 
-    def __init__(self, names: Mapping[str, str], digests: Mapping[str, str] | None = None) \
-            -> None:
-        self._names = dict(names)  # path below the output folder -> spooled file
-        # Expected sha256 per path, for files read where another program may change them.
-        self._digests = dict(digests or {})
+    def __init__(self, rows: list[Row]) -> None:
+        # offset -1: the whole file; a sha256 is given for files read where another program
+        # may change them
+        self._listing = zlib.compress(json.dumps(rows).encode(), 1)
+        self._count = len(rows)
 
-    def __getitem__(self, rel: str) -> bytes:
-        with open(self._names[rel], "rb") as f:
-            content = f.read()
-        if rel in self._digests and sha256(content) != self._digests[rel]:
-            raise OutputError(f"{self._names[rel]} changed while mulinex-gen was running; "
-                              "run it again")
+    @classmethod
+    def of_files(cls, names: Mapping[str, str], digests: Mapping[str, str]) -> SpooledFiles:
+        """Whole files (path -> file), each expected to have its sha256 of `digests`."""
+        return cls([(rel, name, digests[rel], -1, -1) for rel, name in names.items()])
+
+    def _rows(self) -> list[Row]:
+        return [tuple(row) for row in json.loads(zlib.decompress(self._listing))]
+
+    @staticmethod
+    def _read(rel: str, name: str, digest: str, offset: int, length: int) -> bytes:
+        with open(name, "rb") as f:
+            if offset >= 0:
+                f.seek(offset)
+            content = f.read(length)
+        if digest and sha256(content) != digest:
+            raise OutputError(f"{name} changed while mulinex-gen was running; run it again")
         return content
 
+    def __getitem__(self, rel: str) -> bytes:
+        for row in self._rows():
+            if row[0] == rel:
+                return self._read(*row)
+        raise KeyError(rel)
+
     def __iter__(self) -> Iterator[str]:
-        return iter(self._names)
+        return iter([row[0] for row in self._rows()])
 
     def __len__(self) -> int:
-        return len(self._names)
+        return self._count
+
+    def items(self) -> ItemsView[str, bytes]:
+        return _SpooledItems(self)
+
+
+class _SpooledItems(ItemsView[str, bytes]):
+    """(path, content) pairs, the listing decompressed once."""
+
+    _mapping: SpooledFiles
+
+    def __iter__(self) -> Iterator[tuple[str, bytes]]:
+        for row in self._mapping._rows():
+            yield row[0], self._mapping._read(*row)
 
 
 class Spool:
@@ -79,15 +113,18 @@ class Spool:
 
 
 def spooled(root: Path, output: OutputSet) -> OutputSet:
-    """`output` with its files moved into the spool folder `root` (one subfolder per set)."""
-    where = tempfile.mkdtemp(dir=root)  # a string: pathlib would intern every unique name
-    names = {}
-    for i, (rel, content) in enumerate(output.files.items()):
-        name = os.path.join(where, str(i))
-        with open(name, "wb") as f:
+    """`output` with its files moved into the spool folder `root`: one file per set, the
+    files one after the other (one file to create and remove per robot, not one per file:
+    removing files is slow on a file system that discards freed blocks)."""
+    fd, name = tempfile.mkstemp(dir=root)  # a string: pathlib would intern every unique name
+    rows: list[Row] = []
+    offset = 0
+    with os.fdopen(fd, "wb") as f:
+        for rel, content in output.files.items():
             f.write(content)
-        names[rel] = name
-    return OutputSet(output.folder, SpooledFiles(names), output.inputs, output.verified)
+            rows.append((rel, name, "", offset, len(content)))
+            offset += len(content)
+    return OutputSet(output.folder, SpooledFiles(rows), output.inputs, output.verified)
 
 
 @dataclass(frozen=True)
@@ -106,10 +143,47 @@ class OutputSet:
         return {**self.files, MANIFEST: manifest_bytes(entries, self.inputs)}
 
 
+class Paths:
+    """Paths below --out (`folder/rel`), held compressed per folder: a run over many robots
+    reports every file it wrote without keeping a string per file."""
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __init__(self) -> None:
+        self._blocks: list[tuple[str, bytes, int]] = []  # folder, its paths, how many
+
+    def add(self, folder: str, rels: list[str]) -> None:
+        if rels:
+            self._blocks.append((folder, zlib.compress("\0".join(rels).encode(), 1), len(rels)))
+
+    def __iter__(self) -> Iterator[str]:
+        for folder, blob, _ in self._blocks:
+            for rel in zlib.decompress(blob).decode().split("\0"):
+                yield f"{folder}/{rel}"
+
+    def __len__(self) -> int:
+        return sum(n for _, _, n in self._blocks)
+
+    def by_folder(self) -> dict[str, int]:
+        counts: dict[str, int] = {}
+        for folder, _, n in self._blocks:
+            counts[folder] = counts.get(folder, 0) + n
+        return counts
+
+    def __add__(self, other: Iterable[str]) -> list[str]:
+        return [*self, *other]
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, list | Paths) and list(self) == list(other)
+
+    def __repr__(self) -> str:
+        return f"Paths({list(self)!r})"
+
+
 @dataclass
 class Report:
-    written: list[str] = field(default_factory=list)
-    unchanged: list[str] = field(default_factory=list)
+    written: Paths = field(default_factory=Paths)
+    unchanged: Paths = field(default_factory=Paths)
     removed: list[str] = field(default_factory=list)
     kept: list[str] = field(default_factory=list)  # obsolete but modified by hand: left alone
     cleaned: list[str] = field(default_factory=list)  # temporary files of a killed run
@@ -141,7 +215,9 @@ def safe_folder(out: Path, folder: str) -> Path:
     return target
 
 
-def safe_file(folder: Path, rel: str) -> Path:
+def safe_file(folder: Path, rel: str, checked: set[str] | None = None) -> Path:
+    """`folder / rel` when it stays inside `folder` through real directories; `checked`
+    remembers the directories found safe, for the next files of the same folder."""
     parts = Path(rel).parts
     if Path(rel).is_absolute() or ".." in parts or not parts or "\0" in rel:
         raise OutputError(f"unsafe generated path {rel!r}")
@@ -149,11 +225,16 @@ def safe_file(folder: Path, rel: str) -> Path:
     probe = folder
     for part in parts[:-1]:
         probe = probe / part
+        key = os.fspath(probe)
+        if checked is not None and key in checked:
+            continue
         if probe.is_symlink():
             raise OutputError(f"{probe} is a symbolic link; mulinex-gen does not write "
                               "through links")
         if probe.exists() and not probe.is_dir():
             raise OutputError(f"{probe} is not a directory; move it away")
+        if checked is not None:
+            checked.add(key)
     return path
 
 
@@ -270,7 +351,10 @@ class _Folder:
 def _prepare(out: Path, output: OutputSet) -> _Folder:
     folder = safe_folder(out, output.folder)
     old = read_manifest(folder)
-    paths = {rel: safe_file(folder, rel) for rel in [*output.files, MANIFEST]}
+    checked: set[str] = set()
+    paths = {rel: safe_file(folder, rel, checked) for rel in [*output.files, MANIFEST]}
+    if not folder.exists():  # a new folder: nothing in the way (safe_file checked the rest)
+        return _Folder(output.folder, folder, output.files, paths, old, output.inputs)
     for rel, path in paths.items():
         if path.is_symlink():
             raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
@@ -286,71 +370,110 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
     return _Folder(output.folder, folder, output.files, paths, old, output.inputs)
 
 
+BATCH = 64  # output folders staged, then flushed by one sync, then renamed into place
+
+
 def write(out: Path, sets: list[OutputSet]) -> Report:
     """Write every output set below `out`.
 
     Every target is checked first (folders and paths inside `out`, no symbolic link on the
     way, no file in the way that the tool did not generate), so a refused location writes
-    nothing at all. Then per folder: a manifest that already lists the files this run adds
-    (a run killed half-way leaves no file the next run does not know), stale temporary
-    files of killed runs removed, changed files replaced atomically, obsolete ones removed,
-    the final manifest. Runs writing into the same folder at the same time are not supported.
+    nothing at all. Then by batches of folders: per folder a manifest that already lists the
+    files this run adds (a run killed half-way leaves no file the next run does not know),
+    stale temporary files of killed runs removed, every changed file staged next to its
+    target; one sync for the whole batch; then per folder the renames, obsolete files removed,
+    the final manifest. Only a batch's folders are held in memory at a time (checked again
+    just before they are written). Runs writing into the same folder at the same time are not
+    supported.
     """
     folders = [output.folder for output in sets]
     twice = sorted({f for f in folders if folders.count(f) > 1})
     if twice:
         raise OutputError(f"several descriptions generate {', '.join(twice)} below {out} "
                           "(robots with the same name); give each robot its own name")
-    prepared = [_prepare(out, output) for output in sets]
+    for output in sets:
+        _prepare(out, output)
     report = Report()
     try:
-        for item in prepared:
-            _write_folder(item, report)
+        for start in range(0, len(sets), BATCH):
+            _write_batch([_prepare(out, s) for s in sets[start:start + BATCH]], report)
     except OSError as exc:
         raise OutputError(f"cannot write {exc.filename or out}: {exc.strerror or exc}") from exc
     return report
 
 
-def _write_folder(item: _Folder, report: Report) -> None:
+@dataclass
+class _Staged:
+    """A folder's files staged, not renamed yet."""
+
+    item: _Folder
+    pending: list[tuple[str, Path]]  # (temporary, target)
+    manifest: str | None  # the final manifest's temporary file, when it changes
+    changed: bool  # something to flush before the renames
+
+
+def _write_batch(items: list[_Folder], report: Report) -> None:
+    staged: list[_Staged] = []
+    try:
+        for item in items:
+            staged.append(_Staged(item, [], None, False))  # before staging: discarded on error
+            _stage_folder(staged[-1], report)
+        if any(s.changed for s in staged):
+            # One flush of every staged file, then the renames: on a power loss a renamed
+            # file never has empty contents, at one sync per batch instead of one per file.
+            os.sync()
+        for s in staged:
+            _commit_folder(s, report)
+    except BaseException:
+        for s in staged:
+            _discard([*s.pending, *([(s.manifest, s.item.paths[MANIFEST])]
+                                    if s.manifest is not None else [])])
+        raise
+
+
+def _stage_folder(staged: _Staged, report: Report) -> None:
+    item = staged.item
     entries = {rel: sha256(content) for rel, content in item.files.items()}
     manifest_path = item.paths[MANIFEST]
     added = {rel: h for rel, h in entries.items() if rel not in item.old}
     if added:  # flushed with the files below, before any of them is renamed into place
         atomic_write(manifest_path, manifest_bytes({**item.old, **added}), sync=False)
     _remove_stale_temporaries(item, report)
-    pending: list[tuple[str, Path]] = []  # (temporary, target), not renamed yet
-    manifest: str | None = None
-    try:
-        for rel, content in sorted(item.files.items()):
-            path = item.paths[rel]
-            if _current(path) == content:
-                report.unchanged.append(f"{item.name}/{rel}")
-            else:
-                pending.append((_stage(path, content), path))
-                report.written.append(f"{item.name}/{rel}")
-        final = manifest_bytes(entries, item.inputs)
-        manifest = _stage(manifest_path, final) if _current(manifest_path) != final else None
-        if pending or manifest is not None or added:
-            # One flush of every staged file, then the renames: on a power loss a renamed
-            # file never has empty contents, at one sync per folder instead of one per file.
-            os.sync()
-        while pending:
-            os.replace(*pending[0])
-            pending.pop(0)
-        _remove_obsolete(item.folder, item.name, item.old, set(item.files), report)
-        if manifest is not None:  # last: once the folder holds what it lists
-            os.replace(manifest, manifest_path)
-    except BaseException:
-        _discard([*pending, *([(manifest, manifest_path)] if manifest is not None else [])])
-        raise
+    written: list[str] = []
+    unchanged: list[str] = []
+    for rel, content in sorted(item.files.items()):
+        path = item.paths[rel]
+        if _current(path) == content:
+            unchanged.append(rel)
+        else:
+            staged.pending.append((_stage(path, content), path))
+            written.append(rel)
+    report.written.add(item.name, written)
+    report.unchanged.add(item.name, unchanged)
+    final = manifest_bytes(entries, item.inputs)
+    if _current(manifest_path) != final:
+        staged.manifest = _stage(manifest_path, final)
+    staged.changed = bool(added or staged.pending) or staged.manifest is not None
+
+
+def _commit_folder(staged: _Staged, report: Report) -> None:
+    item = staged.item
+    while staged.pending:
+        os.replace(*staged.pending[0])
+        staged.pending.pop(0)
+    _remove_obsolete(item.folder, item.name, item.old, set(item.files), report)
+    if staged.manifest is not None:  # last: once the folder holds what it lists
+        os.replace(staged.manifest, item.paths[MANIFEST])
+        staged.manifest = None
 
 
 def _remove_stale_temporaries(item: _Folder, report: Report) -> None:
     """Temporary files a killed run left next to the files it was writing."""
     names: dict[Path, set[str]] = {}
+    checked: set[str] = set()
     for rel in [*item.paths, *item.old]:
         try:
-            path = safe_file(item.folder, rel)
+            path = safe_file(item.folder, rel, checked)
         except OutputError:
             continue
         names.setdefault(path.parent, set()).add(path.name)

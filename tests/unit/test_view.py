@@ -52,7 +52,8 @@ def test_core_concepts_follow_the_features() -> None:
         *common, "references", "trajectory", "postures", "safety", "config")
     assert view("omniquad").core_tests == (
         "state_machine", "measured_state", "config", "kinematics", "posture_kinematics", "twist",
-        "wheel_modes", "references", "postures", "safety")
+        "wheel_modes", "references", "postures", "safety", "odometry")
+    assert "odometry" not in view("skidsteer").core_tests  # a twist ~/odom: no pose odometry
 
 
 def test_the_parameter_tree_nests_the_dotted_names() -> None:
