@@ -251,7 +251,7 @@ TEST(Odometry, OpenLoopIntegratesTheCommandedTwist)
   c.reset(0.0, measured());
   core::Commands out{};
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   c.update(kPeriod, measured(), in, out);  // ACTIVE, no twist yet: the wheels stand
   in.requests = 0;
   in.has_twist = true;
