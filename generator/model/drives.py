@@ -159,4 +159,4 @@ def schema_fragments() -> list[dict[str, Any]]:
             {"if": {"not": {"properties": {"drive": {"enum": list(DRIVES)}},
                             "required": ["drive"]}},
              "then": {"properties": {k: {"not": {}} for k in dict.fromkeys(
-                 ["radius", *only_ik, "mode", "twist_filter", "kinematics"])}}}]
+                 ["radius", *only_ik, "mode", "twist_filter", "kinematics", "motion_limits"])}}}]

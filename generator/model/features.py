@@ -18,6 +18,7 @@ class Features:
     wheels: bool  # the robot has wheels: direct wheel commands
     wheel_modes: bool  # ik and direct wheel modes (wheels with an IK)
     lateral: bool  # the drive has a lateral axis (vy is commandable)
+    motion_limits: bool  # the twist's rate and jerk are limited per axis (wheels.motion_limits)
     track_width: bool  # the drive's geometry is a track width (two sides)
     joints: bool  # the robot has joints: joint references
     postures: bool  # posture transitions (the TRANSITION mode)
@@ -61,6 +62,7 @@ def features(robot: Robot) -> Features:
     sim = robot.hardware.sim
     return Features(
         twist=twist, wheels=wheels, wheel_modes=twist and wheels, lateral=lateral,
+        motion_limits=twist and robot.wheels.motion_limits.declared,
         track_width=track_width, joints=joints, postures=postures,
         posture_kinematics=twist and joints and robot.wheels.kinematics == "posture",
         safety=safety, safety_strategy=strategy, trajectory=joints and holds,

@@ -14,6 +14,7 @@ from typing import Any
 
 from generator.model import drives, hardware
 from generator.model.drives import DriveGeometry
+from generator.model.motion_limits import MotionLimits, motion_limits
 from generator.source.load import SourceDoc
 from generator.source.urdf import JointFact, UrdfFacts
 
@@ -89,6 +90,7 @@ class Wheels:
     twist_filter: TwistFilter
     angle_tolerance: float = 0.5  # [deg]
     kinematics: str = "fixed"  # fixed | posture (J(q) at the measured leg posture)
+    motion_limits: MotionLimits = field(default_factory=MotionLimits)  # none declared: no stage
 
     @property
     def type(self) -> drives.Drive | None:
@@ -296,6 +298,7 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
                                                                          1.0))),
             angle_tolerance=float(w["angle_tolerance"]),
             kinematics=str(w.get("kinematics", "fixed")),
+            motion_limits=motion_limits(w),
         ),
         joints=joints,
         second_encoder_joints=tuple(data["second_encoder_joints"]),

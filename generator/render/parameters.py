@@ -18,7 +18,8 @@ from dataclasses import dataclass, field
 from generator.base.literals import yaml_double
 from generator.kinematics.drives import Parameters
 from generator.model import drives
-from generator.model.robot import Robot
+from generator.model.motion_limits import UNITS
+from generator.model.robot import Robot, Wheels
 from generator.render.posture_view import PostureView, SafetyView, limits_literals
 
 STRUCTURAL = "structural"  # read_only: on_configure fails when it differs from the generated one
@@ -281,6 +282,7 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
                            f"Limit of |{what}| of the twist command [{unit}]; 0 disables the "
                            "axis.", rules=(gt_eq("0.0"),),
                            core=f"twist_limit_{axis}", note=f"[{unit}]", unit=unit)
+    yield from _motion_limits(w)
     f = w.twist_filter
     yield RosParameter("velocity_lpf.enabled", "bool", _bool(f.enabled),
                        "Low-pass filter the clamped twist before the IK.", core="lpf_enabled")
@@ -292,6 +294,33 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
                        "switches.", rules=(one_of(("ik", "direct")),),
                        core="wheel_mode_direct", core_expr='{v} == "direct"', cpp_type="bool",
                        cpp_default=_bool(w.mode == "direct"))
+
+
+# (description key, ROS name as ros2_controllers' speed limiter, core member, meaning)
+MOTION_LIMITS = (
+    ("acceleration", "max_acceleration", "accel_limit",
+     "Largest |d/dt| of a step away from zero (or from rest)"),
+    ("deceleration", "max_deceleration", "decel_limit",
+     "Largest |d/dt| of a step towards zero (braking, reversing, a stop on a timeout or lost "
+     "stream); 0: the acceleration bounds it"),
+    ("jerk", "max_jerk", "jerk_limit", "Largest |d2/dt2| (the output reaches its target "
+     "without overshoot)"),
+)
+
+
+def _motion_limits(w: Wheels) -> Iterator[RosParameter]:
+    """motion_limits.<axis>.max_acceleration/max_deceleration/max_jerk, when declared."""
+    if not w.motion_limits.declared or w.type is None:
+        return
+    for axis in w.type.axes:
+        limits = w.motion_limits.axis(axis)
+        what = "angular.z" if axis == "z" else f"linear.{axis}"
+        for (key, name, core, text), unit in zip(MOTION_LIMITS, UNITS[axis], strict=True):
+            yield RosParameter(f"motion_limits.{axis}.{name}", "double",
+                               yaml_double(getattr(limits, key)),
+                               f"{text} of {what} [{unit}]; 0: not limited.",
+                               rules=(gt_eq("0.0"),), core=f"{core}_{axis}", note=f"[{unit}]",
+                               unit=unit)
 
 
 def _command(robot: Robot) -> Iterator[RosParameter]:
@@ -473,6 +502,10 @@ def _core_only(rows: tuple[RosParameter, ...]) -> Iterator[RosParameter]:
     if "twist_limit_x" in cores and "twist_limit_y" not in cores:
         yield RosParameter("twist_max_y", "double", "0.0", "", rules=(gt_eq("0.0"),),
                            core="twist_limit_y", unit="m/s")
+    for (_, name, core, _), unit in zip(MOTION_LIMITS, UNITS["y"], strict=True):
+        if f"{core}_x" in cores and f"{core}_y" not in cores:
+            yield RosParameter(f"motion_limits.y.{name}", "double", "0.0", "",
+                               rules=(gt_eq("0.0"),), core=f"{core}_y", unit=unit)
 
 
 def _duration(posture: int, segment: int) -> str:

@@ -47,13 +47,15 @@ CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
     ("features", None), ("robot", None), ("params", None), ("state_machine", None),
     ("counters", None), ("measured_state", None),
     ("kinematics", "twist"), ("posture_functions", "posture_kinematics"),
-    ("posture_kinematics", "posture_kinematics"), ("twist_filter", "twist"),
+    ("posture_kinematics", "posture_kinematics"), ("motion_limits", "motion_limits"),
+    ("twist_filter", "twist"),
     ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
     ("postures", "postures"), ("safety", "safety"), ("config", None),
     ("posture_tracking", "posture_kinematics"), ("sim_effort", "sim"))
 CORE_TESTS: tuple[tuple[str, str | None], ...] = (
     ("state_machine", None), ("measured_state", None), ("config", None), ("kinematics", "twist"),
     ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
+    ("motion_limits", "motion_limits"),
     ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
     ("safety", "safety"))
 

@@ -325,6 +325,20 @@ def check_twist_limits(ctx: Context) -> Iterator[Diagnostic]:
                           "is 0, which disables that axis: the wheels never move")
 
 
+def check_motion_limits(ctx: Context) -> Iterator[Diagnostic]:
+    """Motion limits bound the drive's axes only: vy of a drive without a lateral axis is 0."""
+    wheels = ctx.data["wheels"]
+    kind = drives.drive(wheels["drive"])
+    limits = wheels.get("motion_limits") or {}
+    if kind is None:
+        return
+    for axis in limits:
+        if axis not in kind.axes:
+            yield ctx.error(("wheels", "motion_limits", axis), f"a {kind.name} drive has no "
+                            f"axis {axis} (its axes: {', '.join(kind.axes)}); remove "
+                            f"motion_limits.{axis}")
+
+
 def check_hardware_parameters(ctx: Context) -> Iterator[Diagnostic]:
     """Values go into the generated xacro, where `$`-runs are xacro syntax (render.xacro_text
     escapes `${`/`$(`; two or more `$` before anything else have no literal form)."""
@@ -386,6 +400,7 @@ CHECKS: tuple[Check, ...] = (
     check_nominal_posture,
     check_sim_performance,
     check_twist_limits,
+    check_motion_limits,
     check_hardware_parameters,
     check_geometry_scale,
 )

@@ -24,6 +24,16 @@ inline core::State measured()
   return s;
 }
 
+/// `p` as a Config: for tests that expect the IK of a twist in the
+/// cycle it arrives.
+inline core::Config twist_test_config(core::Params p = core::Params{})
+{
+  core::Config config;
+  const char * error = nullptr;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+  return config;
+}
+
 /// A core that has been reset at t = 0 and taken to ACTIVE at t = 0.01.
 inline core::Core active_core(core::Commands & out)
 {

@@ -191,7 +191,7 @@ const PostureVector & vector(const char * label)
 /// A core reset at t = 0 and taken to ACTIVE at t = 0.01 with the joints measured at `q`.
 core::Core active_at(const std::array<double, core::kNumJoints> & q, core::Commands & out)
 {
-  core::Core c;
+  core::Core c(twist_test_config());
   c.reset(0.0, at_posture(q));
   core::Inputs in;
   in.requests = core::kRequestActivate;
@@ -430,13 +430,11 @@ TEST(PostureKinematics, ANewWheelRadiusReEvaluatesJ)
 {
   const PostureVector & a = vector("rest");
   core::Commands out;
-  core::Core c;
+  core::Core c(twist_test_config());
   c.reset(0.0, at_posture(a.q));
   core::Params p;
   p.wheel_rad = 2.0 * kRadius;
-  core::Config config;
-  const char * error = nullptr;
-  ASSERT_TRUE(core::make_config(p, config, &error)) << error;
+  const core::Config config = twist_test_config(p);
   core::Inputs in;
   in.requests = core::kRequestActivate;
   in.config = &config;

@@ -136,7 +136,8 @@ public:
   /// The twist the IK follows in this ACTIVE cycle: zero once stale, then filtered (when enabled).
   const Twist & apply(const Params & p, double now, Counters & counters)
   {
-    if (stale(p, now)) {
+    const bool timeout = stale(p, now);
+    if (timeout) {
       twist_ = Twist{};
       ++counters.stale_cycles;
     }

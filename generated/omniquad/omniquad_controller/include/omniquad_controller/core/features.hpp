@@ -12,6 +12,7 @@ inline constexpr bool kTwist = true;
 inline constexpr bool kWheels = true;
 inline constexpr bool kWheelModes = true;
 inline constexpr bool kLateral = true;
+inline constexpr bool kMotionLimits = false;
 inline constexpr bool kTrackWidth = false;
 inline constexpr bool kJoints = true;
 inline constexpr bool kPostures = true;

@@ -12,6 +12,7 @@ inline constexpr bool kTwist = false;
 inline constexpr bool kWheels = false;
 inline constexpr bool kWheelModes = false;
 inline constexpr bool kLateral = false;
+inline constexpr bool kMotionLimits = false;
 inline constexpr bool kTrackWidth = false;
 inline constexpr bool kJoints = true;
 inline constexpr bool kPostures = true;
