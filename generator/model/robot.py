@@ -15,6 +15,7 @@ from typing import Any
 from generator.model import drives, hardware
 from generator.model.drives import DriveGeometry
 from generator.model.motion_limits import MotionLimits, motion_limits
+from generator.model.wheel_saturation import WheelSaturation, wheel_saturation
 from generator.source.load import SourceDoc
 from generator.source.urdf import JointFact, UrdfFacts
 
@@ -91,6 +92,7 @@ class Wheels:
     angle_tolerance: float = 0.5  # [deg]
     kinematics: str = "fixed"  # fixed | posture (J(q) at the measured leg posture)
     motion_limits: MotionLimits = field(default_factory=MotionLimits)  # none declared: no stage
+    saturation: WheelSaturation = field(default_factory=WheelSaturation)  # wheel rate limits
 
     @property
     def type(self) -> drives.Drive | None:
@@ -299,6 +301,7 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
             angle_tolerance=float(w["angle_tolerance"]),
             kinematics=str(w.get("kinematics", "fixed")),
             motion_limits=motion_limits(w),
+            saturation=wheel_saturation(w),
         ),
         joints=joints,
         second_encoder_joints=tuple(data["second_encoder_joints"]),

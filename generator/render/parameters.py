@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 from generator.base.literals import yaml_double
 from generator.kinematics.drives import Parameters
-from generator.model import drives
+from generator.model import drives, wheel_saturation
 from generator.model.motion_limits import UNITS
 from generator.model.robot import Robot, Wheels
 from generator.render.posture_view import PostureView, SafetyView, limits_literals
@@ -214,7 +214,7 @@ def _gt0() -> tuple[Rule, ...]:
 def parameters(robot: Robot, kin: Parameters | None, postures: tuple[PostureView, ...],
                safety: SafetyView | None) -> tuple[RosParameter, ...]:
     """Every ROS parameter of this robot's controller, in the order they are documented."""
-    return (*_structure(robot), *_wheels(robot, kin), *_command(robot),
+    return (*_structure(robot), *_wheels(robot, kin), *_saturation(robot), *_command(robot),
             *_postures(postures), *_safety(robot, safety), *_sim(robot))
 
 
@@ -294,6 +294,29 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
                        "switches.", rules=(one_of(("ik", "direct")),),
                        core="wheel_mode_direct", core_expr='{v} == "direct"', cpp_type="bool",
                        cpp_default=_bool(w.mode == "direct"))
+
+
+# What a wheel rate beyond its limit does (wheels.saturation): the values and the enumerators.
+SATURATIONS = (Choice("scale_twist", "kScaleTwist"), Choice("clamp_wheels", "kClampWheels"))
+
+
+def _saturation(robot: Robot) -> Iterator[RosParameter]:
+    """wheel_saturation and its margin, for every robot with wheels (IK and direct mode)."""
+    if not robot.wheels.wheels:
+        return
+    s = robot.wheels.saturation
+    assert tuple(c.value for c in SATURATIONS) == wheel_saturation.MODES
+    yield RosParameter("wheel_saturation", "string", json.dumps(s.mode),
+                       "A wheel rate beyond its velocity limit: scale_twist scales the whole "
+                       "twist (or direct wheel vector) by min_i w_max,i / |w_i|, keeping the "
+                       "direction; clamp_wheels clamps each wheel alone.",
+                       rules=(one_of(wheel_saturation.MODES),), core="wheel_saturation",
+                       choices=SATURATIONS, enum="WheelSaturation")
+    yield RosParameter("wheel_saturation_margin", "double", yaml_double(s.margin),
+                       "Share of each wheel's velocity limit kept in reserve: w_max,i = "
+                       "(1 - margin) limit_i.",
+                       rules=(bounds("0.0", repr(wheel_saturation.MAX_MARGIN)),),
+                       core="saturation_margin")
 
 
 # (description key, ROS name as ros2_controllers' speed limiter, core member, meaning)

@@ -19,6 +19,7 @@ from generator.kinematics.derive import Kinematics, Vector
 from generator.model import endpoints, hardware
 from generator.model.features import Features, features
 from generator.model.robot import Robot
+from generator.model.wheel_saturation import wheel_limit
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
 from generator.render.hardware_view import HardwareView, hardware_rows, hardware_view
@@ -48,14 +49,14 @@ CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
     ("counters", None), ("measured_state", None),
     ("kinematics", "twist"), ("posture_functions", "posture_kinematics"),
     ("posture_kinematics", "posture_kinematics"), ("motion_limits", "motion_limits"),
-    ("twist_filter", "twist"),
+    ("twist_filter", "twist"), ("wheel_saturation", "wheels"),
     ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
     ("postures", "postures"), ("safety", "safety"), ("config", None),
     ("posture_tracking", "posture_kinematics"), ("sim_effort", "sim"))
 CORE_TESTS: tuple[tuple[str, str | None], ...] = (
     ("state_machine", None), ("measured_state", None), ("config", None), ("kinematics", "twist"),
     ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
-    ("motion_limits", "motion_limits"),
+    ("motion_limits", "motion_limits"), ("wheel_saturation", "wheels"),
     ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
     ("safety", "safety"))
 
@@ -85,6 +86,7 @@ class MotorView:
     upper: str
     velocity_limit: str
     effort_limit: str
+    saturation_limit: str  # C++ literal: the limit the wheel saturation keeps (infinity: none)
     limits_text: str
 
 
@@ -236,6 +238,12 @@ class ControllerView:
         return tuple(c for c, need in CORE_CONCEPTS if has(self.features, need))
 
     @property
+    def wheels_limited(self) -> bool:
+        """Every wheel has a velocity limit the saturation keeps (tests drive beyond it)."""
+        return bool(self.wheels) and all(w.saturation_limit != cpp_double(math.inf)
+                                         for w in self.wheels)
+
+    @property
     def core_tests(self) -> tuple[str, ...]:
         """Its test/test_<name>.cpp files."""
         return tuple(t for t, need in CORE_TESTS if has(self.features, need))
@@ -318,13 +326,16 @@ def _limits(robot: Robot, name: str) -> tuple[float, float, float, float]:
 
 def _motors(robot: Robot) -> tuple[MotorView, ...]:
     encoders = [m.name for m in robot.motors if m.second_encoder]
+    table = {s.joint: s.limits.max_velocity for s in robot.hardware.motors}
     out = []
     for i, m in enumerate(robot.motors):
         lo, hi, vel, eff = _limits(robot, m.name)
         limits = f"[{lo:g}, {hi:g}]" if math.isfinite(lo) and math.isfinite(hi) else m.urdf.type
+        saturation = wheel_limit(vel if math.isfinite(vel) else None, table.get(m.name))
         out.append(MotorView(i, m.name, m.role == "wheel",
                              encoders.index(m.name) if m.second_encoder else -1,
                              cpp_double(lo), cpp_double(hi), cpp_double(vel), cpp_double(eff),
+                             cpp_double(math.inf if saturation is None else saturation),
                              limits))
     return tuple(out)
 

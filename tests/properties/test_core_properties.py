@@ -339,6 +339,12 @@ MUTANTS: dict[str, Mutant] = {
           "clamp(t.vx, -p.twist_limit_x, p.twist_limit_x)", "t.vx"),),
         "wheel_rate_bound|wheel_rates_follow_twist",
     ),
+    "saturation_clamps_each_wheel": Mutant(
+        "omnicar",
+        (("core/wheel_saturation.hpp", "inline double saturate(",
+          "saturation_scale(p, rates, binding)", "1.0"),),
+        "wheel_rates_follow_twist|direct_wheels_follow_commands",
+    ),
     "filter_not_reset_on_activation": Mutant(
         "omnicar",
         (("core/twist_filter.hpp", "void activate(", "filter_.reset();", "(void)filter_;"),),

@@ -11,6 +11,7 @@ from examples import ROOT, view
 
 from generator.render.parameters import (
     FINITE,
+    SATURATIONS,
     Choice,
     RosParameter,
     bounds,
@@ -90,7 +91,8 @@ def test_core_params_members_follow_the_rows() -> None:
         ("double", "twist_limit_x", "1.2"), ("double", "twist_limit_y", "0.0"),
         ("double", "twist_limit_z", "2.0"), ("bool", "lpf_enabled", "false"),
         ("double", "lpf_cutoff_freq", "1.0"), ("bool", "wheel_mode_direct", "false"),
-        ("double", "input_frequency", "100.0"),
+        ("WheelSaturation", "wheel_saturation", "WheelSaturation::kScaleTwist"),
+        ("double", "saturation_margin", "0.0"), ("double", "input_frequency", "100.0"),
         ("std::uint32_t", "deadline_misses_to_inactive", "10U"),
         ("double", "wheels_reference_timeout", "0.5"), ("double", "sim_kp", "40.0"),
         ("double", "sim_kd", "0.8")]
@@ -98,7 +100,8 @@ def test_core_params_members_follow_the_rows() -> None:
     assert "twist_max_y" not in {r.name for r in view("skidsteer").parameters}
     assert any(c.condition == "std::isfinite(p.twist_limit_y) && p.twist_limit_y >= 0.0"
                for c in cp.checks)
-    assert cp.safety == () and cp.postures == () and cp.enums == ()
+    assert cp.safety == () and cp.postures == ()
+    assert cp.enums == (("WheelSaturation", SATURATIONS),)
 
 
 def test_posture_defaults_are_padded_rows() -> None:
@@ -110,7 +113,7 @@ def test_posture_defaults_are_padded_rows() -> None:
     rest = cp.postures[0]
     assert rest.durations[1] == "0.0"  # a segment it does not have: unused
     assert len(cp.default_config) == len(v.joints) == 8
-    assert cp.enums[0][0] == "CriticalStrategy"
+    assert [e[0] for e in cp.enums] == ["WheelSaturation", "CriticalStrategy"]
     assert [m.name for m in cp.safety][:3] == ["enabled", "temp_warning_threshold",
                                                "temp_critical_threshold"]
 

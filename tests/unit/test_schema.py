@@ -82,6 +82,7 @@ def test_defaults_of_a_minimal_description() -> None:
                      "custom": {"parameters": {}}, "sim_gains": {"kp": 50.0, "kd": 1.0},
                      "motors": {}, "distributors": {}},
         "wheels": {"drive": "none", "twist_limits": {"x": 0.5, "y": 0.5, "z": 1.0},
+                   "saturation": "scale_twist", "saturation_margin": 0,
                    "geometry_tolerance": 0.001,
                        "angle_tolerance": 0.5},
         "joints": [],

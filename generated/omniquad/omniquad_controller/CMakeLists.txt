@@ -75,6 +75,7 @@ if(BUILD_TESTING)
     test/test_kinematics.cpp
     test/test_posture_kinematics.cpp
     test/test_twist.cpp
+    test/test_wheel_saturation.cpp
     test/test_wheel_modes.cpp
     test/test_references.cpp
     test/test_postures.cpp

@@ -73,6 +73,7 @@ if(BUILD_TESTING)
     test/test_config.cpp
     test/test_kinematics.cpp
     test/test_twist.cpp
+    test/test_wheel_saturation.cpp
     test/test_wheel_modes.cpp
   )
   target_include_directories(test_skidsteer_core PRIVATE include test)

@@ -29,6 +29,7 @@ inline constexpr std::array<double, 0> kUpperLimit{};
 inline constexpr std::array<double, 0> kVelocityLimit{};
 inline constexpr std::array<double, 0> kEffortLimit{};
 inline constexpr std::array<double, 0> kWheelVelocityLimit{};
+inline constexpr std::array<double, 0> kWheelSaturationLimit{};
 inline constexpr std::uint8_t kRefPosition = 1U;
 inline constexpr std::uint8_t kRefVelocity = 2U;
 inline constexpr std::uint8_t kRefEffort = 4U;
@@ -59,6 +60,11 @@ enum class WheelMode : std::uint8_t
 {
   kIk = 0,
   kDirect = 1,
+};
+enum class WheelSaturation : std::uint8_t
+{
+  kScaleTwist = 0,
+  kClampWheels = 1,
 };
 enum class SafetyState : std::uint8_t
 {

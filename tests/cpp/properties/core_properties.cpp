@@ -23,7 +23,8 @@
 //   joint_velocity_limits     |joint velocity| <= kVelocityLimit, every mode
 //   joint_effort_limits       |joint effort| (and |sim_effort|) <= kEffortLimit
 //   wheel_rate_bound          IK mode: |wheel rate_i| <= sum_j |ik[i][j]| * twist_limit_j (filter
-//                             included); direct: |rate_i| <= kWheelVelocityLimit
+//                             included); every mode: |rate_i| <= kWheelSaturationLimit_i (1 -
+//                             wheel_saturation_margin) <= kWheelVelocityLimit_i
 //   transition_wheels_held    TRANSITION: wheels velocity 0, kd 1, kp 1 at the locked position
 //                             (posture lock_wheels) or kp 0 at the measured one
 //   trajectory_rate_limit     between two cycles of one trajectory (a posture transition or the
@@ -504,13 +505,15 @@ private:
       lim = {{p.twist_limit_x, p.twist_limit_y, p.twist_limit_z}};
     }
     for (std::size_t i = 0; i < W; ++i) {
-      double bound = kWheelVelocityLimit[i];
+      double bound = std::min(kWheelVelocityLimit[i], kWheelSaturationLimit[i] *
+                                (1.0 - core.config().params.saturation_margin));
       if constexpr (T::kWheelModes) {
         const auto & ik = model_.kinematics().ik;  // J(q) in posture mode
         if (ik_mode) {
-          bound =
+          double twist_bound =
             std::abs(ik[i][0]) * lim[0] + std::abs(ik[i][1]) * lim[1] + std::abs(ik[i][2]) * lim[2];
-          bound += 1e-9 + 1e-15 * bound;
+          twist_bound += 1e-9 + 1e-15 * twist_bound;
+          bound = std::min(bound, twist_bound);
         }
       }
       if (!(std::abs(out.velocity[i]) <= bound)) {

@@ -159,6 +159,8 @@ public:
   {
     if constexpr (features::kWheels) {
       p.wheels_reference_timeout = timeout(r, p.wheels_reference_timeout);
+      p.wheel_saturation = r.chance(0.3) ? WheelSaturation::kClampWheels : WheelSaturation::kScaleTwist;
+      p.saturation_margin = r.chance(0.5) ? 0.0 : r.uniform(0.0, 0.5);
     }
     if constexpr (features::kJoints) {
       p.joints_reference_timeout = timeout(r, p.joints_reference_timeout);

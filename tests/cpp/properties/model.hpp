@@ -891,9 +891,14 @@ private:
       }
       const auto & ik = kinematics().ik;
       const bool stopped = !posture_kin.conditioned;  // J(q) refused: the wheels stop
+      std::array<double, W> rates{};
+      for (std::size_t i = 0; i < W; ++i) {
+        rates[i] = ik[i][0] * applied[0] + ik[i][1] * applied[1] + ik[i][2] * applied[2];
+      }
+      saturate_wheels(rates);
       for (std::size_t i = 0; i < W; ++i) {
         expect.position[i] = position[i];
-        expect.velocity[i] = stopped ? 0.0 : ik[i][0] * applied[0] + ik[i][1] * applied[1] + ik[i][2] * applied[2];
+        expect.velocity[i] = stopped ? 0.0 : rates[i];
         expect.effort[i] = 0.0;
         expect.kp_scale[i] = 0.0;
         expect.kd_scale[i] = 1.0;
@@ -901,6 +906,40 @@ private:
     } else {
       (void)now;
       (void)cause;
+    }
+  }
+
+  /// The wheel saturation (issue 27): w_max,i = kWheelSaturationLimit[i] (1 - margin); beyond
+  /// it, scale_twist multiplies every wheel by s = min_i w_max,i / |w_i| (the wheel that sets s
+  /// lands on its limit), clamp_wheels clamps each wheel on its own.
+  template <class Rates>
+  void saturate_wheels(Rates & w) const
+  {
+    if constexpr (T::kWheelCommands) {
+      const auto & p = config.params;
+      std::array<double, W> lim{};
+      for (std::size_t i = 0; i < W; ++i) {
+        lim[i] = kWheelSaturationLimit[i] * (1.0 - p.saturation_margin);
+      }
+      if (p.wheel_saturation == WheelSaturation::kClampWheels) {
+        for (std::size_t i = 0; i < W; ++i) {
+          w[i] = limit(w[i], -lim[i], lim[i]);
+        }
+        return;
+      }
+      double s = 1.0;
+      std::size_t sets = W;
+      for (std::size_t i = 0; i < W; ++i) {
+        if (std::abs(w[i]) > lim[i] && lim[i] / std::abs(w[i]) < s) {
+          s = lim[i] / std::abs(w[i]);
+          sets = i;
+        }
+      }
+      for (std::size_t i = 0; i < W; ++i) {
+        w[i] = limit(i == sets ? std::copysign(lim[i], w[i]) : s * w[i], -lim[i], lim[i]);
+      }
+    } else {
+      (void)w;
     }
   }
 
@@ -914,10 +953,11 @@ private:
         ++wheel_command_timeouts;
         cause.stale_wheel_command = true;
       }
+      std::array<double, W> commanded = wheel_velocity;
+      saturate_wheels(commanded);
       for (std::size_t i = 0; i < W; ++i) {
         expect.position[i] = position[i];
-        expect.velocity[i] =
-          limit(wheel_velocity[i], -kWheelVelocityLimit[i], kWheelVelocityLimit[i]);
+        expect.velocity[i] = commanded[i];
         expect.effort[i] = 0.0;
         expect.kp_scale[i] = limit(wheel_kp[i], 0.0, 1.0);
         expect.kd_scale[i] = limit(wheel_kd[i], 0.0, 1.0);

@@ -72,6 +72,8 @@ omni_controller:
       enabled: true
       cutoff_freq: 1.2  # [Hz]
     wheel_mode: "ik"
+    wheel_saturation: "scale_twist"
+    wheel_saturation_margin: 0.0
     input_frequency: 100  # [Hz]
     BestEffort_QOS: true
     deadline_qos: true

@@ -313,6 +313,10 @@ core::Params OmniquadController::to_core(const Params & params)
   p.lpf_enabled = params.velocity_lpf.enabled;
   p.lpf_cutoff_freq = params.velocity_lpf.cutoff_freq;
   p.wheel_mode_direct = params.wheel_mode == "direct";
+  p.wheel_saturation = params.wheel_saturation == "clamp_wheels"
+                         ? core::WheelSaturation::kClampWheels
+                         : core::WheelSaturation::kScaleTwist;
+  p.saturation_margin = params.wheel_saturation_margin;
   p.input_frequency = static_cast<double>(params.input_frequency);
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));

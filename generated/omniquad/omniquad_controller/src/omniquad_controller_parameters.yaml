@@ -112,6 +112,18 @@ omniquad_controller:
     description: "Wheel mode on activation: ik (~/twist_cmd) or direct (~/direct_wheels_cmd); ~/set_wheel_mode switches."
     validation:
       one_of<>: [["ik", "direct"]]
+  wheel_saturation:
+    type: string
+    default_value: "scale_twist"
+    description: "A wheel rate beyond its velocity limit: scale_twist scales the whole twist (or direct wheel vector) by min_i w_max,i / |w_i|, keeping the direction; clamp_wheels clamps each wheel alone."
+    validation:
+      one_of<>: [["scale_twist", "clamp_wheels"]]
+  wheel_saturation_margin:
+    type: double
+    default_value: 0.0
+    description: "Share of each wheel's velocity limit kept in reserve: w_max,i = (1 - margin) limit_i."
+    validation:
+      bounds<>: [0.0, 0.5]
   input_frequency:
     type: int
     default_value: 100

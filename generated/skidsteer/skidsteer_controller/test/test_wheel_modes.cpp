@@ -53,7 +53,7 @@ TEST(WheelModes, DirectCommandsDriveTheWheelsByName)
   core::Inputs in;
   in.wheel_command = &update;
   c.update(0.02, measured(), in, out);
-  EXPECT_EQ(out.velocity[0], std::min(2.0, core::kWheelVelocityLimit[0]));
+  EXPECT_EQ(out.velocity[0], std::min(2.0, core::wheel_limit(core::Params{}, 0)));
   EXPECT_EQ(out.kp_scale[0], 0.25);
   EXPECT_EQ(out.kd_scale[0], 0.75);
   for (std::size_t i = 1; i < core::kNumWheels; ++i) {  // the others: stopped, velocity-controlled
@@ -71,11 +71,12 @@ TEST(WheelModes, DirectCommandsAreClampedAndNonFiniteOnesIgnored)
   core::Inputs in;
   in.wheel_command = &update;
   c.update(0.02, measured(), in, out);
-  EXPECT_EQ(out.velocity[0], std::min(1e9, core::kWheelVelocityLimit[0]));
+  EXPECT_EQ(out.velocity[0], std::min(1e9, core::wheel_limit(core::Params{}, 0)));
   update = command(update, std::numeric_limits<double>::quiet_NaN());
   c.update(0.03, measured(), in, out);
   EXPECT_TRUE(std::isfinite(out.velocity[0]));
-  EXPECT_EQ(out.velocity[0], std::min(1e9, core::kWheelVelocityLimit[0]));  // NaN left it unchanged
+  EXPECT_EQ(
+    out.velocity[0], std::min(1e9, core::wheel_limit(core::Params{}, 0)));  // NaN left it unchanged
 }
 
 TEST(WheelModes, DirectCommandsApplyInActiveOnly)

@@ -17,6 +17,12 @@
 namespace omnicar_controller::core
 {
 
+enum class WheelSaturation : std::uint8_t
+{
+  kScaleTwist = 0,   // "scale_twist"
+  kClampWheels = 1,  // "clamp_wheels"
+};
+
 enum class CriticalStrategy : std::uint8_t
 {
   kDamping = 0,        // "damping"
@@ -53,6 +59,8 @@ struct Params
   bool lpf_enabled = true;
   double lpf_cutoff_freq = 1.2;  // [Hz]
   bool wheel_mode_direct = false;
+  WheelSaturation wheel_saturation = WheelSaturation::kScaleTwist;
+  double saturation_margin = 0.0;
   double input_frequency = 100.0;  // [Hz]
   std::uint32_t deadline_misses_to_inactive = 10U;
   double wheels_reference_timeout = 0.5;  // [s]
@@ -90,6 +98,9 @@ inline const char * check_params(const Params & p)
   }
   if (!(std::isfinite(p.lpf_cutoff_freq) && p.lpf_cutoff_freq > 0.0)) {
     return "velocity_lpf.cutoff_freq must be a finite number > 0.0";
+  }
+  if (!(p.saturation_margin >= 0.0 && p.saturation_margin <= 0.5)) {
+    return "wheel_saturation_margin must be within [0.0, 0.5]";
   }
   if (!(std::isfinite(p.input_frequency) && p.input_frequency > 0.0)) {
     return "input_frequency must be a finite number > 0";

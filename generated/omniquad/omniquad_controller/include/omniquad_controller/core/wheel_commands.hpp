@@ -17,6 +17,7 @@
 #include "omniquad_controller/core/params.hpp"
 #include "omniquad_controller/core/robot.hpp"
 #include "omniquad_controller/core/state_machine.hpp"
+#include "omniquad_controller/core/wheel_saturation.hpp"
 
 namespace omniquad_controller::core
 {
@@ -155,7 +156,8 @@ public:
     }
   }
 
-  /// ACTIVE, direct mode: the direct commands within the wheel limits; stale ones stop.
+  /// ACTIVE, direct mode: the direct commands within the wheel limits (the wheel vector scaled or
+  /// each wheel clamped, as wheel_saturation says); stale ones stop.
   void write_direct(
     const Params & p, double now, const State & measured, Commands & out, Counters & counters)
   {
@@ -164,10 +166,11 @@ public:
       commands_.velocity.fill(0.0);
       ++counters.wheel_command_timeouts;
     }
+    std::array<double, kNumWheels> velocity = commands_.velocity;
+    saturate(p, velocity);
     for (std::size_t i = 0; i < kNumWheels; ++i) {
       out.position[i] = measured.position[i];
-      out.velocity[i] =
-        clamp(commands_.velocity[i], -kWheelVelocityLimit[i], kWheelVelocityLimit[i]);
+      out.velocity[i] = velocity[i];
       out.effort[i] = 0.0;
       out.kp_scale[i] = clamp(commands_.kp_scale[i], 0.0, 1.0);
       out.kd_scale[i] = clamp(commands_.kd_scale[i], 0.0, 1.0);
