@@ -159,6 +159,37 @@ CLIENT_DEPENDS = ("rclcpp", "rclcpp_lifecycle", "realtime_tools", "hardware_inte
 
 
 @dataclass(frozen=True)
+class TwistStage:
+    """One stage of the twist on its way to the wheels, in the one documented order."""
+
+    name: str
+    text: str  # Markdown: what it does and which parameters tune it
+    where: str  # the core header that implements it
+
+
+def twist_stages(f: Features) -> tuple[TwistStage, ...]:
+    """clamp -> rate and jerk limits -> filter -> IK -> saturation: the stages this robot has,
+    as the README lists them, core.hpp runs them and test_wheel_saturation checks them."""
+    stages = [
+        TwistStage("clamp", "each axis clamped to its twist limit (`twist_max_*`; 0 disables the "
+                   "axis)", "core/twist_filter.hpp"),
+        TwistStage("rate and jerk limits", "per axis, acceleration, deceleration (towards zero) "
+                   "and jerk bounded over the measured period (`motion_limits.<axis>.*`)",
+                   "core/motion_limits.hpp") if f.motion_limits else None,
+        TwistStage("filter", "first-order low-pass filter over the measured period "
+                   "(`velocity_lpf.*`, when enabled)", "core/twist_filter.hpp"),
+        TwistStage("IK", "wheel rates = J(q) · twist at the measured leg posture"
+                   if f.posture_kinematics else "wheel rates = J · twist",
+                   "core/posture_kinematics.hpp" if f.posture_kinematics
+                   else "core/kinematics.hpp"),
+        TwistStage("saturation", "beyond a wheel's velocity limit, every wheel scaled by the same "
+                   "factor (`wheel_saturation: scale_twist`) or each clamped (`clamp_wheels`); "
+                   "`wheel_saturation_margin` keeps a reserve", "core/wheel_saturation.hpp"),
+    ]
+    return tuple(s for s in stages if s is not None) if f.twist else ()
+
+
+@dataclass(frozen=True)
 class ControllerView:
     provenance: Provenance
     robot: str
@@ -226,6 +257,7 @@ class ControllerView:
     parameters: tuple[RosParameter, ...]  # every ROS parameter (see parameters.py)
     parameter_tree: tuple[Node, ...]  # the same, nested by their dotted names
     core_params: CoreParams  # core::Params, its defaults and checks, from the same rows
+    twist_stages: tuple[TwistStage, ...]  # the twist's way to the wheels, in order
     has_layout_svg: bool
     urdf_robot_name: str
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
@@ -469,6 +501,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         parameters=rows,
         parameter_tree=tree(rows),
         core_params=core_params(robot, rows, postures, max_segments),
+        twist_stages=twist_stages(f),
         has_layout_svg=bool(kin.geometry),
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),

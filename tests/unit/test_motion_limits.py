@@ -95,3 +95,24 @@ def test_the_schema_bounds_every_quantity_and_refuses_unknown_keys() -> None:
         assert all(q["minimum"] == 0 for q in axis["properties"].values())
     no_ik = wheels["allOf"][-1]["then"]["properties"]
     assert no_ik["motion_limits"] == {"not": {}}
+
+
+def test_the_stage_order_is_one_in_the_readme_the_core_and_the_tests() -> None:
+    limited = _limited("omnicar", motion_limits({"motion_limits": DECLARED}))
+    assert [s.name for s in limited.twist_stages] == [
+        "clamp", "rate and jerk limits", "filter", "IK", "saturation"]
+    robot, kin = _described("omnicar")
+    names = [s.name for s in controller_view(robot, kin).twist_stages]
+    assert names == ["clamp", "filter", "IK", "saturation"]
+    package = ROOT / "generated" / "omnicar" / "omnicar_controller"
+    readme = (package / "README.md").read_text(encoding="utf-8")
+    listed = [f"{i}. **{n}**" for i, n in enumerate(names, 1)]
+    assert all(line in readme for line in listed)
+    assert [readme.index(line) for line in listed] == sorted(readme.index(x) for x in listed)
+    numbered = ", ".join(f"{i}. {n}" for i, n in enumerate(names, 1))
+    core = (package / "include" / "omnicar_controller" / "core.hpp").read_text(encoding="utf-8")
+    assert [n.split(" (")[0] for n in core.split("The twist's stages, in this order: ")[1]
+            .split("\n")[0].rstrip(".").split("), ")] == [
+        f"{i}. {n}" for i, n in enumerate(names, 1)]
+    test = (package / "test" / "test_wheel_saturation.cpp").read_text(encoding="utf-8")
+    assert f"// The README's order: {numbered}." in test

@@ -152,6 +152,44 @@ TEST(WheelSaturation, ADiagonalWhileTurningKeepsItsCurvatureOnlyWhenScaled)
   EXPECT_GT(curvature_error + heading_error, 0.01) << "clamping each wheel kept the path";
 }
 
+TEST(TwistStages, RunInTheDocumentedOrder)
+{
+  // The README's order: 1. clamp, 2. filter, 3. IK, 4. saturation. The core's wheel rates
+  // equal those stages composed by hand from their own functions, cycle by cycle.
+  core::Params p = wide_open();
+  p.twist_limit_x = 4.0;  // the command below is clamped on vx
+  p.lpf_enabled = true;
+  p.lpf_cutoff_freq = 3.0;
+  core::Config config;
+  const char * error = nullptr;
+  ASSERT_TRUE(core::make_config(p, config, &error)) << error;
+  core::Core c(config);
+  c.reset(0.0, measured());
+  core::Inputs in;
+  in.requests = core::kRequestActivate;
+  core::Commands out;
+  c.update(0.01, measured(), in, out);  // the stages start at rest in the activation cycle
+  core::TwistFilter filter;
+  filter.reset();
+  filter.step(p, 0.01, core::Twist{});
+  const core::Twist command{10.0, 1.0, 2.0};
+  bool saturated = false;
+  for (int k = 1; k <= 200; ++k) {
+    const double now = 0.01 + 0.002 * k;
+    drive(c, now, command, out);
+    const core::Twist clamped = core::clamp_twist(p, command);
+    const core::Twist filtered = filter.step(p, now, clamped);
+    std::array<double, core::kNumWheels> rates = core::wheel_rates(c.kinematics(), filtered);
+    const double scale = core::saturate(p, rates);
+    saturated = saturated || scale < 1.0;
+    for (std::size_t i = 0; i < core::kNumWheels; ++i) {  // the same operations: 1e-12
+      ASSERT_NEAR(out.velocity[i], rates[i], 1e-12 * std::max(1.0, std::abs(rates[i])))
+        << k << " " << i;
+    }
+  }
+  EXPECT_TRUE(saturated);  // the last stage acted too
+}
+
 TEST(WheelSaturation, RandomTwistsStayWithinEveryWheelLimitAndKeepTheirDirection)
 {
   const core::Params p = wide_open();

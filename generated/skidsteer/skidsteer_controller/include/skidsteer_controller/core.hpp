@@ -209,6 +209,7 @@ private:
   void write_active(double now, Commands & out) { write_active_wheels(now, out); }
 
   /// ACTIVE wheels: the IK of the twist in IK mode, the direct commands in direct mode.
+  /// The twist's stages, in this order: 1. clamp (core/twist_filter.hpp), 2. filter (core/twist_filter.hpp), 3. IK (core/kinematics.hpp), 4. saturation (core/wheel_saturation.hpp).
   void write_active_wheels(double now, Commands & out)
   {
     if (wheels_.mode() == WheelMode::kIk) {
