@@ -1,4 +1,5 @@
-"""`mulinex-gen import-params`: a description from an existing omni_controller parameter file.
+"""`mulinex-gen import-params`: a description from an existing omni_controller parameter file
+(or a ros2_controllers diff_drive_controller / mecanum_drive_controller one: migrate_r2c).
 
 The hand-written Mulinex controller is configured by a ROS parameter file
 (`omni_controller: ros__parameters: {wheel_joints: ..., feet_type: ..., rest_duration: ...}`).
@@ -15,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from generator.base.errors import MulinexError
+from generator.integrate import migrate_r2c
 from generator.integrate.description_view import (
     DescriptionView,
     Item,
@@ -34,6 +36,8 @@ KNOWN = frozenset({
     "homing_config", "twist_limits", "twist_max_x", "twist_max_y", "twist_max_z",
     "deadline_misses_to_inactive", "deadline_qos", "sim_kp", "sim_kd", "wheel_mode",
     "velocity_lpf", "joint_targets", "safety", "rest_duration", "stand_duration",
+    "wheel_saturation", "wheel_saturation_margin", "motion_limits",
+    "type",  # the controller's plugin type (Jazzy spawners read it): the generated one's
 })
 # safety.* parameters with the same name in the description's safety section.
 SAFETY = ("enabled", "temp_warning_threshold", "temp_critical_threshold",
@@ -205,6 +209,9 @@ def _known(key: str, value: Any) -> list[str]:
         mapped = {*SAFETY, "default_config", "joints_reference_timeout",
                   "wheels_reference_timeout"}
         return [n for k, v in value.items() if k not in mapped for n in _flatten(v, f"safety.{k}")]
+    if key == "motion_limits" and isinstance(value, dict):
+        return [n for n in _flatten(value, "motion_limits")
+                if n.split(".")[-1] not in migrate_r2c.LIMITS or n.count(".") != 2]
     if key == "velocity_lpf" and isinstance(value, dict):
         return [n for k, v in value.items() if k not in ("enabled", "cutoff_freq")
                 for n in _flatten(v, f"velocity_lpf.{k}")]
@@ -220,6 +227,28 @@ def _filter(params: Mapping[str, Any]) -> tuple[Item, ...]:
     shown = ", ".join(v for v in values if v)
     return (Item("twist_filter", "{" + shown + "}", "velocity_lpf.enabled, velocity_lpf."
                  "cutoff_freq"),) if shown else ()
+
+
+def _saturation(params: Mapping[str, Any]) -> tuple[Item, ...]:
+    """wheel_saturation, wheel_saturation_margin and motion_limits.<axis>.max_* (the names of
+    the generated controller)."""
+    out = []
+    if isinstance(params.get("wheel_saturation"), str):
+        out.append(Item("saturation", yaml_value(params["wheel_saturation"]), "wheel_saturation"))
+    margin = _number(params.get("wheel_saturation_margin"))
+    if margin is not None:
+        out.append(Item("saturation_margin", yaml_value(margin), "wheel_saturation_margin"))
+    raw = params.get("motion_limits")
+    limits: dict[str, Any] = raw if isinstance(raw, dict) else {}
+    axes = {a: {q: v for key, q in migrate_r2c.LIMITS.items()
+                if (v := _number((limits.get(a) or {}).get(key)))}
+            for a in "xyz" if isinstance(limits.get(a), dict)}
+    axes = {a: bounds for a, bounds in axes.items() if bounds}
+    if axes:
+        text = "{" + ", ".join(f"{a}: {_flow(b)}" for a, b in axes.items()) + "}"
+        out.append(Item("motion_limits", text, "motion_limits.<axis>.max_acceleration, "
+                        "max_deceleration, max_jerk"))
+    return tuple(out)
 
 
 def _twist_limits(params: Mapping[str, Any], kind: drives.Drive | None) -> tuple[Item, ...]:
@@ -239,6 +268,12 @@ def _twist_limits(params: Mapping[str, Any], kind: drives.Drive | None) -> tuple
 def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
                   packages: Mapping[str, Path], target: Path) -> Imported:
     params = _section(doc, controller)
+    r2c = migrate_r2c.controller_kind(params)
+    if r2c is not None:
+        view, missing, r2c_notes = migrate_r2c.import_r2c(
+            r2c, params, doc.file.name, controller, name, urdf, packages, target,
+            _update_rate(doc))
+        return Imported(view, missing, r2c_notes)
     drive = str(params.get("feet_type", drives.NONE))
     unknown = tuple(n for key, value in params.items() if key not in KNOWN
                     for n in _flatten(value, key)) + tuple(
@@ -257,6 +292,7 @@ def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
             geometry += (Item("mode", yaml_value("direct" if mode == "direct" else "ik"),
                               "wheel_mode"),)
         geometry += _filter(params)
+    geometry += _saturation(params)
     safety, timeouts = _safety(params)
     sim = bool(params.get("sim", False))
     gains = [f"{k}: {_num(params, 'sim_' + k)}" for k in ("kp", "kd") if _num(params, "sim_" + k)]
