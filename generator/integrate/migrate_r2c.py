@@ -27,6 +27,7 @@ from generator.integrate.description_view import (
     yaml_value,
 )
 from generator.integrate.hardware_import import fresh_description_items
+from generator.model import drives
 from generator.model.motion_limits import QUANTITIES
 
 DIFF_DRIVE = "diff_drive_controller"
@@ -240,9 +241,9 @@ def import_r2c(kind: str, params: Mapping[str, Any], doc_name: str, controller: 
     """(the description, the names without a counterpart, the notes) of a ros2_controllers
     drive controller's parameters."""
     imp = _Import(flatten(params), [], [], set())
-    drive = "differential" if kind == DIFF_DRIVE else "mecanum"
+    drive = (drives.Differential if kind == DIFF_DRIVE else drives.Mecanum).name
     joints, geometry = _wheels(imp, kind)
-    twist, motion = _limits(imp, "xz" if kind == DIFF_DRIVE else "xyz")
+    twist, motion = _limits(imp, drives.DRIVES[drive].axes)
     if motion:
         geometry.append(motion)
     if "type" in imp.flat:

@@ -82,6 +82,11 @@ ENDPOINTS: tuple[Endpoint, ...] = (
              DEFAULT_QOS, "posture_kinematics", ("ill_conditioned_cycles",)),
     Endpoint("odom", "~/odom", "publisher", "geometry_msgs", "TwistStamped",
              DEFAULT_QOS, "odometry", ("odometry",), stamped=True, switch="publish_odometry_"),
+    # The wheel saturation of the last ACTIVE IK cycle (core/wheel_saturation.hpp).
+    Endpoint("limited_twist", "~/debug/limited_twist", "publisher", "geometry_msgs",
+             "TwistStamped", DEFAULT_QOS, "twist", ("limited_twist",), stamped=True),
+    Endpoint("saturation_scale", "~/debug/saturation_scale", "publisher", "std_msgs", "Float64",
+             DEFAULT_QOS, "twist", ("saturation_scale",)),
     # Services (std_srvs/SetBool): answered from the published state, applied next cycle.
     Endpoint("activate", "~/activate_srv", "service", "std_srvs", "SetBool", "", ""),
     Endpoint("emergency", "~/emergency_srv", "service", "std_srvs", "SetBool", "", ""),

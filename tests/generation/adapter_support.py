@@ -41,7 +41,8 @@ MSG_TYPES = {
 # headers the same way as the messages package's).
 STANDARD_MESSAGES = {
     "std_msgs": {"Header": "builtin_interfaces/Time stamp\nstring frame_id", "Empty": "",
-                 "UInt8": "uint8 data", "UInt64": "uint64 data"},
+                 "UInt8": "uint8 data", "UInt64": "uint64 data",
+                 "Float64": "float64 data"},
     "geometry_msgs": {"Vector3": "float64 x\nfloat64 y\nfloat64 z",
                       "Twist": "Vector3 linear\nVector3 angular",
                       "TwistStamped": "std_msgs/Header header\nTwist twist"},

@@ -391,7 +391,8 @@ def test_package_xml(robot: str) -> None:
             described["wheels"].get("kinematics") == "posture":
         depends |= {"std_msgs"}  # ~/safety_state, the heartbeat, ~/ill_conditioned_cycles
     if described["wheels"]["drive"] != "none":
-        depends |= {"geometry_msgs"}  # ~/twist_cmd, ~/odom
+        depends |= {"geometry_msgs"}  # ~/twist_cmd, ~/odom, ~/debug/limited_twist
+        depends |= {"std_msgs"}  # ~/debug/saturation_scale
     assert package.name == pkg(robot)
     assert package.package_format == 3
     assert package.get_build_type() == "ament_cmake"

@@ -14,6 +14,7 @@ endif()
 # reported at the first layer that is not installed.
 set(THIS_PACKAGE_DEPENDS
   geometry_msgs
+  std_msgs
   std_srvs
   pi3hat_moteus_int_msgs
   rclcpp

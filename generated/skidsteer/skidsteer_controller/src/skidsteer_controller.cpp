@@ -326,6 +326,22 @@ CallbackReturn SkidsteerController::on_configure(const rclcpp_lifecycle::State &
     m.header.frame_id = "base_link";
   }
   odom_rt_->unlock();
+  limited_twist_publisher_ = node->create_publisher<geometry_msgs::msg::TwistStamped>(
+    "~/debug/limited_twist", rclcpp::SystemDefaultsQoS());
+  limited_twist_rt_ =
+    std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
+      limited_twist_publisher_);
+  limited_twist_rt_->lock();
+  {
+    geometry_msgs::msg::TwistStamped & m = limited_twist_rt_->msg_;
+    m.header.frame_id = "base_link";
+  }
+  limited_twist_rt_->unlock();
+  saturation_scale_publisher_ = node->create_publisher<std_msgs::msg::Float64>(
+    "~/debug/saturation_scale", rclcpp::SystemDefaultsQoS());
+  saturation_scale_rt_ =
+    std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::Float64>>(
+      saturation_scale_publisher_);
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -519,6 +535,20 @@ void SkidsteerController::publish(
     m.twist.linear.y = odom.vy;
     m.twist.angular.z = odom.wz;
     odom_rt_->unlockAndPublish();
+  }
+  if (limited_twist_rt_ && limited_twist_rt_->trylock()) {
+    geometry_msgs::msg::TwistStamped & m = limited_twist_rt_->msg_;
+    m.header.stamp = time;
+    const core::Twist & limited = core_.saturation().twist();
+    m.twist.linear.x = limited.vx;
+    m.twist.linear.y = limited.vy;
+    m.twist.angular.z = limited.wz;
+    limited_twist_rt_->unlockAndPublish();
+  }
+  if (saturation_scale_rt_ && saturation_scale_rt_->trylock()) {
+    std_msgs::msg::Float64 & m = saturation_scale_rt_->msg_;
+    m.data = core_.saturation().scale();
+    saturation_scale_rt_->unlockAndPublish();
   }
 }
 

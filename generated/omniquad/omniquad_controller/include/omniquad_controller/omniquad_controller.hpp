@@ -21,11 +21,13 @@
 #include "realtime_tools/realtime_buffer.hpp"
 #include "realtime_tools/realtime_publisher.hpp"
 #include "geometry_msgs/msg/twist.hpp"
+#include "geometry_msgs/msg/twist_stamped.hpp"
 #include "pi3hat_moteus_int_msgs/msg/distributors_state.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
 #include "pi3hat_moteus_int_msgs/msg/packet_pass.hpp"
 #include "std_msgs/msg/empty.hpp"
+#include "std_msgs/msg/float64.hpp"
 #include "std_msgs/msg/u_int64.hpp"
 #include "std_msgs/msg/u_int8.hpp"
 #include "std_srvs/srv/set_bool.hpp"
@@ -140,6 +142,11 @@ private:
   std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>> safety_state_rt_;
   rclcpp::Publisher<std_msgs::msg::UInt64>::SharedPtr ill_conditioned_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::UInt64>> ill_conditioned_rt_;
+  rclcpp::Publisher<geometry_msgs::msg::TwistStamped>::SharedPtr limited_twist_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>
+    limited_twist_rt_;
+  rclcpp::Publisher<std_msgs::msg::Float64>::SharedPtr saturation_scale_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::Float64>> saturation_scale_rt_;
   std::atomic<bool> publish_odometry_{false};
   std::atomic<bool> publish_performance_{true};
   std::uint64_t write_failures_ = 0;

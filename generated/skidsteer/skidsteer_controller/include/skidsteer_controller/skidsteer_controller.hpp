@@ -24,6 +24,7 @@
 #include "geometry_msgs/msg/twist_stamped.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
+#include "std_msgs/msg/float64.hpp"
 #include "std_srvs/srv/set_bool.hpp"
 
 #include "skidsteer_controller/core.hpp"
@@ -119,6 +120,11 @@ private:
   std::unique_ptr<realtime_tools::RealtimePublisher<JointsCommand>> joints_command_rt_;
   rclcpp::Publisher<geometry_msgs::msg::TwistStamped>::SharedPtr odom_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>> odom_rt_;
+  rclcpp::Publisher<geometry_msgs::msg::TwistStamped>::SharedPtr limited_twist_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>
+    limited_twist_rt_;
+  rclcpp::Publisher<std_msgs::msg::Float64>::SharedPtr saturation_scale_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::Float64>> saturation_scale_rt_;
   std::atomic<bool> publish_odometry_{true};
   std::atomic<bool> publish_performance_{false};
   std::uint64_t write_failures_ = 0;
