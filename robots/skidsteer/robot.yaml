@@ -22,6 +22,9 @@ wheels:
     LEFT: [left_front_wheel_joint, left_rear_wheel_joint]
     RIGHT: [right_front_wheel_joint, right_rear_wheel_joint]
   twist_limits: {x: 1.2, z: 2.0}
+  motion_limits:  # rate and jerk of the twist per axis (0 or left out: not limited)
+    x: {acceleration: 1.5, deceleration: 3.0, jerk: 20.0}
+    z: {acceleration: 4.0, deceleration: 8.0}
 safety:
   enabled: false  # a simulated base: no temperatures or voltages to watch
 publish:

@@ -1,4 +1,5 @@
-"""Every wheeled example can declare wheels.motion_limits: the description validates, the
+"""Every wheeled example can declare wheels.motion_limits (skidsteer does in its description;
+here omnicar and omniquad with limits added): the description validates, the
 generated package has the motion limits stage, and its own core GoogleTests (those of the
 stage included: exact ramps, the S-curve, the bounds over random periods, control_toolbox's
 outputs, the ramped stops) compile warning-free and pass."""
@@ -18,9 +19,7 @@ LIMITS = {  # what each example declares (its drive's axes)
                "    y: {acceleration: 1.0}\n    z: {acceleration: 3.0, deceleration: 6.0}\n",
     "omniquad": "  motion_limits:\n    x: {acceleration: 0.8, jerk: 4.0}\n"
                 "    z: {deceleration: 4.0}\n",
-    "skidsteer": "  motion_limits:\n    x: {acceleration: 1.5, deceleration: 3.0}\n"
-                 "    z: {acceleration: 4.0, jerk: 40.0}\n",
-}
+}  # skidsteer declares its own (robots/skidsteer/robot.yaml): test_core_cpp.py runs its tests
 
 
 def _with_limits(name: str, tmp_path: Path) -> Path:

@@ -47,11 +47,14 @@ def test_the_model_reads_every_declared_bound_and_zero_elsewhere() -> None:
 
 
 @pytest.mark.parametrize("name", ["omnicar", "omniquad", "quadruped", "skidsteer"])
-def test_no_example_has_the_stage_until_it_declares_bounds(name: str) -> None:
-    robot, _ = _described(name)
-    assert not features(robot).motion_limits
-    assert not any(r.name.startswith("motion_limits.") for r in
-                   controller_view(robot, _described(name)[1]).parameters)
+def test_only_an_example_that_declares_bounds_has_the_stage(name: str) -> None:
+    robot, kin = _described(name)
+    declared = name == "skidsteer"  # x and z declared (robots/skidsteer/robot.yaml)
+    assert features(robot).motion_limits == declared
+    assert any(r.name.startswith("motion_limits.") for r in
+               controller_view(robot, kin).parameters) == declared
+    if declared:
+        assert robot.wheels.motion_limits.x == AxisLimits(1.5, 3.0, 20.0)
 
 
 def test_declared_bounds_give_the_feature_and_the_core_concept() -> None:

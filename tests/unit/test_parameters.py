@@ -89,7 +89,13 @@ def test_core_params_members_follow_the_rows() -> None:
     assert [(m.type, m.name, m.default) for m in cp.members] == [
         ("double", "wheel_rad", "0.05"), ("double", "track_width", "0.35"),
         ("double", "twist_limit_x", "1.2"), ("double", "twist_limit_y", "0.0"),
-        ("double", "twist_limit_z", "2.0"), ("bool", "lpf_enabled", "false"),
+        # vy's motion limits: the core's only, 0 (the drive has no lateral axis)
+        ("double", "accel_limit_y", "0.0"), ("double", "decel_limit_y", "0.0"),
+        ("double", "jerk_limit_y", "0.0"), ("double", "twist_limit_z", "2.0"),
+        ("double", "accel_limit_x", "1.5"), ("double", "decel_limit_x", "3.0"),
+        ("double", "jerk_limit_x", "20.0"), ("double", "accel_limit_z", "4.0"),
+        ("double", "decel_limit_z", "8.0"), ("double", "jerk_limit_z", "0.0"),
+        ("bool", "lpf_enabled", "false"),
         ("double", "lpf_cutoff_freq", "1.0"), ("bool", "wheel_mode_direct", "false"),
         ("WheelSaturation", "wheel_saturation", "WheelSaturation::kScaleTwist"),
         ("double", "saturation_margin", "0.0"), ("double", "input_frequency", "100.0"),

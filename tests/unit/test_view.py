@@ -47,8 +47,8 @@ def test_claimed_interfaces() -> None:
 def test_core_concepts_follow_the_features() -> None:
     common = ("features", "robot", "params", "state_machine", "counters", "measured_state")
     assert view("skidsteer").core_concepts == (
-        *common, "kinematics", "twist_filter", "wheel_saturation", "wheel_commands", "config",
-        "sim_effort")
+        *common, "kinematics", "motion_limits", "twist_filter", "wheel_saturation",
+        "wheel_commands", "config", "sim_effort")
     assert view("quadruped").core_concepts == (
         *common, "references", "trajectory", "postures", "safety", "config")
     assert view("omniquad").core_tests == (

@@ -74,6 +74,7 @@ if(BUILD_TESTING)
     test/test_config.cpp
     test/test_kinematics.cpp
     test/test_twist.cpp
+    test/test_motion_limits.cpp
     test/test_wheel_saturation.cpp
     test/test_wheel_modes.cpp
   )

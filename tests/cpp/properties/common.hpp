@@ -30,6 +30,7 @@ inline constexpr std::array<double, 0> kVelocityLimit{};
 inline constexpr std::array<double, 0> kEffortLimit{};
 inline constexpr std::array<double, 0> kWheelVelocityLimit{};
 inline constexpr std::array<double, 0> kWheelSaturationLimit{};
+inline constexpr double kMaxLimitPeriod = 0.0;  // core/motion_limits.hpp (a core without one)
 inline constexpr std::uint8_t kRefPosition = 1U;
 inline constexpr std::uint8_t kRefVelocity = 2U;
 inline constexpr std::uint8_t kRefEffort = 4U;
@@ -161,6 +162,7 @@ struct Types
   using Reference = typename ReferenceOf<InputsT>::type;
   using WheelCommand = typename WheelCommandOf<InputsT>::type;
   static constexpr bool kIk = features::kTwist;
+  static constexpr bool kMotionLimits = features::kMotionLimits;  // wheels.motion_limits
   static constexpr bool kJoints = features::kJoints;
   static constexpr bool kWheelCommands = features::kWheels;
   static constexpr bool kWheelModes = features::kWheelModes;

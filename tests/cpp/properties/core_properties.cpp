@@ -40,8 +40,9 @@
 //                             to its targets (stretched); wheels held at velocity 0
 //   transition_diagram        every mode change has its cause: I->A activate (NORMAL); ->T a
 //                             posture (not CRITICAL/DAMPING/STOPPED); T->A the trajectory time;
-//                             A->I emergency, deadline (IK mode) or CRITICAL; T->I emergency or
-//                             CRITICAL (never the deadline)
+//                             A->I emergency, deadline (IK mode), the end of the ramp down after
+//                             it (motion limits with a deceleration) or CRITICAL; T->I emergency
+//                             or CRITICAL (never the deadline)
 //   model_mode, model_wheel_mode, model_safety_state   the core's state equals the model's
 //   critical_forces_inactive  CRITICAL => INACTIVE that same cycle
 //   safety_keeps_inactive     DAMPING or STOPPED => INACTIVE
@@ -724,7 +725,9 @@ private:
       }
       for (std::size_t i = 0; i < W; ++i) {
         const double e = m.expect.velocity[i];
-        if (cause.stale_twist && !m.lpf_enabled() && out.velocity[i] != 0.0) {
+        // motion limits: a deceleration ramps the stop down (the model's applied twist says)
+        const bool ramping = m.applied != std::array<double, 3>{};
+        if (cause.stale_twist && !m.lpf_enabled() && !ramping && out.velocity[i] != 0.0) {
           violation(
             "stale_twist_stops_wheels", "%s: velocity %.17g without a fresh twist", kMotorNames[i],
             out.velocity[i]);
@@ -780,7 +783,8 @@ private:
       } else if (b.mode == Mode::kTransition && mode == Mode::kActive) {
         allowed = cause.transition_done;  // the model: the stretched trajectory time elapsed
       } else if (b.mode == Mode::kActive && mode == Mode::kInactive) {
-        allowed = emergency || deadline_allows_stop(in, core) || safety == SafetyState::kCritical;
+        allowed = emergency || deadline_allows_stop(in, core) || cause.ramp_ended ||
+                  safety == SafetyState::kCritical;
       } else if (b.mode == Mode::kTransition && mode == Mode::kInactive) {
         allowed = emergency || safety == SafetyState::kCritical;
       }

@@ -194,6 +194,18 @@ public:
         std::array<double, 5>{
           {p.lpf_cutoff_freq, r.uniform(0.05, 5.0), r.uniform(5.0, 200.0), 1e6, 1e-3}});
       p.wheel_mode_direct = r.chance(0.3);
+      if constexpr (features::kMotionLimits) {  // 0: not limited
+        const auto bound = [&r](double lo, double hi) { return r.chance(0.3) ? 0.0 : r.uniform(lo, hi); };
+        p.accel_limit_x = bound(0.2, 20.0);
+        p.decel_limit_x = bound(0.2, 40.0);
+        p.jerk_limit_x = bound(1.0, 400.0);
+        p.accel_limit_y = bound(0.2, 20.0);
+        p.decel_limit_y = bound(0.2, 40.0);
+        p.jerk_limit_y = bound(1.0, 400.0);
+        p.accel_limit_z = bound(0.2, 40.0);
+        p.decel_limit_z = bound(0.2, 80.0);
+        p.jerk_limit_z = bound(1.0, 800.0);
+      }
     }
     if constexpr (features::kLateral) {
       p.driveshaft_x = r.uniform(0.02, 1.5);

@@ -137,6 +137,7 @@ public:
     bool wheel_switch = false;
     std::size_t posture = P;  // the posture started this cycle (P: none)
     bool deadline = false;    // consecutive misses reached the threshold in ACTIVE, IK mode
+    bool ramp_ended = false;  // motion limits: the ramp down after a lost stream reached rest
     bool transition_done = false;
     bool critical = false;  // the supervisor tripped this cycle
     bool critical_temperature = false;
@@ -174,6 +175,13 @@ public:
   std::array<double, 3> applied{};  // after the low-pass filter (what the IK used)
   std::array<double, 3> filtered{};
   bool filter_started = false;
+  // wheels.motion_limits (issue 27): the limited twist, its last rates, the limiter's clock and
+  // the ramp down after a lost stream
+  std::array<double, 3> limited{};
+  std::array<double, 3> limited_rate{};
+  bool limiter_started = false;
+  double limiter_time = 0.0;
+  bool ramping_down = false;
   double filter_time = 0.0;
   double last_twist_time = -kInf;
 
@@ -276,6 +284,11 @@ public:
     apply_reference(now, in);
     if (!write_safety(now, cause)) {
       write_mode(now, cause);
+    }
+    if (ramping_down && mode == Mode::kActive && limited == std::array<double, 3>{}) {
+      mode = Mode::kInactive;  // the ramp after a lost stream reached rest: released at once
+      cause.ramp_ended = true;
+      write_released();
     }
     if constexpr (T::kPostureKinematics) {  // what the joints were commanded to (not released)
       if (writer != Writer::kReleased) {
@@ -465,6 +478,11 @@ private:
     if constexpr (T::kIk) {  // the held twist and the filter obey the new limits at once
       twist = clamp3(twist, twist_limits());
       filtered = clamp3(filtered, twist_limits());
+      const auto clamped = clamp3(limited, twist_limits());  // motion limits: the output too,
+      for (std::size_t k = 0; k < 3; ++k) {                   // a clamped axis from rest
+        limited_rate[k] = clamped[k] != limited[k] ? 0.0 : limited_rate[k];
+      }
+      limited = clamped;
       if (!config.params.lpf_enabled) {
         filter_started = false;
       }
@@ -567,6 +585,7 @@ private:
         consecutive_misses = 0;
         twist = {};
         filter_started = false;
+        reset_limiter();
         wheel_velocity.fill(0.0);
       }
     }
@@ -594,7 +613,102 @@ private:
     last_twist_time = -kInf;
     consecutive_misses = 0;
     filter_started = false;
+    reset_limiter();
     wheel_velocity.fill(0.0);
+  }
+
+  /// The motion limits start again at rest, their clock unknown.
+  void reset_limiter()
+  {
+    limited = {};
+    limited_rate = {};
+    limiter_started = false;
+    ramping_down = false;
+  }
+
+  /// (acceleration, deceleration, jerk) of axis k; 0 = not limited.
+  std::array<double, 3> axis_bounds(std::size_t k) const
+  {
+    if constexpr (T::kMotionLimits) {
+      const auto & p = config.params;
+      const std::array<std::array<double, 3>, 3> b{{
+        {{p.accel_limit_x, p.decel_limit_x, p.jerk_limit_x}},
+        {{p.accel_limit_y, p.decel_limit_y, p.jerk_limit_y}},
+        {{p.accel_limit_z, p.decel_limit_z, p.jerk_limit_z}}}};
+      return b[k];
+    } else {
+      (void)k;
+      return {};
+    }
+  }
+
+  /// The specification (core/motion_limits.hpp's header, issue 27): the step of one axis over
+  /// h. The rate bound is the deceleration (else the acceleration) when the step starts from
+  /// v and moves towards 0, the acceleration otherwise; with a jerk bound the rate moves by at
+  /// most jerk h, towards the largest rate from which a ramp down at the jerk bound stops on
+  /// the target (a h + a^2 / (2 jerk) <= |e|), and a reversal reaches 0 with a rate the
+  /// acceleration bound allows on the other side.
+  void limit_one(std::size_t k, double target, double h)
+  {
+    const auto b = axis_bounds(k);
+    const double inf = kInf;
+    double & v = limited[k];
+    double & a = limited_rate[k];
+    if (!(h > 0.0)) {
+      return;
+    }
+    const double braking = (b[1] > 0.0 ? b[1] : b[0]) > 0.0 ? (b[1] > 0.0 ? b[1] : b[0]) : inf;
+    const double away = b[0] > 0.0 ? b[0] : inf;
+    const double up = v < 0.0 ? braking : away;
+    const double down = v > 0.0 ? braking : away;
+    const double e = target - v;
+    double want = e / h;
+    if (b[2] > 0.0) {
+      const double jerk = b[2];
+      // largest a >= 0 with a h + (a^2 - end^2) / (2 jerk) <= distance
+      const auto reach = [jerk, h](double distance, double end) {
+        const double c = 2.0 * jerk * distance + end * end;
+        const double jh = jerk * h;
+        return c / (jh + std::sqrt(jh * jh + c));
+      };
+      double best = reach(std::abs(e), 0.0);
+      if (target * v < 0.0 && away < inf) {
+        best = std::min(best, std::max(away, reach(std::abs(v), away)));
+      }
+      want = std::copysign(std::min(best, std::abs(e) / h), e);
+      want = limit(want, a - jerk * h, a + jerk * h);
+    }
+    const double rate = limit(want, -down, up);
+    v = rate == e / h ? target : v + rate * h;
+    a = rate;
+  }
+
+  /// The limited twist at `now`; `stop` (a timeout or a lost stream): an axis without a
+  /// deceleration bound stops at once.
+  void limit_twist(double now, bool stop)
+  {
+    if (!std::isfinite(now)) {
+      return;
+    }
+    const double h = limiter_started ? std::min(now - limiter_time, kMaxLimitPeriod) : 0.0;
+    limiter_started = true;
+    limiter_time = now;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto b = axis_bounds(k);
+      const bool bounded = b[0] > 0.0 || b[1] > 0.0 || b[2] > 0.0;
+      if (!bounded || (stop && !(b[1] > 0.0))) {
+        limited[k] = twist[k];
+        limited_rate[k] = 0.0;
+      } else {
+        limit_one(k, twist[k], h);
+      }
+    }
+    const auto lim = twist_limits();  // a ramp planned for higher twist limits ends at them
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double clamped = limit(limited[k], -lim[k], lim[k]);
+      limited_rate[k] = clamped != limited[k] ? 0.0 : limited_rate[k];
+      limited[k] = clamped;
+    }
   }
 
   void start_transition(double now, std::size_t index)
@@ -629,7 +743,7 @@ private:
   void apply_twist(double now, const InputsT & in, Cause & cause)
   {
     if constexpr (T::kIk) {
-      if (in.has_twist) {
+      if (in.has_twist && !ramping_down) {  // during the ramp after a lost stream: ignored
         const std::array<double, 3> t{{in.twist.vx, in.twist.vy, in.twist.wz}};
         if (std::isfinite(t[0]) && std::isfinite(t[1]) && std::isfinite(t[2])) {
           twist = clamp3(t, twist_limits());
@@ -648,7 +762,16 @@ private:
           mode == Mode::kActive && wheel_mode == WheelMode::kIk &&
           consecutive_misses >= config.params.deadline_misses_to_inactive) {
           cause.deadline = true;
-          mode = Mode::kInactive;
+          bool ramps = ramping_down;
+          for (std::size_t k = 0; k < 3 && T::kMotionLimits; ++k) {
+            ramps = ramps || (axis_bounds(k)[1] > 0.0 && limited[k] != 0.0);
+          }
+          if (ramps) {  // ramp down with the deceleration, ACTIVE until at rest
+            ramping_down = true;
+            twist = {};
+          } else {
+            mode = Mode::kInactive;
+          }
         }
       }
     } else {
@@ -873,18 +996,22 @@ private:
         cause.stale_twist = true;
       }
       applied = twist;
+      if constexpr (T::kMotionLimits) {
+        limit_twist(now, cause.stale_twist || ramping_down);
+        applied = limited;
+      }
       if (config.params.lpf_enabled) {
         cause.filter_stepped = true;
         const double dt = now - filter_time;
         filter_time = now;
         if (!filter_started || dt <= 0.0 || dt > 1.0) {  // (re)start from the input itself
           filter_started = true;
-          filtered = twist;
+          filtered = applied;
         } else {
           const double wc = 2.0 * std::acos(-1.0) * config.params.lpf_cutoff_freq;
           const double a = limit(dt * wc / (1.0 + dt * wc), 0.0, 1.0);
           for (std::size_t k = 0; k < 3; ++k) {
-            filtered[k] = a * twist[k] + (1.0 - a) * filtered[k];
+            filtered[k] = a * applied[k] + (1.0 - a) * filtered[k];
           }
         }
         applied = filtered;

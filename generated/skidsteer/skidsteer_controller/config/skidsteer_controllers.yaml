@@ -27,6 +27,15 @@ skid_controller:
     track_width: 0.35  # [m] (URDF)
     twist_max_x: 1.2  # [m/s]
     twist_max_z: 2.0  # [rad/s]
+    motion_limits:
+      x:
+        max_acceleration: 1.5  # [m/s^2]
+        max_deceleration: 3.0  # [m/s^2]
+        max_jerk: 20.0  # [m/s^3]
+      z:
+        max_acceleration: 4.0  # [rad/s^2]
+        max_deceleration: 8.0  # [rad/s^2]
+        max_jerk: 0.0  # [rad/s^3]
     velocity_lpf:
       enabled: false
       cutoff_freq: 1.0  # [Hz]

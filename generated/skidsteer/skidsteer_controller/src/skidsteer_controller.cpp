@@ -157,6 +157,12 @@ core::Params SkidsteerController::to_core(const Params & params)
   p.track_width = params.track_width;
   p.twist_limit_x = params.twist_max_x;
   p.twist_limit_z = params.twist_max_z;
+  p.accel_limit_x = params.motion_limits.x.max_acceleration;
+  p.decel_limit_x = params.motion_limits.x.max_deceleration;
+  p.jerk_limit_x = params.motion_limits.x.max_jerk;
+  p.accel_limit_z = params.motion_limits.z.max_acceleration;
+  p.decel_limit_z = params.motion_limits.z.max_deceleration;
+  p.jerk_limit_z = params.motion_limits.z.max_jerk;
   p.lpf_enabled = params.velocity_lpf.enabled;
   p.lpf_cutoff_freq = params.velocity_lpf.cutoff_freq;
   p.wheel_mode_direct = params.wheel_mode == "direct";

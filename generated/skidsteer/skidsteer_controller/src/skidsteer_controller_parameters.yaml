@@ -71,6 +71,45 @@ skidsteer_controller:
     description: "Limit of |angular.z| of the twist command [rad/s]; 0 disables the axis."
     validation:
       gt_eq<>: [0.0]
+  motion_limits:
+    x:
+      max_acceleration:
+        type: double
+        default_value: 1.5
+        description: "Largest |d/dt| of a step away from zero (or from rest) of linear.x [m/s^2]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+      max_deceleration:
+        type: double
+        default_value: 3.0
+        description: "Largest |d/dt| of a step towards zero (braking, reversing, a stop on a timeout or lost stream); 0: the acceleration bounds it of linear.x [m/s^2]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+      max_jerk:
+        type: double
+        default_value: 20.0
+        description: "Largest |d2/dt2| (the output reaches its target without overshoot) of linear.x [m/s^3]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+    z:
+      max_acceleration:
+        type: double
+        default_value: 4.0
+        description: "Largest |d/dt| of a step away from zero (or from rest) of angular.z [rad/s^2]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+      max_deceleration:
+        type: double
+        default_value: 8.0
+        description: "Largest |d/dt| of a step towards zero (braking, reversing, a stop on a timeout or lost stream); 0: the acceleration bounds it of angular.z [rad/s^2]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+      max_jerk:
+        type: double
+        default_value: 0.0
+        description: "Largest |d2/dt2| (the output reaches its target without overshoot) of angular.z [rad/s^3]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
   velocity_lpf:
     enabled:
       type: bool

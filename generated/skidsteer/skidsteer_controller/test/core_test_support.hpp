@@ -24,10 +24,19 @@ inline core::State measured()
   return s;
 }
 
-/// `p` as a Config: for tests that expect the IK of a twist in the
+/// `p` without the motion limits stage's bounds (tests of what comes before and after it).
+inline void no_motion_limits(core::Params & p)
+{
+  p.accel_limit_x = p.decel_limit_x = p.jerk_limit_x = 0.0;
+  p.accel_limit_y = p.decel_limit_y = p.jerk_limit_y = 0.0;
+  p.accel_limit_z = p.decel_limit_z = p.jerk_limit_z = 0.0;
+}
+
+/// `p` as a Config without the motion limits' bounds: for tests that expect the IK of a twist in the
 /// cycle it arrives.
 inline core::Config twist_test_config(core::Params p = core::Params{})
 {
+  no_motion_limits(p);
   core::Config config;
   const char * error = nullptr;
   EXPECT_TRUE(core::make_config(p, config, &error)) << error;

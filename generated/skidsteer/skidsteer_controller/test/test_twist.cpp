@@ -19,6 +19,7 @@ namespace
 core::Config config_with_filter(bool enabled, double cutoff = 1.0)
 {
   core::Params p;
+  no_motion_limits(p);
   p.lpf_enabled = enabled;
   p.lpf_cutoff_freq = cutoff;
   core::Config config;
@@ -161,6 +162,7 @@ TEST(Config, NewLimitsApplyToTheHeldTwist)
   c.update(0.02, measured(), in, out);
   EXPECT_DOUBLE_EQ(c.twist().vx, 1.2);
   core::Params p;
+  no_motion_limits(p);
   p.lpf_enabled = false;
   p.twist_limit_x = 0.1;
   core::Config slower;
@@ -176,6 +178,7 @@ TEST(Config, NewLimitsApplyToTheHeldTwist)
 TEST(Twist, ALimitOfZeroDisablesItsAxis)
 {
   core::Params p;
+  no_motion_limits(p);
   p.lpf_enabled = false;
   p.twist_limit_z = 0.0;
   core::Config config;
@@ -251,6 +254,7 @@ TEST(TwistFilter, ALongGapOrAClockJumpRestartsIt)
 TEST(TwistFilter, ConfigRejectsACutoffOfZero)
 {
   core::Params p;
+  no_motion_limits(p);
   p.lpf_cutoff_freq = 0.0;
   core::Config config;
   const char * error = nullptr;

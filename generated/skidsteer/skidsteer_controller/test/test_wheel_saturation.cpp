@@ -121,12 +121,15 @@ TEST(WheelSaturation, WithinTheLimitsNothingChanges)
 
 TEST(TwistStages, RunInTheDocumentedOrder)
 {
-  // The README's order: 1. clamp, 2. filter, 3. IK, 4. saturation. The core's wheel rates
+  // The README's order: 1. clamp, 2. rate and jerk limits, 3. filter, 4. IK, 5. saturation. The core's wheel rates
   // equal those stages composed by hand from their own functions, cycle by cycle.
   core::Params p = wide_open();
   p.twist_limit_x = 4.0;  // the command below is clamped on vx
   p.lpf_enabled = true;
   p.lpf_cutoff_freq = 3.0;
+  p.accel_limit_x = 20.0;
+  p.jerk_limit_x = 400.0;
+  p.accel_limit_z = 30.0;
   core::Config config;
   const char * error = nullptr;
   ASSERT_TRUE(core::make_config(p, config, &error)) << error;
@@ -136,6 +139,9 @@ TEST(TwistStages, RunInTheDocumentedOrder)
   in.requests = core::kRequestActivate;
   core::Commands out;
   c.update(0.01, measured(), in, out);  // the stages start at rest in the activation cycle
+  core::MotionLimiter limiter;
+  limiter.reset();
+  limiter.step(p, 0.01, core::Twist{}, false);
   core::TwistFilter filter;
   filter.reset();
   filter.step(p, 0.01, core::Twist{});
@@ -145,7 +151,8 @@ TEST(TwistStages, RunInTheDocumentedOrder)
     const double now = 0.01 + 0.002 * k;
     drive(c, now, command, out);
     const core::Twist clamped = core::clamp_twist(p, command);
-    const core::Twist filtered = filter.step(p, now, clamped);
+    const core::Twist limited = limiter.step(p, now, clamped, false);
+    const core::Twist filtered = filter.step(p, now, limited);
     std::array<double, core::kNumWheels> rates = core::wheel_rates(c.kinematics(), filtered);
     const double scale = core::saturate(p, rates);
     saturated = saturated || scale < 1.0;

@@ -31,7 +31,16 @@ struct Params
   double track_width = 0.35;   // [m]
   double twist_limit_x = 1.2;  // [m/s]
   double twist_limit_y = 0.0;  // [m/s]
+  double accel_limit_y = 0.0;  // [m/s^2]
+  double decel_limit_y = 0.0;  // [m/s^2]
+  double jerk_limit_y = 0.0;   // [m/s^3]
   double twist_limit_z = 2.0;  // [rad/s]
+  double accel_limit_x = 1.5;  // [m/s^2]
+  double decel_limit_x = 3.0;  // [m/s^2]
+  double jerk_limit_x = 20.0;  // [m/s^3]
+  double accel_limit_z = 4.0;  // [rad/s^2]
+  double decel_limit_z = 8.0;  // [rad/s^2]
+  double jerk_limit_z = 0.0;   // [rad/s^3]
   bool lpf_enabled = false;
   double lpf_cutoff_freq = 1.0;  // [Hz]
   bool wheel_mode_direct = false;
@@ -60,8 +69,35 @@ inline const char * check_params(const Params & p)
   if (!(std::isfinite(p.twist_limit_y) && p.twist_limit_y >= 0.0)) {
     return "twist_max_y must be a finite number >= 0.0";
   }
+  if (!(std::isfinite(p.accel_limit_y) && p.accel_limit_y >= 0.0)) {
+    return "motion_limits.y.max_acceleration must be a finite number >= 0.0";
+  }
+  if (!(std::isfinite(p.decel_limit_y) && p.decel_limit_y >= 0.0)) {
+    return "motion_limits.y.max_deceleration must be a finite number >= 0.0";
+  }
+  if (!(std::isfinite(p.jerk_limit_y) && p.jerk_limit_y >= 0.0)) {
+    return "motion_limits.y.max_jerk must be a finite number >= 0.0";
+  }
   if (!(std::isfinite(p.twist_limit_z) && p.twist_limit_z >= 0.0)) {
     return "twist_max_z must be a finite number >= 0.0";
+  }
+  if (!(std::isfinite(p.accel_limit_x) && p.accel_limit_x >= 0.0)) {
+    return "motion_limits.x.max_acceleration must be a finite number >= 0.0";
+  }
+  if (!(std::isfinite(p.decel_limit_x) && p.decel_limit_x >= 0.0)) {
+    return "motion_limits.x.max_deceleration must be a finite number >= 0.0";
+  }
+  if (!(std::isfinite(p.jerk_limit_x) && p.jerk_limit_x >= 0.0)) {
+    return "motion_limits.x.max_jerk must be a finite number >= 0.0";
+  }
+  if (!(std::isfinite(p.accel_limit_z) && p.accel_limit_z >= 0.0)) {
+    return "motion_limits.z.max_acceleration must be a finite number >= 0.0";
+  }
+  if (!(std::isfinite(p.decel_limit_z) && p.decel_limit_z >= 0.0)) {
+    return "motion_limits.z.max_deceleration must be a finite number >= 0.0";
+  }
+  if (!(std::isfinite(p.jerk_limit_z) && p.jerk_limit_z >= 0.0)) {
+    return "motion_limits.z.max_jerk must be a finite number >= 0.0";
   }
   if (!(std::isfinite(p.lpf_cutoff_freq) && p.lpf_cutoff_freq > 0.0)) {
     return "velocity_lpf.cutoff_freq must be a finite number > 0.0";
