@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "core_test_support.hpp"
 
@@ -147,6 +148,9 @@ TEST(WheelSaturation, ADiagonalWhileTurningKeepsItsCurvatureOnlyWhenScaled)
   EXPECT_NEAR(curvature(s), curvature(t), kTol);
   const double curvature_error = std::abs(curvature(k) - curvature(t)) / std::abs(curvature(t));
   const double heading_error = std::abs(std::atan2(k.vy, k.vx) - heading);
+  RecordProperty(
+    "scale_twist_curvature_error",
+    std::to_string(std::abs(curvature(s) - curvature(t)) / std::abs(curvature(t))));
   RecordProperty("clamp_wheels_curvature_error", std::to_string(curvature_error));
   RecordProperty("clamp_wheels_heading_error_rad", std::to_string(heading_error));
   EXPECT_GT(curvature_error + heading_error, 0.01) << "clamping each wheel kept the path";

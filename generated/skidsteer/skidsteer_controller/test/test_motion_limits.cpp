@@ -13,8 +13,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core_test_support.hpp"
@@ -186,7 +188,8 @@ TEST(MotionLimits, NoBoundIsExceededOverRandomPeriodsAndTargets)
   std::uniform_real_distribution<double> goal(-1.0, 1.0);
   std::uniform_real_distribution<double> bound(0.5, 20.0);
   std::uniform_int_distribution<int> hold(1, 60);
-  double worst = 0.0;  // the largest excess over any bound, relative to it
+  double worst = 0.0;  // the largest excess over any bound beyond the rounding, relative to it
+  double closest = -std::numeric_limits<double>::infinity();  // max of |rate| / bound - 1
   std::uint64_t steps = 0;
   for (int run_index = 0; run_index < 200; ++run_index) {
     const core::AxisBounds b{
@@ -210,6 +213,7 @@ TEST(MotionLimits, NoBoundIsExceededOverRandomPeriodsAndTargets)
       const double rate_bound = towards_zero && b.decel > 0.0 ? b.decel : b.accel;
       const double rounding = 1e-10;
       worst = std::max(worst, (std::abs(dv) / step_h - rate_bound - rounding) / rate_bound);
+      closest = std::max(closest, std::abs(dv) / step_h / rate_bound - 1.0);
       if (b.jerk > 0.0) {
         worst = std::max(worst, (std::abs(dv / step_h - a0) - b.jerk * step_h - rounding) / b.jerk);
       }
@@ -218,6 +222,9 @@ TEST(MotionLimits, NoBoundIsExceededOverRandomPeriodsAndTargets)
     }
   }
   EXPECT_EQ(steps, 100000U);
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g (closest approach %.3g)", worst, closest);
+  RecordProperty("worst_bound_excess", text);  // <= 0: every bound held
   EXPECT_LE(worst, 0.0) << "the worst bound excess over " << steps << " random periods";
 }
 

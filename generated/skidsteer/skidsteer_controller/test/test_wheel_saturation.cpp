@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "core_test_support.hpp"
 
