@@ -505,9 +505,12 @@ private:
       const auto & p = core.config().params;
       lim = {{p.twist_limit_x, p.twist_limit_y, p.twist_limit_z}};
     }
+    double margin = 0.0;  // wheel_saturation_margin (robots with wheels)
+    if constexpr (T::kWheelCommands) {
+      margin = core.config().params.saturation_margin;
+    }
     for (std::size_t i = 0; i < W; ++i) {
-      double bound = std::min(kWheelVelocityLimit[i], kWheelSaturationLimit[i] *
-                                (1.0 - core.config().params.saturation_margin));
+      double bound = std::min(kWheelVelocityLimit[i], kWheelSaturationLimit[i] * (1.0 - margin));
       if constexpr (T::kWheelModes) {
         const auto & ik = model_.kinematics().ik;  // J(q) in posture mode
         if (ik_mode) {
