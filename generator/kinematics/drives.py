@@ -16,6 +16,7 @@ The fixed function (`fixed_function`) stacks the rows of any number of wheels in
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -46,6 +47,10 @@ class WheelRow:
     sx: int  # +1 front, -1 hind (mecanum)
     sy: int  # +1 left, -1 right
     rho: int  # sx * sy: the roller diagonal of the X pattern (mecanum), else 0
+    # Drives whose wheels are named freely (omni): the wheel's own URDF geometry, rounded
+    contact: tuple[float, float] = (0.0, 0.0)  # (x, y) in base_link [m]
+    rolling: tuple[float, float] = (0.0, 0.0)  # unit, for a positive joint rate
+    scale: float = 1.0  # its radius / the URDF's mean (drives with own radii), else 1
 
 
 @dataclass(frozen=True)
@@ -161,6 +166,18 @@ class FixedDrive:
         """The roller diagonal of a wheel at (sx, sy): 0 without rollers."""
         return 0
 
+    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+        """The IK row of the wheel `g` (`radius`: the URDF's mean wheel radius, each wheel's
+        ratio to it kept where the drive has per-wheel radii)."""
+        w = g.wheel
+        sy = 1 if w.left else -1
+        sx = self.model.positions[w.position][0]
+        return WheelRow(w.position, w.joint, g.sign, sx, sy, self.rho(sx, sy))
+
+    def ideal_row(self, position: str, sign: int, sx: int, sy: int, g: Symbols) -> WheelRow:
+        """A row at the corner (sx, sy) of the ideal layout (the symbolic identity)."""
+        return WheelRow(position, position, sign, sx, sy, self.rho(sx, sy))
+
     def symbols(self, p: Symbols) -> dict[str, Any]:
         """The geometry symbols of `rate` from the runtime parameters `p` (by member)."""
         raise NotImplementedError
@@ -191,7 +208,8 @@ def roller_direction(row: WheelRow, angle: float) -> Vec3:
 
 
 class MecanumKinematics(FixedDrive):
-    """rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz), k = -cot(mecanum_angle)."""
+    """rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz), k = -cot(mecanum_angle), at
+    the corners; a middle wheel (px = 0): s_i / r (vx - rho_i k vy - sy_i ly wz)."""
 
     model = drives.DRIVES["mecanum"]
     runtime = (RADIUS, Runtime("driveshaft_x", "driveshaft_x"),
@@ -214,7 +232,7 @@ class MecanumKinematics(FixedDrive):
     refusal_test = "RejectsRollerAnglesThatLoseTheLateralAxis"
 
     def rho(self, sx: int, sy: int) -> int:
-        return sx * sy
+        return drives.Mecanum.diagonal(sx, sy)
 
     def symbols(self, p: Symbols) -> dict[str, Any]:
         angle = p["mecanum_angle"] * (math.pi / 180.0)
@@ -223,8 +241,9 @@ class MecanumKinematics(FixedDrive):
 
     def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
         vx, vy, wz = twist
-        return row.sign * (vx - row.rho * g["k"] * vy
-                           - row.sy * (g["ly"] + g["k"] * g["lx"]) * wz) / g["r"]
+        # the yaw arm py + rho k px: sy (ly + k lx) at a corner, sy ly in the middle (px = 0)
+        arm = row.sy * (g["ly"] + g["k"] * g["lx"]) if row.sx else row.sy * g["ly"]
+        return row.sign * (vx - row.rho * g["k"] * vy - arm * wz) / g["r"]
 
     def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
         return row.sx * g["lx"], row.sy * g["ly"], (1, -row.rho * g["k"])
@@ -242,7 +261,8 @@ class MecanumKinematics(FixedDrive):
                    sources: dict[str, str], measured: dict[str, float]) -> Parameters | None:
         w = robot.wheels
         assert isinstance(w.geometry, MecanumGeometry)
-        lx_urdf = mean_abs([g.contact[0] for g in geometry])
+        lx_urdf = mean_abs([g.contact[0] for g, row in zip(geometry, rows, strict=True)
+                            if row.sx])  # the corners: a middle pair sits at x = 0
         ly_urdf = mean_abs([g.contact[1] for g in geometry])
         angle_urdf = _roller_angle(robot, geometry, rows, report)
         declared_angle = robot.doc.get(("wheels", "mecanum_angle"))
@@ -289,18 +309,24 @@ def _roller_angle(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequenc
 
 
 class DifferentialKinematics(FixedDrive):
-    """rate_i = s_i / r (vx - sy_i (track / 2) wz)."""
+    """rate_i = s_i / (r q_i) (vx - sy_i (track / 2) wz), q_i the wheel's radius over the
+    mean of the URDF's (1 when all are equal)."""
 
     model = drives.DRIVES["differential"]
     runtime = (RADIUS, Runtime("track_width", "track_width"))
     guards = ()
+
+    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+        own = g.radius / radius if g.radius is not None else 1.0  # its ratio to the mean
+        return dataclasses.replace(super().row(g, radius), scale=exact(own))
 
     def symbols(self, p: Symbols) -> dict[str, Any]:
         return {"r": p["wheel_rad"], "t": p["track_width"]}
 
     def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
         vx, _, wz = twist
-        return row.sign * (vx - row.sy * (g["t"] / 2) * wz) / g["r"]
+        r = g["r"] if row.scale == 1.0 else g["r"] * row.scale
+        return row.sign * (vx - row.sy * (g["t"] / 2) * wz) / r
 
     def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
         return row.sx * g["lx"], row.sy * g["t"] / 2, None
@@ -317,8 +343,45 @@ class DifferentialKinematics(FixedDrive):
         return Parameters(radius, None, None, None, track, sources, measured)
 
 
-KINEMATICS: dict[str, FixedDrive] = {k.model.name: k for k in (MecanumKinematics(),
-                                                                DifferentialKinematics())}
+class OmniKinematics(FixedDrive):
+    """rate_i = (d_i . (v + wz x p_i)) / (r s_i): p_i the contact point, d_i the rolling
+    direction for a positive joint rate, s_i the wheel's radius over the mean of the URDF's
+    (r = wheel_rad: the mean, or the declared radius), all the URDF's.
+    The rollers free the axial direction, so this is the only constraint per wheel."""
+
+    model = drives.DRIVES["omni"]
+    runtime = (RADIUS,)
+    guards = ()
+
+    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+        r = g.radius if g.radius is not None else radius
+        return WheelRow(g.wheel.position, g.wheel.joint, g.sign, 0, 0, 0,
+                        (exact(g.contact[0]), exact(g.contact[1])),
+                        (exact(g.rolling[0]), exact(g.rolling[1])), exact(r / radius))
+
+    def ideal_row(self, position: str, sign: int, sx: int, sy: int, g: Symbols) -> WheelRow:
+        return WheelRow(position, position, sign, sx, sy, 0, (sx * g["lx"], sy * g["ly"]),
+                        (sign, 0))
+
+    def symbols(self, p: Symbols) -> dict[str, Any]:
+        return {"r": p["wheel_rad"]}
+
+    def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
+        vx, vy, wz = twist
+        (px, py), (dx, dy) = row.contact, row.rolling
+        return (dx * (vx - wz * py) + dy * (vy + wz * px)) / (g["r"] * row.scale)
+
+    def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
+        return row.contact[0], row.contact[1], None
+
+    def parameters(self, robot: Robot, geometry: Sequence[WheelGeometry],
+                   rows: Sequence[WheelRow], report: Report, radius: float,
+                   sources: dict[str, str], measured: dict[str, float]) -> Parameters | None:
+        return Parameters(radius, None, None, None, None, sources, measured)
+
+
+KINEMATICS: dict[str, FixedDrive] = {k.model.name: k for k in (
+    MecanumKinematics(), DifferentialKinematics(), OmniKinematics())}
 assert set(KINEMATICS) == set(drives.DRIVES), "every drive of the registry has kinematics"
 
 

@@ -207,7 +207,7 @@ public:
         p.jerk_limit_z = bound(1.0, 800.0);
       }
     }
-    if constexpr (features::kLateral) {
+    if constexpr (features::kDriveshaft) {
       p.driveshaft_x = r.uniform(0.02, 1.5);
       p.driveshaft_y = r.uniform(0.02, 1.5);
       p.mecanum_angle = r.chance(0.6) ? 135.0 : r.uniform(10.0, 170.0);

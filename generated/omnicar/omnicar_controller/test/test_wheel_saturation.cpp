@@ -161,7 +161,11 @@ TEST(TwistStages, RunInTheDocumentedOrder)
   // The README's order: 1. clamp, 2. filter, 3. IK, 4. saturation. The core's wheel rates
   // equal those stages composed by hand from their own functions, cycle by cycle.
   core::Params p = wide_open();
-  p.twist_limit_x = 4.0;  // the command below is clamped on vx
+  core::Commands probe_out;
+  const core::Core probe = active_with(p, probe_out);
+  // three times the wheels' limits, then clamped on vx to 0.9 of it: every stage acts
+  const core::Twist command = at_times_the_limit(probe, p, {1.0, 0.5, 0.5}, 3.0);
+  p.twist_limit_x = 0.9 * std::abs(command.vx);
   p.lpf_enabled = true;
   p.lpf_cutoff_freq = 3.0;
   core::Config config;
@@ -176,9 +180,8 @@ TEST(TwistStages, RunInTheDocumentedOrder)
   core::TwistFilter filter;
   filter.reset();
   filter.step(p, 0.01, core::Twist{});
-  const core::Twist command{10.0, 1.0, 2.0};
   bool saturated = false;
-  for (int k = 1; k <= 200; ++k) {
+  for (int k = 1; k <= 500; ++k) {
     const double now = 0.01 + 0.002 * k;
     drive(c, now, command, out);
     const core::Twist clamped = core::clamp_twist(p, command);

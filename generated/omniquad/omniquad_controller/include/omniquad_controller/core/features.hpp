@@ -14,6 +14,7 @@ inline constexpr bool kWheelModes = true;
 inline constexpr bool kLateral = true;
 inline constexpr bool kMotionLimits = false;
 inline constexpr bool kTrackWidth = false;
+inline constexpr bool kDriveshaft = true;
 inline constexpr bool kJoints = true;
 inline constexpr bool kPostures = true;
 inline constexpr bool kPostureKinematics = true;

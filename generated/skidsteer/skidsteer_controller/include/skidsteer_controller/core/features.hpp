@@ -14,6 +14,7 @@ inline constexpr bool kWheelModes = true;
 inline constexpr bool kLateral = false;
 inline constexpr bool kMotionLimits = true;
 inline constexpr bool kTrackWidth = true;
+inline constexpr bool kDriveshaft = false;
 inline constexpr bool kJoints = false;
 inline constexpr bool kPostures = false;
 inline constexpr bool kPostureKinematics = false;
