@@ -18,6 +18,7 @@ class Features:
     wheels: bool  # the robot has wheels: direct wheel commands
     wheel_modes: bool  # ik and direct wheel modes (wheels with an IK)
     lateral: bool  # the drive has a lateral axis (vy is commandable)
+    motion_limits: bool  # the twist's rate and jerk are limited per axis (wheels.motion_limits)
     track_width: bool  # the drive's geometry is a track width (two sides)
     driveshaft: bool  # the drive's geometry is a driveshaft rectangle and a roller angle
     joints: bool  # the robot has joints: joint references
@@ -70,6 +71,7 @@ def features(robot: Robot) -> Features:
     pose = odometry and robot.publish.pose
     return Features(
         twist=twist, wheels=wheels, wheel_modes=twist and wheels, lateral=lateral,
+        motion_limits=twist and robot.wheels.motion_limits.declared,
         track_width=track_width, driveshaft=driveshaft, joints=joints, postures=postures,
         posture_kinematics=twist and joints and robot.wheels.kinematics == "posture",
         safety=safety, safety_strategy=strategy, trajectory=joints and holds,

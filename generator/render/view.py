@@ -19,6 +19,7 @@ from generator.kinematics.derive import Kinematics, Vector
 from generator.model import endpoints, hardware
 from generator.model.features import Features, features
 from generator.model.robot import Robot
+from generator.model.wheel_saturation import wheel_limit
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
 from generator.render.hardware_view import HardwareView, hardware_rows, hardware_view
@@ -47,7 +48,8 @@ CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
     ("features", None), ("robot", None), ("params", None), ("state_machine", None),
     ("counters", None), ("measured_state", None),
     ("kinematics", "twist"), ("posture_functions", "posture_kinematics"),
-    ("posture_kinematics", "posture_kinematics"), ("twist_filter", "twist"),
+    ("posture_kinematics", "posture_kinematics"), ("motion_limits", "motion_limits"),
+    ("twist_filter", "twist"), ("wheel_saturation", "wheels"),
     ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
     ("postures", "postures"), ("safety", "safety"), ("config", None),
     ("posture_tracking", "posture_kinematics"), ("odometry", "pose_odometry"),
@@ -55,6 +57,7 @@ CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
 CORE_TESTS: tuple[tuple[str, str | None], ...] = (
     ("state_machine", None), ("measured_state", None), ("config", None), ("kinematics", "twist"),
     ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
+    ("motion_limits", "motion_limits"), ("wheel_saturation", "wheels"),
     ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
     ("safety", "safety"), ("odometry", "pose_odometry"))
 
@@ -84,6 +87,7 @@ class MotorView:
     upper: str
     velocity_limit: str
     effort_limit: str
+    saturation_limit: str  # C++ literal: the limit the wheel saturation keeps (infinity: none)
     limits_text: str
 
 
@@ -164,6 +168,37 @@ CLIENT_DEPENDS = ("rclcpp", "rclcpp_lifecycle", "realtime_tools", "hardware_inte
 
 
 @dataclass(frozen=True)
+class TwistStage:
+    """One stage of the twist on its way to the wheels, in the one documented order."""
+
+    name: str
+    text: str  # Markdown: what it does and which parameters tune it
+    where: str  # the core header that implements it
+
+
+def twist_stages(f: Features) -> tuple[TwistStage, ...]:
+    """clamp -> rate and jerk limits -> filter -> IK -> saturation: the stages this robot has,
+    as the README lists them, core.hpp runs them and test_wheel_saturation checks them."""
+    stages = [
+        TwistStage("clamp", "each axis clamped to its twist limit (`twist_max_*`; 0 disables the "
+                   "axis)", "core/twist_filter.hpp"),
+        TwistStage("rate and jerk limits", "per axis, acceleration, deceleration (towards zero) "
+                   "and jerk bounded over the measured period (`motion_limits.<axis>.*`)",
+                   "core/motion_limits.hpp") if f.motion_limits else None,
+        TwistStage("filter", "first-order low-pass filter over the measured period "
+                   "(`velocity_lpf.*`, when enabled)", "core/twist_filter.hpp"),
+        TwistStage("IK", "wheel rates = J(q) · twist at the measured leg posture"
+                   if f.posture_kinematics else "wheel rates = J · twist",
+                   "core/posture_kinematics.hpp" if f.posture_kinematics
+                   else "core/kinematics.hpp"),
+        TwistStage("saturation", "beyond a wheel's velocity limit, every wheel scaled by the same "
+                   "factor (`wheel_saturation: scale_twist`) or each clamped (`clamp_wheels`); "
+                   "`wheel_saturation_margin` keeps a reserve", "core/wheel_saturation.hpp"),
+    ]
+    return tuple(s for s in stages if s is not None) if f.twist else ()
+
+
+@dataclass(frozen=True)
 class ControllerView:
     provenance: Provenance
     robot: str
@@ -233,6 +268,7 @@ class ControllerView:
     parameters: tuple[RosParameter, ...]  # every ROS parameter (see parameters.py)
     parameter_tree: tuple[Node, ...]  # the same, nested by their dotted names
     core_params: CoreParams  # core::Params, its defaults and checks, from the same rows
+    twist_stages: tuple[TwistStage, ...]  # the twist's way to the wheels, in order
     has_layout_svg: bool
     urdf_robot_name: str
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
@@ -243,6 +279,12 @@ class ControllerView:
     def core_concepts(self) -> tuple[str, ...]:
         """The core/<concept>.hpp headers this robot has."""
         return tuple(c for c, need in CORE_CONCEPTS if has(self.features, need))
+
+    @property
+    def wheels_limited(self) -> bool:
+        """Every wheel has a velocity limit the saturation keeps (tests drive beyond it)."""
+        return bool(self.wheels) and all(w.saturation_limit != cpp_double(math.inf)
+                                         for w in self.wheels)
 
     @property
     def core_tests(self) -> tuple[str, ...]:
@@ -338,13 +380,16 @@ def _limits(robot: Robot, name: str) -> tuple[float, float, float, float]:
 
 def _motors(robot: Robot) -> tuple[MotorView, ...]:
     encoders = [m.name for m in robot.motors if m.second_encoder]
+    table = {s.joint: s.limits.max_velocity for s in robot.hardware.motors}
     out = []
     for i, m in enumerate(robot.motors):
         lo, hi, vel, eff = _limits(robot, m.name)
         limits = f"[{lo:g}, {hi:g}]" if math.isfinite(lo) and math.isfinite(hi) else m.urdf.type
+        saturation = wheel_limit(vel if math.isfinite(vel) else None, table.get(m.name))
         out.append(MotorView(i, m.name, m.role == "wheel",
                              encoders.index(m.name) if m.second_encoder else -1,
                              cpp_double(lo), cpp_double(hi), cpp_double(vel), cpp_double(eff),
+                             cpp_double(math.inf if saturation is None else saturation),
                              limits))
     return tuple(out)
 
@@ -496,6 +541,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         parameters=rows,
         parameter_tree=tree(rows),
         core_params=core_params(robot, rows, postures, max_segments),
+        twist_stages=twist_stages(f),
         has_layout_svg=bool(kin.geometry),
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),

@@ -29,6 +29,8 @@ inline constexpr std::array<double, 0> kUpperLimit{};
 inline constexpr std::array<double, 0> kVelocityLimit{};
 inline constexpr std::array<double, 0> kEffortLimit{};
 inline constexpr std::array<double, 0> kWheelVelocityLimit{};
+inline constexpr std::array<double, 0> kWheelSaturationLimit{};
+inline constexpr double kMaxLimitPeriod = 0.0;  // core/motion_limits.hpp (a core without one)
 inline constexpr std::uint8_t kRefPosition = 1U;
 inline constexpr std::uint8_t kRefVelocity = 2U;
 inline constexpr std::uint8_t kRefEffort = 4U;
@@ -59,6 +61,11 @@ enum class WheelMode : std::uint8_t
 {
   kIk = 0,
   kDirect = 1,
+};
+enum class WheelSaturation : std::uint8_t
+{
+  kScaleTwist = 0,
+  kClampWheels = 1,
 };
 enum class SafetyState : std::uint8_t
 {
@@ -155,6 +162,7 @@ struct Types
   using Reference = typename ReferenceOf<InputsT>::type;
   using WheelCommand = typename WheelCommandOf<InputsT>::type;
   static constexpr bool kIk = features::kTwist;
+  static constexpr bool kMotionLimits = features::kMotionLimits;  // wheels.motion_limits
   static constexpr bool kJoints = features::kJoints;
   static constexpr bool kWheelCommands = features::kWheels;
   static constexpr bool kWheelModes = features::kWheelModes;

@@ -21,9 +21,11 @@
 #include "realtime_tools/realtime_buffer.hpp"
 #include "realtime_tools/realtime_publisher.hpp"
 #include "geometry_msgs/msg/twist.hpp"
+#include "geometry_msgs/msg/twist_stamped.hpp"
 #include "nav_msgs/msg/odometry.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_command.hpp"
 #include "pi3hat_moteus_int_msgs/msg/joints_states.hpp"
+#include "std_msgs/msg/float64.hpp"
 #include "std_srvs/srv/set_bool.hpp"
 #include "std_srvs/srv/trigger.hpp"
 #include "tf2_msgs/msg/t_f_message.hpp"
@@ -146,6 +148,11 @@ private:
   std::unique_ptr<realtime_tools::RealtimePublisher<nav_msgs::msg::Odometry>> odom_pose_rt_;
   rclcpp::Publisher<tf2_msgs::msg::TFMessage>::SharedPtr odom_tf_publisher_;
   std::unique_ptr<realtime_tools::RealtimePublisher<tf2_msgs::msg::TFMessage>> odom_tf_rt_;
+  rclcpp::Publisher<geometry_msgs::msg::TwistStamped>::SharedPtr limited_twist_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>
+    limited_twist_rt_;
+  rclcpp::Publisher<std_msgs::msg::Float64>::SharedPtr saturation_scale_publisher_;
+  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::Float64>> saturation_scale_rt_;
   std::atomic<bool> publish_odometry_{true};
   std::atomic<bool> publish_performance_{false};
   std::atomic<bool> publish_odom_tf_{true};

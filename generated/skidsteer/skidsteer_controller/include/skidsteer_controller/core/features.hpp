@@ -12,6 +12,7 @@ inline constexpr bool kTwist = true;
 inline constexpr bool kWheels = true;
 inline constexpr bool kWheelModes = true;
 inline constexpr bool kLateral = false;
+inline constexpr bool kMotionLimits = true;
 inline constexpr bool kTrackWidth = true;
 inline constexpr bool kDriveshaft = false;
 inline constexpr bool kJoints = false;
