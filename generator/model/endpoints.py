@@ -95,6 +95,11 @@ ENDPOINTS: tuple[Endpoint, ...] = (
              switch="publish_odometry_ && odom_due"),
     Endpoint("odom_tf", "/tf", "publisher", "tf2_msgs", "TFMessage",
              DEFAULT_QOS, "odom_tf", ("odometry",), switch="publish_odom_tf_ && odom_due"),
+    # The wheel saturation of the last ACTIVE IK cycle (core/wheel_saturation.hpp).
+    Endpoint("limited_twist", "~/debug/limited_twist", "publisher", "geometry_msgs",
+             "TwistStamped", DEFAULT_QOS, "twist", ("limited_twist",), stamped=True),
+    Endpoint("saturation_scale", "~/debug/saturation_scale", "publisher", "std_msgs", "Float64",
+             DEFAULT_QOS, "twist", ("saturation_scale",)),
     # Services (std_srvs/SetBool): answered from the published state, applied next cycle.
     Endpoint("activate", "~/activate_srv", "service", "std_srvs", "SetBool", "", ""),
     Endpoint("emergency", "~/emergency_srv", "service", "std_srvs", "SetBool", "", ""),

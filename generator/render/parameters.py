@@ -17,8 +17,9 @@ from dataclasses import dataclass, field
 
 from generator.base.literals import yaml_double
 from generator.kinematics.drives import Parameters
-from generator.model import drives
-from generator.model.robot import Robot
+from generator.model import drives, wheel_saturation
+from generator.model.motion_limits import UNITS
+from generator.model.robot import Robot, Wheels
 from generator.render.posture_view import PostureView, SafetyView, limits_literals
 
 STRUCTURAL = "structural"  # read_only: on_configure fails when it differs from the generated one
@@ -213,7 +214,7 @@ def _gt0() -> tuple[Rule, ...]:
 def parameters(robot: Robot, kin: Parameters | None, postures: tuple[PostureView, ...],
                safety: SafetyView | None) -> tuple[RosParameter, ...]:
     """Every ROS parameter of this robot's controller, in the order they are documented."""
-    return (*_structure(robot), *_wheels(robot, kin), *_command(robot),
+    return (*_structure(robot), *_wheels(robot, kin), *_saturation(robot), *_command(robot),
             *_postures(postures), *_safety(robot, safety), *_sim(robot))
 
 
@@ -281,6 +282,7 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
                            f"Limit of |{what}| of the twist command [{unit}]; 0 disables the "
                            "axis.", rules=(gt_eq("0.0"),),
                            core=f"twist_limit_{axis}", note=f"[{unit}]", unit=unit)
+    yield from _motion_limits(w)
     f = w.twist_filter
     yield RosParameter("velocity_lpf.enabled", "bool", _bool(f.enabled),
                        "Low-pass filter the clamped twist before the IK.", core="lpf_enabled")
@@ -292,6 +294,56 @@ def _wheels(robot: Robot, kin: Parameters | None) -> Iterator[RosParameter]:
                        "switches.", rules=(one_of(("ik", "direct")),),
                        core="wheel_mode_direct", core_expr='{v} == "direct"', cpp_type="bool",
                        cpp_default=_bool(w.mode == "direct"))
+
+
+# What a wheel rate beyond its limit does (wheels.saturation): the values and the enumerators.
+SATURATIONS = (Choice("scale_twist", "kScaleTwist"), Choice("clamp_wheels", "kClampWheels"))
+
+
+def _saturation(robot: Robot) -> Iterator[RosParameter]:
+    """wheel_saturation and its margin, for every robot with wheels (IK and direct mode)."""
+    if not robot.wheels.wheels:
+        return
+    s = robot.wheels.saturation
+    assert tuple(c.value for c in SATURATIONS) == wheel_saturation.MODES
+    yield RosParameter("wheel_saturation", "string", json.dumps(s.mode),
+                       "A wheel rate beyond its velocity limit: scale_twist scales the whole "
+                       "twist (or direct wheel vector) by min_i w_max,i / |w_i|, keeping the "
+                       "direction; clamp_wheels clamps each wheel alone.",
+                       rules=(one_of(wheel_saturation.MODES),), core="wheel_saturation",
+                       choices=SATURATIONS, enum="WheelSaturation")
+    yield RosParameter("wheel_saturation_margin", "double", yaml_double(s.margin),
+                       "Share of each wheel's velocity limit kept in reserve: w_max,i = "
+                       "(1 - margin) limit_i.",
+                       rules=(bounds("0.0", repr(wheel_saturation.MAX_MARGIN)),),
+                       core="saturation_margin")
+
+
+# (description key, ROS name as ros2_controllers' speed limiter, core member, meaning)
+MOTION_LIMITS = (
+    ("acceleration", "max_acceleration", "accel_limit",
+     "Largest |d/dt| of a step away from zero (or from rest)"),
+    ("deceleration", "max_deceleration", "decel_limit",
+     "Largest |d/dt| of a step towards zero (braking, reversing, a stop on a timeout or lost "
+     "stream); 0: the acceleration bounds it"),
+    ("jerk", "max_jerk", "jerk_limit", "Largest |d2/dt2| (the output reaches its target "
+     "without overshoot)"),
+)
+
+
+def _motion_limits(w: Wheels) -> Iterator[RosParameter]:
+    """motion_limits.<axis>.max_acceleration/max_deceleration/max_jerk, when declared."""
+    if not w.motion_limits.declared or w.type is None:
+        return
+    for axis in w.type.axes:
+        limits = w.motion_limits.axis(axis)
+        what = "angular.z" if axis == "z" else f"linear.{axis}"
+        for (key, name, core, text), unit in zip(MOTION_LIMITS, UNITS[axis], strict=True):
+            yield RosParameter(f"motion_limits.{axis}.{name}", "double",
+                               yaml_double(getattr(limits, key)),
+                               f"{text} of {what} [{unit}]; 0: not limited.",
+                               rules=(gt_eq("0.0"),), core=f"{core}_{axis}", note=f"[{unit}]",
+                               unit=unit)
 
 
 def _command(robot: Robot) -> Iterator[RosParameter]:
@@ -511,6 +563,10 @@ def _core_only(rows: tuple[RosParameter, ...]) -> Iterator[RosParameter]:
     if "twist_limit_x" in cores and "twist_limit_y" not in cores:
         yield RosParameter("twist_max_y", "double", "0.0", "", rules=(gt_eq("0.0"),),
                            core="twist_limit_y", unit="m/s")
+    for (_, name, core, _), unit in zip(MOTION_LIMITS, UNITS["y"], strict=True):
+        if f"{core}_x" in cores and f"{core}_y" not in cores:
+            yield RosParameter(f"motion_limits.y.{name}", "double", "0.0", "",
+                               rules=(gt_eq("0.0"),), core=f"{core}_y", unit=unit)
 
 
 def _duration(posture: int, segment: int) -> str:

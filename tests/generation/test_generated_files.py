@@ -393,7 +393,8 @@ def test_package_xml(robot: str) -> None:
             described["wheels"].get("kinematics") == "posture":
         depends |= {"std_msgs"}  # ~/safety_state, the heartbeat, ~/ill_conditioned_cycles
     if described["wheels"]["drive"] != "none":
-        depends |= {"geometry_msgs"}  # ~/twist_cmd, ~/odom
+        depends |= {"geometry_msgs"}  # ~/twist_cmd, ~/odom, ~/debug/limited_twist
+        depends |= {"std_msgs"}  # ~/debug/saturation_scale
     if described.get("publish", {}).get("odometry") == "pose":
         # ~/odom as nav_msgs/Odometry, /tf, ~/set_odometry (control_msgs: the package is in
         # both distros, its SetOdometry only in Jazzy's), ~/reset_odometry (std_srvs)

@@ -32,6 +32,8 @@ kiwi_controller:
       enabled: false
       cutoff_freq: 1.0  # [Hz]
     wheel_mode: "ik"
+    wheel_saturation: "scale_twist"
+    wheel_saturation_margin: 0.0
     input_frequency: 100  # [Hz]
     BestEffort_QOS: true
     deadline_qos: true
@@ -39,6 +41,14 @@ kiwi_controller:
     safety:
       wheels_reference_timeout: 0.5  # [s]
     pub_odom: true
+    odometry:
+      source: "position"
+      wheel_rate_noise: 0.05  # [rad/s]
+    odom_frame_id: "odom"
+    base_frame_id: "base_link"
+    tf_frame_prefix: ""
+    enable_odom_tf: true
+    odom_publish_rate: 0.0  # [Hz]
     pub_performance: false
     sim_kp: 40.0
     sim_kd: 0.8

@@ -89,6 +89,18 @@ kiwi_controller:
     description: "Wheel mode on activation: ik (~/twist_cmd) or direct (~/direct_wheels_cmd); ~/set_wheel_mode switches."
     validation:
       one_of<>: [["ik", "direct"]]
+  wheel_saturation:
+    type: string
+    default_value: "scale_twist"
+    description: "A wheel rate beyond its velocity limit: scale_twist scales the whole twist (or direct wheel vector) by min_i w_max,i / |w_i|, keeping the direction; clamp_wheels clamps each wheel alone."
+    validation:
+      one_of<>: [["scale_twist", "clamp_wheels"]]
+  wheel_saturation_margin:
+    type: double
+    default_value: 0.0
+    description: "Share of each wheel's velocity limit kept in reserve: w_max,i = (1 - margin) limit_i."
+    validation:
+      bounds<>: [0.0, 0.5]
   input_frequency:
     type: int
     default_value: 100
@@ -119,7 +131,42 @@ kiwi_controller:
   pub_odom:
     type: bool
     default_value: true
-    description: "Publish ~/odom (TwistStamped) from the measured wheel velocities."
+    description: "Publish ~/odom (nav_msgs/Odometry: the integrated pose, the twist and their covariances) and the odom transform."
+  odometry:
+    source:
+      type: string
+      default_value: "position"
+      description: "Wheel rates of the odometry: position (position deltas over each period), velocity (measured velocities) or open_loop (commands)."
+      validation:
+        one_of<>: [["position", "velocity", "open_loop"]]
+    wheel_rate_noise:
+      type: double
+      default_value: 0.05
+      description: "Standard deviation of one measured wheel rate [rad/s]; the covariances follow through the kinematics."
+      validation:
+        gt_eq<>: [0.0]
+  odom_frame_id:
+    type: string
+    default_value: "odom"
+    description: "The odometry frame (~/odom header.frame_id). (read on configure)"
+  base_frame_id:
+    type: string
+    default_value: "base_link"
+    description: "The robot frame (~/odom child_frame_id). (read on configure)"
+  tf_frame_prefix:
+    type: string
+    default_value: ""
+    description: "Prefix of both frames in ~/odom and /tf (several robots on one network): empty none, ~ the controller's namespace, else as given (a trailing / added). (read on configure)"
+  enable_odom_tf:
+    type: bool
+    default_value: true
+    description: "Publish the odom -> base transform on /tf. (read on configure)"
+  odom_publish_rate:
+    type: double
+    default_value: 0.0
+    description: "Rate of ~/odom and /tf [Hz]; 0: every cycle (the pose is integrated every cycle either way). (read on configure)"
+    validation:
+      gt_eq<>: [0.0]
   pub_performance:
     type: bool
     default_value: false

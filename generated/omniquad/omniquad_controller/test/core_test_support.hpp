@@ -31,6 +31,16 @@ inline core::State measured()
   return s;
 }
 
+/// `p` as a Config: for tests that expect the IK of a twist in the
+/// cycle it arrives.
+inline core::Config twist_test_config(core::Params p = core::Params{})
+{
+  core::Config config;
+  const char * error = nullptr;
+  EXPECT_TRUE(core::make_config(p, config, &error)) << error;
+  return config;
+}
+
 /// The wheel mode the description starts in (wheels.mode: ik).
 inline constexpr core::WheelMode kDeclaredWheelMode = core::WheelMode::kIk;
 

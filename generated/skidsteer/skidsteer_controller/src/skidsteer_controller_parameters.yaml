@@ -71,6 +71,45 @@ skidsteer_controller:
     description: "Limit of |angular.z| of the twist command [rad/s]; 0 disables the axis."
     validation:
       gt_eq<>: [0.0]
+  motion_limits:
+    x:
+      max_acceleration:
+        type: double
+        default_value: 1.5
+        description: "Largest |d/dt| of a step away from zero (or from rest) of linear.x [m/s^2]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+      max_deceleration:
+        type: double
+        default_value: 3.0
+        description: "Largest |d/dt| of a step towards zero (braking, reversing, a stop on a timeout or lost stream); 0: the acceleration bounds it of linear.x [m/s^2]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+      max_jerk:
+        type: double
+        default_value: 20.0
+        description: "Largest |d2/dt2| (the output reaches its target without overshoot) of linear.x [m/s^3]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+    z:
+      max_acceleration:
+        type: double
+        default_value: 4.0
+        description: "Largest |d/dt| of a step away from zero (or from rest) of angular.z [rad/s^2]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+      max_deceleration:
+        type: double
+        default_value: 8.0
+        description: "Largest |d/dt| of a step towards zero (braking, reversing, a stop on a timeout or lost stream); 0: the acceleration bounds it of angular.z [rad/s^2]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
+      max_jerk:
+        type: double
+        default_value: 0.0
+        description: "Largest |d2/dt2| (the output reaches its target without overshoot) of angular.z [rad/s^3]; 0: not limited."
+        validation:
+          gt_eq<>: [0.0]
   velocity_lpf:
     enabled:
       type: bool
@@ -88,6 +127,18 @@ skidsteer_controller:
     description: "Wheel mode on activation: ik (~/twist_cmd) or direct (~/direct_wheels_cmd); ~/set_wheel_mode switches."
     validation:
       one_of<>: [["ik", "direct"]]
+  wheel_saturation:
+    type: string
+    default_value: "scale_twist"
+    description: "A wheel rate beyond its velocity limit: scale_twist scales the whole twist (or direct wheel vector) by min_i w_max,i / |w_i|, keeping the direction; clamp_wheels clamps each wheel alone."
+    validation:
+      one_of<>: [["scale_twist", "clamp_wheels"]]
+  wheel_saturation_margin:
+    type: double
+    default_value: 0.0
+    description: "Share of each wheel's velocity limit kept in reserve: w_max,i = (1 - margin) limit_i."
+    validation:
+      bounds<>: [0.0, 0.5]
   input_frequency:
     type: int
     default_value: 100

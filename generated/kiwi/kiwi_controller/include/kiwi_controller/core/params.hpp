@@ -17,6 +17,19 @@
 namespace kiwi_controller::core
 {
 
+enum class WheelSaturation : std::uint8_t
+{
+  kScaleTwist = 0,   // "scale_twist"
+  kClampWheels = 1,  // "clamp_wheels"
+};
+
+enum class OdometrySource : std::uint8_t
+{
+  kPosition = 0,  // "position"
+  kVelocity = 1,  // "velocity"
+  kOpenLoop = 2,  // "open_loop"
+};
+
 /// The parameters the core uses, one member per row of generator/render/parameters.py;
 /// defaults are this robot's values.
 struct Params
@@ -28,9 +41,13 @@ struct Params
   bool lpf_enabled = false;
   double lpf_cutoff_freq = 1.0;  // [Hz]
   bool wheel_mode_direct = false;
+  WheelSaturation wheel_saturation = WheelSaturation::kScaleTwist;
+  double saturation_margin = 0.0;
   double input_frequency = 100.0;  // [Hz]
   std::uint32_t deadline_misses_to_inactive = 10U;
   double wheels_reference_timeout = 0.5;  // [s]
+  OdometrySource odometry_source = OdometrySource::kPosition;
+  double odometry_wheel_rate_noise = 0.05;  // [rad/s]
   double sim_kp = 40.0;
   double sim_kd = 0.8;
 };
@@ -54,6 +71,9 @@ inline const char * check_params(const Params & p)
   if (!(std::isfinite(p.lpf_cutoff_freq) && p.lpf_cutoff_freq > 0.0)) {
     return "velocity_lpf.cutoff_freq must be a finite number > 0.0";
   }
+  if (!(p.saturation_margin >= 0.0 && p.saturation_margin <= 0.5)) {
+    return "wheel_saturation_margin must be within [0.0, 0.5]";
+  }
   if (!(std::isfinite(p.input_frequency) && p.input_frequency > 0.0)) {
     return "input_frequency must be a finite number > 0";
   }
@@ -62,6 +82,9 @@ inline const char * check_params(const Params & p)
   }
   if (!(std::isfinite(p.wheels_reference_timeout) && p.wheels_reference_timeout > 0.0)) {
     return "safety.wheels_reference_timeout must be a finite number > 0.0";
+  }
+  if (!(std::isfinite(p.odometry_wheel_rate_noise) && p.odometry_wheel_rate_noise >= 0.0)) {
+    return "odometry.wheel_rate_noise must be a finite number >= 0.0";
   }
   if (!(std::isfinite(p.sim_kp) && p.sim_kp >= 0.0)) {
     return "sim_kp must be a finite number >= 0.0";
