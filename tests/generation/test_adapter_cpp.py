@@ -219,7 +219,7 @@ def odometry_runs(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, s
 
 
 def test_the_wheeled_examples_publish_pose_odometry() -> None:
-    assert POSE_ODOMETRY == ["omnicar", "omniquad"]
+    assert POSE_ODOMETRY == ["kiwi", "omnicar", "omniquad"]  # mecanum, J(q), omni
 
 
 @pytest.mark.parametrize("distro", sorted(DISTROS))
