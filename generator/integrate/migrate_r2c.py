@@ -7,8 +7,8 @@ The names are those of their generate_parameter_library definitions (diff_drive_
 control_toolbox): wheel joint names, wheel radius and separation, `cmd_vel_timeout` /
 `reference_timeout`, the per-axis velocity, acceleration, deceleration and jerk limits,
 `base_frame_id`. Every mapped name gets one note saying where it went; every name without a
-counterpart is reported by name (the odometry settings, `odom_frame_id`, `publish_rate`,
-`open_loop`, `enable_odom_tf`, the covariances, as "no counterpart yet").
+counterpart is reported by name with why (the covariance diagonals: ours follow from the
+kinematics). The odometry settings go to the odometry section (`publish.odometry: pose`).
 """
 
 from __future__ import annotations
@@ -48,10 +48,15 @@ MIRRORS = {"min_velocity": "max_velocity", "min_acceleration": "max_acceleration
 SWITCHES = {"has_velocity_limits": ("max_velocity",),
             "has_acceleration_limits": ("max_acceleration", "max_deceleration"),
             "has_jerk_limits": ("max_jerk",)}
-# Odometry settings another part of the generator is adding: reported as not there yet.
-NOT_YET = ("odom_frame_id", "publish_rate", "open_loop", "enable_odom_tf",
-           "pose_covariance_diagonal", "twist_covariance_diagonal", "position_feedback",
-           "velocity_rolling_window_size", "tf_frame_prefix_enable", "tf_frame_prefix")
+# Names with no description key, and why (the covariances follow from the kinematics).
+NO_COUNTERPART = {
+    "pose_covariance_diagonal": "the pose covariance is propagated from the kinematics and "
+                                "odometry.wheel_rate_noise",
+    "twist_covariance_diagonal": "the twist covariance is F diag(noise^2) F^T from the "
+                                 "kinematics and odometry.wheel_rate_noise",
+    "velocity_rolling_window_size": "the twist is not averaged: each period's FK twist is "
+                                    "integrated exactly",
+}
 
 
 def flatten(params: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
@@ -99,6 +104,39 @@ class _Import:
         self.used.add(name)
         self.unknown.append(name)
         self.notes.append(f"not imported ({why}): {name}")
+
+
+def _odometry(imp: _Import) -> tuple[Item, ...]:
+    """The odometry section: frames, transform, rate and source (open_loop, else
+    position_feedback: wheel positions or velocities; ros2_controllers' default is positions)."""
+    items: list[Item] = []
+    for name, key in (("odom_frame_id", "odom_frame_id"), ("enable_odom_tf", "enable_odom_tf"),
+                      ("publish_rate", "publish_rate")):
+        value = imp.flat.get(name)
+        if isinstance(value, str if key == "odom_frame_id" else bool if key == "enable_odom_tf"
+                      else int | float) and not (key == "publish_rate" and _number(value) is None):
+            imp.mapped(name, f"odometry.{key}")
+            items.append(Item(key, yaml_value(value), name))
+    open_loop, feedback = imp.flat.get("open_loop"), imp.flat.get("position_feedback")
+    if open_loop is True or isinstance(feedback, bool):
+        source = "open_loop" if open_loop is True else "position" if feedback else "velocity"
+        seed = "open_loop" if open_loop is True else "position_feedback"
+        for name in ("open_loop", "position_feedback"):
+            if name in imp.flat:
+                imp.mapped(name, f"odometry.source: {source}")
+        items.append(Item("source", yaml_value(source), seed))
+    elif open_loop is False:
+        imp.mapped("open_loop", "odometry.source (false: from the wheels, the default)")
+    enable, prefix = imp.flat.get("tf_frame_prefix_enable"), imp.flat.get("tf_frame_prefix")
+    if isinstance(enable, bool):
+        # ros2_controllers: the prefix, or the node's namespace when it is empty ("~" here)
+        value = (prefix or "~") if enable and isinstance(prefix, str | type(None)) else ""
+        imp.mapped("tf_frame_prefix_enable", f"odometry.tf_frame_prefix: {value!r}")
+        if "tf_frame_prefix" in imp.flat:
+            imp.mapped("tf_frame_prefix", f"odometry.tf_frame_prefix: {value!r}")
+        items.append(Item("tf_frame_prefix", yaml_value(value),
+                          "tf_frame_prefix_enable, tf_frame_prefix"))
+    return tuple(items)
 
 
 def _limits(imp: _Import, axes: str) -> tuple[tuple[Item, ...], Item | None]:
@@ -253,14 +291,16 @@ def import_r2c(kind: str, params: Mapping[str, Any], doc_name: str, controller: 
         imp.mapped("base_frame_id", "urdf.base_link")
     timeout = _number(imp.flat.get("cmd_vel_timeout" if kind == DIFF_DRIVE
                                    else "reference_timeout"))
+    odometry = _odometry(imp)
+    stamped: tuple[Item, ...] = ()
+    if isinstance(imp.flat.get("use_stamped_vel"), bool):  # Humble's diff_drive_controller
+        imp.mapped("use_stamped_vel", "command.twist_stamped")
+        stamped = (Item("twist_stamped", yaml_value(imp.flat["use_stamped_vel"]),
+                        "use_stamped_vel"),)
     for key in imp.flat:
         if key in imp.used:
             continue
-        if key in NOT_YET:
-            imp.missing(key, "no counterpart yet: the odometry settings are not in the "
-                        "description")
-        else:
-            imp.missing(key, "no description key")
+        imp.missing(key, NO_COUNTERPART.get(key, "no description key"))
     view = DescriptionView(
         modeline=modeline_for(target),
         header=(f"Imported by `mulinex-gen import-params` from {doc_name} ("
@@ -287,11 +327,12 @@ def import_r2c(kind: str, params: Mapping[str, Any], doc_name: str, controller: 
         second_encoder_joints=(),
         distributors=(),
         postures=(),
-        command=(Item("wheels_reference_timeout", yaml_value(timeout),
-                      "cmd_vel_timeout" if kind == DIFF_DRIVE else "reference_timeout"),)
-        if timeout else (),
+        command=(*((Item("wheels_reference_timeout", yaml_value(timeout),
+                         "cmd_vel_timeout" if kind == DIFF_DRIVE else "reference_timeout"),)
+                   if timeout else ()), *stamped),
         safety=(Item("enabled", "false", f"{kind} has no safety supervisor"),),
-        publish=(),
+        publish=(Item("odometry", '"pose"', f"{kind} publishes nav_msgs/Odometry"),),
+        odometry=odometry,
         notes=tuple(imp.notes),
     )
     return view, tuple(imp.unknown), tuple(imp.notes)

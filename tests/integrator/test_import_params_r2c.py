@@ -55,9 +55,9 @@ DIFF_MAPPED = {
     "wheel_radius", "wheel_separation_multiplier", "base_frame_id", "cmd_vel_timeout",
     "linear.x.has_velocity_limits", "linear.x.has_acceleration_limits", "linear.x.max_velocity",
     "linear.x.min_velocity", "linear.x.max_acceleration", "linear.x.max_deceleration",
-    "linear.x.max_jerk", "angular.z.has_acceleration_limits", "angular.z.max_velocity"}
-DIFF_MISSING = {"publish_rate", "odom_frame_id", "pose_covariance_diagonal", "open_loop",
-                "enable_odom_tf", "use_stamped_vel", "angular.z.max_acceleration"}
+    "linear.x.max_jerk", "angular.z.has_acceleration_limits", "angular.z.max_velocity",
+    "publish_rate", "odom_frame_id", "open_loop", "enable_odom_tf", "use_stamped_vel"}
+DIFF_MISSING = {"pose_covariance_diagonal", "angular.z.max_acceleration"}
 
 MECANUM = """\
 mecanum_drive_controller:
@@ -81,8 +81,8 @@ mecanum_drive_controller:
     angular.z.max_velocity: 1.4
     interface_name: velocity
 """
-MECANUM_MISSING = {"kinematics.sum_of_robot_center_projection_on_X_Y_axis", "odom_frame_id",
-                   "enable_odom_tf", "twist_covariance_diagonal", "interface_name"}
+MECANUM_MISSING = {"kinematics.sum_of_robot_center_projection_on_X_Y_axis",
+                   "twist_covariance_diagonal", "interface_name"}
 
 
 def _import(tmp_path: Path, text: str, controller: str, urdf: str,
@@ -123,9 +123,15 @@ def test_a_diff_drive_controller_file_imports_into_a_valid_description(
     notes = _notes(text)
     assert sorted(notes) == sorted(DIFF_MAPPED)  # one note per mapped name
     assert reported == DIFF_MISSING
-    for name in ("publish_rate", "odom_frame_id", "open_loop", "enable_odom_tf"):
-        assert f"# not imported (no counterpart yet: the odometry settings are not in the " \
-               f"description): {name}" in text
+    # the pose odometry, as the drive controllers publish it: rate, frame, transform, source
+    assert model["publish"]["odometry"] and model["publish"]["pose"]
+    assert {k: model["odometry"][k] for k in ("publish_rate", "odom_frame_id", "enable_odom_tf",
+                                              "source")} == {
+        "publish_rate": 50.0, "odom_frame_id": "odom", "enable_odom_tf": True,
+        "source": "position"}  # open_loop false: from the wheels, their positions by default
+    assert model["command"]["twist_stamped"] is False  # use_stamped_vel
+    assert ("# not imported (the pose covariance is propagated from the kinematics and "
+            "odometry.wheel_rate_noise): pose_covariance_diagonal") in text
 
 
 def test_a_mecanum_drive_controller_file_imports_into_a_valid_description(
@@ -142,7 +148,10 @@ def test_a_mecanum_drive_controller_file_imports_into_a_valid_description(
     assert w["motion_limits"]["y"]["acceleration"] == 1.0
     assert model["command"]["wheels_reference_timeout"] == 0.7
     assert reported == MECANUM_MISSING
-    assert len(_notes(text)) == len(set(_notes(text))) == 17
+    assert len(_notes(text)) == len(set(_notes(text))) == 19
+    assert model["publish"]["pose"]
+    assert (model["odometry"]["odom_frame_id"], model["odometry"]["enable_odom_tf"]) == (
+        "odom", False)
 
 
 def test_the_kind_follows_the_parameters() -> None:
@@ -187,3 +196,22 @@ def test_a_generated_config_with_limits_and_saturation_imports_back(
     assert (w.saturation.mode, w.saturation.margin) == ("clamp_wheels", 0.1)
     assert (w.motion_limits.x.acceleration, w.motion_limits.x.jerk) == (1.0, 10.0)
     assert w.motion_limits.z.deceleration == 6.0 and not w.motion_limits.y.limited
+
+
+@pytest.mark.parametrize(("extra", "source", "prefix"), [
+    ("    open_loop: true\n", "open_loop", ""),
+    ("    position_feedback: false\n    tf_frame_prefix_enable: true\n", "velocity", "~"),
+    ("    tf_frame_prefix_enable: true\n    tf_frame_prefix: robot7\n", "position", "robot7"),
+    ("    tf_frame_prefix_enable: false\n    tf_frame_prefix: robot7\n", "position", ""),
+])
+def test_the_odometry_source_and_the_frame_prefix_follow_the_drive_controller(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], extra: str, source: str,
+        prefix: str) -> None:
+    """open_loop, else position_feedback (positions by default); tf_frame_prefix_enable with an
+    empty prefix is the node's namespace ("~"), as in ros2_controllers."""
+    text = DIFF_DRIVE.replace("    open_loop: false\n", "") + extra
+    model, written, reported = _import(tmp_path, text, "diff_cont",
+                                       "robots/skidsteer/urdf/skidsteer.urdf.xacro", capsys)
+    assert (model["odometry"]["source"], model["odometry"]["tf_frame_prefix"]) == (source, prefix)
+    assert not {"open_loop", "position_feedback", "tf_frame_prefix_enable",
+                "tf_frame_prefix"} & reported
