@@ -2,9 +2,10 @@
 hardware_view, bringup_view, posture_view, kinematics_view, posture_kinematics_view,
 parameters, controller_docs), the one
 Jinja environment (environment), clang-format and its cache of layouts (formatter), which
-template makes which file (plan), the pictures (plot,
-posture_plot), every output set (assemble), the atomic writes with a manifest (output) and
-what an output folder was generated from, to skip describing unchanged robots (fresh).
+template makes which file (plan), the pictures (plot, posture_plot, and saturation_plot: the
+scaled vs clamped saturation case), every output set (assemble), the atomic writes with a
+manifest (output) and what an output folder was generated from, to skip describing unchanged
+robots (fresh).
 
 May use: generator.base, generator.source, generator.model, generator.kinematics.
 """

@@ -7,7 +7,7 @@ from __future__ import annotations
 from generator.kinematics import posture_report
 from generator.kinematics.derive import Kinematics
 from generator.model.robot import Robot
-from generator.render import fresh, plan, plot, posture_plot
+from generator.render import fresh, plan, plot, posture_plot, saturation_plot
 from generator.render.environment import render, xml_comment
 from generator.render.formatter import format_cpp
 from generator.render.output import OutputSet
@@ -30,6 +30,10 @@ def robot_output(robot: Robot, kin: Kinematics) -> OutputSet:
     if view.has_layout_svg:
         svg = _with_provenance_comment(plot.wheel_layout_svg(robot, kin), view.provenance.line)
         files[plan.LAYOUT_SVG] = svg.encode("utf-8")
+    if view.saturation_case is not None:
+        svg = saturation_plot.saturation_svg(robot, view.saturation_case)
+        files[plan.SATURATION_SVG] = _with_provenance_comment(
+            svg, view.provenance.line).encode("utf-8")
     if kin.posture is not None:
         svg = _with_provenance_comment(_postures_svg(robot, kin), view.provenance.line)
         files[plan.POSTURES_SVG] = svg.encode("utf-8")

@@ -67,6 +67,7 @@ MESSAGE_PACKAGE: tuple[Entry, ...] = (
 
 LAYOUT_SVG = "docs/wheel_layout.svg"
 POSTURES_SVG = "docs/wheel_postures.svg"  # wheels.kinematics: posture
+SATURATION_SVG = "docs/wheel_saturation.svg"  # an IK and every wheel with a velocity limit
 
 
 def controller_entries(view: ControllerView) -> list[tuple[Entry, str]]:

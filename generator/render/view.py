@@ -39,6 +39,7 @@ from generator.render.parameters import (
 )
 from generator.render.posture_kinematics_view import PostureKinematicsView, posture_kinematics_view
 from generator.render.posture_view import PostureView, SafetyView, postures_view, safety_view
+from generator.render.saturation_plot import SaturationCase, saturation_case
 
 MESSAGES = ("JointsCommand", "JointsStates", "PacketPass", "DistributorsState",
             "OmniMulinexCommand", "Counter")
@@ -270,6 +271,8 @@ class ControllerView:
     core_params: CoreParams  # core::Params, its defaults and checks, from the same rows
     twist_stages: tuple[TwistStage, ...]  # the twist's way to the wheels, in order
     has_layout_svg: bool
+    # A twist at twice the binding wheel's limit, scaled vs clamped (docs/wheel_saturation.svg)
+    saturation_case: SaturationCase | None
     urdf_robot_name: str
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
     macro: str  # prefix of the package's own preprocessor macros
@@ -378,18 +381,32 @@ def _limits(robot: Robot, name: str) -> tuple[float, float, float, float]:
             inf if velocity is None else float(velocity), inf if effort is None else float(effort))
 
 
+def _saturation_limit(robot: Robot, name: str) -> float:
+    """The velocity limit [rad/s] the wheel saturation keeps for joint `name`, before the
+    margin (inf: neither the URDF nor the motor table limits it)."""
+    table = {s.joint: s.limits.max_velocity for s in robot.hardware.motors}
+    vel = _limits(robot, name)[2]
+    limit = wheel_limit(vel if math.isfinite(vel) else None, table.get(name))
+    return math.inf if limit is None else limit
+
+
+def _saturation_limits(robot: Robot) -> tuple[float, ...]:
+    """Each wheel's limit as the controller applies it: less the margin."""
+    keep = 1.0 - robot.wheels.saturation.margin
+    return tuple(_saturation_limit(robot, m.name) * keep for m in robot.motors
+                 if m.role == "wheel")
+
+
 def _motors(robot: Robot) -> tuple[MotorView, ...]:
     encoders = [m.name for m in robot.motors if m.second_encoder]
-    table = {s.joint: s.limits.max_velocity for s in robot.hardware.motors}
     out = []
     for i, m in enumerate(robot.motors):
         lo, hi, vel, eff = _limits(robot, m.name)
         limits = f"[{lo:g}, {hi:g}]" if math.isfinite(lo) and math.isfinite(hi) else m.urdf.type
-        saturation = wheel_limit(vel if math.isfinite(vel) else None, table.get(m.name))
         out.append(MotorView(i, m.name, m.role == "wheel",
                              encoders.index(m.name) if m.second_encoder else -1,
                              cpp_double(lo), cpp_double(hi), cpp_double(vel), cpp_double(eff),
-                             cpp_double(math.inf if saturation is None else saturation),
+                             cpp_double(_saturation_limit(robot, m.name)),
                              limits))
     return tuple(out)
 
@@ -543,6 +560,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         core_params=core_params(robot, rows, postures, max_segments),
         twist_stages=twist_stages(f),
         has_layout_svg=bool(kin.geometry),
+        saturation_case=saturation_case(kin, _saturation_limits(robot))
+        if f.twist else None,
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
         macro=package.upper(),

@@ -40,10 +40,13 @@ CONFIG = f"{ROBOT}/{ROBOT}_controller/config/{ROBOT}_controllers.yaml"
 CORE = f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/params.hpp"
 SVG = f"{ROBOT}/docs/wheel_layout.svg"
 # What the robot no longer produces once remove_wheels() took its wheels away.
-WITHOUT_WHEELS = (SVG, *(f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/{h}.hpp"
-                        for h in ("kinematics", "twist_filter", "wheel_commands", "odometry")),
+WITHOUT_WHEELS = (SVG, f"{ROBOT}/docs/wheel_saturation.svg",
+                  *(f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/{h}.hpp"
+                    for h in ("kinematics", "twist_filter", "wheel_commands", "odometry",
+                              "wheel_saturation")),
                   *(f"{ROBOT}/{ROBOT}_controller/test/test_{t}.cpp"
-                    for t in ("kinematics", "twist", "wheel_modes", "odometry")))
+                    for t in ("kinematics", "twist", "wheel_modes", "odometry",
+                              "wheel_saturation")))
 
 
 def _golden_files(folder: str) -> list[str]:

@@ -210,8 +210,8 @@ def test_the_odometry_source_and_the_frame_prefix_follow_the_drive_controller(
     """open_loop, else position_feedback (positions by default); tf_frame_prefix_enable with an
     empty prefix is the node's namespace ("~"), as in ros2_controllers."""
     text = DIFF_DRIVE.replace("    open_loop: false\n", "") + extra
-    model, written, reported = _import(tmp_path, text, "diff_cont",
-                                       "robots/skidsteer/urdf/skidsteer.urdf.xacro", capsys)
+    model, _, reported = _import(tmp_path, text, "diff_cont",
+                                 "robots/skidsteer/urdf/skidsteer.urdf.xacro", capsys)
     assert (model["odometry"]["source"], model["odometry"]["tf_frame_prefix"]) == (source, prefix)
     assert not {"open_loop", "position_feedback", "tf_frame_prefix_enable",
                 "tf_frame_prefix"} & reported
