@@ -223,4 +223,5 @@ def schema_fragments() -> list[dict[str, Any]]:
              "then": {"properties": {
                  "joints": {"propertyNames": {"enum": list(POSITIONS)}},
                  **{k: {"not": {}} for k in dict.fromkeys(
-                     ["radius", *only_ik, "mode", "twist_filter", "kinematics"])}}}}]
+                     ["radius", *only_ik, "mode", "twist_filter", "kinematics",
+                      "motion_limits"])}}}}]

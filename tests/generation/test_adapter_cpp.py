@@ -90,6 +90,12 @@ def _stamped_nav(d: dict[str, Any]) -> None:
                      "enable_odom_tf": False, "base_frame_id": "base_footprint"}
 
 
+def _direct_wheels(d: dict[str, Any]) -> None:
+    """The wheels start in the direct mode (~/direct_wheels_cmd), not the IK mode: the
+    generated tests of the twist path must switch to the IK mode, not assume it."""
+    d["wheels"]["mode"] = "direct"
+
+
 SYNTHETIC: dict[str, tuple[str, Callable[[dict[str, Any]], None]]] = {
     "sim_legs": ("omniquad", _sim_legs),
     "no_safety_postures": ("quadruped", _no_safety_postures),
@@ -97,6 +103,8 @@ SYNTHETIC: dict[str, tuple[str, Callable[[dict[str, Any]], None]]] = {
     "mecanum_quiet": ("omnicar", _mecanum_quiet),
     "omni_motors": ("kiwi", _omni_motors),
     "stamped_nav": ("omnicar", _stamped_nav),
+    "direct_mecanum": ("omnicar", _direct_wheels),
+    "direct_differential": ("skidsteer", _direct_wheels),
 }
 
 
@@ -211,7 +219,7 @@ def odometry_runs(tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, s
 
 
 def test_the_wheeled_examples_publish_pose_odometry() -> None:
-    assert POSE_ODOMETRY == ["omnicar", "omniquad"]
+    assert POSE_ODOMETRY == ["kiwi", "omnicar", "omniquad"]  # mecanum, J(q), omni
 
 
 @pytest.mark.parametrize("distro", sorted(DISTROS))
@@ -243,6 +251,11 @@ def test_synthetic_robot_core_tests_pass(name: str, synthetic_packages: dict[str
                                          tmp_path: Path) -> None:
     listed = build_and_run_core_tests(synthetic_packages[name], tmp_path)
     assert listed.count("\n  ") >= 10, listed
+    if name.startswith("direct_"):  # they ran in a core that starts in the direct mode
+        params = synthetic_packages[name] / "include" / f"{name}_controller" / "core" / "params.hpp"
+        assert "  bool wheel_mode_direct = true;\n" in params.read_text(encoding="utf-8")
+        assert "StartsInTheDeclaredModeAndFollowsItsInput" in listed
+        assert "EveryStateAndEvent" in listed
 
 
 # The minimal API must reject what the real one rejects, or the distro matrix proves nothing.

@@ -11,6 +11,7 @@ from examples import ROOT, view
 
 from generator.render.parameters import (
     FINITE,
+    SATURATIONS,
     Choice,
     RosParameter,
     bounds,
@@ -88,9 +89,16 @@ def test_core_params_members_follow_the_rows() -> None:
     assert [(m.type, m.name, m.default) for m in cp.members] == [
         ("double", "wheel_rad", "0.05"), ("double", "track_width", "0.35"),
         ("double", "twist_limit_x", "1.2"), ("double", "twist_limit_y", "0.0"),
-        ("double", "twist_limit_z", "2.0"), ("bool", "lpf_enabled", "false"),
+        # vy's motion limits: the core's only, 0 (the drive has no lateral axis)
+        ("double", "accel_limit_y", "0.0"), ("double", "decel_limit_y", "0.0"),
+        ("double", "jerk_limit_y", "0.0"), ("double", "twist_limit_z", "2.0"),
+        ("double", "accel_limit_x", "1.5"), ("double", "decel_limit_x", "3.0"),
+        ("double", "jerk_limit_x", "20.0"), ("double", "accel_limit_z", "4.0"),
+        ("double", "decel_limit_z", "8.0"), ("double", "jerk_limit_z", "0.0"),
+        ("bool", "lpf_enabled", "false"),
         ("double", "lpf_cutoff_freq", "1.0"), ("bool", "wheel_mode_direct", "false"),
-        ("double", "input_frequency", "100.0"),
+        ("WheelSaturation", "wheel_saturation", "WheelSaturation::kScaleTwist"),
+        ("double", "saturation_margin", "0.0"), ("double", "input_frequency", "100.0"),
         ("std::uint32_t", "deadline_misses_to_inactive", "10U"),
         ("StreamLoss", "on_stream_loss", "StreamLoss::kInactive"),
         ("double", "wheels_reference_timeout", "0.5"), ("double", "sim_kp", "40.0"),
@@ -100,7 +108,8 @@ def test_core_params_members_follow_the_rows() -> None:
     assert any(c.condition == "std::isfinite(p.twist_limit_y) && p.twist_limit_y >= 0.0"
                for c in cp.checks)
     assert cp.safety == () and cp.postures == ()
-    assert [name for name, _ in cp.enums] == ["StreamLoss"]
+    assert cp.enums[0] == ("WheelSaturation", SATURATIONS)
+    assert [name for name, _ in cp.enums] == ["WheelSaturation", "StreamLoss"]
 
 
 def test_posture_defaults_are_padded_rows() -> None:
@@ -112,7 +121,8 @@ def test_posture_defaults_are_padded_rows() -> None:
     rest = cp.postures[0]
     assert rest.durations[1] == "0.0"  # a segment it does not have: unused
     assert len(cp.default_config) == len(v.joints) == 8
-    assert [e[0] for e in cp.enums] == ["StreamLoss", "OdometrySource", "CriticalStrategy"]
+    assert [e[0] for e in cp.enums] == ["WheelSaturation", "StreamLoss", "OdometrySource",
+                                        "CriticalStrategy"]
     assert [m.name for m in cp.safety][:3] == ["enabled", "temp_warning_threshold",
                                                "temp_critical_threshold"]
 

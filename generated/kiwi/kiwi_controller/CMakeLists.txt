@@ -16,6 +16,7 @@ set(THIS_PACKAGE_DEPENDS
   control_msgs
   geometry_msgs
   nav_msgs
+  std_msgs
   std_srvs
   tf2_msgs
   pi3hat_moteus_int_msgs
@@ -76,6 +77,7 @@ if(BUILD_TESTING)
     test/test_config.cpp
     test/test_kinematics.cpp
     test/test_twist.cpp
+    test/test_wheel_saturation.cpp
     test/test_wheel_modes.cpp
     test/test_odometry.cpp
   )

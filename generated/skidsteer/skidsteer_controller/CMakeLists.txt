@@ -14,6 +14,7 @@ endif()
 # reported at the first layer that is not installed.
 set(THIS_PACKAGE_DEPENDS
   geometry_msgs
+  std_msgs
   std_srvs
   pi3hat_moteus_int_msgs
   rclcpp
@@ -73,6 +74,8 @@ if(BUILD_TESTING)
     test/test_config.cpp
     test/test_kinematics.cpp
     test/test_twist.cpp
+    test/test_motion_limits.cpp
+    test/test_wheel_saturation.cpp
     test/test_wheel_modes.cpp
   )
   target_include_directories(test_skidsteer_core PRIVATE include test)

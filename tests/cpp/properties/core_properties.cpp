@@ -28,7 +28,8 @@
 //   joint_velocity_limits     |joint velocity| <= kVelocityLimit, every mode
 //   joint_effort_limits       |joint effort| (and |sim_effort|) <= kEffortLimit
 //   wheel_rate_bound          IK mode: |wheel rate_i| <= sum_j |ik[i][j]| * twist_limit_j (filter
-//                             included); direct: |rate_i| <= kWheelVelocityLimit
+//                             included); every mode: |rate_i| <= kWheelSaturationLimit_i (1 -
+//                             wheel_saturation_margin) <= kWheelVelocityLimit_i
 //   transition_wheels_held    TRANSITION: wheels velocity 0, kd 1, kp 1 at the locked position
 //                             (posture lock_wheels) or kp 0 at the measured one
 //   trajectory_rate_limit     between two cycles of one trajectory (a posture transition or the
@@ -45,8 +46,9 @@
 //   transition_diagram        every mode change has its cause: I->A activate (NORMAL); ->T a
 //                             posture (not CRITICAL/DAMPING/STOPPED); T->A the trajectory time;
 //                             A->I emergency, deadline (IK mode, on_stream_loss inactive; stop
-//                             brakes to zero in ACTIVE) or CRITICAL; T->I emergency or
-//                             CRITICAL (never the deadline)
+//                             brakes to zero in ACTIVE), the end of the ramp down after it
+//                             (motion limits with a deceleration) or CRITICAL; T->I emergency
+//                             or CRITICAL (never the deadline)
 //   model_mode, model_wheel_mode, model_safety_state   the core's state equals the model's
 //   critical_forces_inactive  CRITICAL => INACTIVE that same cycle
 //   safety_keeps_inactive     DAMPING or STOPPED => INACTIVE
@@ -656,14 +658,19 @@ private:
       const auto & p = core.config().params;
       lim = {{p.twist_limit_x, p.twist_limit_y, p.twist_limit_z}};
     }
+    double margin = 0.0;  // wheel_saturation_margin (robots with wheels)
+    if constexpr (T::kWheelCommands) {
+      margin = core.config().params.saturation_margin;
+    }
     for (std::size_t i = 0; i < W; ++i) {
-      double bound = kWheelVelocityLimit[i];
+      double bound = std::min(kWheelVelocityLimit[i], kWheelSaturationLimit[i] * (1.0 - margin));
       if constexpr (T::kWheelModes) {
         const auto & ik = model_.kinematics().ik;  // J(q) in posture mode
         if (ik_mode) {
-          bound =
+          double twist_bound =
             std::abs(ik[i][0]) * lim[0] + std::abs(ik[i][1]) * lim[1] + std::abs(ik[i][2]) * lim[2];
-          bound += 1e-9 + 1e-15 * bound;
+          twist_bound += 1e-9 + 1e-15 * twist_bound;
+          bound = std::min(bound, twist_bound);
         }
       }
       if (!(std::abs(out.velocity[i]) <= bound)) {
@@ -874,7 +881,9 @@ private:
       }
       for (std::size_t i = 0; i < W; ++i) {
         const double e = m.expect.velocity[i];
-        if (cause.stale_twist && !m.lpf_enabled() && out.velocity[i] != 0.0) {
+        // motion limits: a deceleration ramps the stop down (the model's applied twist says)
+        const bool ramping = m.applied != std::array<double, 3>{};
+        if (cause.stale_twist && !m.lpf_enabled() && !ramping && out.velocity[i] != 0.0) {
           violation(
             "stale_twist_stops_wheels", "%s: velocity %.17g without a fresh twist", kMotorNames[i],
             out.velocity[i]);
@@ -931,7 +940,8 @@ private:
       } else if (b.mode == Mode::kTransition && mode == Mode::kActive) {
         allowed = cause.transition_done;  // the model: the stretched trajectory time elapsed
       } else if (b.mode == Mode::kActive && mode == Mode::kInactive) {
-        allowed = emergency || deadline_allows_stop(in, core) || safety == SafetyState::kCritical;
+        allowed = emergency || deadline_allows_stop(in, core) || cause.ramp_ended ||
+                  safety == SafetyState::kCritical;
       } else if (b.mode == Mode::kTransition && mode == Mode::kInactive) {
         allowed = emergency || safety == SafetyState::kCritical;
       }

@@ -163,6 +163,10 @@ core::Params OmnicarController::to_core(const Params & params)
   p.lpf_enabled = params.velocity_lpf.enabled;
   p.lpf_cutoff_freq = params.velocity_lpf.cutoff_freq;
   p.wheel_mode_direct = params.wheel_mode == "direct";
+  p.wheel_saturation = params.wheel_saturation == "clamp_wheels"
+                         ? core::WheelSaturation::kClampWheels
+                         : core::WheelSaturation::kScaleTwist;
+  p.saturation_margin = params.wheel_saturation_margin;
   p.input_frequency = static_cast<double>(params.input_frequency);
   p.deadline_misses_to_inactive =
     static_cast<std::uint32_t>(std::max<std::int64_t>(1, params.deadline_misses_to_inactive));
@@ -438,6 +442,22 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
     m.transforms[0].child_frame_id = base_frame_;
   }
   odom_tf_rt_->unlock();
+  limited_twist_publisher_ = node->create_publisher<geometry_msgs::msg::TwistStamped>(
+    "~/debug/limited_twist", rclcpp::SystemDefaultsQoS());
+  limited_twist_rt_ =
+    std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
+      limited_twist_publisher_);
+  limited_twist_rt_->lock();
+  {
+    geometry_msgs::msg::TwistStamped & m = limited_twist_rt_->msg_;
+    m.header.frame_id = "base_link";
+  }
+  limited_twist_rt_->unlock();
+  saturation_scale_publisher_ = node->create_publisher<std_msgs::msg::Float64>(
+    "~/debug/saturation_scale", rclcpp::SystemDefaultsQoS());
+  saturation_scale_rt_ =
+    std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::Float64>>(
+      saturation_scale_publisher_);
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -730,6 +750,20 @@ void OmnicarController::publish(
     m.transforms[0].transform.rotation.z = std::sin(0.5 * pose.yaw);
     m.transforms[0].transform.rotation.w = std::cos(0.5 * pose.yaw);
     odom_tf_rt_->unlockAndPublish();
+  }
+  if (limited_twist_rt_ && limited_twist_rt_->trylock()) {
+    geometry_msgs::msg::TwistStamped & m = limited_twist_rt_->msg_;
+    m.header.stamp = time;
+    const core::Twist & limited = core_.saturation().twist();
+    m.twist.linear.x = limited.vx;
+    m.twist.linear.y = limited.vy;
+    m.twist.angular.z = limited.wz;
+    limited_twist_rt_->unlockAndPublish();
+  }
+  if (saturation_scale_rt_ && saturation_scale_rt_->trylock()) {
+    std_msgs::msg::Float64 & m = saturation_scale_rt_->msg_;
+    m.data = core_.saturation().scale();
+    saturation_scale_rt_->unlockAndPublish();
   }
 }
 

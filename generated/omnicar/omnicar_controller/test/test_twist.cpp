@@ -38,14 +38,14 @@ core::Config config_with_loss(core::StreamLoss loss, bool filtered = false)
   return config;
 }
 
-/// ACTIVE at t = 0.01 with the twist filter off (the IK sees the clamped twist itself) and
-/// on_stream_loss `loss`.
+/// ACTIVE at t = 0.01 in the IK wheel mode with the twist filter off (the IK sees the clamped
+/// twist itself) and on_stream_loss `loss`.
 core::Core unfiltered(core::Commands & out, core::StreamLoss loss = core::StreamLoss::kInactive)
 {
   core::Core c(config_with_loss(loss));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   c.update(0.01, measured(), in, out);
   return c;
 }
@@ -278,7 +278,7 @@ TEST(Twist, ALimitOfZeroDisablesItsAxis)
   core::Core c(config);
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(0.01, measured(), in, out);
   in = core::Inputs{};
@@ -297,7 +297,7 @@ TEST(TwistFilter, FirstOrderStepOverTheMeasuredPeriod)
   core::Core c(config_with_filter(true, cutoff));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(1.0, measured(), in, out);  // the first ACTIVE cycle starts the filter at rest
   EXPECT_EQ(c.applied_twist().vx, 0.0);
@@ -328,7 +328,7 @@ TEST(TwistFilter, ALongGapOrAClockJumpRestartsIt)
   core::Core c(config_with_filter(true, 0.5));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(1.0, measured(), in, out);
   in = core::Inputs{};

@@ -19,6 +19,7 @@ namespace
 core::Config config_with_filter(bool enabled, double cutoff = 1.0)
 {
   core::Params p;
+  no_motion_limits(p);
   p.lpf_enabled = enabled;
   p.lpf_cutoff_freq = cutoff;
   core::Config config;
@@ -30,6 +31,7 @@ core::Config config_with_filter(bool enabled, double cutoff = 1.0)
 core::Config config_with_loss(core::StreamLoss loss, bool filtered = false)
 {
   core::Params p;
+  no_motion_limits(p);  // the wheels brake at once (the ramp has its own tests)
   p.lpf_enabled = filtered;
   p.on_stream_loss = loss;
   core::Config config;
@@ -38,14 +40,14 @@ core::Config config_with_loss(core::StreamLoss loss, bool filtered = false)
   return config;
 }
 
-/// ACTIVE at t = 0.01 with the twist filter off (the IK sees the clamped twist itself) and
-/// on_stream_loss `loss`.
+/// ACTIVE at t = 0.01 in the IK wheel mode with the twist filter off (the IK sees the clamped
+/// twist itself) and on_stream_loss `loss`.
 core::Core unfiltered(core::Commands & out, core::StreamLoss loss = core::StreamLoss::kInactive)
 {
   core::Core c(config_with_loss(loss));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   c.update(0.01, measured(), in, out);
   return c;
 }
@@ -255,6 +257,7 @@ TEST(Config, NewLimitsApplyToTheHeldTwist)
   c.update(0.02, measured(), in, out);
   EXPECT_DOUBLE_EQ(c.twist().vx, 1.2);
   core::Params p;
+  no_motion_limits(p);
   p.lpf_enabled = false;
   p.twist_limit_x = 0.1;
   core::Config slower;
@@ -270,6 +273,7 @@ TEST(Config, NewLimitsApplyToTheHeldTwist)
 TEST(Twist, ALimitOfZeroDisablesItsAxis)
 {
   core::Params p;
+  no_motion_limits(p);
   p.lpf_enabled = false;
   p.twist_limit_z = 0.0;
   core::Config config;
@@ -278,7 +282,7 @@ TEST(Twist, ALimitOfZeroDisablesItsAxis)
   core::Core c(config);
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(0.01, measured(), in, out);
   in = core::Inputs{};
@@ -297,7 +301,7 @@ TEST(TwistFilter, FirstOrderStepOverTheMeasuredPeriod)
   core::Core c(config_with_filter(true, cutoff));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(1.0, measured(), in, out);  // the first ACTIVE cycle starts the filter at rest
   EXPECT_EQ(c.applied_twist().vx, 0.0);
@@ -328,7 +332,7 @@ TEST(TwistFilter, ALongGapOrAClockJumpRestartsIt)
   core::Core c(config_with_filter(true, 0.5));
   c.reset(0.0, measured());
   core::Inputs in;
-  in.requests = core::kRequestActivate;
+  in.requests = kRequestActivateIk;
   core::Commands out;
   c.update(1.0, measured(), in, out);
   in = core::Inputs{};
@@ -345,6 +349,7 @@ TEST(TwistFilter, ALongGapOrAClockJumpRestartsIt)
 TEST(TwistFilter, ConfigRejectsACutoffOfZero)
 {
   core::Params p;
+  no_motion_limits(p);
   p.lpf_cutoff_freq = 0.0;
   core::Config config;
   const char * error = nullptr;
