@@ -3,8 +3,9 @@
 rclcpp and ros2_control are not published on PyPI. The generated CMakeLists finds its
 dependencies layer by layer (interfaces, client library, ros2_control), so configuring it
 against the PyPI prefix plus the built message package must find every interface package
-and stop, with CMake's own message, exactly at the first missing layer: rclcpp.
-Nothing is stubbed.
+PyPI serves and stop, with CMake's own message, exactly at the first package it does not
+serve: rclcpp, or before it an interface package of an enabled endpoint that has no wheel
+(tf2_msgs and control_msgs of the pose odometry). Nothing is stubbed.
 """
 
 from __future__ import annotations
@@ -32,6 +33,15 @@ def interface_packages(package: Path) -> list[str]:
     return names[:names.index("rclcpp")]
 
 
+def served() -> set[str]:
+    """The ROS packages the PyPI prefix holds (the lock's ros-jazzy-* wheels) and the messages
+    package the test builds."""
+    prefix = f"ros-{ros2env.ROS_DISTRO}-"
+    names = {pin.split("==")[0] for pin in ros2env.LOCK}
+    return {n.removeprefix(prefix).replace("-", "_") for n in names if n.startswith(prefix)} | {
+        "pi3hat_moteus_int_msgs"}
+
+
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_controller_configures_up_to_rclcpp(robot: str, ros2_venv: Path, tmp_path: Path,
                                             msg_prefix: Callable[[Path], Path]) -> None:
@@ -45,9 +55,11 @@ def test_controller_configures_up_to_rclcpp(robot: str, ros2_venv: Path, tmp_pat
     out = step.output
     assert not step.ok, "rclcpp was found: this environment can build more than expected"
     found = set(re.findall(r"Found (\w+): ", out))
+    layer = [*interface_packages(source), "rclcpp"]
+    stop = next(n for n in layer if n not in served())
     # std_msgs is found first as a dependency of the messages package: CMake reports it there
     # without a "Found std_msgs:" line.
-    assert {"ament_cmake", *interface_packages(source)} - {"std_msgs"} <= found, out
+    assert {"ament_cmake", *layer[:layer.index(stop)]} - {"std_msgs"} <= found, out
     missing = sorted(set(re.findall(r"provided by \"(\w+)\"", out)))
-    assert missing == ["rclcpp"], out
-    print(f"{robot}_controller: found {sorted(found)}; stops at {missing[0]} (not on PyPI)")
+    assert missing == [stop], out
+    print(f"{robot}_controller: found {sorted(found)}; stops at {stop} (not on PyPI)")
