@@ -14,7 +14,7 @@ kinematics). The odometry settings go to the odometry section (`publish.odometry
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -110,13 +110,16 @@ def _odometry(imp: _Import) -> tuple[Item, ...]:
     """The odometry section: frames, transform, rate and source (open_loop, else
     position_feedback: wheel positions or velocities; ros2_controllers' default is positions)."""
     items: list[Item] = []
-    for name, key in (("odom_frame_id", "odom_frame_id"), ("enable_odom_tf", "enable_odom_tf"),
-                      ("publish_rate", "publish_rate")):
+    # the names the odometry section shares with ros2_controllers, each with the values it takes
+    same: dict[str, Callable[[Any], bool]] = {
+        "odom_frame_id": lambda v: isinstance(v, str),
+        "enable_odom_tf": lambda v: isinstance(v, bool),
+        "publish_rate": lambda v: _number(v) is not None}
+    for name, accepts in same.items():
         value = imp.flat.get(name)
-        if isinstance(value, str if key == "odom_frame_id" else bool if key == "enable_odom_tf"
-                      else int | float) and not (key == "publish_rate" and _number(value) is None):
-            imp.mapped(name, f"odometry.{key}")
-            items.append(Item(key, yaml_value(value), name))
+        if accepts(value):
+            imp.mapped(name, f"odometry.{name}")
+            items.append(Item(name, yaml_value(value), name))
     open_loop, feedback = imp.flat.get("open_loop"), imp.flat.get("position_feedback")
     if open_loop is True or isinstance(feedback, bool):
         source = "open_loop" if open_loop is True else "position" if feedback else "velocity"

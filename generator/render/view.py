@@ -381,24 +381,28 @@ def _limits(robot: Robot, name: str) -> tuple[float, float, float, float]:
             inf if velocity is None else float(velocity), inf if effort is None else float(effort))
 
 
-def _saturation_limit(robot: Robot, name: str) -> float:
-    """The velocity limit [rad/s] the wheel saturation keeps for joint `name`, before the
-    margin (inf: neither the URDF nor the motor table limits it)."""
+def _saturation_limits(robot: Robot) -> dict[str, float]:
+    """Every motor's velocity limit [rad/s] the wheel saturation keeps, before the margin
+    (inf: neither the URDF nor the motor table limits it)."""
     table = {s.joint: s.limits.max_velocity for s in robot.hardware.motors}
-    vel = _limits(robot, name)[2]
-    limit = wheel_limit(vel if math.isfinite(vel) else None, table.get(name))
-    return math.inf if limit is None else limit
+    out = {}
+    for m in robot.motors:
+        vel = _limits(robot, m.name)[2]
+        limit = wheel_limit(vel if math.isfinite(vel) else None, table.get(m.name))
+        out[m.name] = math.inf if limit is None else limit
+    return out
 
 
-def _saturation_limits(robot: Robot) -> tuple[float, ...]:
+def _wheel_limits(robot: Robot) -> tuple[float, ...]:
     """Each wheel's limit as the controller applies it: less the margin."""
     keep = 1.0 - robot.wheels.saturation.margin
-    return tuple(_saturation_limit(robot, m.name) * keep for m in robot.motors
-                 if m.role == "wheel")
+    limits = _saturation_limits(robot)
+    return tuple(limits[m.name] * keep for m in robot.motors if m.role == "wheel")
 
 
 def _motors(robot: Robot) -> tuple[MotorView, ...]:
     encoders = [m.name for m in robot.motors if m.second_encoder]
+    saturation = _saturation_limits(robot)
     out = []
     for i, m in enumerate(robot.motors):
         lo, hi, vel, eff = _limits(robot, m.name)
@@ -406,7 +410,7 @@ def _motors(robot: Robot) -> tuple[MotorView, ...]:
         out.append(MotorView(i, m.name, m.role == "wheel",
                              encoders.index(m.name) if m.second_encoder else -1,
                              cpp_double(lo), cpp_double(hi), cpp_double(vel), cpp_double(eff),
-                             cpp_double(_saturation_limit(robot, m.name)),
+                             cpp_double(saturation[m.name]),
                              limits))
     return tuple(out)
 
@@ -560,7 +564,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         core_params=core_params(robot, rows, postures, max_segments),
         twist_stages=twist_stages(f),
         has_layout_svg=bool(kin.geometry),
-        saturation_case=saturation_case(kin, _saturation_limits(robot))
+        saturation_case=saturation_case(kin, _wheel_limits(robot))
         if f.twist else None,
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
