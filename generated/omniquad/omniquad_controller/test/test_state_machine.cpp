@@ -215,6 +215,8 @@ TEST(StateMachine, EveryStateAndEvent)
     M to;
   };
   constexpr bool kPostures = true;
+  // A stream loss deactivates a driving robot only with on_stream_loss: inactive (stop brakes).
+  const bool kLossDeactivates = core::Params{}.on_stream_loss == core::StreamLoss::kInactive;
   // Both wheel modes, whichever the description starts in: deadline misses deactivate in the
   // IK mode only.
   for (const core::WheelMode wheels : {core::WheelMode::kIk, core::WheelMode::kDirect}) {
@@ -230,7 +232,7 @@ TEST(StateMachine, EveryStateAndEvent)
       {M::kActive, Event::kActivate, M::kActive},
       {M::kActive, Event::kEmergency, M::kInactive},
       {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
-      {M::kActive, Event::kDeadlineMisses, ik ? M::kInactive : M::kActive},
+      {M::kActive, Event::kDeadlineMisses, ik && kLossDeactivates ? M::kInactive : M::kActive},
       {M::kActive, Event::kTwist, M::kActive},
       {M::kActive, Event::kReference, M::kActive},
       {M::kActive, Event::kWheelMode, M::kActive},

@@ -203,6 +203,8 @@ TEST(StateMachine, EveryStateAndEvent)
     M to;
   };
   constexpr bool kPostures = true;
+  // A stream loss deactivates a driving robot only with on_stream_loss: inactive (stop brakes).
+  constexpr bool kLossDeactivates = false;
   {
     constexpr bool ik = false;
     const Row rows[] = {
@@ -216,7 +218,7 @@ TEST(StateMachine, EveryStateAndEvent)
       {M::kActive, Event::kActivate, M::kActive},
       {M::kActive, Event::kEmergency, M::kInactive},
       {M::kActive, Event::kPosture, kPostures ? M::kTransition : M::kActive},
-      {M::kActive, Event::kDeadlineMisses, ik ? M::kInactive : M::kActive},
+      {M::kActive, Event::kDeadlineMisses, ik && kLossDeactivates ? M::kInactive : M::kActive},
       {M::kActive, Event::kTwist, M::kActive},
       {M::kActive, Event::kReference, M::kActive},
       {M::kActive, Event::kWheelMode, M::kActive},
