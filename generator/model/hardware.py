@@ -25,6 +25,10 @@ from generator.source.urdf import JointFact
 
 # --- interface sets ------------------------------------------------------------------------
 
+# (kind, command, interface, wheel) -> claimed: the rule of model/interface_use.py, which
+# knows the features; None here = everything the set lists (what the set can claim).
+Keep = Callable[[str, bool, str, bool], bool]
+
 HW_COMMANDS = ("position", "velocity", "effort", "kp_scale_value", "kd_scale_value")
 HW_MOTOR_STATES = ("position", "velocity", "effort", "temperature", "q_current", "package_loss")
 SIM_MOTOR_STATES = ("position", "velocity", "effort")
@@ -76,19 +80,22 @@ class InterfaceSet:
     # but position, velocity and effort.
     sim: bool = False
 
-    def states(self, kind: str) -> tuple[Field, ...]:
+    def states(self, kind: str, keep: Keep | None = None) -> tuple[Field, ...]:
         """The state interfaces of one component of `kind` (joint | second_encoder |
-        distributor | system), in claim order, with their core::State members."""
+        distributor | system) that `keep` claims, in claim order, with their core::State
+        members (the same for wheels and joints)."""
         names = {"joint": self.motor_states, "second_encoder": self.second_encoder_states,
                  "distributor": self.distributor_states, "system": self.system_states}[kind]
-        return tuple(Field(n, STATE_MEMBERS[kind][n]) for n in names)
+        return tuple(Field(n, STATE_MEMBERS[kind][n]) for n in names
+                     if keep is None or keep(kind, False, n, False))
 
-    def commands(self, wheel: bool) -> tuple[Field, ...]:
-        """The command interfaces of a wheel or joint motor, with their core::Commands
-        members."""
+    def commands(self, wheel: bool, keep: Keep | None = None) -> tuple[Field, ...]:
+        """The command interfaces of a wheel or joint motor that `keep` claims, with their
+        core::Commands members."""
         names = self.wheel_commands if wheel else self.joint_commands
         effort = SIM_EFFORT if self.sim else "effort"
-        return tuple(Field(n, effort if n == "effort" else COMMAND_MEMBERS[n]) for n in names)
+        return tuple(Field(n, effort if n == "effort" else COMMAND_MEMBERS[n]) for n in names
+                     if keep is None or keep("joint", True, n, wheel))
 
 
 STATE_KINDS = ("joint", "second_encoder", "distributor", "system")  # claim order
@@ -349,18 +356,26 @@ class Motor:
     second_encoder: bool
 
 
-def claims(iset: InterfaceSet, motors: tuple[Motor, ...],
-           distributors: tuple[str, ...]) -> tuple[Claim, ...]:
-    """Every interface a controller of `iset` claims, in the adapter's order: commands per
+def _every(kind: str, command: bool, interface: str, wheel: bool) -> bool:
+    return True
+
+
+def claims(iset: InterfaceSet, motors: tuple[Motor, ...], distributors: tuple[str, ...],
+           keep: Keep = _every) -> tuple[Claim, ...]:
+    """The interfaces of `iset` that `keep` claims, in the adapter's order: commands per
     motor; then states per motor, second encoders, distributors and the system."""
     out = [Claim(m.name, c, True, "joint", m.name) for m in motors
-           for c in (iset.wheel_commands if m.wheel else iset.joint_commands)]
-    out += [Claim(m.name, s, False, "joint", m.name) for m in motors for s in iset.motor_states]
+           for c in (iset.wheel_commands if m.wheel else iset.joint_commands)
+           if keep("joint", True, c, m.wheel)]
+    out += [Claim(m.name, s, False, "joint", m.name) for m in motors for s in iset.motor_states
+            if keep("joint", False, s, m.wheel)]
     out += [Claim(f"{m.name}_second_encoder", s, False, "second_encoder", m.name)
-            for m in motors if m.second_encoder for s in iset.second_encoder_states]
+            for m in motors if m.second_encoder for s in iset.second_encoder_states
+            if keep("second_encoder", False, s, m.wheel)]
     out += [Claim(d, s, False, "distributor") for d in distributors
-            for s in iset.distributor_states]
-    out += [Claim(iset.system, s, False, "system") for s in iset.system_states]
+            for s in iset.distributor_states if keep("distributor", False, s, False)]
+    out += [Claim(iset.system, s, False, "system") for s in iset.system_states
+            if keep("system", False, s, False)]
     return tuple(out)
 
 

@@ -12,7 +12,9 @@ from dataclasses import dataclass
 
 from generator.base.literals import yaml_double
 from generator.model import hardware as hw
+from generator.model import interface_use
 from generator.model.distros import DISTROS
+from generator.model.features import features
 from generator.model.robot import Robot
 
 
@@ -136,6 +138,7 @@ STATE_BLOCKS = {"joint": ("kMotorStateBase", "kNumMotors"),
 def state_groups(robot: Robot, legs_checked: bool) -> tuple[InterfaceGroup, ...]:
     """The state interfaces in claim order (hw.claims), one block per component kind."""
     iset = hw.INTERFACE_SETS[robot.hardware.interfaces]
+    keep = interface_use.keep(features(robot))
     sizes = {"joint": len(robot.motors),
              "second_encoder": sum(m.second_encoder for m in robot.motors),
              "distributor": len(robot.distributors), "system": 1}
@@ -144,7 +147,7 @@ def state_groups(robot: Robot, legs_checked: bool) -> tuple[InterfaceGroup, ...]
         base, count = STATE_BLOCKS[kind]
         fields = tuple(FieldView(f.member, k, legs_checked and kind == "joint" and
                                  f.interface == "position")
-                       for k, f in enumerate(iset.states(kind)))
+                       for k, f in enumerate(iset.states(kind, keep)))
         blocks.append((base, count, sizes[kind], "i", fields))
     return _groups(blocks)
 
@@ -152,10 +155,11 @@ def state_groups(robot: Robot, legs_checked: bool) -> tuple[InterfaceGroup, ...]
 def command_groups(robot: Robot) -> tuple[InterfaceGroup, ...]:
     """The command interfaces in claim order: the wheels' block, then the joints'."""
     iset = hw.INTERFACE_SETS[robot.hardware.interfaces]
+    keep = interface_use.keep(features(robot))
     wheels = sum(m.role == "wheel" for m in robot.motors)
 
     def fields(wheel: bool) -> tuple[FieldView, ...]:
-        return tuple(FieldView(f.member, k) for k, f in enumerate(iset.commands(wheel)))
+        return tuple(FieldView(f.member, k) for k, f in enumerate(iset.commands(wheel, keep)))
 
     return _groups([("kWheelCommandBase", "kNumWheels", wheels, "i", fields(True)),
                     ("kJointCommandBase", "kNumJoints", len(robot.motors) - wheels,
@@ -203,13 +207,12 @@ def _initial(robot: Robot, claim: hw.Claim) -> str:
 
 
 def hardware_rows(robot: Robot) -> tuple[hw.Motor, ...]:
-    return tuple(hw.Motor(m.name, m.role == "wheel", m.second_encoder) for m in robot.motors)
+    return interface_use.motor_rows(robot)
 
 
 def _claims(robot: Robot) -> tuple[hw.Claim, ...]:
     """What the controller claims (also the adapter's kCommandInterfaces/kStateInterfaces)."""
-    return hw.claims(hw.INTERFACE_SETS[robot.hardware.interfaces], hardware_rows(robot),
-                     robot.distributors)
+    return interface_use.claims(robot)
 
 
 def _listed(robot: Robot, plugin: str, params: tuple[tuple[str, str], ...]) -> TagView:

@@ -16,13 +16,13 @@ from generator import __version__
 from generator.base import naming
 from generator.base.literals import cpp_double, human, yaml_double
 from generator.kinematics.derive import Kinematics, Vector
-from generator.model import endpoints, hardware
+from generator.model import endpoints, hardware, interface_use
 from generator.model.features import Features, features
 from generator.model.robot import Robot
 from generator.model.wheel_saturation import wheel_limit
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
-from generator.render.hardware_view import HardwareView, hardware_rows, hardware_view
+from generator.render.hardware_view import HardwareView, hardware_view
 from generator.render.kinematics_view import (
     DriveParamView,
     FixedKinematicsView,
@@ -229,8 +229,10 @@ class ControllerView:
     distributors: tuple[str, ...]
     command_interfaces: tuple[InterfaceView, ...]
     state_interfaces: tuple[InterfaceView, ...]
-    motor_state_names: tuple[str, ...]
-    motor_command_names: tuple[str, ...]
+    motor_state_names: tuple[str, ...]  # claimed per motor (model/interface_use.py)
+    command_layout: str  # "wheels: position, ...; joints: ..." as claimed
+    claimed_uses: tuple[interface_use.UseRow, ...]  # the README's table of claimed interfaces
+    unclaimed_uses: tuple[interface_use.UseRow, ...]  # what the set lists but is not claimed
     postures: tuple[PostureView, ...]
     max_segments: int  # most segments (waypoints + target) of any posture
     safety: SafetyView | None  # None: no supervisor
@@ -417,9 +419,8 @@ def _motors(robot: Robot) -> tuple[MotorView, ...]:
 
 
 def _interfaces(robot: Robot) -> tuple[tuple[InterfaceView, ...], tuple[InterfaceView, ...]]:
-    """The claimed (command, state) interfaces: generator/model/hardware.py's claims of the set."""
-    claims = hardware.claims(hardware.INTERFACE_SETS[robot.hardware.interfaces],
-                             hardware_rows(robot), robot.distributors)
+    """The claimed (command, state) interfaces: generator/model/interface_use.py's rule."""
+    claims = interface_use.claims(robot)
     return (tuple(InterfaceView(c.component, c.interface) for c in claims if c.command),
             tuple(InterfaceView(c.component, c.interface) for c in claims if not c.command))
 
@@ -484,6 +485,9 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     p = kin.params
     postures, max_segments = postures_view(robot)
     f = features(robot)
+    iset = hardware.INTERFACE_SETS[robot.hardware.interfaces]
+    keep = interface_use.keep(f)
+    uses = interface_use.table(robot)
     safety = safety_view(robot, f)
     rows = parameters(robot, p, postures, safety)
     positions: dict[str, list[str]] = {}
@@ -523,8 +527,12 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         distributors=robot.distributors,
         command_interfaces=commands,
         state_interfaces=states,
-        motor_state_names=hardware.INTERFACE_SETS[robot.hardware.interfaces].motor_states,
-        motor_command_names=hardware.HW_COMMANDS,
+        motor_state_names=tuple(x.interface for x in iset.states("joint", keep)),
+        command_layout="; ".join(
+            f"{who}: {', '.join(x.interface for x in iset.commands(wheel, keep))}"
+            for who, wheel in (("wheels", True), ("joints", False))
+            if any((m.role == "wheel") == wheel for m in robot.motors)),
+        claimed_uses=uses[0], unclaimed_uses=uses[1],
         postures=postures,
         max_segments=max_segments,
         safety=safety,

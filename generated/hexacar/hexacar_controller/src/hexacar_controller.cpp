@@ -28,7 +28,7 @@ using controller_interface::CallbackReturn;
 using controller_interface::interface_configuration_type;
 using controller_interface::InterfaceConfiguration;
 
-/// Claimed command interfaces, in order (wheels: velocity, joints: effort).
+/// Claimed command interfaces, in order (per motor, wheels: velocity; README: what each is for).
 constexpr std::array<const char *, 6> kCommandInterfaces{{
   "LF_WHEEL_JNT/velocity",
   "LM_WHEEL_JNT/velocity",

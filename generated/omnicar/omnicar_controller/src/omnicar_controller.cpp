@@ -28,15 +28,24 @@ using controller_interface::CallbackReturn;
 using controller_interface::interface_configuration_type;
 using controller_interface::InterfaceConfiguration;
 
-/// Claimed command interfaces, in order (per motor: position, velocity, effort, kp_scale_value, kd_scale_value).
-constexpr std::array<const char *, 20> kCommandInterfaces{{
-  "LF_WHEEL_JNT/position",       "LF_WHEEL_JNT/velocity",       "LF_WHEEL_JNT/effort",
-  "LF_WHEEL_JNT/kp_scale_value", "LF_WHEEL_JNT/kd_scale_value", "LH_WHEEL_JNT/position",
-  "LH_WHEEL_JNT/velocity",       "LH_WHEEL_JNT/effort",         "LH_WHEEL_JNT/kp_scale_value",
-  "LH_WHEEL_JNT/kd_scale_value", "RF_WHEEL_JNT/position",       "RF_WHEEL_JNT/velocity",
-  "RF_WHEEL_JNT/effort",         "RF_WHEEL_JNT/kp_scale_value", "RF_WHEEL_JNT/kd_scale_value",
-  "RH_WHEEL_JNT/position",       "RH_WHEEL_JNT/velocity",       "RH_WHEEL_JNT/effort",
-  "RH_WHEEL_JNT/kp_scale_value", "RH_WHEEL_JNT/kd_scale_value",
+/// Claimed command interfaces, in order (per motor, wheels: position, velocity, kp_scale_value, kd_scale_value; README: what each is for).
+constexpr std::array<const char *, 16> kCommandInterfaces{{
+  "LF_WHEEL_JNT/position",
+  "LF_WHEEL_JNT/velocity",
+  "LF_WHEEL_JNT/kp_scale_value",
+  "LF_WHEEL_JNT/kd_scale_value",
+  "LH_WHEEL_JNT/position",
+  "LH_WHEEL_JNT/velocity",
+  "LH_WHEEL_JNT/kp_scale_value",
+  "LH_WHEEL_JNT/kd_scale_value",
+  "RF_WHEEL_JNT/position",
+  "RF_WHEEL_JNT/velocity",
+  "RF_WHEEL_JNT/kp_scale_value",
+  "RF_WHEEL_JNT/kd_scale_value",
+  "RH_WHEEL_JNT/position",
+  "RH_WHEEL_JNT/velocity",
+  "RH_WHEEL_JNT/kp_scale_value",
+  "RH_WHEEL_JNT/kd_scale_value",
 }};
 /// Claimed state interfaces, in order (per motor: position, velocity, effort, temperature, q_current, package_loss; then second encoders, distributors and the Pi3Hat system).
 constexpr std::array<const char *, 29> kStateInterfaces{{
@@ -58,7 +67,7 @@ constexpr std::size_t kDistributorStateBase =
   kSecondEncoderStateBase + 2 * core::kNumSecondEncoders;
 constexpr std::size_t kSystemStateBase = kDistributorStateBase + 3 * core::kNumDistributors;
 constexpr std::size_t kWheelCommandBase = 0;
-constexpr std::size_t kJointCommandBase = kWheelCommandBase + 5 * core::kNumWheels;
+constexpr std::size_t kJointCommandBase = kWheelCommandBase + 4 * core::kNumWheels;
 static_assert(kSystemStateBase + 2 == kStateInterfaces.size(), "state interface layout");
 static_assert(
   kJointCommandBase + 5 * core::kNumJoints == kCommandInterfaces.size(),
@@ -648,11 +657,10 @@ void OmnicarController::write_commands(const core::Commands & c)
 {
   bool ok = true;
   for (std::size_t i = 0; i < core::kNumWheels; ++i) {
-    ok = compat::write(command_interfaces_[kWheelCommandBase + 5 * i + 0], c.position[i]) && ok;
-    ok = compat::write(command_interfaces_[kWheelCommandBase + 5 * i + 1], c.velocity[i]) && ok;
-    ok = compat::write(command_interfaces_[kWheelCommandBase + 5 * i + 2], c.effort[i]) && ok;
-    ok = compat::write(command_interfaces_[kWheelCommandBase + 5 * i + 3], c.kp_scale[i]) && ok;
-    ok = compat::write(command_interfaces_[kWheelCommandBase + 5 * i + 4], c.kd_scale[i]) && ok;
+    ok = compat::write(command_interfaces_[kWheelCommandBase + 4 * i + 0], c.position[i]) && ok;
+    ok = compat::write(command_interfaces_[kWheelCommandBase + 4 * i + 1], c.velocity[i]) && ok;
+    ok = compat::write(command_interfaces_[kWheelCommandBase + 4 * i + 2], c.kp_scale[i]) && ok;
+    ok = compat::write(command_interfaces_[kWheelCommandBase + 4 * i + 3], c.kd_scale[i]) && ok;
   }
   if (!ok) {
     ++write_failures_;

@@ -222,7 +222,6 @@
         <joint name="LF_WHEEL_JNT">
           <command_interface name="position"/>
           <command_interface name="velocity"/>
-          <command_interface name="effort"/>
           <command_interface name="kp_scale_value"/>
           <command_interface name="kd_scale_value"/>
           <state_interface name="position">
@@ -247,7 +246,6 @@
         <joint name="LH_WHEEL_JNT">
           <command_interface name="position"/>
           <command_interface name="velocity"/>
-          <command_interface name="effort"/>
           <command_interface name="kp_scale_value"/>
           <command_interface name="kd_scale_value"/>
           <state_interface name="position">
@@ -272,7 +270,6 @@
         <joint name="RF_WHEEL_JNT">
           <command_interface name="position"/>
           <command_interface name="velocity"/>
-          <command_interface name="effort"/>
           <command_interface name="kp_scale_value"/>
           <command_interface name="kd_scale_value"/>
           <state_interface name="position">
@@ -297,7 +294,6 @@
         <joint name="RH_WHEEL_JNT">
           <command_interface name="position"/>
           <command_interface name="velocity"/>
-          <command_interface name="effort"/>
           <command_interface name="kp_scale_value"/>
           <command_interface name="kd_scale_value"/>
           <state_interface name="position">

@@ -1022,7 +1022,6 @@
     <joint name="LF_WHEEL_JNT">
       <command_interface name="position"/>
       <command_interface name="velocity"/>
-      <command_interface name="effort"/>
       <command_interface name="kp_scale_value"/>
       <command_interface name="kd_scale_value"/>
       <state_interface name="position">
@@ -1047,7 +1046,6 @@
     <joint name="LH_WHEEL_JNT">
       <command_interface name="position"/>
       <command_interface name="velocity"/>
-      <command_interface name="effort"/>
       <command_interface name="kp_scale_value"/>
       <command_interface name="kd_scale_value"/>
       <state_interface name="position">
@@ -1072,7 +1070,6 @@
     <joint name="RF_WHEEL_JNT">
       <command_interface name="position"/>
       <command_interface name="velocity"/>
-      <command_interface name="effort"/>
       <command_interface name="kp_scale_value"/>
       <command_interface name="kd_scale_value"/>
       <state_interface name="position">
@@ -1097,7 +1094,6 @@
     <joint name="RH_WHEEL_JNT">
       <command_interface name="position"/>
       <command_interface name="velocity"/>
-      <command_interface name="effort"/>
       <command_interface name="kp_scale_value"/>
       <command_interface name="kd_scale_value"/>
       <state_interface name="position">

@@ -602,7 +602,6 @@
         <joint name="LF_WHEEL_JNT">
           <command_interface name="position"/>
           <command_interface name="velocity"/>
-          <command_interface name="effort"/>
           <command_interface name="kp_scale_value"/>
           <command_interface name="kd_scale_value"/>
           <state_interface name="position">
@@ -627,7 +626,6 @@
         <joint name="LH_WHEEL_JNT">
           <command_interface name="position"/>
           <command_interface name="velocity"/>
-          <command_interface name="effort"/>
           <command_interface name="kp_scale_value"/>
           <command_interface name="kd_scale_value"/>
           <state_interface name="position">
@@ -652,7 +650,6 @@
         <joint name="RF_WHEEL_JNT">
           <command_interface name="position"/>
           <command_interface name="velocity"/>
-          <command_interface name="effort"/>
           <command_interface name="kp_scale_value"/>
           <command_interface name="kd_scale_value"/>
           <state_interface name="position">
@@ -677,7 +674,6 @@
         <joint name="RH_WHEEL_JNT">
           <command_interface name="position"/>
           <command_interface name="velocity"/>
-          <command_interface name="effort"/>
           <command_interface name="kp_scale_value"/>
           <command_interface name="kd_scale_value"/>
           <state_interface name="position">

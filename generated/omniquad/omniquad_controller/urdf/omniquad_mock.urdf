@@ -385,7 +385,6 @@
     <joint name="LF_WHEEL_JNT">
       <command_interface name="position"/>
       <command_interface name="velocity"/>
-      <command_interface name="effort"/>
       <command_interface name="kp_scale_value"/>
       <command_interface name="kd_scale_value"/>
       <state_interface name="position">
@@ -410,7 +409,6 @@
     <joint name="LH_WHEEL_JNT">
       <command_interface name="position"/>
       <command_interface name="velocity"/>
-      <command_interface name="effort"/>
       <command_interface name="kp_scale_value"/>
       <command_interface name="kd_scale_value"/>
       <state_interface name="position">
@@ -435,7 +433,6 @@
     <joint name="RF_WHEEL_JNT">
       <command_interface name="position"/>
       <command_interface name="velocity"/>
-      <command_interface name="effort"/>
       <command_interface name="kp_scale_value"/>
       <command_interface name="kd_scale_value"/>
       <state_interface name="position">
@@ -460,7 +457,6 @@
     <joint name="RH_WHEEL_JNT">
       <command_interface name="position"/>
       <command_interface name="velocity"/>
-      <command_interface name="effort"/>
       <command_interface name="kp_scale_value"/>
       <command_interface name="kd_scale_value"/>
       <state_interface name="position">

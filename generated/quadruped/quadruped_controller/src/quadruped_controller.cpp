@@ -28,7 +28,7 @@ using controller_interface::CallbackReturn;
 using controller_interface::interface_configuration_type;
 using controller_interface::InterfaceConfiguration;
 
-/// Claimed command interfaces, in order (per motor: position, velocity, effort, kp_scale_value, kd_scale_value).
+/// Claimed command interfaces, in order (per motor, joints: position, velocity, effort, kp_scale_value, kd_scale_value; README: what each is for).
 constexpr std::array<const char *, 60> kCommandInterfaces{{
   "LF_HAA/position",       "LF_HAA/velocity",       "LF_HAA/effort",
   "LF_HAA/kp_scale_value", "LF_HAA/kd_scale_value", "LF_HFE/position",
@@ -149,7 +149,7 @@ constexpr std::size_t kDistributorStateBase =
   kSecondEncoderStateBase + 2 * core::kNumSecondEncoders;
 constexpr std::size_t kSystemStateBase = kDistributorStateBase + 3 * core::kNumDistributors;
 constexpr std::size_t kWheelCommandBase = 0;
-constexpr std::size_t kJointCommandBase = kWheelCommandBase + 5 * core::kNumWheels;
+constexpr std::size_t kJointCommandBase = kWheelCommandBase + 4 * core::kNumWheels;
 static_assert(kSystemStateBase + 2 == kStateInterfaces.size(), "state interface layout");
 static_assert(
   kJointCommandBase + 5 * core::kNumJoints == kCommandInterfaces.size(),
