@@ -98,7 +98,16 @@ def members(header: str, cls: str) -> str:
     start = re.search(r"^\s*core::Core core_;", body, re.M)
     if start is None:
         raise ExtractError("member `core::Core core_;` not found")
-    kept = [line for line in body[start.start():].splitlines()
+    # A declaration clang-format split over lines is one statement: dropped or kept whole.
+    statements: list[str] = []
+    pending = ""
+    for line in body[start.start():].splitlines():
+        pending = f"{pending} {line.strip()}" if pending else line
+        code = line.split("//")[0].strip()  # members hold no "//" in a string
+        if not code or code.endswith((";", "{", "}", ":")):
+            statements.append(pending)
+            pending = ""
+    kept = [line for line in statements + ([pending] if pending else [])
             if not any(d in line for d in _DROP)]
     return textwrap.dedent("\n".join(kept)) + "\n"
 
@@ -170,14 +179,15 @@ namespace {robot}_controller
 {{
 namespace compat
 {{
+// ros2_compat.hpp's Jazzy branch: get_optional() / bool set_value(), each a try-lock of the
+// handle's std::shared_mutex (ros_fakes.hpp models their cost).
 inline std::optional<double> read(const bench::StateHandle & interface)
 {{
-  return *interface.value;
+  return interface.get_optional();
 }}
 inline bool write(bench::CommandHandle & interface, double value)
 {{
-  *interface.value = value;
-  return true;
+  return interface.set_value(value);
 }}
 }}  // namespace compat
 

@@ -150,8 +150,12 @@ std::vector<std::string> Controller::command_interface_names() const
       names.push_back(jnt + "/" + (wheel ? VELOCITY : EFFORT));
       continue;
     }
+    const bool wheel =
+      std::find(wheel_joints_.begin(), wheel_joints_.end(), jnt) != wheel_joints_.end();
     for (const char * i : {POSITION, VELOCITY, EFFORT, KP_SCALE, KD_SCALE}) {
-      names.push_back(jnt + "/" + i);
+      if (!(wheel && i == EFFORT)) {  // a wheel's feedforward torque is 0: not claimed
+        names.push_back(jnt + "/" + i);
+      }
     }
   }
   return names;
@@ -239,7 +243,7 @@ void Controller::set_command(const std::string & key, double value)
 {
   auto it = cmd_idx_.find(key);
   if (it != cmd_idx_.end()) {
-    (*command_interfaces_)[it->second].set_value(value);
+    (void)(*command_interfaces_)[it->second].set_value(value);  // refused: retried next cycle
   }
 }
 
@@ -274,7 +278,9 @@ void Controller::command_motor(
   if (!params_.sim) {
     set_command(jnt + "/" + POSITION, pos);
     set_command(jnt + "/" + VELOCITY, vel);
-    set_command(jnt + "/" + EFFORT, eff);
+    if (!wheel) {
+      set_command(jnt + "/" + EFFORT, eff);
+    }
     set_command(jnt + "/" + KP_SCALE, kp);
     set_command(jnt + "/" + KD_SCALE, kd);
   } else if (wheel) {

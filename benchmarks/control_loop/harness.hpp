@@ -173,13 +173,22 @@ void publish_reference_sequence(A &, long)
 {
 }
 
-template <class Handle, class Values>
-std::vector<Handle> make_handles(const std::vector<std::string> & names, Values & values)
+/// The loans of `names`: one hardware Handle per interface (in `hardware`, which must outlive
+/// them) over values[i], and the loaned interface the controller gets.
+template <class Loaned, class Values>
+std::vector<Loaned> make_handles(
+  const std::vector<std::string> & names, Values & values, Handles & hardware)
 {
-  std::vector<Handle> handles;
+  std::vector<Loaned> handles;
   for (std::size_t i = 0; i < names.size(); ++i) {
     auto [prefix, interface] = split_name(names[i]);
-    handles.push_back(Handle{prefix, interface, &values[i]});
+    // the state values are the hardware's: its handles point at them (read-only for states)
+    hardware.emplace_back(const_cast<double *>(&values[i]));
+    Loaned loaned;
+    loaned.prefix = prefix;
+    loaned.interface = interface;
+    loaned.handle = &hardware.back();
+    handles.push_back(std::move(loaned));
   }
   return handles;
 }
@@ -199,8 +208,8 @@ public:
   explicit GeneratedDriver(const std::vector<double> & state)
   : a_(std::make_unique<Adapter>()), commands_(R::command_names().size(), kSentinel)
   {
-    a_->state_interfaces_ = make_handles<StateHandle>(R::state_names(), state);
-    a_->command_interfaces_ = make_handles<CommandHandle>(R::command_names(), commands_);
+    a_->state_interfaces_ = make_handles<StateHandle>(R::state_names(), state, hardware_);
+    a_->command_interfaces_ = make_handles<CommandHandle>(R::command_names(), commands_, hardware_);
     typename R::Config config{};
     const char * error = "";
     if (!make_config(R::core_params(kVariants[0]), config, &error)) {
@@ -291,6 +300,7 @@ public:
 private:
   std::unique_ptr<Adapter> a_;
   std::vector<double> commands_;
+  Handles hardware_;  // the hardware's handles behind the loans
 };
 
 template <class R>
@@ -316,8 +326,8 @@ public:
                    "generated adapter\n", R::kName);
       std::abort();
     }
-    states_ = make_handles<StateHandle>(R::state_names(), state);
-    command_handles_ = make_handles<CommandHandle>(R::command_names(), commands_);
+    states_ = make_handles<StateHandle>(R::state_names(), state, hardware_);
+    command_handles_ = make_handles<CommandHandle>(R::command_names(), commands_, hardware_);
   }
 
   void activate(double now) { controller_.on_activate(states_, command_handles_, now); }
@@ -343,6 +353,7 @@ public:
 private:
   generic::Controller controller_;
   std::vector<double> commands_;
+  Handles hardware_;  // the hardware's handles behind the loans
   std::vector<StateHandle> states_;
   std::vector<CommandHandle> command_handles_;
 };
@@ -354,8 +365,8 @@ public:
   explicit MinimalDriver(const std::vector<double> & state)
   : m_(std::make_unique<minimal::Omniquad>()), commands_(R::command_names().size(), kSentinel)
   {
-    m_->states = make_handles<StateHandle>(R::state_names(), state);
-    m_->commands = make_handles<CommandHandle>(R::command_names(), commands_);
+    m_->states = make_handles<StateHandle>(R::state_names(), state, hardware_);
+    m_->commands = make_handles<CommandHandle>(R::command_names(), commands_, hardware_);
   }
   void activate(double now) { m_->activate(now); }
   void request(Request r)
@@ -378,6 +389,7 @@ public:
 private:
   std::unique_ptr<minimal::Omniquad> m_;
   std::vector<double> commands_;
+  Handles hardware_;  // the hardware's handles behind the loans
 };
 
 template <class Driver>
@@ -693,6 +705,20 @@ void register_robot()
                           return true;
                         }});
     return;
+  }
+  // The generic controller knows the four mecanum corners and the two differential sides only
+  // (omni_controller's wheel slots): a robot with other slots (hexacar's middle pair) is timed
+  // without it.
+  for (const auto & slot : R::generic_params(kVariants[0]).wheel_joints) {
+    static const std::set<std::string> kSlots{"LF", "LH", "RF", "RH", "LEFT", "RIGHT"};
+    if (kSlots.count(slot.first) == 0) {
+      checks().push_back({std::string(R::kName) + " generic", [](std::size_t) {
+                            std::printf("NOTE %s: wheel slots the generic controller does not "
+                                        "model, timed only\n", R::kName);
+                            return true;
+                          }});
+      return;
+    }
   }
   register_variant<R, GenericDriver>("generic");
   checks().push_back({std::string(R::kName) + " with parameter changes", [](std::size_t n) {

@@ -29,7 +29,9 @@ class Omniquad
 {
 public:
   // Layout of the loaned interfaces (the generated adapter's claim order).
-  static constexpr int kWheels = 4, kJoints = 8, kMotors = 12, kStates = 88, kCommands = 60;
+  static constexpr int kWheels = 4, kJoints = 8, kMotors = 12, kStates = 88, kCommands = 56;
+  // Per wheel: position, velocity, kp_scale, kd_scale (no effort); per joint all five.
+  static constexpr int kWheelStride = 4, kJointStride = 5;
   static constexpr double kWheelRad = 0.05, kLx = 0.252043386958, kLy = 0.188;
   static constexpr double kMecanumAngle = 135.0;
   static constexpr double kWheelSign[kWheels] = {-1.0, -1.0, 1.0, 1.0};  // LF LH RF RH
@@ -219,19 +221,19 @@ public:
         twist_[0] = twist_[1] = twist_[2] = 0.0;
       }
       for (int i = 0; i < kWheels; ++i) {
-        *c[i * 5 + 0].value = last_[i * 6];
-        *c[i * 5 + 1].value = ik_[i][0] * twist_[0] + ik_[i][1] * twist_[1] + ik_[i][2] * twist_[2];
-        *c[i * 5 + 2].value = 0.0;
-        *c[i * 5 + 3].value = 0.0;
-        *c[i * 5 + 4].value = 1.0;
+        put(c[i * kWheelStride + 0], last_[i * 6]);
+        put(c[i * kWheelStride + 1], ik_[i][0] * twist_[0] + ik_[i][1] * twist_[1] + ik_[i][2] * twist_[2]);
+        
+        put(c[i * kWheelStride + 2], 0.0);
+        put(c[i * kWheelStride + 3], 1.0);
       }
       for (int j = 0; j < kJoints; ++j) {
-        const int m = (kWheels + j) * 5;
-        *c[m + 0].value = std::min(std::max(ref_pos_[j], kLower[j]), kUpper[j]);
-        *c[m + 1].value = std::min(std::max(ref_vel_[j], -kVelLimit), kVelLimit);
-        *c[m + 2].value = std::min(std::max(ref_eff_[j], -kEffLimit), kEffLimit);
-        *c[m + 3].value = std::min(std::max(ref_kp_[j], 0.0), 1.0);
-        *c[m + 4].value = std::min(std::max(ref_kd_[j], 0.0), 1.0);
+        const int m = kWheels * kWheelStride + j * kJointStride;
+        put(c[m + 0], std::min(std::max(ref_pos_[j], kLower[j]), kUpper[j]));
+        put(c[m + 1], std::min(std::max(ref_vel_[j], -kVelLimit), kVelLimit));
+        put(c[m + 2], std::min(std::max(ref_eff_[j], -kEffLimit), kEffLimit));
+        put(c[m + 3], std::min(std::max(ref_kp_[j], 0.0), 1.0));
+        put(c[m + 4], std::min(std::max(ref_kd_[j], 0.0), 1.0));
       }
     } else if (mode_ == kHoming) {
       const double elapsed = std::max(0.0, now - homing_start_);
@@ -243,23 +245,23 @@ public:
       const double b = s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
       const double br = 30.0 * s * s * (1.0 - s) * (1.0 - s);
       for (int i = 0; i < kWheels; ++i) {
-        *c[i * 5 + 0].value = lock_[i];
-        *c[i * 5 + 1].value = 0.0;
-        *c[i * 5 + 2].value = 0.0;
-        *c[i * 5 + 3].value = 1.0;
-        *c[i * 5 + 4].value = 1.0;
+        put(c[i * kWheelStride + 0], lock_[i]);
+        put(c[i * kWheelStride + 1], 0.0);
+        
+        put(c[i * kWheelStride + 2], 1.0);
+        put(c[i * kWheelStride + 3], 1.0);
       }
       for (int j = 0; j < kJoints; ++j) {
         const double from = first ? from_[j] : kQm[j];
         const double to = first ? kQm[j] : kQf[j];
-        const int m = (kWheels + j) * 5;
-        *c[m + 0].value =
-          done ? kQf[j] : std::min(std::max(from + (to - from) * b, kLower[j]), kUpper[j]);
-        *c[m + 1].value =
-          done ? 0.0 : std::min(std::max((to - from) * br / duration, -kVelLimit), kVelLimit);
-        *c[m + 2].value = 0.0;
-        *c[m + 3].value = 1.0;
-        *c[m + 4].value = 1.0;
+        const int m = kWheels * kWheelStride + j * kJointStride;
+        put(c[m + 0],
+          done ? kQf[j] : std::min(std::max(from + (to - from) * b, kLower[j]), kUpper[j]));
+        put(c[m + 1],
+          done ? 0.0 : std::min(std::max((to - from) * br / duration, -kVelLimit), kVelLimit));
+        put(c[m + 2], 0.0);
+        put(c[m + 3], 1.0);
+        put(c[m + 4], 1.0);
       }
       if (done) {
         mode_ = kActive;
@@ -273,12 +275,19 @@ public:
         consecutive_ = 0;  // misses while homing do not count
       }
     } else {
-      for (int i = 0; i < kMotors; ++i) {
-        *c[i * 5 + 0].value = 0.0;
-        *c[i * 5 + 1].value = 0.0;
-        *c[i * 5 + 2].value = 0.0;
-        *c[i * 5 + 3].value = 0.0;
-        *c[i * 5 + 4].value = 1.0;
+      for (int i = 0; i < kWheels; ++i) {
+        put(c[i * kWheelStride + 0], 0.0);
+        put(c[i * kWheelStride + 1], 0.0);
+        put(c[i * kWheelStride + 2], 0.0);
+        put(c[i * kWheelStride + 3], 1.0);
+      }
+      for (int j = 0; j < kJoints; ++j) {
+        const int m = kWheels * kWheelStride + j * kJointStride;
+        put(c[m + 0], 0.0);
+        put(c[m + 1], 0.0);
+        put(c[m + 2], 0.0);
+        put(c[m + 3], 0.0);
+        put(c[m + 4], 1.0);
       }
     }
     published_mode_.store(mode_, std::memory_order_release);
@@ -287,11 +296,14 @@ public:
   int mode() const { return mode_; }
 
 private:
+  /// A loaned command write (Jazzy: try-locked; a refused write is retried next cycle).
+  static void put(bench::CommandHandle & c, double value) { (void)c.set_value(value); }
+
   void sample()
   {
     const bench::StateHandle * s = states.data();
     for (int i = 0; i < kStates; ++i) {
-      const double v = *s[i].value;
+      const double v = s[i].get_value();  // NaN when the try-lock fails
       if (std::isfinite(v)) last_[i] = v;
     }
   }

@@ -41,6 +41,9 @@ from generation_support import (
     package_dir,
 )
 
+from generator.model.features import features
+from generator.pipeline import describe
+
 pytestmark = pytest.mark.cpp
 
 WORKERS = 2
@@ -169,6 +172,57 @@ def adapter_runs(synthetic_packages: dict[str, Path],
 
     with ThreadPoolExecutor(max_workers=WORKERS) as pool:
         return dict(zip(packages, pool.map(run, packages), strict=True))
+
+
+def expected_claims(robot_dir: Path) -> tuple[list[str], list[str]]:
+    """(commands, states) the controller of a description must claim, from its features, by
+    the rules of generator/model/interface_use.py restated here: a wheel's effort command
+    never (the pi3hat plugin sends its initial 0); package loss and the Pi3Hat system states
+    with ~/performance; distributor current and temperature with ~/distributors_state, the
+    voltage also for the safety supervisor; second encoders where declared; temperatures and
+    currents always (~/joints_state carries them)."""
+    described = describe(robot_dir)
+    assert described.robot is not None
+    r = described.robot
+    f = features(r)
+    commands: list[str] = []
+    states: list[str] = []
+    if f.sim:
+        for m in r.motors:
+            commands.append(f"{m.name}/" + ("velocity" if m.role == "wheel" else "effort"))
+        for m in r.motors:
+            states += [f"{m.name}/{s}" for s in ("position", "velocity", "effort")]
+        return commands, states
+    for m in r.motors:
+        wheel = m.role == "wheel"
+        commands += [f"{m.name}/{c}" for c in ("position", "velocity", "effort",
+                                                "kp_scale_value", "kd_scale_value")
+                     if not (wheel and c == "effort")]
+    for m in r.motors:
+        states += [f"{m.name}/{s}" for s in ("position", "velocity", "effort", "temperature",
+                                               "q_current")]
+        states += [f"{m.name}/package_loss"] if f.performance else []
+    states += [f"{m.name}_second_encoder/{s}" for m in r.motors if m.second_encoder
+               for s in ("position", "velocity")]
+    for d in r.distributors:
+        states += [f"{d}/voltage"] if f.distributor_states or f.safety else []
+        states += [f"{d}/{s}" for s in ("current", "temperature") if f.distributor_states]
+    states += [f"Pi3Hat/{s}" for s in ("validity_loss", "cycle_duration") if f.performance]
+    return commands, states
+
+
+@pytest.mark.parametrize("robot", [*ROBOT_NAMES, *SYNTHETIC])
+def test_the_adapter_claims_what_its_features_use(
+        robot: str, adapter_runs: dict[str, Compiled], tmp_path: Path) -> None:
+    ran = adapter_runs[robot]
+    assert ran.ok, ran.log[-4000:]
+    robot_dir = ROBOTS / robot if robot in ROBOT_NAMES else synthetic_robot(robot, tmp_path)
+    commands, states = expected_claims(robot_dir)
+    lines = ran.log.splitlines()
+    assert [x.removeprefix("claimed command ") for x in lines
+            if x.startswith("claimed command ")] == commands
+    assert [x.removeprefix("claimed state ") for x in lines
+            if x.startswith("claimed state ")] == states
 
 
 @pytest.mark.parametrize("robot", [*ROBOT_NAMES, *SYNTHETIC])

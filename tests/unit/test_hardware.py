@@ -91,9 +91,10 @@ def test_the_adapter_layout_of_omniquad() -> None:
     commands = command_groups(robot("omniquad"))
     assert [(g.base, g.start, g.size, g.motor) for g in commands] == [
         ("kWheelCommandBase", "0", 4, "i"),
-        ("kJointCommandBase", "kWheelCommandBase + 5 * core::kNumWheels", 8,
+        ("kJointCommandBase", "kWheelCommandBase + 4 * core::kNumWheels", 8,
          "core::kNumWheels + i")]
-    assert len(v.command_interfaces) == 5 * 4 + 5 * 8
+    # a wheel's effort command is not claimed (model/interface_use.py)
+    assert len(v.command_interfaces) == 4 * 4 + 5 * 8
 
 
 def test_the_adapter_layout_of_a_sim_robot() -> None:

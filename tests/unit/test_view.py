@@ -32,7 +32,7 @@ def test_motors_are_the_wheels_then_the_joints() -> None:
 
 def test_claimed_interfaces() -> None:
     v = view("omnicar")  # 4 wheels, one distributor, pi3hat interfaces
-    assert len(v.command_interfaces) == 4 * 5
+    assert len(v.command_interfaces) == 4 * 4  # no wheel effort (model/interface_use.py)
     assert len(v.state_interfaces) == 4 * 6 + 3 + 2
     assert v.command_interfaces[0].full == "LF_WHEEL_JNT/position"
     assert v.state_interfaces[-1].full == "Pi3Hat/cycle_duration"

@@ -66,6 +66,12 @@ int main()
   if (controller.on_deactivate(state) != CallbackReturn::SUCCESS) {
     return fail("on_deactivate");
   }
+  for (const std::string & name : commands) {
+    std::printf("claimed command %s\n", name.c_str());
+  }
+  for (const std::string & name : states) {
+    std::printf("claimed state %s\n", name.c_str());
+  }
   std::printf("adapter smoke: %zu command and %zu state interfaces, 500 cycles\n", commands.size(),
               states.size());
   return 0;
