@@ -173,7 +173,8 @@ def run_control_loop(binary: Path, repetitions: int, min_time: float,
                      check_cycles: int) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "bench.json"
-        cmd = [*pin_prefix(), str(binary), f"--check-cycles={check_cycles}",
+        check = f"--check-cycles={check_cycles}" if check_cycles > 0 else "--skip-check"
+        cmd = [*pin_prefix(), str(binary), check,
                f"--benchmark_repetitions={repetitions}", f"--benchmark_min_time={min_time}",
                "--benchmark_enable_random_interleaving=true",
                f"--benchmark_out={out}", "--benchmark_out_format=json"]
@@ -253,7 +254,9 @@ def _group(file: str) -> str:
         return "core.hpp (generated core)"
     if "/robots/bench_" in file:
         return "adapter (generated .cpp, pasted)"
-    if file.endswith(("ros_fakes.hpp", "realtime_buffer.hpp")) or "pthread" in file or "gthr" in file or "mutex" in file:
+    if file.endswith("ros_fakes.hpp") or "rwlock" in file or "shared_mutex" in file:
+        return "loaned interfaces (Jazzy handle: shared_mutex try-lock per access)"
+    if file.endswith("realtime_buffer.hpp") or any(x in file for x in ("pthread", "gthr", "mutex")):
         return "RealtimeBuffer / mutex (hand-over)"
     if "harness.hpp" in file:
         return "harness (twist delivery, state perturbation)"
@@ -532,11 +535,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--min-time", type=float, default=0.5,
                         help="seconds per repetition (Google Benchmark --benchmark_min_time)")
     parser.add_argument("--check-cycles", type=int, default=200000)
+    parser.add_argument("--skip-check", action="store_true",
+                        help="time without the equivalence checks (recorded in results.json)")
     parser.add_argument("--generated", type=Path, default=ROOT / "generated")
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
     if args.quick:
         args.repetitions, args.min_time, args.check_cycles = 3, 0.1, 20000
+    if args.skip_check:
+        args.check_cycles = 0
 
     text, details = machine()
     results: dict[str, Any] = {"machine": text}
@@ -566,6 +573,8 @@ def main(argv: list[str] | None = None) -> int:
                 "scenario": "active: ACTIVE with a new twist through the controller's own "
                             "hand-over every cycle; homing: HOMING (re-armed when it ends)",
                 "build": "CMake Release (-O3 -DNDEBUG) + -g, no -march",
+                "equivalence_checks": "skipped (--skip-check)" if args.check_cycles <= 0 else
+                f"{args.check_cycles} cycles per robot",
                 "context": loop["context"]}
         if args.only in (None, "generation"):
             say("generation")

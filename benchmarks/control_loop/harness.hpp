@@ -411,6 +411,14 @@ struct Check
   std::string name;
   std::function<bool(std::size_t cycles)> run;
 };
+/// --only-variant=NAME: register only that variant (no equivalence checks then), e.g. to time
+/// a generated tree the generic and minimal controllers no longer match.
+inline std::string & only_variant()
+{
+  static std::string name;
+  return name;
+}
+
 inline std::vector<Check> & checks()
 {
   static std::vector<Check> all;
@@ -646,6 +654,9 @@ double allocs_per_cycle(Scenario sc, int cycles)
 template <class R, template <class> class Driver>
 void register_variant(const char * variant)
 {
+  if (!only_variant().empty() && only_variant() != variant) {
+    return;
+  }
   std::vector<std::pair<const char *, Scenario>> scenarios = {{"active", Scenario::kActive}};
   if (R::kHasHoming) scenarios.push_back({"homing", Scenario::kHoming});
   if (R::kPostureKinematics) scenarios.push_back({"moving", Scenario::kMoving});

@@ -1,7 +1,7 @@
 // Control-loop benchmark: equivalence checks first (a mismatch exits 1 before anything is
 // timed), then allocation probes, then Google Benchmark.
 //
-//   control_loop_bench [--check-cycles=N] [--skip-check] [benchmark flags...]
+//   control_loop_bench [--check-cycles=N] [--skip-check] [--only-variant=generated] [benchmark flags...]
 //   control_loop_bench --profile=omniquad/active/generated [--profile-cycles=N]  (for callgrind)
 #include <benchmark/benchmark.h>
 
@@ -32,6 +32,9 @@ int main(int argc, char ** argv)
       profile = argv[i] + 10;
     } else if (std::strncmp(argv[i], "--profile-cycles=", 17) == 0) {
       profile_cycles = std::atoi(argv[i] + 17);
+    } else if (std::strncmp(argv[i], "--only-variant=", 15) == 0) {
+      bench::only_variant() = argv[i] + 15;
+      skip_check = true;
     } else if (std::strcmp(argv[i], "--skip-check") == 0) {
       skip_check = true;
     } else {
