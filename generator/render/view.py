@@ -230,6 +230,7 @@ class ControllerView:
     command_interfaces: tuple[InterfaceView, ...]
     state_interfaces: tuple[InterfaceView, ...]
     motor_state_names: tuple[str, ...]  # claimed per motor (model/interface_use.py)
+    state_members: tuple[str, ...]  # the core::State members claimed (what a message can carry)
     command_layout: str  # "wheels: position, ...; joints: ..." as claimed
     claimed_uses: tuple[interface_use.UseRow, ...]  # the README's table of claimed interfaces
     unclaimed_uses: tuple[interface_use.UseRow, ...]  # what the set lists but is not claimed
@@ -528,6 +529,9 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         command_interfaces=commands,
         state_interfaces=states,
         motor_state_names=tuple(x.interface for x in iset.states("joint", keep)),
+        state_members=tuple(x.member for kind in hardware.STATE_KINDS
+                            for x in iset.states(kind, keep)
+                            if kind != "second_encoder" or robot.second_encoder_joints),
         command_layout="; ".join(
             f"{who}: {', '.join(x.interface for x in iset.commands(wheel, keep))}"
             for who, wheel in (("wheels", True), ("joints", False))
