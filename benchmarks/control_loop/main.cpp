@@ -57,11 +57,15 @@ int main(int argc, char ** argv)
     return 2;
   }
   if (!skip_check) {
+    bool all = true;  // every check runs: each failure is reported
     for (const auto & check : bench::checks()) {
       if (!check.run(cycles)) {
         std::printf("FAILED %s: outputs differ; nothing timed\n", check.name.c_str());
-        return 1;
+        all = false;
       }
+    }
+    if (!all) {
+      return 1;
     }
   }
   for (const auto & probe : bench::alloc_probes()) {
