@@ -138,6 +138,24 @@ def robots_for_files(files: list[Path], robots_dir: Path) -> list[Path]:
     return sorted(found.values())
 
 
+def warm() -> None:
+    """Load what describing and rendering any robot needs before the first one: every stage's
+    modules (casadi, pinocchio, numpy, jinja2 with them), the schema's validator and every
+    compiled template. Called before forking workers, which then inherit it instead of each
+    loading its own (about a second per worker, more on a busy machine)."""
+    import pinocchio  # noqa: F401  (imported where the wheel geometry is proved)
+
+    from generator.kinematics import derive  # noqa: F401
+    from generator.model import robot  # noqa: F401
+    from generator.render import assemble  # noqa: F401
+    from generator.render.environment import compile_templates
+    from generator.source import schema, urdf  # noqa: F401
+    from generator.validate import checks, hardware_checks  # noqa: F401
+
+    schema.warm()
+    compile_templates()
+
+
 def describe_and_render(path: Path) -> tuple[Described, OutputSet | None]:
     """One robot from description to rendered files (a unit of work for a process pool)."""
     from generator.render.assemble import robot_output

@@ -31,6 +31,7 @@ from generator.pipeline import (
     discover,
     resolve_description,
     robots_for_files,
+    warm,
 )
 from generator.render import fresh, output
 from generator.render.output import OutputSet
@@ -169,6 +170,7 @@ def _describe_and_render(targets: list[Path], spool: Path, jobs: int,
     workers = (os.cpu_count() or 1) if jobs == 0 else jobs
     work = functools.partial(_render_one, spool, keep_info)
     if workers > 1 and len(targets) > 1:
+        warm()
         context = multiprocessing.get_context("fork")
         with ProcessPoolExecutor(max_workers=min(workers, len(targets)),
                                  mp_context=context) as pool:

@@ -195,6 +195,15 @@ def environment() -> jinja2.Environment:
     return env
 
 
+def compile_templates() -> int:
+    """Compile every template into the environment's cache (pipeline.warm); their number."""
+    env = environment()
+    names = env.list_templates(filter_func=lambda name: name.endswith(".j2"))
+    for name in names:
+        env.get_template(name)
+    return len(names)
+
+
 def render(template: str, **context: Any) -> str:
     try:
         text = environment().get_template(template).render(

@@ -116,6 +116,11 @@ def _validator() -> Any:
     return _Validator(schema())
 
 
+def warm() -> None:
+    """Build the validator now (pipeline.warm, before forking workers)."""
+    _validator()
+
+
 def validate(doc: SourceDoc) -> list[Diagnostic]:
     """All schema violations of `doc`, one diagnostic each, in source order."""
     if not isinstance(doc.data, dict):
