@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import os
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1]  # generator/
@@ -20,8 +22,6 @@ def resource(name: str) -> Path:
 def cache_dir(kind: str) -> Path | None:
     """A per-user cache directory ($MULINEX_GEN_CACHE or $XDG_CACHE_HOME/mulinex-gen), or None
     when it cannot be created (the tool then simply works without the cache)."""
-    import os
-
     root = os.environ.get("MULINEX_GEN_CACHE") or os.path.join(
         os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"),
         "mulinex-gen")
@@ -31,3 +31,20 @@ def cache_dir(kind: str) -> Path | None:
     except OSError:
         return None
     return path
+
+
+def make_room(directory: Path, limit: int) -> bool:
+    """Keep a cache folder bounded: when it holds `limit` entries or more, its older half (by
+    modification time) is removed. Call it once per process before adding entries (a
+    concurrent reader of a removed entry recomputes it). False when the folder is unusable."""
+    try:
+        entries = list(os.scandir(directory))
+        if len(entries) < limit:
+            return True
+        by_age = sorted(entries, key=lambda e: e.stat().st_mtime)
+        for entry in by_age[:len(entries) - limit // 2]:
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(entry.path)
+    except OSError:
+        return False
+    return True

@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from generator.base.errors import MulinexError
-from generator.base.resources import cache_dir, resource
+from generator.base.resources import cache_dir, make_room, resource
 
 CLANG_FORMAT_STYLE = resource("templates") / "style.clang-format"
 CPP_SUFFIXES = (".hpp", ".cpp", ".h")
@@ -155,19 +155,8 @@ def _entry(directory: Path, key: str) -> str:
 
 @cache
 def _cache_has_room(directory: Path) -> bool:
-    """Room for new entries: when the cache is full, its older half (by modification time) is
-    removed, once per process (a concurrent reader of a removed entry formats the text)."""
-    try:
-        entries = list(os.scandir(directory))
-        if len(entries) < CACHE_ENTRIES:
-            return True
-        by_age = sorted(entries, key=lambda e: e.stat().st_mtime)
-        for entry in by_age[:len(entries) - CACHE_ENTRIES // 2]:
-            with contextlib.suppress(FileNotFoundError):
-                os.unlink(entry.path)
-    except OSError:
-        return False
-    return True
+    """Room for new layouts, made once per process."""
+    return make_room(directory, CACHE_ENTRIES)
 
 
 def _remember(directory: Path | None, key: str, layout: str) -> None:

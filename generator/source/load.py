@@ -22,6 +22,7 @@ import stat
 import tempfile
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -29,6 +30,7 @@ import yaml
 
 from generator.base.diagnostics import Diagnostic, Mark, display_path
 from generator.base.errors import MulinexError, UsageError
+from generator.base.resources import cache_dir, make_room
 from generator.source.urdf_location import UrdfSource
 
 PathKey = tuple[str | int, ...]
@@ -41,6 +43,8 @@ MAX_FILE_BYTES = 1_000_000
 # repeated many times stays under MAX_NODES but would make every later stage (and the
 # reprs in error messages) handle gigabytes.
 MAX_CHARS = 2 * MAX_FILE_BYTES
+# Kept xacro expansions (diagnostics name their lines): at most about this many files.
+EXPANSIONS = 1024
 
 _TAG = "tag:yaml.org,2002:"
 _SCALAR_TAGS = {
@@ -608,13 +612,11 @@ def _clamped(file: Path, mark: Mark) -> Mark:
     return Mark(len(lines), len(lines[-1]) + 1)
 
 
-def cache_dir() -> Path:
-    """mulinex-gen's cache: $MULINEX_GEN_CACHE, else $XDG_CACHE_HOME/mulinex-gen."""
-    given = os.environ.get("MULINEX_GEN_CACHE")
-    if given:
-        return Path(given)
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "mulinex-gen"
+@cache
+def _expansions_have_room(directory: Path) -> bool:
+    """Room for new expansions, made once per process: one file per xacro file and
+    arguments, so a fleet of variants would otherwise leave one per variant forever."""
+    return make_room(directory, EXPANSIONS)
 
 
 def keep_expansion(file: Path, args: Mapping[str, str], text: str) -> Path | None:
@@ -623,9 +625,11 @@ def keep_expansion(file: Path, args: Mapping[str, str], text: str) -> Path | Non
     cannot be written (diagnostics then fall back to the xacro file)."""
     key = hashlib.sha256(repr((str(file.resolve()), sorted(args.items()))).encode()).hexdigest()
     stem = re.sub(r"[^A-Za-z0-9_.-]", "_", file.name.removesuffix(".xacro"))[:80]
-    target = cache_dir() / "expanded" / f"{stem}-{key[:12]}.urdf"
+    directory = cache_dir("expanded")
+    if directory is None or not _expansions_have_room(directory):
+        return None
+    target = directory / f"{stem}-{key[:12]}.urdf"
     try:
-        target.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=".tmp-")
         with os.fdopen(fd, "w", encoding="utf-8") as out:
             out.write(text)

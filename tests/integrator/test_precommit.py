@@ -12,9 +12,6 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 PRE_COMMIT = Path(sys.executable).with_name("pre-commit")
-# pre-commit builds the hook's venv once (pip install of this repository); keep it.
-CACHE = Path(os.environ.get("MULINEX_PRE_COMMIT_HOME",
-                            Path.home() / ".cache" / "mulinex-gen" / "pre-commit"))
 
 
 def _git(cwd: Path, *args: str) -> None:
@@ -47,7 +44,10 @@ def _commit(cwd: Path) -> None:
 
 
 def _hook(cwd: Path, *files: str) -> subprocess.CompletedProcess[str]:
-    env = {**os.environ, "PRE_COMMIT_HOME": str(CACHE), "NO_COLOR": "1"}
+    # The hook's environment (a venv with this repository installed) under the test's own
+    # folder: the snapshot is a new revision every run, so a shared cache would only grow.
+    env = {**os.environ, "PRE_COMMIT_HOME": str(cwd.parent / "pre-commit-home"),
+           "NO_COLOR": "1"}
     return subprocess.run([str(PRE_COMMIT), "run", "mulinex-gen-check", "--files", *files],
                           cwd=cwd, env=env, capture_output=True, text=True, timeout=900,
                           check=False)

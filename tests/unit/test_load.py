@@ -3,12 +3,14 @@ with one precise diagnostic instead of an exception."""
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
 import pytest
 
 from generator.base.diagnostics import Diagnostic, Mark
+from generator.source import load as loader
 from generator.source.load import (
     MAX_DEPTH,
     MAX_FILE_BYTES,
@@ -335,3 +337,21 @@ def test_load_yaml_reads_files(tmp_path: Path) -> None:
 def test_load_yaml_of_a_missing_file_is_a_usage_error(tmp_path: Path) -> None:
     with pytest.raises(UsageError, match=r"cannot read .*nope\.yaml: No such file or directory"):
         load_yaml(tmp_path / "nope.yaml")
+
+
+def test_kept_expansions_stay_bounded(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    """One expansion per xacro file and arguments: a fleet of variants would leave one per
+    variant; the older half goes when the folder is full, the new one is kept."""
+    monkeypatch.setenv("MULINEX_GEN_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(loader, "EXPANSIONS", 4)
+    loader._expansions_have_room.cache_clear()
+    folder = tmp_path / "cache" / "expanded"
+    folder.mkdir(parents=True)
+    for i in range(5):
+        (folder / f"old{i}.urdf").write_text("x", encoding="utf-8")
+        os.utime(folder / f"old{i}.urdf", (1000 + i, 1000 + i))
+    kept = loader.keep_expansion(tmp_path / "robot.urdf.xacro", {"a": "1"}, "<robot/>")
+    loader._expansions_have_room.cache_clear()
+    assert kept is not None and kept.read_text(encoding="utf-8") == "<robot/>"
+    assert sorted(p.name for p in folder.iterdir()) == sorted(["old3.urdf", "old4.urdf",
+                                                                kept.name])
