@@ -166,7 +166,7 @@ TEST(StreamLoss, InactiveWaitsForActivate)
   expect_inactive(out);
   EXPECT_EQ(c.counters().stream_losses, 0U);
   core::Inputs activate = drive;
-  activate.requests = core::kRequestActivate;
+  activate.requests = kRequestActivateIk;
   c.update(0.05, measured(), activate, out);
   c.update(0.06, measured(), drive, out);
   EXPECT_EQ(c.mode(), core::Mode::kActive);
@@ -198,7 +198,7 @@ TEST(StreamLoss, StopBrakesToZeroAndResumes)
     core::Commands out;
     c.reset(0.0, measured());
     core::Inputs start;
-    start.requests = core::kRequestActivate;
+    start.requests = kRequestActivateIk;
     c.update(0.01, measured(), start, out);
     core::Inputs drive;
     drive.has_twist = true;
