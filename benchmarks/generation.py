@@ -234,6 +234,24 @@ def _cli_run(args: list[str]) -> tuple[float, float]:
     return float(seconds), float(rss)
 
 
+_XACRO_ONLY = ("import sys, time\n"
+               "from pathlib import Path\n"
+               "from generator.source.load import expand_urdf\n"
+               "expand_urdf(Path(sys.argv[1]), {}, {})  # xacro's own imports and caches\n"
+               "t = time.perf_counter()\n"
+               "for f in sys.argv[1:]: expand_urdf(Path(f), {}, {})\n"
+               "print((time.perf_counter() - t) / len(sys.argv[1:]) * 1000)\n")
+
+
+def _xacro_ms(variants: list[Path]) -> float:
+    """One xacro expansion [ms] of the variants' own xacro files, in a fresh process: the
+    floor of a variant whose geometry differs, timed beside the generate runs it divides."""
+    files = [str(v / "urdf" / "omnicar.urdf.xacro") for v in variants]
+    proc = subprocess.run([sys.executable, "-c", _XACRO_ONLY, *files], cwd=ROOT, check=True,
+                          capture_output=True, text=True)
+    return float(proc.stdout.splitlines()[-1])
+
+
 def _syncs_per_robot(work: Path) -> float:
     """os.fsync + os.sync calls of one robot's first write (with its message package)."""
     from generator import pipeline
@@ -260,16 +278,20 @@ def _syncs_per_robot(work: Path) -> float:
     return count[0] / 1.0
 
 
-def targets(work: Path, n: int, repeat: int, xacro_ms: float | None) -> dict[str, Any]:
-    """The issue-25 ratios: per variant vs one xacro expansion, `-j 2` vs `-j 1`, peak RSS of
-    10 vs n variants, a no-change `check` vs the CLI's start-up, its growth per robot."""
+def targets(work: Path, n: int, repeat: int, probe_xacro_ms: float | None) -> dict[str, Any]:
+    """The issue-25 ratios: per variant vs one xacro expansion (of the same variants, timed
+    just before and after the run), `-j 2` vs `-j 1`, peak RSS of 10 vs n variants, a
+    no-change `check` vs the CLI's start-up, its growth per robot."""
     small = make_variants(work / "t_small", 10, 200000)
     big = make_variants(work / "t_big", n, 210000)
     big_j = make_variants(work / "t_big_j", n, 220000)  # new names and geometry: no cache
     t_small, rss_small = _cli_run(["generate", "-q", "--out", str(work / "t_small_out"),
                                    *map(str, small)])
+    sample = big[::max(1, n // 50)]  # xacro timed before and after, on the same load
+    xacro_before = _xacro_ms(sample)
     t_big, rss_big = _cli_run(["generate", "-q", "--out", str(work / "t_big_out"),
                                *map(str, big)])
+    xacro_ms = (xacro_before + _xacro_ms(sample)) / 2
     t_big_j, _ = _cli_run(["generate", "-q", "-j", "2", "--out", str(work / "t_big_j_out"),
                            *map(str, big_j)])
     check_small = [_cli_run(["check", "--out", str(work / "t_small_out"), *map(str, small)])[0]
@@ -283,8 +305,8 @@ def targets(work: Path, n: int, repeat: int, xacro_ms: float | None) -> dict[str
     per_ms = t_big / n * 1000
     found: dict[str, Any] = {
         "variants": n, "per_variant_ms": per_ms, "per_variant_10_ms": t_small / 10 * 1000,
-        "xacro_expand_ms": xacro_ms,
-        "per_variant_over_xacro": per_ms / xacro_ms if xacro_ms else None,
+        "xacro_expand_ms": xacro_ms, "xacro_expand_probe_ms": probe_xacro_ms,
+        "per_variant_over_xacro": per_ms / xacro_ms,
         "generate_j1_s": t_big, "generate_j2_s": t_big_j, "j2_speedup": t_big / t_big_j,
         "peak_rss_10_mb": rss_small, f"peak_rss_{n}_mb": rss_big,
         "peak_rss_ratio": rss_big / rss_small,
