@@ -31,6 +31,7 @@ from generator.model.features import Features, features
 from generator.model.robot import Robot
 
 CORE = "core"  # the core reads or writes it in every cycle
+FEATURE_TEXT = {"safety": "the safety supervisor"}  # a feature user, as the README names it
 
 
 @dataclass(frozen=True)
@@ -134,7 +135,7 @@ def user_text(user: str) -> str:
         return "the core"
     if user in endpoints.BY_KEY:
         return f"`{endpoints.BY_KEY[user].name}`"
-    return f"the {user.replace('_', ' ')} feature"
+    return FEATURE_TEXT.get(user, f"the {user.replace('_', ' ')} feature")
 
 
 def keep(f: Features) -> hardware.Keep:
