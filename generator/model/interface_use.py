@@ -16,7 +16,10 @@ command interfaces of every motor and sends, in every write(), one moteus positi
 command built from all five (MakeCommand: position, velocity, feedforward torque, kp_scale,
 kd_scale); an interface no controller claims keeps its initial value (CommandStruct:
 position = position_offset, velocity 0, effort 0, kp_scale 1, kd_scale 1). ros2_control
-itself lets a controller claim any subset of what a component exports.
+itself lets a controller claim any subset of what a component exports. omni_controller (the
+Mulinex SBC workspace's src/omni_controller) claims on the hardware all five commands of every
+motor and every state above whether its topic is published or not (Pi3Hat/*, package_loss
+without pub_performance); in sim what the sim set claims here.
 
 The query resolutions of the motor table follow from what the set can claim (hardware.table),
 not from this table: none of the rows that a feature can switch off has a resolution.

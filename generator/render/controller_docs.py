@@ -98,6 +98,14 @@ def differences(f: Features) -> tuple[str, ...]:
         if f.sim:
             out.append("- No under-voltage trip in sim, where no voltage is measured "
                        "(omni_controller trips because the unclaimed voltage reads 0).")
+    if f.telemetry and (f.wheels or not f.performance):
+        unclaimed = [x for x, on in (
+            ("a wheel's effort command (always 0, the pi3hat plugin's initial value)", f.wheels),
+            ("the packet-loss and Pi3Hat system states (no `~/performance`)",
+             not f.performance)) if on]
+        out.append("- Claims only what its features read or write (see Interfaces claimed): not "
+                   f"{' nor '.join(unclaimed)}; omni_controller claims all five commands of "
+                   "every motor and every state, published or not.")
     if f.wheel_modes:
         out.append(f"- `{endpoint('wheel_mode').name}` also restarts the twist filter from rest "
                    "(omni_controller "
