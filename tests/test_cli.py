@@ -20,6 +20,7 @@ ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES_OK = [
     "ok: robots/hexacar (6 wheels mecanum, 0 joints)",
     "ok: robots/kiwi (3 wheels omni, 0 joints)",
+    "ok: robots/octocar (8 wheels rollers, 0 joints)",
     "ok: robots/omnicar (4 wheels mecanum, 0 joints)",
     "ok: robots/omniquad (4 wheels mecanum, 8 joints)",
     "ok: robots/quadruped (no wheels, 12 joints)",
@@ -78,12 +79,12 @@ def test_validate_all_examples_by_default(capsys: pytest.CaptureFixture[str]) ->
 def test_validate_given_paths(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run(capsys, "validate", "robots/skidsteer", "robots/omnicar/robot.yaml")
     assert (code, err) == (0, "")
-    assert out.splitlines() == [EXAMPLES_OK[5], EXAMPLES_OK[2]]
+    assert out.splitlines() == [EXAMPLES_OK[6], EXAMPLES_OK[3]]
 
 
 def test_validate_verbose_prints_notes(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run(capsys, "validate", "-v", "robots/omnicar")
-    assert (code, out) == (0, EXAMPLES_OK[2] + "\n")
+    assert (code, out) == (0, EXAMPLES_OK[3] + "\n")
     assert all(": info: " in line for line in err.splitlines())
     assert err.startswith("robots/omnicar/robot.yaml:23:52: wheels.joints.RF: info: ")
 
@@ -98,7 +99,7 @@ def test_validate_an_invalid_description(capsys: pytest.CaptureFixture[str]) -> 
 def test_validate_valid_and_invalid_together(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run(capsys, "validate", "robots/quadruped", INVALID)
     assert code == 1
-    assert out.splitlines() == [EXAMPLES_OK[4]]
+    assert out.splitlines() == [EXAMPLES_OK[5]]
     assert len(err.splitlines()) == 1 and err.startswith(f"{INVALID}:11:35: ")
 
 

@@ -28,7 +28,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests" / "invalid"
 CASES = sorted(CORPUS.glob("*.yaml"))
-EXAMPLES = ("hexacar", "kiwi", "omnicar", "omniquad", "quadruped", "skidsteer")
+EXAMPLES = ("hexacar", "kiwi", "octocar", "omnicar", "omniquad", "quadruped", "skidsteer")
 
 EXPECT = re.compile(r"^# expect: (?:(?P<file>[^\s:]+):)?(?P<line>\d+):(?P<col>\d+) (?P<path>\S+): "
                     r"(?P<fragment>.+)$")

@@ -145,9 +145,10 @@ class _Diags:
 # --------------------------------------------------------------------------- parameters
 
 
-def _rows(drive: FixedDrive, geometry: Sequence[WheelGeometry],
-          radius: float = 1.0) -> tuple[WheelRow, ...]:
-    return tuple(drive.row(g, radius) for g in geometry)
+def _rows(drive: FixedDrive, geometry: Sequence[WheelGeometry], radius: float = 1.0,
+          rollers: Sequence[Vec3 | None] | None = None) -> tuple[WheelRow, ...]:
+    return tuple(drive.row(g, radius, c)
+                 for g, c in zip(geometry, rollers or [None] * len(geometry), strict=True))
 
 
 AXIS_NAMES = ("vx", "vy", "wz")
@@ -489,9 +490,11 @@ def _derive(robot: Robot) -> Kinematics:
         geometry = [with_radius(g, chosen[0]) for g in geometry]
         # now with each wheel's contact and radius: its ratio to the URDF's mean (a declared
         # radius scales every wheel; without URDF radii, the declared one is every wheel's)
-        rows = _rows(kind, geometry, _urdf_radius(geometry) or chosen[0])
-        params = kind.parameters(robot, geometry, rows, diags.add, chosen[0],
-                                 {"radius": chosen[1]}, measured)
+        rollers = kind.roller_axes(robot, geometry, diags.add)
+        rows = _rows(kind, geometry, _urdf_radius(geometry) or chosen[0], rollers)
+        if not diags.failed:  # a wheel without a usable roller has no row
+            params = kind.parameters(robot, geometry, rows, diags.add, chosen[0],
+                                     {"radius": chosen[1]}, measured)
     if params is None:
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
                           tuple(diags.items))

@@ -29,7 +29,7 @@ import numpy as np
 from generator.kinematics.tolerances import roller_angle, snapped_angle
 from generator.kinematics.wheel_geometry import Vec3, WheelGeometry
 from generator.model import drives
-from generator.model.drives import DifferentialGeometry, MecanumGeometry
+from generator.model.drives import DifferentialGeometry, MecanumGeometry, RollerGeometry
 from generator.model.robot import Robot, Wheel
 from generator.source.load import PathKey
 
@@ -51,6 +51,9 @@ class WheelRow:
     contact: tuple[float, float] = (0.0, 0.0)  # (x, y) in base_link [m]
     rolling: tuple[float, float] = (0.0, 0.0)  # unit, for a positive joint rate
     scale: float = 1.0  # its radius / the URDF's mean (drives with own radii), else 1
+    # Roller wheels (rollers): the ground-plane axis of the contact roller, unit; None where
+    # the rolling direction is the only constraint (omni) or the drive has a closed form
+    roller: tuple[Any, Any] | None = None
 
 
 @dataclass(frozen=True)
@@ -166,9 +169,10 @@ class FixedDrive:
         """The roller diagonal of a wheel at (sx, sy): 0 without rollers."""
         return 0
 
-    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+    def row(self, g: WheelGeometry, radius: float, roller: Vec3 | None = None) -> WheelRow:
         """The IK row of the wheel `g` (`radius`: the URDF's mean wheel radius, each wheel's
-        ratio to it kept where the drive has per-wheel radii)."""
+        ratio to it kept where the drive has per-wheel radii; `roller`: its contact roller's
+        axis where the drive reads one per wheel, `roller_axes`)."""
         w = g.wheel
         sy = 1 if w.left else -1
         sx = self.model.positions[w.position][0]
@@ -177,6 +181,11 @@ class FixedDrive:
     def ideal_row(self, position: str, sign: int, sx: int, sy: int, g: Symbols) -> WheelRow:
         """A row at the corner (sx, sy) of the ideal layout (the symbolic identity)."""
         return WheelRow(position, position, sign, sx, sy, self.rho(sx, sy))
+
+    def roller_axes(self, robot: Robot, geometry: Sequence[WheelGeometry],
+                    report: Report) -> list[Vec3 | None]:
+        """Per wheel, the contact roller's axis the row uses (None: the drive needs none)."""
+        return [None] * len(geometry)
 
     def symbols(self, p: Symbols) -> dict[str, Any]:
         """The geometry symbols of `rate` from the runtime parameters `p` (by member)."""
@@ -316,7 +325,7 @@ class DifferentialKinematics(FixedDrive):
     runtime = (RADIUS, Runtime("track_width", "track_width"))
     guards = ()
 
-    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+    def row(self, g: WheelGeometry, radius: float, roller: Vec3 | None = None) -> WheelRow:
         own = g.radius / radius if g.radius is not None else 1.0  # its ratio to the mean
         return dataclasses.replace(super().row(g, radius), scale=exact(own))
 
@@ -343,25 +352,85 @@ class DifferentialKinematics(FixedDrive):
         return Parameters(radius, None, None, None, track, sources, measured)
 
 
-class OmniKinematics(FixedDrive):
-    """rate_i = (d_i . (v + wz x p_i)) / (r s_i): p_i the contact point, d_i the rolling
-    direction for a positive joint rate, s_i the wheel's radius over the mean of the URDF's
-    (r = wheel_rad: the mean, or the declared radius), all the URDF's.
-    The rollers free the axial direction, so this is the only constraint per wheel."""
+class RollerWheelKinematics(FixedDrive):
+    """Roller wheels anywhere (omni, and mecanum without fixed positions): nothing may slip
+    along the contact roller's axis c_i, so
+        rate_i = (c_i . (v + wz x p_i)) / (r s_i (c_i . d_i))
+    with p_i the contact point, d_i the rolling direction for a positive joint rate, s_i the
+    wheel's radius over the mean of the URDF's (r = wheel_rad: the mean, or the declared
+    radius), all the URDF's. An omni wheel's roller lies along d_i (c_i = d_i, c_i . d_i = 1):
+    the omni row is the rollers row at that roller angle. Subclasses bind the drive."""
 
-    model = drives.DRIVES["omni"]
     runtime = (RADIUS,)
     guards = ()
 
-    def row(self, g: WheelGeometry, radius: float) -> WheelRow:
+    def row(self, g: WheelGeometry, radius: float, roller: Vec3 | None = None) -> WheelRow:
         r = g.radius if g.radius is not None else radius
+        c = None if roller is None else (exact(roller[0]), exact(roller[1]))
         return WheelRow(g.wheel.position, g.wheel.joint, g.sign, 0, 0, 0,
                         (exact(g.contact[0]), exact(g.contact[1])),
-                        (exact(g.rolling[0]), exact(g.rolling[1])), exact(r / radius))
+                        (exact(g.rolling[0]), exact(g.rolling[1])), exact(r / radius), c)
 
     def ideal_row(self, position: str, sign: int, sx: int, sy: int, g: Symbols) -> WheelRow:
+        """At the corner (sx, sy) rolling along +-x; with rollers, the X pattern's contact
+        roller (1, -rho k) (k = -cot of the mecanum angle, symbolic)."""
+        roller = (1, -drives.Mecanum.diagonal(sx, sy) * g["k"]) if self.model.rollers else None
         return WheelRow(position, position, sign, sx, sy, 0, (sx * g["lx"], sy * g["ly"]),
-                        (sign, 0))
+                        (sign, 0), 1.0, roller)
+
+    def roller_axes(self, robot: Robot, geometry: Sequence[WheelGeometry],
+                    report: Report) -> list[Vec3 | None]:
+        """The declared axis (wheels.roller_axes), else the modelled rollers' (the declared
+        one judged against them by the angle tolerance); a wheel with neither, or whose
+        roller lies (almost) along its axis, is refused at its joint."""
+        if not self.model.rollers:
+            return super().roller_axes(robot, geometry, report)
+        w = robot.wheels
+        assert isinstance(w.geometry, RollerGeometry)
+        declared = w.geometry.roller_axes
+        names = {g.wheel.position for g in geometry}
+        for name in declared:
+            if name not in names:
+                report(("wheels", "roller_axes", name), f"{name} is not a wheel of "
+                       f"wheels.joints ({', '.join(sorted(names))}); remove it or add the wheel")
+        out: list[Vec3 | None] = []
+        for g in geometry:
+            name = g.wheel.position
+            modelled = g.rollers.contact_axis if g.rollers else None
+            if name in declared:
+                t = math.radians(declared[name])
+                c: Vec3 = (exact(math.cos(t)), exact(math.sin(t)), 0.0)
+                if modelled is not None:
+                    off = _line_angle(c, modelled)
+                    if off > w.angle_tolerance:
+                        report(("wheels", "roller_axes", name), f"{declared[name]:g} deg is "
+                               f"{off:.3g} deg from the axis of the contact roller modelled in "
+                               f"the URDF ({_heading(modelled):.6g} deg; angle_tolerance "
+                               f"{w.angle_tolerance:g} deg); leave it out or correct it")
+            elif modelled is not None:
+                c = modelled
+            else:
+                report(wheel_path(g.wheel, robot), f"the URDF models no rollers on "
+                       f"{g.wheel.joint}; declare the axis of its contact roller as "
+                       f"wheels.roller_axes.{name} [deg from +x, anticlockwise]")
+                out.append(None)
+                continue
+            along = abs(c[0] * g.rolling[0] + c[1] * g.rolling[1])
+            if along < drives.RollerWheels.MIN_TRACTION:
+                report(("wheels", "roller_axes", name) if name in declared else
+                       wheel_path(g.wheel, robot), f"the contact roller of {g.wheel.joint} "
+                       f"(axis {_heading(c):.6g} deg) lies within 6 deg of the wheel axis: it "
+                       "cannot drive the wheel; turn the rollers (mecanum: 45 deg)")
+                out.append(None)
+                continue
+            out.append(c)
+        return out
+
+    def directions(self, rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
+                   params: Parameters) -> list[Vec3]:
+        """The contact roller's axis (rollers), else the rolling direction."""
+        return [(float(row.roller[0]), float(row.roller[1]), 0.0) if row.roller is not None
+                else g.rolling for row, g in zip(rows, geometry, strict=True)]
 
     def symbols(self, p: Symbols) -> dict[str, Any]:
         return {"r": p["wheel_rad"]}
@@ -369,10 +438,14 @@ class OmniKinematics(FixedDrive):
     def rate(self, row: WheelRow, g: Symbols, twist: Sequence[Any]) -> Any:
         vx, vy, wz = twist
         (px, py), (dx, dy) = row.contact, row.rolling
-        return (dx * (vx - wz * py) + dy * (vy + wz * px)) / (g["r"] * row.scale)
+        if row.roller is None:  # the omni row: c = d
+            return (dx * (vx - wz * py) + dy * (vy + wz * px)) / (g["r"] * row.scale)
+        cx, cy = row.roller
+        return (cx * (vx - wz * py) + cy * (vy + wz * px)) / (
+            g["r"] * row.scale * (cx * dx + cy * dy))
 
     def ideal(self, row: WheelRow, g: Symbols) -> tuple[Any, Any, tuple[Any, Any] | None]:
-        return row.contact[0], row.contact[1], None
+        return row.contact[0], row.contact[1], row.roller
 
     def parameters(self, robot: Robot, geometry: Sequence[WheelGeometry],
                    rows: Sequence[WheelRow], report: Report, radius: float,
@@ -380,8 +453,27 @@ class OmniKinematics(FixedDrive):
         return Parameters(radius, None, None, None, None, sources, measured)
 
 
+def _heading(c: Vec3) -> float:
+    """The direction of the line c, anticlockwise from +x, in [0, 180) deg."""
+    return math.degrees(math.atan2(c[1], c[0])) % 180.0
+
+
+def _line_angle(a: Vec3, b: Vec3) -> float:
+    """The angle between the lines along a and b (unit, ground plane) [deg], 0 to 90."""
+    dot = min(1.0, abs(a[0] * b[0] + a[1] * b[1]))
+    return math.degrees(math.acos(dot))
+
+
+class OmniKinematics(RollerWheelKinematics):
+    model = drives.DRIVES["omni"]
+
+
+class RollersKinematics(RollerWheelKinematics):
+    model = drives.DRIVES["rollers"]
+
+
 KINEMATICS: dict[str, FixedDrive] = {k.model.name: k for k in (
-    MecanumKinematics(), DifferentialKinematics(), OmniKinematics())}
+    MecanumKinematics(), DifferentialKinematics(), OmniKinematics(), RollersKinematics())}
 assert set(KINEMATICS) == set(drives.DRIVES), "every drive of the registry has kinematics"
 
 

@@ -46,7 +46,7 @@ class WheelGeometry:
     axis: Vec3  # signed spin axis of the joint
     rolling: Vec3  # contact velocity direction for a positive joint rate: axis x up
     radius: float | None  # from the URDF, None when it has no usable shape
-    radius_source: str  # "cylinder collision", "rollers", "mesh: roller_1.STL x10", or "none"
+    radius_source: str  # "cylinder collision", "modelled rollers", "mesh: roller_1.STL x10", or "none"
     rollers: Rollers | None
     up: Vec3 = (0.0, 0.0, 1.0)  # from the contact point towards the centre, unit
     problems: tuple[tuple[str, str], ...] = ()  # (link, mesh file problem): warnings
@@ -275,7 +275,7 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     problems: list[tuple[str, str]] = []
     if rollers:
         roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, meshes)
-        radius, source = roller_info.radius, "rollers"
+        radius, source = roller_info.radius, "modelled rollers"
     elif shapes:
         link, shape = shapes[0]
         c = ev.point(link, shape.xyz)
@@ -319,7 +319,7 @@ def _no_roller_shape(ev: _Evaluator, rollers: list[JointFact], origin: np.ndarra
         return (f"radius {radius:.6g} m from {source.removeprefix('mesh: ')} instead of the "
                 f"rollers: the rollers have no cylinder, sphere or mesh; {fix}")
     return (f"{changed(radius, source, max(loose), f'{len(rollers)} roller cylinders')}: the "
-            f"rollers' cylinders are not about their joint axes ({rollers[0].name}: "
+            f"roller cylinders are not about their joint axes ({rollers[0].name}: "
             f"{_axis_text(rollers[0].axis)}), so they are not measured as rollers; {fix}")
 
 

@@ -40,7 +40,17 @@ class OmniGeometry:
     radius are the URDF's."""
 
 
-DriveGeometry = MecanumGeometry | DifferentialGeometry | OmniGeometry
+@dataclass(frozen=True)
+class RollerGeometry:
+    """Roller wheels anywhere: each wheel's contact point, rolling direction and radius are
+    the URDF's; its contact roller's axis the URDF's modelled rollers' or declared here."""
+
+    # wheel name -> the ground-plane direction of its contact roller's axis, anticlockwise
+    # from base_link's +x seen from above [deg] (a line: 135 and -45 are the same axis)
+    roller_axes: Mapping[str, float]
+
+
+DriveGeometry = MecanumGeometry | DifferentialGeometry | OmniGeometry | RollerGeometry
 WHEEL_NAME = "^[A-Z][A-Z0-9_]*$"  # a freely named wheel (drives with `named` positions)
 
 
@@ -176,27 +186,55 @@ class Differential(Drive):
         return DifferentialGeometry(None if width is None else float(width))
 
 
-class Omni(Drive):
-    """Omni wheels (rollers at 90 deg to the wheel plane) anywhere: each wheel constrains
-    only the velocity along its rolling direction at its contact point."""
+class RollerWheels(Drive):
+    """Three or more wheels named freely anywhere, each touching the ground with a roller
+    that turns freely: each wheel constrains only the contact velocity along its contact
+    roller's axis c (omni: c is the rolling direction; mecanum: c at 45 deg to it). Where each
+    wheel sits, how it rolls and its radius are the URDF's."""
 
-    name = "omni"
     positions = MappingProxyType({})
     named = True
     own_radii = True
     min_wheels = 3
     grouped = False
     axes = "xyz"
+    seeds = ()
+    # The smallest |cos| between the contact roller's axis and the rolling direction: closer
+    # to the wheel axis the roller gives no traction (Mecanum.ANGLE_RANGE's 6 deg)
+    MIN_TRACTION = math.sin(math.radians(6.0))
+
+
+class Omni(RollerWheels):
+    """Omni wheels (rollers at 90 deg to the wheel plane) anywhere: each wheel constrains
+    only the velocity along its rolling direction at its contact point."""
+
+    name = "omni"
     rollers = False  # the contact roller is along the wheel axis: free, not a constraint
     keys = ()
     needs = "three or more wheel joints, named freely ({W1: joint, W2: joint, W3: joint})"
-    seeds = ()
 
     def geometry(self, wheels: Mapping[str, Any]) -> OmniGeometry:
         return OmniGeometry()
 
 
-DRIVES: dict[str, Drive] = {d.name: d for d in (Mecanum(), Differential(), Omni())}
+class Rollers(RollerWheels):
+    """Mecanum (or any roller) wheels anywhere, any number: each wheel's contact roller axis
+    from the URDF's modelled rollers or `wheels.roller_axes`; the mecanum rows of Mecanum's
+    rectangle without its fixed positions."""
+
+    name = "rollers"
+    rollers = True
+    keys = ("roller_axes",)
+    needs = ("three or more wheel joints, named freely ({W1: joint, ...}), each wheel's "
+             "rollers modelled in the URDF or its contact roller axis in wheels.roller_axes")
+
+    def geometry(self, wheels: Mapping[str, Any]) -> RollerGeometry:
+        axes = wheels.get("roller_axes") or {}
+        return RollerGeometry(MappingProxyType({str(k): float(v) for k, v in axes.items()}))
+
+
+DRIVES: dict[str, Drive] = {d.name: d for d in (Mecanum(), Differential(), Omni(),
+                                                 Rollers())}
 NAMES = (*DRIVES, NONE)  # what wheels.drive accepts
 # Every wheel position of every drive, in the order the description lists them
 POSITIONS = tuple(dict.fromkeys(p for d in DRIVES.values() for p in d.positions))

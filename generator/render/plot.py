@@ -82,8 +82,12 @@ def wheel_layout_svg(robot: Robot, kin: Kinematics) -> str:
         canvas.line((0.0, -t), (0.0, t), GREY, 1.0, ' stroke-dasharray="4 3"')
     for g, row in zip(kin.geometry, kin.rows, strict=True):
         x, y = g.contact[0], g.contact[1]
-        if rollers and params is not None and params.mecanum_angle is not None:
+        c = None
+        if row.roller is not None:  # each wheel's own (roller wheels anywhere)
+            c = (float(row.roller[0]), float(row.roller[1]), 0.0)
+        elif rollers and params is not None and params.mecanum_angle is not None:
             c = g.rollers.contact_axis if g.rollers else roller_direction(row, params.mecanum_angle)
+        if c is not None:
             h = 0.45 * arm
             canvas.line((x - c[0] * h, y - c[1] * h), (x + c[0] * h, y + c[1] * h), ORANGE, 5.0,
                         ' stroke-linecap="round" stroke-opacity="0.8"')

@@ -105,6 +105,7 @@ class WheelRowView:
     sign_text: str = ""
     contact: str = ""
     rolling: str = ""
+    roller: str = ""  # its contact roller's axis where each wheel has its own (rollers)
 
 
 @dataclass(frozen=True)
@@ -224,6 +225,7 @@ class ControllerView:
     wheels: tuple[MotorView, ...]
     joints: tuple[MotorView, ...]
     wheel_rows: tuple[WheelRowView, ...]
+    wheel_rollers: bool  # the rows carry each wheel's contact roller axis (a table column)
     wheel_positions: tuple[tuple[str, tuple[str, ...]], ...]  # (LF, (joint,)) / (LEFT, (j1, j2))
     second_encoders: tuple[MotorView, ...]
     distributors: tuple[str, ...]
@@ -465,8 +467,9 @@ def _wheel_rows(robot: Robot, kin: Kinematics) -> tuple[WheelRowView, ...]:
         r.position, r.joint, r.sign, r.sx, r.sy, r.rho,
         "URDF" if named else ("+1" if r.sign > 0 else "-1"),
         f"({g.contact[0]:+.4f}, {g.contact[1]:+.4f})",
-        f"({g.rolling[0]:+.3f}, {g.rolling[1]:+.3f})") for r, g in zip(kin.rows, kin.geometry,
-                                                                         strict=True))
+        f"({g.rolling[0]:+.3f}, {g.rolling[1]:+.3f})",
+        "" if r.roller is None else f"({float(r.roller[0]):+.3f}, {float(r.roller[1]):+.3f})")
+        for r, g in zip(kin.rows, kin.geometry, strict=True))
 
 
 def _first_wheel_twist(kin: Kinematics) -> str:
@@ -518,6 +521,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         wheels=tuple(m for m in motors if m.wheel),
         joints=tuple(m for m in motors if not m.wheel),
         wheel_rows=_wheel_rows(robot, kin),
+        wheel_rollers=any(r.roller is not None for r in kin.rows),
         wheel_positions=tuple((k, tuple(v)) for k, v in positions.items()),
         second_encoders=tuple(m for m in motors if m.second_encoder >= 0),
         distributors=robot.distributors,

@@ -11,7 +11,7 @@ from generator.pipeline import describe
 from generator.render.view import ControllerView, controller_view
 
 ROOT = Path(__file__).resolve().parents[2]
-EXAMPLES = ("hexacar", "kiwi", "omnicar", "omniquad", "quadruped", "skidsteer")
+EXAMPLES = ("hexacar", "kiwi", "octocar", "omnicar", "omniquad", "quadruped", "skidsteer")
 
 
 @cache

@@ -8,7 +8,7 @@ from generator.model import endpoints
 from generator.model.features import Features, features
 from tests.unit.test_model import model
 
-EXAMPLES = ("hexacar", "kiwi", "omnicar", "omniquad", "quadruped", "skidsteer")
+EXAMPLES = ("hexacar", "kiwi", "octocar", "omnicar", "omniquad", "quadruped", "skidsteer")
 
 
 @pytest.mark.parametrize("name", EXAMPLES)

@@ -93,7 +93,7 @@ def test_omnicar_geometry_comes_from_the_modelled_rollers() -> None:
     kin = describe(ROBOTS / "omnicar").kinematics
     assert kin is not None
     for g in kin.geometry:
-        assert g.radius_source == "rollers"
+        assert g.radius_source == "modelled rollers"
         assert g.radius == pytest.approx(0.05, abs=1e-12)  # 0.038 + 0.012, not the 0.03 hub
         assert g.rollers is not None and g.rollers.count == 8
     axes = {g.wheel.position: g.rollers.contact_axis for g in kin.geometry if g.rollers}

@@ -128,7 +128,7 @@ def test_posture_defaults_are_padded_rows() -> None:
 
 
 def test_every_row_with_a_core_member_has_a_core_type() -> None:
-    for name in ("hexacar", "kiwi", "omnicar", "omniquad", "quadruped", "skidsteer"):
+    for name in ("hexacar", "kiwi", "octocar", "omnicar", "omniquad", "quadruped", "skidsteer"):
         for r in view(name).parameters:
             if r.core:
                 assert r.core_type and r.core_default, r.name

@@ -11,7 +11,7 @@ from examples import ROOT, view
 from generator.pipeline import describe
 from generator.render.saturation_plot import SaturationCase, pose_after
 
-WHEELED = ("hexacar", "kiwi", "omnicar", "omniquad", "skidsteer")
+WHEELED = ("hexacar", "kiwi", "octocar", "omnicar", "omniquad", "skidsteer")
 EPS = 4 * 2.0 ** -52  # a few roundings of products and sums of order-one terms
 
 

@@ -142,7 +142,7 @@ def test_minimal_description_is_valid() -> None:
     # an unknown drive: which keys apply is unknown
     ("wheels: {drive: mecanum_, radius: 0.05}",
      ["4:17 wheels.drive: \"mecanum_\" is not one of \"mecanum\", \"differential\", "
-      "\"omni\", \"none\"; did you mean 'mecanum'?"]),
+      "\"omni\", \"rollers\", \"none\"; did you mean 'mecanum'?"]),
     # an abbreviation is suggested like a typo
     ("hardware: {interfaces: simulation}",
      ["4:24 hardware.interfaces: \"simulation\" is not one of \"pi3hat\", \"sim\"; "

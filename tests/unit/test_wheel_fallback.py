@@ -57,7 +57,7 @@ def test_roller_cylinders_not_about_their_joint_axes(tmp_path: Path) -> None:
     assert found[2] == (
         "fake_description/urdf/car.urdf:175:3: link[RF_WHEEL]: warning: wheel joint "
         "RF_WHEEL_JNT: radius 0.03 m from hub.stl instead of 0.0470004 m from 8 roller "
-        "cylinders (\u221236.2 %): the rollers' cylinders are not about their joint axes "
+        "cylinders (\u221236.2 %): the roller cylinders are not about their joint axes "
         "(RF_rol1: 0 0 1), so they are not measured as rollers; fix the roller joint axes or "
         "shapes, or declare wheels.radius")
 

@@ -57,7 +57,7 @@ hexacar_controller:
     description: "Wheel IK type. (structural)"
     read_only: true
     validation:
-      one_of<>: [["mecanum", "differential", "omni", "none"]]
+      one_of<>: [["mecanum", "differential", "omni", "rollers", "none"]]
   sim:
     type: bool
     default_value: true

@@ -47,7 +47,7 @@ omnicar_controller:
     description: "Wheel IK type. (structural)"
     read_only: true
     validation:
-      one_of<>: [["mecanum", "differential", "omni", "none"]]
+      one_of<>: [["mecanum", "differential", "omni", "rollers", "none"]]
   sim:
     type: bool
     default_value: false
