@@ -252,7 +252,8 @@ def _tilt_effect(g: WheelGeometry, radius: float) -> str:
 # --------------------------------------------------------------------------- reporting
 
 _FIX = {
-    "radius": "the IK assumes one radius: fix the URDF, or declare wheels.radius",
+    "radius": "the IK assumes one radius: fix the URDF, declare wheels.radius, or use drive: "
+              "rollers, whose rows keep each wheel's radius",
     "contact_x": "the four contacts must form a rectangle centred on base_link: check the "
                  "URDF or wheels.nominal_posture",
     "contact_y": "the four contacts must form a rectangle centred on base_link: check the "

@@ -46,7 +46,8 @@ class WheelGeometry:
     axis: Vec3  # signed spin axis of the joint
     rolling: Vec3  # contact velocity direction for a positive joint rate: axis x up
     radius: float | None  # from the URDF, None when it has no usable shape
-    radius_source: str  # "cylinder collision", "modelled rollers", "mesh: roller_1.STL x10", or "none"
+    # "cylinder collision", "modelled rollers", "mesh: roller_1.STL x10", or "none"
+    radius_source: str
     rollers: Rollers | None
     up: Vec3 = (0.0, 0.0, 1.0)  # from the contact point towards the centre, unit
     problems: tuple[tuple[str, str], ...] = ()  # (link, mesh file problem): warnings

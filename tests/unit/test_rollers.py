@@ -186,3 +186,48 @@ def test_declared_axes_give_the_rows_of_the_modelled_rollers(tmp_path: Path) -> 
         [[OCTOCAR[n][2] / 0.03] for n in OCTOCAR])
     assert np.max(np.abs(np.array(kin.ik) - expected)) < 1e-9
     assert all(c.ok for c in kin.checks), [c.name for c in kin.checks if not c.ok]
+
+
+def _four_wheels_two_sizes(tmp_path: Path, drive: str) -> Path:
+    """octocar's corner wheels only (L1, L4, R1, R4 as LF, LH, RF, RH), the hind pair enlarged
+    to 0.065 m (its centres raised: one ground)."""
+    robot = tmp_path / "four"
+    shutil.copytree(ROOT / "robots" / "octocar", robot)
+    xacro = robot / "urdf" / "octocar.urdf.xacro"
+    text = xacro.read_text(encoding="utf-8")
+    for name in ("L4", "R4"):
+        line = next(x for x in text.splitlines() if f'prefix="{name}"' in x)
+        text = text.replace(line, line.replace('rc="0.038" rr="0.012"', 'rc="0.049" rr="0.016"'))
+    xacro.write_text(text, encoding="utf-8")
+    (robot / "robot.yaml").write_text(f"""schema_version: 1
+name: four
+urdf: {{file: urdf/octocar.urdf.xacro}}
+hardware: {{profile: gazebo}}
+wheels:
+  drive: {drive}
+  joints: {{LF: L1_WHEEL_JNT, LH: L4_WHEEL_JNT, RF: R1_WHEEL_JNT, RH: R4_WHEEL_JNT}}
+  twist_limits: {{x: 1.0, y: 0.8, z: 1.2}}
+""", encoding="utf-8")
+    return robot
+
+
+def test_mecanum_wheels_of_two_sizes_keep_each_radius_as_rollers(tmp_path: Path) -> None:
+    """mecanum's closed form has one radius (mecanum_drive_controller's wheel_rad): a hind pair
+    13 % larger is refused there with the pointer to rollers, whose rows keep each radius."""
+    errors = [d.message for d in describe(_four_wheels_two_sizes(tmp_path, "mecanum"))
+              .diagnostics if d.is_error]
+    assert len(errors) == 1 and errors[0].startswith("wheel radius 0.05..0.065 m in the URDF; "
+                                                     "the IK uses 0.0575 m"), errors
+    assert errors[0].endswith("or use drive: rollers, whose rows keep each wheel's radius")
+    described = describe(_four_wheels_two_sizes(tmp_path / "r", "rollers"))
+    assert described.ok and described.kinematics is not None
+    kin = described.kinematics
+    radius = {"L1": 0.05, "L4": 0.065, "R1": 0.05, "R4": 0.065}
+    expected = np.array([octocar_row(n) for n in radius]) * np.array(
+        [[OCTOCAR[n][2] / radius[n]] for n in radius])
+    assert np.max(np.abs(np.array(kin.ik) - expected)) < 1e-9
+    assert all(c.ok for c in kin.checks), [c.name for c in kin.checks if not c.ok]
+    # larger hind wheels couple vx and wz (their rows are smaller): 0.934, still far from 0.01
+    assert conditioning(np.array(kin.ik), (0, 1, 2)) == pytest.approx(
+        conditioning(expected, (0, 1, 2)), abs=1e-9)
+    assert round(conditioning(expected, (0, 1, 2)), 3) == 0.934
