@@ -519,8 +519,9 @@ def _derive(robot: Robot) -> Kinematics:
     posture = proof = None
     controller_ik, controller_fk = ik, fk
     if robot.wheels.kinematics == "posture" and not diags.failed:
-        posture, proof, posture_checks = posture_kinematics_of(robot, geometry, directions,
-                                                               params, ik, tol, diags)
+        posture, proof, posture_checks = posture_kinematics_of(robot, geometry, rows,
+                                                               directions, params, ik, tol,
+                                                               diags)
         checks += posture_checks
         if posture is not None:
             nominal = posture.evaluate({})
@@ -608,13 +609,15 @@ PROOF_SEED = 2026
 
 
 def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
-                          directions: Sequence[Vec3], params: Parameters, ik: np.ndarray,
-                          tol: np.ndarray, diags: _Diags) \
+                          rows: Sequence[WheelRow], directions: Sequence[Vec3],
+                          params: Parameters, ik: np.ndarray, tol: np.ndarray, diags: _Diags) \
         -> tuple[PostureModel | None, Proof | None, list[CheckResult]]:
     """wheels.kinematics: posture — the symbolic J(q), its proof against Pinocchio at random
-    postures within the URDF limits, and the conditioning of every posture target."""
+    postures within the URDF limits, and the conditioning of every posture target. Each wheel
+    keeps its IK row's radius ratio (`rows`: wheels of different radii on legs)."""
+    scales = [row.scale for row in rows]
     try:
-        model = pk.build(robot, geometry, directions, params.radius)
+        model = pk.build(robot, geometry, directions, params.radius, scales)
     except pk.ChainError as exc:
         diags.add(("wheels", "kinematics"), f"the wheel chains cannot be made symbolic: {exc}; "
                   "use kinematics: fixed")
@@ -631,10 +634,11 @@ def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
                   "if it is actuated and measured", Severity.WARNING)
     nominal = model.evaluate({})
     # The same physics from the fixed geometry (Pinocchio at the nominal posture), at the
-    # controller's single radius: an identity. The closed form differs from it by what the
-    # geometry tolerances accept (rounded CAD angles, a not quite rectangular layout).
-    same_radius = [dataclasses.replace(g, radius=None, contact=contact_point(
-        g.center, g.up, params.radius)) for g in geometry]
+    # controller's radius (wheel_rad times each wheel's ratio): an identity. The closed form
+    # differs from it by what the geometry tolerances accept (rounded CAD angles, a not quite
+    # rectangular layout).
+    same_radius = [dataclasses.replace(g, radius=params.radius * s, contact=contact_point(
+        g.center, g.up, params.radius * s)) for g, s in zip(geometry, scales, strict=True)]
     reference = _jacobian(physical_rates(same_radius, directions, params.radius,
                                          robot.wheels.drive))
     scale = max(1.0, float(np.max(np.abs(reference))))

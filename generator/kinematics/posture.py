@@ -62,6 +62,7 @@ class WheelFrame:
     center: tuple[float, float, float]
     axis: tuple[float, float, float]
     roller: tuple[float, float] | None  # (alpha, beta): c = alpha a + beta d, mecanum
+    scale: float = 1.0  # its radius / r (the runtime wheel_rad scales every wheel)
 
 
 @dataclass(frozen=True)
@@ -195,9 +196,10 @@ def _local(pose: Pose, q: ca.SX, q0: Sequence[float],
 
 
 def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[Any],
-          radius: float) -> PostureModel:
+          radius: float, scales: Sequence[float] | None = None) -> PostureModel:
     """The posture kinematics of `robot`, its wheels measured at the nominal posture as
-    `geometry`, the IK's slip `directions` there (generator.kinematics.derive) and `radius`."""
+    `geometry`, the IK's slip `directions` there (generator.kinematics.derive) and `radius`;
+    `scales`: each wheel's radius over `radius` (its IK row's, 1 for all when not given)."""
     drive = robot.wheels.drive
     kind = drives.DRIVES[drive]
     joints = tuple(robot.joints)
@@ -213,7 +215,8 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
     twist = [ca.SX.sym(n) for n in ("vx", "vy", "wz")]
     moving: set[str] = set()
     held: list[tuple[str, str]] = []
-    for g, direction in zip(geometry, directions, strict=True):
+    for g, direction, scale in zip(geometry, directions, scales or [1.0] * len(geometry),
+                                   strict=True):
         joint = g.wheel.joint
         chain = builder.chain_joints(joint)
         moving.update(j for j in chain if j in joints)
@@ -221,13 +224,14 @@ def build(robot: Robot, geometry: Sequence[WheelGeometry], directions: Sequence[
         pose = builder.joint_frame(joint)
         center, axis = _local(pose, q, nominal, g)
         roller = _roller(direction, g.axis, g.rolling) if kind.rollers else None
-        frames.append(WheelFrame(joint, center, axis, roller))
+        frames.append(WheelFrame(joint, center, axis, roller, scale))
+        own = r if scale == 1.0 else r * scale  # this wheel's radius
         a = pose.direction(axis)
         up = unit_up(a)
-        p = pose.point(center) - r * up
+        p = pose.point(center) - own * up
         d = ca.cross(a, up)
         c = roller[0] * a + roller[1] * d if roller is not None else d
-        rate = no_slip_rate(p[0], p[1], r, [d[0], d[1]],
+        rate = no_slip_rate(p[0], p[1], own, [d[0], d[1]],
                             [c[0], c[1]] if roller is not None else None, twist)
         rows.append(ca.jacobian(rate, ca.vertcat(*twist)))
         contacts.append(p)
@@ -347,7 +351,7 @@ def _prove_one(probe: SlipProbe, model: PostureModel, ev: Evaluated,
         centre = wheel.act(np.asarray(frame.center))  # Pinocchio's, not the expressions'
         axis = wheel.rotation @ np.asarray(frame.axis)
         up = np.array([0.0, 0.0, 1.0]) - axis[2] * axis
-        contact = centre - model.radius * up / np.linalg.norm(up)
+        contact = centre - model.radius * frame.scale * up / np.linalg.norm(up)
         contact_err = max(contact_err, float(np.max(np.abs(contact - ev.contacts[:, k]))),
                           float(np.max(np.abs(axis - ev.axes[:, k]))))
         contacts.append(contact)

@@ -81,7 +81,8 @@ def model_for(robot: Robot, kin: Kinematics) -> PostureModel:
     if not robot.joints:
         raise UsageError(f"{robot.name} has no joints: its wheel geometry has no posture")
     directions = slip_directions(kin.rows, kin.geometry, kin.params, kin.drive)
-    return build(robot, kin.geometry, directions, kin.params.radius)
+    return build(robot, kin.geometry, directions, kin.params.radius,
+                 [row.scale for row in kin.rows])
 
 
 def parse(robot: Robot, tokens: Sequence[str]) -> tuple[str, dict[str, float]]:

@@ -96,6 +96,9 @@ OMNI_CASES = {
     # each wheel on a leg swinging it in and out (posture kinematics); the fixed rows are
     # those at the nominal posture (crouch: every leg at 0.3 rad), not at the rounded joints
     "legs_posture": OmniExport(legs=True),
+    # the same legs with wheels of 0.04, 0.05 and 0.06 m: J(q) keeps each wheel's ratio to
+    # wheel_rad, as the fixed rows do
+    "legs_unequal_radii": OmniExport(legs=True, hub_radii=(0.04, 0.05, 0.06)),
 }
 # exact() (generator/kinematics/drives.py) rounds each contact coordinate and rolling
 # component to 1e-12; a row entry sums at most four such terms (|p| <= 0.2 m) over r >= 0.04 m
@@ -111,7 +114,7 @@ def test_an_omni_cad_export_is_its_urdf_physics(case: str, tmp_path: Path) -> No
     assert not [d for d in result.diagnostics if d.severity is Severity.WARNING]
     kin = result.kinematics
     assert kin is not None and kin.params is not None
-    assert kin.params.radius == export.radius
+    assert kin.params.radius == pytest.approx(export.radius, abs=1e-12)  # exact()'s rounding
     if not export.legs:
         expected = [export.row(i, export.radius) for i in range(len(export.angles))]
         assert np.max(np.abs(np.asarray(kin.ik) - np.asarray(expected))) < ROUNDING
@@ -128,7 +131,7 @@ def test_an_omni_cad_export_is_its_urdf_physics(case: str, tmp_path: Path) -> No
 
 
 @pytest.mark.cpp
-@pytest.mark.parametrize("case", ["four_unequal_rollers", "legs_posture"])
+@pytest.mark.parametrize("case", ["four_unequal_rollers", "legs_posture", "legs_unequal_radii"])
 def test_an_omni_cad_export_generates_a_package_whose_tests_pass(case: str,
                                                                  tmp_path: Path) -> None:
     robot_dir = tmp_path / "robot"
