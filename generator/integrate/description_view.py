@@ -56,6 +56,7 @@ class DescriptionView:
     publish: tuple[Item, ...]
     notes: tuple[str, ...] = field(default=())  # comment lines at the end
     odometry: tuple[Item, ...] = field(default=())  # the pose odometry (publish.odometry: pose)
+    roller_axes: tuple[Item, ...] = field(default=())  # wheels.roller_axes, one per wheel
 
 
 def modeline_for(target: Path) -> str:

@@ -203,10 +203,13 @@ def _guess_drive(candidates: list[Candidate], requested: str | None) -> tuple[st
     angles = [_roller_angle(c.geometry) for c in candidates]
     n = len(candidates)
     mecanum, omni = drives.DRIVES[drives.Mecanum.name], drives.DRIVES[drives.Omni.name]
-    if n in (len(mecanum.required), len(mecanum.positions)) and all(
-            a is not None and abs(a - 45.0) < ROLLER_SLACK for a in angles):
-        return mecanum.name, (f"guess: {n} wheels built of rollers at about 45 deg to their "
-                              "spin axes")
+    if all(a is not None and abs(a - 45.0) < ROLLER_SLACK for a in angles):
+        if _at_mecanum_positions([c.geometry for c in candidates], mecanum):
+            return mecanum.name, (f"guess: {n} wheels built of rollers at about 45 deg to "
+                                  "their spin axes")
+        return drives.Rollers.name, (f"guess: {n} wheels built of rollers at about 45 deg to "
+                                     "their spin axes, not at mecanum's corners (and middle "
+                                     "pair): each named, its rollers the URDF's")
     if n >= omni.min_wheels and all(a is not None and abs(a - 90.0) < ROLLER_SLACK
                                     for a in angles):
         return omni.name, (f"guess: {n} wheels built of rollers in the wheel plane (omni "
@@ -218,6 +221,43 @@ def _guess_drive(candidates: list[Candidate], requested: str | None) -> tuple[st
     return drives.Differential.name, (f"guess: {n} plain wheels"
                                       f"{'' if parallel else ' (spin axes not parallel)'}; use "
                                       f"--drive {hint} without modelled rollers")
+
+
+def _at_mecanum_positions(geometry: list[WheelGeometry], mecanum: drives.Drive,
+                          slack: float = 1e-3) -> bool:
+    """The contacts form mecanum's rectangle (four corners), with a middle pair at x = 0 for
+    six, within `slack` [m] (the default geometry tolerance)."""
+    if len(geometry) not in (len(mecanum.required), len(mecanum.positions)):
+        return False
+    xs = [g.contact[0] for g in geometry]
+    ys = [g.contact[1] for g in geometry]
+    corners = [i for i, x in enumerate(xs) if abs(x) > slack]
+    middle = [i for i, x in enumerate(xs) if abs(x) <= slack]
+    if len(corners) != len(mecanum.required) or sum(ys[i] > 0 for i in middle) * 2 != \
+            len(middle):
+        return False
+    lx, ly = (sum(abs(v[i]) for i in corners) / len(corners) for v in (xs, ys))
+    quadrants = {(xs[i] > 0, ys[i] > 0) for i in corners}
+    return len(quadrants) == 4 and all(
+        abs(abs(xs[i]) - lx) <= slack and abs(abs(ys[i]) - ly) <= slack for i in corners)
+
+
+def _roller_axes_items(candidates: list[Candidate], positions: dict[str, list[str]]) \
+        -> list[Item]:
+    """wheels.roller_axes for roller wheels without modelled rollers: the X pattern guessed
+    from each contact's quadrant (front left and hind right 135 deg, the others 45; a wheel
+    at x = 0 like the front wheel of its side)."""
+    by_joint = {c.joint.name: c.geometry for c in candidates}
+    out = []
+    for key, names in positions.items():
+        x, y = by_joint[names[0]].contact[0], by_joint[names[0]].contact[1]
+        rho = drives.Mecanum.diagonal(1 if x > 1e-3 else -1 if x < -1e-3 else 0,
+                                      1 if y > 0 else -1)
+        angle = 135 if rho > 0 else 45
+        out.append(Item(key, str(angle), f"guess: X pattern at ({x:+.3f}, {y:+.3f}) m (no "
+                        "modelled rollers); the ground direction of its contact roller's axis, "
+                        "check it"))
+    return out
 
 
 def _radius_item(candidates: list[Candidate]) -> tuple[Item, list[str]]:
@@ -314,9 +354,14 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
             ys = ", ".join(f"{by_joint[n].contact[1]:+.3f}" for n in names)
             wheel_items.append(Item(key, yaml_value(names), f"guess: contact y = {ys} m"))
     params = []
+    roller_axes: list[Item] = []
     if kind and kind.rollers and not any(c.geometry.rollers for c in candidates):
-        params.append(Item("mecanum_angle", "135.0", "guess: standard X pattern (no modelled "
-                           "rollers to derive it from); check the roller orientation"))
+        if kind.named:
+            roller_axes = _roller_axes_items(candidates, positions)
+        else:
+            params.append(Item("mecanum_angle", "135.0", "guess: standard X pattern (no "
+                               "modelled rollers to derive it from); check the roller "
+                               "orientation"))
     if kind and candidates:
         radius, problem = _radius_item(candidates)
         params.append(radius)
@@ -352,5 +397,6 @@ def scaffold(name: str, urdf: Path, args: dict[str, str], packages: dict[str, Pa
         publish=(Item("odometry", "true" if kind else "false"),
                  Item("performance", "true")),
         notes=tuple(notes),
+        roller_axes=tuple(roller_axes),
     )
     return Scaffold(view, tuple(problems))

@@ -38,6 +38,10 @@ EXAMPLES = {
     "hexacar": ([], "mecanum", {"LF": "LF_WHEEL_JNT", "LM": "LM_WHEEL_JNT", "LH": "LH_WHEEL_JNT",
                                 "RF": "RF_WHEEL_JNT", "RM": "RM_WHEEL_JNT",
                                 "RH": "RH_WHEEL_JNT"}, 0),
+    # eight mecanum wheels off a rectangle: roller wheels named after their joints,
+    # anticlockwise from +x
+    "octocar": ([], "rollers", {n: f"{n}_WHEEL_JNT" for n in ("L1", "L2", "L3", "L4", "R4",
+                                                              "R3", "R2", "R1")}, 0),
 }
 
 
@@ -77,6 +81,22 @@ def test_new_writes_the_schema_modeline_and_comments_every_guess(tmp_path: Path)
     assert "drive: \"mecanum\"  # guess: 4 wheels built of rollers at about 45 deg" in text
     assert text.count("# guess: contact at") == 4
     assert "8 modelled rollers recognised" in text
+
+
+def test_new_guesses_roller_axes_without_modelled_rollers(tmp_path: Path) -> None:
+    """--drive rollers on plain wheels: each wheel's roller axis guessed by the X pattern of
+    its quadrant (front left and hind right 135 deg, the others 45), each commented."""
+    urdf = ROBOTS / "skidsteer/urdf/skidsteer.urdf.xacro"
+    code, data = _new(tmp_path, "car", urdf, ["--drive", "rollers"])
+    assert code == 0
+    wheels = data["wheels"]
+    assert isinstance(wheels, dict)
+    assert wheels["roller_axes"] == {"LEFT_FRONT": 135, "LEFT_REAR": 45, "RIGHT_REAR": 135,
+                                     "RIGHT_FRONT": 45}
+    text = (tmp_path / "car/robot.yaml").read_text()
+    assert text.count("# guess: X pattern at (") == 4
+    result = describe(tmp_path / "car")
+    assert result.ok, [d.format() for d in result.diagnostics]
 
 
 def test_new_refuses_to_overwrite_without_force(tmp_path: Path,
