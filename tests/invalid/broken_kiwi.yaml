@@ -1,4 +1,4 @@
-# expect: 22:10 wheels.drive: "omnii" is not one of "mecanum", "differential", "omni", "none"; did you mean 'omni'?
+# expect: 22:10 wheels.drive: "omnii" is not one of "mecanum", "differential", "omni", "rollers", "none"; did you mean 'omni'?
 # expect: 23:12 wheels.joints.FRONT: 'FRONT' is not allowed as a key here
 # A broken copy of robots/kiwi: a misspelt drive.
 schema_version: 1

@@ -1,4 +1,4 @@
-# expect: 8:10 wheels.drive: "mecanum_" is not one of "mecanum", "differential", "omni", "none"; did you mean 'mecanum'?
+# expect: 8:10 wheels.drive: "mecanum_" is not one of "mecanum", "differential", "omni", "rollers", "none"; did you mean 'mecanum'?
 # A misspelt drive (and no follow-up errors about keys of the drive).
 schema_version: 1
 name: omnicar

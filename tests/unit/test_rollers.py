@@ -4,12 +4,14 @@ rectangle, two wheel sizes; each row is (c . v_contact) / (r (c . d)) from the U
 
 from __future__ import annotations
 
+import math
 import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 from examples import ROOT
+from exports import OmniExport, omni_export
 
 from generator.kinematics.derive import Kinematics, conditioning, symbolic_identity
 from generator.kinematics.drives import MecanumKinematics, Parameters, WheelRow, kinematics
@@ -231,3 +233,26 @@ def test_mecanum_wheels_of_two_sizes_keep_each_radius_as_rollers(tmp_path: Path)
     assert conditioning(np.array(kin.ik), (0, 1, 2)) == pytest.approx(
         conditioning(expected, (0, 1, 2)), abs=1e-9)
     assert round(conditioning(expected, (0, 1, 2)), 3) == 0.934
+
+
+def test_roller_wheels_of_three_sizes_on_legs_are_proved(tmp_path: Path) -> None:
+    """kinematics: posture with roller wheels (declared axes 45 deg from each rolling
+    direction) of 0.04, 0.05 and 0.06 m on legs: J(q) keeps each wheel's radius and roller,
+    equals the URDF physics at the nominal posture and Pinocchio's no-slip everywhere."""
+    export = OmniExport(legs=True, hub_radii=(0.04, 0.05, 0.06))
+    description = omni_export(tmp_path, export)
+    axes = ", ".join(f"W{i + 1}: {math.degrees(export.joint(i)[2]) + 45.0:.6f}"
+                     for i in range(3))
+    text = description.read_text(encoding="utf-8").replace("drive: omni", "drive: rollers")
+    description.write_text(text.replace("  kinematics: posture", f"  roller_axes: {{{axes}}}\n"
+                                        "  kinematics: posture"), encoding="utf-8")
+    described = describe(tmp_path)
+    assert described.ok, [d.format() for d in described.diagnostics if d.is_error]
+    kin = described.kinematics
+    assert kin is not None and kin.posture is not None
+    assert [f.scale for f in kin.posture.frames] == pytest.approx([0.8, 1.0, 1.2], abs=1e-12)
+    checks = {c.name: c for c in kin.checks}
+    assert all(c.ok for c in checks.values()), [c.name for c in checks.values() if not c.ok]
+    for name in ("posture_nominal_equals_urdf_physics", "posture_no_slip_pinocchio",
+                 "posture_contacts_equal_pinocchio", "posture_fk_times_ik_is_identity"):
+        assert checks[name].max_abs_error < 1e-9, name
