@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from examples import ROOT
-from exports import OmniExport, omni_export
+from exports import OmniExport, mecanum_export, omni_export
 
 from generator.kinematics.derive import Kinematics, conditioning, symbolic_identity
 from generator.kinematics.drives import MecanumKinematics, Parameters, WheelRow, kinematics
@@ -256,3 +256,26 @@ def test_roller_wheels_of_three_sizes_on_legs_are_proved(tmp_path: Path) -> None
     for name in ("posture_nominal_equals_urdf_physics", "posture_no_slip_pinocchio",
                  "posture_contacts_equal_pinocchio", "posture_fk_times_ik_is_identity"):
         assert checks[name].max_abs_error < 1e-9, name
+
+
+def test_a_rounded_cad_mecanum_export_as_rollers_keeps_its_roller_angle(tmp_path: Path) -> None:
+    """tests/exports.py's CAD-like mecanum export (rollers tilted by the rounded 0.785 rad,
+    roller origins rounded to 5 decimals, hub and roller meshes) as roller wheels: each row
+    uses the modelled roller itself, (cos 0.785, -+sin 0.785), not a snapped 45 deg, so the IK
+    is the URDF's physics and Pinocchio's no-slip holds to rounding, no warning."""
+    description = mecanum_export(tmp_path)
+    description.write_text(description.read_text(encoding="utf-8").replace(
+        "drive: mecanum", "drive: rollers"), encoding="utf-8")
+    described = describe(tmp_path)
+    assert described.ok, [d.format() for d in described.diagnostics if d.is_error]
+    assert not [d for d in described.diagnostics if d.severity.name == "WARNING"]
+    kin = described.kinematics
+    assert kin is not None
+    tilt = {"LF": 1, "LH": -1, "RF": -1, "RH": 1}  # mecanum_export's X pattern
+    for row in kin.rows:
+        assert row.roller == pytest.approx((math.cos(0.785), -tilt[row.position] *
+                                            math.sin(0.785)), abs=1e-9)
+    checks = {c.name: c for c in kin.checks}
+    assert all(c.ok for c in checks.values())
+    assert checks["pinocchio_no_slip"].max_abs_error < 1e-12 < checks["pinocchio_no_slip"].tolerance
+    assert checks["closed_form_equals_physical"].max_abs_error < 1e-12
