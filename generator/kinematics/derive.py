@@ -162,9 +162,10 @@ def conditioning(ik: np.ndarray, columns: Sequence[int]) -> float:
     return float(np.linalg.det(n)) / diagonal if diagonal > 0.0 else 0.0
 
 
-def lost_direction(ik: np.ndarray, columns: Sequence[int]) -> str:
+def lost_direction(ik: np.ndarray, columns: Sequence[int], rollers: bool = False) -> str:
     """Why the layout cannot produce every observable twist component ("" when it can): the
-    twist direction the wheels do not see, by the conditioning the posture kinematics use."""
+    twist direction the wheels do not see, by the conditioning the posture kinematics use
+    (`rollers`: the rows are the contact rollers' axes, not the rolling directions)."""
     measure = conditioning(ik, columns)
     if measure >= pk.ILL_CONDITIONED:
         return ""
@@ -180,8 +181,10 @@ def lost_direction(ik: np.ndarray, columns: Sequence[int]) -> str:
         lost = " + ".join(f"{x:.3g} {n}" for x, n in zip(v, names, strict=True)
                           if abs(x) > 1e-3).replace("+ -", "- ")
     return (f"the wheels cannot produce or observe the twist {lost} (conditioning "
-            f"{measure:.3g} of J^T J < {pk.ILL_CONDITIONED:g}): their rolling directions "
-            "and positions leave it unconstrained; turn or move the wheels in the URDF")
+            f"{measure:.3g} of J^T J < {pk.ILL_CONDITIONED:g}): their "
+            f"{'contact rollers' if rollers else 'rolling directions'} and positions leave it "
+            f"unconstrained; turn or move the {'rollers' if rollers else 'wheels'} in the URDF"
+            f"{' (or wheels.roller_axes)' if rollers else ''}")
 
 
 def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
@@ -501,7 +504,7 @@ def _derive(robot: Robot) -> Kinematics:
     _judge_deviations(robot, geometry, rows, params, diags)
     directions = slip_directions(rows, geometry, params, drive)
     ik, fk = evaluate(kind, rows, params)  # the controller's function
-    lost = lost_direction(ik, kind.model.columns)
+    lost = lost_direction(ik, kind.model.columns, any(r.roller is not None for r in rows))
     if lost:
         diags.add(("wheels", "joints"), lost)
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
