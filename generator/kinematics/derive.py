@@ -10,6 +10,8 @@ the generated controller evaluates, and the checks that prove they agree.
   least-squares FK, for any number of wheels):
   mecanum  rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz),   k = -cot(mecanum_angle)
   diff     rate_i = s_i / r (vx - sy_i (track / 2) wz)
+  omni, rollers (named wheels anywhere)  rate_i = (c_i . v_c) / (r s_i (c_i . d_i)), c_i = d_i
+           for omni, the wheel's contact roller axis for rollers
   with s_i = +-1 from the joint axis, sy_i = +1 on the left, rho_i = sx_i sy_i (X pattern).
   At mecanum_angle = 135 deg, k = 1 and the yaw term is the seed's `driveshaft_x -
   driveshaft_y cot(mecanum_angle)` = lx + ly. (For other angles the seed's term swaps lx
@@ -180,11 +182,11 @@ def lost_direction(ik: np.ndarray, columns: Sequence[int], rollers: bool = False
         v = v / v[int(np.argmax(np.abs(v)))]
         lost = " + ".join(f"{x:.3g} {n}" for x, n in zip(v, names, strict=True)
                           if abs(x) > 1e-3).replace("+ -", "- ")
+    rows, fix = ("contact rollers", "rollers in the URDF (or wheels.roller_axes)") if rollers \
+        else ("rolling directions", "wheels in the URDF")
     return (f"the wheels cannot produce or observe the twist {lost} (conditioning "
-            f"{measure:.3g} of J^T J < {pk.ILL_CONDITIONED:g}): their "
-            f"{'contact rollers' if rollers else 'rolling directions'} and positions leave it "
-            f"unconstrained; turn or move the {'rollers' if rollers else 'wheels'} in the URDF"
-            f"{' (or wheels.roller_axes)' if rollers else ''}")
+            f"{measure:.3g} of J^T J < {pk.ILL_CONDITIONED:g}): their {rows} and positions "
+            f"leave it unconstrained; turn or move the {fix}")
 
 
 def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],

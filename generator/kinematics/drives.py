@@ -7,6 +7,8 @@ One class per drive of generator/model/drives.py's registry (`KINEMATICS`, same 
   names), in the order of its input vector; `guards`: what the controller refuses first.
 * `rate(row, g, twist)`: the wheel rate of one IK row in the drive's geometry symbols g
   (radius r, and lx, ly, k or the track t), `symbols(p)`: those from the runtime parameters.
+  Omni and rollers (named wheels anywhere) share RollerWheelKinematics: each row is the
+  wheel's own URDF geometry, its contact roller from `roller_axes` (modelled or declared).
 * `parameters(...)`: the geometry the IK uses, declared or measured in the URDF.
 
 The fixed function (`fixed_function`) stacks the rows of any number of wheels into J
@@ -419,7 +421,8 @@ class RollerWheelKinematics(FixedDrive):
             if along < drives.RollerWheels.MIN_TRACTION:
                 report(("wheels", "roller_axes", name) if name in declared else
                        wheel_path(g.wheel, robot), f"the contact roller of {g.wheel.joint} "
-                       f"(axis {_heading(c):.6g} deg) lies within 6 deg of the wheel axis: it "
+                       f"(axis {_heading(c):.6g} deg) lies within "
+                       f"{drives.RollerWheels.MIN_ROLLER_ANGLE:g} deg of the wheel axis: it "
                        "cannot drive the wheel; turn the rollers (mecanum: 45 deg)")
                 out.append(None)
                 continue

@@ -2,9 +2,11 @@
 
 One class per drive (its name, its wheel positions, which twist axes it can observe, the
 `wheels.*` keys only it accepts, its JSON-schema fragment and the typed model of its declared
-geometry); `DRIVES` is the registry. No other module compares a drive's name: it asks the
-registry (`drive(name)`) and reads the class. The kinematics of each drive (its no-slip rows
-as CasADi expressions) are generator/kinematics/drives.py's, keyed by the same names.
+geometry); omni and rollers share RollerWheels (named wheels anywhere; omni: the roller along
+the rolling direction). `DRIVES` is the registry. No other module compares a drive's name:
+it asks the registry (`drive(name)`) and reads the class. The kinematics of each drive (its
+no-slip rows as CasADi expressions) are generator/kinematics/drives.py's, keyed by the same
+names.
 """
 
 from __future__ import annotations
@@ -199,9 +201,11 @@ class RollerWheels(Drive):
     grouped = False
     axes = "xyz"
     seeds = ()
-    # The smallest |cos| between the contact roller's axis and the rolling direction: closer
-    # to the wheel axis the roller gives no traction (Mecanum.ANGLE_RANGE's 6 deg)
-    MIN_TRACTION = math.sin(math.radians(6.0))
+    # The contact roller's axis at least this far from the wheel axis [deg] (closer, the
+    # roller gives no traction): Mecanum.ANGLE_RANGE's bound; MIN_TRACTION the |cos| between
+    # that axis and the rolling direction it allows
+    MIN_ROLLER_ANGLE = Mecanum.ANGLE_RANGE[0]
+    MIN_TRACTION = math.sin(math.radians(MIN_ROLLER_ANGLE))
 
 
 class Omni(RollerWheels):
