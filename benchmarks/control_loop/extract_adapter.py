@@ -140,9 +140,16 @@ def controller_parameters(config: Path) -> dict[str, object]:
     raise ExtractError(f"{config}: no controller ros__parameters")
 
 
-def generic_parameters(p: dict[str, object], system_name: str) -> str:
+def update_rate(config: Path) -> int:
+    """The controller_manager's update_rate [Hz] (the generic controller's motion limits bound a
+    late cycle's step by four of its periods)."""
+    data = yaml.safe_load(config.read_text(encoding="utf-8"))
+    return int(data["controller_manager"]["ros__parameters"]["update_rate"])
+
+
+def generic_parameters(p: dict[str, object], system_name: str, rate: int) -> str:
     """C++ statements filling `generic::Parameters p` from the controller parameters."""
-    out = [f"p.feet_type = {cpp_str(str(p['feet_type']))};"]
+    out = [f"p.feet_type = {cpp_str(str(p['feet_type']))};", f"p.update_rate = {rate};"]
     wheels = p.get("wheel_joints") or {}
     assert isinstance(wheels, dict)
     for slot, joints in wheels.items():
@@ -158,6 +165,16 @@ def generic_parameters(p: dict[str, object], system_name: str) -> str:
             out.append(f"p.{key} = {cpp_num(p[key])};")
     for axis in "xyz":
         out.append(f"p.twist_limit_{axis} = {cpp_num(p.get(f'twist_max_{axis}', 0.0))};")
+    if "wheel_saturation" in p:
+        out.append(f"p.wheel_saturation = {cpp_str(str(p['wheel_saturation']))};")
+        out.append(f"p.wheel_saturation_margin = {cpp_num(p.get('wheel_saturation_margin', 0.0))};")
+    limits = p.get("motion_limits") or {}
+    assert isinstance(limits, dict)
+    for axis, bounds in limits.items():
+        assert isinstance(bounds, dict)
+        values = ", ".join(cpp_num(bounds.get(k, 0.0)) for k in (
+            "max_acceleration", "max_deceleration", "max_jerk"))
+        out.append(f"p.motion_limits[{cpp_str(str(axis))}] = {{{values}}};")
     out.append(f"p.input_frequency = {int(p['input_frequency'])};")  # type: ignore[call-overload]
     out.append(f"p.deadline_misses_to_inactive = {int(p['deadline_misses_to_inactive'])};")  # type: ignore[call-overload]
     return "\n    ".join(out)
@@ -344,6 +361,10 @@ def build(generated: Path, robot: str) -> str:
                             "p.twist_limit_z = p.twist_limit_z * v.limit_scale;"]
         urdf.append("for (std::size_t i = 0; i < core::kNumWheels; ++i) "
                     "p.wheel_signs[core::kMotorNames[i]] = core::kWheelSigns[i];")
+        # A wheel's velocity limit: the smaller of the URDF joint's and the motor table's.
+        urdf.append("for (std::size_t i = 0; i < core::kNumWheels; ++i) "
+                    "p.wheel_velocity_limits[core::kMotorNames[i]] = "
+                    "core::kWheelSaturationLimit[i];")
     if has_homing:
         core_variant.append("for (std::size_t k = 0; k < core::kPostures[kHomingPosture]."
                             "segments; ++k) p.postures[kHomingPosture].duration[k] = "
@@ -397,7 +418,8 @@ def build(generated: Path, robot: str) -> str:
                    "return s.segments == 2 && s.profile == core::Profile::kQuintic && "
                    "s.lock_wheels;") if has_homing else "return false;",
         core_variant="\n    ".join(core_variant),
-        generic=generic_parameters(params, system),
+        generic=generic_parameters(params, system,
+                                   update_rate(pkg / "config" / f"{robot}_controllers.yaml")),
         urdf_facts="\n    ".join(urdf),
         generic_variant="\n    ".join(generic_variant),
     )

@@ -70,6 +70,27 @@ private:
   double r_ = 0.05, half_track_ = 0.2;
 };
 
+// The twist axes by their parameter names (motion_limits.<axis>), in twist order.
+const char * const kAxes[3] = {"x", "y", "z"};
+
+double bounded(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
+
+/// A motion-limit bound as the largest rate: 0 (not limited) is +infinity.
+double as_rate(double bound)
+{
+  return bound > 0.0 ? bound : std::numeric_limits<double>::infinity();
+}
+
+/// The largest rate that, held for h and then brought down at `jerk` to `terminal`, moves the
+/// output by at most `distance` (the positive root of a h + (a^2 - terminal^2) / (2 jerk) =
+/// distance, written without cancellation).
+double reachable(double jerk, double h, double distance, double terminal)
+{
+  const double c = 2.0 * jerk * distance + terminal * terminal;
+  const double jh = jerk * h;
+  return c / (jh + std::sqrt(jh * jh + c));
+}
+
 double quintic(double s) { return 10.0 * s * s * s - 15.0 * s * s * s * s + 6.0 * s * s * s * s * s; }
 double quintic_rate(double s)
 {
@@ -212,6 +233,7 @@ void Controller::on_activate(
   consecutive_misses_ = 0;
   twist_[0] = twist_[1] = twist_[2] = 0.0;
   last_twist_time_ = -std::numeric_limits<double>::infinity();
+  reset_motion_limits();
   read_all_states();
   counters_ = Counters{};
   hold_measured();
@@ -334,6 +356,7 @@ void Controller::update(double now)
     twist_[0] = std::clamp(twist_[0], -params_.twist_limit_x, params_.twist_limit_x);
     twist_[1] = std::clamp(twist_[1], -params_.twist_limit_y, params_.twist_limit_y);
     twist_[2] = std::clamp(twist_[2], -params_.twist_limit_z, params_.twist_limit_z);
+    clamp_motion_limits();
   }
 
   // Service requests since the last cycle; emergency wins.
@@ -349,6 +372,7 @@ void Controller::update(double now)
       twist_[0] = twist_[1] = twist_[2] = 0.0;
       last_twist_time_ = -std::numeric_limits<double>::infinity();
       consecutive_misses_ = 0;
+      reset_motion_limits();
     }
     if (homing && has_homing_ && mode_ != HOMING) {
       start_homing(now);
@@ -357,7 +381,8 @@ void Controller::update(double now)
 
   // Twist and its deadline.
   if (has_wheels_) {
-    if (std::exchange(twist_pending_, false)) {
+    // While a lost stream ramps down, new twists wait (they are neither taken nor rejected).
+    if (std::exchange(twist_pending_, false) && !stopping_) {
       if (std::isfinite(base_vel_[0]) && std::isfinite(base_vel_[1]) &&
           std::isfinite(base_vel_[2])) {
         twist_[0] = std::clamp(base_vel_[0], -params_.twist_limit_x, params_.twist_limit_x);
@@ -374,7 +399,14 @@ void Controller::update(double now)
       counters_.deadline_misses += static_cast<std::uint64_t>(misses);
       consecutive_misses_ += misses;
       if (mode_ == ACTIVE && consecutive_misses_ >= params_.deadline_misses_to_inactive) {
-        mode_ = INACTIVE;
+        // Lost stream: ramp down with the deceleration bounds if some moving axis has one
+        // (ACTIVE until at rest), else INACTIVE at once.
+        if (stopping_ || motion_limits_ramp()) {
+          stopping_ = true;
+          twist_[0] = twist_[1] = twist_[2] = 0.0;
+        } else {
+          mode_ = INACTIVE;
+        }
       }
     }
   }
@@ -409,6 +441,10 @@ void Controller::update(double now)
       if (has_legs_) {
         write_leg_commands();
       }
+      if (stopping_ && motion_limits_at_rest()) {  // the ramp after a lost stream ended
+        mode_ = INACTIVE;
+        zero_all_commands();
+      }
       break;
   }
 }
@@ -428,17 +464,24 @@ void Controller::write_wheel_commands(double now)
   const double age = now - last_twist_time_;
   const double limit =
     static_cast<double>(params_.deadline_misses_to_inactive) * input_period_;
-  if (!(age >= 0.0 && age <= limit)) {  // stale twist (or a clock jump back): stop
+  const bool stale = !(age >= 0.0 && age <= limit);
+  if (stale) {  // stale twist (or a clock jump back): stop
     twist_[0] = twist_[1] = twist_[2] = 0.0;
     ++counters_.stale_cycles;
   }
-  const std::vector<double> rates = wheel_ik_ ? wheel_ik_->inverse(twist_[0], twist_[1], twist_[2])
-                                              : std::vector<double>(wheel_groups_.size(), 0.0);
+  step_motion_limits(now, stale || stopping_);  // a stop ramps only with a deceleration bound
+  const double vx = limited_["x"].value, vy = limited_["y"].value, wz = limited_["z"].value;
+  const std::vector<double> slot_rates = wheel_ik_ ? wheel_ik_->inverse(vx, vy, wz)
+                                                   : std::vector<double>(wheel_groups_.size(), 0.0);
+  std::map<std::string, double> & rates = wheel_rates_;  // joint -> rate
   for (std::size_t g = 0; g < wheel_groups_.size(); ++g) {
     for (const auto & jnt : wheel_groups_[g]) {
-      const double sign = params_.wheel_signs.at(jnt);
-      command_motor(jnt, true, measured(jnt + "/" + POSITION), sign * rates[g], 0.0, 0.0, 1.0);
+      rates[jnt] = params_.wheel_signs.at(jnt) * slot_rates[g];
     }
+  }
+  saturate_wheels(rates);
+  for (const auto & jnt : wheel_joints_) {
+    command_motor(jnt, true, measured(jnt + "/" + POSITION), rates[jnt], 0.0, 0.0, 1.0);
   }
 }
 
@@ -491,6 +534,133 @@ void Controller::update_homing(double now)
     twist_[0] = twist_[1] = twist_[2] = 0.0;
     last_twist_time_ = -std::numeric_limits<double>::infinity();
     consecutive_misses_ = 0;  // misses while homing do not count
+    reset_motion_limits();
+  }
+}
+
+// ---- motion limits (rate and jerk of the twist per axis) and wheel saturation --------------
+
+AxisMotionLimits Controller::axis_limits(const std::string & axis) const
+{
+  auto it = params_.motion_limits.find(axis);
+  return it != params_.motion_limits.end() ? it->second : AxisMotionLimits{};
+}
+
+double Controller::twist_limit(std::size_t k) const
+{
+  return k == 0 ? params_.twist_limit_x : (k == 1 ? params_.twist_limit_y : params_.twist_limit_z);
+}
+
+void Controller::reset_motion_limits()
+{
+  for (const char * axis : kAxes) {
+    limited_[axis] = AxisMotion{};
+  }
+  limiter_started_ = false;
+  stopping_ = false;
+}
+
+void Controller::clamp_motion_limits()
+{
+  // Twist limits win over the rate bounds: a clamped axis restarts from rest in its rate.
+  for (std::size_t k = 0; k < 3; ++k) {
+    AxisMotion & m = limited_[kAxes[k]];
+    const double clamped = bounded(m.value, -twist_limit(k), twist_limit(k));
+    if (clamped != m.value) {
+      m.value = clamped;
+      m.rate = 0.0;
+    }
+  }
+}
+
+bool Controller::motion_limits_ramp() const
+{
+  for (const auto & [axis, m] : limited_) {
+    if (axis_limits(axis).max_deceleration > 0.0 && m.value != 0.0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Controller::motion_limits_at_rest() const
+{
+  for (const auto & [axis, m] : limited_) {
+    if (m.value != 0.0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Controller::step_motion_limits(double now, bool stop)
+{
+  if (!std::isfinite(now)) {
+    return;
+  }
+  // A late cycle steps as if it had lasted four controller_manager periods.
+  const double longest = 4.0 / static_cast<double>(params_.update_rate);
+  const double h = limiter_started_ ? std::min(now - limiter_last_, longest) : 0.0;
+  limiter_started_ = true;
+  limiter_last_ = now;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const AxisMotionLimits lim = axis_limits(kAxes[k]);
+    AxisMotion & m = limited_[kAxes[k]];
+    const double target = twist_[k];
+    const bool limited = lim.max_acceleration > 0.0 || lim.max_deceleration > 0.0 ||
+                         lim.max_jerk > 0.0;
+    if (!limited || (stop && !(lim.max_deceleration > 0.0))) {  // follows at once
+      m.value = target;
+      m.rate = 0.0;
+      continue;
+    }
+    if (!(h > 0.0)) {  // no time passed (or the clock went back): nothing moves
+      continue;
+    }
+    // Towards zero the deceleration bounds the step (the acceleration without one).
+    const double braking =
+      as_rate(lim.max_deceleration > 0.0 ? lim.max_deceleration : lim.max_acceleration);
+    const double away = as_rate(lim.max_acceleration);
+    const double up = m.value < 0.0 ? braking : away;
+    const double down = m.value > 0.0 ? braking : away;
+    const double e = target - m.value;
+    double want = e / h;
+    if (lim.max_jerk > 0.0) {
+      const double j = lim.max_jerk;
+      double reach = reachable(j, h, std::abs(e), 0.0);
+      if (target * m.value < 0.0 && std::isfinite(away)) {  // a reversal crosses zero slowly
+        reach = std::min(reach, std::max(away, reachable(j, h, std::abs(m.value), away)));
+      }
+      want = std::copysign(std::min(reach, std::abs(e) / h), e);
+      want = bounded(want, m.rate - j * h, m.rate + j * h);
+    }
+    const double rate = bounded(want, -down, up);
+    m.value = rate == e / h ? target : m.value + rate * h;
+    m.rate = rate;
+  }
+  clamp_motion_limits();
+}
+
+void Controller::saturate_wheels(std::map<std::string, double> & rates) const
+{
+  const double keep = 1.0 - params_.wheel_saturation_margin;
+  const bool scale = params_.wheel_saturation != "clamp_wheels";
+  double s = 1.0;
+  std::string binding;
+  if (scale) {  // the largest s in (0, 1] that brings every wheel within its limit
+    for (const auto & jnt : wheel_joints_) {
+      const double limit = params_.wheel_velocity_limits.at(jnt) * keep;
+      const double w = std::abs(rates[jnt]);
+      if (w > limit && limit / w < s) {
+        s = limit / w;
+        binding = jnt;
+      }
+    }
+  }
+  for (const auto & jnt : wheel_joints_) {
+    const double limit = params_.wheel_velocity_limits.at(jnt) * keep;
+    double & r = rates[jnt];
+    r = bounded(jnt == binding ? std::copysign(limit, r) : s * r, -limit, limit);
   }
 }
 

@@ -31,6 +31,15 @@ struct JointHoming
   double qf = 0.0;
 };
 
+/// One twist axis's motion limits (ROS parameters motion_limits.<axis>.max_acceleration,
+/// max_deceleration, max_jerk); 0 = not limited.
+struct AxisMotionLimits
+{
+  double max_acceleration = 0.0;
+  double max_deceleration = 0.0;
+  double max_jerk = 0.0;
+};
+
 struct JointLimits
 {
   double lower = 0.0;
@@ -59,6 +68,11 @@ struct Parameters
   double twist_limit_x = 0.5;
   double twist_limit_y = 0.5;
   double twist_limit_z = 1.0;
+  std::map<std::string, AxisMotionLimits> motion_limits;  // "x" / "y" / "z"; absent: none
+  std::string wheel_saturation = "scale_twist";            // scale_twist | clamp_wheels
+  double wheel_saturation_margin = 0.0;
+  std::map<std::string, double> wheel_velocity_limits;     // joint -> rad/s (URDF, motor table)
+  int update_rate = 500;                                   // controller_manager update_rate
   int input_frequency = 100;
   int deadline_misses_to_inactive = 10;
   std::vector<double> homing_phases;
@@ -146,6 +160,14 @@ private:
   void update_homing(double now);
   void write_wheel_commands(double now);
   void write_leg_commands();
+  void reset_motion_limits();
+  void clamp_motion_limits();
+  bool motion_limits_ramp() const;
+  bool motion_limits_at_rest() const;
+  void step_motion_limits(double now, bool stop);
+  void saturate_wheels(std::map<std::string, double> & rates) const;
+  AxisMotionLimits axis_limits(const std::string & axis) const;
+  double twist_limit(std::size_t k) const;
 
   Parameters params_;
   Parameters pending_params_;
@@ -191,6 +213,17 @@ private:
   std::map<std::string, double> homing_q_start_;
   std::map<std::string, double> wheel_lock_;
   double homing_start_ = 0.0;
+  // The motion limits stage: per axis name ("x", "y", "z") its output and its last rate.
+  struct AxisMotion
+  {
+    double value = 0.0;
+    double rate = 0.0;
+  };
+  std::map<std::string, AxisMotion> limited_;
+  bool limiter_started_ = false;
+  double limiter_last_ = 0.0;
+  bool stopping_ = false;  // the twist stream was lost: ramping down to rest, then INACTIVE
+  std::map<std::string, double> wheel_rates_;  // joint -> this cycle's rate
   Counters counters_;
 };
 
