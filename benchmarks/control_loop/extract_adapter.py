@@ -140,6 +140,31 @@ def controller_parameters(config: Path) -> dict[str, object]:
     raise ExtractError(f"{config}: no controller ros__parameters")
 
 
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def wheel_geometry(robot: str) -> list[str]:
+    """C++ statements filling `p.wheel_geometry` for a drive whose wheels sit anywhere (omni,
+    rollers): per wheel joint what a runtime controller reads from robot_description (contact
+    point, rolling direction of a positive rate, contact roller axis, radius ratio). Read from
+    robots/<robot>/robot.yaml's URDF with the generator's own geometry reader (Pinocchio)."""
+    from generator.pipeline import describe  # the project's venv runs this script
+
+    kin = describe(ROOT / "robots" / robot).kinematics
+    if kin is None or not kin.rows:
+        raise ExtractError(f"robots/{robot}: no wheel geometry from the URDF")
+    out = []
+    for row in kin.rows:
+        roller = row.roller
+        values = [row.contact[0], row.contact[1], row.rolling[0], row.rolling[1]]
+        fields = ", ".join(cpp_num(v) for v in values)
+        extra = (f"true, {cpp_num(roller[0])}, {cpp_num(roller[1])}" if roller is not None
+                 else "false, 0.0, 0.0")
+        out.append(f"p.wheel_geometry[{cpp_str(row.joint)}] = "
+                   f"{{{fields}, {extra}, {cpp_num(row.scale)}}};")
+    return out
+
+
 def update_rate(config: Path) -> int:
     """The controller_manager's update_rate [Hz] (the generic controller's motion limits bound a
     late cycle's step by four of its periods)."""
@@ -361,6 +386,8 @@ def build(generated: Path, robot: str) -> str:
                             "p.twist_limit_z = p.twist_limit_z * v.limit_scale;"]
         urdf.append("for (std::size_t i = 0; i < core::kNumWheels; ++i) "
                     "p.wheel_signs[core::kMotorNames[i]] = core::kWheelSigns[i];")
+        if params.get("feet_type") in ("omni", "rollers"):
+            urdf += wheel_geometry(robot)
         # A wheel's velocity limit: the smaller of the URDF joint's and the motor table's.
         urdf.append("for (std::size_t i = 0; i < core::kNumWheels; ++i) "
                     "p.wheel_velocity_limits[core::kMotorNames[i]] = "

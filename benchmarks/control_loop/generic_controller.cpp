@@ -30,33 +30,79 @@ constexpr char CYCLE_DUR[] = "cycle_duration";
 class MecanumIK : public WheelIK
 {
 public:
-  void configure(const Parameters & p) override
+  void configure(const Parameters & p, const std::vector<std::string> & slots) override
   {
     r_ = p.wheel_rad;
     const double angle = p.mecanum_angle * M_PI / 180.0;
-    k_ = -std::cos(angle) / std::sin(angle);
-    arm_ = p.driveshaft_y + k_ * p.driveshaft_x;
+    const double k = -std::cos(angle) / std::sin(angle);
+    // Per position: sy = +1 left; sx = +1 front, -1 hind, 0 middle (LM/RM, at x = 0). The
+    // roller diagonal is the X pattern sx sy at the corners, the front pair's in the middle;
+    // the yaw arm is y + rho k x.
+    lateral_.clear();
+    yaw_.clear();
+    for (const auto & slot : slots) {
+      const double sy = slot[0] == 'L' ? 1.0 : -1.0;
+      const double sx = slot[1] == 'F' ? 1.0 : (slot[1] == 'H' ? -1.0 : 0.0);
+      const double rho = sx != 0.0 ? sx * sy : sy;
+      lateral_.push_back(rho * k);
+      yaw_.push_back(sx != 0.0 ? sy * (p.driveshaft_y + k * p.driveshaft_x) : sy * p.driveshaft_y);
+    }
   }
   std::vector<double> inverse(double vx, double vy, double wz) const override
   {
-    // Slots LF, LH, RF, RH: sx = +1 front, sy = +1 left, rho = sx * sy.
-    static const double sx[4] = {1.0, -1.0, 1.0, -1.0};
-    static const double sy[4] = {1.0, 1.0, -1.0, -1.0};
-    std::vector<double> rates(4);
-    for (std::size_t i = 0; i < 4; ++i) {
-      rates[i] = (vx - sx[i] * sy[i] * k_ * vy - sy[i] * arm_ * wz) / r_;
+    std::vector<double> rates(lateral_.size());
+    for (std::size_t i = 0; i < rates.size(); ++i) {
+      rates[i] = (vx - lateral_[i] * vy - yaw_[i] * wz) / r_;
     }
     return rates;
   }
 
 private:
-  double r_ = 0.05, k_ = 1.0, arm_ = 0.0;
+  double r_ = 0.05;
+  std::vector<double> lateral_, yaw_;
+};
+
+/// Omni and roller wheels anywhere: the contact point p moves at v + w x p; the wheel rolls
+/// along d, its contact roller (axis c) slides freely across c: no slip along c gives
+/// rate = (c . v_c) / (r (c . d)); an omni wheel has c = d.
+class RollerWheelIK : public WheelIK
+{
+public:
+  void configure(const Parameters & p, const std::vector<std::string> & slots) override
+  {
+    wheels_.clear();
+    radii_.clear();
+    for (const auto & slot : slots) {
+      const WheelGeometry & g = p.wheel_geometry.at(p.wheel_joints.at(slot).front());
+      wheels_.push_back(g);
+      radii_.push_back(p.wheel_rad * g.scale);
+    }
+  }
+  std::vector<double> inverse(double vx, double vy, double wz) const override
+  {
+    std::vector<double> rates(wheels_.size());
+    for (std::size_t i = 0; i < rates.size(); ++i) {
+      const WheelGeometry & g = wheels_[i];
+      const double ux = vx - wz * g.contact_y;  // the contact point's velocity
+      const double uy = vy + wz * g.contact_x;
+      const double cx = g.has_roller ? g.roller_x : g.rolling_x;
+      const double cy = g.has_roller ? g.roller_y : g.rolling_y;
+      const double along = g.has_roller ? cx * g.rolling_x + cy * g.rolling_y : 1.0;
+      rates[i] = (cx * ux + cy * uy) / (radii_[i] * along);
+    }
+    return rates;
+  }
+  bool joint_signed() const override { return true; }
+
+private:
+  std::vector<WheelGeometry> wheels_;
+  std::vector<double> radii_;
 };
 
 class DifferentialIK : public WheelIK
 {
 public:
-  void configure(const Parameters & p) override
+  void configure(const Parameters & p, const std::vector<std::string> & /*slots: LEFT, RIGHT*/) override
   {
     r_ = p.wheel_rad;
     half_track_ = p.track_width / 2.0;
@@ -107,7 +153,29 @@ std::unique_ptr<WheelIK> create_wheel_ik(const std::string & feet_type)
   if (feet_type == "differential") {
     return std::make_unique<DifferentialIK>();
   }
+  if (feet_type == "omni" || feet_type == "rollers") {
+    return std::make_unique<RollerWheelIK>();
+  }
   return nullptr;
+}
+
+bool models_wheels(const Parameters & params)
+{
+  for (const auto & [slot, joints] : params.wheel_joints) {
+    bool known = false;
+    if (params.feet_type == "mecanum") {
+      known = slot.size() == 2 && (slot[0] == 'L' || slot[0] == 'R') &&
+              (slot[1] == 'F' || slot[1] == 'M' || slot[1] == 'H');
+    } else if (params.feet_type == "differential") {
+      known = slot == "LEFT" || slot == "RIGHT";
+    } else if (params.feet_type == "omni" || params.feet_type == "rollers") {
+      known = joints.size() == 1 && params.wheel_geometry.count(joints.front()) == 1;
+    }
+    if (!known) {
+      return false;
+    }
+  }
+  return true;
 }
 
 Controller::Controller(Parameters params)
@@ -121,10 +189,8 @@ void Controller::configure_structure()
 {
   wheel_slot_names_.clear();
   wheel_groups_.clear();
-  if (params_.feet_type == "mecanum") {
-    wheel_slot_names_ = {"LF", "LH", "RF", "RH"};
-  } else if (params_.feet_type == "differential") {
-    wheel_slot_names_ = {"LEFT", "RIGHT"};
+  for (const auto & entry : params_.wheel_joints) {
+    wheel_slot_names_.push_back(entry.first);
   }
   wheel_joints_.clear();
   for (const auto & slot : wheel_slot_names_) {
@@ -156,7 +222,7 @@ void Controller::configure_structure()
 void Controller::apply_tunables()
 {
   if (wheel_ik_) {
-    wheel_ik_->configure(params_);
+    wheel_ik_->configure(params_, wheel_slot_names_);
   }
   input_period_ = 1.0 / static_cast<double>(params_.input_frequency);
 }
@@ -402,6 +468,7 @@ void Controller::update(double now)
         // Lost stream: ramp down with the deceleration bounds if some moving axis has one
         // (ACTIVE until at rest), else INACTIVE at once.
         if (stopping_ || motion_limits_ramp()) {
+          counters_.stream_loss_ramps += stopping_ ? 0U : 1U;
           stopping_ = true;
           twist_[0] = twist_[1] = twist_[2] = 0.0;
         } else {
@@ -476,10 +543,13 @@ void Controller::write_wheel_commands(double now)
   std::map<std::string, double> & rates = wheel_rates_;  // joint -> rate
   for (std::size_t g = 0; g < wheel_groups_.size(); ++g) {
     for (const auto & jnt : wheel_groups_[g]) {
-      rates[jnt] = params_.wheel_signs.at(jnt) * slot_rates[g];
+      const double sign = wheel_ik_ && wheel_ik_->joint_signed() ? 1.0 : params_.wheel_signs.at(jnt);
+      rates[jnt] = sign * slot_rates[g];
     }
   }
-  saturate_wheels(rates);
+  if (saturate_wheels(rates)) {
+    ++counters_.saturated_cycles;
+  }
   for (const auto & jnt : wheel_joints_) {
     command_motor(jnt, true, measured(jnt + "/" + POSITION), rates[jnt], 0.0, 0.0, 1.0);
   }
@@ -641,8 +711,9 @@ void Controller::step_motion_limits(double now, bool stop)
   clamp_motion_limits();
 }
 
-void Controller::saturate_wheels(std::map<std::string, double> & rates) const
+bool Controller::saturate_wheels(std::map<std::string, double> & rates) const
 {
+  bool beyond = false;
   const double keep = 1.0 - params_.wheel_saturation_margin;
   const bool scale = params_.wheel_saturation != "clamp_wheels";
   double s = 1.0;
@@ -660,8 +731,10 @@ void Controller::saturate_wheels(std::map<std::string, double> & rates) const
   for (const auto & jnt : wheel_joints_) {
     const double limit = params_.wheel_velocity_limits.at(jnt) * keep;
     double & r = rates[jnt];
+    beyond = beyond || std::abs(r) > limit;
     r = bounded(jnt == binding ? std::copysign(limit, r) : s * r, -limit, limit);
   }
+  return beyond;
 }
 
 // ---- callbacks -------------------------------------------------------------------------------

@@ -40,6 +40,22 @@ struct AxisMotionLimits
   double max_jerk = 0.0;
 };
 
+/// One wheel of a drive whose wheels sit anywhere (omni, rollers), as a runtime controller reads
+/// it from robot_description: the ground contact point in base_link, the ground direction a
+/// positive joint rate drives it, the ground axis of its contact roller (rollers only) and its
+/// radius over wheel_rad.
+struct WheelGeometry
+{
+  double contact_x = 0.0;
+  double contact_y = 0.0;
+  double rolling_x = 1.0;
+  double rolling_y = 0.0;
+  bool has_roller = false;
+  double roller_x = 0.0;
+  double roller_y = 0.0;
+  double scale = 1.0;
+};
+
 struct JointLimits
 {
   double lower = 0.0;
@@ -52,8 +68,11 @@ struct JointLimits
 /// facts a runtime controller reads from robot_description (joint limits, wheel axis signs).
 struct Parameters
 {
-  std::string feet_type = "none";  // mecanum | differential | none
-  std::map<std::string, std::vector<std::string>> wheel_joints;  // LF/LH/RF/RH or LEFT/RIGHT
+  std::string feet_type = "none";  // mecanum | differential | omni | rollers | none
+  // wheel position -> joints: LF/LM/LH/RF/RM/RH (mecanum), LEFT/RIGHT (differential), any name
+  // (omni, rollers: one joint each, its geometry in wheel_geometry)
+  std::map<std::string, std::vector<std::string>> wheel_joints;
+  std::map<std::string, WheelGeometry> wheel_geometry;           // joint -> URDF geometry
   std::map<std::string, double> wheel_signs;                     // joint -> +-1 (URDF axis)
   std::vector<std::string> joints;
   std::vector<std::string> distributor_names;
@@ -93,16 +112,22 @@ struct JointsCommand
   std::vector<double> kd_scale;
 };
 
-/// Wheel IK behind a virtual interface, one rate per IK slot (wheel or side), for a positive
-/// joint axis; the caller applies the per-joint sign.
+/// Wheel IK behind a virtual interface, one rate per IK slot (a wheel position of
+/// Parameters::wheel_joints, in the order configure() was given), for a positive joint axis
+/// unless joint_signed(): the caller then applies the per-joint sign.
 class WheelIK
 {
 public:
   virtual ~WheelIK() = default;
-  virtual void configure(const Parameters & params) = 0;
+  virtual void configure(const Parameters & params, const std::vector<std::string> & slots) = 0;
   virtual std::vector<double> inverse(double vx, double vy, double wz) const = 0;
+  /// The rates already hold the joint's direction (a URDF rolling direction per wheel).
+  virtual bool joint_signed() const { return false; }
 };
 std::unique_ptr<WheelIK> create_wheel_ik(const std::string & feet_type);
+
+/// Whether this controller models the wheels `params` describes (drive and wheel positions).
+bool models_wheels(const Parameters & params);
 
 enum ControllerState { INACTIVE = 0, HOMING, ACTIVE };
 
@@ -113,6 +138,8 @@ struct Counters
   std::uint64_t stale_cycles = 0;
   std::uint64_t invalid_state_values = 0;
   std::uint64_t invalid_system_values = 0;  // of those: validity_loss / cycle_duration
+  std::uint64_t saturated_cycles = 0;       // some wheel beyond its limit after the IK
+  std::uint64_t stream_loss_ramps = 0;      // lost streams ramped down by the motion limits
 };
 
 class Controller
@@ -165,7 +192,7 @@ private:
   bool motion_limits_ramp() const;
   bool motion_limits_at_rest() const;
   void step_motion_limits(double now, bool stop);
-  void saturate_wheels(std::map<std::string, double> & rates) const;
+  bool saturate_wheels(std::map<std::string, double> & rates) const;
   AxisMotionLimits axis_limits(const std::string & axis) const;
   double twist_limit(std::size_t k) const;
 
@@ -173,7 +200,7 @@ private:
   Parameters pending_params_;
   bool params_pending_ = false;
 
-  std::vector<std::string> wheel_slot_names_;              // IK slot -> LF.. / LEFT, RIGHT
+  std::vector<std::string> wheel_slot_names_;              // IK slot -> wheel position
   std::vector<std::vector<std::string>> wheel_groups_;     // IK slot -> joints
   std::vector<std::string> wheel_joints_;
   std::vector<std::string> leg_joints_;

@@ -539,12 +539,15 @@ bool check_equivalence(std::size_t cycles, bool with_config, std::uint64_t seed)
   }
   std::printf(
     "CHECK %s %s cycles=%zu ok max_abs_diff_generic=%.3g%s inactive=%zu active=%zu homing=%zu "
-    "homings_completed=%zu references=%zu config_changes=%zu invalid_values=%llu\n",
+    "homings_completed=%zu references=%zu config_changes=%zu invalid_values=%llu "
+    "generic_saturated_cycles=%llu generic_stream_loss_ramps=%llu\n",
     R::kName, kWithMinimal ? "generated==generic==minimal" : "generated==generic", cycles,
     max_generic,
     kWithMinimal ? (" max_abs_diff_minimal=" + format_g(max_minimal)).c_str() : "",
     in_mode[0], in_mode[1], in_mode[2], homings, references, configs,
-    static_cast<unsigned long long>(cg.invalid_state_values));
+    static_cast<unsigned long long>(cg.invalid_state_values),
+    static_cast<unsigned long long>(cq.saturated_cycles),
+    static_cast<unsigned long long>(cq.stream_loss_ramps));
   return true;
 }
 
@@ -717,19 +720,16 @@ void register_robot()
                         }});
     return;
   }
-  // The generic controller knows the four mecanum corners and the two differential sides only
-  // (omni_controller's wheel slots): a robot with other slots (hexacar's middle pair) is timed
-  // without it.
-  for (const auto & slot : R::generic_params(kVariants[0]).wheel_joints) {
-    static const std::set<std::string> kSlots{"LF", "LH", "RF", "RH", "LEFT", "RIGHT"};
-    if (kSlots.count(slot.first) == 0) {
-      checks().push_back({std::string(R::kName) + " generic", [](std::size_t) {
-                            std::printf("NOTE %s: wheel slots the generic controller does not "
-                                        "model, timed only\n", R::kName);
-                            return true;
-                          }});
-      return;
-    }
+  // The generic controller drives any number of wheels from its parameters (mecanum positions
+  // LF..RH with a middle pair, the differential sides, omni / roller wheels anywhere from their
+  // URDF geometry); a robot whose wheels it does not model is timed without it.
+  if (!generic::models_wheels(R::generic_params(kVariants[0]))) {
+    checks().push_back({std::string(R::kName) + " generic", [](std::size_t) {
+                          std::printf("NOTE %s: wheels the generic controller does not model, "
+                                      "timed only\n", R::kName);
+                          return true;
+                        }});
+    return;
   }
   register_variant<R, GenericDriver>("generic");
   checks().push_back({std::string(R::kName) + " with parameter changes", [](std::size_t n) {
