@@ -1,7 +1,9 @@
 // See generic_controller.hpp: the runtime-configured architecture, with the generated core's
 // behaviour. Decisions (staleness, homing phase boundaries) use the same expressions as the
 // core so that both take the same branch at the same cycle; the arithmetic of the IK and the
-// homing blend is written independently (closed form, not precomputed matrices).
+// homing blend is written independently (closed form, not precomputed matrices). The motion
+// limits step uses the core's expressions too: its output feeds back into its next step and
+// exact comparisons (on target, at rest) decide the mode, so it must round alike.
 #include "generic_controller.hpp"
 
 #include <algorithm>

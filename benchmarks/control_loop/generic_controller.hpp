@@ -6,8 +6,10 @@
 // references, homing targets and limits live in std::map<std::string, ...>.
 //
 // Its *behaviour* is that of the generated core (same state machine, guards, clamps, homing
-// trajectory, sim PD law), so that both can be fed the same inputs and must write the same
-// commands: the benchmark measures the cost of the architecture, not of different features.
+// trajectory, sim PD law, twist motion limits with the stream-loss ramp-down, wheel saturation),
+// for any number of wheels from its parameters, so that both can be fed the same inputs and
+// must write the same commands: the benchmark measures the cost of the architecture, not of
+// different features.
 #ifndef MULINEX_BENCH__GENERIC_CONTROLLER_HPP_
 #define MULINEX_BENCH__GENERIC_CONTROLLER_HPP_
 
