@@ -104,7 +104,8 @@ private:
 class DifferentialIK : public WheelIK
 {
 public:
-  void configure(const Parameters & p, const std::vector<std::string> & /*slots: LEFT, RIGHT*/) override
+  void configure(
+    const Parameters & p, const std::vector<std::string> & /*slots: LEFT, RIGHT*/) override
   {
     r_ = p.wheel_rad;
     half_track_ = p.track_width / 2.0;
@@ -545,7 +546,8 @@ void Controller::write_wheel_commands(double now)
   std::map<std::string, double> & rates = wheel_rates_;  // joint -> rate
   for (std::size_t g = 0; g < wheel_groups_.size(); ++g) {
     for (const auto & jnt : wheel_groups_[g]) {
-      const double sign = wheel_ik_ && wheel_ik_->joint_signed() ? 1.0 : params_.wheel_signs.at(jnt);
+      const bool signed_rows = wheel_ik_ && wheel_ik_->joint_signed();
+      const double sign = signed_rows ? 1.0 : params_.wheel_signs.at(jnt);
       rates[jnt] = sign * slot_rates[g];
     }
   }
