@@ -6,8 +6,10 @@
 // references, homing targets and limits live in std::map<std::string, ...>.
 //
 // Its *behaviour* is that of the generated core (same state machine, guards, clamps, homing
-// trajectory, sim PD law), so that both can be fed the same inputs and must write the same
-// commands: the benchmark measures the cost of the architecture, not of different features.
+// trajectory, sim PD law, twist motion limits with the stream-loss ramp-down, wheel saturation),
+// for any number of wheels from its parameters, so that both can be fed the same inputs and
+// must write the same commands: the benchmark measures the cost of the architecture, not of
+// different features.
 #ifndef MULINEX_BENCH__GENERIC_CONTROLLER_HPP_
 #define MULINEX_BENCH__GENERIC_CONTROLLER_HPP_
 
@@ -31,6 +33,31 @@ struct JointHoming
   double qf = 0.0;
 };
 
+/// One twist axis's motion limits (ROS parameters motion_limits.<axis>.max_acceleration,
+/// max_deceleration, max_jerk); 0 = not limited.
+struct AxisMotionLimits
+{
+  double max_acceleration = 0.0;
+  double max_deceleration = 0.0;
+  double max_jerk = 0.0;
+};
+
+/// One wheel of a drive whose wheels sit anywhere (omni, rollers), as a runtime controller reads
+/// it from robot_description: the ground contact point in base_link, the ground direction a
+/// positive joint rate drives it, the ground axis of its contact roller (rollers only) and its
+/// radius over wheel_rad.
+struct WheelGeometry
+{
+  double contact_x = 0.0;
+  double contact_y = 0.0;
+  double rolling_x = 1.0;
+  double rolling_y = 0.0;
+  bool has_roller = false;
+  double roller_x = 0.0;
+  double roller_y = 0.0;
+  double scale = 1.0;
+};
+
 struct JointLimits
 {
   double lower = 0.0;
@@ -43,8 +70,11 @@ struct JointLimits
 /// facts a runtime controller reads from robot_description (joint limits, wheel axis signs).
 struct Parameters
 {
-  std::string feet_type = "none";  // mecanum | differential | none
-  std::map<std::string, std::vector<std::string>> wheel_joints;  // LF/LH/RF/RH or LEFT/RIGHT
+  std::string feet_type = "none";  // mecanum | differential | omni | rollers | none
+  // wheel position -> joints: LF/LM/LH/RF/RM/RH (mecanum), LEFT/RIGHT (differential), any name
+  // (omni, rollers: one joint each, its geometry in wheel_geometry)
+  std::map<std::string, std::vector<std::string>> wheel_joints;
+  std::map<std::string, WheelGeometry> wheel_geometry;           // joint -> URDF geometry
   std::map<std::string, double> wheel_signs;                     // joint -> +-1 (URDF axis)
   std::vector<std::string> joints;
   std::vector<std::string> distributor_names;
@@ -59,6 +89,11 @@ struct Parameters
   double twist_limit_x = 0.5;
   double twist_limit_y = 0.5;
   double twist_limit_z = 1.0;
+  std::map<std::string, AxisMotionLimits> motion_limits;  // "x" / "y" / "z"; absent: none
+  std::string wheel_saturation = "scale_twist";            // scale_twist | clamp_wheels
+  double wheel_saturation_margin = 0.0;
+  std::map<std::string, double> wheel_velocity_limits;     // joint -> rad/s (URDF, motor table)
+  int update_rate = 500;                                   // controller_manager update_rate
   int input_frequency = 100;
   int deadline_misses_to_inactive = 10;
   std::vector<double> homing_phases;
@@ -79,16 +114,22 @@ struct JointsCommand
   std::vector<double> kd_scale;
 };
 
-/// Wheel IK behind a virtual interface, one rate per IK slot (wheel or side), for a positive
-/// joint axis; the caller applies the per-joint sign.
+/// Wheel IK behind a virtual interface, one rate per IK slot (a wheel position of
+/// Parameters::wheel_joints, in the order configure() was given), for a positive joint axis
+/// unless joint_signed(): the caller then applies the per-joint sign.
 class WheelIK
 {
 public:
   virtual ~WheelIK() = default;
-  virtual void configure(const Parameters & params) = 0;
+  virtual void configure(const Parameters & params, const std::vector<std::string> & slots) = 0;
   virtual std::vector<double> inverse(double vx, double vy, double wz) const = 0;
+  /// The rates already hold the joint's direction (a URDF rolling direction per wheel).
+  virtual bool joint_signed() const { return false; }
 };
 std::unique_ptr<WheelIK> create_wheel_ik(const std::string & feet_type);
+
+/// Whether this controller models the wheels `params` describes (drive and wheel positions).
+bool models_wheels(const Parameters & params);
 
 enum ControllerState { INACTIVE = 0, HOMING, ACTIVE };
 
@@ -99,6 +140,8 @@ struct Counters
   std::uint64_t stale_cycles = 0;
   std::uint64_t invalid_state_values = 0;
   std::uint64_t invalid_system_values = 0;  // of those: validity_loss / cycle_duration
+  std::uint64_t saturated_cycles = 0;       // some wheel beyond its limit after the IK
+  std::uint64_t stream_loss_ramps = 0;      // lost streams ramped down by the motion limits
 };
 
 class Controller
@@ -146,12 +189,20 @@ private:
   void update_homing(double now);
   void write_wheel_commands(double now);
   void write_leg_commands();
+  void reset_motion_limits();
+  void clamp_motion_limits();
+  bool motion_limits_ramp() const;
+  bool motion_limits_at_rest() const;
+  void step_motion_limits(double now, bool stop);
+  bool saturate_wheels(std::map<std::string, double> & rates) const;
+  AxisMotionLimits axis_limits(const std::string & axis) const;
+  double twist_limit(std::size_t k) const;
 
   Parameters params_;
   Parameters pending_params_;
   bool params_pending_ = false;
 
-  std::vector<std::string> wheel_slot_names_;              // IK slot -> LF.. / LEFT, RIGHT
+  std::vector<std::string> wheel_slot_names_;              // IK slot -> wheel position
   std::vector<std::vector<std::string>> wheel_groups_;     // IK slot -> joints
   std::vector<std::string> wheel_joints_;
   std::vector<std::string> leg_joints_;
@@ -191,6 +242,17 @@ private:
   std::map<std::string, double> homing_q_start_;
   std::map<std::string, double> wheel_lock_;
   double homing_start_ = 0.0;
+  // The motion limits stage: per axis name ("x", "y", "z") its output and its last rate.
+  struct AxisMotion
+  {
+    double value = 0.0;
+    double rate = 0.0;
+  };
+  std::map<std::string, AxisMotion> limited_;
+  bool limiter_started_ = false;
+  double limiter_last_ = 0.0;
+  bool stopping_ = false;  // the twist stream was lost: ramping down to rest, then INACTIVE
+  std::map<std::string, double> wheel_rates_;  // joint -> this cycle's rate
   Counters counters_;
 };
 
