@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from generator.model import drives, hardware
+from generator.model import drives, endpoints, hardware
 from generator.model.drives import DriveGeometry
 from generator.model.motion_limits import MotionLimits, motion_limits
 from generator.model.wheel_saturation import WheelSaturation, wheel_saturation
@@ -172,6 +172,12 @@ class Publish:
     odometry: bool  # ~/odom is published (as a twist or a pose)
     performance: bool
     pose: bool = False  # ~/odom is nav_msgs/Odometry (publish.odometry: pose), else TwistStamped
+    # publish.rates: (topic key, rate [Hz]; 0 = every cycle) of the rated state topics, in the
+    # order of the endpoint table (generator/model/endpoints.py, rated_publishers()).
+    rates: tuple[tuple[str, float], ...] = ()
+
+    def rate(self, key: str) -> float:
+        return dict(self.rates).get(key, 0.0)
 
 
 @dataclass(frozen=True)
@@ -346,7 +352,9 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
 def _publish(cfg: Mapping[str, Any]) -> Publish:
     """publish.odometry: true means twist, today's ~/odom."""
     odometry = cfg["odometry"]
-    return Publish(odometry is not False, bool(cfg["performance"]), odometry == "pose")
+    given = cfg.get("rates") or {}
+    rates = tuple((e.key, float(given.get(e.key, 0.0))) for e in endpoints.rated_publishers())
+    return Publish(odometry is not False, bool(cfg["performance"]), odometry == "pose", rates)
 
 
 def _odometry(cfg: Mapping[str, Any]) -> Odometry:

@@ -17,7 +17,8 @@ from dataclasses import dataclass, field
 
 from generator.base.literals import yaml_double
 from generator.kinematics.drives import Parameters
-from generator.model import drives, wheel_saturation
+from generator.model import drives, endpoints, wheel_saturation
+from generator.model.features import features
 from generator.model.motion_limits import UNITS
 from generator.model.robot import Robot, Wheels
 from generator.render.posture_view import PostureView, SafetyView, limits_literals
@@ -396,6 +397,18 @@ def _command(robot: Robot) -> Iterator[RosParameter]:
     yield RosParameter("pub_performance", "bool",
                        _bool(robot.publish.performance and not robot.hardware.sim),
                        "Publish ~/performance (CAN packet loss, cycle duration).")
+    yield from _publish_rates(robot)
+
+
+def _publish_rates(robot: Robot) -> Iterator[RosParameter]:
+    """publish.rates: one rate per state topic this controller publishes."""
+    enabled = {e.key for e in endpoints.enabled(features(robot))}
+    for e in endpoints.rated_publishers():
+        if e.key in enabled:
+            yield RosParameter(e.rate_parameter, "double", yaml_double(robot.publish.rate(e.key)),
+                               f"Rate of {e.name} [Hz]; 0: every cycle.",
+                               CONFIGURE, (gt_eq("0.0"),), note="[Hz]", unit="Hz",
+                               checked=False)
 
 
 # Where the odometry's wheel rates come from (odometry.source): values and the core's enumerators.

@@ -54,13 +54,13 @@ CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
     ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
     ("postures", "postures"), ("safety", "safety"), ("config", None),
     ("posture_tracking", "posture_kinematics"), ("odometry", "pose_odometry"),
-    ("sim_effort", "sim"))
+    ("sim_effort", "sim"), ("publish_handover", None))
 CORE_TESTS: tuple[tuple[str, str | None], ...] = (
     ("state_machine", None), ("measured_state", None), ("config", None), ("kinematics", "twist"),
     ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
     ("motion_limits", "motion_limits"), ("wheel_saturation", "wheels"),
     ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
-    ("safety", "safety"), ("odometry", "pose_odometry"))
+    ("safety", "safety"), ("odometry", "pose_odometry"), ("publish_handover", None))
 
 
 def has(features: Features, feature: str | None) -> bool:
@@ -143,6 +143,12 @@ class EndpointView:
     name_from: str
     since: str  # only where the interface package ships it (see endpoints.Endpoint.since)
     guard: str  # the macro the adapter's header defines when it does ("" = always there)
+    rate_parameter: str = ""  # the ROS parameter of its rate (publishers)
+
+    @property
+    def topic(self) -> str:
+        """Its bit in core::PublishSnapshot::due (publishers)."""
+        return "kTopic" + "".join(part.capitalize() for part in self.key.split("_"))
 
     @property
     def short_direction(self) -> str:
@@ -159,7 +165,7 @@ def endpoint_view(e: endpoints.Endpoint, messages_package: str, macro: str) -> E
                         e.message if aliased else cpp, f"{package}/{e.message}",
                         f"{package}/{kind}/{naming.message_header(e.message)}", e.qos,
                         e.stamped, e.switch, e.carries, e.name_from, e.since,
-                        f"{macro}_HAS_{e.key.upper()}" if e.since else "")
+                        f"{macro}_HAS_{e.key.upper()}" if e.since else "", e.rate_parameter)
 
 
 # What every controller package depends on besides its interface packages, in the order
@@ -314,6 +320,12 @@ class ControllerView:
     @property
     def publishers(self) -> tuple[EndpointView, ...]:
         return tuple(e for e in self.endpoints if e.direction == "publisher")
+
+    @property
+    def carried(self) -> tuple[endpoints.Carried, ...]:
+        """The members of core::PublishSnapshot: what this robot's state topics are filled from."""
+        return endpoints.carried(tuple(e for e in endpoints.enabled(self.features)
+                                       if e.direction == "publisher"))
 
     @property
     def subscriptions(self) -> tuple[EndpointView, ...]:

@@ -223,7 +223,8 @@ def run_adapter(package: Path, messages: Path, class_name: str, work: Path) -> C
     binary = work / "smoke"
     cmd = [compiler, *FLAGS, *SANITIZE, *DISTROS["jazzy"], f"-I{ROS_API}", f"-I{include}",
            f"-I{package / 'include'}", f'-DADAPTER_HEADER="{name}/{name}.hpp"',
-           f"-DADAPTER_CLASS={name}::{class_name}", str(SMOKE),
+           f"-DADAPTER_CLASS={name}::{class_name}",
+           f"-DMESSAGES_NS={messages_package(package)}::msg", str(SMOKE),
            str(package / "src" / f"{name}.cpp"), "-o", str(binary), "-pthread"]
     built = subprocess.run(cmd, capture_output=True, text=True, check=False)
     log = " ".join(cmd) + "\n" + built.stdout + built.stderr

@@ -76,6 +76,7 @@ if(BUILD_TESTING)
     test/test_twist.cpp
     test/test_wheel_saturation.cpp
     test/test_wheel_modes.cpp
+    test/test_publish_handover.cpp
   )
   target_include_directories(test_hexacar_core PRIVATE include test)
   target_compile_features(test_hexacar_core PRIVATE cxx_std_17)

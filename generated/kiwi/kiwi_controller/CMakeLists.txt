@@ -80,6 +80,7 @@ if(BUILD_TESTING)
     test/test_wheel_saturation.cpp
     test/test_wheel_modes.cpp
     test/test_odometry.cpp
+    test/test_publish_handover.cpp
   )
   target_include_directories(test_kiwi_core PRIVATE include test)
   target_compile_features(test_kiwi_core PRIVATE cxx_std_17)

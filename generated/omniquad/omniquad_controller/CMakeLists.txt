@@ -84,6 +84,7 @@ if(BUILD_TESTING)
     test/test_postures.cpp
     test/test_safety.cpp
     test/test_odometry.cpp
+    test/test_publish_handover.cpp
   )
   target_include_directories(test_omniquad_core PRIVATE include test)
   target_compile_features(test_omniquad_core PRIVATE cxx_std_17)

@@ -74,6 +74,7 @@ if(BUILD_TESTING)
     test/test_references.cpp
     test/test_postures.cpp
     test/test_safety.cpp
+    test/test_publish_handover.cpp
   )
   target_include_directories(test_quadruped_core PRIVATE include test)
   target_compile_features(test_quadruped_core PRIVATE cxx_std_17)

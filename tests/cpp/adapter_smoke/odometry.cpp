@@ -11,11 +11,13 @@
 //  * the covariances sit in the (x, y, yaw) rows of the 6 x 6 layout, z / roll / pitch 0;
 //  * ~/reset_odometry puts the pose at the origin in the next cycle, ~/set_odometry (where the
 //    distro ships control_msgs/SetOdometry) at the requested pose.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -43,6 +45,19 @@ std::pair<std::string, std::string> split(const std::string & full)
 }
 
 double yaw_of(const geometry_msgs::msg::Quaternion & q) { return 2.0 * std::atan2(q.z, q.w); }
+
+/// Until the publisher thread has published the last snapshot update() handed over (5 s at most):
+/// the counts below are those of the cycles, not of the thread's pace.
+bool caught_up(const ADAPTER_CLASS & controller)
+{
+  for (int i = 0; i < 250000; ++i) {
+    if (controller.published_cycle() == controller.handed_over_cycle()) {
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(20));
+  }
+  return false;
+}
 }  // namespace
 
 int main(int argc, char ** argv)
@@ -106,6 +121,7 @@ int main(int argc, char ** argv)
     check(controller.update(rclcpp::Time(static_cast<std::int64_t>(k) * 2000000), rclcpp::Duration::from_seconds(dt)) ==
             controller_interface::return_type::OK,
           "update");
+    check(caught_up(controller), "the publisher thread did not publish the cycle");
   }
   const auto odom = node->find<rclcpp::Publisher<nav_msgs::msg::Odometry>>("~/odom");
   const auto tf = node->find<rclcpp::Publisher<tf2_msgs::msg::TFMessage>>("/tf");
@@ -157,6 +173,7 @@ int main(int argc, char ** argv)
     for (int n = 0; n < 10 && odom->count_ == published; ++n) {
       ++k;
       (void)controller.update(rclcpp::Time(static_cast<std::int64_t>(k) * 2000000), rclcpp::Duration::from_seconds(dt));
+      check(caught_up(controller), "the publisher thread did not publish the cycle");
     }
     check(odom->count_ == published + 1U, "no ~/odom within 20 ms");
   };

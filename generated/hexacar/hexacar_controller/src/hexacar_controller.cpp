@@ -4,7 +4,9 @@
 // sim interfaces). update() is real-time safe: fixed indices into the loaned
 // interfaces, no string handling, no heap allocation, no blocking locks, no exceptions.
 // Callbacks (subscriptions, services, parameter watch) run in the executor and hand their
-// data over through realtime_tools::RealtimeBuffer and atomics.
+// data over through realtime_tools::RealtimeBuffer and atomics. The state topics are filled and
+// published by one non-real-time thread from the snapshot update() hands over each cycle
+// (core/publish_handover.hpp): one wake-up per cycle, none when no topic is due.
 #include "hexacar_controller/hexacar_controller.hpp"
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -196,6 +199,15 @@ CallbackReturn HexacarController::on_configure(const rclcpp_lifecycle::State & /
   core_ = core::Core(config);
   publish_odometry_ = params_.pub_odom;
   publish_performance_ = params_.pub_performance;
+  // Each state topic's rate, in whole nanoseconds of the controller's clock (0: every cycle).
+  topic_periods_[0] = core::period_ns(params_.publish_rates.joints_state);  // ~/joints_state
+  topic_periods_[1] =
+    core::period_ns(params_.publish_rates.joints_command);          // ~/debug/joints_command
+  topic_periods_[2] = core::period_ns(params_.publish_rates.odom);  // ~/odom
+  topic_periods_[3] =
+    core::period_ns(params_.publish_rates.limited_twist);  // ~/debug/limited_twist
+  topic_periods_[4] =
+    core::period_ns(params_.publish_rates.saturation_scale);  // ~/debug/saturation_scale
   services_.clear();
 
   // ~/twist_cmd: deadline of one input period; misses are counted by the DDS event.
@@ -297,24 +309,17 @@ CallbackReturn HexacarController::on_configure(const rclcpp_lifecycle::State & /
   const double nan = std::numeric_limits<double>::quiet_NaN();
   joints_state_publisher_ =
     node->create_publisher<JointsStates>("~/joints_state", rclcpp::SystemDefaultsQoS());
-  joints_state_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<JointsStates>>(joints_state_publisher_);
-  joints_state_rt_->lock();
   {
-    JointsStates & m = joints_state_rt_->msg_;
+    JointsStates & m = joints_state_msg_;
     m.name = motors;
     m.position.assign(core::kNumMotors, 0.0);
     m.velocity.assign(core::kNumMotors, 0.0);
     m.effort.assign(core::kNumMotors, 0.0);
   }
-  joints_state_rt_->unlock();
   joints_command_publisher_ =
     node->create_publisher<JointsCommand>("~/debug/joints_command", rclcpp::SystemDefaultsQoS());
-  joints_command_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<JointsCommand>>(joints_command_publisher_);
-  joints_command_rt_->lock();
   {
-    JointsCommand & m = joints_command_rt_->msg_;
+    JointsCommand & m = joints_command_msg_;
     m.name = motors;
     m.position.assign(core::kNumMotors, 0.0);
     m.velocity.assign(core::kNumMotors, 0.0);
@@ -322,33 +327,20 @@ CallbackReturn HexacarController::on_configure(const rclcpp_lifecycle::State & /
     m.kp_scale.assign(core::kNumMotors, 0.0);
     m.kd_scale.assign(core::kNumMotors, 0.0);
   }
-  joints_command_rt_->unlock();
   odom_publisher_ =
     node->create_publisher<geometry_msgs::msg::TwistStamped>("~/odom", rclcpp::SystemDefaultsQoS());
-  odom_rt_ = std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
-    odom_publisher_);
-  odom_rt_->lock();
   {
-    geometry_msgs::msg::TwistStamped & m = odom_rt_->msg_;
+    geometry_msgs::msg::TwistStamped & m = odom_msg_;
     m.header.frame_id = "base_link";
   }
-  odom_rt_->unlock();
   limited_twist_publisher_ = node->create_publisher<geometry_msgs::msg::TwistStamped>(
     "~/debug/limited_twist", rclcpp::SystemDefaultsQoS());
-  limited_twist_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
-      limited_twist_publisher_);
-  limited_twist_rt_->lock();
   {
-    geometry_msgs::msg::TwistStamped & m = limited_twist_rt_->msg_;
+    geometry_msgs::msg::TwistStamped & m = limited_twist_msg_;
     m.header.frame_id = "base_link";
   }
-  limited_twist_rt_->unlock();
   saturation_scale_publisher_ = node->create_publisher<std_msgs::msg::Float64>(
     "~/debug/saturation_scale", rclcpp::SystemDefaultsQoS());
-  saturation_scale_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::Float64>>(
-      saturation_scale_publisher_);
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -400,6 +392,17 @@ void HexacarController::on_request(
   }
 }
 
+HexacarController::~HexacarController()
+{
+  stop_publisher();
+}
+
+CallbackReturn HexacarController::on_cleanup(const rclcpp_lifecycle::State & /*previous_state*/)
+{
+  stop_publisher();
+  return CallbackReturn::SUCCESS;
+}
+
 CallbackReturn HexacarController::on_activate(const rclcpp_lifecycle::State & /*previous_state*/)
 {
   if (
@@ -415,11 +418,17 @@ CallbackReturn HexacarController::on_activate(const rclcpp_lifecycle::State & /*
   read_state();
   const core::State measured = core_.input();
   core_.reset(now, measured);
+  schedule_.reset(
+    topic_periods_, get_node()->now().nanoseconds());  // the first cycle publishes all
+  cycle_ = 0;
   requests_.store(0);
   deadline_misses_.store(0);
   published_mode_.store(core::Mode::kInactive);
   core_.step(now, core::Inputs{}, commands_);  // INACTIVE: motors released
   write_commands(commands_);
+  if (!start_publisher()) {
+    return CallbackReturn::ERROR;
+  }
   active_.store(true, std::memory_order_release);
   RCLCPP_INFO(get_node()->get_logger(), "active in INACTIVE mode: call ~/activate_srv to drive");
   return CallbackReturn::SUCCESS;
@@ -433,6 +442,7 @@ CallbackReturn HexacarController::on_deactivate(const rclcpp_lifecycle::State & 
   core_.step(get_node()->now().seconds(), stop, commands_);
   write_commands(commands_);  // leave the motors released
   published_mode_.store(core::Mode::kInactive);
+  stop_publisher();
   return CallbackReturn::SUCCESS;
 }
 
@@ -474,7 +484,7 @@ controller_interface::return_type HexacarController::update(
   }
   core_.step(time.seconds(), in, commands_);
   write_commands(commands_);
-  publish(time, core_.input(), commands_);
+  hand_over(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
   return controller_interface::return_type::OK;
 }
@@ -508,21 +518,141 @@ void HexacarController::write_commands(const core::Commands & c)
   }
 }
 
-void HexacarController::publish(
+void HexacarController::hand_over(
   const rclcpp::Time & time, const core::State & s, const core::Commands & c)
 {
-  if (joints_state_rt_ && joints_state_rt_->trylock()) {
-    JointsStates & m = joints_state_rt_->msg_;
+  // update() only marks the topics due at their rates (and heard by someone: the publisher
+  // thread keeps subscribed_topics_); the thread fills and publishes them from this snapshot.
+  const std::int64_t now_ns = time.nanoseconds();
+  const std::uint32_t due =
+    schedule_.due(now_ns) & subscribed_topics_.load(std::memory_order_relaxed);
+  ++cycle_;
+  if (due == 0U) {
+    return;  // nothing due: no copy, no wake-up
+  }
+  core::PublishSnapshot & snap = handover_.next();
+  snap.stamp_ns = now_ns;
+  snap.cycle = cycle_;
+  snap.due = due;
+  snap.state = s;
+  snap.commands = c;
+  snap.twist_odometry = core_.odometry();
+  snap.limited_twist = core_.saturation().twist();
+  snap.saturation_scale = core_.saturation().scale();
+  handover_.commit();
+  publisher_wake_.notify_one();  // the one wake-up of the cycle; never blocks
+}
+
+std::uint32_t HexacarController::subscribed_topics() const
+{
+  std::uint32_t topics = 0;
+  if (
+    joints_state_publisher_ && joints_state_publisher_->get_subscription_count() +
+                                   joints_state_publisher_->get_intra_process_subscription_count() >
+                                 0U) {
+    topics |= core::kTopicJointsState;
+  }
+  if (
+    joints_command_publisher_ &&
+    joints_command_publisher_->get_subscription_count() +
+        joints_command_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicJointsCommand;
+  }
+  if (
+    publish_odometry_ && odom_publisher_ &&
+    odom_publisher_->get_subscription_count() +
+        odom_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicOdom;
+  }
+  if (
+    limited_twist_publisher_ &&
+    limited_twist_publisher_->get_subscription_count() +
+        limited_twist_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicLimitedTwist;
+  }
+  if (
+    saturation_scale_publisher_ &&
+    saturation_scale_publisher_->get_subscription_count() +
+        saturation_scale_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicSaturationScale;
+  }
+  return topics;
+}
+
+bool HexacarController::start_publisher()
+{
+  stop_publisher();
+  (void)handover_.take();  // a snapshot left from before the last deactivation is not published
+  subscribed_topics_.store(subscribed_topics(), std::memory_order_relaxed);
+  publishing_.store(true, std::memory_order_release);
+  try {
+    publisher_thread_ = std::thread([this]() { publishing_loop(); });
+  } catch (const std::system_error & e) {
+    publishing_.store(false, std::memory_order_release);
+    RCLCPP_ERROR(get_node()->get_logger(), "cannot start the publisher thread: %s", e.what());
+    return false;
+  }
+  return true;
+}
+
+void HexacarController::stop_publisher()
+{
+  if (!publisher_thread_.joinable()) {
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(publisher_mutex_);  // the thread is waiting or will see it
+    publishing_.store(false, std::memory_order_release);
+  }
+  publisher_wake_.notify_all();
+  publisher_thread_.join();
+}
+
+void HexacarController::publishing_loop()
+{
+  while (publishing_.load(std::memory_order_acquire)) {
+    {
+      // Woken by update() (a wake-up lost between the check and the wait is recovered by the
+      // next cycle's); every 100 ms regardless, to see subscribers come and go.
+      std::unique_lock<std::mutex> lock(publisher_mutex_);
+      publisher_wake_.wait_for(lock, std::chrono::milliseconds(100), [this]() {
+        return handover_.pending() || !publishing_.load(std::memory_order_acquire);
+      });
+    }
+    subscribed_topics_.store(subscribed_topics(), std::memory_order_relaxed);
+    const core::PublishSnapshot * snap = handover_.take();
+    if (snap != nullptr) {
+      publish(*snap);
+      published_cycle_.store(snap->cycle, std::memory_order_release);
+    }
+  }
+}
+
+void HexacarController::publish(const core::PublishSnapshot & snap)
+{
+  // Every topic of the cycle from the same snapshot: one stamp, one set of values.
+  const rclcpp::Time time(snap.stamp_ns);
+  const core::State & s = snap.state;
+  const core::Commands & c = snap.commands;
+  (void)time;
+  (void)s;
+  (void)c;
+  if ((snap.due & core::kTopicJointsState) != 0U) {
+    JointsStates & m = joints_state_msg_;
     m.header.stamp = time;
     for (std::size_t i = 0; i < core::kNumMotors; ++i) {
       m.position[i] = s.position[i];
       m.velocity[i] = s.velocity[i];
       m.effort[i] = s.effort[i];
     }
-    joints_state_rt_->unlockAndPublish();
+    joints_state_publisher_->publish(m);
   }
-  if (joints_command_rt_ && joints_command_rt_->trylock()) {
-    JointsCommand & m = joints_command_rt_->msg_;
+  if ((snap.due & core::kTopicJointsCommand) != 0U) {
+    JointsCommand & m = joints_command_msg_;
     m.header.stamp = time;
     for (std::size_t i = 0; i < core::kNumMotors; ++i) {
       m.position[i] = c.position[i];
@@ -531,30 +661,30 @@ void HexacarController::publish(
       m.kp_scale[i] = c.kp_scale[i];
       m.kd_scale[i] = c.kd_scale[i];
     }
-    joints_command_rt_->unlockAndPublish();
+    joints_command_publisher_->publish(m);
   }
-  if (publish_odometry_ && odom_rt_ && odom_rt_->trylock()) {
-    geometry_msgs::msg::TwistStamped & m = odom_rt_->msg_;
+  if ((snap.due & core::kTopicOdom) != 0U) {
+    geometry_msgs::msg::TwistStamped & m = odom_msg_;
     m.header.stamp = time;
-    const core::Twist odom = core_.odometry();
+    const core::Twist & odom = snap.twist_odometry;
     m.twist.linear.x = odom.vx;
     m.twist.linear.y = odom.vy;
     m.twist.angular.z = odom.wz;
-    odom_rt_->unlockAndPublish();
+    odom_publisher_->publish(m);
   }
-  if (limited_twist_rt_ && limited_twist_rt_->trylock()) {
-    geometry_msgs::msg::TwistStamped & m = limited_twist_rt_->msg_;
+  if ((snap.due & core::kTopicLimitedTwist) != 0U) {
+    geometry_msgs::msg::TwistStamped & m = limited_twist_msg_;
     m.header.stamp = time;
-    const core::Twist & limited = core_.saturation().twist();
+    const core::Twist & limited = snap.limited_twist;
     m.twist.linear.x = limited.vx;
     m.twist.linear.y = limited.vy;
     m.twist.angular.z = limited.wz;
-    limited_twist_rt_->unlockAndPublish();
+    limited_twist_publisher_->publish(m);
   }
-  if (saturation_scale_rt_ && saturation_scale_rt_->trylock()) {
-    std_msgs::msg::Float64 & m = saturation_scale_rt_->msg_;
-    m.data = core_.saturation().scale();
-    saturation_scale_rt_->unlockAndPublish();
+  if ((snap.due & core::kTopicSaturationScale) != 0U) {
+    std_msgs::msg::Float64 & m = saturation_scale_msg_;
+    m.data = snap.saturation_scale;
+    saturation_scale_publisher_->publish(m);
   }
 }
 

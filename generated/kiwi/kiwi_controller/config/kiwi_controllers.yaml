@@ -51,5 +51,10 @@ kiwi_controller:
     enable_odom_tf: true
     odom_publish_rate: 0.0  # [Hz]
     pub_performance: false
+    publish_rates:
+      joints_state: 0.0  # [Hz]
+      joints_command: 0.0  # [Hz]
+      limited_twist: 0.0  # [Hz]
+      saturation_scale: 0.0  # [Hz]
     sim_kp: 40.0
     sim_kd: 0.8

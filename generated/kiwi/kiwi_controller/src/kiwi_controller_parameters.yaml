@@ -177,6 +177,31 @@ kiwi_controller:
     type: bool
     default_value: false
     description: "Publish ~/performance (CAN packet loss, cycle duration)."
+  publish_rates:
+    joints_state:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/joints_state [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    joints_command:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/debug/joints_command [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    limited_twist:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/debug/limited_twist [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    saturation_scale:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/debug/saturation_scale [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
   sim_kp:
     type: double
     default_value: 40.0

@@ -102,3 +102,11 @@ omni_controller:
     enable_odom_tf: true
     odom_publish_rate: 0.0  # [Hz]
     pub_performance: true
+    publish_rates:
+      joints_state: 0.0  # [Hz]
+      joints_command: 0.0  # [Hz]
+      performance: 0.0  # [Hz]
+      distributors: 0.0  # [Hz]
+      safety_state: 0.0  # [Hz]
+      limited_twist: 0.0  # [Hz]
+      saturation_scale: 0.0  # [Hz]

@@ -87,6 +87,15 @@ omni_controller:
     enable_odom_tf: true
     odom_publish_rate: 0.0  # [Hz]
     pub_performance: true
+    publish_rates:
+      joints_state: 0.0  # [Hz]
+      joints_command: 0.0  # [Hz]
+      performance: 0.0  # [Hz]
+      distributors: 0.0  # [Hz]
+      safety_state: 0.0  # [Hz]
+      ill_conditioned: 0.0  # [Hz]
+      limited_twist: 0.0  # [Hz]
+      saturation_scale: 0.0  # [Hz]
     rest_duration: 5.0  # [s]
     rest_end_kp_scale: 0.0
     rest_end_kd_scale: 1.0

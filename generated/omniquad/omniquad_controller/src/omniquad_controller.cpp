@@ -4,7 +4,9 @@
 // hardware interfaces). update() is real-time safe: fixed indices into the loaned
 // interfaces, no string handling, no heap allocation, no blocking locks, no exceptions.
 // Callbacks (subscriptions, services, parameter watch) run in the executor and hand their
-// data over through realtime_tools::RealtimeBuffer and atomics.
+// data over through realtime_tools::RealtimeBuffer and atomics. The state topics are filled and
+// published by one non-real-time thread from the snapshot update() hands over each cycle
+// (core/publish_handover.hpp): one wake-up per cycle, none when no topic is due.
 #include "omniquad_controller/omniquad_controller.hpp"
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -417,11 +420,21 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
     core::frame_prefix(params_.tf_frame_prefix, node->get_namespace());
   odom_frame_ = frame_prefix + params_.odom_frame_id;
   base_frame_ = frame_prefix + params_.base_frame_id;
-  // In whole nanoseconds of the controller's clock: the publishing cycles are exact, not rounded sums.
-  odom_publish_period_ns_ =
-    params_.odom_publish_rate > 0.0
-      ? static_cast<std::int64_t>(std::llround(std::min(1e9 / params_.odom_publish_rate, 1e18)))
-      : 0;
+  // Each state topic's rate, in whole nanoseconds of the controller's clock (0: every cycle).
+  topic_periods_[0] = core::period_ns(params_.publish_rates.joints_state);  // ~/joints_state
+  topic_periods_[1] =
+    core::period_ns(params_.publish_rates.joints_command);                 // ~/debug/joints_command
+  topic_periods_[2] = core::period_ns(params_.publish_rates.performance);  // ~/performance
+  topic_periods_[3] = core::period_ns(params_.publish_rates.distributors);  // ~/distributors_state
+  topic_periods_[4] = core::period_ns(params_.publish_rates.safety_state);  // ~/safety_state
+  topic_periods_[5] =
+    core::period_ns(params_.publish_rates.ill_conditioned);        // ~/ill_conditioned_cycles
+  topic_periods_[6] = core::period_ns(params_.odom_publish_rate);  // ~/odom
+  topic_periods_[7] = core::period_ns(params_.odom_publish_rate);  // /tf
+  topic_periods_[8] =
+    core::period_ns(params_.publish_rates.limited_twist);  // ~/debug/limited_twist
+  topic_periods_[9] =
+    core::period_ns(params_.publish_rates.saturation_scale);  // ~/debug/saturation_scale
   services_.clear();
 
   // ~/twist_cmd: deadline of one input period; misses are counted by the DDS event.
@@ -615,11 +628,8 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   joints_state_publisher_ =
     node->create_publisher<JointsStates>("~/joints_state", rclcpp::SystemDefaultsQoS());
-  joints_state_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<JointsStates>>(joints_state_publisher_);
-  joints_state_rt_->lock();
   {
-    JointsStates & m = joints_state_rt_->msg_;
+    JointsStates & m = joints_state_msg_;
     m.name = motors;
     m.position.assign(core::kNumMotors, 0.0);
     m.velocity.assign(core::kNumMotors, 0.0);
@@ -629,14 +639,10 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
     m.sec_enc_pos.assign(core::kNumMotors, nan);  // NaN for joints without a second encoder
     m.sec_enc_vel.assign(core::kNumMotors, nan);
   }
-  joints_state_rt_->unlock();
   joints_command_publisher_ =
     node->create_publisher<JointsCommand>("~/debug/joints_command", rclcpp::SystemDefaultsQoS());
-  joints_command_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<JointsCommand>>(joints_command_publisher_);
-  joints_command_rt_->lock();
   {
-    JointsCommand & m = joints_command_rt_->msg_;
+    JointsCommand & m = joints_command_msg_;
     m.name = motors;
     m.position.assign(core::kNumMotors, 0.0);
     m.velocity.assign(core::kNumMotors, 0.0);
@@ -644,79 +650,50 @@ CallbackReturn OmniquadController::on_configure(const rclcpp_lifecycle::State & 
     m.kp_scale.assign(core::kNumMotors, 0.0);
     m.kd_scale.assign(core::kNumMotors, 0.0);
   }
-  joints_command_rt_->unlock();
   performance_publisher_ =
     node->create_publisher<PacketPass>("~/performance", rclcpp::SystemDefaultsQoS());
-  performance_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<PacketPass>>(performance_publisher_);
-  performance_rt_->lock();
   {
-    PacketPass & m = performance_rt_->msg_;
+    PacketPass & m = performance_msg_;
     m.name = motors;
     m.pack_loss.assign(core::kNumMotors, 0.0);
     m.write2read_dur = nan;  // not reported by the hardware interface
   }
-  performance_rt_->unlock();
   distributors_publisher_ =
     node->create_publisher<DistributorsState>("~/distributors_state", rclcpp::SystemDefaultsQoS());
-  distributors_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<DistributorsState>>(distributors_publisher_);
-  distributors_rt_->lock();
   {
-    DistributorsState & m = distributors_rt_->msg_;
+    DistributorsState & m = distributors_msg_;
     m.name = to_strings(core::kDistributorNames);
     m.current.assign(core::kNumDistributors, 0.0);
     m.voltage.assign(core::kNumDistributors, 0.0);
     m.temperature.assign(core::kNumDistributors, 0.0);
   }
-  distributors_rt_->unlock();
   safety_state_publisher_ =
     node->create_publisher<std_msgs::msg::UInt8>("~/safety_state", rclcpp::SystemDefaultsQoS());
-  safety_state_rt_ = std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::UInt8>>(
-    safety_state_publisher_);
   ill_conditioned_publisher_ = node->create_publisher<std_msgs::msg::UInt64>(
     "~/ill_conditioned_cycles", rclcpp::SystemDefaultsQoS());
-  ill_conditioned_rt_ = std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::UInt64>>(
-    ill_conditioned_publisher_);
   odom_pose_publisher_ =
     node->create_publisher<nav_msgs::msg::Odometry>("~/odom", rclcpp::SystemDefaultsQoS());
-  odom_pose_rt_ = std::make_unique<realtime_tools::RealtimePublisher<nav_msgs::msg::Odometry>>(
-    odom_pose_publisher_);
-  odom_pose_rt_->lock();
   {
-    nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
+    nav_msgs::msg::Odometry & m = odom_pose_msg_;
     m.header.frame_id = odom_frame_;
     m.child_frame_id = base_frame_;
   }
-  odom_pose_rt_->unlock();
   odom_tf_publisher_ =
     node->create_publisher<tf2_msgs::msg::TFMessage>("/tf", rclcpp::SystemDefaultsQoS());
-  odom_tf_rt_ = std::make_unique<realtime_tools::RealtimePublisher<tf2_msgs::msg::TFMessage>>(
-    odom_tf_publisher_);
-  odom_tf_rt_->lock();
   {
-    tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
+    tf2_msgs::msg::TFMessage & m = odom_tf_msg_;
     m.transforms.resize(1);                         // odom -> base, the frames of ~/odom
     m.transforms[0].header.frame_id = odom_frame_;  // the frames of ~/odom, one string each
     m.transforms[0].child_frame_id = base_frame_;
   }
-  odom_tf_rt_->unlock();
   limited_twist_publisher_ = node->create_publisher<geometry_msgs::msg::TwistStamped>(
     "~/debug/limited_twist", rclcpp::SystemDefaultsQoS());
-  limited_twist_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>(
-      limited_twist_publisher_);
-  limited_twist_rt_->lock();
   {
-    geometry_msgs::msg::TwistStamped & m = limited_twist_rt_->msg_;
+    geometry_msgs::msg::TwistStamped & m = limited_twist_msg_;
     m.header.frame_id = "base_link";
   }
-  limited_twist_rt_->unlock();
   saturation_scale_publisher_ = node->create_publisher<std_msgs::msg::Float64>(
     "~/debug/saturation_scale", rclcpp::SystemDefaultsQoS());
-  saturation_scale_rt_ =
-    std::make_unique<realtime_tools::RealtimePublisher<std_msgs::msg::Float64>>(
-      saturation_scale_publisher_);
   (void)nan;
 
   // Tunable parameters: checked off the real-time thread, handed over as a whole Config.
@@ -781,6 +758,17 @@ void OmniquadController::on_request(
   }
 }
 
+OmniquadController::~OmniquadController()
+{
+  stop_publisher();
+}
+
+CallbackReturn OmniquadController::on_cleanup(const rclcpp_lifecycle::State & /*previous_state*/)
+{
+  stop_publisher();
+  return CallbackReturn::SUCCESS;
+}
+
 CallbackReturn OmniquadController::on_activate(const rclcpp_lifecycle::State & /*previous_state*/)
 {
   if (
@@ -796,7 +784,9 @@ CallbackReturn OmniquadController::on_activate(const rclcpp_lifecycle::State & /
   read_state();
   const core::State measured = core_.input();
   core_.reset(now, measured);
-  next_odom_publish_ns_ = get_node()->now().nanoseconds();  // the first cycle publishes
+  schedule_.reset(
+    topic_periods_, get_node()->now().nanoseconds());  // the first cycle publishes all
+  cycle_ = 0;
   applied_pose_sequence_ = pose_sequence_.load(std::memory_order_acquire);  // none from before
   requests_.store(0);
   deadline_misses_.store(0);
@@ -805,6 +795,9 @@ CallbackReturn OmniquadController::on_activate(const rclcpp_lifecycle::State & /
   published_mode_.store(core::Mode::kInactive);
   core_.step(now, core::Inputs{}, commands_);  // INACTIVE: motors released
   write_commands(commands_);
+  if (!start_publisher()) {
+    return CallbackReturn::ERROR;
+  }
   active_.store(true, std::memory_order_release);
   RCLCPP_INFO(get_node()->get_logger(), "active in INACTIVE mode: call ~/activate_srv to drive");
   return CallbackReturn::SUCCESS;
@@ -818,6 +811,7 @@ CallbackReturn OmniquadController::on_deactivate(const rclcpp_lifecycle::State &
   core_.step(get_node()->now().seconds(), stop, commands_);
   write_commands(commands_);  // leave the motors released
   published_mode_.store(core::Mode::kInactive);
+  stop_publisher();
   return CallbackReturn::SUCCESS;
 }
 
@@ -877,7 +871,7 @@ controller_interface::return_type OmniquadController::update(
   }
   core_.step(time.seconds(), in, commands_);
   write_commands(commands_);
-  publish(time, core_.input(), commands_);
+  hand_over(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
   published_safety_.store(core_.safety_state(), std::memory_order_release);
   return controller_interface::return_type::OK;
@@ -950,20 +944,166 @@ void OmniquadController::write_commands(const core::Commands & c)
   }
 }
 
-void OmniquadController::publish(
+void OmniquadController::hand_over(
   const rclcpp::Time & time, const core::State & s, const core::Commands & c)
 {
-  // ~/odom and /tf: every cycle, or every odom_publish_period_ns_ of the controller's time.
-  const bool odom_due = odom_publish_period_ns_ <= 0 || time.nanoseconds() >= next_odom_publish_ns_;
-  if (odom_due && odom_publish_period_ns_ > 0) {
-    next_odom_publish_ns_ += odom_publish_period_ns_;  // a steady rate where the period allows
-    if (next_odom_publish_ns_ <= time.nanoseconds()) {
-      next_odom_publish_ns_ =
-        time.nanoseconds() + odom_publish_period_ns_;  // late (a pause): restart
+  // update() only marks the topics due at their rates (and heard by someone: the publisher
+  // thread keeps subscribed_topics_); the thread fills and publishes them from this snapshot.
+  const std::int64_t now_ns = time.nanoseconds();
+  const std::uint32_t due =
+    schedule_.due(now_ns) & subscribed_topics_.load(std::memory_order_relaxed);
+  ++cycle_;
+  if (due == 0U) {
+    return;  // nothing due: no copy, no wake-up
+  }
+  core::PublishSnapshot & snap = handover_.next();
+  snap.stamp_ns = now_ns;
+  snap.cycle = cycle_;
+  snap.due = due;
+  snap.state = s;
+  snap.commands = c;
+  snap.safety_state = core_.safety_state();
+  snap.ill_conditioned_cycles = core_.counters().ill_conditioned_cycles;
+  snap.pose_odometry = core_.pose_odometry();
+  snap.limited_twist = core_.saturation().twist();
+  snap.saturation_scale = core_.saturation().scale();
+  handover_.commit();
+  publisher_wake_.notify_one();  // the one wake-up of the cycle; never blocks
+}
+
+std::uint32_t OmniquadController::subscribed_topics() const
+{
+  std::uint32_t topics = 0;
+  if (
+    joints_state_publisher_ && joints_state_publisher_->get_subscription_count() +
+                                   joints_state_publisher_->get_intra_process_subscription_count() >
+                                 0U) {
+    topics |= core::kTopicJointsState;
+  }
+  if (
+    joints_command_publisher_ &&
+    joints_command_publisher_->get_subscription_count() +
+        joints_command_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicJointsCommand;
+  }
+  if (
+    publish_performance_ && performance_publisher_ &&
+    performance_publisher_->get_subscription_count() +
+        performance_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicPerformance;
+  }
+  if (
+    distributors_publisher_ && distributors_publisher_->get_subscription_count() +
+                                   distributors_publisher_->get_intra_process_subscription_count() >
+                                 0U) {
+    topics |= core::kTopicDistributors;
+  }
+  if (
+    safety_state_publisher_ && safety_state_publisher_->get_subscription_count() +
+                                   safety_state_publisher_->get_intra_process_subscription_count() >
+                                 0U) {
+    topics |= core::kTopicSafetyState;
+  }
+  if (
+    ill_conditioned_publisher_ &&
+    ill_conditioned_publisher_->get_subscription_count() +
+        ill_conditioned_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicIllConditioned;
+  }
+  if (
+    publish_odometry_ && odom_pose_publisher_ &&
+    odom_pose_publisher_->get_subscription_count() +
+        odom_pose_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicOdomPose;
+  }
+  if (
+    publish_odom_tf_ && odom_tf_publisher_ &&
+    odom_tf_publisher_->get_subscription_count() +
+        odom_tf_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicOdomTf;
+  }
+  if (
+    limited_twist_publisher_ &&
+    limited_twist_publisher_->get_subscription_count() +
+        limited_twist_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicLimitedTwist;
+  }
+  if (
+    saturation_scale_publisher_ &&
+    saturation_scale_publisher_->get_subscription_count() +
+        saturation_scale_publisher_->get_intra_process_subscription_count() >
+      0U) {
+    topics |= core::kTopicSaturationScale;
+  }
+  return topics;
+}
+
+bool OmniquadController::start_publisher()
+{
+  stop_publisher();
+  (void)handover_.take();  // a snapshot left from before the last deactivation is not published
+  subscribed_topics_.store(subscribed_topics(), std::memory_order_relaxed);
+  publishing_.store(true, std::memory_order_release);
+  try {
+    publisher_thread_ = std::thread([this]() { publishing_loop(); });
+  } catch (const std::system_error & e) {
+    publishing_.store(false, std::memory_order_release);
+    RCLCPP_ERROR(get_node()->get_logger(), "cannot start the publisher thread: %s", e.what());
+    return false;
+  }
+  return true;
+}
+
+void OmniquadController::stop_publisher()
+{
+  if (!publisher_thread_.joinable()) {
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(publisher_mutex_);  // the thread is waiting or will see it
+    publishing_.store(false, std::memory_order_release);
+  }
+  publisher_wake_.notify_all();
+  publisher_thread_.join();
+}
+
+void OmniquadController::publishing_loop()
+{
+  while (publishing_.load(std::memory_order_acquire)) {
+    {
+      // Woken by update() (a wake-up lost between the check and the wait is recovered by the
+      // next cycle's); every 100 ms regardless, to see subscribers come and go.
+      std::unique_lock<std::mutex> lock(publisher_mutex_);
+      publisher_wake_.wait_for(lock, std::chrono::milliseconds(100), [this]() {
+        return handover_.pending() || !publishing_.load(std::memory_order_acquire);
+      });
+    }
+    subscribed_topics_.store(subscribed_topics(), std::memory_order_relaxed);
+    const core::PublishSnapshot * snap = handover_.take();
+    if (snap != nullptr) {
+      publish(*snap);
+      published_cycle_.store(snap->cycle, std::memory_order_release);
     }
   }
-  if (joints_state_rt_ && joints_state_rt_->trylock()) {
-    JointsStates & m = joints_state_rt_->msg_;
+}
+
+void OmniquadController::publish(const core::PublishSnapshot & snap)
+{
+  // Every topic of the cycle from the same snapshot: one stamp, one set of values.
+  const rclcpp::Time time(snap.stamp_ns);
+  const core::State & s = snap.state;
+  const core::Commands & c = snap.commands;
+  (void)time;
+  (void)s;
+  (void)c;
+  if ((snap.due & core::kTopicJointsState) != 0U) {
+    JointsStates & m = joints_state_msg_;
     m.header.stamp = time;
     for (std::size_t i = 0; i < core::kNumMotors; ++i) {
       m.position[i] = s.position[i];
@@ -976,10 +1116,10 @@ void OmniquadController::publish(
       m.sec_enc_pos[core::kSecondEncoderMotor[i]] = s.second_encoder_position[i];
       m.sec_enc_vel[core::kSecondEncoderMotor[i]] = s.second_encoder_velocity[i];
     }
-    joints_state_rt_->unlockAndPublish();
+    joints_state_publisher_->publish(m);
   }
-  if (joints_command_rt_ && joints_command_rt_->trylock()) {
-    JointsCommand & m = joints_command_rt_->msg_;
+  if ((snap.due & core::kTopicJointsCommand) != 0U) {
+    JointsCommand & m = joints_command_msg_;
     m.header.stamp = time;
     for (std::size_t i = 0; i < core::kNumMotors; ++i) {
       m.position[i] = c.position[i];
@@ -988,43 +1128,43 @@ void OmniquadController::publish(
       m.kp_scale[i] = c.kp_scale[i];
       m.kd_scale[i] = c.kd_scale[i];
     }
-    joints_command_rt_->unlockAndPublish();
+    joints_command_publisher_->publish(m);
   }
-  if (publish_performance_ && performance_rt_ && performance_rt_->trylock()) {
-    PacketPass & m = performance_rt_->msg_;
+  if ((snap.due & core::kTopicPerformance) != 0U) {
+    PacketPass & m = performance_msg_;
     m.header.stamp = time;
     m.valid = s.validity_loss;
     m.cycle_dur = s.cycle_duration;
     for (std::size_t i = 0; i < core::kNumMotors; ++i) {
       m.pack_loss[i] = s.package_loss[i];
     }
-    performance_rt_->unlockAndPublish();
+    performance_publisher_->publish(m);
   }
-  if (distributors_rt_ && distributors_rt_->trylock()) {
-    DistributorsState & m = distributors_rt_->msg_;
+  if ((snap.due & core::kTopicDistributors) != 0U) {
+    DistributorsState & m = distributors_msg_;
     m.header.stamp = time;
     for (std::size_t i = 0; i < core::kNumDistributors; ++i) {
       m.current[i] = s.distributor_current[i];
       m.voltage[i] = s.distributor_voltage[i];
       m.temperature[i] = s.distributor_temperature[i];
     }
-    distributors_rt_->unlockAndPublish();
+    distributors_publisher_->publish(m);
   }
-  if (safety_state_rt_ && safety_state_rt_->trylock()) {
-    std_msgs::msg::UInt8 & m = safety_state_rt_->msg_;
-    m.data = static_cast<std::uint8_t>(core_.safety_state());
-    safety_state_rt_->unlockAndPublish();
+  if ((snap.due & core::kTopicSafetyState) != 0U) {
+    std_msgs::msg::UInt8 & m = safety_state_msg_;
+    m.data = static_cast<std::uint8_t>(snap.safety_state);
+    safety_state_publisher_->publish(m);
   }
-  if (ill_conditioned_rt_ && ill_conditioned_rt_->trylock()) {
-    std_msgs::msg::UInt64 & m = ill_conditioned_rt_->msg_;
+  if ((snap.due & core::kTopicIllConditioned) != 0U) {
+    std_msgs::msg::UInt64 & m = ill_conditioned_msg_;
     // cycles with the wheels stopped by an ill-conditioned J(q)
-    m.data = core_.counters().ill_conditioned_cycles;
-    ill_conditioned_rt_->unlockAndPublish();
+    m.data = snap.ill_conditioned_cycles;
+    ill_conditioned_publisher_->publish(m);
   }
-  if (publish_odometry_ && odom_due && odom_pose_rt_ && odom_pose_rt_->trylock()) {
-    nav_msgs::msg::Odometry & m = odom_pose_rt_->msg_;
+  if ((snap.due & core::kTopicOdomPose) != 0U) {
+    nav_msgs::msg::Odometry & m = odom_pose_msg_;
     m.header.stamp = time;
-    const core::Odometry & odom = core_.pose_odometry();
+    const core::Odometry & odom = snap.pose_odometry;
     m.pose.pose.position.x = odom.pose().x;
     m.pose.pose.position.y = odom.pose().y;
     m.pose.pose.orientation.z = std::sin(0.5 * odom.pose().yaw);
@@ -1040,31 +1180,31 @@ void OmniquadController::publish(
           odom.twist_covariance()[r][q];
       }
     }
-    odom_pose_rt_->unlockAndPublish();
+    odom_pose_publisher_->publish(m);
   }
-  if (publish_odom_tf_ && odom_due && odom_tf_rt_ && odom_tf_rt_->trylock()) {
-    tf2_msgs::msg::TFMessage & m = odom_tf_rt_->msg_;
-    const core::Pose2d & pose = core_.pose_odometry().pose();
+  if ((snap.due & core::kTopicOdomTf) != 0U) {
+    tf2_msgs::msg::TFMessage & m = odom_tf_msg_;
+    const core::Pose2d & pose = snap.pose_odometry.pose();
     m.transforms[0].header.stamp = time;
     m.transforms[0].transform.translation.x = pose.x;
     m.transforms[0].transform.translation.y = pose.y;
     m.transforms[0].transform.rotation.z = std::sin(0.5 * pose.yaw);
     m.transforms[0].transform.rotation.w = std::cos(0.5 * pose.yaw);
-    odom_tf_rt_->unlockAndPublish();
+    odom_tf_publisher_->publish(m);
   }
-  if (limited_twist_rt_ && limited_twist_rt_->trylock()) {
-    geometry_msgs::msg::TwistStamped & m = limited_twist_rt_->msg_;
+  if ((snap.due & core::kTopicLimitedTwist) != 0U) {
+    geometry_msgs::msg::TwistStamped & m = limited_twist_msg_;
     m.header.stamp = time;
-    const core::Twist & limited = core_.saturation().twist();
+    const core::Twist & limited = snap.limited_twist;
     m.twist.linear.x = limited.vx;
     m.twist.linear.y = limited.vy;
     m.twist.angular.z = limited.wz;
-    limited_twist_rt_->unlockAndPublish();
+    limited_twist_publisher_->publish(m);
   }
-  if (saturation_scale_rt_ && saturation_scale_rt_->trylock()) {
-    std_msgs::msg::Float64 & m = saturation_scale_rt_->msg_;
-    m.data = core_.saturation().scale();
-    saturation_scale_rt_->unlockAndPublish();
+  if ((snap.due & core::kTopicSaturationScale) != 0U) {
+    std_msgs::msg::Float64 & m = saturation_scale_msg_;
+    m.data = snap.saturation_scale;
+    saturation_scale_publisher_->publish(m);
   }
 }
 

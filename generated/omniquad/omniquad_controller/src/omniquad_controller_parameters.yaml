@@ -315,6 +315,55 @@ omniquad_controller:
     type: bool
     default_value: true
     description: "Publish ~/performance (CAN packet loss, cycle duration)."
+  publish_rates:
+    joints_state:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/joints_state [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    joints_command:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/debug/joints_command [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    performance:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/performance [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    distributors:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/distributors_state [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    safety_state:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/safety_state [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    ill_conditioned:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/ill_conditioned_cycles [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    limited_twist:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/debug/limited_twist [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
+    saturation_scale:
+      type: double
+      default_value: 0.0
+      description: "Rate of ~/debug/saturation_scale [Hz]; 0: every cycle. (read on configure)"
+      validation:
+        gt_eq<>: [0.0]
   rest_duration:
     type: double
     default_value: 5.0

@@ -68,6 +68,12 @@ omni_controller:
           q: 1.2
     pub_odom: false
     pub_performance: true
+    publish_rates:
+      joints_state: 0.0  # [Hz]
+      joints_command: 0.0  # [Hz]
+      performance: 0.0  # [Hz]
+      distributors: 0.0  # [Hz]
+      safety_state: 0.0  # [Hz]
     homing_duration: 3.0  # [s]
     homing_end_kp_scale: 1.0
     homing_end_kd_scale: 1.0

@@ -51,5 +51,11 @@ skid_controller:
       wheels_reference_timeout: 0.5  # [s]
     pub_odom: true
     pub_performance: false
+    publish_rates:
+      joints_state: 0.0  # [Hz]
+      joints_command: 0.0  # [Hz]
+      odom: 0.0  # [Hz]
+      limited_twist: 0.0  # [Hz]
+      saturation_scale: 0.0  # [Hz]
     sim_kp: 40.0
     sim_kd: 0.8

@@ -5,6 +5,7 @@
 #ifndef ROS_API__RCLCPP__RCLCPP_HPP_
 #define ROS_API__RCLCPP__RCLCPP_HPP_
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -198,8 +199,12 @@ public:
     last_ = message;
     ++count_;
   }
+  /// As rclcpp::PublisherBase: the matched subscriptions (here what a test sets, 1 by default).
+  size_t get_subscription_count() const { return subscribers_.load(); }
+  size_t get_intra_process_subscription_count() const { return 0; }
   MessageT last_{};
   std::size_t count_ = 0;
+  std::atomic<std::size_t> subscribers_{ 1 };
 
 private:
   std::string topic_;

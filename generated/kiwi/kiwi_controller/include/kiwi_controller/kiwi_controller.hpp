@@ -3,23 +3,26 @@
 // ros2_control adapter of the kiwi controller. It claims the interfaces listed in
 // urdf/kiwi.ros2_control.xacro, copies them into core::State and out of
 // core::Commands by fixed index, and moves messages between ROS and the core through
-// realtime_tools buffers and atomics. All behaviour lives in core.hpp.
+// realtime_tools buffers and atomics (inputs) and one publisher thread fed by a wait-free
+// snapshot hand-over (core/publish_handover.hpp; state topics). All behaviour lives in core.hpp.
 #ifndef KIWI_CONTROLLER__KIWI_CONTROLLER_HPP_
 #define KIWI_CONTROLLER__KIWI_CONTROLLER_HPP_
 
 #include <array>
 #include <atomic>
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "controller_interface/controller_interface.hpp"
 #include "rclcpp/rclcpp.hpp"
 #include "rclcpp_lifecycle/state.hpp"
 #include "realtime_tools/realtime_buffer.hpp"
-#include "realtime_tools/realtime_publisher.hpp"
 #include "geometry_msgs/msg/twist.hpp"
 #include "geometry_msgs/msg/twist_stamped.hpp"
 #include "nav_msgs/msg/odometry.hpp"
@@ -51,6 +54,9 @@ class KiwiController : public controller_interface::ControllerInterface
 {
 public:
   KiwiController() = default;
+  ~KiwiController() override;  // stops and joins the publisher thread
+  KiwiController(const KiwiController &) = delete;
+  KiwiController & operator=(const KiwiController &) = delete;
 
   controller_interface::CallbackReturn on_init() override;
   controller_interface::InterfaceConfiguration command_interface_configuration() const override;
@@ -61,12 +67,22 @@ public:
     const rclcpp_lifecycle::State & previous_state) override;
   controller_interface::CallbackReturn on_deactivate(
     const rclcpp_lifecycle::State & previous_state) override;
+  controller_interface::CallbackReturn on_cleanup(
+    const rclcpp_lifecycle::State & previous_state) override;
   controller_interface::return_type update(
     const rclcpp::Time & time, const rclcpp::Duration & period) override;
 
   /// Interface names in claim order (the index of a name is its index in the loaned vectors).
   static std::vector<std::string> command_interface_names();
   static std::vector<std::string> state_interface_names();
+
+  /// The publisher thread, for monitoring and tests: whether it runs (from on_activate to
+  /// on_deactivate / on_cleanup), the cycle of the last snapshot update() handed over and of
+  /// the last one it published (equal once it caught up), the snapshots replaced untaken.
+  bool publisher_running() const { return publisher_thread_.joinable(); }
+  std::uint64_t handed_over_cycle() const { return handover_.last_committed_cycle(); }
+  std::uint64_t published_cycle() const { return published_cycle_.load(std::memory_order_acquire); }
+  std::uint64_t skipped_snapshots() const { return handover_.skipped(); }
 
 private:
   using JointsCommand = pi3hat_moteus_int_msgs::msg::JointsCommand;
@@ -84,8 +100,16 @@ private:
   void watch_parameters();
   void read_state();
   void write_commands(const core::Commands & commands);
-  void publish(
+  /// update(): marks the topics due and hands the cycle's snapshot to the publisher thread.
+  void hand_over(
     const rclcpp::Time & time, const core::State & state, const core::Commands & commands);
+  /// The topics with a subscriber whose switch is on (the publisher thread's view).
+  std::uint32_t subscribed_topics() const;
+  bool start_publisher();
+  void stop_publisher();
+  void publishing_loop();
+  /// The publisher thread: fills and publishes every due topic of `snapshot`.
+  void publish(const core::PublishSnapshot & snapshot);
   void on_request(
     std::uint32_t bit, core::Reply reply, const std::shared_ptr<SetBool::Response> & response);
   /// ~/set_odometry and ~/reset_odometry: the pose from the next cycle on (false: not active).
@@ -132,8 +156,6 @@ private:
   std::uint64_t applied_pose_sequence_ = 0;
   std::string odom_frame_;  // tf_frame_prefix (under the namespace) + odom_frame_id, on configure
   std::string base_frame_;  // ... + base_frame_id: the same in the odometry and the transform
-  std::int64_t odom_publish_period_ns_ = 0;  // 0: every cycle
-  std::int64_t next_odom_publish_ns_ = 0;    // controller time of the next odometry and transform
 
   std::vector<rclcpp::ServiceBase::SharedPtr> services_;
   rclcpp::TimerBase::SharedPtr parameter_timer_;
@@ -141,22 +163,37 @@ private:
   rclcpp::Subscription<geometry_msgs::msg::Twist>::SharedPtr twist_subscription_;
   rclcpp::Subscription<JointsCommand>::SharedPtr wheel_command_subscription_;
   rclcpp::Publisher<JointsStates>::SharedPtr joints_state_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<JointsStates>> joints_state_rt_;
+  JointsStates joints_state_msg_;  // sized in on_configure(), filled by the publisher thread
   rclcpp::Publisher<JointsCommand>::SharedPtr joints_command_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<JointsCommand>> joints_command_rt_;
+  JointsCommand joints_command_msg_;  // sized in on_configure(), filled by the publisher thread
   rclcpp::Publisher<nav_msgs::msg::Odometry>::SharedPtr odom_pose_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<nav_msgs::msg::Odometry>> odom_pose_rt_;
+  nav_msgs::msg::Odometry
+    odom_pose_msg_;  // sized in on_configure(), filled by the publisher thread
   rclcpp::Publisher<tf2_msgs::msg::TFMessage>::SharedPtr odom_tf_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<tf2_msgs::msg::TFMessage>> odom_tf_rt_;
+  tf2_msgs::msg::TFMessage odom_tf_msg_;  // sized in on_configure(), filled by the publisher thread
   rclcpp::Publisher<geometry_msgs::msg::TwistStamped>::SharedPtr limited_twist_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<geometry_msgs::msg::TwistStamped>>
-    limited_twist_rt_;
+  geometry_msgs::msg::TwistStamped
+    limited_twist_msg_;  // sized in on_configure(), filled by the publisher thread
   rclcpp::Publisher<std_msgs::msg::Float64>::SharedPtr saturation_scale_publisher_;
-  std::unique_ptr<realtime_tools::RealtimePublisher<std_msgs::msg::Float64>> saturation_scale_rt_;
+  std_msgs::msg::Float64
+    saturation_scale_msg_;  // sized in on_configure(), filled by the publisher thread
   std::atomic<bool> publish_odometry_{true};
   std::atomic<bool> publish_performance_{false};
   std::atomic<bool> publish_odom_tf_{true};
   std::uint64_t write_failures_ = 0;
+
+  // RT -> publisher thread hand-over (core/publish_handover.hpp).
+  std::array<std::int64_t, core::kNumTopics>
+    topic_periods_{};             // from the rate parameters, on configure
+  core::TopicSchedule schedule_;  // update()'s
+  std::uint64_t cycle_ = 0;       // update() cycles since on_activate
+  core::PublishHandover handover_;
+  std::atomic<std::uint32_t> subscribed_topics_{core::kAllTopics};  // written by the thread
+  std::atomic<std::uint64_t> published_cycle_{0};
+  std::atomic<bool> publishing_{false};
+  std::mutex publisher_mutex_;  // only the thread's wait and stop_publisher() take it
+  std::condition_variable publisher_wake_;
+  std::thread publisher_thread_;
 };
 
 }  // namespace kiwi_controller
