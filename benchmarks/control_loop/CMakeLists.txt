@@ -22,6 +22,19 @@ get_filename_component(_default_generated "${CMAKE_CURRENT_SOURCE_DIR}/../../gen
 set(MULINEX_GENERATED "${_default_generated}" CACHE PATH "the generated/ tree to benchmark")
 set(MULINEX_PYTHON "${Python3_EXECUTABLE}" CACHE FILEPATH "Python with PyYAML for the extraction")
 
+# The real ROS 2 Jazzy message structs the publishing variants fill (messages.py: the PyPI
+# wheels' headers, the rest generated with their rosidl_generator_cpp), written into the build.
+execute_process(
+  COMMAND "${MULINEX_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/messages.py"
+          --generated "${MULINEX_GENERATED}" --out "${CMAKE_CURRENT_BINARY_DIR}/messages"
+  OUTPUT_VARIABLE _message_dirs
+  RESULT_VARIABLE _messages_rc)
+if(NOT _messages_rc EQUAL 0)
+  message(FATAL_ERROR "messages.py failed: no real message headers for the publishing variants")
+endif()
+string(STRIP "${_message_dirs}" _message_dirs)
+string(REPLACE "\n" ";" MESSAGE_INCLUDES "${_message_dirs}")
+
 file(GLOB _cores "${MULINEX_GENERATED}/*/*_controller/include/*_controller/core.hpp")
 set(ROBOTS "")
 set(ROBOT_SOURCES "")
@@ -64,9 +77,11 @@ add_executable(control_loop_bench
   generic_controller.cpp
   alloc_counter.cpp
   ${ROBOT_SOURCES})
+# The real messages first: the minimal ROS API below also has a builtin_interfaces/msg/time.hpp.
 target_include_directories(control_loop_bench PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/robots"
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/robots" ${MESSAGE_INCLUDES}
   "${CMAKE_CURRENT_SOURCE_DIR}/../../tests/cpp/ros_api" ${ROBOT_INCLUDES})
 # -g only adds line tables (for callgrind --dump-instr=yes annotations); code is unchanged.
 target_compile_options(control_loop_bench PRIVATE -g -Wall -Wextra)
-target_link_libraries(control_loop_bench PRIVATE benchmark::benchmark)
+find_package(Threads REQUIRED)
+target_link_libraries(control_loop_bench PRIVATE benchmark::benchmark Threads::Threads)

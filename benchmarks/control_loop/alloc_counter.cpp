@@ -8,11 +8,13 @@
 
 namespace
 {
-std::atomic<std::size_t> g_allocations{0};
+// Per thread: the cycle runs on the benchmark's thread, and what the publisher threads
+// allocate (their message copies) is not the cycle's.
+thread_local std::size_t t_allocations = 0;
 
 void * allocate(std::size_t size, std::size_t align = 0)
 {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
   if (size == 0) {
     size = 1;
   }
@@ -29,7 +31,7 @@ void * allocate(std::size_t size, std::size_t align = 0)
 
 namespace bench
 {
-std::size_t allocations() { return g_allocations.load(std::memory_order_relaxed); }
+std::size_t allocations() { return t_allocations; }
 }  // namespace bench
 
 void * operator new(std::size_t size)

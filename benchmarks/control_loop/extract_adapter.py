@@ -6,7 +6,12 @@ It pastes, verbatim, from the generated package
     kMotorStates, ...) from src/<robot>_controller.cpp,
   * the adapter's real-time methods read_state(), write_commands() and update() from the
     same file, and its hand-over members (RealtimeBuffers, atomics, core_, state_,
-    commands_) from include/<robot>_controller/<robot>_controller.hpp,
+    commands_, the publish snapshot hand-over and the messages) from
+    include/<robot>_controller/<robot>_controller.hpp,
+  * its publishing: hand_over() (update()'s side), the publisher thread's publishing_loop(),
+    subscribed_topics() and publish(snapshot), and the messages' sizing from on_configure();
+    and, rewritten from the same publish() body, today's publishing for comparison: each topic
+    filled in update() through its own realtime_tools RealtimePublisher (publishers.hpp),
 into a ROS-free `Adapter` class compiled against ros_fakes.hpp, so that the benchmark times
 exactly the adapter code the generator emits around the core. The runtime-configured
 (generic) controller is configured from the generated config/<robot>_controllers.yaml, the
@@ -88,6 +93,73 @@ def string_table(source: str, name: str) -> list[str]:
 _DROP = ("SharedPtr", "unique_ptr", "shared_ptr", "rclcpp::", "RealtimePublisher", "services_")
 
 
+def message_includes(header: str) -> str:
+    """The adapter's message headers (not the services')."""
+    return "\n".join(re.findall(r'^#include "\w+/msg/\w+\.hpp"$', header, re.M)) + "\n"
+
+
+def message_aliases(header: str) -> str:
+    return "\n".join(f"  {m.group(0).strip()}" for m in
+                     re.finditer(r"^\s*using \w+ = \w+::msg::\w+;$", header, re.M)) + "\n"
+
+
+_CREATE = re.compile(r"(\w+)_publisher_ =\s*node->create_publisher<([\w:]+)>\([^;]*\);")
+
+
+def publishers(source: str) -> list[tuple[str, str]]:
+    """(key, message type) of every publisher, in creation order."""
+    return _CREATE.findall(source)
+
+
+def sizing(source: str) -> str:
+    """on_configure()'s publisher block: the bench's publishers, the messages sized as there."""
+    m = re.search(r"^  const std::vector<std::string> motors = .*?^  \(void\)nan;$", source,
+                  re.M | re.S)
+    if m is None:
+        raise ExtractError("the publishers' block of on_configure() (motors ... (void)nan;) "
+                           "not found")
+    return _CREATE.sub(lambda c: f"{c.group(1)}_publisher_ = std::make_shared<bench::Publisher<"
+                       f"{c.group(2)}>>();", m.group(0))
+
+
+def periods(source: str, params: dict[str, object]) -> str:
+    """on_configure()'s topic periods, from the controller's parameter file."""
+    out = []
+    for index, name in re.findall(
+            r"topic_periods_\[(\d+)\] =\s*core::period_ns\(params_\.([\w.]+)\);", source):
+        value: object = params
+        for part in name.split("."):
+            value = value.get(part, 0.0) if isinstance(value, dict) else 0.0
+        out.append(f"topic_periods_[{index}] = core::period_ns({cpp_num(value)});  // {name}")
+    if not out:
+        raise ExtractError("topic_periods_[i] = core::period_ns(params_...) not found")
+    return "\n".join(out)
+
+
+def carries(hand_over: str) -> str:
+    """hand_over()'s copies into the snapshot (snap.<member> = <source>;)."""
+    lines = [m.group(0).strip() for m in re.finditer(r"^\s*snap\.(\w+) = .*;$", hand_over, re.M)
+             if m.group(1) not in ("stamp_ns", "cycle", "due")]
+    if not lines:
+        raise ExtractError("hand_over()'s snap.<member> = ...; copies not found")
+    return "\n    ".join(lines)
+
+
+def per_topic(publish: str) -> str:
+    """publish(snapshot)'s body as today's adapter ran it in update(): each due topic try-locks
+    its RealtimePublisher, fills its msg_ and unlockAndPublish()es it."""
+    body = publish[publish.index("{") + 1:publish.rindex("}")]
+    body, n = re.subn(
+        r"if \(\(snap\.due & core::(\w+)\) != 0U\) \{\n(\s*)([\w:]+) & m = (\w+)_msg_;",
+        lambda m: (f"if ((snap.due & core::{m.group(1)}) != 0U && {m.group(4)}_rt_->trylock()) "
+                   f"{{\n{m.group(2)}{m.group(3)} & m = {m.group(4)}_rt_->msg_;"), body)
+    body, k = re.subn(r"(\w+)_publisher_->publish\(m\);", r"\1_rt_->unlockAndPublish();", body)
+    if n == 0 or n != k:
+        raise ExtractError("publish(snapshot)'s per-topic blocks (if ((snap.due & core::kTopic..."
+                           ") { T & m = <key>_msg_; ... <key>_publisher_->publish(m); }) not found")
+    return "{" + body + "}"
+
+
 def members(header: str, cls: str) -> str:
     """The hand-over members of the adapter class, from `core::Core core_;` to the class end."""
     cm = re.search(rf"^class {cls}\b[^{{]*\{{", header, re.M)
@@ -158,13 +230,18 @@ TEMPLATE = r"""// Written by benchmarks/control_loop/extract_adapter.py from {ge
 // The adapter code below (tables, members, read_state/write_commands/update) is pasted
 // verbatim from the generated package; only the class around it is the benchmark's.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "harness.hpp"
+#include "publishers.hpp"
 #include "ros_fakes.hpp"
 #include "{robot}_controller/core.hpp"
+// The real message structs (messages.py).
+{message_includes}
 
 namespace {robot}_controller
 {{
@@ -187,20 +264,98 @@ namespace bench_adapter
 {layout}
 // -------------------------------------------------------------------------------------------
 
+template <std::size_t N>
+std::vector<std::string> to_strings(const std::array<const char *, N> & names)
+{{
+  return std::vector<std::string>(names.begin(), names.end());
+}}
+
 struct Adapter
 {{
   std::vector<bench::StateHandle> state_interfaces_;
   std::vector<bench::CommandHandle> command_interfaces_;
-  void publish(const rclcpp::Time &, const core::State &, const core::Commands &) {{}}
-
+{aliases}
   // ---- members, from include/{robot}_controller/{robot}_controller.hpp ---------------------
 {members}
+  // ---- the benchmark's: publishers, today's RealtimePublishers, the mode -------------------
+{publisher_members}
+  bench::Publishing publishing_mode_ = bench::Publishing::kNone;
+  core::PublishSnapshot per_topic_snapshot_{{}};
+
+  Adapter()
+  {{
+    // ---- from on_configure() ----
+  {sizing}
+  {periods}
+  }}
+  ~Adapter() {{ stop_publishing(); }}
+  Adapter(const Adapter &) = delete;
+  Adapter & operator=(const Adapter &) = delete;
+
+  /// on_activate()'s part: the topic schedule from `now`, the publisher thread(s) of the mode.
+  void start_publishing(bench::Publishing mode, double now)
+  {{
+    stop_publishing();
+    publishing_mode_ = mode;
+    schedule_.reset(topic_periods_, rclcpp::Time(now).nanoseconds());
+    cycle_ = 0;
+    if (mode == bench::Publishing::kPerTopic) {{
+{start_per_topic}
+    }} else if (mode == bench::Publishing::kHandover) {{
+      publishing_.store(true, std::memory_order_release);
+      publisher_thread_ = std::thread([this]() {{ publishing_loop(); }});
+    }}
+  }}
+
+  void stop_publishing()
+  {{
+    if (publisher_thread_.joinable()) {{  // as the adapter's stop_publisher()
+      {{
+        std::lock_guard<std::mutex> lock(publisher_mutex_);
+        publishing_.store(false, std::memory_order_release);
+      }}
+      publisher_wake_.notify_all();
+      publisher_thread_.join();
+    }}
+{stop_per_topic}
+  }}
+
+  /// What update() calls: nothing (the bare cycle), today's per-topic publishing, or the
+  /// adapter's hand-over.
+  void hand_over(const rclcpp::Time & time, const core::State & s, const core::Commands & c)
+  {{
+    if (publishing_mode_ == bench::Publishing::kHandover) {{
+      generated_hand_over(time, s, c);
+    }} else if (publishing_mode_ == bench::Publishing::kPerTopic) {{
+      per_topic(time, s, c);
+    }}
+  }}
+
+  /// Today's: the topics due at their rates filled in update(), each through its own
+  /// RealtimePublisher (the fill code is the adapter's publish(), rewritten by extract_adapter.py).
+  void per_topic(const rclcpp::Time & time, const core::State & s, const core::Commands & c)
+  {{
+    core::PublishSnapshot & snap = per_topic_snapshot_;
+    snap.stamp_ns = time.nanoseconds();
+    snap.due = schedule_.due(snap.stamp_ns);
+    {carries}
+    {per_topic}
+  }}
+
   // ---- methods, from src/{robot}_controller.cpp --------------------------------------------
 {read_state}
 
 {write_commands}
 
 {update}
+
+{hand_over}
+
+{subscribed_topics}
+
+{publishing_loop}
+
+{publish}
 }};
 
 struct Traits
@@ -301,6 +456,11 @@ def build(generated: Path, robot: str) -> str:
     params = controller_parameters(pkg / "config" / f"{robot}_controllers.yaml")
 
     update = method(source, cls, "update")
+    hand_over = method(source, cls, "hand_over")
+    publish = method(source, cls, "publish")
+    pubs = publishers(source)
+    if not pubs:
+        raise ExtractError("no node->create_publisher<T>(...) in on_configure()")
     posture = "true" if (pkg / "include" / f"{robot}_controller" / "core" /
                          "posture_kinematics.hpp").is_file() else "false"
     has_twist = "twist_buffer_" in update
@@ -370,6 +530,24 @@ def build(generated: Path, robot: str) -> str:
         read_state=indent(method(source, cls, "read_state")),
         write_commands=indent(method(source, cls, "write_commands")),
         update=indent(update),
+        message_includes=message_includes(header),
+        aliases=message_aliases(header),
+        publisher_members="\n".join(
+            f"  std::shared_ptr<bench::Publisher<{ty}>> {key}_publisher_;\n"
+            f"  std::unique_ptr<bench::RealtimePublisher<{ty}>> {key}_rt_;"
+            for key, ty in pubs),
+        sizing=indent(sizing(source)),
+        periods=indent(periods(source, params)),
+        start_per_topic="\n".join(
+            f"      {key}_rt_ = std::make_unique<bench::RealtimePublisher<{ty}>>({key}_publisher_);"
+            f"\n      {key}_rt_->msg_ = {key}_msg_;" for key, ty in pubs),
+        stop_per_topic="\n".join(f"    {key}_rt_.reset();" for key, _ in pubs),
+        carries=carries(hand_over),
+        per_topic=indent(indent(per_topic(publish))).strip(),
+        hand_over=indent(hand_over.replace("hand_over(", "generated_hand_over(", 1)),
+        subscribed_topics=indent(method(source, cls, "subscribed_topics")),
+        publishing_loop=indent(method(source, cls, "publishing_loop")),
+        publish=indent(publish),
         has_twist="true" if has_twist else "false",
         has_reference="true" if has_reference else "false",
         has_homing="true" if has_homing else "false",

@@ -190,6 +190,10 @@ std::vector<Handle> make_handles(const std::vector<std::string> & names, Values 
 /// The generated adapter (pasted code) around the generated core. The executor-side steps
 /// (service replies, subscription callbacks, parameter watch) replicate the generated
 /// callbacks of on_configure(); activate() replicates on_activate().
+/// How the state topics are published around the generated cycle: not at all (the bare cycle),
+/// one RealtimePublisher per topic (today's), or the one hand-over per cycle (the adapter's).
+enum class Publishing : int { kNone = 0, kPerTopic = 1, kHandover = 2 };
+
 template <class R>
 class GeneratedDriver
 {
@@ -223,6 +227,7 @@ public:
     a.published_mode_.store(R::Mode::kInactive);
     a.core_.step(now, typename R::Inputs{}, a.commands_);
     a.write_commands(a.commands_);
+    a.start_publishing(publishing_, now);  // as on_activate: the topic schedule, the threads
     a.active_.store(true, std::memory_order_release);
   }
 
@@ -288,9 +293,37 @@ public:
   const std::vector<double> & commands() const { return commands_; }
   const auto & counters() const { return a_->core_.counters(); }
 
+protected:
+  /// How the state topics are published around the cycle (bench::Publishing).
+  Publishing publishing_ = Publishing::kNone;
+
 private:
   std::unique_ptr<Adapter> a_;
   std::vector<double> commands_;
+};
+
+/// The generated cycle with today's publishing: one realtime_tools RealtimePublisher per topic,
+/// each filled in update() (publishers.hpp).
+template <class R>
+class PerTopicDriver : public GeneratedDriver<R>
+{
+public:
+  explicit PerTopicDriver(const std::vector<double> & state) : GeneratedDriver<R>(state)
+  {
+    this->publishing_ = Publishing::kPerTopic;
+  }
+};
+
+/// The generated cycle with its own publishing: one snapshot per cycle handed over to the one
+/// publisher thread (core/publish_handover.hpp, the adapter's code).
+template <class R>
+class HandoverDriver : public GeneratedDriver<R>
+{
+public:
+  explicit HandoverDriver(const std::vector<double> & state) : GeneratedDriver<R>(state)
+  {
+    this->publishing_ = Publishing::kHandover;
+  }
 };
 
 template <class R>
@@ -683,6 +716,8 @@ void register_robot()
   constexpr bool kMinimal = std::char_traits<char>::length(R::kName) == 8 &&
                             std::char_traits<char>::compare(R::kName, "omniquad", 8) == 0;
   register_variant<R, GeneratedDriver>("generated");
+  register_variant<R, PerTopicDriver>("per_topic");
+  register_variant<R, HandoverDriver>("handover");
   if constexpr (R::kPostureKinematics) {
     // J(q) follows the perturbed leg positions: the generic and minimal controllers have a
     // constant geometry, so there is nothing to compare with; the generated GoogleTests check

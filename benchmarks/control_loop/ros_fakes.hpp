@@ -6,12 +6,16 @@
 // holding a pointer into that array (ros2_control's LoanedStateInterface -> Handle -> double*),
 // so every variant pays the same one indirection per access. Real Jazzy handles additionally
 // take a shared try-lock per access; that cost is the same for every variant and left out.
+// Publishing is modelled in publishers.hpp, with the real message structs.
 #ifndef MULINEX_BENCH__ROS_FAKES_HPP_
 #define MULINEX_BENCH__ROS_FAKES_HPP_
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
+
+#include "builtin_interfaces/msg/time.hpp"  // the real one (messages.py puts it first)
 
 // The RealtimeBuffer is the one of the suite's minimal ROS API (tests/cpp/ros_api/), which
 // the adapter compile test builds the generated adapters against.
@@ -45,15 +49,32 @@ inline std::pair<std::string, std::string> split_name(const std::string & full)
 
 namespace rclcpp
 {
-/// Seconds as a double: every variant is handed exactly the same `now`.
+/// Seconds as a double: every variant is handed exactly the same `now`; in nanoseconds (the
+/// topic schedule) and as a message stamp as rclcpp::Time has them.
 class Time
 {
 public:
-  explicit Time(double seconds = 0.0) : seconds_(seconds) {}
+  explicit Time(double seconds = 0.0)
+  : seconds_(seconds), nanoseconds_(static_cast<std::int64_t>(std::llround(seconds * 1e9)))
+  {
+  }
+  explicit Time(std::int64_t nanoseconds)
+  : seconds_(static_cast<double>(nanoseconds) * 1e-9), nanoseconds_(nanoseconds)
+  {
+  }
   double seconds() const { return seconds_; }
+  std::int64_t nanoseconds() const { return nanoseconds_; }
+  operator builtin_interfaces::msg::Time() const
+  {
+    builtin_interfaces::msg::Time stamp;
+    stamp.sec = static_cast<std::int32_t>(nanoseconds_ / 1000000000);
+    stamp.nanosec = static_cast<std::uint32_t>(nanoseconds_ % 1000000000);
+    return stamp;
+  }
 
 private:
   double seconds_;
+  std::int64_t nanoseconds_;
 };
 class Duration
 {

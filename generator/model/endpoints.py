@@ -3,7 +3,9 @@ every service it offers, with its message, package dependency, QoS, the feature 
 it and the core snapshot fields it carries.
 
 Everything that names an endpoint reads this table: the adapter's declarations, creation and
-publishing (templates/controller/__pkg__/_endpoints.j2), the package's dependencies, the
+publishing (templates/controller/__pkg__/src/_endpoints.cpp.j2), the snapshot of the state
+topics (core/publish_handover.hpp: a topic bit per publisher, a member per carried value, its
+rate parameter), the package's dependencies, the
 README's interface tables and the validator's reserved service names. Adding a topic is one
 row here, plus the fill code of its message in _endpoints.j2 when it carries new content.
 
@@ -27,7 +29,7 @@ MESSAGES = "{messages}"
 
 @dataclass(frozen=True)
 class Endpoint:
-    key: str  # C++ member stem: <key>_publisher_ / <key>_rt_ / <key>_subscription_
+    key: str  # C++ member stem: <key>_publisher_ / <key>_msg_ / <key>_subscription_
     name: str  # the ROS name, relative to the controller's node ("~/..."); "" if name_from
     direction: Direction
     package: str  # the interface package (MESSAGES: the robot's messages package)

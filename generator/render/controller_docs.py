@@ -40,9 +40,9 @@ def differences(f: Features) -> tuple[str, ...]:
     out = [
         "- `update()` is real-time safe: fixed indices into the claimed interfaces (checked on "
         "activation), no strings, maps, heap allocation, exceptions or locks shared with the "
-        "callbacks, and RealtimePublishers that never block (omni_controller publishes 5-6 "
-        "plain messages per cycle, builds a string and a map look-up per interface access and "
-        "locks a mutex it shares with the executor).",
+        "callbacks; the state topics are handed to one publisher thread as one snapshot per cycle "
+        "(omni_controller publishes 5-6 plain messages per cycle from update(), builds a string "
+        "and a map look-up per interface access and locks a mutex it shares with the executor).",
         "- Every time is the controller_manager's clock: timeouts and the heartbeat age never "
         "mix it with the node clock.",
         "- Parameters are validated (generate_parameter_library validators and the core's "

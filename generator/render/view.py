@@ -291,6 +291,12 @@ class ControllerView:
         return tuple(c for c, need in CORE_CONCEPTS if has(self.features, need))
 
     @property
+    def step_concepts(self) -> tuple[str, ...]:
+        """The core concepts Core::step() runs (the README's cycle), without the data-only ones."""
+        data = ("features", "robot", "params", "counters", "config", "publish_handover")
+        return tuple(c for c in self.core_concepts if c not in data)
+
+    @property
     def wheels_limited(self) -> bool:
         """Every wheel has a velocity limit the saturation keeps (tests drive beyond it)."""
         return bool(self.wheels) and all(w.saturation_limit != cpp_double(math.inf)
