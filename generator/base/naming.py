@@ -68,9 +68,13 @@ def header_guard(package: str, file: str) -> str:
 
 
 def message_header(message: str) -> str:
-    """rosidl's C++ header name of a message: `JointsStates` -> `joints_states.hpp`."""
-    snake = "".join(f"_{c.lower()}" if c.isupper() else c for c in message).lstrip("_")
-    return f"{snake}.hpp"
+    """rosidl's C++ header name of a message: `JointsStates` -> `joints_states.hpp`, `UInt8` ->
+    `u_int8.hpp`, `TFMessage` -> `tf_message.hpp` (rosidl_pycommon's
+    convert_camel_case_to_lower_case_underscore: an underscore before a capital that starts a
+    lower-case run, and between a lower-case letter or digit and a capital)."""
+    snake = re.sub(r"(.)([A-Z][a-z]+)", r"\1_\2", message)
+    snake = re.sub(r"([a-z0-9])([A-Z])", r"\1_\2", snake)
+    return f"{snake.lower()}.hpp"
 
 
 def plugin_type(robot: str) -> str:

@@ -17,6 +17,7 @@ from generator.base import naming
 from generator.base.literals import cpp_double, human, yaml_double
 from generator.kinematics.derive import Kinematics, Vector
 from generator.model import endpoints, hardware
+from generator.model.endpoints import Carried
 from generator.model.features import Features, features
 from generator.model.robot import Robot
 from generator.model.wheel_saturation import wheel_limit
@@ -328,7 +329,7 @@ class ControllerView:
         return tuple(e for e in self.endpoints if e.direction == "publisher")
 
     @property
-    def carried(self) -> tuple[endpoints.Carried, ...]:
+    def carried(self) -> tuple[Carried, ...]:
         """The members of core::PublishSnapshot: what this robot's state topics are filled from."""
         return endpoints.carried(tuple(e for e in endpoints.enabled(self.features)
                                        if e.direction == "publisher"))

@@ -59,6 +59,12 @@ def test_derived_names() -> None:
     ("JointsStates", "joints_states.hpp"),
     ("OmniMulinexCommand", "omni_mulinex_command.hpp"),
     ("Counter", "counter.hpp"),
+    # As rosidl_generator_cpp names them (the headers of the ROS 2 Jazzy wheels, tf2_msgs'):
+    ("UInt8", "u_int8.hpp"),
+    ("UInt64", "u_int64.hpp"),
+    ("Float64", "float64.hpp"),
+    ("TwistStamped", "twist_stamped.hpp"),
+    ("TFMessage", "tf_message.hpp"),
 ])
 def test_message_headers(message: str, header: str) -> None:
     assert naming.message_header(message) == header

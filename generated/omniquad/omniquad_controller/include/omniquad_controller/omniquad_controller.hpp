@@ -36,7 +36,7 @@
 #include "std_msgs/msg/u_int8.hpp"
 #include "std_srvs/srv/set_bool.hpp"
 #include "std_srvs/srv/trigger.hpp"
-#include "tf2_msgs/msg/t_f_message.hpp"
+#include "tf2_msgs/msg/tf_message.hpp"
 // control_msgs/SetOdometry (~/set_odometry) only where the distro ships it: control_msgs 5.8 (Jazzy; Humble's 4.x has none).
 #if __has_include("control_msgs/srv/set_odometry.hpp")
 #include "control_msgs/srv/set_odometry.hpp"
