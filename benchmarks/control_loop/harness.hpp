@@ -710,6 +710,20 @@ bool minimal_constants_match()
   return ok;
 }
 
+/// Whether the generic controller claims exactly the interfaces the generated adapter does.
+template <class R>
+bool generic_claims_match()
+{
+  const generic::Controller c(R::generic_params(kVariants[0]));
+  using Set = std::set<std::string>;
+  const auto s = c.state_interface_names();
+  const auto k = c.command_interface_names();
+  const auto ls = R::state_names();
+  const auto lk = R::command_names();
+  return Set(s.begin(), s.end()) == Set(ls.begin(), ls.end()) && s.size() == ls.size() &&
+         Set(k.begin(), k.end()) == Set(lk.begin(), lk.end()) && k.size() == lk.size();
+}
+
 template <class R>
 void register_robot()
 {
@@ -725,6 +739,16 @@ void register_robot()
     checks().push_back({std::string(R::kName) + " posture kinematics", [](std::size_t) {
                           std::printf("NOTE %s: posture kinematics, timed only (no constant-"
                                       "geometry equivalent)\n", R::kName);
+                          return true;
+                        }});
+    return;
+  }
+  if (!generic_claims_match<R>()) {
+    // The runtime-configured controller knows four-wheel mecanum, omni and differential
+    // bases: a robot it cannot drive (six mecanum wheels) is timed without it.
+    checks().push_back({std::string(R::kName) + " generic", [](std::size_t) {
+                          std::printf("NOTE %s: the generic controller cannot drive it (other "
+                                      "interfaces), timed without it\n", R::kName);
                           return true;
                         }});
     return;

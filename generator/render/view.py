@@ -285,6 +285,8 @@ class ControllerView:
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
     macro: str  # prefix of the package's own preprocessor macros
     guards: dict[str, str]  # header file name -> include guard
+    # publish.rates: rated topic key -> "every cycle" | "at <rate> Hz" (the README's tables)
+    topic_rates: dict[str, str]
 
     @property
     def core_concepts(self) -> tuple[str, ...]:
@@ -589,6 +591,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         if f.twist else None,
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
+        topic_rates={key: f"at {human(rate)} Hz" if rate > 0 else "every cycle"
+                     for key, rate in robot.publish.rates},
         macro=package.upper(),
         guards={name: naming.header_guard(package, name) for name in
                 ("core.hpp", "ros2_compat.hpp", f"{package}.hpp",
