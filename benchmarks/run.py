@@ -253,7 +253,8 @@ def _group(file: str) -> str:
         return "core.hpp (generated core)"
     if "/robots/bench_" in file:
         return "adapter (generated .cpp, pasted)"
-    if file.endswith(("ros_fakes.hpp", "realtime_buffer.hpp")) or "pthread" in file or "gthr" in file or "mutex" in file:
+    if file.endswith(("ros_fakes.hpp", "realtime_buffer.hpp")) or any(
+            part in file for part in ("pthread", "gthr", "mutex")):
         return "RealtimeBuffer / mutex (hand-over)"
     if "harness.hpp" in file:
         return "harness (twist delivery, state perturbation)"
@@ -363,6 +364,34 @@ def control_entries(loop: dict[str, Any], prof: dict[str, Any]) -> dict[str, Any
                           "scenarios": scenarios}
     for robot, entry in out.items():
         _posture_twin(robot, entry, bench, ipc)
+    return out
+
+
+def publishing_entries(loop: dict[str, Any]) -> dict[str, Any]:
+    """Per robot (active scenario): the bare cycle, the cycle with one RealtimePublisher per
+    topic (today's) and with the one hand-over per cycle (the adapter's), CPU and wall clock."""
+    bench = loop["benchmarks"]
+    out: dict[str, Any] = {}
+    for robot in sorted({name.split("/")[0] for name in bench}):
+        got = {v: bench.get(f"{robot}/active/{v}") for v in ("generated", "per_topic", "handover")}
+        if any(x is None for x in got.values()):
+            continue
+        bare, per, hand = (got[v] for v in ("generated", "per_topic", "handover"))
+        assert bare is not None and per is not None and hand is not None
+        out[robot] = {
+            "bare_ns": bare["cpu_ns"]["median"], "per_topic_ns": per["cpu_ns"]["median"],
+            "handover_ns": hand["cpu_ns"]["median"],
+            "handover_over_per_topic": hand["cpu_ns"]["median"] / per["cpu_ns"]["median"],
+            "publishing_ns": {"per_topic": per["cpu_ns"]["median"] - bare["cpu_ns"]["median"],
+                              "handover": hand["cpu_ns"]["median"] - bare["cpu_ns"]["median"]},
+            "wall_clock_median_ns": {"bare": bare["real_ns"]["median"],
+                                     "per_topic": per["real_ns"]["median"],
+                                     "handover": hand["real_ns"]["median"]},
+            "spread_ns": {"bare": bare["cpu_ns"], "per_topic": per["cpu_ns"],
+                          "handover": hand["cpu_ns"]},
+            "allocations_per_cycle": {"bare": bare["allocs_per_cycle"],
+                                      "per_topic": per["allocs_per_cycle"],
+                                      "handover": hand["allocs_per_cycle"]}}
     return out
 
 
@@ -502,6 +531,19 @@ def print_table(results: dict[str, Any]) -> None:
                 f"{verdict(r.get('generated_over_minimal', 9) <= 1.25)}; allocations "
                 f"{head_robot['allocations_per_cycle']['generated']:.0f} == 0: "
                 f"{verdict(head_robot['allocations_per_cycle']['generated'] == 0)}")
+    publishing = results.get("control_loop_publishing")
+    if publishing:
+        say("")
+        say("publishing the state topics around the cycle (active, CPU ns per cycle, median): "
+            "bare / one RealtimePublisher per topic / one hand-over per cycle")
+        for robot, e in publishing.items():
+            r = e["handover_over_per_topic"]
+            a = e["allocations_per_cycle"]
+            say(f"  {robot:<18} {e['bare_ns']:8.1f} {e['per_topic_ns']:9.1f} "
+                f"{e['handover_ns']:9.1f}   hand-over / per-topic {r:.2f} (target <= 0.5: "
+                f"{verdict(r <= 0.5)}), allocations " + "/".join(
+                    f"{a[v]:.0f}" if a.get(v) is not None else "-"
+                    for v in ("bare", "per_topic", "handover")))
     gen = results.get("generation")
     if gen:
         say("")
@@ -554,9 +596,12 @@ def main(argv: list[str] | None = None) -> int:
             say("control loop: equivalence checks, allocations, timing")
             loop = run_control_loop(binary, args.repetitions, args.min_time, args.check_cycles)
             say("control loop: callgrind (instructions per cycle)")
-            prof = profile_control_loop(binary, sorted(loop["benchmarks"]),
+            prof = profile_control_loop(binary, sorted(
+                n for n in loop["benchmarks"] if n.endswith(("/generated", "/generic",
+                                                             "/minimal"))),
                                         5000 if args.quick else 20000)
             results["control_loop"] = control_entries(loop, prof)
+            results["control_loop_publishing"] = publishing_entries(loop)
             results["control_loop_checks"] = loop["checks"]
             results["control_loop_profile"] = prof
             results["control_loop_method"] = {

@@ -48,12 +48,13 @@ def test_core_concepts_follow_the_features() -> None:
     common = ("features", "robot", "params", "state_machine", "counters", "measured_state")
     assert view("skidsteer").core_concepts == (
         *common, "kinematics", "motion_limits", "twist_filter", "wheel_saturation",
-        "wheel_commands", "config", "sim_effort")
+        "wheel_commands", "config", "sim_effort", "publish_handover")
     assert view("quadruped").core_concepts == (
-        *common, "references", "trajectory", "postures", "safety", "config")
+        *common, "references", "trajectory", "postures", "safety", "config", "publish_handover")
     assert view("omniquad").core_tests == (
         "state_machine", "measured_state", "config", "kinematics", "posture_kinematics", "twist",
-        "wheel_saturation", "wheel_modes", "references", "postures", "safety", "odometry")
+        "wheel_saturation", "wheel_modes", "references", "postures", "safety", "odometry",
+        "publish_handover")
     assert "odometry" not in view("skidsteer").core_tests  # a twist ~/odom: no pose odometry
 
 
