@@ -170,10 +170,11 @@ def pin_prefix() -> list[str]:
 
 
 def run_control_loop(binary: Path, repetitions: int, min_time: float,
-                     check_cycles: int) -> dict[str, Any]:
+                     check_cycles: int, skip_check: bool = False) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "bench.json"
         cmd = [*pin_prefix(), str(binary), f"--check-cycles={check_cycles}",
+               *(["--skip-check"] if skip_check else []),
                f"--benchmark_repetitions={repetitions}", f"--benchmark_min_time={min_time}",
                "--benchmark_enable_random_interleaving=true",
                f"--benchmark_out={out}", "--benchmark_out_format=json"]
@@ -574,6 +575,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--min-time", type=float, default=0.5,
                         help="seconds per repetition (Google Benchmark --benchmark_min_time)")
     parser.add_argument("--check-cycles", type=int, default=200000)
+    parser.add_argument("--skip-check", action="store_true",
+                        help="time without the equivalence checks (recorded in results.json): "
+                             "when the generic controller lags the core's behaviour")
     parser.add_argument("--generated", type=Path, default=ROOT / "generated")
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
@@ -594,7 +598,11 @@ def main(argv: list[str] | None = None) -> int:
             tmp_tree = tempfile.TemporaryDirectory()
             binary = build_control_loop(bench_tree(args.generated.resolve(), Path(tmp_tree.name)))
             say("control loop: equivalence checks, allocations, timing")
-            loop = run_control_loop(binary, args.repetitions, args.min_time, args.check_cycles)
+            loop = run_control_loop(binary, args.repetitions, args.min_time, args.check_cycles,
+                                    args.skip_check)
+            if args.skip_check:
+                loop["checks"].append("NOTE equivalence checks skipped (--skip-check): the "
+                                      "generic numbers are not proven equivalent in this run")
             say("control loop: callgrind (instructions per cycle)")
             prof = profile_control_loop(binary, sorted(
                 n for n in loop["benchmarks"] if n.endswith(("/generated", "/generic",
