@@ -270,6 +270,13 @@ std::vector<std::string> to_strings(const std::array<const char *, N> & names)
   return std::vector<std::string>(names.begin(), names.end());
 }}
 
+template <class PublisherPtr>
+bool heard(const PublisherPtr & publisher)  // as the adapter's
+{{
+  return publisher && publisher->get_subscription_count() +
+                          publisher->get_intra_process_subscription_count() > 0U;
+}}
+
 struct Adapter
 {{
   std::vector<bench::StateHandle> state_interfaces_;

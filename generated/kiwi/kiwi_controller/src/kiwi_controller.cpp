@@ -73,6 +73,15 @@ std::string join(const std::vector<std::string> & items)
   }
   return out + "]";
 }
+
+/// Whether anyone subscribes to `publisher` (through the middleware or within the process).
+template <class PublisherPtr>
+bool heard(const PublisherPtr & publisher)
+{
+  return publisher &&
+         publisher->get_subscription_count() + publisher->get_intra_process_subscription_count() >
+           0U;
+}
 }  // namespace
 
 std::vector<std::string> KiwiController::command_interface_names()
@@ -596,47 +605,12 @@ void KiwiController::hand_over(
 std::uint32_t KiwiController::subscribed_topics() const
 {
   std::uint32_t topics = 0;
-  if (
-    joints_state_publisher_ && joints_state_publisher_->get_subscription_count() +
-                                   joints_state_publisher_->get_intra_process_subscription_count() >
-                                 0U) {
-    topics |= core::kTopicJointsState;
-  }
-  if (
-    joints_command_publisher_ &&
-    joints_command_publisher_->get_subscription_count() +
-        joints_command_publisher_->get_intra_process_subscription_count() >
-      0U) {
-    topics |= core::kTopicJointsCommand;
-  }
-  if (
-    publish_odometry_ && odom_pose_publisher_ &&
-    odom_pose_publisher_->get_subscription_count() +
-        odom_pose_publisher_->get_intra_process_subscription_count() >
-      0U) {
-    topics |= core::kTopicOdomPose;
-  }
-  if (
-    publish_odom_tf_ && odom_tf_publisher_ &&
-    odom_tf_publisher_->get_subscription_count() +
-        odom_tf_publisher_->get_intra_process_subscription_count() >
-      0U) {
-    topics |= core::kTopicOdomTf;
-  }
-  if (
-    limited_twist_publisher_ &&
-    limited_twist_publisher_->get_subscription_count() +
-        limited_twist_publisher_->get_intra_process_subscription_count() >
-      0U) {
-    topics |= core::kTopicLimitedTwist;
-  }
-  if (
-    saturation_scale_publisher_ &&
-    saturation_scale_publisher_->get_subscription_count() +
-        saturation_scale_publisher_->get_intra_process_subscription_count() >
-      0U) {
-    topics |= core::kTopicSaturationScale;
-  }
+  topics |= (heard(joints_state_publisher_)) ? core::kTopicJointsState : 0U;
+  topics |= (heard(joints_command_publisher_)) ? core::kTopicJointsCommand : 0U;
+  topics |= (publish_odometry_ && heard(odom_pose_publisher_)) ? core::kTopicOdomPose : 0U;
+  topics |= (publish_odom_tf_ && heard(odom_tf_publisher_)) ? core::kTopicOdomTf : 0U;
+  topics |= (heard(limited_twist_publisher_)) ? core::kTopicLimitedTwist : 0U;
+  topics |= (heard(saturation_scale_publisher_)) ? core::kTopicSaturationScale : 0U;
   return topics;
 }
 

@@ -172,6 +172,15 @@ std::string join(const std::vector<std::string> & items)
   }
   return out + "]";
 }
+
+/// Whether anyone subscribes to `publisher` (through the middleware or within the process).
+template <class PublisherPtr>
+bool heard(const PublisherPtr & publisher)
+{
+  return publisher &&
+         publisher->get_subscription_count() + publisher->get_intra_process_subscription_count() >
+           0U;
+}
 }  // namespace
 
 std::vector<std::string> QuadrupedController::command_interface_names()
@@ -675,38 +684,11 @@ void QuadrupedController::hand_over(
 std::uint32_t QuadrupedController::subscribed_topics() const
 {
   std::uint32_t topics = 0;
-  if (
-    joints_state_publisher_ && joints_state_publisher_->get_subscription_count() +
-                                   joints_state_publisher_->get_intra_process_subscription_count() >
-                                 0U) {
-    topics |= core::kTopicJointsState;
-  }
-  if (
-    joints_command_publisher_ &&
-    joints_command_publisher_->get_subscription_count() +
-        joints_command_publisher_->get_intra_process_subscription_count() >
-      0U) {
-    topics |= core::kTopicJointsCommand;
-  }
-  if (
-    publish_performance_ && performance_publisher_ &&
-    performance_publisher_->get_subscription_count() +
-        performance_publisher_->get_intra_process_subscription_count() >
-      0U) {
-    topics |= core::kTopicPerformance;
-  }
-  if (
-    distributors_publisher_ && distributors_publisher_->get_subscription_count() +
-                                   distributors_publisher_->get_intra_process_subscription_count() >
-                                 0U) {
-    topics |= core::kTopicDistributors;
-  }
-  if (
-    safety_state_publisher_ && safety_state_publisher_->get_subscription_count() +
-                                   safety_state_publisher_->get_intra_process_subscription_count() >
-                                 0U) {
-    topics |= core::kTopicSafetyState;
-  }
+  topics |= (heard(joints_state_publisher_)) ? core::kTopicJointsState : 0U;
+  topics |= (heard(joints_command_publisher_)) ? core::kTopicJointsCommand : 0U;
+  topics |= (publish_performance_ && heard(performance_publisher_)) ? core::kTopicPerformance : 0U;
+  topics |= (heard(distributors_publisher_)) ? core::kTopicDistributors : 0U;
+  topics |= (heard(safety_state_publisher_)) ? core::kTopicSafetyState : 0U;
   return topics;
 }
 
