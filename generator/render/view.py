@@ -17,6 +17,7 @@ from generator.base import naming
 from generator.base.literals import cpp_double, human, yaml_double
 from generator.kinematics.derive import Kinematics, Vector
 from generator.model import endpoints, hardware, interface_use
+from generator.model.endpoints import Carried
 from generator.model.features import Features, features
 from generator.model.robot import Robot
 from generator.model.wheel_saturation import wheel_limit
@@ -54,13 +55,13 @@ CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
     ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
     ("postures", "postures"), ("safety", "safety"), ("config", None),
     ("posture_tracking", "posture_kinematics"), ("odometry", "pose_odometry"),
-    ("sim_effort", "sim"))
+    ("sim_effort", "sim"), ("publish_handover", None))
 CORE_TESTS: tuple[tuple[str, str | None], ...] = (
     ("state_machine", None), ("measured_state", None), ("config", None), ("kinematics", "twist"),
     ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
     ("motion_limits", "motion_limits"), ("wheel_saturation", "wheels"),
     ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
-    ("safety", "safety"), ("odometry", "pose_odometry"))
+    ("safety", "safety"), ("odometry", "pose_odometry"), ("publish_handover", None))
 
 
 def has(features: Features, feature: str | None) -> bool:
@@ -144,6 +145,12 @@ class EndpointView:
     name_from: str
     since: str  # only where the interface package ships it (see endpoints.Endpoint.since)
     guard: str  # the macro the adapter's header defines when it does ("" = always there)
+    rate_parameter: str = ""  # the ROS parameter of its rate (publishers)
+
+    @property
+    def topic(self) -> str:
+        """Its bit in core::PublishSnapshot::due (publishers)."""
+        return "kTopic" + "".join(part.capitalize() for part in self.key.split("_"))
 
     @property
     def short_direction(self) -> str:
@@ -160,7 +167,7 @@ def endpoint_view(e: endpoints.Endpoint, messages_package: str, macro: str) -> E
                         e.message if aliased else cpp, f"{package}/{e.message}",
                         f"{package}/{kind}/{naming.message_header(e.message)}", e.qos,
                         e.stamped, e.switch, e.carries, e.name_from, e.since,
-                        f"{macro}_HAS_{e.key.upper()}" if e.since else "")
+                        f"{macro}_HAS_{e.key.upper()}" if e.since else "", e.rate_parameter)
 
 
 # What every controller package depends on besides its interface packages, in the order
@@ -283,11 +290,19 @@ class ControllerView:
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
     macro: str  # prefix of the package's own preprocessor macros
     guards: dict[str, str]  # header file name -> include guard
+    # publish.rates: rated topic key -> "every cycle" | "at <rate> Hz" (the README's tables)
+    topic_rates: dict[str, str]
 
     @property
     def core_concepts(self) -> tuple[str, ...]:
         """The core/<concept>.hpp headers this robot has."""
         return tuple(c for c, need in CORE_CONCEPTS if has(self.features, need))
+
+    @property
+    def step_concepts(self) -> tuple[str, ...]:
+        """The core concepts Core::step() runs (the README's cycle), without the data-only ones."""
+        data = ("features", "robot", "params", "counters", "config", "publish_handover")
+        return tuple(c for c in self.core_concepts if c not in data)
 
     @property
     def wheels_limited(self) -> bool:
@@ -319,6 +334,12 @@ class ControllerView:
     @property
     def publishers(self) -> tuple[EndpointView, ...]:
         return tuple(e for e in self.endpoints if e.direction == "publisher")
+
+    @property
+    def carried(self) -> tuple[Carried, ...]:
+        """The members of core::PublishSnapshot: what this robot's state topics are filled from."""
+        return endpoints.carried(tuple(e for e in endpoints.enabled(self.features)
+                                       if e.direction == "publisher"))
 
     @property
     def subscriptions(self) -> tuple[EndpointView, ...]:
@@ -586,6 +607,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         if f.twist else None,
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
+        topic_rates={key: f"at {human(rate)} Hz" if rate > 0 else "every cycle"
+                     for key, rate in robot.publish.rates},
         macro=package.upper(),
         guards={name: naming.header_guard(package, name) for name in
                 ("core.hpp", "ros2_compat.hpp", f"{package}.hpp",
