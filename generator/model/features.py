@@ -39,6 +39,7 @@ class Features:
     odom_tf: bool  # ... and the odom -> base transform on /tf
     performance: bool  # ~/performance is published
     distributor_states: bool  # ~/distributors_state is published
+    chainable: bool  # a ChainableControllerInterface: reference interfaces, chained mode
 
     def enabled(self) -> tuple[str, ...]:
         return tuple(f.name for f in fields(self) if getattr(self, f.name))
@@ -82,4 +83,5 @@ def features(robot: Robot) -> Features:
         odom_tf=pose and robot.odometry.enable_odom_tf,
         performance=robot.publish.performance and not sim,
         distributor_states=bool(robot.distributors) and not sim,
+        chainable=robot.command.chainable and (twist or joints),
     )

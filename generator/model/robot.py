@@ -165,6 +165,7 @@ class Command:
     wheels_reference_timeout: float  # [s]
     twist_stamped: bool = False  # ~/twist_cmd is a TwistStamped (its stamp's age checked)
     on_stream_loss: str = "inactive"  # inactive (omni_controller) | stop (ros2_controllers)
+    chainable: bool = False  # a ChainableControllerInterface exporting reference interfaces
 
 
 @dataclass(frozen=True)
@@ -333,7 +334,8 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
                         float(data["command"]["joints_reference_timeout"]),
                         float(data["command"]["wheels_reference_timeout"]),
                         bool(data["command"]["twist_stamped"]),
-                        str(data["command"]["on_stream_loss"])),
+                        str(data["command"]["on_stream_loss"]),
+                        bool(data["command"]["chainable"])),
         safety=_safety(data, facts, joints),
         publish=_publish(data["publish"]),
         odometry=_odometry(data["odometry"]),

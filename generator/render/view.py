@@ -17,6 +17,7 @@ from generator.base import naming
 from generator.base.literals import cpp_double, human, yaml_double
 from generator.kinematics.derive import Kinematics, Vector
 from generator.model import endpoints, hardware
+from generator.model.chaining import ReferenceInterface, reference_interfaces
 from generator.model.features import Features, features
 from generator.model.robot import Robot
 from generator.model.wheel_saturation import wheel_limit
@@ -54,13 +55,13 @@ CORE_CONCEPTS: tuple[tuple[str, str | None], ...] = (
     ("references", "joints"), ("wheel_commands", "wheels"), ("trajectory", "trajectory"),
     ("postures", "postures"), ("safety", "safety"), ("config", None),
     ("posture_tracking", "posture_kinematics"), ("odometry", "pose_odometry"),
-    ("sim_effort", "sim"))
+    ("sim_effort", "sim"), ("chaining", "chainable"))
 CORE_TESTS: tuple[tuple[str, str | None], ...] = (
     ("state_machine", None), ("measured_state", None), ("config", None), ("kinematics", "twist"),
     ("posture_kinematics", "posture_kinematics"), ("twist", "twist"),
     ("motion_limits", "motion_limits"), ("wheel_saturation", "wheels"),
     ("wheel_modes", "wheels"), ("references", "joints"), ("postures", "postures"),
-    ("safety", "safety"), ("odometry", "pose_odometry"))
+    ("safety", "safety"), ("odometry", "pose_odometry"), ("chaining", "chainable"))
 
 
 def has(features: Features, feature: str | None) -> bool:
@@ -241,6 +242,7 @@ class ControllerView:
     wheels_reference_timeout: str
     # A small twist that moves the first wheel (C++ initialiser): the staleness test
     first_wheel_twist: str
+    first_wheel_axes: tuple[str, str, str]  # the same twist, per axis (vx, vy, wz)
     # runtime tunables (defaults: this robot's values)
     wheel_radius: str
     driveshaft_x: str
@@ -276,8 +278,22 @@ class ControllerView:
     saturation_case: SaturationCase | None
     urdf_robot_name: str
     bringup: BringupView  # launch file, RViz, mock URDF body and the bring-up test
+    # command.chainable: the exported reference interfaces (model/chaining.py), in export order
+    reference_interfaces: tuple[ReferenceInterface, ...]
     macro: str  # prefix of the package's own preprocessor macros
     guards: dict[str, str]  # header file name -> include guard
+
+    @property
+    def input_topics(self) -> str:
+        """The topics chained mode stops reading (the twist, the joint references)."""
+        rows = (self.twist_input, self.endpoint.get("reference"))
+        return " and ".join(e.name for e in rows if e is not None)
+
+    @property
+    def base_class(self) -> str:
+        """The ros2_control class it derives from and is exported as (pluginlib base class)."""
+        return ("controller_interface::ChainableControllerInterface" if self.features.chainable
+                else "controller_interface::ControllerInterface")
 
     @property
     def core_concepts(self) -> tuple[str, ...]:
@@ -469,12 +485,13 @@ def _wheel_rows(robot: Robot, kin: Kinematics) -> tuple[WheelRowView, ...]:
                                                                          strict=True))
 
 
-def _first_wheel_twist(kin: Kinematics) -> str:
+def _first_wheel_axes(kin: Kinematics) -> tuple[str, str, str]:
     """0.1 along the first twist axis the first IK row depends on (vx on the examples'
-    layouts; an omni wheel on the x axis rolls along y)."""
+    layouts; an omni wheel on the x axis rolls along y), as (vx, vy, wz) literals."""
     first = kin.ik[0] if kin.ik else (1.0, 0.0, 0.0)
     axis = next((k for k, value in enumerate(first) if value != 0.0), 0)
-    return ", ".join("0.1" if k == axis else "0.0" for k in range(3))
+    vx, vy, wz = ("0.1" if k == axis else "0.0" for k in range(3))
+    return (vx, vy, wz)
 
 
 def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
@@ -533,7 +550,8 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         lpf_cutoff=yaml_double(w.twist_filter.cutoff_frequency),
         joints_reference_timeout=yaml_double(robot.command.joints_reference_timeout),
         wheels_reference_timeout=yaml_double(robot.command.wheels_reference_timeout),
-        first_wheel_twist=_first_wheel_twist(kin),
+        first_wheel_twist=", ".join(_first_wheel_axes(kin)),
+        first_wheel_axes=_first_wheel_axes(kin),
         wheel_radius=yaml_double(p.radius if p else w.radius or 0.05),
         driveshaft_x=_opt(p.driveshaft_x if p else None),
         driveshaft_y=_opt(p.driveshaft_y if p else None),
@@ -570,6 +588,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         if f.twist else None,
         urdf_robot_name=robot.facts.robot_name or robot.name,
         bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
+        reference_interfaces=reference_interfaces(f, robot.joints),
         macro=package.upper(),
         guards={name: naming.header_guard(package, name) for name in
                 ("core.hpp", "ros2_compat.hpp", f"{package}.hpp",

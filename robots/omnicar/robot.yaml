@@ -30,3 +30,5 @@ distributors: [dist_main]
 publish:
   odometry: pose  # nav_msgs/Odometry and the odom -> base_link transform
   performance: true
+command:
+  chainable: true  # a ChainableControllerInterface: a preceding controller writes its references

@@ -81,6 +81,7 @@ if(BUILD_TESTING)
     test/test_wheel_modes.cpp
     test/test_safety.cpp
     test/test_odometry.cpp
+    test/test_chaining.cpp
   )
   target_include_directories(test_omnicar_core PRIVATE include test)
   target_compile_features(test_omnicar_core PRIVATE cxx_std_17)

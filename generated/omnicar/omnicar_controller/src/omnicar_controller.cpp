@@ -99,6 +99,9 @@ CallbackReturn OmnicarController::on_init()
     RCLCPP_ERROR(get_node()->get_logger(), "cannot declare the parameters: %s", e.what());
     return CallbackReturn::ERROR;
   }
+  // Sized once: the exported reference interfaces point into it. NaN: nothing written yet.
+  reference_interfaces_.assign(
+    core::kNumReferenceInterfaces, std::numeric_limits<double>::quiet_NaN());
   return CallbackReturn::SUCCESS;
 }
 
@@ -234,6 +237,9 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
     twist_qos.deadline(rclcpp::Duration::from_seconds(config.input_period));
   }
   auto on_twist = [this](const geometry_msgs::msg::Twist::ConstSharedPtr msg) {
+    if (chained_.load(std::memory_order_acquire)) {
+      return;  // chained mode: the reference interfaces command the twist
+    }
     TwistInput input;
     input.sequence = ++twist_sequence_;
     input.twist = {msg->linear.x, msg->linear.y, msg->angular.z};
@@ -243,6 +249,9 @@ CallbackReturn OmnicarController::on_configure(const rclcpp_lifecycle::State & /
   rclcpp::SubscriptionOptions twist_options;
   twist_options.event_callbacks.deadline_callback =
     [this](rclcpp::QOSDeadlineRequestedInfo & info) {
+      if (chained_.load(std::memory_order_acquire)) {
+        return;  // no twists are expected on the topic in chained mode
+      }
       // Saturating add: update() takes the count each cycle, so it never nears the limit in
       // practice, but a wrapped counter would read as "no misses".
       const auto change =
@@ -544,6 +553,10 @@ CallbackReturn OmnicarController::on_activate(const rclcpp_lifecycle::State & /*
   heartbeats_.store(0);
   published_safety_.store(core::SafetyState::kNormal);
   published_mode_.store(core::Mode::kInactive);
+  std::fill(
+    reference_interfaces_.begin(), reference_interfaces_.end(),
+    std::numeric_limits<double>::quiet_NaN());  // no reference from before
+  topic_inputs_ = core::Inputs{};
   core_.step(now, core::Inputs{}, commands_);  // INACTIVE: motors released
   write_commands(commands_);
   active_.store(true, std::memory_order_release);
@@ -562,16 +575,64 @@ CallbackReturn OmnicarController::on_deactivate(const rclcpp_lifecycle::State & 
   return CallbackReturn::SUCCESS;
 }
 
-controller_interface::return_type OmnicarController::update(
+std::vector<hardware_interface::CommandInterface>
+OmnicarController::on_export_reference_interfaces()
+{
+  std::vector<hardware_interface::CommandInterface> interfaces;
+  interfaces.reserve(core::kNumReferenceInterfaces);
+  for (std::size_t i = 0; i < core::kNumReferenceInterfaces; ++i) {
+    interfaces.push_back(
+      compat::reference_interface(
+        get_node()->get_name(), core::kReferenceInterfaces[i], &reference_interfaces_[i]));
+  }
+  return interfaces;
+}
+
+bool OmnicarController::on_set_chained_mode(bool chained_mode)
+{
+  chained_.store(chained_mode, std::memory_order_release);
+  applied_twist_sequence_ =
+    twist_published_.load(std::memory_order_acquire);  // nothing buffered before the switch
+  deadline_misses_.store(0, std::memory_order_release);
+  RCLCPP_INFO(
+    get_node()->get_logger(), "%s",
+    chained_mode ? "chained mode: commanded through the reference interfaces, ~/twist_cmd not read"
+                 : "not chained: commanded through ~/twist_cmd");
+  return true;
+}
+
+#if defined(OMNICAR_CONTROLLER_REFERENCE_UPDATE_TAKES_TIME)
+controller_interface::return_type OmnicarController::update_reference_from_subscribers(
+  const rclcpp::Time & /*time*/, const rclcpp::Duration & /*period*/)
+#else
+controller_interface::return_type OmnicarController::update_reference_from_subscribers()
+#endif
+{
+  topic_inputs_ = core::Inputs{};
+  take_topics(topic_inputs_);
+  return controller_interface::return_type::OK;
+}
+
+controller_interface::return_type OmnicarController::update_and_write_commands(
   const rclcpp::Time & time, const rclcpp::Duration & /*period*/)
 {
-  read_state();
+  core::Inputs in =
+    topic_inputs_;  // outside chained mode: what update_reference_from_subscribers() took
+  topic_inputs_ = core::Inputs{};
+  if (is_in_chained_mode()) {
+    in = core::Inputs{};
+    core::ChainedInput chained = core::take_references(reference_interfaces_);
+    in.has_twist = chained.has_twist;
+    in.twist = chained.twist;
+  }
+  step(time, in);
+  return controller_interface::return_type::OK;
+}
+
+void OmnicarController::take_topics(core::Inputs & in)
+{
   // Hand-over from the callbacks: each buffer is only touched when its sequence moved, and
   // each atomic is only exchanged when it holds something (most cycles carry nothing new).
-  core::Inputs in;
-  if (requests_.load(std::memory_order_acquire) != 0U) {
-    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
-  }
   if (twist_published_.load(std::memory_order_acquire) != applied_twist_sequence_) {
     const TwistInput * twist = twist_buffer_.readFromRT();
     if (twist != nullptr && twist->sequence != applied_twist_sequence_) {
@@ -582,6 +643,14 @@ controller_interface::return_type OmnicarController::update(
   }
   if (deadline_misses_.load(std::memory_order_acquire) != 0U) {
     in.deadline_misses = deadline_misses_.exchange(0, std::memory_order_acq_rel);
+  }
+}
+
+void OmnicarController::step(const rclcpp::Time & time, core::Inputs & in)
+{
+  read_state();
+  if (requests_.load(std::memory_order_acquire) != 0U) {
+    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
   }
   if (
     wheel_command_published_.load(std::memory_order_acquire) !=
@@ -613,7 +682,6 @@ controller_interface::return_type OmnicarController::update(
   publish(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
   published_safety_.store(core_.safety_state(), std::memory_order_release);
-  return controller_interface::return_type::OK;
 }
 
 void OmnicarController::read_state()
@@ -770,4 +838,4 @@ void OmnicarController::publish(
 }  // namespace omnicar_controller
 
 PLUGINLIB_EXPORT_CLASS(
-  omnicar_controller::OmnicarController, controller_interface::ControllerInterface)
+  omnicar_controller::OmnicarController, controller_interface::ChainableControllerInterface)

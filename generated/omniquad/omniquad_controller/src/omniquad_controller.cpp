@@ -824,13 +824,16 @@ CallbackReturn OmniquadController::on_deactivate(const rclcpp_lifecycle::State &
 controller_interface::return_type OmniquadController::update(
   const rclcpp::Time & time, const rclcpp::Duration & /*period*/)
 {
-  read_state();
+  core::Inputs in;
+  take_topics(in);
+  step(time, in);
+  return controller_interface::return_type::OK;
+}
+
+void OmniquadController::take_topics(core::Inputs & in)
+{
   // Hand-over from the callbacks: each buffer is only touched when its sequence moved, and
   // each atomic is only exchanged when it holds something (most cycles carry nothing new).
-  core::Inputs in;
-  if (requests_.load(std::memory_order_acquire) != 0U) {
-    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
-  }
   if (twist_published_.load(std::memory_order_acquire) != applied_twist_sequence_) {
     const TwistInput * twist = twist_buffer_.readFromRT();
     if (twist != nullptr && twist->sequence != applied_twist_sequence_) {
@@ -849,6 +852,14 @@ controller_interface::return_type OmniquadController::update(
     if (in.reference != nullptr) {
       applied_reference_sequence_.store(in.reference->sequence, std::memory_order_release);
     }
+  }
+}
+
+void OmniquadController::step(const rclcpp::Time & time, core::Inputs & in)
+{
+  read_state();
+  if (requests_.load(std::memory_order_acquire) != 0U) {
+    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
   }
   if (
     wheel_command_published_.load(std::memory_order_acquire) !=
@@ -880,7 +891,6 @@ controller_interface::return_type OmniquadController::update(
   publish(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
   published_safety_.store(core_.safety_state(), std::memory_order_release);
-  return controller_interface::return_type::OK;
 }
 
 void OmniquadController::read_state()

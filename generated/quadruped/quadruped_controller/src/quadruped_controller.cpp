@@ -549,13 +549,16 @@ CallbackReturn QuadrupedController::on_deactivate(
 controller_interface::return_type QuadrupedController::update(
   const rclcpp::Time & time, const rclcpp::Duration & /*period*/)
 {
-  read_state();
+  core::Inputs in;
+  take_topics(in);
+  step(time, in);
+  return controller_interface::return_type::OK;
+}
+
+void QuadrupedController::take_topics(core::Inputs & in)
+{
   // Hand-over from the callbacks: each buffer is only touched when its sequence moved, and
   // each atomic is only exchanged when it holds something (most cycles carry nothing new).
-  core::Inputs in;
-  if (requests_.load(std::memory_order_acquire) != 0U) {
-    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
-  }
   if (
     reference_published_.load(std::memory_order_acquire) !=
     applied_reference_sequence_.load(std::memory_order_relaxed)) {
@@ -563,6 +566,14 @@ controller_interface::return_type QuadrupedController::update(
     if (in.reference != nullptr) {
       applied_reference_sequence_.store(in.reference->sequence, std::memory_order_release);
     }
+  }
+}
+
+void QuadrupedController::step(const rclcpp::Time & time, core::Inputs & in)
+{
+  read_state();
+  if (requests_.load(std::memory_order_acquire) != 0U) {
+    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
   }
   if (heartbeats_.load(std::memory_order_acquire) != 0U) {
     in.heartbeats = heartbeats_.exchange(0, std::memory_order_acq_rel);
@@ -579,7 +590,6 @@ controller_interface::return_type QuadrupedController::update(
   publish(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
   published_safety_.store(core_.safety_state(), std::memory_order_release);
-  return controller_interface::return_type::OK;
 }
 
 void QuadrupedController::read_state()

@@ -441,13 +441,16 @@ CallbackReturn SkidsteerController::on_deactivate(
 controller_interface::return_type SkidsteerController::update(
   const rclcpp::Time & time, const rclcpp::Duration & /*period*/)
 {
-  read_state();
+  core::Inputs in;
+  take_topics(in);
+  step(time, in);
+  return controller_interface::return_type::OK;
+}
+
+void SkidsteerController::take_topics(core::Inputs & in)
+{
   // Hand-over from the callbacks: each buffer is only touched when its sequence moved, and
   // each atomic is only exchanged when it holds something (most cycles carry nothing new).
-  core::Inputs in;
-  if (requests_.load(std::memory_order_acquire) != 0U) {
-    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
-  }
   if (twist_published_.load(std::memory_order_acquire) != applied_twist_sequence_) {
     const TwistInput * twist = twist_buffer_.readFromRT();
     if (twist != nullptr && twist->sequence != applied_twist_sequence_) {
@@ -458,6 +461,14 @@ controller_interface::return_type SkidsteerController::update(
   }
   if (deadline_misses_.load(std::memory_order_acquire) != 0U) {
     in.deadline_misses = deadline_misses_.exchange(0, std::memory_order_acq_rel);
+  }
+}
+
+void SkidsteerController::step(const rclcpp::Time & time, core::Inputs & in)
+{
+  read_state();
+  if (requests_.load(std::memory_order_acquire) != 0U) {
+    in.requests = requests_.exchange(0, std::memory_order_acq_rel);
   }
   if (
     wheel_command_published_.load(std::memory_order_acquire) !=
@@ -478,7 +489,6 @@ controller_interface::return_type SkidsteerController::update(
   write_commands(commands_);
   publish(time, core_.input(), commands_);
   published_mode_.store(core_.mode(), std::memory_order_release);
-  return controller_interface::return_type::OK;
 }
 
 void SkidsteerController::read_state()

@@ -1,5 +1,7 @@
 // Minimal ROS 2 API (see tests/cpp/ros_api/README.md): ControllerInterface, after
-// controller_interface_base.hpp / controller_interface.hpp (Humble and Jazzy agree here).
+// controller_interface_base.hpp / controller_interface.hpp. Humble and Jazzy agree but on the
+// chaining API every controller has: export_reference_interfaces() returns the interfaces by
+// value on Humble (2.x), as shared pointers on Jazzy (4.x), which also exports state interfaces.
 #ifndef ROS_API__CONTROLLER_INTERFACE__CONTROLLER_INTERFACE_HPP_
 #define ROS_API__CONTROLLER_INTERFACE__CONTROLLER_INTERFACE_HPP_
 
@@ -9,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "hardware_interface/handle.hpp"
 #include "hardware_interface/loaned_command_interface.hpp"
 #include "hardware_interface/loaned_state_interface.hpp"
 #include "rclcpp/rclcpp.hpp"
@@ -39,6 +42,14 @@ public:
   virtual CallbackReturn on_init() = 0;
   virtual return_type update(const rclcpp::Time & time, const rclcpp::Duration & period) = 0;
   virtual bool is_chainable() const = 0;
+#if HARDWARE_INTERFACE_VERSION_GTE(4, 0, 0)
+  virtual std::vector<hardware_interface::CommandInterface::SharedPtr> export_reference_interfaces() = 0;
+  virtual std::vector<hardware_interface::StateInterface::ConstSharedPtr> export_state_interfaces() = 0;
+#else
+  virtual std::vector<hardware_interface::CommandInterface> export_reference_interfaces() = 0;
+#endif
+  virtual bool set_chained_mode(bool chained_mode) = 0;
+  virtual bool is_in_chained_mode() const = 0;
 
   /// What the controller_manager does before activating: hand over the claimed interfaces.
   virtual void assign_interfaces(std::vector<hardware_interface::LoanedCommandInterface> && command_interfaces,
@@ -68,6 +79,14 @@ class ControllerInterface : public ControllerInterfaceBase
 {
 public:
   bool is_chainable() const final { return false; }
+#if HARDWARE_INTERFACE_VERSION_GTE(4, 0, 0)
+  std::vector<hardware_interface::CommandInterface::SharedPtr> export_reference_interfaces() final { return {}; }
+  std::vector<hardware_interface::StateInterface::ConstSharedPtr> export_state_interfaces() final { return {}; }
+#else
+  std::vector<hardware_interface::CommandInterface> export_reference_interfaces() final { return {}; }
+#endif
+  bool set_chained_mode(bool /*chained_mode*/) final { return false; }
+  bool is_in_chained_mode() const final { return false; }
 };
 }  // namespace controller_interface
 

@@ -5,8 +5,13 @@
 #define ROS_API__HARDWARE_INTERFACE__VERSION_H_
 
 #if defined(ROS_API_DISTRO_JAZZY)
+// -DROS_API_JAZZY_MINOR=46 selects a Jazzy release from 4.44 on (the chainable controller's
+// on_export_reference_interfaces() deprecated, on_export_reference_interfaces_list() added).
+#ifndef ROS_API_JAZZY_MINOR
+#define ROS_API_JAZZY_MINOR 33
+#endif
 #define HARDWARE_INTERFACE_VERSION_MAJOR 4
-#define HARDWARE_INTERFACE_VERSION_MINOR 33
+#define HARDWARE_INTERFACE_VERSION_MINOR ROS_API_JAZZY_MINOR
 #define HARDWARE_INTERFACE_VERSION_PATCH 0
 #else
 #define HARDWARE_INTERFACE_VERSION_MAJOR 2

@@ -228,7 +228,7 @@ public:
   }
 
 private:
-  std::string name_;
+  std::string name_ = "controller";
   Callback callback_;
 };
 
@@ -263,6 +263,9 @@ public:
   /// "/" unless a test puts the node under a namespace (as a launch file's namespace= does).
   const char * get_namespace() const { return namespace_.c_str(); }
   std::string namespace_ = "/";
+  /// The controller's name (the controller_manager names its node so); "controller" unless a test sets it.
+  const char * get_name() const { return name_.c_str(); }
+  std::string name_ = "controller";
 
   template <class MessageT, class CallbackT>
   typename Subscription<MessageT>::SharedPtr create_subscription(

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "controller_interface/controller_interface.hpp"
+#include "controller_interface/chainable_controller_interface.hpp"
 #include "rclcpp/rclcpp.hpp"
 #include "rclcpp_lifecycle/state.hpp"
 #include "realtime_tools/realtime_buffer.hpp"
@@ -40,6 +40,7 @@
 #endif
 
 #include "omnicar_controller/core.hpp"
+#include "omnicar_controller/ros2_compat.hpp"
 // generate_parameter_library >= 0.4 puts its header below the package name; older releases
 // (still found on some Humble installs) write it at the top level.
 #if __has_include("omnicar_controller/omnicar_controller_parameters.hpp")
@@ -51,7 +52,7 @@
 namespace omnicar_controller
 {
 
-class OmnicarController : public controller_interface::ControllerInterface
+class OmnicarController : public controller_interface::ChainableControllerInterface
 {
 public:
   OmnicarController() = default;
@@ -65,12 +66,27 @@ public:
     const rclcpp_lifecycle::State & previous_state) override;
   controller_interface::CallbackReturn on_deactivate(
     const rclcpp_lifecycle::State & previous_state) override;
-  controller_interface::return_type update(
-    const rclcpp::Time & time, const rclcpp::Duration & period) override;
+  // update() is ChainableControllerInterface's: update_reference_from_subscribers() outside
+  // chained mode, then update_and_write_commands().
 
   /// Interface names in claim order (the index of a name is its index in the loaned vectors).
   static std::vector<std::string> command_interface_names();
   static std::vector<std::string> state_interface_names();
+
+protected:
+  /// core::kReferenceInterfaces below the controller's name, on reference_interfaces_.
+  std::vector<hardware_interface::CommandInterface> on_export_reference_interfaces() override;
+  /// Only while not active (ros2_control's rule): the topics' callbacks drop their messages in
+  /// chained mode; what they buffered before counts as applied.
+  bool on_set_chained_mode(bool chained_mode) override;
+#if defined(OMNICAR_CONTROLLER_REFERENCE_UPDATE_TAKES_TIME)
+  controller_interface::return_type update_reference_from_subscribers(
+    const rclcpp::Time & time, const rclcpp::Duration & period) override;
+#else
+  controller_interface::return_type update_reference_from_subscribers() override;
+#endif
+  controller_interface::return_type update_and_write_commands(
+    const rclcpp::Time & time, const rclcpp::Duration & period) override;
 
 private:
   using DistributorsState = pi3hat_moteus_int_msgs::msg::DistributorsState;
@@ -89,6 +105,11 @@ private:
   static core::Params to_core(const Params & params);
   void watch_parameters();
   void read_state();
+  /// The twist and joint references the topics delivered since the last cycle.
+  void take_topics(core::Inputs & in);
+  /// Everything else of the cycle (requests, direct wheel commands, parameters, ...), the core's
+  /// step, the commands written and the messages published.
+  void step(const rclcpp::Time & time, core::Inputs & in);
   void write_commands(const core::Commands & commands);
   void publish(
     const rclcpp::Time & time, const core::State & state, const core::Commands & commands);
@@ -107,6 +128,9 @@ private:
   std::atomic<core::Mode> published_mode_{core::Mode::kInactive};
   std::atomic<core::SafetyState> published_safety_{core::SafetyState::kNormal};
   std::atomic<bool> active_{false};
+  std::atomic<bool> chained_{false};  // in chained mode: the topic callbacks drop their messages
+  core::Inputs
+    topic_inputs_{};  // update_reference_from_subscribers() -> update_and_write_commands()
   struct ConfigInput
   {
     std::uint64_t sequence = 0;

@@ -6,12 +6,24 @@
 //   `std::optional<T> get_optional()` (Jazzy >= 4.27, where get_value() is deprecated);
 // - writing: `void set_value(double)` (Humble) versus `[[nodiscard]] bool set_value(T)`
 //   (Jazzy >= 4.20).
+// - the chainable controller's `update_reference_from_subscribers()`: no arguments on Humble
+//   (controller_interface 2.x), `(const rclcpp::Time &, const rclcpp::Duration &)` from 4.0
+//   (Jazzy); controller_interface and hardware_interface are released together from one
+//   repository, so hardware_interface's version tells which;
+// - a reference interface on the controller's own storage: the constructor
+//   `CommandInterface(prefix, name, double *)` is deprecated from 4.18 (Jazzy) in favour of
+//   interfaces that own their value, but it is what `on_export_reference_interfaces()`
+//   (returning interfaces by value on both distros) builds on; ros2_control itself builds its
+//   default reference interfaces so, with the warning silenced.
 // This package was generated for ROS 2 Jazzy; it builds on both.
 #ifndef OMNICAR_CONTROLLER__ROS2_COMPAT_HPP_
 #define OMNICAR_CONTROLLER__ROS2_COMPAT_HPP_
 
 #include <optional>
 
+#include <string>
+
+#include "hardware_interface/handle.hpp"
 #include "hardware_interface/loaned_command_interface.hpp"
 #include "hardware_interface/loaned_state_interface.hpp"
 
@@ -26,6 +38,9 @@
 #endif
 #if HARDWARE_INTERFACE_VERSION_GTE(4, 20, 0)
 #define OMNICAR_CONTROLLER_SET_VALUE_RETURNS_BOOL 1
+#endif
+#if HARDWARE_INTERFACE_VERSION_GTE(4, 0, 0)
+#define OMNICAR_CONTROLLER_REFERENCE_UPDATE_TAKES_TIME 1
 #endif
 #endif
 
@@ -53,6 +68,16 @@ inline bool write(hardware_interface::LoanedCommandInterface & interface, double
   interface.set_value(value);
   return true;
 #endif
+}
+
+/// A reference interface `<prefix>/<name>` on `value` (the controller's reference_interfaces_).
+inline hardware_interface::CommandInterface reference_interface(
+  const std::string & prefix, const std::string & name, double * value)
+{
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  return hardware_interface::CommandInterface(prefix, name, value);
+#pragma GCC diagnostic pop
 }
 
 }  // namespace omnicar_controller::compat

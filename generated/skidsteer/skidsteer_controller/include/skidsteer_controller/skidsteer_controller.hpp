@@ -71,6 +71,11 @@ private:
   static core::Params to_core(const Params & params);
   void watch_parameters();
   void read_state();
+  /// The twist and joint references the topics delivered since the last cycle.
+  void take_topics(core::Inputs & in);
+  /// Everything else of the cycle (requests, direct wheel commands, parameters, ...), the core's
+  /// step, the commands written and the messages published.
+  void step(const rclcpp::Time & time, core::Inputs & in);
   void write_commands(const core::Commands & commands);
   void publish(
     const rclcpp::Time & time, const core::State & state, const core::Commands & commands);

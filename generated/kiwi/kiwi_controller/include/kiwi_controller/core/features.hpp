@@ -33,6 +33,7 @@ inline constexpr bool kPoseOdometry = true;
 inline constexpr bool kOdomTf = true;
 inline constexpr bool kPerformance = false;
 inline constexpr bool kDistributorStates = false;
+inline constexpr bool kChainable = false;
 
 }  // namespace kiwi_controller::core::features
 

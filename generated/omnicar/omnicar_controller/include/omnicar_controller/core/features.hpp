@@ -33,6 +33,7 @@ inline constexpr bool kPoseOdometry = true;
 inline constexpr bool kOdomTf = true;
 inline constexpr bool kPerformance = true;
 inline constexpr bool kDistributorStates = true;
+inline constexpr bool kChainable = true;
 
 }  // namespace omnicar_controller::core::features
 

@@ -33,6 +33,7 @@ inline constexpr bool kPoseOdometry = false;
 inline constexpr bool kOdomTf = false;
 inline constexpr bool kPerformance = true;
 inline constexpr bool kDistributorStates = true;
+inline constexpr bool kChainable = false;
 
 }  // namespace quadruped_controller::core::features
 

@@ -33,6 +33,7 @@ inline constexpr bool kPoseOdometry = false;
 inline constexpr bool kOdomTf = false;
 inline constexpr bool kPerformance = false;
 inline constexpr bool kDistributorStates = false;
+inline constexpr bool kChainable = false;
 
 }  // namespace skidsteer_controller::core::features
 
