@@ -144,6 +144,12 @@ def _stream_loss(params: Mapping[str, Any]) -> tuple[Item, ...]:
                  "~/activate_srv after a twist stream loss"),)
 
 
+# omni_controller is a plain ControllerInterface, which the robots' bring-up loads: an imported
+# configuration stays one (command.chainable: true is a choice for the description's author).
+CHAINABLE = Item("chainable", "false", "omni_controller's plain controller; true: a "
+                 "ChainableControllerInterface commanded through its reference interfaces")
+
+
 def _odometry(params: Mapping[str, Any]) -> tuple[Item, ...]:
     if not _pose_odometry(params):
         return ()
@@ -384,7 +390,7 @@ def import_params(doc: SourceDoc, controller: str, name: str, urdf: Path,
                                 ("deadline_misses_to_inactive", "deadline_misses_to_inactive",
                                  "deadline_misses_to_inactive"),
                                 ("deadline_qos", "deadline_qos", "deadline_qos")])
-        + _stream_loss(params) + timeouts,
+        + _stream_loss(params) + timeouts + (CHAINABLE,),
         safety=safety,
         publish=_publish(params),
         odometry=_odometry(params),

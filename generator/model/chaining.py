@@ -25,6 +25,15 @@ class ReferenceInterface:
     name: str  # the interface name below the controller's name
     target: Target  # the twist axis it sets, or a joint's position reference
     joint: int = -1  # the joint's index among the joints (target "joint")
+    joint_name: str = ""
+
+    @property
+    def meaning(self) -> str:
+        """The core input it sets, for people (the README)."""
+        if self.target == "joint":
+            return f"the position reference of {self.joint_name}"
+        return {"vx": "the twist's vx [m/s]", "vy": "the twist's vy [m/s]",
+                "wz": "the twist's wz [rad/s]"}[self.target]
 
 
 TWIST_REFERENCES: tuple[tuple[str, Target, bool], ...] = (
@@ -35,12 +44,13 @@ TWIST_REFERENCES: tuple[tuple[str, Target, bool], ...] = (
 )
 
 
-def reference_interfaces(features: Features, joints: tuple[str, ...]) -> tuple[ReferenceInterface, ...]:
+def reference_interfaces(features: Features,
+                         joints: tuple[str, ...]) -> tuple[ReferenceInterface, ...]:
     """The exported reference interfaces, in export order (none unless chainable)."""
     if not features.chainable:
         return ()
     twist = tuple(ReferenceInterface(name, axis) for name, axis, lateral in TWIST_REFERENCES
                   if features.twist and (features.lateral or not lateral))
-    legs = tuple(ReferenceInterface(f"{joint}/position", "joint", j)
+    legs = tuple(ReferenceInterface(f"{joint}/position", "joint", j, joint)
                  for j, joint in enumerate(joints)) if features.joints else ()
     return twist + legs

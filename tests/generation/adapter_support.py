@@ -267,3 +267,43 @@ def run_odometry(package: Path, messages: Path, class_name: str, base_link: str,
         ok = ok and ran.returncode == 0
         log += ran.stdout + ran.stderr
     return Compiled(ok, log)
+
+
+CHAINED = ROOT / "tests" / "cpp" / "adapter_smoke" / "chained.cpp"
+# A Jazzy release from 4.44 on: on_export_reference_interfaces() deprecated (the adapter still
+# overrides it; ros2_control still calls it), on_export_reference_interfaces_list() added.
+JAZZY_LATEST = (*DISTROS["jazzy"], "-DROS_API_JAZZY_MINOR=46")
+
+
+def run_chained(package: Path, messages: Path, class_name: str, distro: str,
+                work: Path) -> Compiled:
+    """Build a chainable adapter with tests/cpp/adapter_smoke/chained.cpp (sanitized) for
+    `distro` ("jazzy_latest": JAZZY_LATEST) and run it in chained mode, then not chained."""
+    compiler = shutil.which("g++") or shutil.which("c++")
+    if compiler is None:
+        return Compiled(False, "no C++ compiler")
+    include = api_headers(package, messages, work / "api")
+    name = package.name
+    core = package / "include" / name / "core"
+    binary = work / "chained"
+    joints = "inline constexpr bool kJoints = true;" in (core / "features.hpp").read_text(
+        encoding="utf-8")
+    cmd = [compiler, *FLAGS, *SANITIZE, *(JAZZY_LATEST if distro == "jazzy_latest"
+                                          else DISTROS[distro]),
+           f"-I{ROS_API}", f"-I{include}", f"-I{package / 'include'}",
+           f'-DADAPTER_HEADER="{name}/{name}.hpp"', f"-DADAPTER_CLASS={name}::{class_name}",
+           f"-DCORE_NS={name}::core",
+           *(["-DPOSTURE_KINEMATICS"] if (core / "posture_kinematics.hpp").is_file() else []),
+           *(["-DCHAINED_JOINT"] if joints else []), str(CHAINED),
+           str(package / "src" / f"{name}.cpp"), "-o", str(binary), "-pthread"]
+    built = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    log = " ".join(cmd) + "\n" + built.stdout + built.stderr
+    if built.returncode != 0:
+        return Compiled(False, log)
+    ok = True
+    for mode in ("chained", "topic"):
+        ran = subprocess.run([str(binary), mode], capture_output=True, text=True, check=False,
+                             timeout=120)
+        ok = ok and ran.returncode == 0
+        log += ran.stdout + ran.stderr
+    return Compiled(ok, log)

@@ -29,6 +29,7 @@ from adapter_support import (
     compile_adapter,
     messages_package,
     run_adapter,
+    run_chained,
     run_odometry,
 )
 from generation_support import (
@@ -96,6 +97,18 @@ def _direct_wheels(d: dict[str, Any]) -> None:
     d["wheels"]["mode"] = "direct"
 
 
+def _chained_legs(d: dict[str, Any]) -> None:
+    """Wheels on legs, chainable: joint position references beside the twist's; no safety
+    supervisor (no heartbeat in the driver)."""
+    d["safety"] = {"enabled": False}
+    d.setdefault("command", {})["chainable"] = True
+
+
+def _chained_differential(d: dict[str, Any]) -> None:
+    """A differential base, chainable: no linear/y/velocity reference."""
+    d.setdefault("command", {})["chainable"] = True
+
+
 SYNTHETIC: dict[str, tuple[str, Callable[[dict[str, Any]], None]]] = {
     "sim_legs": ("omniquad", _sim_legs),
     "no_safety_postures": ("quadruped", _no_safety_postures),
@@ -105,6 +118,8 @@ SYNTHETIC: dict[str, tuple[str, Callable[[dict[str, Any]], None]]] = {
     "stamped_nav": ("omnicar", _stamped_nav),
     "direct_mecanum": ("omnicar", _direct_wheels),
     "direct_differential": ("skidsteer", _direct_wheels),
+    "chained_legs": ("omniquad", _chained_legs),
+    "chained_differential": ("skidsteer", _chained_differential),
 }
 
 
@@ -239,6 +254,57 @@ def test_odometry_frames_pose_and_services(robot: str, distro: str,
     applied = "~/reset_odometry and ~/set_odometry applied"
     assert ran.log.count(applied) == (3 if distro == "jazzy" else 0), ran.log[-3000:]
     assert ran.log.count("no control_msgs/SetOdometry") == (3 if distro == "humble" else 0)
+
+
+def _chainable(package: Path) -> bool:
+    return (package / "include" / package.name / "core" / "chaining.hpp").is_file()
+
+
+# The examples with command.chainable.
+CHAINABLE = [r for r in ROBOT_NAMES if _chainable(package_dir(r))]
+CHAINED_SYNTHETIC = ["chained_legs", "chained_differential"]
+# Humble, Jazzy (4.33) and a Jazzy from 4.44 on (on_export_reference_interfaces deprecated).
+CHAINED_DISTROS = [*sorted(DISTROS), "jazzy_latest"]
+
+
+@pytest.fixture(scope="session")
+def chained_runs(synthetic_packages: dict[str, Path],
+                 tmp_path_factory: pytest.TempPathFactory) -> dict[tuple[str, str], Compiled]:
+    """(robot, distro) -> tests/cpp/adapter_smoke/chained.cpp run against its adapter."""
+    root = tmp_path_factory.mktemp("chained_runs")
+    packages = _packages(synthetic_packages)
+
+    def run(job: tuple[str, str]) -> Compiled:
+        robot, distro = job
+        work = root / f"{robot}-{distro}"
+        work.mkdir()
+        return run_chained(packages[robot], _messages(packages[robot]), class_name(robot),
+                           distro, work)
+
+    jobs = [(r, d) for r in [*CHAINABLE, *CHAINED_SYNTHETIC] for d in CHAINED_DISTROS]
+    with ThreadPoolExecutor(max_workers=WORKERS) as pool:
+        return dict(zip(jobs, pool.map(run, jobs), strict=True))
+
+
+def test_the_chainable_examples() -> None:
+    assert CHAINABLE == ["omnicar"]  # imported configs and the other examples: plain controllers
+
+
+@pytest.mark.parametrize("distro", CHAINED_DISTROS)
+@pytest.mark.parametrize("robot", [*CHAINABLE, *CHAINED_SYNTHETIC])
+def test_chained_mode_reads_the_references_not_the_topic(
+        robot: str, distro: str, chained_runs: dict[tuple[str, str], Compiled]) -> None:
+    """Chained: 100 twists on ~/twist_cmd leave every wheel command at exactly 0, the same twist
+    written through the exported reference interfaces turns the wheels the IK's way (and a
+    joint's position reference is its position command), each value consumed. Not chained:
+    ~/twist_cmd drives, the reference values are never read."""
+    ran = chained_runs[(robot, distro)]
+    assert ran.ok, f"the {robot} chained run failed for {distro}:\n{ran.log[-8000:]}"
+    for line in ("(chained): after 100 twists on ~/twist_cmd the wheels stand",
+                 "(chained): after 100 references the wheels follow the IK, the values consumed",
+                 "(topic): after 100 twists on ~/twist_cmd the wheels turn",
+                 "(topic): after 100 references the wheels follow the IK, the values kept"):
+        assert ran.log.count(line) == 1, (line, ran.log[-3000:])
 
 
 def test_the_examples_messages_package_is_the_golden_one() -> None:

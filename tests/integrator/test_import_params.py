@@ -105,7 +105,9 @@ def test_a_seed_parameter_file_migrates_and_unknown_parameters_are_reported(
                                 "joints_reference_timeout": 0.25,
                                 "wheels_reference_timeout": 0.5, "twist_stamped": False,
                                 # omni_controller's stream loss, which the joystick expects
-                                "on_stream_loss": "inactive"}
+                                "on_stream_loss": "inactive",
+                                # omni_controller's plain ControllerInterface
+                                "chainable": False}
     # pub_odom: omni_controller's TwistStamped ~/odom, the migration default
     assert model["publish"] == {"odometry": True, "performance": False, "pose": False}
     # the seed's one-phase homing: a posture named homing, every joint (0.0 where unset)

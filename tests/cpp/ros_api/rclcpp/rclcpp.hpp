@@ -272,9 +272,11 @@ public:
     const std::string & topic_name, const QoS & qos, CallbackT && callback,
     const SubscriptionOptions & options = SubscriptionOptions())
   {
-    return std::make_shared<Subscription<MessageT>>(
+    auto subscription = std::make_shared<Subscription<MessageT>>(
       topic_name, qos, typename Subscription<MessageT>::Callback(std::forward<CallbackT>(callback)),
       options);
+    remember(topic_name, subscription);
+    return subscription;
   }
 
   template <class ServiceT, class CallbackT>
