@@ -30,5 +30,4 @@ distributors: [dist_main]
 publish:
   odometry: pose  # nav_msgs/Odometry and the odom -> base_link transform
   performance: true
-command:
-  chainable: true  # a ChainableControllerInterface: a preceding controller writes its references
+command: {chainable: true}  # a ChainableControllerInterface: a preceding controller can drive it

@@ -77,6 +77,10 @@ def test_generated_omnicar_config_imports_back_to_an_equivalent_description(
     # same interfaces until `mulinex-gen import-hardware` fills it (test_import_hardware.py)
     assert (imported["hardware"]["profile"], imported["hardware"]["interfaces"]) == (
         "mock", original["hardware"]["interfaces"])
+    # command.chainable is the controller's class, not a parameter: the import is the plain
+    # controller (omni_controller's), whatever the generated one was
+    assert (imported["command"].pop("chainable"), original["command"].pop("chainable")) == (
+        False, True)
     assert {k: v for k, v in imported.items() if k != "hardware"} == {
         k: v for k, v in original.items() if k != "hardware"}
 

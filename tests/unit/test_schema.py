@@ -92,7 +92,7 @@ def test_defaults_of_a_minimal_description() -> None:
         "command": {"input_frequency": 100, "best_effort_qos": True, "deadline_qos": True,
                     "deadline_misses_to_inactive": 10, "joints_reference_timeout": 0.5,
                     "wheels_reference_timeout": 0.5, "twist_stamped": False,
-                    "on_stream_loss": "inactive"},
+                    "on_stream_loss": "inactive", "chainable": False},
         "safety": {"enabled": True, "temp_warning_threshold": 50.0,
                    "temp_critical_threshold": 57.0, "temp_recovery_hysteresis": 5.0,
                    "battery_min_voltage": 24.0, "volt_recovery_hysteresis": 1.0,
