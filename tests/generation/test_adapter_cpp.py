@@ -337,6 +337,24 @@ API_MISUSE = {
         "{ return i.get_optional<double>().has_value(); }", "get_optional"),
     "humble_has_no_set_odometry": (  # control_msgs 4.x: SetOdometry came with 5.8 (Jazzy)
         "humble", '#include "control_msgs/srv/set_odometry.hpp"', "set_odometry.hpp"),
+    "jazzy_reference_interface_on_a_double_is_deprecated": (  # hardware_interface >= 4.18
+        "jazzy", "double v = 0.0; hardware_interface::CommandInterface i(\"c\", \"x\", &v);",
+        "-Werror=deprecated-declarations"),
+    "humble_update_reference_from_subscribers_takes_no_arguments": (
+        "humble", '#include "controller_interface/chainable_controller_interface.hpp"\n'
+        "struct C : controller_interface::ChainableControllerInterface { "
+        "controller_interface::return_type update_reference_from_subscribers("
+        "const rclcpp::Time &, const rclcpp::Duration &) override; };", "override"),
+    "jazzy_update_reference_from_subscribers_takes_the_time": (
+        "jazzy", '#include "controller_interface/chainable_controller_interface.hpp"\n'
+        "struct C : controller_interface::ChainableControllerInterface { "
+        "controller_interface::return_type update_reference_from_subscribers() override; };",
+        "override"),
+    "chainable_update_is_final": (
+        "humble", '#include "controller_interface/chainable_controller_interface.hpp"\n'
+        "struct C : controller_interface::ChainableControllerInterface { "
+        "controller_interface::return_type update(const rclcpp::Time &, "
+        "const rclcpp::Duration &) override; };", "final"),
     "log_arguments_are_format_checked": (
         "humble", 'void f() { RCLCPP_INFO(rclcpp::Logger(), "%zu", 1.0); }',
         "-Werror=format="),
