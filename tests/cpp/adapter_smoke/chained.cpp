@@ -198,9 +198,16 @@ int main(int argc, char ** argv)
     write(deref(references.back()), 0.05);  // the last joint's position
 #endif
     cycle();
-    for (auto & r : references) {
-      consumed = consumed && std::isnan(read(deref(r)));
-      kept = kept && !std::isnan(read(deref(r)));
+    std::vector<std::size_t> written = { vx, wz };
+    if (vy < references.size()) {
+      written.push_back(vy);
+    }
+#if defined(CHAINED_JOINT)
+    written.push_back(references.size() - 1);
+#endif
+    for (const std::size_t i : written) {
+      consumed = consumed && std::isnan(read(deref(references[i])));
+      kept = kept && !std::isnan(read(deref(references[i])));
     }
   }
   if (chained) {
@@ -209,8 +216,11 @@ int main(int argc, char ** argv)
 #if defined(CHAINED_JOINT)
     const std::size_t last = core::kNumJoints - 1;
     const double expected = std::min(std::max(0.05, core::kLowerLimit[last]), core::kUpperLimit[last]);
-    check(command_values[index_of(commands, std::string(core::kMotorNames[core::kNumWheels + last]) + "/position")] == expected,
-          "the joint's position reference is not its position command");
+    const double got = command_values[index_of(commands, std::string(core::kMotorNames[core::kNumWheels + last]) + "/position")];
+    if (got != expected) {
+      std::fprintf(stderr, "adapter chained: position command %.17g, reference %.17g\n", got, expected);
+    }
+    check(got == expected, "the joint's position reference is not its position command");
 #endif
   } else {
     check(kept, "a reference value was read outside chained mode");

@@ -621,9 +621,9 @@ controller_interface::return_type OmnicarController::update_and_write_commands(
   topic_inputs_ = core::Inputs{};
   if (is_in_chained_mode()) {
     in = core::Inputs{};
-    core::ChainedInput chained = core::take_references(reference_interfaces_);
-    in.has_twist = chained.has_twist;
-    in.twist = chained.twist;
+    core::take_references(reference_interfaces_, chained_input_);
+    in.has_twist = chained_input_.has_twist;
+    in.twist = chained_input_.twist;
   }
   step(time, in);
   return controller_interface::return_type::OK;

@@ -6,6 +6,7 @@
 // Runs without ROS (plain GoogleTest).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -17,11 +18,21 @@ namespace
 {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::array<double, core::kNumReferenceInterfaces> none()
+using Values = std::array<double, core::kNumReferenceInterfaces>;
+
+Values none()
 {
-  std::array<double, core::kNumReferenceInterfaces> values{};
+  Values values{};
   values.fill(kNaN);
   return values;
+}
+
+/// One cycle's take into a fresh ChainedInput (the twist tests).
+core::ChainedInput take(Values & values)
+{
+  core::ChainedInput in;
+  core::take_references(values, in);
+  return in;
 }
 
 /// ACTIVE at t = 0.01 in the IK wheel mode, no twist filter: the IK sees the twist itself.
@@ -57,7 +68,7 @@ TEST(Chaining, TheInterfacesAreNamedAsRos2Controllers)
 TEST(Chaining, NothingWrittenIsNoReference)
 {
   auto values = none();
-  const core::ChainedInput in = core::take_references(values);
+  const core::ChainedInput in = take(values);
   EXPECT_FALSE(in.has_twist);
 }
 
@@ -67,7 +78,7 @@ TEST(Chaining, AWrittenTwistIsTakenOnce)
   values[core::kReferenceVX] = 0.25;
   values[core::kReferenceVY] = -0.125;
   values[core::kReferenceWZ] = 0.5;
-  const core::ChainedInput first = core::take_references(values);
+  const core::ChainedInput first = take(values);
   EXPECT_TRUE(first.has_twist);
   EXPECT_EQ(first.twist.vx, 0.25);
   EXPECT_EQ(first.twist.vy, -0.125);
@@ -75,7 +86,7 @@ TEST(Chaining, AWrittenTwistIsTakenOnce)
   for (double value : values) {
     EXPECT_TRUE(std::isnan(value));  // consumed
   }
-  EXPECT_FALSE(core::take_references(values).has_twist);
+  EXPECT_FALSE(take(values).has_twist);
 }
 
 TEST(Chaining, TheTwistDrivesTheWheelsAsATopicTwist)
@@ -88,7 +99,7 @@ TEST(Chaining, TheTwistDrivesTheWheelsAsATopicTwist)
   values[core::kReferenceVX] = 0.1;
   values[core::kReferenceVY] = 0.0;
   values[core::kReferenceWZ] = 0.0;
-  chained.update(0.02, measured(), inputs(core::take_references(values)), chained_out);
+  chained.update(0.02, measured(), inputs(take(values)), chained_out);
   core::Inputs in;
   in.has_twist = true;
   in.twist = {0.1, 0.0, 0.0};
@@ -107,13 +118,13 @@ TEST(Chaining, NoReferenceForTheTimeoutStopsTheWheels)
   values[core::kReferenceVX] = 0.1;
   values[core::kReferenceVY] = 0.0;
   values[core::kReferenceWZ] = 0.0;
-  c.update(0.02, measured(), inputs(core::take_references(values)), out);
+  c.update(0.02, measured(), inputs(take(values)), out);
   EXPECT_NE(out.velocity[0], 0.0);
   // Nothing written since (NaN): the twist is held within the wheels' reference timeout ...
-  c.update(0.02 + 0.5 * 0.5, measured(), inputs(core::take_references(values)), out);
+  c.update(0.02 + 0.5 * 0.5, measured(), inputs(take(values)), out);
   EXPECT_NE(out.velocity[0], 0.0);
   // ... and stale after it.
-  c.update(0.03 + 0.5, measured(), inputs(core::take_references(values)), out);
+  c.update(0.03 + 0.5, measured(), inputs(take(values)), out);
   for (std::size_t w = 0; w < core::kNumWheels; ++w) {
     EXPECT_EQ(out.velocity[w], 0.0) << core::kMotorNames[w];
   }
@@ -125,7 +136,7 @@ TEST(Chaining, APartlyWrittenTwistIsRejectedAndCounted)
   core::Core c = active_unfiltered(out);
   auto values = none();
   values[core::kReferenceVX] = 0.1;  // angular/z/velocity left NaN
-  const core::ChainedInput in = core::take_references(values);
+  const core::ChainedInput in = take(values);
   EXPECT_TRUE(in.has_twist);
   c.update(0.02, measured(), inputs(in), out);
   EXPECT_EQ(c.counters().rejected_twists, 1U);

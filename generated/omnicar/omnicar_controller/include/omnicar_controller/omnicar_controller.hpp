@@ -131,6 +131,8 @@ private:
   std::atomic<bool> chained_{false};  // in chained mode: the topic callbacks drop their messages
   core::Inputs
     topic_inputs_{};  // update_reference_from_subscribers() -> update_and_write_commands()
+  core::ChainedInput
+    chained_input_{};  // chained mode: this cycle's references (the joints' sequence runs on)
   struct ConfigInput
   {
     std::uint64_t sequence = 0;

@@ -42,19 +42,19 @@ struct ChainedInput
     twist{};  // every velocity written: the twist; some but not all: non-finite (rejected, counted)
 };
 
-/// The values a preceding controller wrote since the last cycle, consumed (left NaN). The
-/// twist counts as written when any of its velocities is finite; a twist with a NaN among
-/// finite ones is passed on non-finite, so the core rejects and counts it, as a topic twist.
+/// The values a preceding controller wrote since the last cycle into `in`, consumed (left
+/// NaN). `in` is the caller's from cycle to cycle: its joint reference's sequence moves when a
+/// position was written, which is how the core's joint references see a new update. The twist
+/// counts as written when any of its velocities is finite; a twist with a NaN among finite
+/// ones is passed on non-finite, so the core rejects and counts it, as a topic twist.
 template <class Values>
-inline ChainedInput take_references(Values & values)
+inline void take_references(Values & values, ChainedInput & in)
 {
-  static_assert(sizeof(values[0]) == sizeof(double), "the reference values are doubles");
-  ChainedInput in;
   constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
-  const bool written = std::isfinite(values[kReferenceVX]) || std::isfinite(values[kReferenceVY]) ||
-                       std::isfinite(values[kReferenceWZ]);
-  if (written) {
-    in.has_twist = true;
+  in.has_twist = std::isfinite(values[kReferenceVX]) || std::isfinite(values[kReferenceVY]) ||
+                 std::isfinite(values[kReferenceWZ]);
+  in.twist = Twist{};
+  if (in.has_twist) {
     in.twist.vx = values[kReferenceVX];
     values[kReferenceVX] = kNone;
     in.twist.vy = values[kReferenceVY];
@@ -62,7 +62,6 @@ inline ChainedInput take_references(Values & values)
     in.twist.wz = values[kReferenceWZ];
     values[kReferenceWZ] = kNone;
   }
-  return in;
 }
 
 }  // namespace omnicar_controller::core
