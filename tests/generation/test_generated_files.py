@@ -454,8 +454,16 @@ def test_pluginlib_description(robot: str) -> None:
     assert classes[0].attrib == {
         "name": f"{pkg(robot)}/{class_name(robot)}",
         "type": f"{pkg(robot)}::{class_name(robot)}",
-        "base_class_type": "controller_interface::ControllerInterface",
+        # the controller_manager loads a chainable controller through its chainable loader only
+        "base_class_type": "controller_interface::ChainableControllerInterface"
+        if robot == "omnicar" else "controller_interface::ControllerInterface",
     }
+    header = read(package_dir(robot) / "include" / pkg(robot) / f"{pkg(robot)}.hpp")
+    source = read(package_dir(robot) / "src" / f"{pkg(robot)}.cpp")
+    base = classes[0].attrib["base_class_type"]
+    assert f"class {class_name(robot)} : public {base}\n" in header
+    assert re.search(rf"PLUGINLIB_EXPORT_CLASS\(\s*{pkg(robot)}::{class_name(robot)},\s*{base}\)",
+                     source)
     assert (classes[0].findtext("description") or "").strip()
     cmake = read(package_dir(robot) / "CMakeLists.txt")
     assert f"pluginlib_export_plugin_description_file(controller_interface {pkg(robot)}.xml)" \
