@@ -66,6 +66,10 @@ def differences(f: Features) -> tuple[str, ...]:
         out.append(f"- `{endpoint('twist_stamped').name}` is a geometry_msgs/TwistStamped "
                    "(command.twist_stamped), its stamp's age checked against "
                    "`safety.wheels_reference_timeout` (omni_controller takes a Twist).")
+    if f.chainable:
+        out.append("- It is a ChainableControllerInterface (command.chainable): a preceding "
+                   "controller can command it through its reference interfaces (see Chained "
+                   "mode); omni_controller is a plain ControllerInterface.")
     if f.lateral:
         out.append("- The yaw term of the mecanum IK agrees with the physics for every roller "
                    "angle (omni_controller's `lx - ly cot(angle)` is right at 45/135 deg only).")
