@@ -10,6 +10,8 @@ the generated controller evaluates, and the checks that prove they agree.
   least-squares FK, for any number of wheels):
   mecanum  rate_i = s_i / r (vx - rho_i k vy - sy_i (ly + k lx) wz),   k = -cot(mecanum_angle)
   diff     rate_i = s_i / r (vx - sy_i (track / 2) wz)
+  omni, rollers (named wheels anywhere)  rate_i = (c_i . v_c) / (r s_i (c_i . d_i)), c_i = d_i
+           for omni, the wheel's contact roller axis for rollers
   with s_i = +-1 from the joint axis, sy_i = +1 on the left, rho_i = sx_i sy_i (X pattern).
   At mecanum_angle = 135 deg, k = 1 and the yaw term is the seed's `driveshaft_x -
   driveshaft_y cot(mecanum_angle)` = lx + ly. (For other angles the seed's term swaps lx
@@ -145,9 +147,10 @@ class _Diags:
 # --------------------------------------------------------------------------- parameters
 
 
-def _rows(drive: FixedDrive, geometry: Sequence[WheelGeometry],
-          radius: float = 1.0) -> tuple[WheelRow, ...]:
-    return tuple(drive.row(g, radius) for g in geometry)
+def _rows(drive: FixedDrive, geometry: Sequence[WheelGeometry], radius: float = 1.0,
+          rollers: Sequence[Vec3 | None] | None = None) -> tuple[WheelRow, ...]:
+    return tuple(drive.row(g, radius, c)
+                 for g, c in zip(geometry, rollers or [None] * len(geometry), strict=True))
 
 
 AXIS_NAMES = ("vx", "vy", "wz")
@@ -161,9 +164,10 @@ def conditioning(ik: np.ndarray, columns: Sequence[int]) -> float:
     return float(np.linalg.det(n)) / diagonal if diagonal > 0.0 else 0.0
 
 
-def lost_direction(ik: np.ndarray, columns: Sequence[int]) -> str:
+def lost_direction(ik: np.ndarray, columns: Sequence[int], rollers: bool = False) -> str:
     """Why the layout cannot produce every observable twist component ("" when it can): the
-    twist direction the wheels do not see, by the conditioning the posture kinematics use."""
+    twist direction the wheels do not see, by the conditioning the posture kinematics use
+    (`rollers`: the rows are the contact rollers' axes, not the rolling directions)."""
     measure = conditioning(ik, columns)
     if measure >= pk.ILL_CONDITIONED:
         return ""
@@ -178,9 +182,11 @@ def lost_direction(ik: np.ndarray, columns: Sequence[int]) -> str:
         v = v / v[int(np.argmax(np.abs(v)))]
         lost = " + ".join(f"{x:.3g} {n}" for x, n in zip(v, names, strict=True)
                           if abs(x) > 1e-3).replace("+ -", "- ")
+    rows, fix = ("contact rollers", "rollers in the URDF (or wheels.roller_axes)") if rollers \
+        else ("rolling directions", "wheels in the URDF")
     return (f"the wheels cannot produce or observe the twist {lost} (conditioning "
-            f"{measure:.3g} of J^T J < {pk.ILL_CONDITIONED:g}): their rolling directions "
-            "and positions leave it unconstrained; turn or move the wheels in the URDF")
+            f"{measure:.3g} of J^T J < {pk.ILL_CONDITIONED:g}): their {rows} and positions "
+            f"leave it unconstrained; turn or move the {fix}")
 
 
 def _check_layout(robot: Robot, geometry: Sequence[WheelGeometry], rows: Sequence[WheelRow],
@@ -489,16 +495,18 @@ def _derive(robot: Robot) -> Kinematics:
         geometry = [with_radius(g, chosen[0]) for g in geometry]
         # now with each wheel's contact and radius: its ratio to the URDF's mean (a declared
         # radius scales every wheel; without URDF radii, the declared one is every wheel's)
-        rows = _rows(kind, geometry, _urdf_radius(geometry) or chosen[0])
-        params = kind.parameters(robot, geometry, rows, diags.add, chosen[0],
-                                 {"radius": chosen[1]}, measured)
+        rollers = kind.roller_axes(robot, geometry, diags.add)
+        rows = _rows(kind, geometry, _urdf_radius(geometry) or chosen[0], rollers)
+        if not diags.failed:  # a wheel without a usable roller has no row
+            params = kind.parameters(robot, geometry, rows, diags.add, chosen[0],
+                                     {"radius": chosen[1]}, measured)
     if params is None:
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
                           tuple(diags.items))
     _judge_deviations(robot, geometry, rows, params, diags)
     directions = slip_directions(rows, geometry, params, drive)
     ik, fk = evaluate(kind, rows, params)  # the controller's function
-    lost = lost_direction(ik, kind.model.columns)
+    lost = lost_direction(ik, kind.model.columns, any(r.roller is not None for r in rows))
     if lost:
         diags.add(("wheels", "joints"), lost)
         return Kinematics(drive, tuple(geometry), rows, params, (), (), (), (), (), (),
@@ -516,8 +524,9 @@ def _derive(robot: Robot) -> Kinematics:
     posture = proof = None
     controller_ik, controller_fk = ik, fk
     if robot.wheels.kinematics == "posture" and not diags.failed:
-        posture, proof, posture_checks = posture_kinematics_of(robot, geometry, directions,
-                                                               params, ik, tol, diags)
+        posture, proof, posture_checks = posture_kinematics_of(robot, geometry, rows,
+                                                               directions, params, ik, tol,
+                                                               diags)
         checks += posture_checks
         if posture is not None:
             nominal = posture.evaluate({})
@@ -605,13 +614,15 @@ PROOF_SEED = 2026
 
 
 def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
-                          directions: Sequence[Vec3], params: Parameters, ik: np.ndarray,
-                          tol: np.ndarray, diags: _Diags) \
+                          rows: Sequence[WheelRow], directions: Sequence[Vec3],
+                          params: Parameters, ik: np.ndarray, tol: np.ndarray, diags: _Diags) \
         -> tuple[PostureModel | None, Proof | None, list[CheckResult]]:
     """wheels.kinematics: posture — the symbolic J(q), its proof against Pinocchio at random
-    postures within the URDF limits, and the conditioning of every posture target."""
+    postures within the URDF limits, and the conditioning of every posture target. Each wheel
+    keeps its IK row's radius ratio (`rows`: wheels of different radii on legs)."""
+    scales = [row.scale for row in rows]
     try:
-        model = pk.build(robot, geometry, directions, params.radius)
+        model = pk.build(robot, geometry, directions, params.radius, scales)
     except pk.ChainError as exc:
         diags.add(("wheels", "kinematics"), f"the wheel chains cannot be made symbolic: {exc}; "
                   "use kinematics: fixed")
@@ -628,10 +639,11 @@ def posture_kinematics_of(robot: Robot, geometry: Sequence[WheelGeometry],
                   "if it is actuated and measured", Severity.WARNING)
     nominal = model.evaluate({})
     # The same physics from the fixed geometry (Pinocchio at the nominal posture), at the
-    # controller's single radius: an identity. The closed form differs from it by what the
-    # geometry tolerances accept (rounded CAD angles, a not quite rectangular layout).
-    same_radius = [dataclasses.replace(g, radius=None, contact=contact_point(
-        g.center, g.up, params.radius)) for g in geometry]
+    # controller's radius (wheel_rad times each wheel's ratio): an identity. The closed form
+    # differs from it by what the geometry tolerances accept (rounded CAD angles, a not quite
+    # rectangular layout).
+    same_radius = [dataclasses.replace(g, radius=params.radius * s, contact=contact_point(
+        g.center, g.up, params.radius * s)) for g, s in zip(geometry, scales, strict=True)]
     reference = _jacobian(physical_rates(same_radius, directions, params.radius,
                                          robot.wheels.drive))
     scale = max(1.0, float(np.max(np.abs(reference))))

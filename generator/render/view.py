@@ -16,14 +16,14 @@ from generator import __version__
 from generator.base import naming
 from generator.base.literals import cpp_double, human, yaml_double
 from generator.kinematics.derive import Kinematics, Vector
-from generator.model import endpoints, hardware
+from generator.model import endpoints, hardware, interface_use
 from generator.model.chaining import ReferenceInterface, reference_interfaces
 from generator.model.features import Features, features
 from generator.model.robot import Robot
 from generator.model.wheel_saturation import wheel_limit
 from generator.render import controller_docs
 from generator.render.bringup_view import BringupView, bringup_view
-from generator.render.hardware_view import HardwareView, hardware_rows, hardware_view
+from generator.render.hardware_view import HardwareView, hardware_view
 from generator.render.kinematics_view import (
     DriveParamView,
     FixedKinematicsView,
@@ -106,6 +106,7 @@ class WheelRowView:
     sign_text: str = ""
     contact: str = ""
     rolling: str = ""
+    roller: str = ""  # its contact roller's axis where each wheel has its own (rollers)
 
 
 @dataclass(frozen=True)
@@ -225,13 +226,17 @@ class ControllerView:
     wheels: tuple[MotorView, ...]
     joints: tuple[MotorView, ...]
     wheel_rows: tuple[WheelRowView, ...]
+    wheel_rollers: bool  # the rows carry each wheel's contact roller axis (a table column)
     wheel_positions: tuple[tuple[str, tuple[str, ...]], ...]  # (LF, (joint,)) / (LEFT, (j1, j2))
     second_encoders: tuple[MotorView, ...]
     distributors: tuple[str, ...]
     command_interfaces: tuple[InterfaceView, ...]
     state_interfaces: tuple[InterfaceView, ...]
-    motor_state_names: tuple[str, ...]
-    motor_command_names: tuple[str, ...]
+    motor_state_names: tuple[str, ...]  # claimed per motor (model/interface_use.py)
+    state_members: tuple[str, ...]  # the core::State members claimed (what a message can carry)
+    command_layout: str  # "wheels: position, ...; joints: ..." as claimed
+    claimed_uses: tuple[interface_use.UseRow, ...]  # the README's table of claimed interfaces
+    unclaimed_uses: tuple[interface_use.UseRow, ...]  # what the set lists but is not claimed
     postures: tuple[PostureView, ...]
     max_segments: int  # most segments (waypoints + target) of any posture
     safety: SafetyView | None  # None: no supervisor
@@ -433,9 +438,8 @@ def _motors(robot: Robot) -> tuple[MotorView, ...]:
 
 
 def _interfaces(robot: Robot) -> tuple[tuple[InterfaceView, ...], tuple[InterfaceView, ...]]:
-    """The claimed (command, state) interfaces: generator/model/hardware.py's claims of the set."""
-    claims = hardware.claims(hardware.INTERFACE_SETS[robot.hardware.interfaces],
-                             hardware_rows(robot), robot.distributors)
+    """The claimed (command, state) interfaces: generator/model/interface_use.py's rule."""
+    claims = interface_use.claims(robot)
     return (tuple(InterfaceView(c.component, c.interface) for c in claims if c.command),
             tuple(InterfaceView(c.component, c.interface) for c in claims if not c.command))
 
@@ -481,8 +485,9 @@ def _wheel_rows(robot: Robot, kin: Kinematics) -> tuple[WheelRowView, ...]:
         r.position, r.joint, r.sign, r.sx, r.sy, r.rho,
         "URDF" if named else ("+1" if r.sign > 0 else "-1"),
         f"({g.contact[0]:+.4f}, {g.contact[1]:+.4f})",
-        f"({g.rolling[0]:+.3f}, {g.rolling[1]:+.3f})") for r, g in zip(kin.rows, kin.geometry,
-                                                                         strict=True))
+        f"({g.rolling[0]:+.3f}, {g.rolling[1]:+.3f})",
+        "" if r.roller is None else f"({float(r.roller[0]):+.3f}, {float(r.roller[1]):+.3f})")
+        for r, g in zip(kin.rows, kin.geometry, strict=True))
 
 
 def _first_wheel_axes(kin: Kinematics) -> tuple[str, str, str]:
@@ -501,6 +506,9 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     p = kin.params
     postures, max_segments = postures_view(robot)
     f = features(robot)
+    iset = hardware.INTERFACE_SETS[robot.hardware.interfaces]
+    keep = interface_use.keep(f)
+    uses = interface_use.table(robot)
     safety = safety_view(robot, f)
     rows = parameters(robot, p, postures, safety)
     positions: dict[str, list[str]] = {}
@@ -535,13 +543,21 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         wheels=tuple(m for m in motors if m.wheel),
         joints=tuple(m for m in motors if not m.wheel),
         wheel_rows=_wheel_rows(robot, kin),
+        wheel_rollers=any(r.roller is not None for r in kin.rows),
         wheel_positions=tuple((k, tuple(v)) for k, v in positions.items()),
         second_encoders=tuple(m for m in motors if m.second_encoder >= 0),
         distributors=robot.distributors,
         command_interfaces=commands,
         state_interfaces=states,
-        motor_state_names=hardware.INTERFACE_SETS[robot.hardware.interfaces].motor_states,
-        motor_command_names=hardware.HW_COMMANDS,
+        motor_state_names=tuple(x.interface for x in iset.states("joint", keep)),
+        state_members=tuple(x.member for kind in hardware.STATE_KINDS
+                            for x in iset.states(kind, keep)
+                            if kind != "second_encoder" or robot.second_encoder_joints),
+        command_layout="; ".join(
+            f"{who}: {', '.join(x.interface for x in iset.commands(wheel, keep))}"
+            for who, wheel in (("wheels", True), ("joints", False))
+            if any((m.role == "wheel") == wheel for m in robot.motors)),
+        claimed_uses=uses[0], unclaimed_uses=uses[1],
         postures=postures,
         max_segments=max_segments,
         safety=safety,
