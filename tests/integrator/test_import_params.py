@@ -77,6 +77,10 @@ def test_generated_omnicar_config_imports_back_to_an_equivalent_description(
     # same interfaces until `mulinex-gen import-hardware` fills it (test_import_hardware.py)
     assert (imported["hardware"]["profile"], imported["hardware"]["interfaces"]) == (
         "mock", original["hardware"]["interfaces"])
+    # command.chainable is the controller's class, not a parameter: the import is the plain
+    # controller (omni_controller's), whatever the generated one was
+    assert (imported["command"].pop("chainable"), original["command"].pop("chainable")) == (
+        False, True)
     assert {k: v for k, v in imported.items() if k != "hardware"} == {
         k: v for k, v in original.items() if k != "hardware"}
 
@@ -105,7 +109,9 @@ def test_a_seed_parameter_file_migrates_and_unknown_parameters_are_reported(
                                 "joints_reference_timeout": 0.25,
                                 "wheels_reference_timeout": 0.5, "twist_stamped": False,
                                 # omni_controller's stream loss, which the joystick expects
-                                "on_stream_loss": "inactive"}
+                                "on_stream_loss": "inactive",
+                                # omni_controller's plain ControllerInterface
+                                "chainable": False}
     # pub_odom: omni_controller's TwistStamped ~/odom, the migration default
     assert model["publish"] == {"odometry": True, "performance": False, "pose": False}
     # the seed's one-phase homing: a posture named homing, every joint (0.0 where unset)
