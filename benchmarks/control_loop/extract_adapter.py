@@ -73,6 +73,41 @@ def method(source: str, cls: str, name: str) -> str:
     return source[m.start():end].replace(f"{cls}::{name}(", f"{name}(", 1)
 
 
+def cycle(source: str, cls: str) -> str:
+    """The real-time cycle's methods, verbatim: take_topics() and step(), and update() — or,
+    for a chainable controller, update_reference_from_subscribers() (both distros' signatures
+    under their #if) and update_and_write_commands(), with update() as ros2_control's
+    ChainableControllerInterface::update() runs them outside chained mode."""
+    parts = [method(source, cls, "take_topics"), method(source, cls, "step")]
+    if re.search(rf"\b{cls}::update\(", source):
+        return "\n\n".join([method(source, cls, "update"), *parts])
+    m = re.search(rf"^#if defined\(\w+\)\n[^\n]*\b{cls}::update_reference_from_subscribers\(",
+                  source, re.M)
+    if m is None:
+        raise ExtractError(f"neither {cls}::update() nor "
+                           f"{cls}::update_reference_from_subscribers() found")
+    end = _matching_brace(source, source.index("{", m.end()))
+    references = source[m.start():end].replace(f"{cls}::", "")
+    chained = [
+        "// ros2_control's ChainableControllerInterface::update(), outside chained mode (the",
+        "// bench times the topic path): the references from the subscribers, then the commands.",
+        "controller_interface::return_type update(const rclcpp::Time & time, "
+        "const rclcpp::Duration & period)",
+        "{",
+        "#if defined(" + m.group(0).split("(")[1].split(")")[0] + ")",
+        "  update_reference_from_subscribers(time, period);",
+        "#else",
+        "  update_reference_from_subscribers();",
+        "#endif",
+        "  return update_and_write_commands(time, period);",
+        "}",
+        "bool is_in_chained_mode() const { return false; }",
+        "std::vector<double> reference_interfaces_;  // ChainableControllerInterface's",
+    ]
+    return "\n\n".join(["\n".join(chained), references,
+                         method(source, cls, "update_and_write_commands"), *parts])
+
+
 def layout_block(source: str) -> str:
     """Interface tables and layout constants: from kCommandInterfaces to the first helper."""
     start = re.search(r"^constexpr std::array<const char \*, \d+> kCommandInterfaces", source, re.M)
@@ -514,7 +549,7 @@ def build(generated: Path, robot: str) -> str:
         encoding="utf-8")
     params = controller_parameters(pkg / "config" / f"{robot}_controllers.yaml")
 
-    update = method(source, cls, "update")
+    update = cycle(source, cls)
     hand_over = method(source, cls, "hand_over")
     publish = method(source, cls, "publish")
     pubs = publishers(source)
