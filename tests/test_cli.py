@@ -134,7 +134,8 @@ def test_validate_dump_model(capsys: pytest.CaptureFixture[str]) -> None:
     assert m["command"] == {"input_frequency": 100.0, "best_effort_qos": True,
                             "deadline_misses_to_inactive": 10, "deadline_qos": True,
                             "joints_reference_timeout": 0.5, "wheels_reference_timeout": 0.5,
-                            "twist_stamped": False, "on_stream_loss": "inactive"}
+                            "twist_stamped": False, "on_stream_loss": "inactive",
+                            "chainable": False}
     assert [(x["name"], x["role"], x["second_encoder"]) for x in m["motors"]][3:6] == [
         ("RH_WHEEL_JNT", "wheel", False), ("LF_HFE", "joint", False),
         ("LF_KFE", "joint", True)]

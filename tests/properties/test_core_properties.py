@@ -274,9 +274,9 @@ MUTANTS: dict[str, Mutant] = {
     "deadline_off_by_one": Mutant(
         "skidsteer",
         (("core/twist_filter.hpp", "bool step(",
-          "counters.consecutive_deadline_misses >= p.deadline_misses_to_inactive",
-          "counters.consecutive_deadline_misses > p.deadline_misses_to_inactive"),),
-        "model_mode",
+          "counters.consecutive_deadline_misses < p.deadline_misses_to_inactive",
+          "counters.consecutive_deadline_misses <= p.deadline_misses_to_inactive"),),
+        "model_mode|counters",  # one miss late: INACTIVE late (inactive), stream_losses (stop)
     ),
     "odometry_euler": Mutant(  # the pose by Euler steps, not the exponential map (a control
         "omnicar",             # period turns by < 1e-2 rad: the series' branch)
@@ -294,14 +294,16 @@ MUTANTS: dict[str, Mutant] = {
         "skidsteer",
         (("core/twist_filter.hpp", "bool step(",
           "if (p.on_stream_loss == StreamLoss::kInactive) {", "if (true) {"),),
-        "model_mode|transition_diagram",
+        # stop behaving as inactive: the wheels of the model go on (stop resumes), the counts
+        # of stale cycles and losses differ, or the mode does
+        "model_mode|transition_diagram|counters|wheel_rates_follow_twist",
     ),
     "deadline_stop_during_transition": Mutant(
         "omniquad",
         (("core.hpp", "void step(",
           "mode_ == Mode::kActive && wheels_.mode() == WheelMode::kIk",
           "mode_ != Mode::kInactive && wheels_.mode() == WheelMode::kIk"),),
-        "transition_diagram",
+        "transition_diagram|model_mode",  # a transition ended by a loss: INACTIVE, not ACTIVE
     ),
     "deadline_stop_in_direct_mode": Mutant(
         "skidsteer",

@@ -237,7 +237,9 @@ private:
   // mirrored_pose_is_the_twist_integral: with the measurement mirroring the command (each
   // cycle the wheels report the velocities commanded the cycle before, their positions
   // advanced by them over the period), the pose is the commanded twist integrated: the
-  // twist the IK followed (core.applied_twist(); vy dropped by a base without lateral motion),
+  // twist the wheels were sent (core.saturation().twist(): the IK's input scaled, or the FK of
+  // the clamped rates, where a wheel would exceed its limit; vy dropped by a base without
+  // lateral motion),
   // held over the next period, through the exponential map on SE(2) in long double. Tolerance
   // 1e-9 m and rad, from the arithmetic: at most 1,000 periods of >= 1 ms, positions below
   // 200 rad, so a rate from a position delta carries <= 3 eps 200 / 1e-3 = 1.3e-10 rad/s, under
@@ -315,7 +317,7 @@ private:
         x += std::cos(yaw) * dx - std::sin(yaw) * dy;
         y += std::sin(yaw) * dx + std::cos(yaw) * dy;
         yaw += th;
-        const auto & applied = core.applied_twist();
+        const auto & applied = core.saturation().twist();  // what the wheels were sent
         held = {{applied.vx, features::kLateral ? applied.vy : 0.0, applied.wz}};
         const auto & pose = core.pose_odometry().pose();
         const double de = std::hypot(static_cast<double>(pose.x - x), static_cast<double>(pose.y - y));
