@@ -144,7 +144,48 @@ def bench_tree(generated: Path, tmp: Path) -> Path:
             proc = subprocess.run(cmd, capture_output=True, text=True, check=False, cwd=ROOT)
             if proc.returncode != 0:
                 raise BenchError(f"`{' '.join(cmd)}` failed:\n{proc.stdout}{proc.stderr}")
+    feature_twins(tree, tmp)
+    os.environ["MULINEX_BENCH_DESCRIPTIONS"] = str(tmp / "robots")  # for extract_adapter.py
     return tree
+
+
+# What a feature costs the cycle: a robot that has it, generated again without it into the same
+# build (constant-geometry robots only: a posture robot's twin would need its fixed twin too).
+# (suffix, the feature, has it?, turn it off) on the parsed robot.yaml.
+FEATURE_TWINS: tuple[tuple[str, str, Any, Any], ...] = (
+    ("no_pose_odometry", "pose odometry (-> the TwistStamped ~/odom)",
+     lambda d: (d.get("publish") or {}).get("odometry") == "pose",
+     lambda d: d["publish"].__setitem__("odometry", "twist")),
+    ("no_motion_limits", "motion limits",
+     lambda d: bool((d.get("wheels") or {}).get("motion_limits")),
+     lambda d: d["wheels"].pop("motion_limits")),
+)
+
+
+def feature_twins(tree: Path, tmp: Path) -> None:
+    """<robot>_<suffix> beside every robot with the feature (FEATURE_TWINS), generated into
+    `tree`: the same description with only that feature off."""
+    import yaml
+
+    for desc in sorted((ROOT / "robots").glob("*/robot.yaml")):
+        text = desc.read_text(encoding="utf-8")
+        if POSTURE.search(text):
+            continue
+        for suffix, _, has, off in FEATURE_TWINS:
+            data = yaml.safe_load(text)
+            if not has(data):
+                continue
+            off(data)
+            data["name"] = f"{desc.parent.name}_{suffix}"
+            work = tmp / "robots" / data["name"]
+            shutil.copytree(desc.parent, work)  # the URDF paths are relative to it
+            (work / "robot.yaml").write_text(yaml.safe_dump(data, sort_keys=False),
+                                             encoding="utf-8")
+            cmd = [sys.executable, "-m", "generator", "generate", "-q", "--out", str(tree),
+                   str(work)]
+            proc = subprocess.run(cmd, capture_output=True, text=True, check=False, cwd=ROOT)
+            if proc.returncode != 0:
+                raise BenchError(f"`{' '.join(cmd)}` failed:\n{proc.stdout}{proc.stderr}")
 
 
 def build_control_loop(generated: Path) -> Path:
@@ -369,6 +410,24 @@ def control_entries(loop: dict[str, Any], prof: dict[str, Any]) -> dict[str, Any
     return out
 
 
+def feature_costs(loop: dict[str, Any]) -> dict[str, Any]:
+    """Per robot and feature twin: the generated cycle with the feature and without it."""
+    found: dict[str, Any] = {}
+    for suffix, feature, _, _ in FEATURE_TWINS:
+        for robot, entry in loop.items():
+            twin = loop.get(f"{robot}_{suffix}")
+            if twin is None:
+                continue
+            ins, twin_ins = (e.get("instructions_per_cycle", {}).get("generated")
+                             for e in (entry, twin))
+            found.setdefault(robot, {})[suffix] = {
+                "feature": feature, "with_ns": entry["generated_ns"],
+                "without_ns": twin["generated_ns"],
+                "with_over_without": entry["generated_ns"] / twin["generated_ns"],
+                "instructions_with": ins, "instructions_without": twin_ins}
+    return found
+
+
 def publishing_entries(loop: dict[str, Any]) -> dict[str, Any]:
     """Per robot (active scenario): the bare cycle, the cycle with one RealtimePublisher per
     topic (today's) and with the one hand-over per cycle (the adapter's), CPU and wall clock."""
@@ -533,6 +592,17 @@ def print_table(results: dict[str, Any]) -> None:
                 f"{verdict(r.get('generated_over_minimal', 9) <= 1.25)}; allocations "
                 f"{head_robot['allocations_per_cycle']['generated']:.0f} == 0: "
                 f"{verdict(head_robot['allocations_per_cycle']['generated'] == 0)}")
+    costs = results.get("control_loop_feature_costs")
+    if costs:
+        say("")
+        say("what a feature costs the cycle (active, generated, CPU ns median; instructions):")
+        for robot, twins in costs.items():
+            for c in twins.values():
+                say(f"  {robot:<12} {c['feature']:<44} with {c['with_ns']:>8.1f} ns, without "
+                    f"{c['without_ns']:>8.1f} ns: {c['with_over_without']:.2f}x"
+                    + (f"; instructions {c['instructions_with']:.0f} vs "
+                       f"{c['instructions_without']:.0f}"
+                       if c["instructions_with"] and c["instructions_without"] else ""))
     publishing = results.get("control_loop_publishing")
     if publishing:
         say("")
@@ -607,6 +677,7 @@ def main(argv: list[str] | None = None) -> int:
                                                              "/minimal"))),
                                         5000 if args.quick else 20000)
             results["control_loop"] = control_entries(loop, prof)
+            results["control_loop_feature_costs"] = feature_costs(results["control_loop"])
             results["control_loop_publishing"] = publishing_entries(loop)
             results["control_loop_checks"] = loop["checks"]
             results["control_loop_profile"] = prof

@@ -24,6 +24,7 @@ update this script, not the generated code.
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 import textwrap
@@ -65,7 +66,8 @@ def _matching_brace(text: str, open_at: int) -> int:
 
 def method(source: str, cls: str, name: str) -> str:
     """The definition of Class::name(...) { ... }, with the `Class::` qualifier removed."""
-    m = re.search(rf"^([^\n;{{}}]*?)\b{cls}::{name}\(", source, re.M)
+    # (the return type on the line before when clang-format broke a long signature there)
+    m = re.search(rf"^((?:[\w:<>]+\n)?[^\n;{{}}]*?)\b{cls}::{name}\(", source, re.M)
     if m is None:
         raise ExtractError(f"{cls}::{name}() not found")
     body_open = source.index("{", m.end())
@@ -81,8 +83,8 @@ def cycle(source: str, cls: str) -> str:
     parts = [method(source, cls, "take_topics"), method(source, cls, "step")]
     if re.search(rf"\b{cls}::update\(", source):
         return "\n\n".join([method(source, cls, "update"), *parts])
-    m = re.search(rf"^#if defined\(\w+\)\n[^\n]*\b{cls}::update_reference_from_subscribers\(",
-                  source, re.M)
+    m = re.search(rf"^#if defined\(\w+\)\n(?:[\w:<>]+\n)?[^\n]*\b{cls}::"
+                  r"update_reference_from_subscribers\(", source, re.M)
     if m is None:
         raise ExtractError(f"neither {cls}::update() nor "
                            f"{cls}::update_reference_from_subscribers() found")
@@ -254,10 +256,17 @@ def wheel_geometry(robot: str) -> list[str]:
     """C++ statements filling `p.wheel_geometry` for a drive whose wheels sit anywhere (omni,
     rollers): per wheel joint what a runtime controller reads from robot_description (contact
     point, rolling direction of a positive rate, contact roller axis, radius ratio). Read from
-    robots/<robot>/robot.yaml's URDF with the generator's own geometry reader (Pinocchio)."""
+    robots/<robot>/robot.yaml's URDF with the generator's own geometry reader (Pinocchio); a
+    robot run.py generated for the bench only (a feature twin) is found in its folder,
+    $MULINEX_BENCH_DESCRIPTIONS."""
     from generator.pipeline import describe  # the project's venv runs this script
 
-    kin = describe(ROOT / "robots" / robot).kinematics
+    extra = os.environ.get("MULINEX_BENCH_DESCRIPTIONS")
+    folders = [Path(extra) / robot] if extra else []
+    found = next((f for f in [*folders, ROOT / "robots" / robot] if f.is_dir()), None)
+    if found is None:
+        raise ExtractError(f"robots/{robot}: no description")
+    kin = describe(found).kinematics
     if kin is None or not kin.rows:
         raise ExtractError(f"robots/{robot}: no wheel geometry from the URDF")
     out = []

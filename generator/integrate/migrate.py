@@ -37,7 +37,7 @@ KNOWN = frozenset({
     "deadline_misses_to_inactive", "deadline_qos", "sim_kp", "sim_kd", "wheel_mode",
     "velocity_lpf", "joint_targets", "safety", "rest_duration", "stand_duration",
     "odometry", "odom_frame_id", "base_frame_id", "tf_frame_prefix", "enable_odom_tf",
-    "odom_publish_rate", "on_stream_loss",
+    "odom_publish_rate", "on_stream_loss", "publish_rates",
     "wheel_saturation", "wheel_saturation_margin", "motion_limits",
     "type",  # the controller's plugin type (Jazzy spawners read it): the generated one's
 })
@@ -129,10 +129,25 @@ def _pose_odometry(params: Mapping[str, Any]) -> bool:
 def _publish(params: Mapping[str, Any]) -> tuple[Item, ...]:
     items = _items(params, [("pub_odom", "odometry", "pub_odom"),
                             ("pub_performance", "performance", "pub_performance")])
+    items += _rates(params)
     if not _pose_odometry(params):
         return items
     return tuple(Item(i.key, '"pose"', "pub_odom with odometry.source: nav_msgs/Odometry")
                  if i.key == "odometry" and params.get("pub_odom") else i for i in items)
+
+
+def _rates(params: Mapping[str, Any]) -> tuple[Item, ...]:
+    """A generated controller's publish_rates.<topic>: the ones below the controller rate (0 is
+    every cycle, the description's default, and is left out)."""
+    rates = params.get("publish_rates")
+    if not isinstance(rates, Mapping):
+        return ()
+    given = [(k, v) for k, v in rates.items()
+             if isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0]
+    if not given:
+        return ()
+    text = "{" + ", ".join(f"{k}: {yaml_value(v)}" for k, v in given) + "}"
+    return (Item("rates", text, "publish_rates.*: Hz"),)
 
 
 def _stream_loss(params: Mapping[str, Any]) -> tuple[Item, ...]:

@@ -150,11 +150,15 @@ def test_pi3hat_tag_is_accepted_by_the_real_hardware_interface(workdir: Path,
     exported = loaded.state_interfaces()
     assert sorted(set(states) - set(exported)) == []
     assert sorted(set(commands) - set(loaded.command_interfaces())) == []
-    # each motor exports exactly what the controller claims of it (nothing carried over)
+    # each motor exports what the controller claims of it (nothing carried over), and of what
+    # it exports the controller leaves out only the packet loss, when ~/performance is off
+    # (model/interface_use.py: its only reader)
+    assert described.robot is not None
     for m in loaded.motors:
         mine = {s for s in exported if s.split("/")[0] in (m.name, f"{m.name}_second_encoder")}
         wanted = {s for s in states if s.split("/")[0] in (m.name, f"{m.name}_second_encoder")}
-        assert mine == wanted, m.name
+        unclaimed = set() if described.robot.publish.performance else {f"{m.name}/package_loss"}
+        assert (wanted - mine, mine - wanted) == (set(), unclaimed), m.name
         assert m.options["actuator_trasmission"] != 0.0  # the plugin divides by it
         assert m.options["max_effort"] > 0.0  # feed-forward torque clamped to it
         if any(s.startswith(f"{m.name}_second_encoder/") for s in states):
@@ -163,8 +167,9 @@ def test_pi3hat_tag_is_accepted_by_the_real_hardware_interface(workdir: Path,
     robot_model = described.robot
     assert robot_model is not None
     assert [d.name for d in loaded.distributors] == list(robot_model.distributors)
-    assert {s for s in states if s.startswith("Pi3Hat/")} == {
-        "Pi3Hat/validity_loss", "Pi3Hat/cycle_duration"}
+    assert {s for s in states if s.startswith("Pi3Hat/")} == ({
+        "Pi3Hat/validity_loss", "Pi3Hat/cycle_duration"} if robot_model.publish.performance
+        else set())  # read by ~/performance only
     # the interfaces the tag lists under each joint are exactly what the plugin exports
     listed_commands, listed_states = listed(tag)
     assert Counter(listed_commands) == Counter(loaded.command_interfaces())

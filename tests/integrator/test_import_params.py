@@ -113,7 +113,9 @@ def test_a_seed_parameter_file_migrates_and_unknown_parameters_are_reported(
                                 # omni_controller's plain ControllerInterface
                                 "chainable": False}
     # pub_odom: omni_controller's TwistStamped ~/odom, the migration default
+    rates = model["publish"].pop("rates")
     assert model["publish"] == {"odometry": True, "performance": False, "pose": False}
+    assert rates and all(rate == 0.0 for _, rate in rates)  # the seed's: every cycle
     # the seed's one-phase homing: a posture named homing, every joint (0.0 where unset)
     (homing,) = model["postures"]
     assert (homing["name"], homing["service"], homing["lock_wheels"]) == (
@@ -213,3 +215,14 @@ def test_missing_controller_section_is_reported(tmp_path: Path,
     assert code == 1
     assert "no `omni_controller: ros__parameters:` section (top-level keys: " \
         "arm_controller)" in capsys.readouterr().err
+
+
+def test_a_generated_controllers_publish_rates_import_as_the_description_key() -> None:
+    """publish_rates.<topic> below the controller rate -> publish.rates; 0 (every cycle, the
+    default) is left out, so an all-zero table writes nothing."""
+    from generator.integrate import migrate
+
+    rates = {"publish_rates": {"joints_state": 50.0, "joints_command": 0.0, "performance": 10}}
+    assert [(i.key, i.value) for i in migrate._rates(rates)] == [
+        ("rates", "{joints_state: 50.0, performance: 10}")]
+    assert migrate._rates({"publish_rates": {"joints_state": 0.0}}) == ()
