@@ -43,10 +43,10 @@ SVG = f"{ROBOT}/docs/wheel_layout.svg"
 WITHOUT_WHEELS = (SVG, f"{ROBOT}/docs/wheel_saturation.svg",
                   *(f"{ROBOT}/{ROBOT}_controller/include/{ROBOT}_controller/core/{h}.hpp"
                     for h in ("kinematics", "twist_filter", "wheel_commands", "odometry",
-                              "wheel_saturation")),
+                              "wheel_saturation", "chaining")),
                   *(f"{ROBOT}/{ROBOT}_controller/test/test_{t}.cpp"
                     for t in ("kinematics", "twist", "wheel_modes", "odometry",
-                              "wheel_saturation")))
+                              "wheel_saturation", "chaining")))
 
 
 def _golden_files(folder: str) -> list[str]:

@@ -44,7 +44,7 @@ import pytest
 import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from secutil import ORIGINALS, copy_robot, run_cli, stderr_problems
+from secutil import ORIGINALS, ROOT, copy_robot, run_cli, stderr_problems
 
 from generator.render import environment as render
 from generator.source import schema
@@ -139,7 +139,8 @@ NAME_TARGETS: dict[str, tuple[str, PathKey, bool]] = {
 
 
 def _prepared(robot: str) -> Any:
-    data = yaml.safe_load(ORIGINALS[robot])
+    original = ORIGINALS.get(robot) or (ROOT / "robots" / robot / "robot.yaml").read_bytes()
+    data = yaml.safe_load(original)
     data.setdefault("ros", {}).setdefault("messages", {})
     data["hardware"].setdefault("custom", {}).setdefault("parameters", {})
     data["urdf"].setdefault("base_link", "base_link")
@@ -147,6 +148,8 @@ def _prepared(robot: str) -> Any:
     data["urdf"].setdefault("packages", {})
     data.setdefault("distributors", [])
     data.setdefault("second_encoder_joints", [])
+    if robot == "octocar":
+        data["wheels"].setdefault("roller_axes", {"L1": -45.0})  # as its URDF models them
     if robot == "omniquad":
         data["wheels"].setdefault("nominal_posture", {"LF_HFE": 0.5})
         data["safety"].setdefault("default_config", {"LF_HFE": 0.5})
@@ -213,20 +216,24 @@ PATTERNS: dict[tuple[str, ...], tuple[PathKey, str, bool]] = {
     # the wheel names of an omni drive are free (capitals): on kiwi
     ("properties", "wheels", "properties", "joints", "propertyNames"):
         (("wheels", "joints", "FRONT"), "FRONT", True),
+    # a declared roller axis is keyed by a wheel name: on octocar (its L1 rollers at -45 deg)
+    ("properties", "wheels", "properties", "roller_axes", "propertyNames"):
+        (("wheels", "roller_axes", "L1"), "L1", True),
 }
 ON_OMNIQUAD = ("postures",)
 ON_KIWI = ("wheels",)
+ON_OCTOCAR = (("wheels", "roller_axes"),)
 
 
 def test_every_schema_pattern_is_enforced(tmp_path: Path) -> None:
     assert set(_schema_patterns(schema.schema())) == set(PATTERNS)  # a new pattern needs a case
     paths = {robot: copy_robot(robot, tmp_path / "robots") / "robot.yaml"
-             for robot in ("skidsteer", "omniquad", "kiwi")}
+             for robot in ("skidsteer", "omniquad", "kiwi", "octocar")}
     (paths["skidsteer"].parent / "unused").mkdir()
     problems = []
     for (path, valid, key) in PATTERNS.values():
-        robot = "omniquad" if path[0] in ON_OMNIQUAD else "kiwi" if path[0] in ON_KIWI else \
-            "skidsteer"
+        robot = "octocar" if path[:2] in ON_OCTOCAR else "omniquad" if path[0] in ON_OMNIQUAD \
+            else "kiwi" if path[0] in ON_KIWI else "skidsteer"
         yaml_path = paths[robot]
         for value, expect in [(valid, 0), (valid + "\n", 1), ("\n" + valid, 1),
                               (valid + "-x", 1), (valid + " ", 1), ("9" + valid, 1)]:

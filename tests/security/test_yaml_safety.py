@@ -29,7 +29,7 @@ TAG_PAYLOADS = {
     "as_key": '? !!python/object/apply:os.system ["touch {s}"]\n: 1',
     "behind_alias": 'x-payload: &p !!python/object/apply:os.system ["touch {s}"]\n'
                     "description: *p",
-    "in_merge": 'command: {<<: !!python/object/apply:os.system ["touch {s}"]}',
+    "in_merge": 'safety: {<<: !!python/object/apply:os.system ["touch {s}"]}',
     "in_list": 'second_encoder_joints: [!!python/object/apply:os.system ["touch {s}"]]',
     "python_name": "description: !!python/name:os.system",
     "python_module": "description: !!python/module:os",
