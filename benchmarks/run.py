@@ -249,6 +249,38 @@ def run_control_loop(binary: Path, repetitions: int, min_time: float,
             "context": data.get("context", {})}
 
 
+PACE_US = 2000  # harness.hpp's kCycle: 500 Hz, the generated controllers.yaml update_rate
+
+
+def run_paced(binary: Path, repetitions: int, cycles: int, pace_us: int) -> dict[str, Any]:
+    """The paced runs (paced.hpp), `repetitions` times: per <robot>/paced/<variant>, the median
+    over the runs of each run's median update() (and its p99), messages and allocations per
+    cycle. Not under taskset: the binary puts the cycle on the last CPU and every other thread
+    on the others itself."""
+    runs: dict[str, list[dict[str, float]]] = collections.defaultdict(list)
+    cmd = [str(binary), f"--paced={cycles}", f"--pace-us={pace_us}"]
+    say(f"  {' '.join(cmd)}  (x{repetitions})")
+    for _ in range(repetitions):
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            raise BenchError(f"control_loop_bench --paced exited {proc.returncode}:\n"
+                             f"{proc.stdout[-3000:]}{proc.stderr[-3000:]}")
+        for line in proc.stdout.splitlines():
+            m = re.match(r"PACED (\S+) (.*)", line)
+            if m:
+                runs[m.group(1)].append({k: float(v) for k, v in
+                                         (kv.split("=") for kv in m.group(2).split())})
+    out: dict[str, Any] = {}
+    for name, reps in runs.items():
+        med = sorted(r["median_ns"] for r in reps)
+        out[name] = {"median_ns": _spread(med)["median"], "spread_ns": _spread(med),
+                     "p99_ns": _spread(sorted(r["p99_ns"] for r in reps))["median"],
+                     "messages_per_cycle": min(r["messages_per_cycle"] for r in reps),
+                     "allocs_per_cycle": max(r["allocs_per_cycle"] for r in reps),
+                     "cycles": int(reps[0]["cycles"]), "pace_ns": int(reps[0]["pace_ns"])}
+    return out
+
+
 def _spread(values: list[float]) -> dict[str, float]:
     n = len(values)
     median = values[n // 2] if n % 2 else (values[n // 2 - 1] + values[n // 2]) / 2
@@ -428,31 +460,41 @@ def feature_costs(loop: dict[str, Any]) -> dict[str, Any]:
     return found
 
 
-def publishing_entries(loop: dict[str, Any]) -> dict[str, Any]:
-    """Per robot (active scenario): the bare cycle, the cycle with one RealtimePublisher per
-    topic (today's) and with the one hand-over per cycle (the adapter's), CPU and wall clock."""
+def publishing_entries(loop: dict[str, Any], paced: dict[str, Any]) -> dict[str, Any]:
+    """Per robot: update() as the controller_manager times it (paced, wall clock, median) bare,
+    with one RealtimePublisher per topic (today's) and with the one hand-over (the adapter's),
+    the messages each publishes per cycle; and the back-to-back CPU times of the same three."""
     bench = loop["benchmarks"]
     out: dict[str, Any] = {}
-    for robot in sorted({name.split("/")[0] for name in bench}):
-        got = {v: bench.get(f"{robot}/active/{v}") for v in ("generated", "per_topic", "handover")}
+    for robot in sorted({name.split("/")[0] for name in paced}):
+        got = {v: paced.get(f"{robot}/paced/{v}") for v in ("generated", "per_topic", "handover")}
         if any(x is None for x in got.values()):
             continue
         bare, per, hand = (got[v] for v in ("generated", "per_topic", "handover"))
         assert bare is not None and per is not None and hand is not None
-        out[robot] = {
-            "bare_ns": bare["cpu_ns"]["median"], "per_topic_ns": per["cpu_ns"]["median"],
-            "handover_ns": hand["cpu_ns"]["median"],
-            "handover_over_per_topic": hand["cpu_ns"]["median"] / per["cpu_ns"]["median"],
-            "publishing_ns": {"per_topic": per["cpu_ns"]["median"] - bare["cpu_ns"]["median"],
-                              "handover": hand["cpu_ns"]["median"] - bare["cpu_ns"]["median"]},
-            "wall_clock_median_ns": {"bare": bare["real_ns"]["median"],
-                                     "per_topic": per["real_ns"]["median"],
-                                     "handover": hand["real_ns"]["median"]},
-            "spread_ns": {"bare": bare["cpu_ns"], "per_topic": per["cpu_ns"],
-                          "handover": hand["cpu_ns"]},
+        entry: dict[str, Any] = {
+            "bare_ns": bare["median_ns"], "per_topic_ns": per["median_ns"],
+            "handover_ns": hand["median_ns"],
+            "handover_over_per_topic": hand["median_ns"] / per["median_ns"],
+            "publishing_ns": {"per_topic": per["median_ns"] - bare["median_ns"],
+                              "handover": hand["median_ns"] - bare["median_ns"]},
+            "p99_ns": {"bare": bare["p99_ns"], "per_topic": per["p99_ns"],
+                       "handover": hand["p99_ns"]},
+            "messages_per_cycle": {"per_topic": per["messages_per_cycle"],
+                                   "handover": hand["messages_per_cycle"]},
+            "spread_ns": {"bare": bare["spread_ns"], "per_topic": per["spread_ns"],
+                          "handover": hand["spread_ns"]},
             "allocations_per_cycle": {"bare": bare["allocs_per_cycle"],
                                       "per_topic": per["allocs_per_cycle"],
-                                      "handover": hand["allocs_per_cycle"]}}
+                                      "handover": hand["allocs_per_cycle"]},
+            "cycles": bare["cycles"], "pace_ns": bare["pace_ns"]}
+        b2b = {v: bench.get(f"{robot}/active/{v}") for v in ("generated", "per_topic", "handover")}
+        if all(x is not None for x in b2b.values()):
+            entry["back_to_back_cpu_ns"] = {
+                k: x["cpu_ns"]["median"] for k, x in
+                zip(("bare", "per_topic", "handover"), b2b.values(), strict=True)
+                if x is not None}
+        out[robot] = entry
     return out
 
 
@@ -606,16 +648,18 @@ def print_table(results: dict[str, Any]) -> None:
     publishing = results.get("control_loop_publishing")
     if publishing:
         say("")
-        say("publishing the state topics around the cycle (active, CPU ns per cycle, median): "
-            "bare / one RealtimePublisher per topic / one hand-over per cycle")
+        say("publishing the state topics around the cycle (update() paced at the controller's "
+            "rate, wall clock ns, median): bare / one RealtimePublisher per topic / one "
+            "hand-over; messages per cycle")
         for robot, e in publishing.items():
             r = e["handover_over_per_topic"]
             a = e["allocations_per_cycle"]
+            m = e["messages_per_cycle"]
             say(f"  {robot:<18} {e['bare_ns']:8.1f} {e['per_topic_ns']:9.1f} "
                 f"{e['handover_ns']:9.1f}   hand-over / per-topic {r:.2f} (target <= 0.5: "
-                f"{verdict(r <= 0.5)}), allocations " + "/".join(
-                    f"{a[v]:.0f}" if a.get(v) is not None else "-"
-                    for v in ("bare", "per_topic", "handover")))
+                f"{verdict(r <= 0.5)}), messages {m['per_topic']:.3f} / {m['handover']:.3f}, "
+                "allocations " + "/".join(f"{a[v]:.0f}" for v in ("bare", "per_topic",
+                                                                  "handover")))
     gen = results.get("generation")
     if gen:
         say("")
@@ -678,7 +722,11 @@ def main(argv: list[str] | None = None) -> int:
                                         5000 if args.quick else 20000)
             results["control_loop"] = control_entries(loop, prof)
             results["control_loop_feature_costs"] = feature_costs(results["control_loop"])
-            results["control_loop_publishing"] = publishing_entries(loop)
+            say("control loop: paced (update() at the controller's rate, as the "
+                "controller_manager times it)")
+            paced = run_paced(binary, 1 if args.quick else 3, 1000 if args.quick else 2000,
+                              PACE_US)
+            results["control_loop_publishing"] = publishing_entries(loop, paced)
             results["control_loop_checks"] = loop["checks"]
             results["control_loop_profile"] = prof
             results["control_loop_method"] = {
@@ -688,6 +736,12 @@ def main(argv: list[str] | None = None) -> int:
                 "scenario": "active: ACTIVE with a new twist through the controller's own "
                             "hand-over every cycle; homing: HOMING (re-armed when it ends)",
                 "build": "CMake Release (-O3 -DNDEBUG) + -g, no -march",
+                "paced": "control_loop_publishing: update() once every "
+                         f"{PACE_US} us (sleep_until), timed alone with the steady clock, the "
+                         "cycle's thread on the last CPU and every other thread on the others; "
+                         "median of each run's median over "
+                         f"{1 if args.quick else 3} runs of {1000 if args.quick else 2000} "
+                         "cycles",
                 "equivalence_checks": "skipped (--skip-check)" if args.check_cycles <= 0 else
                 f"{args.check_cycles} cycles per robot",
                 "context": loop["context"]}

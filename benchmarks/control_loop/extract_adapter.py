@@ -405,6 +405,9 @@ struct Adapter
     if (mode == bench::Publishing::kPerTopic) {{
 {start_per_topic}
     }} else if (mode == bench::Publishing::kHandover) {{
+      while (handover_.take() != nullptr) {{
+      }}
+      publisher_period_ = std::chrono::nanoseconds(bench::pace_ns());  // the controller's period
       publishing_.store(true, std::memory_order_release);
       publisher_thread_ = std::thread([this]() {{ publishing_loop(); }});
     }}
@@ -421,6 +424,12 @@ struct Adapter
       publisher_thread_.join();
     }}
 {stop_per_topic}
+  }}
+
+  /// Messages published so far, every topic (the publisher thread's or the RealtimePublishers').
+  std::size_t published() const
+  {{
+    return {published};
   }}
 
   /// What update() calls: nothing (the bare cycle), today's per-topic publishing, or the
@@ -651,6 +660,7 @@ def build(generated: Path, robot: str) -> str:
             f"      {key}_rt_ = std::make_unique<bench::RealtimePublisher<{ty}>>({key}_publisher_);"
             f"\n      {key}_rt_->msg_ = {key}_msg_;" for key, ty in pubs),
         stop_per_topic="\n".join(f"    {key}_rt_.reset();" for key, _ in pubs),
+        published=" +\n           ".join(f"{key}_publisher_->count()" for key, _ in pubs),
         carries=carries(hand_over),
         per_topic=indent(indent(per_topic(publish))).strip(),
         hand_over=indent(hand_over.replace("hand_over(", "generated_hand_over(", 1)),

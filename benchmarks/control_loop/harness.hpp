@@ -24,6 +24,7 @@
 #include "alloc_counter.hpp"
 #include "generic_controller.hpp"
 #include "minimal_omniquad.hpp"
+#include "paced.hpp"
 #include "ros_fakes.hpp"
 
 namespace bench
@@ -301,6 +302,8 @@ public:
   int mode() const { return static_cast<int>(a_->core_.mode()); }
   const std::vector<double> & commands() const { return commands_; }
   const auto & counters() const { return a_->core_.counters(); }
+  /// Messages published so far, every topic.
+  std::size_t published() const { return a_->published(); }
 
 protected:
   /// How the state topics are published around the cycle (bench::Publishing).
@@ -632,6 +635,13 @@ struct Timed
 
   void cycle()
   {
+    before_update();
+    update();
+  }
+
+  /// What reaches the controller before its update(): the hardware's new state, a twist.
+  void before_update()
+  {
     if (scenario == Scenario::kMoving && !legs.empty()) {
       state[legs[i % legs.size()]] += ((i / legs.size()) & 1U) != 0U ? -0.01 : 0.01;  // no drift
     }
@@ -643,6 +653,10 @@ struct Timed
     }
     state[k] += 1e-9;
     if (++k == state.size()) k = 0;
+  }
+
+  void update()
+  {
     d->update(now);
     now += kCycle;
     if (scenario == Scenario::kHoming && d->mode() != 2) d->request(Request::kHoming);
@@ -706,6 +720,20 @@ void register_variant(const char * variant)
   }
 }
 
+/// The paced run of one variant (paced.hpp), in the active scenario.
+template <class R, template <class> class Driver>
+void register_paced(const char * variant)
+{
+  if (!only_variant().empty() && only_variant() != variant) {
+    return;
+  }
+  paced_probes().push_back({std::string(R::kName) + "/paced/" + variant,
+                            [](int cycles, std::int64_t pace) {
+                              Timed<R, Driver> t(Scenario::kActive);
+                              return run_paced(t, cycles, pace);
+                            }});
+}
+
 /// The minimal controller hard-codes robots/omniquad/robot.yaml: say so precisely when the
 /// description (hence the generated core) changed under it.
 template <class R>
@@ -758,6 +786,9 @@ void register_robot()
   register_variant<R, GeneratedDriver>("generated");
   register_variant<R, PerTopicDriver>("per_topic");
   register_variant<R, HandoverDriver>("handover");
+  register_paced<R, GeneratedDriver>("generated");
+  register_paced<R, PerTopicDriver>("per_topic");
+  register_paced<R, HandoverDriver>("handover");
   if constexpr (R::kPostureKinematics) {
     // J(q) follows the perturbed leg positions: the generic and minimal controllers have a
     // constant geometry, so there is nothing to compare with; the generated GoogleTests check

@@ -3,8 +3,10 @@
 //
 //   control_loop_bench [--check-cycles=N] [--skip-check] [--only-variant=generated] [benchmark flags...]
 //   control_loop_bench --profile=omniquad/active/generated [--profile-cycles=N]  (for callgrind)
+//   control_loop_bench --paced=CYCLES [--pace-us=2000] [--only-variant=...]  (paced.hpp; not pinned)
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -24,6 +26,7 @@ int main(int argc, char ** argv)
   bool skip_check = false;
   std::string profile;  // run only this benchmark's loop, outside Google Benchmark
   int profile_cycles = 100000;
+  int paced_cycles = 0;  // --paced: the paced runs only
   std::vector<char *> rest;
   for (int i = 0; i < argc; ++i) {
     if (std::strncmp(argv[i], "--check-cycles=", 15) == 0) {
@@ -32,6 +35,10 @@ int main(int argc, char ** argv)
       profile = argv[i] + 10;
     } else if (std::strncmp(argv[i], "--profile-cycles=", 17) == 0) {
       profile_cycles = std::atoi(argv[i] + 17);
+    } else if (std::strncmp(argv[i], "--paced=", 8) == 0) {
+      paced_cycles = std::atoi(argv[i] + 8);
+    } else if (std::strncmp(argv[i], "--pace-us=", 10) == 0) {
+      bench::pace_ns() = static_cast<std::int64_t>(std::atoll(argv[i] + 10)) * 1000;
     } else if (std::strncmp(argv[i], "--only-variant=", 15) == 0) {
       bench::only_variant() = argv[i] + 15;
       skip_check = true;
@@ -45,6 +52,18 @@ int main(int argc, char ** argv)
   MULINEX_BENCH_ROBOTS(MULINEX_REGISTER)
 #undef MULINEX_REGISTER
 
+  if (paced_cycles > 0) {
+    for (const auto & probe : bench::paced_probes()) {
+      const bench::PacedResult r = probe.run(paced_cycles, bench::pace_ns());
+      std::printf("PACED %s median_ns=%.1f p90_ns=%.1f p99_ns=%.1f mean_ns=%.1f "
+                  "messages_per_cycle=%.3f allocs_per_cycle=%.3f cycles=%d pace_ns=%lld\n",
+                  probe.name.c_str(), r.median_ns, r.p90_ns, r.p99_ns, r.mean_ns,
+                  r.messages_per_cycle, r.allocs_per_cycle, paced_cycles,
+                  static_cast<long long>(bench::pace_ns()));
+      std::fflush(stdout);
+    }
+    return 0;
+  }
   if (!profile.empty()) {
     for (const auto & probe : bench::alloc_probes()) {
       if (probe.name == profile) {

@@ -153,6 +153,12 @@ CARRIED: tuple[Carried, ...] = (
 )
 CARRIED_BY_MEMBER: dict[str, Carried] = {c.member: c for c in CARRIED}
 
+# The ring of snapshots between update() and the publisher thread (core/publish_handover.hpp):
+# the cycles the thread may lag before one is lost, and the backlog at which update() wakes it
+# (otherwise the thread wakes on its own once a period, so update() makes no system call).
+HANDOVER_SLOTS = 16
+HANDOVER_WAKE_BACKLOG = HANDOVER_SLOTS // 2
+
 
 def carried(publishers: tuple[Endpoint, ...]) -> tuple[Carried, ...]:
     """The snapshot members the given publishers are filled from, in CARRIED order."""

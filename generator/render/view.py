@@ -353,6 +353,14 @@ class ControllerView:
         return tuple(e for e in self.endpoints if e.direction == "publisher")
 
     @property
+    def handover_slots(self) -> int:
+        return endpoints.HANDOVER_SLOTS
+
+    @property
+    def handover_wake_backlog(self) -> int:
+        return endpoints.HANDOVER_WAKE_BACKLOG
+
+    @property
     def carried(self) -> tuple[Carried, ...]:
         """The members of core::PublishSnapshot: what this robot's state topics are filled from."""
         return endpoints.carried(tuple(e for e in endpoints.enabled(self.features)

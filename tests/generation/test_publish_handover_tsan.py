@@ -1,10 +1,11 @@
 """The hand-over of the state topics (core/publish_handover.hpp) under ThreadSanitizer.
 
-The generated test/test_publish_handover.cpp of one example runs its buffer under a
-concurrent reader (no snapshot lost or torn, the newest delivered); here it is built with
--fsanitize=thread, so that a data race between update()'s writer and the publisher thread's
-reader fails the run even where the values happen to come out whole. A mutant whose writer
-fills the reader's slot must fail it: the check can fail.
+The generated test/test_publish_handover.cpp of one example runs its ring under a
+concurrent reader (no snapshot lost or torn, in order, the last delivered); here it is built
+with -fsanitize=thread, so that a data race between update()'s writer and the publisher
+thread's reader fails the run even where the values happen to come out whole. A mutant whose
+writer takes one slot more than the ring has (the one the reader holds) must fail it: the check
+can fail.
 """
 
 from __future__ import annotations
@@ -54,8 +55,9 @@ def test_a_writer_that_fills_the_readers_slot_fails(tmp_path: Path) -> None:
     shutil.copytree(package / "include", mutant)
     header = mutant / name / "core" / "publish_handover.hpp"
     text = header.read_text(encoding="utf-8")
-    assert text.count("T & back() { return slots_[back_]; }") == 1
-    header.write_text(text.replace("T & back() { return slots_[back_]; }",
-                                   "T & back() { return slots_[front_]; }"), encoding="utf-8")
+    full = "released_.load(std::memory_order_acquire) < N ?"
+    assert text.count(full) == 1
+    header.write_text(text.replace(full, "released_.load(std::memory_order_acquire) <= N ?"),
+                      encoding="utf-8")
     run = _build_and_run(mutant, package, tmp_path)
     assert run.returncode != 0, run.stdout[-2000:]

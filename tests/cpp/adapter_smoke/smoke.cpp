@@ -5,9 +5,10 @@
 // -DADAPTER_CLASS=<pkg>::<Class> and -DMESSAGES_NS=<messages package>::msg, under
 // AddressSanitizer and UBSan: a message sized in on_configure and written out of range in
 // publish(), or a wrong interface index, fails here. The publisher thread: it runs from
-// on_activate to on_deactivate and on_cleanup; waited for after each cycle, it publishes every
-// cycle's ~/joints_state and ~/debug/joints_command (none skipped) with the cycle's stamp, the
-// same in both; a topic nobody subscribes to is no longer published.
+// on_activate to on_deactivate and on_cleanup; waking on its own once a period (update() does
+// not wake it), it publishes every cycle's ~/joints_state and ~/debug/joints_command (none
+// skipped) with the cycle's stamp, the same in both, also for a burst of cycles handed over
+// between two of its wake-ups; a topic nobody subscribes to is no longer published.
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -54,6 +55,7 @@ bool stamped_at(const builtin_interfaces::msg::Time & stamp, std::int64_t ns)
 int main()
 {
   ADAPTER_CLASS controller;
+  controller.set_update_rate(500);  // as the controller_manager's init() does
   const rclcpp_lifecycle::State state;
   if (controller.on_init() != CallbackReturn::SUCCESS) {
     return fail("on_init");
@@ -110,6 +112,19 @@ int main()
       !stamped_at(joints_command->last_.header.stamp, 500LL * 2000000)) {
     return fail("the stamp of the last cycle on both topics");
   }
+  // A burst: fewer cycles than half the ring, back to back, then the thread's own wake-up
+  // publishes them all, in order.
+  for (int n = 0; n < 7; ++n) {
+    ++k;
+    if (controller.update(rclcpp::Time(static_cast<std::int64_t>(k) * 2000000), period) !=
+        controller_interface::return_type::OK) {
+      return fail("update (burst)");
+    }
+  }
+  if (!caught_up(controller) || joints_state->count_ != 507U || controller.skipped_snapshots() != 0U ||
+      !stamped_at(joints_state->last_.header.stamp, 507LL * 2000000)) {
+    return fail("a burst of 7 cycles published by the thread's own wake-up");
+  }
   // Nobody listens to ~/joints_state: after the thread saw it (its next wake-up), not published.
   joints_state->subscribers_ = 0;
   if (!cycle()) {
@@ -121,7 +136,7 @@ int main()
       return fail("update");
     }
   }
-  if (joints_state->count_ != before || joints_command->count_ != 511U) {
+  if (joints_state->count_ != before || joints_command->count_ != 518U) {
     return fail("~/joints_state without subscriber not published, ~/debug/joints_command still");
   }
   joints_state->subscribers_ = 1;

@@ -6,7 +6,8 @@
 // Callbacks (subscriptions, services, parameter watch) run in the executor and hand their
 // data over through realtime_tools::RealtimeBuffer and atomics. The state topics are filled and
 // published by one non-real-time thread from the snapshot update() hands over each cycle
-// (core/publish_handover.hpp): one wake-up per cycle, none when no topic is due.
+// (core/publish_handover.hpp): update() makes no system call for it; the thread wakes on its
+// own once a period of the controller.
 #include "omniquad_controller/omniquad_controller.hpp"
 
 #include <algorithm>
@@ -968,9 +969,14 @@ void OmniquadController::hand_over(
     schedule_.due(now_ns) & subscribed_topics_.load(std::memory_order_relaxed);
   ++cycle_;
   if (due == 0U) {
-    return;  // nothing due: no copy, no wake-up
+    return;  // nothing due: no copy
   }
-  core::PublishSnapshot & snap = handover_.next();
+  core::PublishSnapshot * slot = handover_.next();
+  if (slot == nullptr) {
+    handover_.drop();  // the thread is a whole ring behind: this cycle is not published
+    return;
+  }
+  core::PublishSnapshot & snap = *slot;
   snap.stamp_ns = now_ns;
   snap.cycle = cycle_;
   snap.due = due;
@@ -981,8 +987,9 @@ void OmniquadController::hand_over(
   snap.pose_odometry = core_.pose_odometry();
   snap.limited_twist = core_.saturation().twist();
   snap.saturation_scale = core_.saturation().scale();
-  handover_.commit();
-  publisher_wake_.notify_one();  // the one wake-up of the cycle; never blocks
+  if (handover_.commit()) {
+    publisher_wake_.notify_one();  // only when the thread lags half a ring; never blocks
+  }
 }
 
 std::uint32_t OmniquadController::subscribed_topics() const
@@ -1004,7 +1011,13 @@ std::uint32_t OmniquadController::subscribed_topics() const
 bool OmniquadController::start_publisher()
 {
   stop_publisher();
-  (void)handover_.take();  // a snapshot left from before the last deactivation is not published
+  while (handover_.take() != nullptr) {
+    // a snapshot left from before the last deactivation is not published
+  }
+  // The thread wakes once a period of the controller (the description's rate when the
+  // controller_manager gives none) and publishes what the cycles of that period handed over.
+  const unsigned int rate = get_update_rate();
+  publisher_period_ = std::chrono::nanoseconds(core::period_ns(rate > 0U ? rate : 500.0));
   subscribed_topics_.store(subscribed_topics(), std::memory_order_relaxed);
   publishing_.store(true, std::memory_order_release);
   try {
@@ -1034,16 +1047,15 @@ void OmniquadController::publishing_loop()
 {
   while (publishing_.load(std::memory_order_acquire)) {
     {
-      // Woken by update() (a wake-up lost between the check and the wait is recovered by the
-      // next cycle's); every 100 ms regardless, to see subscribers come and go.
+      // Once a period, on the thread's own timer: update() wakes it only when half the ring
+      // waits (a slower timer than the controller's cycles, or a stall).
       std::unique_lock<std::mutex> lock(publisher_mutex_);
-      publisher_wake_.wait_for(lock, std::chrono::milliseconds(100), [this]() {
-        return handover_.pending() || !publishing_.load(std::memory_order_acquire);
+      publisher_wake_.wait_for(lock, publisher_period_, [this]() {
+        return handover_.backlogged() || !publishing_.load(std::memory_order_acquire);
       });
     }
     subscribed_topics_.store(subscribed_topics(), std::memory_order_relaxed);
-    const core::PublishSnapshot * snap = handover_.take();
-    if (snap != nullptr) {
+    while (const core::PublishSnapshot * snap = handover_.take()) {
       publish(*snap);
       published_cycle_.store(snap->cycle, std::memory_order_release);
     }

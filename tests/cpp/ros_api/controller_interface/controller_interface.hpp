@@ -66,12 +66,17 @@ public:
 
   std::shared_ptr<rclcpp_lifecycle::LifecycleNode> get_node() { return node_; }
   std::shared_ptr<const rclcpp_lifecycle::LifecycleNode> get_node() const { return node_; }
+  /// The controller's rate [Hz], which init() takes from its `update_rate` parameter or the
+  /// controller_manager's; 0 on Humble when neither was given (a test sets it).
+  unsigned int get_update_rate() const { return update_rate_; }
+  void set_update_rate(unsigned int rate) { update_rate_ = rate; }
 
 protected:
   std::vector<hardware_interface::LoanedCommandInterface> command_interfaces_;
   std::vector<hardware_interface::LoanedStateInterface> state_interfaces_;
 
 private:
+  unsigned int update_rate_ = 0;
   std::shared_ptr<rclcpp_lifecycle::LifecycleNode> node_ = std::make_shared<rclcpp_lifecycle::LifecycleNode>();
 };
 

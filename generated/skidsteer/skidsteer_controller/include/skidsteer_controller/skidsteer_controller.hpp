@@ -10,6 +10,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -171,6 +172,7 @@ private:
   std::atomic<bool> publishing_{false};
   std::mutex publisher_mutex_;  // only the thread's wait and stop_publisher() take it
   std::condition_variable publisher_wake_;
+  std::chrono::nanoseconds publisher_period_{0};  // the thread's wake-up period
   std::thread publisher_thread_;
 };
 

@@ -2,11 +2,12 @@
 //
 // The hand-over of one cycle to the publisher thread of the skidsteer adapter: update() copies
 // what every state topic needs into one PublishSnapshot (the cycle's stamp, its number, the topics
-// due at their rates) and commits it to a wait-free single-producer / single-consumer triple
-// buffer; one non-real-time thread takes the newest snapshot and fills and publishes every due
-// message from it, so that all topics of one cycle carry the same stamp and the same values.
-// update() never blocks, locks or allocates here; a snapshot the thread had not taken when the
-// next one was committed is replaced (the newest wins) and counted as skipped.
+// due at their rates) in a wait-free single-producer / single-consumer ring; one non-real-time
+// thread wakes once a period of the controller, takes every snapshot committed since, in order,
+// and fills and publishes every due message from it, so that all topics of one cycle carry the
+// same stamp and the same values. update() never blocks, locks, allocates or makes a system call
+// here while the thread keeps up; it wakes the thread only when half the ring waits, and a
+// snapshot that finds the ring full (the thread 16 cycles behind) is counted as skipped.
 #ifndef SKIDSTEER_CONTROLLER__CORE__PUBLISH_HANDOVER_HPP_
 #define SKIDSTEER_CONTROLLER__CORE__PUBLISH_HANDOVER_HPP_
 
@@ -91,74 +92,91 @@ inline std::int64_t period_ns(double rate)
   return rate > 0.0 ? static_cast<std::int64_t>(std::llround(std::min(1e9 / rate, 1e18))) : 0;
 }
 
-/// Wait-free triple buffer, one writer and one reader: the writer fills back() and commits it;
-/// the reader takes the newest committed slot and reads front() until its next take(). Neither
-/// side ever waits for the other; the slots are never shared.
-template <class T>
-class TripleBuffer
+/// Wait-free ring of N slots, one writer and one reader: the writer fills back() and commits
+/// it; the reader takes the committed slots in order and reads each until its next take(). A slot
+/// is never written while it waits or the reader holds it: with every slot taken up the writer
+/// gets no back(), so a reader N - 1 snapshots behind loses the newest, not one half-read.
+template <class T, std::size_t N>
+class SnapshotRing
 {
+  static_assert(N >= 2 && (N & (N - 1)) == 0, "a power of two: the indices wrap with it");
+
 public:
-  /// Writer: the slot to fill (its previous contents are stale).
-  T & back() { return slots_[back_]; }
-
-  /// Writer: publishes back(); true when it replaced a committed slot the reader never took.
-  bool commit()
+  /// Writer: the slot to fill (its previous contents are stale), or null when the ring is full.
+  T * back()
   {
-    const std::uint8_t previous =
-      middle_.exchange(static_cast<std::uint8_t>(back_ | kFresh), std::memory_order_acq_rel);
-    back_ = static_cast<std::uint8_t>(previous & kIndex);
-    return (previous & kFresh) != 0U;
+    return written_ - released_.load(std::memory_order_acquire) < N ? &slots_[written_ % N]
+                                                                    : nullptr;
   }
 
-  /// Reader: whether a committed slot waits to be taken.
-  bool fresh() const { return (middle_.load(std::memory_order_acquire) & kFresh) != 0U; }
-
-  /// Reader: makes the newest committed slot front(); false (front() unchanged) when none is new.
-  bool take()
+  /// Writer: publishes back(); returns the slots now committed or held by the reader.
+  std::uint64_t commit()
   {
-    if (!fresh()) {
-      return false;
+    ++written_;
+    committed_.store(written_, std::memory_order_release);
+    return written_ - released_.load(std::memory_order_acquire);
+  }
+
+  /// Reader: releases the slot taken last and takes the oldest committed one; null when none.
+  const T * take()
+  {
+    released_.store(read_, std::memory_order_release);
+    if (read_ == committed_.load(std::memory_order_acquire)) {
+      return nullptr;
     }
-    const std::uint8_t previous = middle_.exchange(front_, std::memory_order_acq_rel);
-    front_ = static_cast<std::uint8_t>(previous & kIndex);
-    return true;
+    return &slots_[read_++ % N];
   }
 
-  /// Reader: the slot taken last.
-  const T & front() const { return slots_[front_]; }
+  /// Reader: committed slots not taken yet.
+  std::uint64_t waiting() const { return committed_.load(std::memory_order_acquire) - read_; }
 
 private:
-  static constexpr std::uint8_t kIndex = 0x3U;
-  static constexpr std::uint8_t kFresh = 0x4U;
-  std::array<T, 3> slots_{};
-  std::uint8_t back_ = 0;                // the writer's
-  std::uint8_t front_ = 1;               // the reader's
-  std::atomic<std::uint8_t> middle_{2};  // the hand-over slot | kFresh
+  std::array<T, N> slots_{};
+  std::uint64_t written_ = 0;                            // the writer's: slots committed
+  std::uint64_t read_ = 0;                               // the reader's: slots taken
+  alignas(64) std::atomic<std::uint64_t> committed_{0};  // written_, for the reader
+  alignas(64) std::atomic<std::uint64_t> released_{0};   // slots the reader is done with
 };
 
-/// The snapshot buffer with its counters: update() writes, the publisher thread takes.
+/// The snapshot ring with its counters: update() writes, the publisher thread takes.
 class PublishHandover
 {
 public:
-  /// update(): the snapshot of this cycle, to fill and commit().
-  PublishSnapshot & next() { return buffer_.back(); }
+  /// Snapshots the ring holds: the cycles the thread may lag before one is lost.
+  static constexpr std::size_t kSlots = 16;
+  /// The backlog at which update() wakes the thread, which otherwise wakes on its own once a
+  /// period: update() makes no system call while the thread keeps up.
+  static constexpr std::uint64_t kWakeBacklog = 8;
 
-  /// update(): hands next() over; counts the snapshot it replaced untaken as skipped.
-  void commit()
+  /// update(): the snapshot of this cycle, to fill and commit(); null when the thread lags a
+  /// whole ring behind (then drop()).
+  PublishSnapshot * next()
   {
-    const std::uint64_t cycle = buffer_.back().cycle;
-    if (buffer_.commit()) {
-      skipped_.store(skipped_.load(std::memory_order_relaxed) + 1U, std::memory_order_relaxed);
-    }
-    committed_.store(committed_.load(std::memory_order_relaxed) + 1U, std::memory_order_relaxed);
-    last_committed_cycle_.store(cycle, std::memory_order_release);
+    filling_ = ring_.back();
+    return filling_;
   }
 
-  /// Publisher thread: the newest snapshot, or null when none came since the last take.
-  const PublishSnapshot * take() { return buffer_.take() ? &buffer_.front() : nullptr; }
+  /// update(): hands next() over; true when the thread lags enough to be woken.
+  bool commit()
+  {
+    const std::uint64_t cycle = filling_->cycle;
+    const std::uint64_t backlog = ring_.commit();
+    committed_.store(committed_.load(std::memory_order_relaxed) + 1U, std::memory_order_relaxed);
+    last_committed_cycle_.store(cycle, std::memory_order_release);
+    return backlog >= kWakeBacklog;
+  }
 
-  /// Publisher thread: whether a snapshot waits (the wake-up predicate).
-  bool pending() const { return buffer_.fresh(); }
+  /// update(): counts a cycle whose snapshot found the ring full.
+  void drop()
+  {
+    skipped_.store(skipped_.load(std::memory_order_relaxed) + 1U, std::memory_order_relaxed);
+  }
+
+  /// Publisher thread: the oldest snapshot not taken yet, or null when it has taken them all.
+  const PublishSnapshot * take() { return ring_.take(); }
+
+  /// Publisher thread: whether update() asks to be served before the thread's own wake-up.
+  bool backlogged() const { return ring_.waiting() >= kWakeBacklog; }
 
   std::uint64_t committed() const { return committed_.load(std::memory_order_relaxed); }
   std::uint64_t skipped() const { return skipped_.load(std::memory_order_relaxed); }
@@ -169,7 +187,8 @@ public:
   }
 
 private:
-  TripleBuffer<PublishSnapshot> buffer_;
+  SnapshotRing<PublishSnapshot, kSlots> ring_;
+  PublishSnapshot * filling_ = nullptr;      // update()'s: the slot next() gave
   std::atomic<std::uint64_t> committed_{0};  // written by update() only
   std::atomic<std::uint64_t> skipped_{0};    // written by update() only
   std::atomic<std::uint64_t> last_committed_cycle_{0};
