@@ -385,6 +385,7 @@ public:
   }
   const std::vector<double> & commands() const { return commands_; }
   const generic::Counters & counters() const { return controller_.counters(); }
+  std::size_t published() const { return 0; }  // no state topics modelled
 
 private:
   generic::Controller controller_;
@@ -421,6 +422,7 @@ public:
   void update(double now) { m_->update(now); }
   int mode() const { return m_->mode(); }
   const std::vector<double> & commands() const { return commands_; }
+  std::size_t published() const { return 0; }  // no state topics modelled
 
 private:
   std::unique_ptr<minimal::Omniquad> m_;
@@ -668,6 +670,7 @@ template <class R, template <class> class Driver>
 void run_timed(benchmark::State & st, Scenario sc)
 {
   Timed<R, Driver> t(sc);
+  const std::size_t published = t.d->published();
   const std::size_t before = allocations();
   for (auto _ : st) {
     t.cycle();
@@ -677,6 +680,10 @@ void run_timed(benchmark::State & st, Scenario sc)
   benchmark::DoNotOptimize(t.d->commands().data());
   st.counters["allocs_per_cycle"] =
     benchmark::Counter(static_cast<double>(allocs) / static_cast<double>(st.iterations()));
+  // Back to back the publisher threads cannot keep up: what reached a publisher (paced.hpp
+  // publishes every message; here a RealtimePublisher's try-lock fails, the ring is full).
+  st.counters["messages_per_cycle"] = benchmark::Counter(
+    static_cast<double>(t.d->published() - published) / static_cast<double>(st.iterations()));
   if (sc != Scenario::kHoming && t.d->mode() != 1) st.SkipWithError("left ACTIVE");
 }
 
