@@ -462,11 +462,13 @@ def feature_costs(loop: dict[str, Any]) -> dict[str, Any]:
     return found
 
 
-def publishing_entries(loop: dict[str, Any], paced: dict[str, Any]) -> dict[str, Any]:
+def publishing_entries(loop: dict[str, Any], paced: dict[str, Any],
+                       prof: dict[str, Any]) -> dict[str, Any]:
     """Per robot: update() as the controller_manager times it (paced, wall clock, median) bare,
     with one RealtimePublisher per topic (today's) and with the one hand-over (the adapter's),
     the messages each publishes per cycle; and the back-to-back CPU times of the same three."""
     bench = loop["benchmarks"]
+    ipc = prof.get("instructions_per_cycle", {})
     out: dict[str, Any] = {}
     for robot in sorted({name.split("/")[0] for name in paced}):
         got = {v: paced.get(f"{robot}/paced/{v}") for v in ("generated", "per_topic", "handover")}
@@ -497,6 +499,13 @@ def publishing_entries(loop: dict[str, Any], paced: dict[str, Any]) -> dict[str,
             entry["back_to_back_cpu_ns"] = {k: x["cpu_ns"]["median"] for k, x in pairs}
             entry["back_to_back_messages_per_cycle"] = {
                 k: x["messages_per_cycle"] for k, x in pairs if k != "bare"}
+        ins = {k: ipc.get(f"{robot}/active/{v}") for k, v in (("bare", "generated"),
+                                                               ("handover", "handover"))}
+        if ins["bare"] and ins["handover"]:
+            # Under callgrind the cycles are slow enough for the thread to take every snapshot:
+            # the hand-over's whole cost on update()'s side, every cycle copying its snapshot.
+            entry["instructions_per_cycle"] = ins
+            entry["handover_instructions"] = ins["handover"] - ins["bare"]
         out[robot] = entry
     return out
 
@@ -724,7 +733,7 @@ def main(argv: list[str] | None = None) -> int:
             say("control loop: callgrind (instructions per cycle)")
             prof = profile_control_loop(binary, sorted(
                 n for n in loop["benchmarks"] if n.endswith(("/generated", "/generic",
-                                                             "/minimal"))),
+                                                             "/minimal", "/handover"))),
                                         5000 if args.quick else 20000)
             results["control_loop"] = control_entries(loop, prof)
             results["control_loop_feature_costs"] = feature_costs(results["control_loop"])
@@ -732,7 +741,7 @@ def main(argv: list[str] | None = None) -> int:
                 "controller_manager times it)")
             paced = run_paced(binary, 1 if args.quick else 3, 1000 if args.quick else 2000,
                               PACE_US)
-            results["control_loop_publishing"] = publishing_entries(loop, paced)
+            results["control_loop_publishing"] = publishing_entries(loop, paced, prof)
             results["control_loop_checks"] = loop["checks"]
             results["control_loop_profile"] = prof
             results["control_loop_method"] = {
