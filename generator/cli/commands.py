@@ -139,7 +139,7 @@ def _render_one(spool: Path, keep_info: bool, target: Path) -> _Rendered:
                      output.spooled(spool, made) if made is not None else None)
 
 
-def _render_all(con: Console, paths: list[Path], spool: Path, jobs: int = 1,
+def _render_all(con: Console, paths: list[Path], spool: output.Spool, jobs: int = 1,
                 out: Path | None = None) -> list[OutputSet] | None:
     """Describe and render every robot, in `jobs` processes (0: one per CPU), the files parked
     in `spool`. Nothing is returned when any description is invalid (so nothing gets written).
@@ -153,8 +153,8 @@ def _render_all(con: Console, paths: list[Path], spool: Path, jobs: int = 1,
             found = fresh.fresh_robot(out, resolve_description(target))
             if found is not None:
                 kept[target] = found
-    done = _describe_and_render([t for t in targets if t not in kept], spool, jobs,
-                                con.verbose)
+    todo = [t for t in targets if t not in kept]
+    done = _describe_and_render(todo, spool.root, jobs, con.verbose) if todo else []
     con.diagnostics([d for result in done for d in result.diagnostics])
     if not all(result.ok for result in done):
         return None
@@ -199,10 +199,10 @@ def _folders(items: list[str]) -> dict[str, int]:
 
 def generate(con: Console, args: argparse.Namespace) -> int:
     with output.Spool() as spool:
-        return _generate(con, args, spool.root)
+        return _generate(con, args, spool)
 
 
-def _generate(con: Console, args: argparse.Namespace, spool: Path) -> int:
+def _generate(con: Console, args: argparse.Namespace, spool: output.Spool) -> int:
     sets = _render_all(con, args.paths, spool, args.jobs, args.out)
     if sets is None:
         con.problem("mulinex-gen: nothing written (fix the errors above)")
@@ -232,7 +232,7 @@ def check(con: Console, args: argparse.Namespace) -> int:
             con.say("no robot descriptions among the changed files")
             return EXIT_OK
     with output.Spool() as spool:
-        sets = _render_all(con, paths, spool.root, args.jobs, args.out)
+        sets = _render_all(con, paths, spool, args.jobs, args.out)
         if sets is None:
             return EXIT_INVALID
         differences = output.check(args.out, sets)

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
+import stat
 import sys
 from collections.abc import Iterable, Mapping
 from functools import cache
@@ -31,8 +33,8 @@ from generator.render.output import (
     SpooledFiles,
     manifest_bytes,
     read_manifest_data,
-    safe_file,
     safe_folder,
+    safe_path,
     sha256,
 )
 
@@ -49,15 +51,32 @@ def tool_fingerprint() -> str:
     digest = hashlib.sha256(f"mulinex-gen {__version__}\n".encode())
     for name in _installed(SHAPING):
         digest.update(f"{name}\n".encode())
-    roots = [("templates", resource("templates")), ("schemas", resource("schemas")),
-             ("generator", PACKAGE)]
-    for label, root in roots:
-        for path in sorted(root.rglob("*")):
-            if path.is_file() and "__pycache__" not in path.parts and \
-                    (label != "generator" or path.suffix == ".py"):
-                digest.update(f"{label}/{path.relative_to(root).as_posix()}\n".encode())
-                digest.update(hashlib.sha256(path.read_bytes()).digest())
+    roots = [("templates", resource("templates"), ""), ("schemas", resource("schemas"), ""),
+             ("generator", PACKAGE, ".py")]
+    for label, root, suffix in roots:
+        for rel, path in _files(os.fspath(root), suffix):
+            digest.update(f"{label}/{rel}\n".encode())
+            with open(path, "rb") as f:
+                digest.update(hashlib.sha256(f.read()).digest())
     return digest.hexdigest()
+
+
+def _files(root: str, suffix: str) -> list[tuple[str, str]]:
+    """(posix path relative to `root`, path) of every file below `root` ending in `suffix`,
+    sorted, none of a __pycache__ (os.scandir: pathlib's rglob costs more than the hashing)."""
+    found: list[tuple[str, str]] = []
+    todo = [("", root)]
+    while todo:
+        rel, folder = todo.pop()
+        with os.scandir(folder) as entries:
+            for entry in entries:
+                name = f"{rel}{entry.name}"
+                if entry.is_dir(follow_symlinks=False):
+                    if entry.name != "__pycache__":
+                        todo.append((name + "/", entry.path))
+                elif entry.is_file() and entry.name.endswith(suffix):
+                    found.append((name, entry.path))
+    return sorted(found)
 
 
 def _installed(names: Iterable[str]) -> list[str]:
@@ -100,18 +119,54 @@ def messages_inputs(package: str) -> dict[str, object]:
     return {"tool": tool_fingerprint(), "package": package}
 
 
+# A top-level `name:` whose value is a plain name, alone on its line (what `new` writes).
+_NAME_LINE = re.compile(rb"^name:[ \t]+([A-Za-z_][A-Za-z0-9_]*)[ \t]*(?:#[^\n]*)?\r?$", re.M)
+
+
 def _robot_name(description: Path) -> str | None:
     """The `name:` of a description (its output folder), or None when it cannot be read
-    simply: then the robot is described and every problem reported as usual."""
+    simply: then the robot is described and every problem reported as usual.
+
+    The name only says which folder's manifest to look at: that manifest must then record
+    this very description (its hash) and every other input, so a line that is not the YAML
+    name (a comment's, a block scalar's) can only miss, never pass for another robot. One such
+    line is taken as it is; anything else is parsed as YAML (the C parser, when there is one).
+    """
+    try:
+        text = description.read_bytes()
+    except OSError:
+        return None
+    found = _NAME_LINE.findall(text)
+    if len(found) == 1:
+        return str(found[0].decode("ascii"))
     import yaml
 
     try:
-        data = yaml.load(description.read_bytes(), Loader=getattr(yaml, "CSafeLoader",
-                                                                   yaml.SafeLoader))
+        data = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except Exception:  # any failure only means: describe it, and report as usual
         return None
     name = data.get("name") if isinstance(data, dict) else None
     return name if isinstance(name, str) else None
+
+
+def _read_regular(path: str) -> bytes | None:
+    """The bytes of the regular file `path`, None when it is anything else (absent, a
+    symbolic link, a directory): one open, no separate checks."""
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0))
+    except OSError:
+        return None
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            return None
+        chunks = []
+        while chunk := os.read(fd, 1 << 20):
+            chunks.append(chunk)
+        return b"".join(chunks)
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
 
 
 def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], SpooledFiles] | None:
@@ -124,20 +179,21 @@ def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], SpooledFiles]
             return None
         listed = data.get("files")
         inputs = data.get("inputs")
-        if not isinstance(listed, dict) or not isinstance(inputs, dict):
+        if not isinstance(listed, dict) or not isinstance(inputs, dict) or \
+                inputs.get("tool") != tool_fingerprint():
             return None
         names: dict[str, str] = {}
         checked: set[str] = set()
+        base = os.fspath(folder)
         for rel, digest in listed.items():
-            path = safe_file(folder, rel, checked)
-            if path.is_symlink() or not path.is_file() or sha256(path.read_bytes()) != digest:
+            path = safe_path(base, rel, checked)
+            content = _read_regular(path)
+            if content is None or sha256(content) != digest:
                 return None
-            names[rel] = os.fspath(path)
+            names[rel] = path
         if (folder / MANIFEST).read_bytes() != manifest_bytes(listed, inputs):
             return None
-    except (OutputError, OSError, ValueError):
-        return None
-    if inputs.get("tool") != tool_fingerprint():
+    except (OutputError, OSError, ValueError, TypeError):
         return None
     return inputs, SpooledFiles.of_files(names, listed)
 

@@ -23,6 +23,7 @@ import json
 import os
 import re
 import shutil
+import stat
 import tempfile
 import zlib
 from collections.abc import ItemsView, Iterable, Iterator, Mapping
@@ -100,16 +101,24 @@ class _SpooledItems(ItemsView[str, bytes]):
 
 
 class Spool:
-    """A private temporary folder for rendered files, removed on leaving the `with` block."""
+    """A private temporary folder for rendered files, made when first asked for (a run whose
+    robots are all up to date renders nothing) and removed on leaving the `with` block."""
 
     def __init__(self) -> None:
-        self.root = Path(tempfile.mkdtemp(prefix="mulinex-gen-spool-"))
+        self._root: Path | None = None
+
+    @property
+    def root(self) -> Path:
+        if self._root is None:
+            self._root = Path(tempfile.mkdtemp(prefix="mulinex-gen-spool-"))
+        return self._root
 
     def __enter__(self) -> Spool:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        shutil.rmtree(self.root, ignore_errors=True)
+        if self._root is not None:
+            shutil.rmtree(self._root, ignore_errors=True)
 
 
 def spooled(root: Path, output: OutputSet) -> OutputSet:
@@ -218,24 +227,32 @@ def safe_folder(out: Path, folder: str) -> Path:
 def safe_file(folder: Path, rel: str, checked: set[str] | None = None) -> Path:
     """`folder / rel` when it stays inside `folder` through real directories; `checked`
     remembers the directories found safe, for the next files of the same folder."""
-    parts = Path(rel).parts
-    if Path(rel).is_absolute() or ".." in parts or not parts or "\0" in rel:
+    return Path(safe_path(os.fspath(folder), rel, checked))
+
+
+def safe_path(folder: str, rel: str, checked: set[str] | None = None) -> str:
+    """safe_file on strings (a check of a fleet looks up every file it lists: pathlib's
+    parsing of each name costs more than reading the file)."""
+    parts = [part for part in rel.split("/") if part not in ("", ".")]
+    if rel.startswith("/") or ".." in parts or not parts or "\0" in rel:
         raise OutputError(f"unsafe generated path {rel!r}")
-    path = folder / rel
     probe = folder
     for part in parts[:-1]:
-        probe = probe / part
-        key = os.fspath(probe)
-        if checked is not None and key in checked:
+        probe = f"{probe}/{part}"
+        if checked is not None and probe in checked:
             continue
-        if probe.is_symlink():
+        try:
+            mode: int | None = os.lstat(probe).st_mode
+        except (FileNotFoundError, NotADirectoryError):
+            mode = None
+        if mode is not None and stat.S_ISLNK(mode):
             raise OutputError(f"{probe} is a symbolic link; mulinex-gen does not write "
                               "through links")
-        if probe.exists() and not probe.is_dir():
+        if mode is not None and not stat.S_ISDIR(mode):
             raise OutputError(f"{probe} is not a directory; move it away")
         if checked is not None:
-            checked.add(key)
-    return path
+            checked.add(probe)
+    return f"{folder}/{'/'.join(parts)}"
 
 
 def read_manifest(folder: Path) -> dict[str, str]:
@@ -272,7 +289,28 @@ def manifest_bytes(entries: Mapping[str, str],
                                    "files": dict(sorted(entries.items()))}
     if inputs is not None:
         manifest["inputs"] = inputs
-    return (json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()
+    return (json_pretty(manifest) + "\n").encode()
+
+
+def json_pretty(value: object, pad: str = "") -> str:
+    """json.dumps(value, indent=2, sort_keys=True), written with the C encoder for every
+    leaf: with `indent`, json encodes in Python, and a check of a fleet renders each folder's
+    manifest to compare it with the file (tests/unit/test_output.py compares the two)."""
+    if isinstance(value, dict) and value and all(isinstance(k, str) for k in value):
+        inner = pad + "  "
+        items = ",\n".join(f"{inner}{_JSON_LEAF(k)}: {json_pretty(v, inner)}"
+                           for k, v in sorted(value.items()))
+        return f"{{\n{items}\n{pad}}}"
+    if isinstance(value, list | tuple) and value:
+        inner = pad + "  "
+        items = ",\n".join(f"{inner}{json_pretty(v, inner)}" for v in value)
+        return f"[\n{items}\n{pad}]"
+    if isinstance(value, dict | list | tuple) and value:  # keys json would convert
+        return json.dumps(value, indent=2, sort_keys=True).replace("\n", "\n" + pad)
+    return _JSON_LEAF(value)
+
+
+_JSON_LEAF = json.JSONEncoder(sort_keys=True).encode
 
 
 def _without_inputs(manifest: bytes) -> object:

@@ -187,3 +187,42 @@ def test_a_check_of_unchanged_robots_imports_neither_casadi_nor_pinocchio(repo: 
     done = subprocess.run([sys.executable, "-c", code], cwd=repo, capture_output=True,
                           text=True, check=True)
     assert done.stdout.splitlines()[-1] == "0 []", done.stdout + done.stderr
+
+
+@pytest.mark.parametrize("line", ['name: "omnicar"', "name: omnicar  # its folder"])
+def test_a_name_the_quick_scan_cannot_take_is_read_as_yaml_and_still_up_to_date(
+        repo: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch,
+        line: str) -> None:
+    """fresh._robot_name takes a lone plain `name:` line as it is (a comment after it too) and
+    parses anything else (here a quoted name) as YAML: the same folder either way."""
+    edit(repo / "robots" / "omnicar" / "robot.yaml", "name: omnicar", line)
+    assert run(capsys, "generate")[0] == 0
+
+    def refuse(path: Path) -> None:
+        raise AssertionError(f"described {path}")
+
+    monkeypatch.setattr(commands, "describe_and_render", refuse)
+    assert run(capsys, "check") == (0, f"generated: up to date ({_files(repo)} files)\n", "")
+
+
+def test_an_output_replaced_by_a_link_to_the_same_bytes_describes_again(
+        repo: Path, capsys: pytest.CaptureFixture[str], described: list[Path]) -> None:
+    """A listed output must be the regular file itself: a symbolic link with the listed
+    bytes is not taken from disk (the robot is described, and check reports as always)."""
+    package = repo / "generated" / "kiwi" / "kiwi_controller"
+    moved = repo / "package.xml.elsewhere"
+    (package / "package.xml").rename(moved)
+    (package / "package.xml").symlink_to(moved)
+    run(capsys, "check")
+    assert [p.parent.name for p in described] == ["kiwi"]
+
+
+def test_a_check_of_unchanged_robots_makes_no_spool(
+        repo: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
+    """The spool (a private temporary folder for rendered files) is made only when a robot is
+    rendered."""
+    def refuse(*args: object, **kwargs: object) -> str:
+        raise AssertionError("made a spool")
+
+    monkeypatch.setattr(output.tempfile, "mkdtemp", refuse)
+    assert run(capsys, "check") == (0, f"generated: up to date ({_files(repo)} files)\n", "")
