@@ -12,7 +12,15 @@ order. An entry is kept only when formatting changed nothing but whitespace and 
 string literals, so the digits of the formatted text are exactly those of the input, in the
 same order; anything else (a comment clang-format would add) is formatted as it is, not cached.
 A damaged entry (more than that differs from its key) is not used.
-tests/unit/test_formatter.py checks the equality against clang-format on changed digits.
+
+A region between a `// clang-format off` line and a `// clang-format on` line is left by
+clang-format exactly as it is, so its numbers' lengths cannot move anything: the key holds it
+with every number (sign and exponent included) written as `1` (a table of a robot's geometry
+is then the same key for every robot of that layout, whatever the lengths of its numbers), and
+the region comes back from the text itself. A region with a preprocessor line, or one
+clang-format did not leave as it was, is formatted as it is.
+tests/unit/test_formatter.py checks the equality against clang-format on changed digits and
+lengths.
 """
 
 from __future__ import annotations
@@ -20,6 +28,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import re
 import subprocess
 import tempfile
 from collections.abc import Mapping
@@ -96,25 +105,72 @@ def _tokens(text: str) -> bytes:
     return text.encode("utf-8").translate(None, _WHITESPACE).replace(b'""', b"")
 
 
+# A disabled region: its marker lines and what lies between them (whole lines).
+_REGION = re.compile(r"^[ \t]*// clang-format off\b[^\n]*\n(.*?)^[ \t]*// clang-format on\b",
+                     re.M | re.S)
+
+
+# A number literal with its sign, not part of a name: `-19.999999999999996`, `1e-05`, `0`.
+_NUMBER = re.compile(r"(?<![\w.])[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?(?![\w.])")
+
+
+def _regions(text: str) -> list[str]:
+    return [m.group(1) for m in _REGION.finditer(text)]
+
+
+def collapsed(text: str) -> str:
+    """`text` with every number of a disabled region (its sign too) written as `1` (regions
+    with a preprocessor line are kept: `#if 0` would read as `#if 1`)."""
+    def collapse(m: re.Match[str]) -> str:
+        body = m.group(1)
+        if re.search(r"^[ \t]*#", body, re.M):
+            return m.group(0)
+        start = m.start(1) - m.start(0)
+        head, tail = m.group(0)[:start], m.group(0)[start + len(body):]
+        return head + _NUMBER.sub("1", body) + tail
+
+    return _REGION.sub(collapse, text)
+
+
+def restored(layout: str, original: str) -> str | None:
+    """A layout of collapsed(original) with the regions of `original` put back (None when
+    clang-format did not leave every region as it was)."""
+    ours = collapsed(original)
+    if _regions(layout) != _regions(ours):
+        return None
+    regions = iter(_regions(original))
+
+    def put_back(m: re.Match[str]) -> str:
+        start, end = m.start(1) - m.start(0), m.end(1) - m.start(0)
+        return m.group(0)[:start] + next(regions) + m.group(0)[end:]
+
+    return _REGION.sub(put_back, layout)
+
+
 def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
     """clang-format every C++ file of `files` (path -> text), one process for all of those
     whose layout the cache does not know."""
     targets = {p: t for p, t in files.items() if p.endswith(CPP_SUFFIXES)}
-    keys = {p: masked(t) for p, t in targets.items()}
+    plain = {p: collapsed(t) for p, t in targets.items()}  # what clang-format sees
+    keys = {p: masked(t) for p, t in plain.items()}
     directory = cache_dir("clang-format")
     done: dict[str, str] = {}
     for path, key in keys.items():
         layout = _cached(directory, key)
         if layout is not None and only_layout_changed(key, layout):  # an intact entry
-            done[path] = unmasked(layout, targets[path])
+            text = restored(unmasked(layout, plain[path]), targets[path])
+            if text is not None:
+                done[path] = text
     todo = {p: keys[p] for p in targets if p not in done}
     if todo:
         layouts = run_clang_format(todo)
         direct = {}
         for path, layout in layouts.items():
-            if only_layout_changed(todo[path], layout):
+            text = restored(unmasked(layout, plain[path]), targets[path]) \
+                if only_layout_changed(todo[path], layout) else None
+            if text is not None:
                 _remember(directory, todo[path], layout)
-                done[path] = unmasked(layout, targets[path])
+                done[path] = text
             else:
                 direct[path] = targets[path]
         done.update(run_clang_format(direct) if direct else {})

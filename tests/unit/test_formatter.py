@@ -154,3 +154,54 @@ def test_one_text_through_a_pipe_as_through_a_file() -> None:
     piped = formatter.run_clang_format({path: texts[path]})[path]
     assert piped == formatter.run_clang_format({path: texts[path], "b.hpp": "int b;\n"})[path]
     assert piped != texts[path]
+
+
+def other_lengths(text: str, seed: int) -> str:
+    """`text` with every number inside its clang-format off regions replaced by a number of
+    another length (repr of a random double: 3 to 24 characters)."""
+    rng = random.Random(seed)
+
+    def number(_: re.Match[str]) -> str:
+        return repr(rng.choice([rng.uniform(-40, 40), rng.uniform(-1e-3, 1e-3), 0.5,
+                                float(rng.randint(-9, 9)), rng.uniform(-1, 1) * 1e-300]))
+
+    return formatter._REGION.sub(
+        lambda m: m.group(0).replace(m.group(1), re.sub(
+            r"(?<![\w\[])-?\d+\.\d+(?:e[-+]?\d+)?", number, m.group(1))), text)
+
+
+def test_numbers_of_other_lengths_in_a_disabled_region_take_the_cached_layout(
+        runs: list[int]) -> None:
+    """The kinematics test's numbers sit in clang-format off regions: other geometry (numbers
+    of any length) is the same cache key, and the result is what clang-format gives."""
+    texts = unformatted_omnicar()
+    path = next(p for p in texts if p.endswith("test/test_kinematics.cpp"))
+    assert len(formatter._regions(texts[path])) == 4
+    formatter.format_cpp({path: texts[path]})
+    assert runs == [1]
+    for seed in (1, 2, 3):
+        variant = other_lengths(texts[path], seed)
+        assert [len(r) for r in formatter._regions(variant)] != \
+            [len(r) for r in formatter._regions(texts[path])]
+        runs.clear()
+        got = formatter.format_cpp({path: variant})
+        assert runs == []  # no clang-format process for the variant
+        assert got == formatter.run_clang_format({path: variant})
+        assert formatter._regions(got[path]) == formatter._regions(variant)  # verbatim
+
+
+def test_a_disabled_region_with_a_preprocessor_line_is_not_collapsed() -> None:
+    text = "void f()\n{\n  // clang-format off\n#if 0\n  int a = 25;\n#endif\n" \
+        "  // clang-format on\n}\n"
+    assert formatter.collapsed(text) == text
+    plain = "  // clang-format off: why\n  int a = 25, b = -0.125;\n  // clang-format on\n"
+    assert formatter.collapsed(plain) == \
+        "  // clang-format off: why\n  int a = 1, b = 1;\n  // clang-format on\n"
+
+
+def test_a_region_clang_format_changed_is_not_taken() -> None:
+    original = "  // clang-format off\n  int a = 25;\n  // clang-format on\n"
+    layout = "  // clang-format off\n  int a =   1;\n  // clang-format on\n"
+    assert formatter.restored(layout, original) is None
+    same = formatter.collapsed(original)
+    assert formatter.restored(same, original) == original

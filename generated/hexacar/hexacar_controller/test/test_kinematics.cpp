@@ -18,6 +18,7 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & ik = c.config().kinematics.ik;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(ik[0][0], 20.0, kTol);
   EXPECT_NEAR(ik[0][1], -19.999999999999996, kTol);
   EXPECT_NEAR(ik[0][2], -11.399999999999999, kTol);
@@ -36,12 +37,14 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   EXPECT_NEAR(ik[5][0], -20.0, kTol);
   EXPECT_NEAR(ik[5][1], 19.999999999999996, kTol);
   EXPECT_NEAR(ik[5][2], -11.399999999999999, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & fk = c.config().kinematics.fk;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(fk[0][0], 0.008333333333333333, kTol);
   EXPECT_NEAR(fk[0][1], 0.008333333333333331, kTol);
   EXPECT_NEAR(fk[0][2], 0.008333333333333333, kTol);
@@ -60,13 +63,19 @@ TEST(Kinematics, FkMatrixMatchesCasadi)
   EXPECT_NEAR(fk[2][3], -0.01820447659075359, kTol);
   EXPECT_NEAR(fk[2][4], -0.005375818590558107, kTol);
   EXPECT_NEAR(fk[2][5], -0.023580295181311696, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 0.0, kTol);
     EXPECT_NEAR(rates[1], 0.0, kTol);
     EXPECT_NEAR(rates[2], 0.0, kTol);
@@ -75,7 +84,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], 0.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({1.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      1.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 20.0, kTol);
     EXPECT_NEAR(rates[1], 20.0, kTol);
     EXPECT_NEAR(rates[2], 20.0, kTol);
@@ -84,7 +97,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], -20.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.8, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.8,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], -15.999999999999998, kTol);
     EXPECT_NEAR(rates[1], -15.999999999999998, kTol);
     EXPECT_NEAR(rates[2], 15.999999999999998, kTol);
@@ -93,7 +110,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], 15.999999999999998, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 1.5});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      1.5,
+    });
     EXPECT_NEAR(rates[0], -17.099999999999998, kTol);
     EXPECT_NEAR(rates[1], -6.6, kTol);
     EXPECT_NEAR(rates[2], -17.099999999999998, kTol);
@@ -102,7 +123,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], -17.099999999999998, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.5, 0.0, 0.75});
+    const auto rates = c.wheel_rates({
+      -0.5,
+      0.0,
+      0.75,
+    });
     EXPECT_NEAR(rates[0], -18.549999999999997, kTol);
     EXPECT_NEAR(rates[1], -13.3, kTol);
     EXPECT_NEAR(rates[2], -18.549999999999997, kTol);
@@ -111,8 +136,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], 1.450000000000001, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.5240707458162173, 0.07076676047352293, -0.39013450035576236});
+    const auto rates = c.wheel_rates({
+      -0.5240707458162173,
+      0.07076676047352293,
+      -0.39013450035576236,
+    });
     EXPECT_NEAR(rates[0], -7.449216821739113, kTol);
     EXPECT_NEAR(rates[1], -10.180158324229449, kTol);
     EXPECT_NEAR(rates[2], -4.618546402798198, kTol);
@@ -121,8 +149,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], 16.344283429850492, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.20784007719238895, 0.20115248657288642, -1.3034134222805607});
+    const auto rates = c.wheel_rates({
+      0.20784007719238895,
+      0.20115248657288642,
+      -1.3034134222805607,
+    });
     EXPECT_NEAR(rates[0], 14.992664826388442, kTol);
     EXPECT_NEAR(rates[1], 5.868770870424518, kTol);
     EXPECT_NEAR(rates[2], 23.038764289303895, kTol);
@@ -131,7 +162,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], 14.725161201608337, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.9736640168902517, 0.539950531354336, -0.7219379570159771});
+    const auto rates = c.wheel_rates({
+      -0.9736640168902517,
+      0.539950531354336,
+      -0.7219379570159771,
+    });
     EXPECT_NEAR(rates[0], -22.042198254909614, kTol);
     EXPECT_NEAR(rates[1], -27.095763954021454, kTol);
     EXPECT_NEAR(rates[2], -0.4441770007361807, kTol);
@@ -140,8 +175,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], 38.50238367487389, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.5313380779066073, 0.7930317368167406, -0.08920947743265617});
+    const auto rates = c.wheel_rates({
+      -0.5313380779066073,
+      0.7930317368167406,
+      -0.08920947743265617,
+    });
     EXPECT_NEAR(rates[0], -25.470408251734675, kTol);
     EXPECT_NEAR(rates[1], -26.09487459376327, kTol);
     EXPECT_NEAR(rates[2], 6.250861220934943, kTol);
@@ -150,8 +188,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[5], 27.504384337199234, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.6729229025487775, -0.03783486608106412, 0.4172044216324857});
+    const auto rates = c.wheel_rates({
+      0.6729229025487775,
+      -0.03783486608106412,
+      0.4172044216324857,
+    });
     EXPECT_NEAR(rates[0], 9.459024965986497, kTol);
     EXPECT_NEAR(rates[1], 12.379455917413896, kTol);
     EXPECT_NEAR(rates[2], 7.945630322743933, kTol);
@@ -159,85 +200,157 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[4], -14.537460184537206, kTol);
     EXPECT_NEAR(rates[5], -18.971285779207168, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, WheelRatesToTwistVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const core::Twist t = c.base_twist({{1.0, 0.0, 0.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.008333333333333333, kTol);
     EXPECT_NEAR(t.vy, -0.006998338383344736, kTol);
     EXPECT_NEAR(t.wz, -0.018204476590753593, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 1.0, 0.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.008333333333333331, kTol);
     EXPECT_NEAR(t.vy, -0.007939106636692405, kTol);
     EXPECT_NEAR(t.wz, -0.0053758185905581094, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 1.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.008333333333333333, kTol);
     EXPECT_NEAR(t.vy, 0.010062554979962857, kTol);
     EXPECT_NEAR(t.wz, -0.023580295181311696, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 1.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, -0.008333333333333331, kTol);
     EXPECT_NEAR(t.vy, -0.006998338383344736, kTol);
     EXPECT_NEAR(t.wz, -0.01820447659075359, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 0.0, 1.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, -0.008333333333333331, kTol);
     EXPECT_NEAR(t.vy, -0.007939106636692405, kTol);
     EXPECT_NEAR(t.wz, -0.005375818590558107, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 0.0, 0.0, 1.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+    }});
     EXPECT_NEAR(t.vx, -0.008333333333333331, kTol);
     EXPECT_NEAR(t.vy, 0.010062554979962857, kTol);
     EXPECT_NEAR(t.wz, -0.023580295181311696, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{20.0, 20.0, 20.0, -20.0, -20.0, -20.0}});
+    const core::Twist t = c.base_twist({{
+      20.0,
+      20.0,
+      20.0,
+      -20.0,
+      -20.0,
+      -20.0,
+    }});
     EXPECT_NEAR(t.vx, 0.9999999999999998, kTol);
     EXPECT_NEAR(t.vy, -2.7755575615628914e-17, kTol);
     EXPECT_NEAR(t.wz, -2.220446049250313e-16, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-15.999999999999998, -15.999999999999998, 15.999999999999998, -15.999999999999998,
-        -15.999999999999998, 15.999999999999998}});
+    const core::Twist t = c.base_twist({{
+      -15.999999999999998,
+      -15.999999999999998,
+      15.999999999999998,
+      -15.999999999999998,
+      -15.999999999999998,
+      15.999999999999998,
+    }});
     EXPECT_NEAR(t.vx, -2.7755575615628914e-17, kTol);
     EXPECT_NEAR(t.vy, 0.7999999999999998, kTol);
     EXPECT_NEAR(t.wz, 5.551115123125783e-17, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-17.099999999999998, -6.6, -17.099999999999998, -17.099999999999998, -6.6,
-        -17.099999999999998}});
+    const core::Twist t = c.base_twist({{
+      -17.099999999999998,
+      -6.6,
+      -17.099999999999998,
+      -17.099999999999998,
+      -6.6,
+      -17.099999999999998,
+    }});
     EXPECT_NEAR(t.vx, -5.551115123125783e-17, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 1.4999999999999998, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-18.549999999999997, -13.3, -18.549999999999997, 1.450000000000001, 6.7,
-        1.450000000000001}});
+    const core::Twist t = c.base_twist({{
+      -18.549999999999997,
+      -13.3,
+      -18.549999999999997,
+      1.450000000000001,
+      6.7,
+      1.450000000000001,
+    }});
     EXPECT_NEAR(t.vx, -0.49999999999999994, kTol);
     EXPECT_NEAR(t.vy, 3.469446951953614e-17, kTol);
     EXPECT_NEAR(t.wz, 0.7499999999999999, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-7.449216821739113, -10.180158324229449, -4.618546402798198, 13.513613010909577,
-        10.782671508419241, 16.344283429850492}});
+    const core::Twist t = c.base_twist({{
+      -7.449216821739113,
+      -10.180158324229449,
+      -4.618546402798198,
+      13.513613010909577,
+      10.782671508419241,
+      16.344283429850492,
+    }});
     EXPECT_NEAR(t.vx, -0.5240707458162173, kTol);
     EXPECT_NEAR(t.vy, 0.07076676047352287, kTol);
     EXPECT_NEAR(t.wz, -0.39013450035576214, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, RoundTripIsIdentity)

@@ -18,6 +18,7 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & ik = c.config().kinematics.ik;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(ik[0][0], 0.0, kTol);
   EXPECT_NEAR(ik[0][1], -10.0, kTol);
   EXPECT_NEAR(ik[0][2], -5.0, kTol);
@@ -27,12 +28,14 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   EXPECT_NEAR(ik[2][0], -8.66025403784, kTol);
   EXPECT_NEAR(ik[2][1], 5.0, kTol);
   EXPECT_NEAR(ik[2][2], -4.9999999999962, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & fk = c.config().kinematics.fk;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(fk[0][0], 0.0, kTol);
   EXPECT_NEAR(fk[0][1], 0.05773502691899182, kTol);
   EXPECT_NEAR(fk[0][2], -0.05773502691899182, kTol);
@@ -42,128 +45,201 @@ TEST(Kinematics, FkMatrixMatchesCasadi)
   EXPECT_NEAR(fk[2][0], -0.06666666666670044, kTol);
   EXPECT_NEAR(fk[2][1], -0.06666666666670044, kTol);
   EXPECT_NEAR(fk[2][2], -0.06666666666670044, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 0.0, kTol);
     EXPECT_NEAR(rates[1], 0.0, kTol);
     EXPECT_NEAR(rates[2], 0.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({1.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      1.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 0.0, kTol);
     EXPECT_NEAR(rates[1], 8.66025403784, kTol);
     EXPECT_NEAR(rates[2], -8.66025403784, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 1.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      1.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], -10.0, kTol);
     EXPECT_NEAR(rates[1], 5.0, kTol);
     EXPECT_NEAR(rates[2], 5.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 2.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      2.0,
+    });
     EXPECT_NEAR(rates[0], -10.0, kTol);
     EXPECT_NEAR(rates[1], -9.9999999999924, kTol);
     EXPECT_NEAR(rates[2], -9.9999999999924, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.5, 0.0, 1.0});
+    const auto rates = c.wheel_rates({
+      -0.5,
+      0.0,
+      1.0,
+    });
     EXPECT_NEAR(rates[0], -5.0, kTol);
     EXPECT_NEAR(rates[1], -9.330127018916201, kTol);
     EXPECT_NEAR(rates[2], -0.6698729810762005, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.5240707458162173, 0.08845845059190371, -0.520179333807683});
+    const auto rates = c.wheel_rates({
+      -0.5240707458162173,
+      0.08845845059190371,
+      -0.520179333807683,
+    });
     EXPECT_NEAR(rates[0], 1.7163121631193778, kTol);
     EXPECT_NEAR(rates[1], -1.4953968705727592, kTol);
     EXPECT_NEAR(rates[2], 7.581774714564673, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.20784007719238895, 0.25144060821610803, -1.7378845630407476});
+    const auto rates = c.wheel_rates({
+      0.20784007719238895,
+      0.25144060821610803,
+      -1.7378845630407476,
+    });
     EXPECT_NEAR(rates[0], 6.175016733042657, kTol);
     EXPECT_NEAR(rates[1], 11.746573724008039, kTol);
     EXPECT_NEAR(rates[2], 8.146677988547312, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.9736640168902517, 0.67493816419292, -0.9625839426879694});
+    const auto rates = c.wheel_rates({
+      -0.9736640168902517,
+      0.67493816419292,
+      -0.9625839426879694,
+    });
     EXPECT_NEAR(rates[0], -1.9364619284893525, kTol);
     EXPECT_NEAR(rates[1], -0.24456719937252736, kTol);
     EXPECT_NEAR(rates[2], 16.61978826817411, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.5313380779066073, 0.9912896710209256, -0.11894596991020823});
+    const auto rates = c.wheel_rates({
+      -0.5313380779066073,
+      0.9912896710209256,
+      -0.11894596991020823,
+    });
     EXPECT_NEAR(rates[0], -9.318166860658216, kTol);
     EXPECT_NEAR(rates[1], 0.9496554700063778, kTol);
     EXPECT_NEAR(rates[2], 10.152700939304058, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.6729229025487775, -0.0472935826013301, 0.5562725621766478});
+    const auto rates = c.wheel_rates({
+      0.6729229025487775,
+      -0.0472935826013301,
+      0.5562725621766478,
+    });
     EXPECT_NEAR(rates[0], -2.308426984869938, kTol);
     EXPECT_NEAR(rates[1], 2.8098525600652877, kTol);
     EXPECT_NEAR(rates[2], -8.845514007840839, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, WheelRatesToTwistVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const core::Twist t = c.base_twist({{1.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      1.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, -0.06666666666664978, kTol);
     EXPECT_NEAR(t.wz, -0.06666666666670044, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 1.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      1.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.05773502691899182, kTol);
     EXPECT_NEAR(t.vy, 0.03333333333335022, kTol);
     EXPECT_NEAR(t.wz, -0.06666666666670044, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 1.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      1.0,
+    }});
     EXPECT_NEAR(t.vx, -0.05773502691899182, kTol);
     EXPECT_NEAR(t.vy, 0.03333333333335022, kTol);
     EXPECT_NEAR(t.wz, -0.06666666666670044, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 8.66025403784, -8.66025403784}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      8.66025403784,
+      -8.66025403784,
+    }});
     EXPECT_NEAR(t.vx, 1.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{-10.0, 5.0, 5.0}});
+    const core::Twist t = c.base_twist({{
+      -10.0,
+      5.0,
+      5.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 1.0, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{-10.0, -9.9999999999924, -9.9999999999924}});
+    const core::Twist t = c.base_twist({{
+      -10.0,
+      -9.9999999999924,
+      -9.9999999999924,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, -1.1102230246251565e-16, kTol);
     EXPECT_NEAR(t.wz, 2.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{-5.0, -9.330127018916201, -0.6698729810762005}});
+    const core::Twist t = c.base_twist({{
+      -5.0,
+      -9.330127018916201,
+      -0.6698729810762005,
+    }});
     EXPECT_NEAR(t.vx, -0.5000000000000001, kTol);
     EXPECT_NEAR(t.vy, -4.5102810375396984e-17, kTol);
     EXPECT_NEAR(t.wz, 1.0, kTol);
   }
   {
-    const core::Twist t =
-      c.base_twist({{1.7163121631193778, -1.4953968705727592, 7.581774714564673}});
+    const core::Twist t = c.base_twist({{
+      1.7163121631193778,
+      -1.4953968705727592,
+      7.581774714564673,
+    }});
     EXPECT_NEAR(t.vx, -0.5240707458162173, kTol);
     EXPECT_NEAR(t.vy, 0.08845845059190371, kTol);
     EXPECT_NEAR(t.wz, -0.520179333807683, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, RoundTripIsIdentity)

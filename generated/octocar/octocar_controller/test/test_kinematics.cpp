@@ -18,6 +18,7 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & ik = c.config().kinematics.ik;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(ik[0][0], 20.000000000007, kTol);
   EXPECT_NEAR(ik[0][1], -20.000000000007, kTol);
   EXPECT_NEAR(ik[0][2], -13.40000000000469, kTol);
@@ -42,12 +43,14 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   EXPECT_NEAR(ik[7][0], -20.000000000007, kTol);
   EXPECT_NEAR(ik[7][1], 20.000000000007, kTol);
   EXPECT_NEAR(ik[7][2], -13.40000000000469, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & fk = c.config().kinematics.fk;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(fk[0][0], 0.007853159851301984, kTol);
   EXPECT_NEAR(fk[0][1], 0.0060408921933054775, kTol);
   EXPECT_NEAR(fk[0][2], 0.0060408921933054775, kTol);
@@ -72,13 +75,19 @@ TEST(Kinematics, FkMatrixMatchesCasadi)
   EXPECT_NEAR(fk[2][5], -0.007299145171168943, kTol);
   EXPECT_NEAR(fk[2][6], -0.007299145171168943, kTol);
   EXPECT_NEAR(fk[2][7], -0.015137036771647827, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 0.0, kTol);
     EXPECT_NEAR(rates[1], 0.0, kTol);
     EXPECT_NEAR(rates[2], 0.0, kTol);
@@ -89,7 +98,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], 0.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({1.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      1.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 20.000000000007, kTol);
     EXPECT_NEAR(rates[1], 15.38461538461124, kTol);
     EXPECT_NEAR(rates[2], 15.38461538461124, kTol);
@@ -100,7 +113,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], -20.000000000007, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.8, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.8,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], -16.0000000000056, kTol);
     EXPECT_NEAR(rates[1], -12.307692307688994, kTol);
     EXPECT_NEAR(rates[2], 12.307692307688994, kTol);
@@ -111,7 +128,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], 16.0000000000056, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 1.2});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      1.2,
+    });
     EXPECT_NEAR(rates[0], -16.080000000005626, kTol);
     EXPECT_NEAR(rates[1], -7.753846153844065, kTol);
     EXPECT_NEAR(rates[2], -7.753846153844065, kTol);
@@ -122,7 +143,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], -16.080000000005626, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.5, 0.0, 0.6});
+    const auto rates = c.wheel_rates({
+      -0.5,
+      0.0,
+      0.6,
+    });
     EXPECT_NEAR(rates[0], -18.040000000006312, kTol);
     EXPECT_NEAR(rates[1], -11.569230769227653, kTol);
     EXPECT_NEAR(rates[2], -11.569230769227653, kTol);
@@ -133,8 +158,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], 1.9600000000006865, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.5240707458162173, 0.07076676047352293, -0.3121076002846098});
+    const auto rates = c.wheel_rates({
+      -0.5240707458162173,
+      0.07076676047352293,
+      -0.3121076002846098,
+    });
     EXPECT_NEAR(rates[0], -7.714508281983731, kTol);
     EXPECT_NEAR(rates[1], -7.134650987231988, kTol);
     EXPECT_NEAR(rates[2], -4.957212203431869, kTol);
@@ -145,8 +173,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], 16.0789919696142, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.20784007719238895, 0.20115248657288642, -1.0427307378244486});
+    const auto rates = c.wheel_rates({
+      0.20784007719238895,
+      0.20115248657288642,
+      -1.0427307378244486,
+    });
     EXPECT_NEAR(rates[0], 14.1063436992426, kTol);
     EXPECT_NEAR(rates[1], 6.840530777010017, kTol);
     EXPECT_NEAR(rates[2], 13.029838056174086, kTol);
@@ -157,7 +188,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], 13.838840074462404, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.9736640168902517, 0.539950531354336, -0.5775503656127816});
+    const auto rates = c.wheel_rates({
+      -0.9736640168902517,
+      0.539950531354336,
+      -0.5775503656127816,
+    });
     EXPECT_NEAR(rates[0], -22.533116065688368, kTol);
     EXPECT_NEAR(rates[1], -19.554513764413493, kTol);
     EXPECT_NEAR(rates[2], -2.94065126120763, kTol);
@@ -168,8 +203,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], 38.01146586411633, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.5313380779066073, 0.7930317368167406, -0.07136758194612502});
+    const auto rates = c.wheel_rates({
+      -0.5313380779066073,
+      0.7930317368167406,
+      -0.07136758194612502,
+    });
     EXPECT_NEAR(rates[0], -25.531070696397816, kTol);
     EXPECT_NEAR(rates[1], -19.913775850855796, kTol);
     EXPECT_NEAR(rates[2], 4.487200666575803, kTol);
@@ -180,8 +218,11 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[7], 27.44372189255464, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.6729229025487775, -0.03783486608106412, 0.3337635373059886});
+    const auto rates = c.wheel_rates({
+      0.6729229025487775,
+      -0.03783486608106412,
+      0.3337635373059886,
+    });
     EXPECT_NEAR(rates[0], 9.742723972699995, kTol);
     EXPECT_NEAR(rates[1], 8.778108968633427, kTol);
     EXPECT_NEAR(rates[2], 7.613959243062537, kTol);
@@ -191,99 +232,209 @@ TEST(Kinematics, TwistToWheelRatesVectors)
     EXPECT_NEAR(rates[6], -13.09136083535581, kTol);
     EXPECT_NEAR(rates[7], -18.68758677250362, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, WheelRatesToTwistVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const core::Twist t = c.base_twist({{1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.007853159851301984, kTol);
     EXPECT_NEAR(t.vy, -0.007853159851301984, kTol);
     EXPECT_NEAR(t.wz, -0.015137036771647827, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0060408921933054775, kTol);
     EXPECT_NEAR(t.vy, -0.0060408921933054775, kTol);
     EXPECT_NEAR(t.wz, -0.007299145171168943, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0060408921933054775, kTol);
     EXPECT_NEAR(t.vy, 0.0060408921933054775, kTol);
     EXPECT_NEAR(t.wz, -0.007299145171168943, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.007853159851301984, kTol);
     EXPECT_NEAR(t.vy, 0.007853159851301984, kTol);
     EXPECT_NEAR(t.wz, -0.015137036771647827, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, -0.007853159851301984, kTol);
     EXPECT_NEAR(t.vy, -0.007853159851301984, kTol);
     EXPECT_NEAR(t.wz, -0.015137036771647827, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, -0.0060408921933054775, kTol);
     EXPECT_NEAR(t.vy, -0.0060408921933054775, kTol);
     EXPECT_NEAR(t.wz, -0.007299145171168943, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, -0.0060408921933054775, kTol);
     EXPECT_NEAR(t.vy, 0.0060408921933054775, kTol);
     EXPECT_NEAR(t.wz, -0.007299145171168943, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+    }});
     EXPECT_NEAR(t.vx, -0.007853159851301984, kTol);
     EXPECT_NEAR(t.vy, 0.007853159851301984, kTol);
     EXPECT_NEAR(t.wz, -0.015137036771647827, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{20.000000000007, 15.38461538461124, 15.38461538461124, 20.000000000007, -20.000000000007,
-        -15.38461538461124, -15.38461538461124, -20.000000000007}});
+    const core::Twist t = c.base_twist({{
+      20.000000000007,
+      15.38461538461124,
+      15.38461538461124,
+      20.000000000007,
+      -20.000000000007,
+      -15.38461538461124,
+      -15.38461538461124,
+      -20.000000000007,
+    }});
     EXPECT_NEAR(t.vx, 1.0, kTol);
     EXPECT_NEAR(t.vy, 2.7755575615628914e-17, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-16.0000000000056, -12.307692307688994, 12.307692307688994, 16.0000000000056,
-        -16.0000000000056, -12.307692307688994, 12.307692307688994, 16.0000000000056}});
+    const core::Twist t = c.base_twist({{
+      -16.0000000000056,
+      -12.307692307688994,
+      12.307692307688994,
+      16.0000000000056,
+      -16.0000000000056,
+      -12.307692307688994,
+      12.307692307688994,
+      16.0000000000056,
+    }});
     EXPECT_NEAR(t.vx, 2.7755575615628914e-17, kTol);
     EXPECT_NEAR(t.vy, 0.8000000000000002, kTol);
     EXPECT_NEAR(t.wz, 2.7755575615628914e-17, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-16.080000000005626, -7.753846153844065, -7.753846153844065, -16.080000000005626,
-        -16.080000000005626, -7.753846153844065, -7.753846153844065, -16.080000000005626}});
+    const core::Twist t = c.base_twist({{
+      -16.080000000005626,
+      -7.753846153844065,
+      -7.753846153844065,
+      -16.080000000005626,
+      -16.080000000005626,
+      -7.753846153844065,
+      -7.753846153844065,
+      -16.080000000005626,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 1.2, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-18.040000000006312, -11.569230769227653, -11.569230769227653, -18.040000000006312,
-        1.9600000000006865, 3.815384615383588, 3.815384615383588, 1.9600000000006865}});
+    const core::Twist t = c.base_twist({{
+      -18.040000000006312,
+      -11.569230769227653,
+      -11.569230769227653,
+      -18.040000000006312,
+      1.9600000000006865,
+      3.815384615383588,
+      3.815384615383588,
+      1.9600000000006865,
+    }});
     EXPECT_NEAR(t.vx, -0.5, kTol);
     EXPECT_NEAR(t.vy, -2.949029909160572e-17, kTol);
     EXPECT_NEAR(t.wz, 0.6000000000000001, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-7.714508281983731, -7.134650987231988, -4.957212203431869, -4.883837863041824,
-        13.248321550672296, 8.99060273018574, 11.168041513985859, 16.0789919696142}});
+    const core::Twist t = c.base_twist({{
+      -7.714508281983731,
+      -7.134650987231988,
+      -4.957212203431869,
+      -4.883837863041824,
+      13.248321550672296,
+      8.99060273018574,
+      11.168041513985859,
+      16.0789919696142,
+    }});
     EXPECT_NEAR(t.vx, -0.5240707458162174, kTol);
     EXPECT_NEAR(t.vy, 0.0707667604735229, kTol);
     EXPECT_NEAR(t.wz, -0.31210760028460993, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, RoundTripIsIdentity)

@@ -18,6 +18,7 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & ik = c.config().kinematics.ik;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(ik[0][0], 20.0, kTol);
   EXPECT_NEAR(ik[0][1], -19.999999999999996, kTol);
   EXPECT_NEAR(ik[0][2], -8.459999999999997, kTol);
@@ -30,12 +31,14 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   EXPECT_NEAR(ik[3][0], -20.0, kTol);
   EXPECT_NEAR(ik[3][1], 19.999999999999996, kTol);
   EXPECT_NEAR(ik[3][2], -8.459999999999997, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & fk = c.config().kinematics.fk;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(fk[0][0], 0.012499999999999999, kTol);
   EXPECT_NEAR(fk[0][1], 0.012499999999999999, kTol);
   EXPECT_NEAR(fk[0][2], -0.012499999999999999, kTol);
@@ -48,147 +51,230 @@ TEST(Kinematics, FkMatrixMatchesCasadi)
   EXPECT_NEAR(fk[2][1], -0.029550827423167853, kTol);
   EXPECT_NEAR(fk[2][2], -0.029550827423167853, kTol);
   EXPECT_NEAR(fk[2][3], -0.029550827423167853, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 0.0, kTol);
     EXPECT_NEAR(rates[1], 0.0, kTol);
     EXPECT_NEAR(rates[2], 0.0, kTol);
     EXPECT_NEAR(rates[3], 0.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({1.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      1.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 20.0, kTol);
     EXPECT_NEAR(rates[1], 20.0, kTol);
     EXPECT_NEAR(rates[2], -20.0, kTol);
     EXPECT_NEAR(rates[3], -20.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.8, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.8,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], -15.999999999999998, kTol);
     EXPECT_NEAR(rates[1], 15.999999999999998, kTol);
     EXPECT_NEAR(rates[2], -15.999999999999998, kTol);
     EXPECT_NEAR(rates[3], 15.999999999999998, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 1.5});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      1.5,
+    });
     EXPECT_NEAR(rates[0], -12.689999999999996, kTol);
     EXPECT_NEAR(rates[1], -12.689999999999996, kTol);
     EXPECT_NEAR(rates[2], -12.689999999999996, kTol);
     EXPECT_NEAR(rates[3], -12.689999999999996, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.5, 0.0, 0.75});
+    const auto rates = c.wheel_rates({
+      -0.5,
+      0.0,
+      0.75,
+    });
     EXPECT_NEAR(rates[0], -16.345, kTol);
     EXPECT_NEAR(rates[1], -16.345, kTol);
     EXPECT_NEAR(rates[2], 3.655000000000002, kTol);
     EXPECT_NEAR(rates[3], 3.655000000000002, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.5240707458162173, 0.07076676047352293, -0.39013450035576236});
+    const auto rates = c.wheel_rates({
+      -0.5240707458162173,
+      0.07076676047352293,
+      -0.39013450035576236,
+    });
     EXPECT_NEAR(rates[0], -8.596212252785055, kTol);
     EXPECT_NEAR(rates[1], -5.765541833844139, kTol);
     EXPECT_NEAR(rates[2], 12.366617579863636, kTol);
     EXPECT_NEAR(rates[3], 15.197287998804551, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.20784007719238895, 0.20115248657288642, -1.3034134222805607});
+    const auto rates = c.wheel_rates({
+      0.20784007719238895,
+      0.20115248657288642,
+      -1.3034134222805607,
+    });
     EXPECT_NEAR(rates[0], 11.16062936488359, kTol);
     EXPECT_NEAR(rates[1], 19.206728827799047, kTol);
     EXPECT_NEAR(rates[2], 2.847026277188034, kTol);
     EXPECT_NEAR(rates[3], 10.893125740103489, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.9736640168902517, 0.539950531354336, -0.7219379570159771});
+    const auto rates = c.wheel_rates({
+      -0.9736640168902517,
+      0.539950531354336,
+      -0.7219379570159771,
+    });
     EXPECT_NEAR(rates[0], -24.16469584853659, kTol);
     EXPECT_NEAR(rates[1], -2.566674594363154, kTol);
     EXPECT_NEAR(rates[2], 14.781864827073484, kTol);
     EXPECT_NEAR(rates[3], 36.379886081246916, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.5313380779066073, 0.7930317368167406, -0.08920947743265617});
+    const auto rates = c.wheel_rates({
+      -0.5313380779066073,
+      0.7930317368167406,
+      -0.08920947743265617,
+    });
     EXPECT_NEAR(rates[0], -25.732684115386682, kTol);
     EXPECT_NEAR(rates[1], 5.9885853572829335, kTol);
     EXPECT_NEAR(rates[2], -4.479160999122391, kTol);
     EXPECT_NEAR(rates[3], 27.242108473547226, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.6729229025487775, -0.03783486608106412, 0.4172044216324857});
+    const auto rates = c.wheel_rates({
+      0.6729229025487775,
+      -0.03783486608106412,
+      0.4172044216324857,
+    });
     EXPECT_NEAR(rates[0], 10.685605965586005, kTol);
     EXPECT_NEAR(rates[1], 9.172211322343442, kTol);
     EXPECT_NEAR(rates[2], -16.231310136365096, kTol);
     EXPECT_NEAR(rates[3], -17.74470477960766, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, WheelRatesToTwistVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const core::Twist t = c.base_twist({{1.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.012499999999999999, kTol);
     EXPECT_NEAR(t.vy, -0.0125, kTol);
     EXPECT_NEAR(t.wz, -0.029550827423167853, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 1.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.012499999999999999, kTol);
     EXPECT_NEAR(t.vy, 0.0125, kTol);
     EXPECT_NEAR(t.wz, -0.029550827423167853, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 1.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, -0.012499999999999999, kTol);
     EXPECT_NEAR(t.vy, -0.0125, kTol);
     EXPECT_NEAR(t.wz, -0.029550827423167853, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 1.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+    }});
     EXPECT_NEAR(t.vx, -0.012499999999999999, kTol);
     EXPECT_NEAR(t.vy, 0.0125, kTol);
     EXPECT_NEAR(t.wz, -0.029550827423167853, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{20.0, 20.0, -20.0, -20.0}});
+    const core::Twist t = c.base_twist({{
+      20.0,
+      20.0,
+      -20.0,
+      -20.0,
+    }});
     EXPECT_NEAR(t.vx, 0.9999999999999999, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-15.999999999999998, 15.999999999999998, -15.999999999999998, 15.999999999999998}});
+    const core::Twist t = c.base_twist({{
+      -15.999999999999998,
+      15.999999999999998,
+      -15.999999999999998,
+      15.999999999999998,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.7999999999999999, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-12.689999999999996, -12.689999999999996, -12.689999999999996, -12.689999999999996}});
+    const core::Twist t = c.base_twist({{
+      -12.689999999999996,
+      -12.689999999999996,
+      -12.689999999999996,
+      -12.689999999999996,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 1.4999999999999998, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{-16.345, -16.345, 3.655000000000002, 3.655000000000002}});
+    const core::Twist t = c.base_twist({{
+      -16.345,
+      -16.345,
+      3.655000000000002,
+      3.655000000000002,
+    }});
     EXPECT_NEAR(t.vx, -0.5, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.7499999999999999, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-8.596212252785055, -5.765541833844139, 12.366617579863636, 15.197287998804551}});
+    const core::Twist t = c.base_twist({{
+      -8.596212252785055,
+      -5.765541833844139,
+      12.366617579863636,
+      15.197287998804551,
+    }});
     EXPECT_NEAR(t.vx, -0.5240707458162173, kTol);
     EXPECT_NEAR(t.vy, 0.07076676047352287, kTol);
     EXPECT_NEAR(t.wz, -0.39013450035576225, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, RoundTripIsIdentity)

@@ -18,6 +18,7 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & ik = c.config().kinematics.ik;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(ik[0][0], -20.0, kTol);
   EXPECT_NEAR(ik[0][1], 20.0, kTol);
   EXPECT_NEAR(ik[0][2], 8.80086773916, kTol);
@@ -30,12 +31,14 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   EXPECT_NEAR(ik[3][0], 20.0, kTol);
   EXPECT_NEAR(ik[3][1], -20.0, kTol);
   EXPECT_NEAR(ik[3][2], 8.80086773916, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & fk = c.config().kinematics.fk;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(fk[0][0], -0.0125, kTol);
   EXPECT_NEAR(fk[0][1], -0.0125, kTol);
   EXPECT_NEAR(fk[0][2], 0.0125, kTol);
@@ -48,147 +51,230 @@ TEST(Kinematics, FkMatrixMatchesCasadi)
   EXPECT_NEAR(fk[2][1], 0.0284062898579, kTol);
   EXPECT_NEAR(fk[2][2], 0.0284062898579, kTol);
   EXPECT_NEAR(fk[2][3], 0.0284062898579, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 0.0, kTol);
     EXPECT_NEAR(rates[1], 0.0, kTol);
     EXPECT_NEAR(rates[2], 0.0, kTol);
     EXPECT_NEAR(rates[3], 0.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.5, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.5,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], -10.0, kTol);
     EXPECT_NEAR(rates[1], -10.0, kTol);
     EXPECT_NEAR(rates[2], 10.0, kTol);
     EXPECT_NEAR(rates[3], 10.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.5, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.5,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 10.0, kTol);
     EXPECT_NEAR(rates[1], -10.0, kTol);
     EXPECT_NEAR(rates[2], 10.0, kTol);
     EXPECT_NEAR(rates[3], -10.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 1.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      1.0,
+    });
     EXPECT_NEAR(rates[0], 8.80086773916, kTol);
     EXPECT_NEAR(rates[1], 8.80086773916, kTol);
     EXPECT_NEAR(rates[2], 8.80086773916, kTol);
     EXPECT_NEAR(rates[3], 8.80086773916, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.25, 0.0, 0.5});
+    const auto rates = c.wheel_rates({
+      -0.25,
+      0.0,
+      0.5,
+    });
     EXPECT_NEAR(rates[0], 9.400433869579999, kTol);
     EXPECT_NEAR(rates[1], 9.400433869579999, kTol);
     EXPECT_NEAR(rates[2], -0.5995661304200004, kTol);
     EXPECT_NEAR(rates[3], -0.5995661304200004, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.26203537290810863, 0.04422922529595186, -0.2600896669038415});
+    const auto rates = c.wheel_rates({
+      -0.26203537290810863,
+      0.04422922529595186,
+      -0.2600896669038415,
+    });
     EXPECT_NEAR(rates[0], 3.8362772053383214, kTol);
     EXPECT_NEAR(rates[1], 2.067108193500246, kTol);
     EXPECT_NEAR(rates[2], -6.645137710986024, kTol);
     EXPECT_NEAR(rates[3], -8.414306722824099, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.10392003859619448, 0.12572030410805402, -0.8689422815203738});
+    const auto rates = c.wheel_rates({
+      0.10392003859619448,
+      0.12572030410805402,
+      -0.8689422815203738,
+    });
     EXPECT_NEAR(rates[0], -7.2114407823875535, kTol);
     EXPECT_NEAR(rates[1], -12.240252946709713, kTol);
     EXPECT_NEAR(rates[2], -3.0546392385397745, kTol);
     EXPECT_NEAR(rates[3], -8.083451402861934, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.48683200844512586, 0.33746908209646, -0.4812919713439847});
+    const auto rates = c.wheel_rates({
+      -0.48683200844512586,
+      0.33746908209646,
+      -0.4812919713439847,
+    });
     EXPECT_NEAR(rates[0], 12.250234827113722, kTol);
     EXPECT_NEAR(rates[1], -1.2485284567446753, kTol);
     EXPECT_NEAR(rates[2], -7.223045510691313, kTol);
     EXPECT_NEAR(rates[3], -20.72180879454971, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({-0.2656690389533036, 0.4956448355104628, -0.05947298495510411});
+    const auto rates = c.wheel_rates({
+      -0.2656690389533036,
+      0.4956448355104628,
+      -0.05947298495510411,
+    });
     EXPECT_NEAR(rates[0], 14.702863614632406, kTol);
     EXPECT_NEAR(rates[1], -5.122929805786108, kTol);
     EXPECT_NEAR(rates[2], 4.07610205650026, kTol);
     EXPECT_NEAR(rates[3], -15.749691363918252, kTol);
   }
   {
-    const auto rates =
-      c.wheel_rates({0.33646145127438876, -0.02364679130066505, 0.2781362810883239});
+    const auto rates = c.wheel_rates({
+      0.33646145127438876,
+      -0.02364679130066505,
+      0.2781362810883239,
+    });
     EXPECT_NEAR(rates[0], -4.754324228180909, kTol);
     EXPECT_NEAR(rates[1], -3.8084525761543073, kTol);
     EXPECT_NEAR(rates[2], 8.704133822794642, kTol);
     EXPECT_NEAR(rates[3], 9.650005474821244, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, WheelRatesToTwistVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const core::Twist t = c.base_twist({{1.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, -0.0125, kTol);
     EXPECT_NEAR(t.vy, 0.0125, kTol);
     EXPECT_NEAR(t.wz, 0.0284062898579, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 1.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, -0.0125, kTol);
     EXPECT_NEAR(t.vy, -0.0125, kTol);
     EXPECT_NEAR(t.wz, 0.0284062898579, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 1.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
     EXPECT_NEAR(t.vy, 0.0125, kTol);
     EXPECT_NEAR(t.wz, 0.0284062898579, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 1.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
     EXPECT_NEAR(t.vy, -0.0125, kTol);
     EXPECT_NEAR(t.wz, 0.0284062898579, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{-10.0, -10.0, 10.0, 10.0}});
+    const core::Twist t = c.base_twist({{
+      -10.0,
+      -10.0,
+      10.0,
+      10.0,
+    }});
     EXPECT_NEAR(t.vx, 0.5, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{10.0, -10.0, 10.0, -10.0}});
+    const core::Twist t = c.base_twist({{
+      10.0,
+      -10.0,
+      10.0,
+      -10.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.5, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t =
-      c.base_twist({{8.80086773916, 8.80086773916, 8.80086773916, 8.80086773916}});
+    const core::Twist t = c.base_twist({{
+      8.80086773916,
+      8.80086773916,
+      8.80086773916,
+      8.80086773916,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.9999999999984799, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{9.400433869579999, 9.400433869579999, -0.5995661304200004, -0.5995661304200004}});
+    const core::Twist t = c.base_twist({{
+      9.400433869579999,
+      9.400433869579999,
+      -0.5995661304200004,
+      -0.5995661304200004,
+    }});
     EXPECT_NEAR(t.vx, -0.24999999999999997, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.49999999999923983, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{3.8362772053383214, 2.067108193500246, -6.645137710986024, -8.414306722824099}});
+    const core::Twist t = c.base_twist({{
+      3.8362772053383214,
+      2.067108193500246,
+      -6.645137710986024,
+      -8.414306722824099,
+    }});
     EXPECT_NEAR(t.vx, -0.26203537290810863, kTol);
     EXPECT_NEAR(t.vy, 0.044229225295951885, kTol);
     EXPECT_NEAR(t.wz, -0.26008966690344615, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, RoundTripIsIdentity)

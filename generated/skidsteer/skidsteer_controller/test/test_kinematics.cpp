@@ -18,6 +18,7 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & ik = c.config().kinematics.ik;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(ik[0][0], 20.0, kTol);
   EXPECT_NEAR(ik[0][1], 0.0, kTol);
   EXPECT_NEAR(ik[0][2], -3.4999999999999996, kTol);
@@ -30,12 +31,14 @@ TEST(Kinematics, IkMatrixMatchesCasadi)
   EXPECT_NEAR(ik[3][0], 20.0, kTol);
   EXPECT_NEAR(ik[3][1], 0.0, kTol);
   EXPECT_NEAR(ik[3][2], 3.4999999999999996, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, FkMatrixMatchesCasadi)
 {
   const core::Core c;
   const auto & fk = c.config().kinematics.fk;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   EXPECT_NEAR(fk[0][0], 0.0125, kTol);
   EXPECT_NEAR(fk[0][1], 0.0125, kTol);
   EXPECT_NEAR(fk[0][2], 0.0125, kTol);
@@ -48,142 +51,230 @@ TEST(Kinematics, FkMatrixMatchesCasadi)
   EXPECT_NEAR(fk[2][1], -0.07142857142857144, kTol);
   EXPECT_NEAR(fk[2][2], 0.07142857142857144, kTol);
   EXPECT_NEAR(fk[2][3], 0.07142857142857144, kTol);
+  // clang-format on
 }
 
 TEST(Kinematics, TwistToWheelRatesVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 0.0, kTol);
     EXPECT_NEAR(rates[1], 0.0, kTol);
     EXPECT_NEAR(rates[2], 0.0, kTol);
     EXPECT_NEAR(rates[3], 0.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({1.2, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      1.2,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 24.0, kTol);
     EXPECT_NEAR(rates[1], 24.0, kTol);
     EXPECT_NEAR(rates[2], 24.0, kTol);
     EXPECT_NEAR(rates[3], 24.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 0.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      0.0,
+    });
     EXPECT_NEAR(rates[0], 0.0, kTol);
     EXPECT_NEAR(rates[1], 0.0, kTol);
     EXPECT_NEAR(rates[2], 0.0, kTol);
     EXPECT_NEAR(rates[3], 0.0, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.0, 0.0, 2.0});
+    const auto rates = c.wheel_rates({
+      0.0,
+      0.0,
+      2.0,
+    });
     EXPECT_NEAR(rates[0], -6.999999999999999, kTol);
     EXPECT_NEAR(rates[1], -6.999999999999999, kTol);
     EXPECT_NEAR(rates[2], 6.999999999999999, kTol);
     EXPECT_NEAR(rates[3], 6.999999999999999, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.6, 0.0, 1.0});
+    const auto rates = c.wheel_rates({
+      -0.6,
+      0.0,
+      1.0,
+    });
     EXPECT_NEAR(rates[0], -15.5, kTol);
     EXPECT_NEAR(rates[1], -15.5, kTol);
     EXPECT_NEAR(rates[2], -8.5, kTol);
     EXPECT_NEAR(rates[3], -8.5, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.6288848949794607, 0.0, -0.520179333807683});
+    const auto rates = c.wheel_rates({
+      -0.6288848949794607,
+      0.0,
+      -0.520179333807683,
+    });
     EXPECT_NEAR(rates[0], -10.757070231262322, kTol);
     EXPECT_NEAR(rates[1], -10.757070231262322, kTol);
     EXPECT_NEAR(rates[2], -14.398325567916103, kTol);
     EXPECT_NEAR(rates[3], -14.398325567916103, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.24940809263086683, 0.0, -1.7378845630407476});
+    const auto rates = c.wheel_rates({
+      0.24940809263086683,
+      0.0,
+      -1.7378845630407476,
+    });
     EXPECT_NEAR(rates[0], 11.070757823259953, kTol);
     EXPECT_NEAR(rates[1], 11.070757823259953, kTol);
     EXPECT_NEAR(rates[2], -1.094434118025279, kTol);
     EXPECT_NEAR(rates[3], -1.094434118025279, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-1.168396820268302, 0.0, -0.9625839426879694});
+    const auto rates = c.wheel_rates({
+      -1.168396820268302,
+      0.0,
+      -0.9625839426879694,
+    });
     EXPECT_NEAR(rates[0], -19.998892605958144, kTol);
     EXPECT_NEAR(rates[1], -19.998892605958144, kTol);
     EXPECT_NEAR(rates[2], -26.736980204773932, kTol);
     EXPECT_NEAR(rates[3], -26.736980204773932, kTol);
   }
   {
-    const auto rates = c.wheel_rates({-0.6376056934879287, 0.0, -0.11894596991020823});
+    const auto rates = c.wheel_rates({
+      -0.6376056934879287,
+      0.0,
+      -0.11894596991020823,
+    });
     EXPECT_NEAR(rates[0], -12.335802975072845, kTol);
     EXPECT_NEAR(rates[1], -12.335802975072845, kTol);
     EXPECT_NEAR(rates[2], -13.168424764444303, kTol);
     EXPECT_NEAR(rates[3], -13.168424764444303, kTol);
   }
   {
-    const auto rates = c.wheel_rates({0.8075074830585331, 0.0, 0.5562725621766478});
+    const auto rates = c.wheel_rates({
+      0.8075074830585331,
+      0.0,
+      0.5562725621766478,
+    });
     EXPECT_NEAR(rates[0], 14.203195693552395, kTol);
     EXPECT_NEAR(rates[1], 14.203195693552395, kTol);
     EXPECT_NEAR(rates[2], 18.09710362878893, kTol);
     EXPECT_NEAR(rates[3], 18.09710362878893, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, WheelRatesToTwistVectors)
 {
   const core::Core c;
+  // clang-format off: this robot's numbers (laid out by mulinex-gen)
   {
-    const core::Twist t = c.base_twist({{1.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      1.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, -0.07142857142857144, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 1.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      1.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, -0.07142857142857144, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 1.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      1.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.07142857142857144, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 1.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      1.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0125, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.07142857142857144, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{24.0, 24.0, 24.0, 24.0}});
+    const core::Twist t = c.base_twist({{
+      24.0,
+      24.0,
+      24.0,
+      24.0,
+    }});
     EXPECT_NEAR(t.vx, 1.2000000000000002, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{0.0, 0.0, 0.0, 0.0}});
+    const core::Twist t = c.base_twist({{
+      0.0,
+      0.0,
+      0.0,
+      0.0,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 0.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-6.999999999999999, -6.999999999999999, 6.999999999999999, 6.999999999999999}});
+    const core::Twist t = c.base_twist({{
+      -6.999999999999999,
+      -6.999999999999999,
+      6.999999999999999,
+      6.999999999999999,
+    }});
     EXPECT_NEAR(t.vx, 0.0, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 2.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist({{-15.5, -15.5, -8.5, -8.5}});
+    const core::Twist t = c.base_twist({{
+      -15.5,
+      -15.5,
+      -8.5,
+      -8.5,
+    }});
     EXPECT_NEAR(t.vx, -0.6000000000000001, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, 1.0, kTol);
   }
   {
-    const core::Twist t = c.base_twist(
-      {{-10.757070231262322, -10.757070231262322, -14.398325567916103, -14.398325567916103}});
+    const core::Twist t = c.base_twist({{
+      -10.757070231262322,
+      -10.757070231262322,
+      -14.398325567916103,
+      -14.398325567916103,
+    }});
     EXPECT_NEAR(t.vx, -0.6288848949794607, kTol);
     EXPECT_NEAR(t.vy, 0.0, kTol);
     EXPECT_NEAR(t.wz, -0.520179333807683, kTol);
   }
+  // clang-format on
 }
 
 TEST(Kinematics, RoundTripIsIdentity)
