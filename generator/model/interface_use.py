@@ -28,6 +28,7 @@ not from this table: none of the rows that a feature can switch off has a resolu
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 
 from generator.model import endpoints, hardware
 from generator.model.features import Features, features
@@ -116,8 +117,10 @@ USES: tuple[Use, ...] = (
 )
 
 
+@cache
 def use(kind: str, command: bool, interface: str, wheel: bool) -> Use:
-    """The row of an interface of the sets; every interface a set lists has exactly one."""
+    """The row of an interface of the sets; every interface a set lists has exactly one
+    (USES is constant: each answer is looked up once per process)."""
     rows = [u for u in USES if u.applies(kind, command, interface, wheel)]
     assert len(rows) == 1, (kind, command, interface, wheel, rows)
     return rows[0]

@@ -110,12 +110,13 @@ _REGION = re.compile(r"^[ \t]*// clang-format off\b[^\n]*\n(.*?)^[ \t]*// clang-
                      re.M | re.S)
 
 
+_OFF = "// clang-format off"
 # A number literal with its sign, not part of a name: `-19.999999999999996`, `1e-05`, `0`.
 _NUMBER = re.compile(r"(?<![\w.])[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?(?![\w.])")
 
 
 def _regions(text: str) -> list[str]:
-    return [m.group(1) for m in _REGION.finditer(text)]
+    return [m.group(1) for m in _REGION.finditer(text)] if _OFF in text else []
 
 
 def collapsed(text: str) -> str:
@@ -129,12 +130,14 @@ def collapsed(text: str) -> str:
         head, tail = m.group(0)[:start], m.group(0)[start + len(body):]
         return head + _NUMBER.sub("1", body) + tail
 
-    return _REGION.sub(collapse, text)
+    return _REGION.sub(collapse, text) if _OFF in text else text
 
 
 def restored(layout: str, original: str) -> str | None:
     """A layout of collapsed(original) with the regions of `original` put back (None when
     clang-format did not leave every region as it was)."""
+    if _OFF not in original:
+        return layout
     ours = collapsed(original)
     if _regions(layout) != _regions(ours):
         return None

@@ -22,6 +22,7 @@ import hashlib
 import json
 import os
 import re
+import secrets
 import shutil
 import stat
 import tempfile
@@ -347,16 +348,29 @@ def atomic_write(path: Path, content: bytes, sync: bool = True) -> None:
 
 
 def _stage(path: Path, content: bytes, sync: bool = False) -> str:
-    """`content` in a temporary file next to `path` (its name is what `_TEMP` matches)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    """`content` in a temporary file next to `path` (its name is what `_TEMP` matches): one
+    exclusive open (mkstemp's name generator and a chmod by path cost more than the write)."""
+    head, name = os.path.split(os.fspath(path))
+    for _ in range(100):
+        tmp = os.path.join(head, f".{name}.{secrets.token_hex(4)}.tmp")
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0),
+                         0o600)
+        except FileExistsError:
+            continue
+        except FileNotFoundError:  # the first file of a new directory
+            os.makedirs(head, exist_ok=True)
+            continue
+        break
+    else:
+        raise FileExistsError(f"no free temporary name next to {path}")
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(content)
             if sync:
                 f.flush()
                 os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
+            os.fchmod(f.fileno(), 0o644)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
@@ -384,6 +398,7 @@ class _Folder:
     paths: dict[str, Path]
     old: dict[str, str]
     inputs: Mapping[str, object] | None
+    new: bool = False  # the folder does not exist: written whole in a temporary sibling
 
 
 def _prepare(out: Path, output: OutputSet) -> _Folder:
@@ -392,7 +407,7 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
     checked: set[str] = set()
     paths = {rel: safe_file(folder, rel, checked) for rel in [*output.files, MANIFEST]}
     if not folder.exists():  # a new folder: nothing in the way (safe_file checked the rest)
-        return _Folder(output.folder, folder, output.files, paths, old, output.inputs)
+        return _Folder(output.folder, folder, output.files, paths, old, output.inputs, True)
     for rel, path in paths.items():
         if path.is_symlink():
             raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
@@ -433,6 +448,7 @@ def write(out: Path, sets: list[OutputSet]) -> Report:
         _prepare(out, output)
     report = Report()
     try:
+        _remove_stale_folders(out, set(folders), report)
         for start in range(0, len(sets), BATCH):
             _write_batch([_prepare(out, s) for s in sets[start:start + BATCH]], report)
     except OSError as exc:
@@ -448,6 +464,7 @@ class _Staged:
     pending: list[tuple[str, Path]]  # (temporary, target)
     manifest: str | None  # the final manifest's temporary file, when it changes
     changed: bool  # something to flush before the renames
+    whole: str | None = None  # a new folder's temporary sibling holding all of it
 
 
 def _write_batch(items: list[_Folder], report: Report) -> None:
@@ -466,11 +483,16 @@ def _write_batch(items: list[_Folder], report: Report) -> None:
         for s in staged:
             _discard([*s.pending, *([(s.manifest, s.item.paths[MANIFEST])]
                                     if s.manifest is not None else [])])
+            if s.whole is not None:
+                shutil.rmtree(s.whole, ignore_errors=True)
         raise
 
 
 def _stage_folder(staged: _Staged, report: Report) -> None:
     item = staged.item
+    if item.new:
+        _stage_new_folder(staged, report)
+        return
     entries = {rel: sha256(content) for rel, content in item.files.items()}
     manifest_path = item.paths[MANIFEST]
     added = {rel: h for rel, h in entries.items() if rel not in item.old}
@@ -494,8 +516,60 @@ def _stage_folder(staged: _Staged, report: Report) -> None:
     staged.changed = bool(added or staged.pending) or staged.manifest is not None
 
 
+def _stage_new_folder(staged: _Staged, report: Report) -> None:
+    """A folder that does not exist yet, whole in a temporary sibling (`.<name>.<8>.tmp`, what
+    `_TEMP` matches) with its final manifest: one rename puts all of it in place (a killed run
+    leaves no folder, only the sibling, which the next run removes), instead of one per file."""
+    item = staged.item
+    parent, name = os.path.split(os.fspath(item.folder))
+    os.makedirs(parent, exist_ok=True)  # --out itself may be new
+    while staged.whole is None:
+        whole = os.path.join(parent, f".{name}.{secrets.token_hex(4)}.tmp")
+        try:
+            os.mkdir(whole)  # the mode of any folder the tool makes (umask)
+        except FileExistsError:
+            continue
+        staged.whole = whole
+    made = {whole}
+    checked: set[str] = set()
+    files = {**item.files,
+             MANIFEST: manifest_bytes({rel: sha256(c) for rel, c in item.files.items()},
+                                      item.inputs)}
+    for rel, content in sorted(files.items()):
+        path = safe_path(whole, rel, checked)
+        head = os.path.dirname(path)
+        if head not in made:
+            os.makedirs(head, exist_ok=True)
+            made.add(head)
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0),
+                     0o600)
+        with os.fdopen(fd, "wb") as f:
+            f.write(content)
+            os.fchmod(f.fileno(), 0o644)
+    report.written.add(item.name, sorted(item.files))
+    report.unchanged.add(item.name, [])
+    staged.changed = True
+
+
+def _remove_stale_folders(out: Path, names: set[str], report: Report) -> None:
+    """The temporary siblings a killed run left of the new folders it was writing."""
+    try:
+        entries = list(os.scandir(out))
+    except (FileNotFoundError, NotADirectoryError):
+        return
+    for entry in sorted(entries, key=lambda e: e.name):
+        m = _TEMP.fullmatch(entry.name)
+        if m and m["name"] in names and entry.is_dir(follow_symlinks=False):
+            shutil.rmtree(entry.path)
+            report.cleaned.append(entry.name)
+
+
 def _commit_folder(staged: _Staged, report: Report) -> None:
     item = staged.item
+    if staged.whole is not None:
+        os.rename(staged.whole, item.folder)  # fails if something appeared there meanwhile
+        staged.whole = None
+        return
     while staged.pending:
         os.replace(*staged.pending[0])
         staged.pending.pop(0)
