@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import gc
 import json
 import multiprocessing
 import os
@@ -171,12 +172,28 @@ def _describe_and_render(targets: list[Path], spool: Path, jobs: int,
     work = functools.partial(_render_one, spool, keep_info)
     if workers > 1 and len(targets) > 1:
         warm()
+        _settle()
         context = multiprocessing.get_context("fork")
         with ProcessPoolExecutor(max_workers=min(workers, len(targets)),
                                  mp_context=context) as pool:
             return list(pool.map(work, targets,
                                  chunksize=max(1, len(targets) // (4 * workers))))
-    return [work(t) for t in targets]
+    done = []
+    for i, target in enumerate(targets):
+        done.append(work(target))
+        if i == 0 and len(targets) > 1:
+            _settle()
+    return done
+
+
+def _settle() -> None:
+    """What is loaded once it can describe and render a robot (the stages' modules, CasADi,
+    Pinocchio, the compiled templates: most of the process's objects) stays until the end:
+    moved out of the garbage collector's way, so that its full collections, which a run over
+    many robots triggers again and again, stop walking it (gc.freeze; before a fork, the
+    workers' copies of it also stay shared)."""
+    gc.collect()
+    gc.freeze()
 
 
 def _messages(out: Path | None, package: str, render_it: bool) -> OutputSet:
