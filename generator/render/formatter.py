@@ -105,12 +105,10 @@ def _tokens(text: str) -> bytes:
     return text.encode("utf-8").translate(None, _WHITESPACE).replace(b'""', b"")
 
 
+_OFF = "// clang-format off"
 # A disabled region: its marker lines and what lies between them (whole lines).
 _REGION = re.compile(r"^[ \t]*// clang-format off\b[^\n]*\n(.*?)^[ \t]*// clang-format on\b",
                      re.M | re.S)
-
-
-_OFF = "// clang-format off"
 # A number literal with its sign, not part of a name: `-19.999999999999996`, `1e-05`, `0`.
 _NUMBER = re.compile(r"(?<![\w.])[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?(?![\w.])")
 

@@ -129,8 +129,9 @@ def _robot_name(description: Path) -> str | None:
 
     The name only says which folder's manifest to look at: that manifest must then record
     this very description (its hash) and every other input, so a line that is not the YAML
-    name (a comment's, a block scalar's) can only miss, never pass for another robot. One such
-    line is taken as it is; anything else is parsed as YAML (the C parser, when there is one).
+    name (in a block scalar, say) can only miss, never pass for another robot. A lone plain
+    `name:` line is taken as it is; anything else is parsed as YAML (the C parser, when there
+    is one).
     """
     try:
         text = description.read_bytes()
