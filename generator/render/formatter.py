@@ -131,13 +131,12 @@ def collapsed(text: str) -> str:
     return _REGION.sub(collapse, text) if _OFF in text else text
 
 
-def restored(layout: str, original: str) -> str | None:
-    """A layout of collapsed(original) with the regions of `original` put back (None when
-    clang-format did not leave every region as it was)."""
+def restored(layout: str, original: str, plain: str | None = None) -> str | None:
+    """A layout of `plain` = collapsed(original) with the regions of `original` put back
+    (None when clang-format did not leave every region as it was)."""
     if _OFF not in original:
         return layout
-    ours = collapsed(original)
-    if _regions(layout) != _regions(ours):
+    if _regions(layout) != _regions(collapsed(original) if plain is None else plain):
         return None
     regions = iter(_regions(original))
 
@@ -159,7 +158,7 @@ def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
     for path, key in keys.items():
         layout = _cached(directory, key)
         if layout is not None and only_layout_changed(key, layout):  # an intact entry
-            text = restored(unmasked(layout, plain[path]), targets[path])
+            text = restored(unmasked(layout, plain[path]), targets[path], plain[path])
             if text is not None:
                 done[path] = text
     todo = {p: keys[p] for p in targets if p not in done}
@@ -167,7 +166,7 @@ def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
         layouts = run_clang_format(todo)
         direct = {}
         for path, layout in layouts.items():
-            text = restored(unmasked(layout, plain[path]), targets[path]) \
+            text = restored(unmasked(layout, plain[path]), targets[path], plain[path]) \
                 if only_layout_changed(todo[path], layout) else None
             if text is not None:
                 _remember(directory, todo[path], layout)
