@@ -138,17 +138,27 @@ def set_joint(model: Any, q: np.ndarray, joint: str, value: float) -> None:
 
 
 class _Evaluator:
-    """Pinocchio model + data at one configuration, answering questions in base_link."""
+    """Pinocchio model + data at one configuration, answering questions in base_link.
+
+    One Data serves every configuration: forward kinematics and the frame placements rewrite
+    all of it from q, and making a Data (an allocation per joint and frame) costs more than
+    both."""
 
     def __init__(self, facts: UrdfFacts, base_link: str, posture: Mapping[str, float]) -> None:
         import pinocchio as pin
 
         self.pin = pin
         self.facts = facts
+        self.posture = posture
         self.model = pinocchio_model(facts.kinematic_xml(base_link))
+        self.data = self.model.createData()
         self.base_frame = self.model.getFrameId(base_link, pin.FrameType.BODY)
-        self.q = pin.neutral(self.model)
-        for name, value in posture.items():
+        self.reset()
+
+    def reset(self) -> None:
+        """Back at `posture` (every other joint at its neutral value)."""
+        self.q = self.pin.neutral(self.model)
+        for name, value in self.posture.items():
             self.set(name, value)
         self.update()
 
@@ -156,7 +166,6 @@ class _Evaluator:
         set_joint(self.model, self.q, joint, value)
 
     def update(self) -> None:
-        self.data = self.model.createData()
         self.pin.forwardKinematics(self.model, self.data, self.q)
         self.pin.updateFramePlacements(self.model, self.data)
         self.oMb = self.data.oMf[self.base_frame]
@@ -262,11 +271,18 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],
-                  motors: set[str], meshes: MeshFiles | None = None) -> WheelGeometry:
+                  motors: set[str], meshes: MeshFiles | None = None,
+                  evaluator: _Evaluator | None = None) -> WheelGeometry:
     """Geometry of one wheel joint in `base_link` at `posture`; joints in `motors` are never
     taken for rollers. Primitive shapes (a coaxial cylinder or sphere, roller cylinders)
-    give the radius first; without them the meshes of the wheel and its rollers do."""
-    ev = _Evaluator(facts, base_link, posture)
+    give the radius first; without them the meshes of the wheel and its rollers do.
+    `evaluator`: one of the same facts, base link and posture, reset here (the wheels of a
+    robot share it)."""
+    if evaluator is None:
+        ev = _Evaluator(facts, base_link, posture)
+    else:
+        ev = evaluator
+        ev.reset()
     joint = facts.joints[wheel.joint]
     axis = _unit(ev.direction(joint.child, joint.axis))
     origin = ev.point(joint.child, (0.0, 0.0, 0.0))
@@ -372,14 +388,16 @@ def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
     posture = nominal_posture(robot)
     motors = {m.name for m in robot.motors}
     meshes = mesh_files(robot)
-    return [measure_wheel(robot.facts, robot.urdf.base_link, wheel, posture, motors, meshes)
+    ev = _Evaluator(robot.facts, robot.urdf.base_link, posture) if robot.wheels.wheels else None
+    return [measure_wheel(robot.facts, robot.urdf.base_link, wheel, posture, motors, meshes, ev)
             for wheel in robot.wheels.wheels]
 
 
 class SlipProbe:
     """Pinocchio's own velocity of wheel contact material points, on a free-flyer model of the
     robot built once: the base moves with a planar twist (vx, vy, wz in base_link), the wheels
-    at given rates, and each contact point is a frame fixed to its wheel."""
+    at given rates, and each contact point is a frame fixed to its wheel. One Data serves
+    every posture (`at` rewrites it: a state is good until the next `at`)."""
 
     def __init__(self, robot: Robot, wheel_joints: Sequence[str]) -> None:
         import pinocchio as pin
@@ -393,6 +411,7 @@ class SlipProbe:
             jid = self.model.getJointId(joint)
             self.ids.append((jid, self.model.addFrame(pin.Frame(
                 f"{joint}_contact", jid, pin.SE3.Identity(), pin.FrameType.OP_FRAME))))
+        self.data = self.model.createData()
 
     def at(self, posture: Mapping[str, float]) -> tuple[Any, Any, Any]:
         """(q, data after forward kinematics, base_link's placement) at `posture`: the state
@@ -400,7 +419,7 @@ class SlipProbe:
         q = self.pin.neutral(self.model)
         for name, value in posture.items():
             set_joint(self.model, q, name, value)
-        data = self.model.createData()
+        data = self.data
         self.pin.forwardKinematics(self.model, data, q)
         self.pin.updateFramePlacements(self.model, data)
         return q, data, data.oMf[self.base_id]
@@ -421,7 +440,8 @@ class SlipProbe:
         for (jid, fid), contact in zip(self.ids, contacts, strict=True):
             world = base.act(np.asarray(contact, dtype=float))
             self.model.frames[fid].placement = pin.SE3(np.eye(3), data.oMi[jid].actInv(world))
-        data = self.model.createData()
+        # computeFrameJacobian recomputes the placements it reads (along the frame's support
+        # joints, from q) and writes only theirs and the frame's: the state's Data serves
         rows = []  # per wheel: no-slip direction (base frame) times the linear frame Jacobian
         for (_, fid), direction in zip(self.ids, directions, strict=True):
             jac = pin.computeFrameJacobian(self.model, data, q, fid,

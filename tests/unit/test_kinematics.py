@@ -224,3 +224,48 @@ def test_swapped_wheel_positions_are_named(tmp_path: Path) -> None:
     assert errors["wheels.joints.LF"] == (
         "joint RF_WHEEL_JNT touches the ground at (0.235, -0.188) in base_link, which is not "
         "the front left position LF; assign the joints to the right positions")
+
+
+@pytest.mark.parametrize("robot", ["omnicar", "omniquad", "kiwi"])
+def test_wheels_measured_on_one_shared_evaluator_equal_each_measured_alone(robot: str) -> None:
+    # wheel_geometry measures every wheel on one Pinocchio model and Data (reset per wheel);
+    # a wheel turned to put its lowest roller down must not move the next one
+    from generator.kinematics import wheel_geometry as wg
+
+    r = describe(ROBOTS / robot).robot
+    assert r is not None
+    shared = wg.wheel_geometry(r)
+    alone = [wg.measure_wheel(r.facts, r.urdf.base_link, w, r.nominal_posture,
+                              {m.name for m in r.motors}, wg.mesh_files(r))
+             for w in r.wheels.wheels]
+    assert shared == alone
+    ev = wg._Evaluator(r.facts, r.urdf.base_link, r.nominal_posture)
+    backwards = [wg.measure_wheel(r.facts, r.urdf.base_link, w, r.nominal_posture,
+                                  {m.name for m in r.motors}, wg.mesh_files(r), ev)
+                 for w in reversed(r.wheels.wheels)]
+    assert backwards[::-1] == alone
+
+
+def test_slip_probe_reusing_its_data_equals_a_fresh_probe() -> None:
+    # SlipProbe keeps one Pinocchio Data for every posture: errors at a posture after other
+    # postures are bit for bit those of a probe that saw only that posture
+    from generator.kinematics import posture as pk
+    from generator.kinematics.wheel_geometry import SlipProbe
+
+    r = describe(ROBOTS / "omniquad").robot
+    assert r is not None
+    joints = [w.joint for w in r.wheels.wheels]
+    postures = pk.random_postures(r, 3, seed=7)
+    contacts = [(0.2 * (i + 1), 0.1 * (-1) ** i, -0.3) for i in range(len(joints))]
+    directions = [(0.6, 0.8, 0.0)] * len(joints)
+    motions = [((0.3, -0.2, 0.5), [1.0 + i for i in range(len(joints))])]
+    shared = SlipProbe(r, joints)
+    for posture in postures:
+        state = shared.at(posture)
+        reused = (shared.errors(state, contacts, directions, motions),
+                  [f.homogeneous.tolist() for f in shared.wheel_frames(state)])
+        fresh = SlipProbe(r, joints)
+        state = fresh.at(posture)
+        alone = (fresh.errors(state, contacts, directions, motions),
+                 [f.homogeneous.tolist() for f in fresh.wheel_frames(state)])
+        assert reused == alone
