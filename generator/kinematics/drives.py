@@ -538,8 +538,40 @@ def least_squares(ik: ca.SX, columns: Sequence[int]) -> tuple[ca.SX, ca.SX, ca.S
     return fk, n, det
 
 
+FIXED_FUNCTIONS = 64  # the fixed functions kept (a fleet has a few row structures)
+_fixed: dict[tuple[FixedDrive, tuple[str, ...]], ca.Function] = {}
+
+
+def _row_key(row: WheelRow) -> str | None:
+    """`row` as text that only an equal row has (every float by its exact repr, -0.0 apart
+    from 0.0); None when a field is not a plain number, string or None (a symbol)."""
+    values = tuple(getattr(row, f.name) for f in dataclasses.fields(row))
+    flat = [x for v in values for x in (v if isinstance(v, tuple) else (v,))]
+    if not all(type(x) in (int, float, str, type(None)) for x in flat):
+        return None
+    return repr(values)
+
+
 def fixed_function(drive: FixedDrive, rows: Sequence[WheelRow]) -> ca.Function:
-    """fixed_kinematics(p[runtime]) -> (ik[n x 3], fk[3 x n]) for any number of rows."""
+    """fixed_kinematics(p[runtime]) -> (ik[n x 3], fk[3 x n]) for any number of rows.
+
+    Built once per drive and rows (the rows are structure: signs, positions, a named
+    wheel's own geometry), not per robot: variants of one layout share it, and the
+    controller's code generation takes the same one derive evaluated."""
+    keys = [_row_key(row) for row in rows]
+    if any(k is None for k in keys):
+        return _build_fixed_function(drive, rows)
+    key = (drive, tuple(k for k in keys if k is not None))
+    function = _fixed.pop(key, None)
+    if function is None:
+        function = _build_fixed_function(drive, rows)
+        while len(_fixed) >= FIXED_FUNCTIONS:
+            del _fixed[next(iter(_fixed))]  # the least recently used
+    _fixed[key] = function
+    return function
+
+
+def _build_fixed_function(drive: FixedDrive, rows: Sequence[WheelRow]) -> ca.Function:
     p = ca.SX.sym("p", len(drive.runtime))
     g = drive.symbols({r.member: p[i] for i, r in enumerate(drive.runtime)})
     twist = twist_symbols()

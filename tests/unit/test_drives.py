@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from generator.kinematics import casadi_code
+from generator.kinematics import drives as kinematics_drives
 from generator.kinematics.drives import (
     KINEMATICS,
     Parameters,
@@ -141,3 +142,62 @@ def test_the_compiled_fixed_function_equals_casadi(
     ik, fk = evaluate(kind, rows, params)
     want = np.concatenate([ik.ravel(order="F"), fk.ravel(order="F")])
     assert np.max(np.abs(got - want) / np.maximum(1.0, np.abs(want))) < 1e-14
+
+
+def _roller_rows(dy: float = 0.22) -> tuple[WheelRow, ...]:
+    """Three named wheels with their own contact, rolling direction, radius and roller."""
+    return (WheelRow("L1", "l1", 1, 0, 0, 0, (0.45, dy), (1.0, 0.0), 0.87, (0.7071, -0.7071)),
+            WheelRow("R1", "r1", 1, 0, 0, 0, (0.45, -dy), (1.0, 0.0), 1.13, (0.7071, 0.7071)),
+            WheelRow("B", "b", -1, 0, 0, 0, (-0.4, 0.0), (0.0, 1.0), 1.0, (0.6, 0.8)))
+
+
+ROLLERS = Parameters(0.05, None, None, None, None)
+
+
+def test_the_fixed_function_is_kept_per_drive_and_rows_and_a_hit_equals_a_miss() -> None:
+    kinematics_drives._fixed.clear()
+    kind = kinematics("rollers")
+    miss = fixed_function(kind, _roller_rows())
+    hit = fixed_function(kind, _roller_rows())  # equal rows, other objects
+    assert hit is miss
+    built = kinematics_drives._build_fixed_function(kind, _roller_rows())
+    values = [0.05]
+    assert [np.array(x).tolist() for x in hit(values)] == \
+        [np.array(x).tolist() for x in built(values)]
+    assert casadi_code.emit(hit) == casadi_code.emit(built)  # the controller's code as well
+    # another drive with rows of the same text is another function
+    assert fixed_function(kinematics("omni"), _roller_rows()) is not miss
+
+
+def test_a_changed_number_in_the_rows_is_another_fixed_function() -> None:
+    kinematics_drives._fixed.clear()
+    kind = kinematics("rollers")
+    ik, _ = evaluate(kind, _roller_rows(), ROLLERS)
+    moved, _ = evaluate(kind, _roller_rows(0.22 + 1e-15), ROLLERS)
+    assert fixed_function(kind, _roller_rows(0.22 + 1e-15)) is not fixed_function(
+        kind, _roller_rows())
+    assert moved[0, 2] != ik[0, 2]  # the yaw column sees the contact's y
+    # -0.0 and 0.0 are equal floats but not the same row (a sign of zero can be printed)
+    zero = (WheelRow("L", "l", 1, 0, 1, 0, (0.0, 0.3), (1.0, 0.0)),
+            WheelRow("R", "r", 1, 0, -1, 0, (0.0, -0.3), (1.0, 0.0)))
+    negative = (WheelRow("L", "l", 1, 0, 1, 0, (-0.0, 0.3), (1.0, 0.0)), zero[1])
+    omni = kinematics("omni")
+    assert fixed_function(omni, zero) is not fixed_function(omni, negative)
+
+
+def test_rows_holding_symbols_are_not_kept_and_the_kept_functions_are_bounded() -> None:
+    import casadi as ca
+
+    kinematics_drives._fixed.clear()
+    kind = kinematics("rollers")
+    lx = ca.SX.sym("lx")
+    symbolic = (WheelRow("L1", "l1", 1, 0, 0, 0, (lx, 0.2), (1.0, 0.0)),
+                *_roller_rows()[1:])
+    assert fixed_function(kind, symbolic) is not fixed_function(kind, symbolic)
+    assert kinematics_drives._fixed == {}
+    made = [fixed_function(kind, _roller_rows(0.2 + i * 1e-3))
+            for i in range(kinematics_drives.FIXED_FUNCTIONS + 5)]
+    assert len(kinematics_drives._fixed) == kinematics_drives.FIXED_FUNCTIONS
+    # the five least recently used were dropped (rebuilt when asked again), the others kept
+    assert fixed_function(kind, _roller_rows(0.2 + 5 * 1e-3)) is made[5]
+    assert fixed_function(kind, _roller_rows(0.2 + 4 * 1e-3)) is not made[4]
