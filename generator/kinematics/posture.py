@@ -318,17 +318,17 @@ def prove(robot: Robot, model: PostureModel, postures: Sequence[Mapping[str, flo
     axes from Pinocchio's own forward kinematics, and the velocity of the contact material
     point along the no-slip direction for J's rates (frame Jacobians of a free-flyer model),
     for the three unit twists. Returns the worst errors."""
-    probe = SlipProbe(robot, [f.joint for f in model.frames])
     worst = [0.0, 0.0, 0.0]
     skipped = 0
-    for posture in postures:
-        ev = _evaluate_safe(model, posture)
-        if ev is None:
-            skipped += 1
-            continue
-        at = {**posture, **dict(zip(model.joints, ev.q, strict=True))}
-        errs = _prove_one(probe, model, ev, at)
-        worst = [max(a, b) for a, b in zip(worst, errs, strict=True)]
+    with SlipProbe(robot, [f.joint for f in model.frames]) as probe:
+        for posture in postures:
+            ev = _evaluate_safe(model, posture)
+            if ev is None:
+                skipped += 1
+                continue
+            at = {**posture, **dict(zip(model.joints, ev.q, strict=True))}
+            errs = _prove_one(probe, model, ev, at)
+            worst = [max(a, b) for a, b in zip(worst, errs, strict=True)]
     return Proof(len(postures) - skipped, skipped, *worst)
 
 

@@ -137,6 +137,46 @@ def set_joint(model: Any, q: np.ndarray, joint: str, value: float) -> None:
         q[jmodel.idx_q] = value
 
 
+# --------------------------------------------------------------------------- Pinocchio Data
+
+DATA_KEPT = 4  # Data kept between robots, by model structure
+_free_data: dict[tuple[Any, ...], Any] = {}
+
+
+def _structure(model: Any) -> tuple[Any, ...] | None:
+    """What a Pinocchio Data's layout depends on: sizes, the tree, each joint's type and
+    indices (and the two numbers Data copies, gravity and armature, that no algorithm here
+    reads). None for mimic or composite joints: not shared."""
+    joints = tuple((j.shortname(), j.idx_q, j.idx_v, j.nq, j.nv) for j in model.joints)
+    if any("Mimic" in j[0] or "Composite" in j[0] for j in joints):
+        return None
+    return (model.nq, model.nv, model.njoints, model.nframes, tuple(model.parents), joints,
+            tuple(model.gravity.vector.tolist()), tuple(model.armature.tolist()))
+
+
+def take_data(model: Any) -> tuple[Any, tuple[Any, ...] | None]:
+    """(a Data for `model`, its key for `give_data`). Making a Data costs more than the
+    forward kinematics that use it (its second-order tensors are nv^3: megabytes, page
+    faults), and variants of one robot have models of one structure: a Data given back for
+    a model of the same structure is taken again. It is scratch: forward kinematics, frame
+    placements and frame Jacobians rewrite everything they read from q and the model."""
+    key = _structure(model)
+    data = _free_data.pop(key, None) if key is not None else None
+    if data is None or not model.check(data):
+        data = model.createData()
+    return data, key
+
+
+def give_data(key: tuple[Any, ...] | None, data: Any) -> None:
+    """`data` (from take_data) free for the next model of its structure; nobody may use it."""
+    if key is None:
+        return
+    _free_data.pop(key, None)
+    _free_data[key] = data
+    while len(_free_data) > DATA_KEPT:
+        del _free_data[next(iter(_free_data))]
+
+
 class _Evaluator:
     """Pinocchio model + data at one configuration, answering questions in base_link.
 
@@ -151,9 +191,17 @@ class _Evaluator:
         self.facts = facts
         self.posture = posture
         self.model = pinocchio_model(facts.kinematic_xml(base_link))
-        self.data = self.model.createData()
+        self.data, self._key = take_data(self.model)
         self.base_frame = self.model.getFrameId(base_link, pin.FrameType.BODY)
         self.reset()
+
+    def __enter__(self) -> _Evaluator:
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        """Its Data back for the next robot (the evaluator is not used after this)."""
+        give_data(self._key, self.data)
+        self.data = None
 
     def reset(self) -> None:
         """Back at `posture` (every other joint at its neutral value)."""
@@ -388,16 +436,19 @@ def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
     posture = nominal_posture(robot)
     motors = {m.name for m in robot.motors}
     meshes = mesh_files(robot)
-    ev = _Evaluator(robot.facts, robot.urdf.base_link, posture) if robot.wheels.wheels else None
-    return [measure_wheel(robot.facts, robot.urdf.base_link, wheel, posture, motors, meshes, ev)
-            for wheel in robot.wheels.wheels]
+    if not robot.wheels.wheels:
+        return []
+    with _Evaluator(robot.facts, robot.urdf.base_link, posture) as ev:
+        return [measure_wheel(robot.facts, robot.urdf.base_link, wheel, posture, motors, meshes,
+                              ev) for wheel in robot.wheels.wheels]
 
 
 class SlipProbe:
     """Pinocchio's own velocity of wheel contact material points, on a free-flyer model of the
     robot built once: the base moves with a planar twist (vx, vy, wz in base_link), the wheels
     at given rates, and each contact point is a frame fixed to its wheel. One Data serves
-    every posture (`at` rewrites it: a state is good until the next `at`)."""
+    every posture (`at` rewrites it: a state is good until the next `at`); used as a context
+    manager, the probe gives it back for the next robot (take_data) when done."""
 
     def __init__(self, robot: Robot, wheel_joints: Sequence[str]) -> None:
         import pinocchio as pin
@@ -411,7 +462,14 @@ class SlipProbe:
             jid = self.model.getJointId(joint)
             self.ids.append((jid, self.model.addFrame(pin.Frame(
                 f"{joint}_contact", jid, pin.SE3.Identity(), pin.FrameType.OP_FRAME))))
-        self.data = self.model.createData()
+        self.data, self._key = take_data(self.model)
+
+    def __enter__(self) -> SlipProbe:
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        give_data(self._key, self.data)
+        self.data = None
 
     def at(self, posture: Mapping[str, float]) -> tuple[Any, Any, Any]:
         """(q, data after forward kinematics, base_link's placement) at `posture`: the state
@@ -464,6 +522,6 @@ class SlipProbe:
 def contact_slip(robot: Robot, geometry: list[WheelGeometry], directions: list[Vec3],
                  motions: list[tuple[tuple[float, float, float], list[float]]]) -> list[float]:
     """SlipProbe's errors at the nominal posture, the contacts where `geometry` puts them."""
-    probe = SlipProbe(robot, [g.wheel.joint for g in geometry])
-    return probe.errors(probe.at(nominal_posture(robot)), [g.contact for g in geometry],
-                        directions, motions)
+    with SlipProbe(robot, [g.wheel.joint for g in geometry]) as probe:
+        return probe.errors(probe.at(nominal_posture(robot)), [g.contact for g in geometry],
+                            directions, motions)

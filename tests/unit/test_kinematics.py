@@ -269,3 +269,69 @@ def test_slip_probe_reusing_its_data_equals_a_fresh_probe() -> None:
         alone = (fresh.errors(state, contacts, directions, motions),
                  [f.homogeneous.tolist() for f in fresh.wheel_frames(state)])
         assert reused == alone
+
+
+def _omnicar_scaled(tmp_path: Path, scale: float) -> Path:
+    """omnicar with its wheels moved (the URDF's wheel_x, wheel_y and the declared driveshaft
+    scaled alike): a model of the same structure with other numbers."""
+    import re
+
+    folder = tmp_path / f"omnicar_{scale:g}"
+    shutil.copytree(ROBOTS / "omnicar", folder)
+    xacro = folder / "urdf" / "omnicar.urdf.xacro"
+    text = xacro.read_text()
+    x, y = (float(re.search(rf'name="wheel_{a}" value="([0-9.]+)"', text).group(1)) * scale
+            for a in ("x", "y"))
+    for a, v in (("x", x), ("y", y)):
+        text = re.sub(rf'name="wheel_{a}" value="[0-9.]+"', f'name="wheel_{a}" value="{v}"', text)
+    xacro.write_text(text)
+    desc = folder / "robot.yaml"
+    desc.write_text(re.sub(r"driveshaft: \{[^}]*\}", f"driveshaft: {{x: {x}, y: {y}}}",
+                           desc.read_text()))
+    return folder
+
+
+def test_pinocchio_data_kept_between_robots_gives_what_a_new_one_gives(tmp_path: Path) -> None:
+    # wheel_geometry and the slip probe take a Data made for an earlier model of the same
+    # structure (wheel_geometry.take_data): a hit gives the miss's results bit for bit, and
+    # the other numbers of the model are its own
+    from generator.kinematics import wheel_geometry as wg
+
+    first, second = _omnicar_scaled(tmp_path, 0.9), _omnicar_scaled(tmp_path, 1.1)
+    wg._free_data.clear()
+    alone = describe(second).kinematics  # a miss: no Data of this structure kept
+    assert alone is not None and len(wg._free_data) == 2  # the fixed and the free-flyer one
+    kept = dict(wg._free_data)
+    wg._free_data.clear()
+    before = describe(first).kinematics
+    assert before is not None
+    reused = list(wg._free_data.values())
+    after = describe(second).kinematics  # hits: the Data first's models left
+    assert after is not None
+    assert [id(d) for d in wg._free_data.values()] == [id(d) for d in reused]
+    assert all(id(d) not in map(id, kept.values()) for d in reused)
+    assert after.geometry == alone.geometry and after.checks == alone.checks
+    assert after.ik == alone.ik and after.physical_ik == alone.physical_ik
+    # a changed number changes the output
+    assert before.geometry != after.geometry and before.ik != after.ik
+    assert before.geometry[0].contact[0] == pytest.approx(0.9 / 1.1 * after.geometry[0].contact[0])
+
+
+def test_a_data_goes_only_to_a_model_of_its_structure() -> None:
+    from generator.kinematics import wheel_geometry as wg
+    from generator.source.urdf import pinocchio_model
+
+    wg._free_data.clear()
+    models = []
+    for name in ("omnicar", "omniquad"):
+        r = describe(ROBOTS / name).robot
+        assert r is not None
+        models.append(pinocchio_model(r.facts.kinematic_xml(r.urdf.base_link)))
+    data, key = wg.take_data(models[0])
+    wg.give_data(key, data)
+    other, other_key = wg.take_data(models[1])  # another structure: a Data of its own
+    assert other is not data and other_key != key and models[1].check(other)
+    again, _ = wg.take_data(models[0])
+    assert again is data
+    again_too, _ = wg.take_data(models[0])  # taken: not handed out twice
+    assert again_too is not data
