@@ -331,8 +331,9 @@ def _twists(robot: Robot, n: int, seed: int, disabled: float = 0.0) -> list[Twis
 
 def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
     """matrix @ vector summed left to right in Python floats (reproducible bit for bit)."""
-    return tuple(sum((float(a) * float(b) for a, b in zip(row, vector, strict=True)), 0.0)
-                 for row in matrix)
+    v = [float(b) for b in vector]
+    return tuple(sum([a * b for a, b in zip(row, v, strict=True)], 0.0)
+                 for row in np.asarray(matrix, dtype=float).tolist())
 
 
 def _ik_at(ik: np.ndarray, twist: Twist) -> np.ndarray:

@@ -288,8 +288,11 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
                      origin: np.ndarray, axis: np.ndarray,
                      meshes: MeshFiles | None) -> tuple[Rollers, np.ndarray]:
     """Turn the wheel so that its lowest roller is straight below the axis, then read it."""
+    # each roller's shapes, once (they are the URDF's: turning the wheel does not move them)
+    shapes_of = {r.name: round_shapes(ev.facts, r.child, np.asarray(r.axis)) for r in rollers}
+
     def centre(r: JointFact) -> np.ndarray:
-        shapes = round_shapes(ev.facts, r.child, np.asarray(r.axis))
+        shapes = shapes_of[r.name]
         if shapes:
             return ev.point(shapes[0][0], shapes[0][1].xyz)
         at = ev.point(r.child, (0.0, 0.0, 0.0))
@@ -307,7 +310,7 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
     c = c - float(c @ np.array([0.0, 0.0, 1.0])) * np.array([0.0, 0.0, 1.0])
     radii = []
     for roller in rollers:
-        shapes = round_shapes(ev.facts, roller.child, np.asarray(roller.axis))
+        shapes = shapes_of[roller.name]
         if shapes:
             offset = centre(roller) - origin
             distance = float(np.linalg.norm(offset - float(offset @ axis) * axis))
