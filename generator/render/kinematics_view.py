@@ -5,13 +5,14 @@ parameters, its parameter guards, and the CasADi-generated IK/FK function of the
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import casadi as ca
 
 from generator.kinematics import casadi_code
 from generator.kinematics.derive import Kinematics
-from generator.kinematics.drives import Guard, Sample, fixed_function, kinematics
+from generator.kinematics.drives import Guard, Sample, WheelRow, fixed_function, kinematics
 
 
 @dataclass(frozen=True)
@@ -63,18 +64,39 @@ def drive_params(kin: Kinematics, value: dict[str, str]) -> tuple[DriveParamView
                  for r in kind.runtime[1:])
 
 
+# Views already built, by (drive, every field of every row written out); the oldest goes first
+# beyond _MAX_VIEWS, so a long run of variants keeps a bounded number.
+_VIEWS: dict[tuple[str, str], FixedKinematicsView] = {}
+_MAX_VIEWS = 16
+
+
 def fixed_kinematics_view(kin: Kinematics) -> FixedKinematicsView | None:
+    """The view is a function of the drive and the rows alone (the geometry's runtime
+    parameters are symbols of the function), so variants that differ only in their numbers
+    share one: building and emitting the CasADi function is the view's largest cost. The key
+    is the rows' repr: every field, with -0.0 apart from 0.0 (which `==` would merge)."""
     if kin.params is None:
         return None
-    kind = kinematics(kin.drive)
+    key = (kin.drive, repr(tuple(kin.rows)))
+    view = _VIEWS.get(key)
+    if view is None:
+        view = _fixed_view(kin.drive, kin.rows)
+        if len(_VIEWS) >= _MAX_VIEWS:
+            del _VIEWS[next(iter(_VIEWS))]
+        _VIEWS[key] = view
+    return view
+
+
+def _fixed_view(drive: str, rows: Sequence[WheelRow]) -> FixedKinematicsView:
+    kind = kinematics(drive)
     helpers: list[str] = []
     members = tuple(r.member for r in kind.runtime)
-    function = function_view(fixed_function(kind, kin.rows),
+    function = function_view(fixed_function(kind, rows),
                              f"p[{len(members)}] = ({', '.join(members)})",
                              "ik[kNumWheels x 3], fk[3 x kNumWheels]", helpers)
     return FixedKinematicsView(
         casadi_code.version(), tuple(helpers), function,
         members, kind.guards, any("kPi" in g.condition for g in kind.guards),
-        tuple((r.position, r.joint, "1.0" if r.sign > 0 else "-1.0") for r in kin.rows),
+        tuple((r.position, r.joint, "1.0" if r.sign > 0 else "-1.0") for r in rows),
         kind.refused, kind.accepted,
         kind.unused_in_posture, kind.refusal_test)
