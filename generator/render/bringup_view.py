@@ -7,10 +7,13 @@ have a transform. Also the mock URDF's body, with the root link's inertia moved 
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import lru_cache
 
 from generator.model.distros import DISTROS
 from generator.model.robot import Robot
+from generator.source.urdf_prune import top_level
 
 JOINT_STATE_BROADCASTER = "joint_state_broadcaster"
 JOINT_STATE_BROADCASTER_TYPE = "joint_state_broadcaster/JointStateBroadcaster"
@@ -72,14 +75,63 @@ def move_root_inertia(root: ET.Element, root_link: str) -> str:
     return name
 
 
-def bringup_view(robot: Robot, controller_type: str, root: ET.Element) -> BringupView:
-    """`root` is the mock URDF's <robot> (without <ros2_control>); its root inertia is moved."""
+def as_written(text: str, root: ET.Element) -> dict[ET.Element, str]:
+    """Each top-level element of `root` (just parsed from the canonical URDF `text`) with its
+    own text in `text`; empty where that text cannot be told apart exactly: namespaces (an
+    element alone would be read otherwise), comments, CDATA or a DOCTYPE ("<!"), text between
+    the elements, or cuts that do not fall one per element (urdf_prune.top_level)."""
+    if "xmlns" in text or "<!" in text or (root.text or "").strip() \
+            or any((e.tail or "").strip() for e in root):
+        return {}
+    cut = top_level(text, len(root))
+    if cut is None:
+        return {}
+    # Every tail is whitespace, so each element starts at one of the cuts, and there are as
+    # many cuts as elements: part k is "\n " and element k.
+    return {e: part[2:] for e, part in zip(root, cut.parts, strict=True)}
+
+
+@lru_cache(maxsize=1024)
+def _reindented(element: str) -> str:
+    """One top-level element's canonical text as the mock URDF's body writes it (two spaces
+    a level, inside <robot>): a function of that text alone, so variants share the elements
+    their URDFs have in common (most of them: only the moved parts differ)."""
+    return _written(ET.fromstring(element))
+
+
+def _written(child: ET.Element) -> str:
+    """`child` of <robot> as `ET.indent(root, space="  ")` then `ET.tostring(child)` write it,
+    its tail left out (the same indentation as the whole root's at this level)."""
+    child.tail = None
+    ET.indent(child, space="  ", level=1)
+    return "  " + ET.tostring(child, encoding="unicode")
+
+
+def _body(root: ET.Element, written: Mapping[ET.Element, str]) -> str:
+    """The top-level elements of `root` written as the mock URDF's body; those in `written`
+    (unchanged since parsed, with their canonical text) from that text."""
+    if not written:
+        ET.indent(root, space="  ", level=0)
+        return "\n".join("  " + ET.tostring(child, encoding="unicode").rstrip()
+                         for child in root)
+    return "\n".join(_reindented(written[child]) if child in written else _written(child)
+                     for child in root)
+
+
+def bringup_view(robot: Robot, controller_type: str, root: ET.Element,
+                 written: Mapping[ET.Element, str] | None = None) -> BringupView:
+    """`root` is the mock URDF's <robot> (without <ros2_control>); its root inertia is moved.
+    `written`: the canonical text of each top-level element unchanged since parsed
+    (as_written; the root link is left out here when its inertia moves)."""
     facts = robot.facts
     inertia = move_root_inertia(root, facts.root_link)
+    unchanged = dict(written or {})
+    if inertia:
+        unchanged = {e: text for e, text in unchanged.items()
+                     if not (e.tag == "link" and e.get("name") == facts.root_link)}
     tagged = {m.name for m in robot.motors}
     passive = tuple(name for name, j in facts.joints.items() if j.movable and name not in tagged)
-    ET.indent(root, space="  ", level=0)
-    body = "\n".join("  " + ET.tostring(child, encoding="unicode").rstrip() for child in root)
+    body = _body(root, unchanged)
     return BringupView(
         spawned=(Spawned(JOINT_STATE_BROADCASTER, JOINT_STATE_BROADCASTER_TYPE),
                  Spawned(robot.ros.controller_name, controller_type)),

@@ -23,7 +23,7 @@ from generator.model.features import Features, features
 from generator.model.robot import Robot
 from generator.model.wheel_saturation import wheel_limit
 from generator.render import controller_docs
-from generator.render.bringup_view import BringupView, bringup_view
+from generator.render.bringup_view import BringupView, as_written, bringup_view
 from generator.render.hardware_view import HardwareView, hardware_view
 from generator.render.kinematics_view import (
     DriveParamView,
@@ -498,15 +498,23 @@ def _portable_path(path: str, robot: Robot) -> str:
     return path
 
 
-def _urdf_root(robot: Robot) -> ET.Element:
-    """The robot's URDF without its ros2_control tags, meshes machine independent."""
+def _urdf_root(robot: Robot) -> tuple[ET.Element, dict[ET.Element, str]]:
+    """The robot's URDF without its ros2_control tags, meshes machine independent; and the
+    canonical text of each top-level element left unchanged (bringup_view.as_written)."""
     root = ET.fromstring(robot.facts.xml)
+    written = as_written(robot.facts.xml, root)
     for old in root.findall("ros2_control"):
         root.remove(old)
-    for mesh in root.iter("mesh"):
-        if mesh.get("filename"):
-            mesh.set("filename", _portable_path(mesh.get("filename", ""), robot))
-    return root
+        written.pop(old, None)
+    for child in root:
+        for mesh in child.iter("mesh"):
+            filename = mesh.get("filename")
+            if filename:
+                portable = _portable_path(filename, robot)
+                if portable != filename:
+                    mesh.set("filename", portable)
+                    written.pop(child, None)
+    return root, written
 
 
 def _wheel_rows(robot: Robot, kin: Kinematics) -> tuple[WheelRowView, ...]:
@@ -633,7 +641,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         saturation_case=saturation_case(kin, _wheel_limits(robot))
         if f.twist else None,
         urdf_robot_name=robot.facts.robot_name or robot.name,
-        bringup=bringup_view(robot, naming.plugin_type(robot.name), _urdf_root(robot)),
+        bringup=bringup_view(robot, naming.plugin_type(robot.name), *_urdf_root(robot)),
         topic_rates={key: f"at {human(rate)} Hz" if rate > 0 else "every cycle"
                      for key, rate in robot.publish.rates},
         reference_interfaces=reference_interfaces(f, robot.joints),

@@ -125,16 +125,27 @@ def serialised(root: ET.Element) -> Serialised:
     text or attributes cannot hold a "<"). Text between the elements would shift the cuts:
     then each element is written alone (slower, same text)."""
     text = ET.tostring(root, encoding="unicode")
-    starts = [m.start() for m in _TOP_LEVEL.finditer(text)]
-    end = text.rfind("\n</")
-    if len(starts) == len(root) and starts and end > starts[-1]:
-        parts = tuple(text[a:b] for a, b in zip(starts, [*starts[1:], end], strict=True))
-        return Serialised(text[:starts[0]], parts, text[end:])
+    cut = top_level(text, len(root))
+    if cut is not None:
+        return cut
     shell = ET.tostring(ET.Element(root.tag, root.attrib), encoding="unicode",
                         short_empty_elements=False)
     close = f"</{root.tag}>"
     return Serialised(shell.removesuffix(close) + (root.text or ""),
                       tuple(ET.tostring(e, encoding="unicode") for e in root), close)
+
+
+def top_level(text: str, count: int) -> Serialised | None:
+    """`text` (a <robot> ET.indent(space=" ") and ET.tostring wrote) cut where its `count`
+    top-level elements start, at "\n <" not followed by "/"; None when it holds another number
+    of such places. Each part is then "\n " and one element (its tail is the next part's start)
+    only if no text but whitespace lies between the elements: the caller knows."""
+    starts = [m.start() for m in _TOP_LEVEL.finditer(text)]
+    end = text.rfind("\n</")
+    if len(starts) != count or not starts or end <= starts[-1]:
+        return None
+    parts = tuple(text[a:b] for a, b in zip(starts, [*starts[1:], end], strict=True))
+    return Serialised(text[:starts[0]], parts, text[end:])
 
 
 def kinematic_text(root: ET.Element, dropped: frozenset[str],
