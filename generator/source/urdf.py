@@ -15,11 +15,11 @@ import re
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from generator.base.diagnostics import Diagnostic, Mark, Severity
 from generator.base.errors import MulinexError
@@ -30,6 +30,7 @@ from generator.source.urdf_values import MOVABLE
 from generator.source.urdf_xml import UrdfProblem, UrdfXml
 
 Vec3 = tuple[float, float, float]
+_F = TypeVar("_F")
 
 
 class UrdfParseError(MulinexError):
@@ -225,6 +226,31 @@ def _shapes(link: ET.Element) -> tuple[Shape, ...]:
     return tuple(out)
 
 
+def _link(elem: ET.Element) -> LinkFact:
+    return LinkFact(elem.get("name", ""), _shapes(elem))
+
+
+# The facts of top-level elements by their text (urdf_prune.serialised): a function of that
+# text alone, so a fleet's URDFs share those of the elements they have in common; least
+# recently used first, at most _MAX_FACTS.
+_FACTS: dict[tuple[str, str], Any] = {}
+_MAX_FACTS = 4096
+
+
+def _fact(text: str | None, elem: ET.Element, read: Callable[[ET.Element], _F]) -> _F:
+    """`read(elem)`, kept by `elem`'s text when it is a top-level element (`text` not None)."""
+    if text is None:
+        return read(elem)
+    key = (read.__name__, text)
+    fact = _FACTS.pop(key, None)
+    if fact is None:
+        fact = read(elem)
+        if len(_FACTS) >= _MAX_FACTS:
+            del _FACTS[next(iter(_FACTS))]
+    _FACTS[key] = fact
+    return fact  # type: ignore[no-any-return]
+
+
 def _problem(doc: UrdfXml, elem: ET.Element, message: str) -> UrdfParseError:
     name = elem.get("name")
     path = f"{elem.tag}[{name}]" if name is not None else elem.tag
@@ -263,15 +289,17 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     if root.tag != "robot":
         raise _problem(doc, root, f"the root element is <{root.tag}>, expected <robot>; "
                        "a URDF is a <robot name=...> element")
-    problems = urdf_values.check(doc)
+    # Comments (xacro's banner names the input path) and whitespace are not the model: the
+    # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
+    # One space: each top-level element starts a line at "\n <", where it is cut. Written
+    # before the numbers are checked (the check reads no text) so that each element's text
+    # can key what is known of it.
+    ET.indent(root, space=" ")
+    pieces = urdf_prune.serialised(root)
+    problems = urdf_values.check(doc, pieces.parts)
     if problems:
         raise UrdfParseError(problems)
     marks = {key: doc.mark(elem) for key, elem in urdf_values.elements(doc)}
-    # Comments (xacro's banner names the input path) and whitespace are not the model: the
-    # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
-    # One space: each top-level element starts a line at "\n <", where it is cut.
-    ET.indent(root, space=" ")
-    pieces = urdf_prune.serialised(root)
     canonical = pieces.text
     dropped = urdf_prune.left_out(root)
     kinematic = urdf_prune.kinematic_text(root, dropped, pieces) if dropped else canonical
@@ -283,8 +311,9 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     if refused or model is None:
         raise UrdfParseError(refused or [UrdfProblem(doc.mark(root), "robot", "Pinocchio "
                                                      "cannot load the URDF")])
-    links = {e.get("name", ""): LinkFact(e.get("name", ""), _shapes(e)) for e in root.iter("link")}
-    joints = {j.name: j for j in (_joint(e) for e in root.findall("joint"))}
+    text = dict(zip(root, pieces.parts, strict=True))
+    links = {e.get("name", ""): _fact(text.get(e), e, _link) for e in root.iter("link")}
+    joints = {j.name: j for j in (_fact(text[e], e, _joint) for e in root.findall("joint"))}
     root_link = _single_root(doc, links, joints)
     inertia = any(e.get("name") == root_link and e.find("inertial") is not None
                   for e in root.findall("link"))

@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 import re
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 
 import numpy as np
 
@@ -118,16 +118,35 @@ class _Checker:
             self.numbers(origin, "rpy", f"{path}.origin", (3,))
 
 
-def check(doc: UrdfXml) -> list[UrdfProblem]:
-    """The problems of every number in `doc`'s links and joints, in document order."""
+# The texts of top-level elements found without a problem (the check of an element reads
+# its own subtree only, which its text writes out in full), least recently seen first.
+_CLEAN: dict[str, None] = {}
+_MAX_CLEAN = 4096
+
+
+def check(doc: UrdfXml, texts: Sequence[str] = ()) -> list[UrdfProblem]:
+    """The problems of every number in `doc`'s links and joints, in document order.
+    `texts`: each top-level element written out (urdf_prune.serialised), so an element whose
+    text was already found clean (in this or an earlier URDF) is not checked again."""
     c = _Checker(doc)
-    for elem in doc.root:
+    assert not texts or len(texts) == len(doc.root)
+    for k, elem in enumerate(doc.root):
+        text = texts[k] if texts else None
+        if text is not None and text in _CLEAN:
+            del _CLEAN[text]
+            _CLEAN[text] = None
+            continue
+        found = len(c.problems)
         name = elem.get("name", "")
         c.owner = f"{elem.tag} {name}"
         if elem.tag == "link":
             _link(c, elem, f"link[{name}]")
         elif elem.tag == "joint":
             _joint(c, elem, f"joint[{name}]")
+        if text is not None and len(c.problems) == found:
+            if len(_CLEAN) >= _MAX_CLEAN:
+                del _CLEAN[next(iter(_CLEAN))]
+            _CLEAN[text] = None
     return c.problems
 
 

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 from xacro import substitution_args
 
+from generator.source import urdf, urdf_values
 from generator.source.load import UrdfLoadError, expand_urdf
 from generator.source.urdf import JointFact, Limits, UrdfFacts, UrdfParseError, parse_urdf
 
@@ -208,3 +209,54 @@ def test_omitted_axis_and_limits_use_urdf_defaults() -> None:
 def test_refused_urdf(xml: str, message: str) -> None:
     with pytest.raises(UrdfParseError, match=message):
         parse_urdf(xml)
+
+
+# ---- what is kept by each top-level element's text (urdf_values._CLEAN, urdf._FACTS) ----
+
+def _omnicar_text() -> str:
+    return expand_urdf(ROBOTS / "omnicar" / "urdf" / "omnicar.urdf.xacro", {}, {})
+
+
+def _forget() -> None:
+    urdf_values._CLEAN.clear()
+    urdf._FACTS.clear()
+
+
+def test_facts_kept_by_element_text_are_the_facts_read_again() -> None:
+    _forget()
+    missed = parse_urdf(_omnicar_text())
+    assert len(urdf._FACTS) == len(missed.joints) + len(missed.links)
+    hit = parse_urdf(_omnicar_text())
+    assert hit.joints["LF_WHEEL_JNT"] is missed.joints["LF_WHEEL_JNT"]  # taken, not read
+    _forget()
+    again = parse_urdf(_omnicar_text())
+    assert hit == missed == again
+    assert (dict(hit.joints), dict(hit.links), hit.xml) == \
+        (dict(again.joints), dict(again.links), again.xml)
+
+
+def test_a_changed_number_in_a_kept_element_is_read() -> None:
+    _forget()
+    before = parse_urdf(_omnicar_text())
+    old = '<origin rpy="0 0 0" xyz="0.235 0.188 -0.03"/>\n    <axis xyz="0 1 0"/>'
+    assert _omnicar_text().count(old) == 1  # the LF wheel's joint
+    after = parse_urdf(_omnicar_text().replace(old, old.replace("0.188", "0.25")))
+    assert after.joints["LF_WHEEL_JNT"].xyz == (0.235, 0.25, -0.03)
+    assert before.joints["LF_WHEEL_JNT"].xyz == (0.235, 0.188, -0.03)
+    assert {n: j for n, j in after.joints.items() if n != "LF_WHEEL_JNT"} == \
+        {n: j for n, j in before.joints.items() if n != "LF_WHEEL_JNT"}
+
+
+def test_a_bad_number_in_an_element_like_a_clean_one_is_reported() -> None:
+    _forget()
+    parse_urdf(_omnicar_text())  # every element found clean
+    bad = _omnicar_text().replace('<mass value="12.0"/>', '<mass value="-12.0"/>', 1)
+    with pytest.raises(UrdfParseError) as cached:
+        parse_urdf(bad)
+    _forget()
+    with pytest.raises(UrdfParseError) as fresh:
+        parse_urdf(bad)
+    assert cached.value.problems == fresh.value.problems
+    (problem,) = cached.value.problems
+    assert problem.path == "link[base_link].inertial.mass.value"
+    assert problem.message.startswith("-12 is not a valid mass")
