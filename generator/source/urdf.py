@@ -234,7 +234,7 @@ def _link(elem: ET.Element) -> LinkFact:
 # text alone, so a fleet's URDFs share those of the elements they have in common; least
 # recently used first, at most _MAX_FACTS.
 _FACTS: dict[tuple[str, str], Any] = {}
-_MAX_FACTS = 4096
+_MAX_FACTS = 1024
 
 
 def _fact(text: str | None, elem: ET.Element, read: Callable[[ET.Element], _F]) -> _F:

@@ -121,7 +121,7 @@ class _Checker:
 # The texts of top-level elements found without a problem (the check of an element reads
 # its own subtree only, which its text writes out in full), least recently seen first.
 _CLEAN: dict[str, None] = {}
-_MAX_CLEAN = 4096
+_MAX_CLEAN = 1024
 
 
 def check(doc: UrdfXml, texts: Sequence[str] = ()) -> list[UrdfProblem]:
