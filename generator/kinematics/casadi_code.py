@@ -48,25 +48,8 @@ def version() -> str:
     return str(getattr(ca, "__version__", "unknown"))
 
 
-EMITTED_KEPT = 16
-# id(function) -> (function, its code): the function is held, so its id is not reused while
-# the entry lives; a CasADi Function cannot change after it is made
-_emitted: dict[int, tuple[ca.Function, Emitted]] = {}
-
-
 def emit(function: ca.Function) -> Emitted:
-    """The C++ body of `function` (dense inputs and outputs); once per function object (the
-    fixed IK/FK function is shared by the variants of a layout, drives.fixed_function)."""
-    entry = _emitted.pop(id(function), None)
-    if entry is None or entry[0] is not function:
-        entry = (function, _emit(function))
-        while len(_emitted) >= EMITTED_KEPT:
-            del _emitted[next(iter(_emitted))]
-    _emitted[id(function)] = entry
-    return entry[1]
-
-
-def _emit(function: ca.Function) -> Emitted:
+    """The C++ body of `function` (dense inputs and outputs)."""
     cg = ca.CodeGenerator(f"{function.name()}_gen", {
         "with_header": False, "cpp": True, "casadi_real": "double", "casadi_int": "long long int",
         "with_export": False, "indent": 2, "verbose": False, "main": False})

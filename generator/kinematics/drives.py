@@ -552,16 +552,23 @@ def _row_key(row: WheelRow) -> str | None:
     return repr(values)
 
 
+def rows_key(rows: Sequence[WheelRow]) -> tuple[str, ...] | None:
+    """What only equal rows share (the key of what is built from the rows alone: the fixed
+    function, its view); None when a row holds a symbol."""
+    keys = [_row_key(row) for row in rows]
+    return None if any(k is None for k in keys) else tuple(k for k in keys if k is not None)
+
+
 def fixed_function(drive: FixedDrive, rows: Sequence[WheelRow]) -> ca.Function:
     """fixed_kinematics(p[runtime]) -> (ik[n x 3], fk[3 x n]) for any number of rows.
 
     Built once per drive and rows (the rows are structure: signs, positions, a named
     wheel's own geometry), not per robot: variants of one layout share it, and the
     controller's code generation takes the same one derive evaluated."""
-    keys = [_row_key(row) for row in rows]
-    if any(k is None for k in keys):
+    rows_text = rows_key(rows)
+    if rows_text is None:
         return _build_fixed_function(drive, rows)
-    key = (drive, tuple(k for k in keys if k is not None))
+    key = (drive, rows_text)
     function = _fixed.pop(key, None)
     if function is None:
         function = _build_fixed_function(drive, rows)

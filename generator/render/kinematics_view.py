@@ -12,7 +12,14 @@ import casadi as ca
 
 from generator.kinematics import casadi_code
 from generator.kinematics.derive import Kinematics
-from generator.kinematics.drives import Guard, Sample, WheelRow, fixed_function, kinematics
+from generator.kinematics.drives import (
+    Guard,
+    Sample,
+    WheelRow,
+    fixed_function,
+    kinematics,
+    rows_key,
+)
 
 
 @dataclass(frozen=True)
@@ -64,9 +71,9 @@ def drive_params(kin: Kinematics, value: dict[str, str]) -> tuple[DriveParamView
                  for r in kind.runtime[1:])
 
 
-# Views already built, by (drive, every field of every row written out); the oldest goes first
-# beyond _MAX_VIEWS, so a long run of variants keeps a bounded number.
-_VIEWS: dict[tuple[str, str], FixedKinematicsView] = {}
+# Views already built, by drive and drives.rows_key (the key of the fixed function they emit);
+# the oldest goes first beyond _MAX_VIEWS, so a long run of variants keeps a bounded number.
+_VIEWS: dict[tuple[str, tuple[str, ...]], FixedKinematicsView] = {}
 _MAX_VIEWS = 16
 
 
@@ -74,10 +81,13 @@ def fixed_kinematics_view(kin: Kinematics) -> FixedKinematicsView | None:
     """The view is a function of the drive and the rows alone (the geometry's runtime
     parameters are symbols of the function), so variants that differ only in their numbers
     share one: building and emitting the CasADi function is the view's largest cost. The key
-    is the rows' repr: every field, with -0.0 apart from 0.0 (which `==` would merge)."""
+    is drives.rows_key: every field, with -0.0 apart from 0.0 (which `==` would merge)."""
     if kin.params is None:
         return None
-    key = (kin.drive, repr(tuple(kin.rows)))
+    rows_text = rows_key(kin.rows)
+    if rows_text is None:
+        return _fixed_view(kin.drive, kin.rows)
+    key = (kin.drive, rows_text)
     view = _VIEWS.get(key)
     if view is None:
         view = _fixed_view(kin.drive, kin.rows)

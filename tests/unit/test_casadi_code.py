@@ -79,23 +79,3 @@ def test_a_function_that_needs_work_arrays_is_refused() -> None:
     outer = ca.Function("outer", [x], [inner(x) + ca.mtimes(ca.DM.ones(3, 3), x)])
     with pytest.raises(casadi_code.CodegenError, match="outer"):
         casadi_code.emit(outer)
-
-
-def _scaled(k: float) -> ca.Function:
-    x = ca.SX.sym("x", 2)
-    return ca.Function("scaled", [x], [ca.densify(ca.vertcat(k * x[0] + x[1], x[0] / k))])
-
-
-def test_the_code_is_kept_per_function_object_and_a_hit_equals_a_miss() -> None:
-    casadi_code._emitted.clear()
-    f = _scaled(0.25)
-    miss = casadi_code.emit(f)
-    assert casadi_code.emit(f) is miss  # the same object: not generated again
-    assert miss == casadi_code._emit(f) == casadi_code.emit(_scaled(0.25))
-    # a changed number is another function and other code
-    other = casadi_code.emit(_scaled(0.5))
-    assert other != miss and "5.0000000000000000e-01" in other.body
-    assert "2.5000000000000000e-01" in miss.body
-    for k in range(casadi_code.EMITTED_KEPT + 3):
-        casadi_code.emit(_scaled(1.0 + k))
-    assert len(casadi_code._emitted) == casadi_code.EMITTED_KEPT
