@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+from functools import cache
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1]  # generator/
@@ -48,3 +49,10 @@ def make_room(directory: Path, limit: int) -> bool:
     except OSError:
         return False
     return True
+
+
+@cache
+def room_made(directory: Path, limit: int) -> bool:
+    """`make_room` once per process and folder, before a run's first new entry there: a run
+    over a fleet adds one entry per robot and must not list the folder for each."""
+    return make_room(directory, limit)

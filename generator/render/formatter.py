@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Any
 
 from generator.base.errors import MulinexError
-from generator.base.resources import cache_dir, make_room, resource
+from generator.base.resources import cache_dir, resource, room_made
 
 CLANG_FORMAT_STYLE = resource("templates") / "style.clang-format"
 CPP_SUFFIXES = (".hpp", ".cpp", ".h")
@@ -209,14 +209,8 @@ def _entry(directory: Path, key: str) -> str:
     return os.path.join(directory, hashlib.sha256((_format_key() + key).encode()).hexdigest())
 
 
-@cache
-def _cache_has_room(directory: Path) -> bool:
-    """Room for new layouts, made once per process."""
-    return make_room(directory, CACHE_ENTRIES)
-
-
 def _remember(directory: Path | None, key: str, layout: str) -> None:
-    if directory is None or not _cache_has_room(directory):
+    if directory is None or not room_made(directory, CACHE_ENTRIES):
         return
     entry = _entry(directory, key)
     head, name = os.path.split(entry)

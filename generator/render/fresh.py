@@ -7,6 +7,8 @@ pinned dependencies that shape the output). When all of them and every listed ou
 unchanged, generating again would write the same bytes, so `check` and `generate` take the
 folder as it is on disk instead of describing the robot (xacro, Pinocchio, CasADi): the
 answer is the same, only faster. Anything that cannot be confirmed falls back to describing.
+Each hash is looked up in the folder's record of file stats (base/hash_memo.py) before the
+file is read: a fleet's check then stats its files instead of reading them.
 
 This module is light on purpose (hashlib, json, yaml): a check of unchanged robots must not
 pay for the heavy imports.
@@ -17,7 +19,6 @@ from __future__ import annotations
 import hashlib
 import os
 import re
-import stat
 import sys
 from collections.abc import Iterable, Mapping
 from functools import cache
@@ -25,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from generator import __version__
+from generator.base.hash_memo import HashMemo
 from generator.base.resources import PACKAGE, resource
 from generator.render.output import (
     MANIFEST,
@@ -53,11 +55,15 @@ def tool_fingerprint() -> str:
         digest.update(f"{name}\n".encode())
     roots = [("templates", resource("templates"), ""), ("schemas", resource("schemas"), ""),
              ("generator", PACKAGE, ".py")]
+    memo = HashMemo("tool " + os.fspath(PACKAGE))
     for label, root, suffix in roots:
         for rel, path in _files(os.fspath(root), suffix):
             digest.update(f"{label}/{rel}\n".encode())
-            with open(path, "rb") as f:
-                digest.update(hashlib.sha256(f.read()).digest())
+            known = memo.digest(path)
+            if known is None:
+                raise OSError(f"cannot read {path}")
+            digest.update(bytes.fromhex(known))
+    memo.save()
     return digest.hexdigest()
 
 
@@ -150,29 +156,10 @@ def _robot_name(description: Path) -> str | None:
     return name if isinstance(name, str) else None
 
 
-def _read_regular(path: str) -> bytes | None:
-    """The bytes of the regular file `path`, None when it is anything else (absent, a
-    symbolic link, a directory): one open, no separate checks."""
-    try:
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0))
-    except OSError:
-        return None
-    try:
-        if not stat.S_ISREG(os.fstat(fd).st_mode):
-            return None
-        chunks = []
-        while chunk := os.read(fd, 1 << 20):
-            chunks.append(chunk)
-        return b"".join(chunks)
-    except OSError:
-        return None
-    finally:
-        os.close(fd)
-
-
-def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], SpooledFiles] | None:
-    """A folder's manifest and its files (read when needed), when every file still has the
-    listed bytes and the manifest is exactly what the tool writes."""
+def _on_disk(out: Path, folder_name: str, memo: HashMemo | None = None) \
+        -> tuple[dict[str, Any], SpooledFiles] | None:
+    """A folder's manifest and its files (read when needed), when every file is still a
+    regular file with the listed bytes and the manifest is exactly what the tool writes."""
     try:
         folder = safe_folder(out, folder_name)
         data = read_manifest_data(folder)
@@ -186,10 +173,10 @@ def _on_disk(out: Path, folder_name: str) -> tuple[dict[str, Any], SpooledFiles]
         names: dict[str, str] = {}
         checked: set[str] = set()
         base = os.fspath(folder)
+        memo = memo or HashMemo(_record(folder))
         for rel, digest in listed.items():
             path = safe_path(base, rel, checked)
-            content = _read_regular(path)
-            if content is None or sha256(content) != digest:
+            if memo.digest(path, follow=False) != digest:
                 return None
             names[rel] = path
         if (folder / MANIFEST).read_bytes() != manifest_bytes(listed, inputs):
@@ -204,7 +191,10 @@ def fresh_robot(out: Path, description: Path) -> OutputSet | None:
     inputs, the tool and its outputs are what its manifest records; else None."""
     source = description.resolve()
     name = _robot_name(source)
-    found = _on_disk(out, name) if name is not None else None
+    if name is None:
+        return None
+    memo = HashMemo(_record(out / name))
+    found = _on_disk(out, name, memo)
     if found is None:
         return None
     inputs, files = found
@@ -213,17 +203,27 @@ def fresh_robot(out: Path, description: Path) -> OutputSet | None:
             not isinstance(inputs.get("messages_package"), str) or source.name not in recorded:
         return None
     for rel, digest in recorded.items():
-        if not isinstance(rel, str) or file_hash(source.parent / rel) != digest:
+        if not isinstance(rel, str):
             return None
-    assert name is not None
+        path = os.path.abspath(source.parent / rel)
+        if (memo.digest(path) or file_hash(Path(path))) != digest:
+            return None
+    memo.save()
     return OutputSet(name, files, inputs, verified=True)
+
+
+def _record(folder: Path) -> str:
+    """The hash record of an output folder: its files and its robot's inputs."""
+    return "folder " + os.path.abspath(folder)
 
 
 def fresh_messages(out: Path, package: str) -> OutputSet | None:
     """A message package's folder as on disk, when this tool generated exactly it."""
-    found = _on_disk(out, package)
+    memo = HashMemo(_record(out / package))
+    found = _on_disk(out, package, memo)
     if found is None or found[0] != messages_inputs(package):
         return None
+    memo.save()
     return OutputSet(package, found[1], found[0], verified=True)
 
 

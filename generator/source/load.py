@@ -22,7 +22,6 @@ import stat
 import tempfile
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
-from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +29,7 @@ import yaml
 
 from generator.base.diagnostics import Diagnostic, Mark, display_path
 from generator.base.errors import MulinexError, UsageError
-from generator.base.resources import cache_dir, make_room
+from generator.base.resources import cache_dir, room_made
 from generator.source.urdf_location import UrdfSource
 
 PathKey = tuple[str | int, ...]
@@ -612,13 +611,6 @@ def _clamped(file: Path, mark: Mark) -> Mark:
     return Mark(len(lines), len(lines[-1]) + 1)
 
 
-@cache
-def _expansions_have_room(directory: Path) -> bool:
-    """Room for new expansions, made once per process: one file per xacro file and
-    arguments, so a fleet of variants would otherwise leave one per variant forever."""
-    return make_room(directory, EXPANSIONS)
-
-
 def keep_expansion(file: Path, args: Mapping[str, str], text: str) -> Path | None:
     """Write the xacro expansion of `file` where the user can open it (diagnostics name its
     lines): one file per xacro file and arguments, replaced atomically. None when the cache
@@ -626,7 +618,7 @@ def keep_expansion(file: Path, args: Mapping[str, str], text: str) -> Path | Non
     key = hashlib.sha256(repr((str(file.resolve()), sorted(args.items()))).encode()).hexdigest()
     stem = re.sub(r"[^A-Za-z0-9_.-]", "_", file.name.removesuffix(".xacro"))[:80]
     directory = cache_dir("expanded")
-    if directory is None or not _expansions_have_room(directory):
+    if directory is None or not room_made(directory, EXPANSIONS):
         return None
     target = directory / f"{stem}-{key[:12]}.urdf"
     try:

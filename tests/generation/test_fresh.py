@@ -10,9 +10,11 @@ import test, which is about a fresh process.
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -21,6 +23,7 @@ from exports import hub, stl_ascii
 from generation_support import ROBOT_NAMES, ROBOTS, run
 
 import generator
+from generator.base import hash_memo
 from generator.base.resources import resource
 from generator.cli import commands
 from generator.pipeline import Described, describe_and_render
@@ -226,3 +229,24 @@ def test_a_check_of_unchanged_robots_makes_no_spool(
 
     monkeypatch.setattr(output.tempfile, "mkdtemp", refuse)
     assert run(capsys, "check") == (0, f"generated: up to date ({_files(repo)} files)\n", "")
+
+
+def test_an_output_edited_after_its_hash_was_recorded_is_out_of_date(
+        repo: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], described: list[Path],
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """A check records the hashes of settled files by their stat (base/hash_memo.py); the
+    next check takes them from there. An edit keeping the size and the mtime still shows."""
+    monkeypatch.setenv("MULINEX_GEN_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(hash_memo, "RACY_NS", 20_000_000)
+    time.sleep(0.05)  # 2.5 x RACY_NS: every output has settled, the first check records it
+    assert run(capsys, "check")[0] == 0 and described == []
+    # one record per folder: the robots' and the message package's
+    assert len(list((tmp_path / "cache" / "hashes").iterdir())) == len(ROBOT_NAMES) + 1
+    readme = repo / "generated" / "omnicar" / "omnicar_controller" / "README.md"
+    before = readme.stat()
+    text = readme.read_text(encoding="utf-8")
+    readme.write_text(text.replace("omnicar", "omnicaR", 1), encoding="utf-8")
+    os.utime(readme, ns=(before.st_atime_ns, before.st_mtime_ns))
+    out = _out_of_date(capsys, described)
+    assert [p.parent.name for p in described] == ["omnicar"]
+    assert "omnicar/omnicar_controller/README.md (on disk)" in out

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 
+from generator.base import resources
 from generator.base.diagnostics import Diagnostic, Mark
 from generator.source import load as loader
 from generator.source.load import (
@@ -344,14 +345,14 @@ def test_kept_expansions_stay_bounded(monkeypatch: pytest.MonkeyPatch, tmp_path:
     variant; the older half goes when the folder is full, the new one is kept."""
     monkeypatch.setenv("MULINEX_GEN_CACHE", str(tmp_path / "cache"))
     monkeypatch.setattr(loader, "EXPANSIONS", 4)
-    loader._expansions_have_room.cache_clear()
+    resources.room_made.cache_clear()
     folder = tmp_path / "cache" / "expanded"
     folder.mkdir(parents=True)
     for i in range(5):
         (folder / f"old{i}.urdf").write_text("x", encoding="utf-8")
         os.utime(folder / f"old{i}.urdf", (1000 + i, 1000 + i))
     kept = loader.keep_expansion(tmp_path / "robot.urdf.xacro", {"a": "1"}, "<robot/>")
-    loader._expansions_have_room.cache_clear()
+    resources.room_made.cache_clear()
     assert kept is not None and kept.read_text(encoding="utf-8") == "<robot/>"
     assert sorted(p.name for p in folder.iterdir()) == sorted(["old3.urdf", "old4.urdf",
                                                                 kept.name])
