@@ -28,6 +28,7 @@ from typing import Any, ClassVar
 import casadi as ca
 import numpy as np
 
+from generator.base.recent import Recent
 from generator.kinematics.tolerances import roller_angle, snapped_angle
 from generator.kinematics.wheel_geometry import Vec3, WheelGeometry
 from generator.model import drives
@@ -539,7 +540,7 @@ def least_squares(ik: ca.SX, columns: Sequence[int]) -> tuple[ca.SX, ca.SX, ca.S
 
 
 FIXED_FUNCTIONS = 64  # the fixed functions kept (a fleet has a few row structures)
-_fixed: dict[tuple[FixedDrive, tuple[str, ...]], ca.Function] = {}
+_fixed: Recent[tuple[FixedDrive, tuple[str, ...]], ca.Function] = Recent(FIXED_FUNCTIONS)
 
 
 def _row_key(row: WheelRow) -> str | None:
@@ -568,14 +569,7 @@ def fixed_function(drive: FixedDrive, rows: Sequence[WheelRow]) -> ca.Function:
     rows_text = rows_key(rows)
     if rows_text is None:
         return _build_fixed_function(drive, rows)
-    key = (drive, rows_text)
-    function = _fixed.pop(key, None)
-    if function is None:
-        function = _build_fixed_function(drive, rows)
-        while len(_fixed) >= FIXED_FUNCTIONS:
-            del _fixed[next(iter(_fixed))]  # the least recently used
-    _fixed[key] = function
-    return function
+    return _fixed.kept((drive, rows_text), lambda: _build_fixed_function(drive, rows))
 
 
 def _build_fixed_function(drive: FixedDrive, rows: Sequence[WheelRow]) -> ca.Function:

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
+from generator.base.recent import Recent
 from generator.kinematics import casadi_code
 from generator.kinematics.derive import Kinematics
 from generator.kinematics.drives import (
@@ -72,9 +73,8 @@ def drive_params(kin: Kinematics, value: dict[str, str]) -> tuple[DriveParamView
 
 
 # Views already built, by drive and drives.rows_key (the key of the fixed function they emit);
-# the oldest goes first beyond _MAX_VIEWS, so a long run of variants keeps a bounded number.
-_VIEWS: dict[tuple[str, tuple[str, ...]], FixedKinematicsView] = {}
-_MAX_VIEWS = 16
+# a long run of variants keeps a bounded number.
+_VIEWS: Recent[tuple[str, tuple[str, ...]], FixedKinematicsView] = Recent(16)
 
 
 def fixed_kinematics_view(kin: Kinematics) -> FixedKinematicsView | None:
@@ -87,14 +87,7 @@ def fixed_kinematics_view(kin: Kinematics) -> FixedKinematicsView | None:
     rows_text = rows_key(kin.rows)
     if rows_text is None:
         return _fixed_view(kin.drive, kin.rows)
-    key = (kin.drive, rows_text)
-    view = _VIEWS.get(key)
-    if view is None:
-        view = _fixed_view(kin.drive, kin.rows)
-        if len(_VIEWS) >= _MAX_VIEWS:
-            del _VIEWS[next(iter(_VIEWS))]
-        _VIEWS[key] = view
-    return view
+    return _VIEWS.kept((kin.drive, rows_text), lambda: _fixed_view(kin.drive, kin.rows))
 
 
 def _fixed_view(drive: str, rows: Sequence[WheelRow]) -> FixedKinematicsView:

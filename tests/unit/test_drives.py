@@ -194,7 +194,7 @@ def test_rows_holding_symbols_are_not_kept_and_the_kept_functions_are_bounded() 
     symbolic = (WheelRow("L1", "l1", 1, 0, 0, 0, (lx, 0.2), (1.0, 0.0)),
                 *_roller_rows()[1:])
     assert fixed_function(kind, symbolic) is not fixed_function(kind, symbolic)
-    assert kinematics_drives._fixed == {}
+    assert len(kinematics_drives._fixed) == 0
     made = [fixed_function(kind, _roller_rows(0.2 + i * 1e-3))
             for i in range(kinematics_drives.FIXED_FUNCTIONS + 5)]
     assert len(kinematics_drives._fixed) == kinematics_drives.FIXED_FUNCTIONS

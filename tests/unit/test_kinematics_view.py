@@ -77,7 +77,7 @@ def test_negative_zero_is_its_own_key() -> None:
 def test_the_cache_keeps_a_bounded_number_of_views() -> None:
     kin = _kinematics("kiwi")
     row = kin.rows[0]
-    for k in range(kinematics_view._MAX_VIEWS + 5):
+    for k in range(kinematics_view._VIEWS.limit + 5):
         kinematics_view.fixed_kinematics_view(dataclasses.replace(kin, rows=(
             dataclasses.replace(row, contact=(row.contact[0] + k * 1e-3, 0.0)), *kin.rows[1:])))
-    assert len(kinematics_view._VIEWS) == kinematics_view._MAX_VIEWS
+    assert len(kinematics_view._VIEWS) == kinematics_view._VIEWS.limit
