@@ -19,6 +19,10 @@ with every number (sign and exponent included) written as `1` (a table of a robo
 is then the same key for every robot of that layout, whatever the lengths of its numbers), and
 the region comes back from the text itself. A region with a preprocessor line, or one
 clang-format did not leave as it was, is formatted as it is.
+The layouts of a run are also kept in memory (base/memo.py, the most recently used
+LAYOUTS_KEPT of them, under the same key), so the next robots of the run neither read the
+cache folder nor check an entry again; the texts of a robot are masked and get their digits
+back in one pass over all of them.
 tests/unit/test_formatter.py checks the equality against clang-format on changed digits and
 lengths.
 """
@@ -37,11 +41,13 @@ from pathlib import Path
 from typing import Any
 
 from generator.base.errors import MulinexError
+from generator.base.memo import Memo
 from generator.base.resources import cache_dir, make_room, resource
 
 CLANG_FORMAT_STYLE = resource("templates") / "style.clang-format"
 CPP_SUFFIXES = (".hpp", ".cpp", ".h")
 CACHE_ENTRIES = 4000  # about 200 MB at most; when full, the older half is removed
+LAYOUTS_KEPT = 256  # in memory: the C++ files of 8 robots, about 4 MB
 
 # Bytes that continue a number or a name: a zero after one of them is masked.
 _CONTINUES = b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_."
@@ -59,15 +65,33 @@ def clang_format_style() -> str:
 
 def masked(text: str) -> str:
     """`text` as the cache sees it: every digit a `1` but a zero that starts a number."""
+    return masked_texts([text])[0]
+
+
+def masked_texts(texts: list[str]) -> list[str]:
+    """masked() of each text, in one pass over all of them: they are joined by newlines, and
+    a newline continues no number, so each text starts as it would alone."""
     import numpy as np  # loaded by the stages before rendering anyway
 
+    joined = "\n".join(texts)
     # digits are ASCII: no byte of a multi-byte UTF-8 character is one
-    raw = np.frombuffer(text.encode("utf-8"), dtype=np.uint8)
+    raw = np.frombuffer(joined.encode("utf-8"), dtype=np.uint8)
     digit = (raw >= ord("0")) & (raw <= ord("9"))
     kept = raw == ord("0")
     kept[1:] &= ~_continues()[raw[:-1]]
-    return np.where(digit & ~kept, np.uint8(ord("1")), raw).astype(np.uint8).tobytes() \
+    out = np.where(digit & ~kept, np.uint8(ord("1")), raw).astype(np.uint8).tobytes() \
         .decode("utf-8")
+    return _split(out, texts)  # digits for digits: every character stays where it was
+
+
+def _split(joined: str, texts: list[str]) -> list[str]:
+    """`joined` ("\\n".join of texts of the lengths of `texts`) cut back into its texts."""
+    pieces = []
+    at = 0
+    for text in texts:
+        pieces.append(joined[at:at + len(text)])
+        at += len(text) + 1
+    return pieces
 
 
 @cache
@@ -83,16 +107,35 @@ def unmasked(formatted: str, original: str) -> str:
     """The layout `formatted` (of masked(original), only whitespace changed) with the digits
     of `original` put back, in order (only_layout_changed(masked(original), formatted)
     holds: the same digits, in the same order)."""
+    return unmasked_texts([formatted], [original])[0]
+
+
+def unmasked_texts(layouts: list[str], originals: list[str]) -> list[str]:
+    """unmasked() of each pair, in one pass over all of them."""
     import numpy as np
 
-    layout = np.frombuffer(formatted.encode("utf-8"), dtype=np.uint8).copy()
-    source = np.frombuffer(original.encode("utf-8"), dtype=np.uint8)
+    encoded = [text.encode("utf-8") for text in layouts]
+    sources = [text.encode("utf-8") for text in originals]
+    layout = np.frombuffer(b"\n".join(encoded), dtype=np.uint8).copy()
+    source = np.frombuffer(b"\n".join(sources), dtype=np.uint8)
     at = (layout >= ord("0")) & (layout <= ord("9"))
-    digits = source[(source >= ord("0")) & (source <= ord("9"))]
-    if int(at.sum()) != digits.size:
+    from_source = (source >= ord("0")) & (source <= ord("9"))
+    if _digits_per_text(at, encoded) != _digits_per_text(from_source, sources):
         raise ValueError("a layout and its text have different digits")
-    layout[at] = digits
-    return layout.tobytes().decode("utf-8")
+    layout[at] = source[from_source]
+    return _split(layout.tobytes().decode("utf-8"), layouts)
+
+
+def _digits_per_text(digits: Any, texts: list[bytes]) -> list[int]:
+    """How many of `digits` (one flag per byte of the newline-joined `texts`) each text has."""
+    import numpy as np
+
+    counts = []
+    at = 0
+    for text in texts:
+        counts.append(int(np.count_nonzero(digits[at:at + len(text)])))
+        at += len(text) + 1
+    return counts
 
 
 def only_layout_changed(before: str, after: str) -> bool:
@@ -147,34 +190,57 @@ def restored(layout: str, original: str, plain: str | None = None) -> str | None
     return _REGION.sub(put_back, layout)
 
 
+# masked text -> a layout of it that only_layout_changed accepts and whose regions came back:
+# the entries of this run, without reading the cache folder again (the style and the
+# formatter's version cannot change within a process: _format_key is computed once).
+_LAYOUTS: Memo[str, str] = Memo(LAYOUTS_KEPT)
+
+
 def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
     """clang-format every C++ file of `files` (path -> text), one process for all of those
     whose layout the cache does not know."""
     targets = {p: t for p, t in files.items() if p.endswith(CPP_SUFFIXES)}
     plain = {p: collapsed(t) for p, t in targets.items()}  # what clang-format sees
-    keys = {p: masked(t) for p, t in plain.items()}
+    keys = dict(zip(plain, masked_texts(list(plain.values())), strict=True))
     directory = cache_dir("clang-format")
-    done: dict[str, str] = {}
+    known: dict[str, str] = {}
     for path, key in keys.items():
-        layout = _cached(directory, key)
-        if layout is not None and only_layout_changed(key, layout):  # an intact entry
-            text = restored(unmasked(layout, plain[path]), targets[path], plain[path])
-            if text is not None:
-                done[path] = text
+        layout = _LAYOUTS.get(key)
+        if layout is None:
+            layout = _cached(directory, key)
+            if layout is None or not only_layout_changed(key, layout):  # none, or damaged
+                continue
+        known[path] = layout
+    done = _put_back(known, plain, targets)
+    for path in done:
+        _LAYOUTS.put(keys[path], known[path])
     todo = {p: keys[p] for p in targets if p not in done}
     if todo:
         layouts = run_clang_format(todo)
-        direct = {}
-        for path, layout in layouts.items():
-            text = restored(unmasked(layout, plain[path]), targets[path], plain[path]) \
-                if only_layout_changed(todo[path], layout) else None
-            if text is not None:
-                _remember(directory, todo[path], layout)
-                done[path] = text
-            else:
-                direct[path] = targets[path]
+        intact = {p: layout for p, layout in layouts.items()
+                  if only_layout_changed(todo[p], layout)}
+        formatted = _put_back(intact, plain, targets)
+        for path in formatted:
+            _remember(directory, todo[path], intact[path])
+            _LAYOUTS.put(todo[path], intact[path])
+        done.update(formatted)
+        direct = {p: targets[p] for p in layouts if p not in formatted}
         done.update(run_clang_format(direct) if direct else {})
     return {p: done.get(p, t) for p, t in files.items()}
+
+
+def _put_back(layouts: Mapping[str, str], plain: Mapping[str, str],
+              targets: Mapping[str, str]) -> dict[str, str]:
+    """Each layout (of the masked plain text) with its text's digits and regions put back;
+    a layout whose regions clang-format changed is left out."""
+    paths = list(layouts)
+    texts = unmasked_texts([layouts[p] for p in paths], [plain[p] for p in paths])
+    done = {}
+    for path, text in zip(paths, texts, strict=True):
+        whole = restored(text, targets[path], plain[path])
+        if whole is not None:
+            done[path] = whole
+    return done
 
 
 def _cached(directory: Path | None, key: str) -> str | None:

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from generator.base.memo import Memo
 from generator.pipeline import describe
 from generator.render import formatter, plan
 from generator.render.environment import render
@@ -22,7 +23,10 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.fixture(autouse=True)
 def cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """A cache folder of the test's own, and the layouts kept in memory as a new process has
+    them: none."""
     monkeypatch.setenv("MULINEX_GEN_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(formatter, "_LAYOUTS", Memo(formatter.LAYOUTS_KEPT))
     return tmp_path / "cache" / "clang-format"
 
 
@@ -105,6 +109,7 @@ def test_a_damaged_entry_is_not_used(runs: list[int], cache: Path) -> None:
     formatter.format_cpp({"a.cpp": text})
     (entry,) = list(cache.iterdir())
     entry.write_text("int main() { return 1 + 1; }\n", encoding="utf-8")
+    formatter._LAYOUTS.clear()  # another process: only the folder holds the layout
     runs.clear()
     assert formatter.format_cpp({"a.cpp": text.replace("2", "7")})["a.cpp"] == \
         expected.replace("2", "7")
@@ -205,3 +210,49 @@ def test_a_region_clang_format_changed_is_not_taken() -> None:
     assert formatter.restored(layout, original) is None
     same = formatter.collapsed(original)
     assert formatter.restored(same, original) == original
+
+
+def test_a_run_takes_its_layouts_from_memory_as_from_the_folder(runs: list[int],
+                                                                 cache: Path) -> None:
+    texts = unformatted_omnicar()
+    first = formatter.format_cpp(texts)
+    for entry in cache.iterdir():
+        entry.unlink()  # only the layouts kept in memory are left
+    runs.clear()
+    variant = {p: other_digits(t, 3) for p, t in texts.items()}
+    from_memory = formatter.format_cpp(variant)
+    assert runs == []  # no clang-format process, no cache folder entry
+    assert not any(cache.iterdir())
+    assert from_memory != first  # other numbers, other text
+    assert from_memory == formatter.run_clang_format(variant)
+    assert formatter.format_cpp(texts) == first
+
+
+def test_the_layouts_in_memory_are_bounded(runs: list[int], cache: Path,
+                                           monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(formatter, "_LAYOUTS", Memo(2))
+    texts = [f"int f{k}(){{return {'x' * k};}}\n" for k in range(1, 4)]  # three layouts
+    for text in texts:
+        formatter.format_cpp({"a.cpp": text})
+    assert len(formatter._LAYOUTS) == 2
+    assert len(list(cache.iterdir())) == 3
+    runs.clear()
+    for text in texts:  # the first from the folder again, the others from memory
+        assert formatter.format_cpp({"a.cpp": text.replace("1", "7")}) == \
+            formatter.run_clang_format({"a.cpp": text.replace("1", "7")})
+    assert runs == [1, 1, 1]  # the three references only
+
+
+def test_a_layout_formatted_beyond_whitespace_is_not_kept_in_memory() -> None:
+    formatter.format_cpp({"a.hpp": "namespace n2 {\nint a = 2;\nint b = 3;\n}\n"})
+    assert len(formatter._LAYOUTS) == 0
+
+
+def test_several_texts_are_masked_and_unmasked_as_each_alone() -> None:
+    texts = ["0.25 x1 é 30\n", "7", "", "0x1F v01 \u00b5 9.0\n", "01"]
+    assert formatter.masked_texts(texts) == [formatter.masked(t) for t in texts] == \
+        ["0.11 x1 é 11\n", "1", "", "0x1F v11 \u00b5 1.1\n", "01"]
+    layouts = [" " + m + " " for m in formatter.masked_texts(texts)]
+    assert formatter.unmasked_texts(layouts, texts) == [" " + t + " " for t in texts]
+    with pytest.raises(ValueError, match="different digits"):  # a digit in another text
+        formatter.unmasked_texts(["1", "11"], ["11", "1"])
