@@ -29,6 +29,13 @@ class RenderError(MulinexError):
 
 def cpp_string(text: str) -> str:
     """Contents of a C++ string literal (no surrounding quotes)."""
+    if text.isascii() and text.isprintable():  # most text: only the escapes of `\"?`
+        return text.replace("\\", "\\\\").replace('"', '\\"').replace("?", "\\?")
+    return _cpp_string_chars(text)
+
+
+def _cpp_string_chars(text: str) -> str:
+    """cpp_string, one character at a time."""
     out = []
     for ch in text:
         code = ord(ch)
@@ -56,6 +63,13 @@ _INVISIBLE = frozenset(("Cc", "Cf", "Cs", "Zl", "Zp"))
 def _visible(text: str) -> str:
     """`text` with invisible characters shown as <U+XXXX> (comments stay what they look),
     and U+FFFE/U+FFFF, which neither YAML nor XML allow anywhere in a file."""
+    if text.isprintable():  # none of them is printable (categories C* and Z* but space)
+        return text
+    return _visible_chars(text)
+
+
+def _visible_chars(text: str) -> str:
+    """_visible, one character at a time."""
     return "".join(f"<U+{ord(c):04X}>" if unicodedata.category(c) in _INVISIBLE
                    or c in "\ufffe\uffff" else c for c in text)
 
@@ -87,6 +101,14 @@ def xml_text(text: str) -> str:
     """XML character data / attribute value: markup and quotes escaped, tab/newline/CR as
     character references (attribute normalisation and CRLF handling keep them), characters
     XML cannot hold (NUL and other C0 controls, U+FFFE/U+FFFF) dropped."""
+    if text.isprintable():  # no control, surrogate, U+FFFE/U+FFFF, tab, newline or CR
+        return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;") \
+            .replace('"', "&quot;").replace("'", "&apos;")
+    return _xml_text_chars(text)
+
+
+def _xml_text_chars(text: str) -> str:
+    """xml_text, one character at a time."""
     return "".join(_XML_ESCAPES.get(c, c) for c in text if _xml_char(c))
 
 
@@ -109,7 +131,8 @@ def xacro_markup(xml: str) -> str:
 
 def xml_comment(text: str) -> str:
     """Text safe inside <!-- -->: one line, no `--`, only characters XML can hold."""
-    cleaned = _one_line("".join(c for c in text if _xml_char(c)))
+    cleaned = _one_line(text if text.isprintable() else "".join(c for c in text
+                                                                  if _xml_char(c)))
     cleaned = cleaned.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
     while "--" in cleaned:
         cleaned = cleaned.replace("--", "- -")
@@ -129,6 +152,13 @@ def _double_quoted(text: str) -> str:
     """A double-quoted ASCII literal valid in YAML and Python (JSON escapes for the BMP, as
     json.dumps writes them, and \\UXXXXXXXX above it: JSON's surrogate pairs are two lone
     surrogates for YAML and Python)."""
+    if text.isascii() and text.isprintable():  # most text: only `"` and `\` escaped
+        return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    return _double_quoted_chars(text)
+
+
+def _double_quoted_chars(text: str) -> str:
+    """_double_quoted, one character at a time."""
     out = ['"']
     for c in text:
         code = ord(c)
@@ -180,6 +210,9 @@ def environment() -> jinja2.Environment:
         loader=jinja2.FileSystemLoader(str(TEMPLATES)),
         # compiled templates are cached per user (keyed by template source by Jinja itself)
         bytecode_cache=jinja2.FileSystemBytecodeCache(str(bytecode)) if bytecode else None,
+        # each template read once per process, as the tool's fingerprint of them is
+        # (render/fresh.py): no stat of its file at every robot
+        auto_reload=False,
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
         lstrip_blocks=True,
