@@ -6,10 +6,8 @@ here, so templates only read values (betterproto style) and never compute.
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from functools import cached_property
-from pathlib import Path
 from typing import Any
 
 from generator import __version__
@@ -23,7 +21,7 @@ from generator.model.features import Features, features
 from generator.model.robot import Robot
 from generator.model.wheel_saturation import wheel_limit
 from generator.render import controller_docs
-from generator.render.bringup_view import BringupView, as_written, bringup_view
+from generator.render.bringup_view import BringupView, bringup
 from generator.render.hardware_view import HardwareView, hardware_view
 from generator.render.kinematics_view import (
     DriveParamView,
@@ -484,39 +482,6 @@ def _opt(value: Any) -> str:
     return "" if value is None else yaml_double(float(value))
 
 
-def _portable_path(path: str, robot: Robot) -> str:
-    """Mesh paths that $(find) made absolute go back to package:// (machine independent)."""
-    if not path.startswith("/"):
-        return path
-    for name, directory in sorted(robot.urdf.packages.items()):
-        root = directory.resolve()
-        if Path(path).is_relative_to(root):
-            return f"package://{name}/{Path(path).relative_to(root).as_posix()}"
-    here = robot.source.parent
-    if Path(path).is_relative_to(here):
-        return Path(path).relative_to(here).as_posix()
-    return path
-
-
-def _urdf_root(robot: Robot) -> tuple[ET.Element, dict[ET.Element, str]]:
-    """The robot's URDF without its ros2_control tags, meshes machine independent; and the
-    canonical text of each top-level element left unchanged (bringup_view.as_written)."""
-    root = ET.fromstring(robot.facts.xml)
-    written = as_written(robot.facts.xml, root)
-    for old in root.findall("ros2_control"):
-        root.remove(old)
-        written.pop(old, None)
-    for child in root:
-        for mesh in child.iter("mesh"):
-            filename = mesh.get("filename")
-            if filename:
-                portable = _portable_path(filename, robot)
-                if portable != filename:
-                    mesh.set("filename", portable)
-                    written.pop(child, None)
-    return root, written
-
-
 def _wheel_rows(robot: Robot, kin: Kinematics) -> tuple[WheelRowView, ...]:
     named = bool(robot.wheels.type and robot.wheels.type.named)
     return tuple(WheelRowView(
@@ -641,7 +606,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         saturation_case=saturation_case(kin, _wheel_limits(robot))
         if f.twist else None,
         urdf_robot_name=robot.facts.robot_name or robot.name,
-        bringup=bringup_view(robot, naming.plugin_type(robot.name), *_urdf_root(robot)),
+        bringup=bringup(robot, naming.plugin_type(robot.name)),
         topic_rates={key: f"at {human(rate)} Hz" if rate > 0 else "every cycle"
                      for key, rate in robot.publish.rates},
         reference_interfaces=reference_interfaces(f, robot.joints),

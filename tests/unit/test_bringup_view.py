@@ -1,5 +1,6 @@
-"""generator/render/bringup_view.py: the mock URDF's body written from the canonical text of
-each unchanged element (shared by the variants) is the body written from the tree."""
+"""generator/render/bringup_view.py: the mock URDF's body written from the texts of the
+URDF's elements (urdf_elements, kept for the next robots) is the body written from the
+whole tree."""
 
 from __future__ import annotations
 
@@ -9,14 +10,15 @@ import xml.etree.ElementTree as ET
 import pytest
 from examples import EXAMPLES, robot
 
+from generator.base.memo import Memo
 from generator.model.robot import Robot
 from generator.render import bringup_view as bringup
-from generator.render import view
+from generator.render import urdf_elements
 
 
 def _from_tree(model: Robot) -> bringup.BringupView:
-    """Every element written from the tree: what the body was before the texts were kept."""
-    return bringup.bringup_view(model, "t", view._urdf_root(model)[0])
+    """Every element written from the whole tree: the reference."""
+    return bringup.bringup_view(model, "t", bringup.urdf_root(model))
 
 
 def _with_xml(model: Robot, xml: str) -> Robot:
@@ -24,18 +26,19 @@ def _with_xml(model: Robot, xml: str) -> Robot:
 
 
 @pytest.fixture(autouse=True)
-def _empty_cache() -> None:
-    bringup._reindented.cache_clear()
+def _no_element_kept(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(urdf_elements, "_ELEMENTS", Memo(urdf_elements.ELEMENTS_KEPT))
 
 
 @pytest.mark.parametrize("name", EXAMPLES)
 def test_the_body_from_the_texts_is_the_body_from_the_tree(name: str) -> None:
     model = robot(name)
-    root, written = view._urdf_root(model)
-    assert len(written) == len(root)  # every element of the examples taken from its text
-    missed = bringup.bringup_view(model, "t", root, written)
-    hit = bringup.bringup_view(model, "t", *view._urdf_root(model))
-    assert bringup._reindented.cache_info().hits == len(root)
+    found = urdf_elements.elements(model.facts.xml)
+    assert found is not None  # every example cut into its elements
+    assert len(found) == len(ET.fromstring(model.facts.xml))
+    missed = bringup.bringup(model, "t")
+    assert len(urdf_elements._ELEMENTS) == len({text for text, _ in found})
+    hit = bringup.bringup(model, "t")  # every element kept
     assert missed == hit == _from_tree(model)
 
 
@@ -52,10 +55,11 @@ def test_changed_elements_are_written_from_the_tree(name: str) -> None:
     xml = xml.replace("<geometry>", f'<geometry>\n     <mesh filename="{mesh}" />', 1)
     assert xml.count("<mass") == model.facts.xml.count("<mass") + 1 and str(mesh) in xml
     changed = _with_xml(model, xml)
-    bringup.bringup_view(model, "t", *view._urdf_root(model))  # the unchanged ones cached
-    fast = bringup.bringup_view(changed, "t", *view._urdf_root(changed))
+    bringup.bringup(model, "t")  # the unchanged ones kept
+    fast = bringup.bringup(changed, "t")
     assert fast == _from_tree(changed)
     assert fast.inertia_link == f"{link}_inertia"
+    assert fast.links[fast.links.index(link) + 1] == fast.inertia_link
     assert '<mesh filename="meshes/wheel.stl" />' in fast.urdf_body and str(mesh) not in \
         fast.urdf_body
     moved = ET.fromstring(f"<robot>{fast.urdf_body}</robot>")
@@ -63,23 +67,47 @@ def test_changed_elements_are_written_from_the_tree(name: str) -> None:
         "inertial") is None
 
 
+def test_a_taken_name_is_not_given_to_the_inertia_link() -> None:
+    model = robot("omnicar")
+    link = model.facts.root_link
+    xml = model.facts.xml.replace(
+        f'<link name="{link}" />',
+        f'<link name="{link}">\n  <inertial>\n   <mass value="1.5" />\n  </inertial>\n </link>'
+        f'\n <link name="{link}_inertia" />')
+    changed = _with_xml(model, xml)
+    fast = bringup.bringup(changed, "t")
+    assert fast == _from_tree(changed)
+    assert fast.inertia_link == f"{link}_inertia_"
+
+
 def test_a_changed_number_changes_the_body() -> None:
     model = robot("omnicar")
-    before = bringup.bringup_view(model, "t", *view._urdf_root(model)).urdf_body
+    before = bringup.bringup(model, "t").urdf_body
     origin = next(e for e in ET.fromstring(model.facts.xml).iter("origin") if e.get("xyz"))
     old = f'xyz="{origin.get("xyz")}"'
     assert model.facts.xml.count(old) >= 1
     new = 'xyz="0.125 -0.5 0.25"'
     changed = _with_xml(model, model.facts.xml.replace(old, new, 1))
-    after = bringup.bringup_view(changed, "t", *view._urdf_root(changed))
+    after = bringup.bringup(changed, "t")
     assert after == _from_tree(changed)
     assert after.urdf_body != before and after.urdf_body.count(new) == before.count(new) + 1
+
+
+def test_the_elements_kept_are_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(urdf_elements, "_ELEMENTS", Memo(5))
+    model = robot("omnicar")
+    assert bringup.bringup(model, "t") == _from_tree(model)
+    assert len(urdf_elements._ELEMENTS) == 5
+    assert bringup.bringup(model, "t") == _from_tree(model)
 
 
 @pytest.mark.parametrize("change", [
     ('<robot name="omnicar">', '<robot xmlns:x="urn:x" name="omnicar">'),  # a namespace
     ("</robot>", " <!-- a comment -->\n</robot>"),
     ("</robot>", " text\n</robot>"),  # text between the elements
+    ("</robot>", " <a />text\n</robot>"),  # text after an element
+    ('<robot name="omnicar">', '<robot name="omnicar">text'),  # text before the first one
+    ("</robot>", " <?pi x?>\n</robot>"),  # a processing instruction
 ])
 def test_texts_that_cannot_be_cut_exactly_are_written_from_the_tree(
         change: tuple[str, str]) -> None:
@@ -87,6 +115,5 @@ def test_texts_that_cannot_be_cut_exactly_are_written_from_the_tree(
     xml = model.facts.xml.replace(*change)
     assert xml != model.facts.xml
     changed = _with_xml(model, xml)
-    root, written = view._urdf_root(changed)
-    assert written == {}
-    assert bringup.bringup_view(changed, "t", root, written) == _from_tree(changed)
+    assert urdf_elements.elements(xml) is None
+    assert bringup.bringup(changed, "t") == _from_tree(changed)
