@@ -330,14 +330,17 @@ def sha256(content: bytes) -> str:
     return hashlib.sha256(content).hexdigest()
 
 
-def _current(path: Path) -> bytes | None:
+def _current(path: str | Path) -> bytes | None:
     try:
-        return path.read_bytes() if path.is_file() and not path.is_symlink() else None
+        if not os.path.isfile(path) or os.path.islink(path):
+            return None
+        with open(path, "rb") as f:
+            return f.read()
     except OSError:
         return None
 
 
-def atomic_write(path: Path, content: bytes, sync: bool = True) -> None:
+def atomic_write(path: str | Path, content: bytes, sync: bool = True) -> None:
     tmp = _stage(path, content, sync)
     try:
         os.replace(tmp, path)
@@ -347,7 +350,7 @@ def atomic_write(path: Path, content: bytes, sync: bool = True) -> None:
         raise
 
 
-def _stage(path: Path, content: bytes, sync: bool = False) -> str:
+def _stage(path: str | Path, content: bytes, sync: bool = False) -> str:
     """`content` in a temporary file next to `path` (its name is what `_TEMP` matches): one
     exclusive open (mkstemp's name generator and a chmod by path cost more than the write)."""
     head, name = os.path.split(os.fspath(path))
@@ -365,12 +368,7 @@ def _stage(path: Path, content: bytes, sync: bool = False) -> str:
     else:
         raise FileExistsError(f"no free temporary name next to {path}")
     try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(content)
-            if sync:
-                f.flush()
-                os.fsync(f.fileno())
-            os.fchmod(f.fileno(), 0o644)
+        _write_fd(fd, content, sync)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
@@ -378,7 +376,20 @@ def _stage(path: Path, content: bytes, sync: bool = False) -> str:
     return tmp
 
 
-def _discard(staged: list[tuple[str, Path]]) -> None:
+def _write_fd(fd: int, content: bytes, sync: bool = False) -> None:
+    """`content` into the new file `fd`, mode 0644 whatever the umask, then closed."""
+    try:
+        view = memoryview(content)
+        while view:
+            view = view[os.write(fd, view):]
+        if sync:
+            os.fsync(fd)
+        os.fchmod(fd, 0o644)
+    finally:
+        os.close(fd)
+
+
+def _discard(staged: list[tuple[str, str]]) -> None:
     for tmp, _ in staged:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
@@ -395,7 +406,7 @@ class _Folder:
     name: str
     folder: Path
     files: Mapping[str, bytes]  # manifest excluded
-    paths: dict[str, Path]
+    paths: dict[str, str]  # below `folder` (strings: pathlib would parse every name)
     old: dict[str, str]
     inputs: Mapping[str, object] | None
     new: bool = False  # the folder does not exist: written whole in a temporary sibling
@@ -405,14 +416,15 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
     folder = safe_folder(out, output.folder)
     old = read_manifest(folder)
     checked: set[str] = set()
-    paths = {rel: safe_file(folder, rel, checked) for rel in [*output.files, MANIFEST]}
-    if not folder.exists():  # a new folder: nothing in the way (safe_file checked the rest)
+    base = os.fspath(folder)
+    paths = {rel: safe_path(base, rel, checked) for rel in [*output.files, MANIFEST]}
+    if not folder.exists():  # a new folder: nothing in the way (safe_path checked the rest)
         return _Folder(output.folder, folder, output.files, paths, old, output.inputs, True)
     for rel, path in paths.items():
-        if path.is_symlink():
+        if os.path.islink(path):
             raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
                               "through links")
-        if path.exists() and not path.is_file():
+        if os.path.exists(path) and not os.path.isfile(path):
             raise OutputError(f"{path} is in the way of a generated file; move it away")
         if rel == MANIFEST or rel in old:
             continue
@@ -461,7 +473,7 @@ class _Staged:
     """A folder's files staged, not renamed yet."""
 
     item: _Folder
-    pending: list[tuple[str, Path]]  # (temporary, target)
+    pending: list[tuple[str, str]]  # (temporary, target)
     manifest: str | None  # the final manifest's temporary file, when it changes
     changed: bool  # something to flush before the renames
     whole: str | None = None  # a new folder's temporary sibling holding all of it
@@ -543,9 +555,7 @@ def _stage_new_folder(staged: _Staged, report: Report) -> None:
             made.add(head)
         fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0),
                      0o600)
-        with os.fdopen(fd, "wb") as f:
-            f.write(content)
-            os.fchmod(f.fileno(), 0o644)
+        _write_fd(fd, content)
     report.written.add(item.name, sorted(item.files))
     report.unchanged.add(item.name, [])
     staged.changed = True
