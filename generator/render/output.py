@@ -92,13 +92,22 @@ class SpooledFiles(Mapping[str, bytes]):
 
 
 class _SpooledItems(ItemsView[str, bytes]):
-    """(path, content) pairs, the listing decompressed once."""
+    """(path, content) pairs, the listing decompressed once, a spool file read once (its
+    files lie one after the other in it)."""
 
     _mapping: SpooledFiles
 
     def __iter__(self) -> Iterator[tuple[str, bytes]]:
+        spool: tuple[str, bytes] = ("", b"")  # the spool file last read, its bytes
         for row in self._mapping._rows():
-            yield row[0], self._mapping._read(*row)
+            rel, name, digest, offset, length = row
+            if offset < 0 or digest:
+                yield rel, self._mapping._read(*row)
+                continue
+            if spool[0] != name:
+                with open(name, "rb") as f:
+                    spool = (name, f.read())
+            yield rel, spool[1][offset:offset + length]
 
 
 class Spool:
@@ -502,10 +511,11 @@ def _write_batch(items: list[_Folder], report: Report) -> None:
 
 def _stage_folder(staged: _Staged, report: Report) -> None:
     item = staged.item
+    files = dict(item.files.items())  # one folder's bytes, each spooled file read once
     if item.new:
-        _stage_new_folder(staged, report)
+        _stage_new_folder(staged, files, report)
         return
-    entries = {rel: sha256(content) for rel, content in item.files.items()}
+    entries = {rel: sha256(content) for rel, content in files.items()}
     manifest_path = item.paths[MANIFEST]
     added = {rel: h for rel, h in entries.items() if rel not in item.old}
     if added:  # flushed with the files below, before any of them is renamed into place
@@ -513,7 +523,7 @@ def _stage_folder(staged: _Staged, report: Report) -> None:
     _remove_stale_temporaries(item, report)
     written: list[str] = []
     unchanged: list[str] = []
-    for rel, content in sorted(item.files.items()):
+    for rel, content in sorted(files.items()):
         path = item.paths[rel]
         if _current(path) == content:
             unchanged.append(rel)
@@ -528,7 +538,7 @@ def _stage_folder(staged: _Staged, report: Report) -> None:
     staged.changed = bool(added or staged.pending) or staged.manifest is not None
 
 
-def _stage_new_folder(staged: _Staged, report: Report) -> None:
+def _stage_new_folder(staged: _Staged, contents: dict[str, bytes], report: Report) -> None:
     """A folder that does not exist yet, whole in a temporary sibling (`.<name>.<8>.tmp`, what
     `_TEMP` matches) with its final manifest: one rename puts all of it in place (a killed run
     leaves no folder, only the sibling, which the next run removes), instead of one per file."""
@@ -544,8 +554,8 @@ def _stage_new_folder(staged: _Staged, report: Report) -> None:
         staged.whole = whole
     made = {whole}
     checked: set[str] = set()
-    files = {**item.files,
-             MANIFEST: manifest_bytes({rel: sha256(c) for rel, c in item.files.items()},
+    files = {**contents,
+             MANIFEST: manifest_bytes({rel: sha256(c) for rel, c in contents.items()},
                                       item.inputs)}
     for rel, content in sorted(files.items()):
         path = safe_path(whole, rel, checked)
@@ -556,7 +566,7 @@ def _stage_new_folder(staged: _Staged, report: Report) -> None:
         fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0),
                      0o600)
         _write_fd(fd, content)
-    report.written.add(item.name, sorted(item.files))
+    report.written.add(item.name, sorted(contents))
     report.unchanged.add(item.name, [])
     staged.changed = True
 

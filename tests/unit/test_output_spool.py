@@ -1,0 +1,58 @@
+"""A spooled output set (one spool file per robot, its files one after the other) gives back
+exactly its files, by path and in one pass, and is written as the set in memory is; a pass
+reads the spool file once, not once per file."""
+
+from __future__ import annotations
+
+import builtins
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from generator.render import output
+from generator.render.output import OutputSet
+
+FILES = {"a.txt": b"first\n", "empty": b"", "sub/b.hpp": b"#pragma once\n" * 50,
+         "sub/deep/c.bin": bytes(range(256))}
+
+
+def test_a_spooled_set_gives_back_its_files(tmp_path: Path) -> None:
+    made = output.spooled(tmp_path, OutputSet("robot0", FILES, {"tool": "t"}))
+    assert list(made.files) == list(FILES)
+    assert dict(made.files.items()) == FILES
+    assert {rel: made.files[rel] for rel in FILES} == FILES
+    with pytest.raises(KeyError):
+        made.files["missing"]
+
+
+def test_one_pass_reads_the_spool_file_once(tmp_path: Path,
+                                            monkeypatch: pytest.MonkeyPatch) -> None:
+    made = output.spooled(tmp_path, OutputSet("robot0", FILES))
+    opened: list[str] = []
+    real = builtins.open
+
+    def counting(file: Any, *args: Any, **kwargs: Any) -> Any:
+        opened.append(str(file))
+        return real(file, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "open", counting)
+    assert dict(made.files.items()) == FILES
+    assert len(opened) == 1
+
+
+def test_a_spooled_set_is_written_as_the_set_in_memory(tmp_path: Path) -> None:
+    spool = tmp_path / "spool"
+    spool.mkdir()
+    sets = [OutputSet(f"robot{i}", {**FILES, "a.txt": f"{i}\n".encode()}, {"tool": "t"})
+            for i in range(3)]
+    output.write(tmp_path / "memory", sets)
+    output.write(tmp_path / "spooled", [output.spooled(spool, s) for s in sets])
+    (tmp_path / "spooled" / "robot1" / "a.txt").write_bytes(b"edited\n")  # rewritten below
+    output.write(tmp_path / "spooled", [output.spooled(spool, s) for s in sets])
+
+    def tree(root: Path) -> dict[str, bytes]:
+        return {p.relative_to(root).as_posix(): p.read_bytes()
+                for p in sorted(root.rglob("*")) if p.is_file()}
+
+    assert tree(tmp_path / "spooled") == tree(tmp_path / "memory")
