@@ -47,7 +47,7 @@ from generator.base.resources import cache_dir, make_room, resource
 CLANG_FORMAT_STYLE = resource("templates") / "style.clang-format"
 CPP_SUFFIXES = (".hpp", ".cpp", ".h")
 CACHE_ENTRIES = 4000  # about 200 MB at most; when full, the older half is removed
-LAYOUTS_KEPT = 256  # in memory: the C++ files of 8 robots, about 4 MB
+LAYOUTS_KEPT = 256  # in memory: the C++ files of 8 robots (key and layout), at most about 8 MB
 
 # Bytes that continue a number or a name: a zero after one of them is masked.
 _CONTINUES = b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_."
