@@ -49,7 +49,8 @@ CPP_SUFFIXES = (".hpp", ".cpp", ".h")
 CACHE_ENTRIES = 4000  # about 200 MB at most; when full, the older half is removed
 LAYOUTS_KEPT = 256  # in memory: the C++ files of 8 robots (key and layout), at most about 8 MB
 
-# Bytes that continue a number or a name: a zero after one of them is masked.
+# Characters that continue a number or a name: a zero after one of them is masked
+# (continues_number).
 _CONTINUES = b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_."
 _WHITESPACE = b" \t\n\r\v\f"  # all clang-format moves
 
@@ -73,15 +74,28 @@ def masked_texts(texts: list[str]) -> list[str]:
     a newline continues no number, so each text starts as it would alone."""
     import numpy as np  # loaded by the stages before rendering anyway
 
-    joined = "\n".join(texts)
-    # digits are ASCII: no byte of a multi-byte UTF-8 character is one
-    raw = np.frombuffer(joined.encode("utf-8"), dtype=np.uint8)
-    digit = (raw >= ord("0")) & (raw <= ord("9"))
+    # UTF-16 code units (digits are ASCII: no unit of another character is one), which
+    # CPython encodes and decodes about as fast as it copies
+    raw = np.frombuffer("\n".join(texts).encode("utf-16-le"), dtype="<u2")
     kept = raw == ord("0")
-    kept[1:] &= ~_continues()[raw[:-1]]
-    out = np.where(digit & ~kept, np.uint8(ord("1")), raw).astype(np.uint8).tobytes() \
-        .decode("utf-8")
-    return _split(out, texts)  # digits for digits: every character stays where it was
+    kept[1:] &= ~continues_number(raw[:-1])
+    one = _digits(raw) & ~kept
+    out = raw - (raw - np.uint16(ord("1"))) * one  # "1" where `one`, else unchanged
+    return _split(out.tobytes().decode("utf-16-le"), texts)  # every character stays
+
+
+def _digits(units: Any) -> Any:
+    import numpy as np
+
+    return (units - np.uint16(ord("0"))) < 10  # unsigned: below "0" wraps around
+
+
+def continues_number(units: Any) -> Any:
+    """Which of the UTF-16 code units `units` continue a number or a name (_CONTINUES)."""
+    import numpy as np
+
+    letter = ((units | np.uint16(0x20)) - np.uint16(ord("a"))) < 26  # either case
+    return _digits(units) | letter | (units == ord("_")) | (units == ord("."))
 
 
 def _split(joined: str, texts: list[str]) -> list[str]:
@@ -92,15 +106,6 @@ def _split(joined: str, texts: list[str]) -> list[str]:
         pieces.append(joined[at:at + len(text)])
         at += len(text) + 1
     return pieces
-
-
-@cache
-def _continues() -> Any:
-    import numpy as np
-
-    table = np.zeros(256, dtype=bool)
-    table[list(_CONTINUES)] = True
-    return table
 
 
 def unmasked(formatted: str, original: str) -> str:
@@ -114,27 +119,29 @@ def unmasked_texts(layouts: list[str], originals: list[str]) -> list[str]:
     """unmasked() of each pair, in one pass over all of them."""
     import numpy as np
 
-    encoded = [text.encode("utf-8") for text in layouts]
-    sources = [text.encode("utf-8") for text in originals]
-    layout = np.frombuffer(b"\n".join(encoded), dtype=np.uint8).copy()
-    source = np.frombuffer(b"\n".join(sources), dtype=np.uint8)
-    at = (layout >= ord("0")) & (layout <= ord("9"))
-    from_source = (source >= ord("0")) & (source <= ord("9"))
+    encoded = [text.encode("utf-16-le") for text in layouts]
+    sources = [text.encode("utf-16-le") for text in originals]
+    layout = np.frombuffer(b"\n\0".join(encoded), dtype="<u2").copy()
+    source = np.frombuffer(b"\n\0".join(sources), dtype="<u2")
+    at = _digits(layout)
+    from_source = _digits(source)
     if _digits_per_text(at, encoded) != _digits_per_text(from_source, sources):
         raise ValueError("a layout and its text have different digits")
     layout[at] = source[from_source]
-    return _split(layout.tobytes().decode("utf-8"), layouts)
+    return _split(layout.tobytes().decode("utf-16-le"), layouts)
 
 
 def _digits_per_text(digits: Any, texts: list[bytes]) -> list[int]:
-    """How many of `digits` (one flag per byte of the newline-joined `texts`) each text has."""
+    """How many of `digits` (one flag per code unit of the newline-joined UTF-16 `texts`)
+    each text has."""
     import numpy as np
 
     counts = []
     at = 0
     for text in texts:
-        counts.append(int(np.count_nonzero(digits[at:at + len(text)])))
-        at += len(text) + 1
+        units = len(text) // 2
+        counts.append(int(np.count_nonzero(digits[at:at + units])))
+        at += units + 1
     return counts
 
 

@@ -256,3 +256,17 @@ def test_several_texts_are_masked_and_unmasked_as_each_alone() -> None:
     assert formatter.unmasked_texts(layouts, texts) == [" " + t + " " for t in texts]
     with pytest.raises(ValueError, match="different digits"):  # a digit in another text
         formatter.unmasked_texts(["1", "11"], ["11", "1"])
+
+
+def test_the_characters_that_continue_a_number_are_those_of_the_mask() -> None:
+    import numpy as np
+
+    units = np.arange(0x10000, dtype="<u2")
+    assert np.flatnonzero(formatter.continues_number(units)).tolist() == \
+        sorted(formatter._CONTINUES)
+
+
+def test_a_zero_after_any_other_character_starts_a_number() -> None:
+    text = "\U0001f6000 é0 x0 _0 .0 -0 \u20000"
+    assert formatter.masked(text) == "\U0001f6000 é0 x1 _1 .1 -0 \u20000"
+    assert formatter.unmasked(" " + formatter.masked(text), text) == " " + text
