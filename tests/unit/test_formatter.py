@@ -254,6 +254,9 @@ def test_several_texts_are_masked_and_unmasked_as_each_alone() -> None:
         ["0.11 x1 é 11\n", "1", "", "0x1F v11 \u00b5 1.1\n", "01"]
     layouts = [" " + m + " " for m in formatter.masked_texts(texts)]
     assert formatter.unmasked_texts(layouts, texts) == [" " + t + " " for t in texts]
+    astral = [*texts, "\U0001f600 42"]  # two UTF-16 units, one character
+    layouts = [" " + m + " " for m in formatter.masked_texts(astral)]
+    assert formatter.unmasked_texts(layouts, astral) == [" " + t + " " for t in astral]
     with pytest.raises(ValueError, match="different digits"):  # a digit in another text
         formatter.unmasked_texts(["1", "11"], ["11", "1"])
 
