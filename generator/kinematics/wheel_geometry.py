@@ -446,6 +446,22 @@ def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
                               ev) for wheel in robot.wheels.wheels]
 
 
+def free_flyer(fixed: Any) -> Any:
+    """The model `pin.buildModelFromXML(xml, pin.JointModelFreeFlyer())` builds, made from
+    the fixed-base model of the same `xml` without parsing it again: a free-flyer joint
+    `root_joint` at the universe, its frame, and `fixed` appended below it. Joints, frames,
+    placements and inertias are the same numbers in the same order (only the nbodies counter
+    differs, which no algorithm reads); `fixed` is not changed."""
+    import pinocchio as pin
+
+    base = pin.Model()
+    joint = base.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root_joint")
+    frame = base.addJointFrame(joint, 0)
+    model = pin.appendModel(base, fixed, frame, pin.SE3.Identity())
+    model.name = fixed.name
+    return model
+
+
 class SlipProbe:
     """Pinocchio's own velocity of wheel contact material points, on a free-flyer model of the
     robot built once: the base moves with a planar twist (vx, vy, wz in base_link), the wheels
@@ -457,8 +473,7 @@ class SlipProbe:
         import pinocchio as pin
 
         self.pin = pin
-        self.model = pin.buildModelFromXML(robot.facts.kinematic_xml(robot.urdf.base_link),
-                                            pin.JointModelFreeFlyer())
+        self.model = free_flyer(pinocchio_model(robot.facts.kinematic_xml(robot.urdf.base_link)))
         self.base_id = self.model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
         self.ids = []
         for joint in wheel_joints:

@@ -271,6 +271,55 @@ def test_slip_probe_reusing_its_data_equals_a_fresh_probe() -> None:
         assert reused == alone
 
 
+@pytest.mark.parametrize("name", sorted(p.name for p in ROBOTS.iterdir()
+                                         if (p / "robot.yaml").exists()))
+def test_free_flyer_from_the_fixed_model_is_pinocchios_own(name: str) -> None:
+    # The slip probe's free-flyer model is appended to the fixed-base one instead of parsing
+    # the URDF again: the same joints, frames and numbers as buildModelFromXML's, in the
+    # same order, and the same slip errors bit for bit
+    import pinocchio as pin
+
+    from generator.kinematics import posture as pk
+    from generator.kinematics.wheel_geometry import SlipProbe, free_flyer
+    from generator.source.urdf import pinocchio_model
+
+    r = describe(ROBOTS / name).robot
+    assert r is not None
+    xml = r.facts.kinematic_xml(r.urdf.base_link)
+    fixed = pinocchio_model(xml)
+    before = [f.placement.homogeneous.tolist() for f in fixed.frames]
+    ours, theirs = free_flyer(fixed), pin.buildModelFromXML(xml, pin.JointModelFreeFlyer())
+    assert [f.placement.homogeneous.tolist() for f in fixed.frames] == before  # unchanged
+    assert (ours.name, ours.nq, ours.nv, list(ours.names), list(ours.parents)) == \
+        (theirs.name, theirs.nq, theirs.nv, list(theirs.names), list(theirs.parents))
+    assert [(j.shortname(), j.idx_q, j.idx_v) for j in ours.joints] == \
+        [(j.shortname(), j.idx_q, j.idx_v) for j in theirs.joints]
+    assert [m.homogeneous.tolist() for m in ours.jointPlacements] == \
+        [m.homogeneous.tolist() for m in theirs.jointPlacements]
+    assert [(f.name, f.type, f.parentJoint, f.parentFrame, f.placement.homogeneous.tolist())
+            for f in ours.frames] == \
+        [(f.name, f.type, f.parentJoint, f.parentFrame, f.placement.homogeneous.tolist())
+         for f in theirs.frames]
+    assert [i.toDynamicParameters().tolist() for i in ours.inertias] == \
+        [i.toDynamicParameters().tolist() for i in theirs.inertias]
+    joints = [w.joint for w in r.wheels.wheels]
+    contacts = [(0.2 * (i + 1), 0.1 * (-1) ** i, -0.3) for i in range(len(joints))]
+    motions = [((0.3, -0.2, 0.5), [1.0 + i for i in range(len(joints))])]
+    probe = SlipProbe(r, joints)
+    parsed = SlipProbe(r, joints)
+    parsed.model = theirs
+    parsed.base_id = theirs.getFrameId(r.urdf.base_link, pin.FrameType.BODY)
+    parsed.ids = [(theirs.getJointId(j), theirs.addFrame(pin.Frame(
+        f"{j}_contact", theirs.getJointId(j), pin.SE3.Identity(), pin.FrameType.OP_FRAME)))
+        for j in joints]
+    parsed.data = theirs.createData()
+    for posture in [r.nominal_posture, *pk.random_postures(r, 2, seed=5)]:
+        assert probe.errors(probe.at(posture), contacts, [(0.6, 0.8, 0.0)] * len(joints),
+                            motions) == \
+            parsed.errors(parsed.at(posture), contacts, [(0.6, 0.8, 0.0)] * len(joints),
+                          motions)
+
+
 def _omnicar_scaled(tmp_path: Path, scale: float) -> Path:
     """omnicar with its wheels moved (the URDF's wheel_x, wheel_y and the declared driveshaft
     scaled alike): a model of the same structure with other numbers."""
