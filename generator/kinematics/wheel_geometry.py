@@ -15,6 +15,7 @@ import dataclasses
 import math
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -193,6 +194,7 @@ class _Evaluator:
         self.model = pinocchio_model(facts.kinematic_xml(base_link))
         self.data, self._key = take_data(self.model)
         self.base_frame = self.model.getFrameId(base_link, pin.FrameType.BODY)
+        self._frames: dict[str, int] = {}  # link name -> its body frame (a search by name)
         self.reset()
 
     def __enter__(self) -> _Evaluator:
@@ -220,7 +222,9 @@ class _Evaluator:
 
     def link(self, name: str) -> Any:
         """Placement of a link frame in base_link."""
-        fid = self.model.getFrameId(name, self.pin.FrameType.BODY)
+        fid = self._frames.get(name)
+        if fid is None:
+            fid = self._frames[name] = self.model.getFrameId(name, self.pin.FrameType.BODY)
         return self.oMb.actInv(self.data.oMf[fid])
 
     def point(self, link: str, local: Any) -> np.ndarray:
@@ -240,9 +244,18 @@ class _Evaluator:
 
 
 def _shape_axis(shape: Shape) -> np.ndarray:
+    return _rpy_z(shape.rpy)
+
+
+@lru_cache(maxsize=256)
+def _rpy_z(rpy: Vec3) -> np.ndarray:
+    """The z axis of the frame turned by `rpy` (read-only: it is shared): the shapes of
+    every roller of every variant turn by a few angles."""
     import pinocchio as pin
 
-    return np.asarray(pin.rpy.rpyToMatrix(*shape.rpy) @ np.array([0.0, 0.0, 1.0]))
+    z = np.asarray(pin.rpy.rpyToMatrix(*rpy) @ np.array([0.0, 0.0, 1.0]))
+    z.flags.writeable = False
+    return z
 
 
 def round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tuple[str, Shape]]:
@@ -300,25 +313,28 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
         return roller_centre(parts, at, _unit(ev.direction(r.child, r.axis)))
 
     down = -_up(axis)
-    lowest = max(rollers, key=lambda r: float(centre(r) @ down))
-    u = centre(lowest) - origin
+    before = [centre(r) for r in rollers]
+    first = max(range(len(rollers)), key=lambda i: float(before[i] @ down))  # the first lowest
+    lowest = rollers[first]
+    u = before[first] - origin
     u = u - float(u @ axis) * axis
     angle = math.atan2(float(np.cross(down, u) @ axis), float(down @ u))
     ev.set(joint.name, -angle)
     ev.update()
     c = ev.direction(lowest.child, lowest.axis)
     c = c - float(c @ np.array([0.0, 0.0, 1.0])) * np.array([0.0, 0.0, 1.0])
+    after = [centre(r) for r in rollers]  # with the wheel turned
     radii = []
-    for roller in rollers:
+    for roller, at in zip(rollers, after, strict=True):
         shapes = shapes_of[roller.name]
         if shapes:
-            offset = centre(roller) - origin
+            offset = at - origin
             distance = float(np.linalg.norm(offset - float(offset @ axis) * axis))
             radii.append(distance + (shapes[0][1].radius or 0.0))
     info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
                    round(max(radii), 12) if radii else None)
     return info, np.asarray(
-        origin + axis * float(np.mean([float((centre(r) - origin) @ axis) for r in rollers])))
+        origin + axis * float(np.mean([float((at - origin) @ axis) for at in after])))
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],

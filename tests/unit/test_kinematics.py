@@ -320,6 +320,27 @@ def test_free_flyer_from_the_fixed_model_is_pinocchios_own(name: str) -> None:
                           motions)
 
 
+def test_a_shape_axis_kept_per_rpy_is_the_computed_one_and_follows_the_angles() -> None:
+    # wheel_geometry keeps the axis of a shape per rpy (across variants): a hit is the
+    # miss's number, another angle another axis, and the kept array cannot be changed
+    import pinocchio as pin
+
+    from generator.kinematics.wheel_geometry import _rpy_z
+
+    _rpy_z.cache_clear()
+    rpy = (1.5707963267948966, 0.0, 0.25)
+    computed = (pin.rpy.rpyToMatrix(*rpy) @ np.array([0.0, 0.0, 1.0])).tolist()
+    miss = _rpy_z(rpy)
+    hit = _rpy_z(rpy)
+    assert _rpy_z.cache_info().hits == 1
+    assert miss.tolist() == hit.tolist() == computed
+    turned = _rpy_z((1.5707963267948966, 0.0, 0.26))
+    assert turned.tolist() == (pin.rpy.rpyToMatrix(1.5707963267948966, 0.0, 0.26)
+                               @ np.array([0.0, 0.0, 1.0])).tolist() != computed
+    with pytest.raises(ValueError):
+        hit[0] = 2.0
+
+
 def _omnicar_scaled(tmp_path: Path, scale: float) -> Path:
     """omnicar with its wheels moved (the URDF's wheel_x, wheel_y and the declared driveshaft
     scaled alike): a model of the same structure with other numbers."""
