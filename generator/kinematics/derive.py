@@ -331,13 +331,13 @@ def _twists(robot: Robot, n: int, seed: int, disabled: float = 0.0) -> list[Twis
 
 def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
     """matrix @ vector summed left to right in Python floats (reproducible bit for bit)."""
+    return _dot_rows(np.asarray(matrix, dtype=float).tolist(), vector)
+
+
+def _dot_rows(rows: Sequence[Sequence[float]], vector: Sequence[float]) -> tuple[float, ...]:
+    """`_dot` of a matrix given as its rows of Python floats (made once for many vectors)."""
     v = [float(b) for b in vector]
-    return tuple(sum([a * b for a, b in zip(row, v, strict=True)], 0.0)
-                 for row in np.asarray(matrix, dtype=float).tolist())
-
-
-def _ik_at(ik: np.ndarray, twist: Twist) -> np.ndarray:
-    return np.asarray(_dot(ik, twist))
+    return tuple(sum([a * b for a, b in zip(row, v, strict=True)], 0.0) for row in rows)
 
 
 def _worst(errors: np.ndarray, bounds: np.ndarray) -> tuple[bool, float, float]:
@@ -361,7 +361,10 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
                            "|J_closed - J_URDF| per entry, within the effect of the geometry "
                            "and angle tolerances", derived=True))
     samples = _twists(robot, 20, seed=1, disabled=1.0)
-    errors = np.array([_ik_at(ik, t) - _ik_at(phys, t) for t in samples])
+    ik_rows, phys_rows = ik.tolist(), phys.tolist()
+    sampled = [np.asarray(_dot_rows(ik_rows, t)) for t in samples]  # the IK's rates
+    errors = np.array([rates - np.asarray(_dot_rows(phys_rows, t))
+                       for rates, t in zip(sampled, samples, strict=True)])
     bounds = np.array([tol @ np.abs(np.asarray(t)) for t in samples])
     ok, err, bound = _worst(errors, bounds)
     out.append(CheckResult("closed_form_equals_physical_20_twists", ok, err, bound,
@@ -369,8 +372,10 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
                            derived=True))
     twists = _twists(robot, 5, seed=2, disabled=1.0)
     phys_fn = ca.Function("phys", list(twist_symbols()), [ca.vertcat(*phys_rates)])
-    physical = [(t, [float(x) for x in np.array(phys_fn(*t)).ravel()]) for t in twists]
-    closed = [(t, [float(x) for x in _ik_at(ik, t)]) for t in twists]
+    # one call for the 5 twists: a column each, every one evaluated as a call of its own
+    at_twists = np.array(phys_fn(*(ca.DM([[t[i] for t in twists]]) for i in range(3))))
+    physical = [(t, [float(x) for x in at_twists[:, k]]) for k, t in enumerate(twists)]
+    closed = [(t, [float(x) for x in _dot_rows(ik_rows, t)]) for t in twists]
     # one Pinocchio model for both: the URDF physics' rates, then the IK's
     both = np.array(contact_slip(robot, list(geometry), directions, physical + closed))
     slip, closed_slip = both[:both.size // 2], both[both.size // 2:]
@@ -395,8 +400,8 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
     pinv_err = float(np.max(np.abs(fk - pinv)))
     out.append(CheckResult("fk_is_least_squares_pseudo_inverse", pinv_err <= 1e-9, pinv_err,
                            1e-9, "closed-form FK vs numpy pinv of the closed-form IK"))
-    trip = max(float(np.max(np.abs(fk @ _ik_at(ik, t) - target @ np.asarray(t))))
-               for t in samples)
+    trip = max(float(np.max(np.abs(fk @ rates - target @ np.asarray(t))))
+               for rates, t in zip(sampled, samples, strict=True))
     out.append(CheckResult("round_trip_twist_rates_twist", trip <= ROUND_TRIP, trip, ROUND_TRIP,
                            "twist -> rates -> twist over 20 random twists"))
     return out

@@ -23,7 +23,7 @@ from exports import (
 from generator.base.diagnostics import Mark, Severity
 from generator.cli.main import main
 from generator.integrate.scaffold import scaffold
-from generator.kinematics.derive import NO_SLIP, _ik_at, _twists, slip_directions
+from generator.kinematics.derive import NO_SLIP, _dot, _twists, slip_directions
 from generator.kinematics.tolerances import roller_angle
 from generator.kinematics.wheel_geometry import contact_slip
 from generator.pipeline import Described, describe
@@ -216,7 +216,7 @@ def test_the_no_slip_check_fails_on_a_wheel_touching_the_ground_elsewhere(
     assert robot is not None and kin is not None and kin.params is not None
     geometry = list(kin.geometry)
     directions = slip_directions(kin.rows, geometry, kin.params, "mecanum")
-    motions = [(t, [float(x) for x in _ik_at(np.array(kin.ik), t)])
+    motions = [(t, [float(x) for x in _dot(np.array(kin.ik), t)])
                for t in _twists(robot, 5, seed=2)]
     right = max(abs(e) for e in contact_slip(robot, geometry, directions, motions))
     assert right < 2e-3  # the 0.023 deg roller rounding, within the derived tolerance
