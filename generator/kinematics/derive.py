@@ -69,7 +69,7 @@ from generator.kinematics.wheel_geometry import (
     wheel_geometry,
     with_radius,
 )
-from generator.kinematics.wheel_physics import no_slip_rate
+from generator.kinematics.wheel_physics import no_slip_rate, no_slip_rates
 from generator.model.robot import Robot
 from generator.source import meshes
 from generator.source.load import PathKey, dotted
@@ -249,11 +249,12 @@ def slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeomet
 def physical_rates(geometry: Sequence[WheelGeometry], directions: Sequence[Vec3],
                    radius: float, drive: str) -> list[ca.SX]:
     """Wheel rates that roll without slip, from the URDF geometry (CasADi SX)."""
-    twist = twist_symbols()
     rollers = kinematics(drive).model.rollers
-    return [no_slip_rate(g.contact[0], g.contact[1], g.radius if g.radius is not None else radius,
-                         g.rolling, c if rollers else None, twist)
-            for g, c in zip(geometry, directions, strict=True)]
+    assert len(directions) == len(geometry)
+    return no_slip_rates([g.contact[0] for g in geometry], [g.contact[1] for g in geometry],
+                         [g.radius if g.radius is not None else radius for g in geometry],
+                         [g.rolling for g in geometry], directions if rollers else None,
+                         twist_symbols())
 
 
 def closed_form_rates(rows: Sequence[WheelRow], params: Parameters, drive: str,

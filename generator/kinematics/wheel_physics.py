@@ -43,6 +43,31 @@ def no_slip_rate(px: Scalar, py: Scalar, radius: Scalar, rolling: Sequence[Scala
         radius * (roller[0] * rolling[0] + roller[1] * rolling[1]))
 
 
+def no_slip_rates(px: Sequence[float], py: Sequence[float], radius: Sequence[float],
+                  rolling: Sequence[Sequence[float]], roller: Sequence[Sequence[float]] | None,
+                  twist: Sequence[ca.SX]) -> list[ca.SX]:
+    """`no_slip_rate` of each wheel at numeric geometry (a number per wheel in each argument;
+    `roller` None: no contact rollers), built as one SX column: CasADi applies each operation
+    element by element, so every wheel's expression is the one `no_slip_rate` builds for it
+    (the same operations on the same numbers, the same simplifications of zeros and ones; the
+    denominators are computed in Python floats there as here), in a few operations instead of
+    a few per wheel."""
+    if not px:
+        return []
+    vx, vy, wz = twist
+    vcx = vx - wz * ca.DM([float(y) for y in py])
+    vcy = vy + wz * ca.DM([float(x) for x in px])
+    if roller is None:
+        direction, scale = rolling, [float(r) for r in radius]
+    else:
+        direction = roller
+        scale = [r * (c[0] * d[0] + c[1] * d[1])
+                 for r, d, c in zip(radius, rolling, roller, strict=True)]
+    num = ca.DM([float(d[0]) for d in direction]) * vcx + \
+        ca.DM([float(d[1]) for d in direction]) * vcy
+    return ca.vertsplit(num / ca.DM(scale))
+
+
 def row_sensitivity(px: float, py: float, radius: float, rolling: Sequence[float],
                     roller: Sequence[float] | None) -> np.ndarray:
     """|d row / d g| (3 x 5): how the Jacobian row (d rate / d (vx, vy, wz)) of a wheel moves

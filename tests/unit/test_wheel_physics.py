@@ -1,0 +1,67 @@
+"""The no-slip physics of the wheels: the rates of many wheels built as one CasADi column are
+each wheel's own expression, bit for bit (the physical Jacobian and the checks' evaluations
+of the URDF physics come from them)."""
+
+from __future__ import annotations
+
+import random
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from generator.kinematics.drives import twist_symbols
+from generator.kinematics.wheel_physics import no_slip_rate, no_slip_rates
+
+SPECIAL = (0.0, -0.0, 1.0, -1.0, 0.5)  # the numbers CasADi simplifies or that sign a zero
+
+
+def _bits(expr: list[ca.SX], twist: tuple[ca.SX, ca.SX, ca.SX],
+          twists: list[tuple[float, float, float]]) -> tuple[bytes, bytes]:
+    """The Jacobian (evalf) and the values at `twists` (a Function), as bytes: -0.0 != 0.0."""
+    jac = np.array(ca.evalf(ca.jacobian(ca.vertcat(*expr), ca.vertcat(*twist))), dtype=float)
+    f = ca.Function("rates", list(twist), [ca.vertcat(*expr)])
+    values = np.array([np.array(f(*t), dtype=float).ravel() for t in twists])
+    return jac.tobytes(), values.tobytes()
+
+
+@pytest.mark.parametrize("rollers", [False, True])
+def test_rates_of_many_wheels_are_each_wheels_own_expression(rollers: bool) -> None:
+    rng = random.Random(11)
+
+    def number() -> float:
+        return rng.choice(SPECIAL) if rng.random() < 0.3 else rng.uniform(-2.0, 2.0)
+
+    for _ in range(150):
+        n = rng.randint(1, 6)
+        px, py = [number() for _ in range(n)], [number() for _ in range(n)]
+        radius = [rng.choice((1.0, 0.05, rng.uniform(0.01, 0.5))) for _ in range(n)]
+        rolling = [(number(), number(), 0.0) for _ in range(n)]
+        roller = [(number(), number(), 0.0) for _ in range(n)] if rollers else None
+        twist = twist_symbols()
+        alone = [no_slip_rate(px[i], py[i], radius[i], rolling[i],
+                              roller[i] if roller is not None else None, twist)
+                 for i in range(n)]
+        together = no_slip_rates(px, py, radius, rolling, roller, twist)
+        assert [str(e) for e in together] == [str(e) for e in alone]
+        twists = [(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.choice((0.0, rng.uniform(-1, 1))))
+                  for _ in range(5)]
+        assert _bits(together, twist, twists) == _bits(alone, twist, twists)
+
+
+def test_rates_follow_the_geometry() -> None:
+    # a plain wheel at (0.2, 0.3) rolling along +x, r = 0.1: rate = (vx - 0.3 wz) / 0.1; moved
+    # to y = 0.4 its yaw column changes, and a contact roller at 45 deg adds a vy column
+    twist = twist_symbols()
+    jac = _bits(no_slip_rates([0.2], [0.3], [0.1], [(1.0, 0.0, 0.0)], None, twist), twist,
+                [])[0]
+    # (to the last bits of CasADi's derivative: the exact tests are the ones above)
+    assert np.frombuffer(jac).tolist() == pytest.approx([10.0, 0.0, -3.0], abs=1e-12)
+    moved = _bits(no_slip_rates([0.2], [0.4], [0.1], [(1.0, 0.0, 0.0)], None, twist), twist,
+                  [])[0]
+    assert np.frombuffer(moved).tolist() == pytest.approx([10.0, 0.0, -4.0], abs=1e-12)
+    c = 0.5 ** 0.5
+    mecanum = no_slip_rates([0.2], [0.3], [0.1], [(1.0, 0.0, 0.0)], [(c, c, 0.0)], twist)
+    row = np.frombuffer(_bits(mecanum, twist, [])[0]).tolist()
+    assert row == pytest.approx([10.0, 10.0, -1.0], abs=1e-12)
+    assert no_slip_rates([], [], [], [], None, twist) == []
