@@ -288,6 +288,15 @@ def _roller_joints(facts: UrdfFacts, wheel_link: str, motors: set[str]) -> list[
     return [j for j in facts.subtree_joints(wheel_link) if j.movable and j.name not in motors]
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """np.cross of two 3-vectors: the products and differences numpy's cross computes, one
+    by one in the same order (the same numbers), without its argument handling, which costs
+    ten times the arithmetic."""
+    a0, a1, a2 = (float(x) for x in a)
+    b0, b1, b2 = (float(x) for x in b)
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _up(axis: np.ndarray) -> np.ndarray:
     """The base's up direction made perpendicular to the spin axis."""
     z = np.array([0.0, 0.0, 1.0])
@@ -318,7 +327,7 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
     lowest = rollers[first]
     u = before[first] - origin
     u = u - float(u @ axis) * axis
-    angle = math.atan2(float(np.cross(down, u) @ axis), float(down @ u))
+    angle = math.atan2(float(cross(down, u) @ axis), float(down @ u))
     ev.set(joint.name, -angle)
     ev.update()
     c = ev.direction(lowest.child, lowest.axis)
@@ -373,7 +382,7 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
             ev, joint, rollers, origin, axis, center, roller_info, meshes, problems)
     up = _up(axis)
     contact = center - up * (radius if radius is not None else 0.0)
-    rolling = np.cross(axis, up)
+    rolling = cross(axis, up)
     return WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling), radius,
                          source if radius is not None else "none", roller_info, _vec(up),
                          tuple(problems), fallback)

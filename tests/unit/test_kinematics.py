@@ -341,6 +341,22 @@ def test_a_shape_axis_kept_per_rpy_is_the_computed_one_and_follows_the_angles() 
         hit[0] = 2.0
 
 
+def test_cross_is_numpys_bit_for_bit() -> None:
+    # wheel_geometry.cross replaces np.cross for the wheel directions: the same numbers,
+    # signed zeros included
+    import random
+
+    from generator.kinematics.wheel_geometry import cross
+
+    rng = random.Random(3)
+    special = (0.0, -0.0, 1.0, -1.0, 1e-300)
+    for _ in range(5000):
+        a, b = (np.array([rng.choice(special) if rng.random() < 0.25 else rng.uniform(-3, 3)
+                          for _ in range(3)]) for _ in range(2))
+        assert cross(a, b).tobytes() == np.cross(a, b).tobytes()
+    assert cross(np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])).tolist() == [0, 0, 1]
+
+
 def _omnicar_scaled(tmp_path: Path, scale: float) -> Path:
     """omnicar with its wheels moved (the URDF's wheel_x, wheel_y and the declared driveshaft
     scaled alike): a model of the same structure with other numbers."""
