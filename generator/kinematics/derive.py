@@ -234,9 +234,11 @@ def _evalf(expr: ca.SX) -> np.ndarray:
     return np.array(ca.evalf(expr), dtype=float)
 
 
-def _jacobian(rates: list[ca.SX]) -> np.ndarray:
+def _jacobian(rates: list[ca.SX] | ca.SX) -> np.ndarray:
+    """d rates / d (vx, vy, wz) of a list of rates or a column of them."""
     vx, vy, wz = twist_symbols()
-    return _evalf(ca.jacobian(ca.vertcat(*rates), ca.vertcat(vx, vy, wz)))
+    column = rates if isinstance(rates, ca.SX) else ca.vertcat(*rates)
+    return _evalf(ca.jacobian(column, ca.vertcat(vx, vy, wz)))
 
 
 def slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
@@ -247,8 +249,8 @@ def slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeomet
 
 
 def physical_rates(geometry: Sequence[WheelGeometry], directions: Sequence[Vec3],
-                   radius: float, drive: str) -> list[ca.SX]:
-    """Wheel rates that roll without slip, from the URDF geometry (CasADi SX)."""
+                   radius: float, drive: str) -> ca.SX:
+    """Wheel rates that roll without slip, from the URDF geometry (a CasADi SX column)."""
     rollers = kinematics(drive).model.rollers
     assert len(directions) == len(geometry)
     return no_slip_rates([g.contact[0] for g in geometry], [g.contact[1] for g in geometry],
@@ -351,7 +353,7 @@ def _worst(errors: np.ndarray, bounds: np.ndarray) -> tuple[bool, float, float]:
 
 
 def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: np.ndarray,
-            phys: np.ndarray, phys_rates: list[ca.SX], fk: np.ndarray, directions: list[Vec3],
+            phys: np.ndarray, phys_rates: ca.SX, fk: np.ndarray, directions: list[Vec3],
             tol: np.ndarray) -> list[CheckResult]:
     """Identities are exact; comparisons with the URDF use `tol`, the closed form's allowed
     distance from the URDF physics (tolerances.jacobian_tolerance)."""
@@ -372,7 +374,7 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
                            "20 random twists within twist_limits, per wheel rate [rad/s]",
                            derived=True))
     twists = _twists(robot, 5, seed=2, disabled=1.0)
-    phys_fn = ca.Function("phys", list(twist_symbols()), [ca.vertcat(*phys_rates)])
+    phys_fn = ca.Function("phys", list(twist_symbols()), [phys_rates])
     # one call for the 5 twists: a column each, every one evaluated as a call of its own
     at_twists = np.array(phys_fn(*(ca.DM([[t[i] for t in twists]]) for i in range(3))))
     physical = [(t, [float(x) for x in at_twists[:, k]]) for k, t in enumerate(twists)]

@@ -17,7 +17,7 @@ kinematics of wheels on legs.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from functools import cache
+from functools import cache, lru_cache
 from typing import Any
 
 import casadi as ca
@@ -45,27 +45,37 @@ def no_slip_rate(px: Scalar, py: Scalar, radius: Scalar, rolling: Sequence[Scala
 
 def no_slip_rates(px: Sequence[float], py: Sequence[float], radius: Sequence[float],
                   rolling: Sequence[Sequence[float]], roller: Sequence[Sequence[float]] | None,
-                  twist: Sequence[ca.SX]) -> list[ca.SX]:
-    """`no_slip_rate` of each wheel at numeric geometry (a number per wheel in each argument;
-    `roller` None: no contact rollers), built as one SX column: CasADi applies each operation
-    element by element, so every wheel's expression is the one `no_slip_rate` builds for it
-    (the same operations on the same numbers, the same simplifications of zeros and ones; the
-    denominators are computed in Python floats there as here), in a few operations instead of
-    a few per wheel."""
+                  twist: Sequence[ca.SX]) -> ca.SX:
+    """The column of `no_slip_rate` of each wheel at numeric geometry (a number per wheel in
+    each argument; `roller` None: no contact rollers), every wheel's expression the one
+    `no_slip_rate` builds for it: `_rates(n)` called with the numbers and the twist symbols
+    replays its operations on them one by one, which simplifies zeros and ones and folds
+    numbers as building the expression directly does; the denominators are computed in
+    Python floats there as here. One CasADi call instead of a few operations per wheel."""
     if not px:
-        return []
-    vx, vy, wz = twist
-    vcx = vx - wz * ca.DM([float(y) for y in py])
-    vcy = vy + wz * ca.DM([float(x) for x in px])
+        return ca.SX(0, 1)
     if roller is None:
         direction, scale = rolling, [float(r) for r in radius]
     else:
         direction = roller
         scale = [r * (c[0] * d[0] + c[1] * d[1])
                  for r, d, c in zip(radius, rolling, roller, strict=True)]
-    num = ca.DM([float(d[0]) for d in direction]) * vcx + \
-        ca.DM([float(d[1]) for d in direction]) * vcy
-    return ca.vertsplit(num / ca.DM(scale))
+    geometry = np.array([[float(x), float(y), float(d[0]), float(d[1]), float(k)]
+                         for x, y, d, k in zip(px, py, direction, scale, strict=True)])
+    return _rates(len(geometry))(ca.SX(geometry), *twist)
+
+
+@lru_cache(maxsize=16)
+def _rates(n: int) -> ca.Function:
+    """The no-slip rates of n wheels from their geometry (n x 5: px, py, the direction that
+    must not slip, the denominator: r, or r (c . d) with rollers) and the twist, in
+    `no_slip_rate`'s operations and order (a few sizes of robots: bounded)."""
+    geometry = ca.SX.sym("g", n, 5)
+    vx, vy, wz = (ca.SX.sym(name) for name in ("vx", "vy", "wz"))
+    px, py, dx, dy, scale = (geometry[:, i] for i in range(5))
+    vcx, vcy = contact_velocity(px, py, vx, vy, wz)
+    return ca.Function("no_slip_rates", [geometry, vx, vy, wz],
+                       [(dx * vcx + dy * vcy) / scale])
 
 
 def row_sensitivity(px: float, py: float, radius: float, rolling: Sequence[float],

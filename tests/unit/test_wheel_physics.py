@@ -11,16 +11,17 @@ import numpy as np
 import pytest
 
 from generator.kinematics.drives import twist_symbols
-from generator.kinematics.wheel_physics import no_slip_rate, no_slip_rates
+from generator.kinematics.wheel_physics import _rates, no_slip_rate, no_slip_rates
 
 SPECIAL = (0.0, -0.0, 1.0, -1.0, 0.5)  # the numbers CasADi simplifies or that sign a zero
 
 
-def _bits(expr: list[ca.SX], twist: tuple[ca.SX, ca.SX, ca.SX],
+def _bits(expr: list[ca.SX] | ca.SX, twist: tuple[ca.SX, ca.SX, ca.SX],
           twists: list[tuple[float, float, float]]) -> tuple[bytes, bytes]:
     """The Jacobian (evalf) and the values at `twists` (a Function), as bytes: -0.0 != 0.0."""
-    jac = np.array(ca.evalf(ca.jacobian(ca.vertcat(*expr), ca.vertcat(*twist))), dtype=float)
-    f = ca.Function("rates", list(twist), [ca.vertcat(*expr)])
+    column = expr if isinstance(expr, ca.SX) else ca.vertcat(*expr)
+    jac = np.array(ca.evalf(ca.jacobian(column, ca.vertcat(*twist))), dtype=float)
+    f = ca.Function("rates", list(twist), [column])
     values = np.array([np.array(f(*t), dtype=float).ravel() for t in twists])
     return jac.tobytes(), values.tobytes()
 
@@ -43,7 +44,7 @@ def test_rates_of_many_wheels_are_each_wheels_own_expression(rollers: bool) -> N
                               roller[i] if roller is not None else None, twist)
                  for i in range(n)]
         together = no_slip_rates(px, py, radius, rolling, roller, twist)
-        assert [str(e) for e in together] == [str(e) for e in alone]
+        assert [str(e) for e in ca.vertsplit(together)] == [str(e) for e in alone]
         twists = [(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.choice((0.0, rng.uniform(-1, 1))))
                   for _ in range(5)]
         assert _bits(together, twist, twists) == _bits(alone, twist, twists)
@@ -52,6 +53,8 @@ def test_rates_of_many_wheels_are_each_wheels_own_expression(rollers: bool) -> N
 def test_rates_follow_the_geometry() -> None:
     # a plain wheel at (0.2, 0.3) rolling along +x, r = 0.1: rate = (vx - 0.3 wz) / 0.1; moved
     # to y = 0.4 its yaw column changes, and a contact roller at 45 deg adds a vy column
+    # (the second is a hit of the function kept per number of wheels, the first a miss)
+    _rates.cache_clear()
     twist = twist_symbols()
     jac = _bits(no_slip_rates([0.2], [0.3], [0.1], [(1.0, 0.0, 0.0)], None, twist), twist,
                 [])[0]
@@ -60,8 +63,9 @@ def test_rates_follow_the_geometry() -> None:
     moved = _bits(no_slip_rates([0.2], [0.4], [0.1], [(1.0, 0.0, 0.0)], None, twist), twist,
                   [])[0]
     assert np.frombuffer(moved).tolist() == pytest.approx([10.0, 0.0, -4.0], abs=1e-12)
+    assert (_rates.cache_info().misses, _rates.cache_info().hits) == (1, 1)
     c = 0.5 ** 0.5
     mecanum = no_slip_rates([0.2], [0.3], [0.1], [(1.0, 0.0, 0.0)], [(c, c, 0.0)], twist)
     row = np.frombuffer(_bits(mecanum, twist, [])[0]).tolist()
     assert row == pytest.approx([10.0, 10.0, -1.0], abs=1e-12)
-    assert no_slip_rates([], [], [], [], None, twist) == []
+    assert no_slip_rates([], [], [], [], None, twist).shape == (0, 1)
