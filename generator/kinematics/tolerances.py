@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from generator.kinematics.wheel_geometry import Vec3, WheelGeometry
-from generator.kinematics.wheel_physics import row_sensitivity
+from generator.kinematics.wheel_physics import row_sensitivities
 from generator.model import drives
 from generator.model.robot import Robot, Wheel
 from generator.source.urdf import UrdfFacts
@@ -439,11 +439,9 @@ def jacobian_tolerance(robot: Robot, geometry: Sequence[WheelGeometry],
     kind = w.type
     assert kind is not None
     tol = np.array([w.geometry_tolerance] * 3 + [math.radians(w.angle_tolerance)] * 2)
-    rows = []
-    for g, c in zip(geometry, directions, strict=True):
-        r = g.radius if g.radius is not None else radius
-        roller = c if kind.rollers else None
-        sens = row_sensitivity(g.contact[0], g.contact[1], r, g.rolling[:2],
-                               None if roller is None else roller[:2])
-        rows.append(SAFETY * (sens @ tol))
-    return np.array(rows)
+    assert len(directions) == len(geometry)
+    sensitivities = row_sensitivities(
+        [g.contact[0] for g in geometry], [g.contact[1] for g in geometry],
+        [g.radius if g.radius is not None else radius for g in geometry],
+        [g.rolling[:2] for g in geometry], [c[:2] for c in directions] if kind.rollers else None)
+    return np.array([SAFETY * (sens @ tol) for sens in sensitivities])

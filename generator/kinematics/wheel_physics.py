@@ -89,6 +89,22 @@ def row_sensitivity(px: float, py: float, radius: float, rolling: Sequence[float
     return np.asarray(np.abs(np.array(value, dtype=float)))
 
 
+def row_sensitivities(px: Sequence[float], py: Sequence[float], radius: Sequence[float],
+                      rolling: Sequence[Sequence[float]],
+                      roller: Sequence[Sequence[float]] | None) -> list[np.ndarray]:
+    """`row_sensitivity` of each wheel (a number per wheel in each argument; `roller` None: no
+    contact rollers) from one call of the function: given a column per wheel, CasADi
+    evaluates it once per column, as a call per wheel would."""
+    if not px:
+        return []
+    beta = [float(np.arctan2(d[1], d[0])) for d in rolling]
+    gamma = [float(np.arctan2(c[1], c[0])) for c in roller] if roller is not None else \
+        [0.0] * len(beta)
+    columns = (ca.DM([[float(v) for v in values]]) for values in (px, py, radius, beta, gamma))
+    value = np.array(_sensitivity(roller is not None)(*columns), dtype=float)  # 3 x 5n
+    return [np.abs(value[:, 5 * i:5 * i + 5]) for i in range(len(beta))]
+
+
 @cache
 def _sensitivity(mecanum: bool) -> ca.Function:
     """d row / d g as a CasADi function of (px, py, radius, beta, gamma), built once."""

@@ -11,7 +11,13 @@ import numpy as np
 import pytest
 
 from generator.kinematics.drives import twist_symbols
-from generator.kinematics.wheel_physics import _rates, no_slip_rate, no_slip_rates
+from generator.kinematics.wheel_physics import (
+    _rates,
+    no_slip_rate,
+    no_slip_rates,
+    row_sensitivities,
+    row_sensitivity,
+)
 
 SPECIAL = (0.0, -0.0, 1.0, -1.0, 0.5)  # the numbers CasADi simplifies or that sign a zero
 
@@ -69,3 +75,27 @@ def test_rates_follow_the_geometry() -> None:
     row = np.frombuffer(_bits(mecanum, twist, [])[0]).tolist()
     assert row == pytest.approx([10.0, 10.0, -1.0], abs=1e-12)
     assert no_slip_rates([], [], [], [], None, twist).shape == (0, 1)
+
+
+@pytest.mark.parametrize("rollers", [False, True])
+def test_sensitivities_of_many_wheels_are_each_wheels_own(rollers: bool) -> None:
+    # the tolerance model's d row / d geometry from one call with a column per wheel: each
+    # wheel's numbers bit for bit, and another geometry gives other numbers
+    rng = random.Random(12)
+
+    def number() -> float:
+        return rng.choice(SPECIAL) if rng.random() < 0.25 else rng.uniform(-2.0, 2.0)
+
+    for _ in range(100):
+        n = rng.randint(1, 7)
+        px, py = [number() for _ in range(n)], [number() for _ in range(n)]
+        radius = [rng.uniform(0.01, 0.5) for _ in range(n)]
+        rolling = [(number(), number()) for _ in range(n)]
+        roller = [(number(), number()) for _ in range(n)] if rollers else None
+        together = row_sensitivities(px, py, radius, rolling, roller)
+        alone = [row_sensitivity(px[i], py[i], radius[i], rolling[i],
+                                 roller[i] if roller is not None else None) for i in range(n)]
+        assert [s.tobytes() for s in together] == [s.tobytes() for s in alone]
+    moved = row_sensitivities([0.2, 0.2], [0.3, 0.4], [0.1, 0.1], [(1.0, 0.0)] * 2, None)
+    assert moved[0].tolist() != moved[1].tolist()
+    assert row_sensitivities([], [], [], [], None) == []
