@@ -549,15 +549,17 @@ class SlipProbe:
                                            pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
             rows.append(np.asarray(direction) @ (base.rotation.T @ jac[:3]))
         errors: list[float] = []
+        columns = [self.model.joints[jid].idx_v for jid, _ in self.ids]  # each wheel's rate
+        nv = self.model.nv
         for twist, rates in motions:
             # The free-flyer velocity is the root link's, in its own frame (the world at q
             # neutral): express the base twist there.
             v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]),
                                 np.array([0.0, 0.0, twist[2]]))
-            v = np.zeros(self.model.nv)
+            v = np.zeros(nv)
             v[:6] = base.act(v_base).vector
-            for (jid, _), rate in zip(self.ids, rates, strict=True):
-                v[self.model.joints[jid].idx_v] = rate
+            for column, rate in zip(columns, rates, strict=True):
+                v[column] = rate
             errors.extend(float(row @ v) for row in rows)
         return errors
 
