@@ -27,6 +27,7 @@ the generated controller evaluates, and the checks that prove they agree.
 from __future__ import annotations
 
 import dataclasses
+import operator
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -340,7 +341,9 @@ def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
 def _dot_rows(rows: Sequence[Sequence[float]], vector: Sequence[float]) -> tuple[float, ...]:
     """`_dot` of a matrix given as its rows of Python floats (made once for many vectors)."""
     v = [float(b) for b in vector]
-    return tuple(sum([a * b for a, b in zip(row, v, strict=True)], 0.0) for row in rows)
+    if any(len(row) != len(v) for row in rows):
+        raise ValueError(f"a row of the matrix does not have the vector's {len(v)} entries")
+    return tuple(sum(map(operator.mul, row, v), 0.0) for row in rows)
 
 
 def _worst(errors: np.ndarray, bounds: np.ndarray) -> tuple[bool, float, float]:
@@ -446,13 +449,14 @@ def _vectors(robot: Robot, ik: np.ndarray, fk: np.ndarray) -> tuple[list[Vector]
     twists: list[Twist] = [(0.0, 0.0, 0.0), (lim.x, 0.0, 0.0), (0.0, vy, 0.0), (0.0, 0.0, lim.z),
                            (-0.5 * lim.x, 0.0, 0.5 * lim.z)]
     twists += [(x, y if lateral else 0.0, z) for x, y, z in _twists(robot, 5, seed=3)]
-    ik_vectors = [Vector(t, _dot(ik, t)) for t in twists]
+    ik_rows, fk_rows = np.asarray(ik, dtype=float).tolist(), np.asarray(fk, dtype=float).tolist()
+    ik_vectors = [Vector(t, _dot_rows(ik_rows, t)) for t in twists]
     n = ik.shape[0]
     unit_rates = [tuple(1.0 if j == i else 0.0 for j in range(n)) for i in range(n)]
     rates = [*unit_rates, *(v.rates for v in ik_vectors[1:6])]
     fk_vectors = []
     for r in rates:
-        vx, vy, wz = _dot(fk, r)
+        vx, vy, wz = _dot_rows(fk_rows, r)
         fk_vectors.append(Vector((vx, vy, wz), tuple(r)))
     return ik_vectors, fk_vectors
 
