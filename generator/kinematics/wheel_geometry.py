@@ -364,8 +364,9 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     origin = ev.point(joint.child, (0.0, 0.0, 0.0))
     rollers = _roller_joints(facts, joint.child, motors)
     roller_info: Rollers | None = None
-    shapes = round_shapes(facts, joint.child, np.asarray(joint.axis))
     problems: list[tuple[str, str]] = []
+    # the hub's own round shapes count only without modelled rollers
+    shapes = [] if rollers else round_shapes(facts, joint.child, np.asarray(joint.axis))
     if rollers:
         roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, meshes)
         radius, source = roller_info.radius, "modelled rollers"
