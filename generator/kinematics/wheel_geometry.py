@@ -113,8 +113,15 @@ def _vec(a: Any) -> Vec3:
             round(float(a[2]), 12) + 0.0)
 
 
+def norm(v: Any) -> float:
+    """np.linalg.norm of a vector: the square root of its dot product with itself, as numpy
+    computes it (the same numbers), without its argument handling."""
+    a = np.asarray(v, dtype=float).ravel()
+    return math.sqrt(float(a.dot(a)))
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
-    n = float(np.linalg.norm(v))
+    n = norm(v)
     if n < 1e-12:
         raise GeometryError("a zero-length direction")
     return np.asarray(v / n)
@@ -301,7 +308,7 @@ def _up(axis: np.ndarray) -> np.ndarray:
     """The base's up direction made perpendicular to the spin axis."""
     z = np.array([0.0, 0.0, 1.0])
     perpendicular = z - float(z @ axis) * axis
-    if float(np.linalg.norm(perpendicular)) < 0.1:
+    if norm(perpendicular) < 0.1:
         raise GeometryError("the wheel axis is (almost) vertical in base_link")
     return _unit(perpendicular)
 
@@ -338,7 +345,7 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
         shapes = shapes_of[roller.name]
         if shapes:
             offset = at - origin
-            distance = float(np.linalg.norm(offset - float(offset @ axis) * axis))
+            distance = norm(offset - float(offset @ axis) * axis)
             radii.append(distance + (shapes[0][1].radius or 0.0))
     info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
                    round(max(radii), 12) if radii else None)
@@ -406,7 +413,7 @@ def _no_roller_shape(ev: _Evaluator, rollers: list[JointFact], origin: np.ndarra
         for shape in ev.facts.links[roller.child].shapes:
             if shape.kind == "cylinder" and shape.radius is not None:
                 offset = ev.point(roller.child, shape.xyz) - origin
-                loose.append(float(np.linalg.norm(offset - float(offset @ axis) * axis))
+                loose.append(norm(offset - float(offset @ axis) * axis)
                              + shape.radius)
     fix = "fix the roller joint axes or shapes, or declare wheels.radius"
     if not loose:

@@ -357,6 +357,21 @@ def test_cross_is_numpys_bit_for_bit() -> None:
     assert cross(np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])).tolist() == [0, 0, 1]
 
 
+def test_norm_is_numpys_bit_for_bit() -> None:
+    # wheel_geometry.norm replaces np.linalg.norm for the wheel vectors: the same numbers
+    import random
+
+    from generator.kinematics.wheel_geometry import norm
+
+    rng = random.Random(4)
+    special = (0.0, -0.0, 1.0, 1e-150, 1e150)
+    for _ in range(5000):
+        v = np.array([rng.choice(special) if rng.random() < 0.25 else rng.uniform(-3, 3)
+                      for _ in range(3)])
+        assert np.float64(norm(v)).tobytes() == np.linalg.norm(v).tobytes()
+    assert norm((3.0, 4.0, 0.0)) == 5.0
+
+
 def _omnicar_scaled(tmp_path: Path, scale: float) -> Path:
     """omnicar with its wheels moved (the URDF's wheel_x, wheel_y and the declared driveshaft
     scaled alike): a model of the same structure with other numbers."""
