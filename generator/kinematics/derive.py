@@ -27,6 +27,7 @@ the generated controller evaluates, and the checks that prove they agree.
 from __future__ import annotations
 
 import dataclasses
+import operator
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -69,7 +70,7 @@ from generator.kinematics.wheel_geometry import (
     wheel_geometry,
     with_radius,
 )
-from generator.kinematics.wheel_physics import no_slip_rate
+from generator.kinematics.wheel_physics import no_slip_rate, no_slip_rates
 from generator.model.robot import Robot
 from generator.source import meshes
 from generator.source.load import PathKey, dotted
@@ -234,9 +235,11 @@ def _evalf(expr: ca.SX) -> np.ndarray:
     return np.array(ca.evalf(expr), dtype=float)
 
 
-def _jacobian(rates: list[ca.SX]) -> np.ndarray:
+def _jacobian(rates: list[ca.SX] | ca.SX) -> np.ndarray:
+    """d rates / d (vx, vy, wz) of a list of rates or a column of them."""
     vx, vy, wz = twist_symbols()
-    return _evalf(ca.jacobian(ca.vertcat(*rates), ca.vertcat(vx, vy, wz)))
+    column = rates if isinstance(rates, ca.SX) else ca.vertcat(*rates)
+    return _evalf(ca.jacobian(column, ca.vertcat(vx, vy, wz)))
 
 
 def slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeometry],
@@ -247,13 +250,14 @@ def slip_directions(kin_rows: Sequence[WheelRow], geometry: Sequence[WheelGeomet
 
 
 def physical_rates(geometry: Sequence[WheelGeometry], directions: Sequence[Vec3],
-                   radius: float, drive: str) -> list[ca.SX]:
-    """Wheel rates that roll without slip, from the URDF geometry (CasADi SX)."""
-    twist = twist_symbols()
+                   radius: float, drive: str) -> ca.SX:
+    """Wheel rates that roll without slip, from the URDF geometry (a CasADi SX column)."""
     rollers = kinematics(drive).model.rollers
-    return [no_slip_rate(g.contact[0], g.contact[1], g.radius if g.radius is not None else radius,
-                         g.rolling, c if rollers else None, twist)
-            for g, c in zip(geometry, directions, strict=True)]
+    assert len(directions) == len(geometry)
+    return no_slip_rates([g.contact[0] for g in geometry], [g.contact[1] for g in geometry],
+                         [g.radius if g.radius is not None else radius for g in geometry],
+                         [g.rolling for g in geometry], directions if rollers else None,
+                         twist_symbols())
 
 
 def closed_form_rates(rows: Sequence[WheelRow], params: Parameters, drive: str,
@@ -331,13 +335,15 @@ def _twists(robot: Robot, n: int, seed: int, disabled: float = 0.0) -> list[Twis
 
 def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
     """matrix @ vector summed left to right in Python floats (reproducible bit for bit)."""
+    return _dot_rows(np.asarray(matrix, dtype=float).tolist(), vector)
+
+
+def _dot_rows(rows: Sequence[Sequence[float]], vector: Sequence[float]) -> tuple[float, ...]:
+    """`_dot` of a matrix given as its rows of Python floats (made once for many vectors)."""
     v = [float(b) for b in vector]
-    return tuple(sum([a * b for a, b in zip(row, v, strict=True)], 0.0)
-                 for row in np.asarray(matrix, dtype=float).tolist())
-
-
-def _ik_at(ik: np.ndarray, twist: Twist) -> np.ndarray:
-    return np.asarray(_dot(ik, twist))
+    if any(len(row) != len(v) for row in rows):
+        raise ValueError(f"a row of the matrix does not have the vector's {len(v)} entries")
+    return tuple(sum(map(operator.mul, row, v), 0.0) for row in rows)
 
 
 def _worst(errors: np.ndarray, bounds: np.ndarray) -> tuple[bool, float, float]:
@@ -350,7 +356,7 @@ def _worst(errors: np.ndarray, bounds: np.ndarray) -> tuple[bool, float, float]:
 
 
 def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: np.ndarray,
-            phys: np.ndarray, phys_rates: list[ca.SX], fk: np.ndarray, directions: list[Vec3],
+            phys: np.ndarray, phys_rates: ca.SX, fk: np.ndarray, directions: list[Vec3],
             tol: np.ndarray) -> list[CheckResult]:
     """Identities are exact; comparisons with the URDF use `tol`, the closed form's allowed
     distance from the URDF physics (tolerances.jacobian_tolerance)."""
@@ -361,16 +367,21 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
                            "|J_closed - J_URDF| per entry, within the effect of the geometry "
                            "and angle tolerances", derived=True))
     samples = _twists(robot, 20, seed=1, disabled=1.0)
-    errors = np.array([_ik_at(ik, t) - _ik_at(phys, t) for t in samples])
+    ik_rows, phys_rows = ik.tolist(), phys.tolist()
+    sampled = [np.asarray(_dot_rows(ik_rows, t)) for t in samples]  # the IK's rates
+    errors = np.array([rates - np.asarray(_dot_rows(phys_rows, t))
+                       for rates, t in zip(sampled, samples, strict=True)])
     bounds = np.array([tol @ np.abs(np.asarray(t)) for t in samples])
     ok, err, bound = _worst(errors, bounds)
     out.append(CheckResult("closed_form_equals_physical_20_twists", ok, err, bound,
                            "20 random twists within twist_limits, per wheel rate [rad/s]",
                            derived=True))
     twists = _twists(robot, 5, seed=2, disabled=1.0)
-    phys_fn = ca.Function("phys", list(twist_symbols()), [ca.vertcat(*phys_rates)])
-    physical = [(t, [float(x) for x in np.array(phys_fn(*t)).ravel()]) for t in twists]
-    closed = [(t, [float(x) for x in _ik_at(ik, t)]) for t in twists]
+    phys_fn = ca.Function("phys", list(twist_symbols()), [phys_rates])
+    # one call for the 5 twists: a column each, every one evaluated as a call of its own
+    at_twists = np.array(phys_fn(*(ca.DM([[t[i] for t in twists]]) for i in range(3))))
+    physical = [(t, [float(x) for x in at_twists[:, k]]) for k, t in enumerate(twists)]
+    closed = [(t, [float(x) for x in _dot_rows(ik_rows, t)]) for t in twists]
     # one Pinocchio model for both: the URDF physics' rates, then the IK's
     both = np.array(contact_slip(robot, list(geometry), directions, physical + closed))
     slip, closed_slip = both[:both.size // 2], both[both.size // 2:]
@@ -395,8 +406,8 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
     pinv_err = float(np.max(np.abs(fk - pinv)))
     out.append(CheckResult("fk_is_least_squares_pseudo_inverse", pinv_err <= 1e-9, pinv_err,
                            1e-9, "closed-form FK vs numpy pinv of the closed-form IK"))
-    trip = max(float(np.max(np.abs(fk @ _ik_at(ik, t) - target @ np.asarray(t))))
-               for t in samples)
+    trip = max(float(np.max(np.abs(fk @ rates - target @ np.asarray(t))))
+               for rates, t in zip(sampled, samples, strict=True))
     out.append(CheckResult("round_trip_twist_rates_twist", trip <= ROUND_TRIP, trip, ROUND_TRIP,
                            "twist -> rates -> twist over 20 random twists"))
     return out
@@ -438,13 +449,14 @@ def _vectors(robot: Robot, ik: np.ndarray, fk: np.ndarray) -> tuple[list[Vector]
     twists: list[Twist] = [(0.0, 0.0, 0.0), (lim.x, 0.0, 0.0), (0.0, vy, 0.0), (0.0, 0.0, lim.z),
                            (-0.5 * lim.x, 0.0, 0.5 * lim.z)]
     twists += [(x, y if lateral else 0.0, z) for x, y, z in _twists(robot, 5, seed=3)]
-    ik_vectors = [Vector(t, _dot(ik, t)) for t in twists]
+    ik_rows, fk_rows = np.asarray(ik, dtype=float).tolist(), np.asarray(fk, dtype=float).tolist()
+    ik_vectors = [Vector(t, _dot_rows(ik_rows, t)) for t in twists]
     n = ik.shape[0]
     unit_rates = [tuple(1.0 if j == i else 0.0 for j in range(n)) for i in range(n)]
     rates = [*unit_rates, *(v.rates for v in ik_vectors[1:6])]
     fk_vectors = []
     for r in rates:
-        vx, vy, wz = _dot(fk, r)
+        vx, vy, wz = _dot_rows(fk_rows, r)
         fk_vectors.append(Vector((vx, vy, wz), tuple(r)))
     return ik_vectors, fk_vectors
 

@@ -15,6 +15,7 @@ import dataclasses
 import math
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -112,8 +113,15 @@ def _vec(a: Any) -> Vec3:
             round(float(a[2]), 12) + 0.0)
 
 
+def norm(v: Any) -> float:
+    """np.linalg.norm of a vector: the square root of its dot product with itself, as numpy
+    computes it (the same numbers), without its argument handling."""
+    a = np.asarray(v, dtype=float).ravel()
+    return math.sqrt(float(a.dot(a)))
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
-    n = float(np.linalg.norm(v))
+    n = norm(v)
     if n < 1e-12:
         raise GeometryError("a zero-length direction")
     return np.asarray(v / n)
@@ -193,6 +201,7 @@ class _Evaluator:
         self.model = pinocchio_model(facts.kinematic_xml(base_link))
         self.data, self._key = take_data(self.model)
         self.base_frame = self.model.getFrameId(base_link, pin.FrameType.BODY)
+        self._frames: dict[str, int] = {}  # link name -> its body frame (a search by name)
         self.reset()
 
     def __enter__(self) -> _Evaluator:
@@ -220,7 +229,9 @@ class _Evaluator:
 
     def link(self, name: str) -> Any:
         """Placement of a link frame in base_link."""
-        fid = self.model.getFrameId(name, self.pin.FrameType.BODY)
+        fid = self._frames.get(name)
+        if fid is None:
+            fid = self._frames[name] = self.model.getFrameId(name, self.pin.FrameType.BODY)
         return self.oMb.actInv(self.data.oMf[fid])
 
     def point(self, link: str, local: Any) -> np.ndarray:
@@ -240,9 +251,18 @@ class _Evaluator:
 
 
 def _shape_axis(shape: Shape) -> np.ndarray:
+    return _rpy_z(shape.rpy)
+
+
+@lru_cache(maxsize=256)
+def _rpy_z(rpy: Vec3) -> np.ndarray:
+    """The z axis of the frame turned by `rpy` (read-only: it is shared): the shapes of
+    every roller of every variant turn by a few angles."""
     import pinocchio as pin
 
-    return np.asarray(pin.rpy.rpyToMatrix(*shape.rpy) @ np.array([0.0, 0.0, 1.0]))
+    z = np.asarray(pin.rpy.rpyToMatrix(*rpy) @ np.array([0.0, 0.0, 1.0]))
+    z.flags.writeable = False
+    return z
 
 
 def round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tuple[str, Shape]]:
@@ -275,11 +295,20 @@ def _roller_joints(facts: UrdfFacts, wheel_link: str, motors: set[str]) -> list[
     return [j for j in facts.subtree_joints(wheel_link) if j.movable and j.name not in motors]
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """np.cross of two 3-vectors: the products and differences numpy's cross computes, one
+    by one in the same order (the same numbers), without its argument handling, which costs
+    ten times the arithmetic."""
+    a0, a1, a2 = (float(x) for x in a)
+    b0, b1, b2 = (float(x) for x in b)
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _up(axis: np.ndarray) -> np.ndarray:
     """The base's up direction made perpendicular to the spin axis."""
     z = np.array([0.0, 0.0, 1.0])
     perpendicular = z - float(z @ axis) * axis
-    if float(np.linalg.norm(perpendicular)) < 0.1:
+    if norm(perpendicular) < 0.1:
         raise GeometryError("the wheel axis is (almost) vertical in base_link")
     return _unit(perpendicular)
 
@@ -300,25 +329,28 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
         return roller_centre(parts, at, _unit(ev.direction(r.child, r.axis)))
 
     down = -_up(axis)
-    lowest = max(rollers, key=lambda r: float(centre(r) @ down))
-    u = centre(lowest) - origin
+    before = [centre(r) for r in rollers]
+    first = max(range(len(rollers)), key=lambda i: float(before[i] @ down))  # the first lowest
+    lowest = rollers[first]
+    u = before[first] - origin
     u = u - float(u @ axis) * axis
-    angle = math.atan2(float(np.cross(down, u) @ axis), float(down @ u))
+    angle = math.atan2(float(cross(down, u) @ axis), float(down @ u))
     ev.set(joint.name, -angle)
     ev.update()
     c = ev.direction(lowest.child, lowest.axis)
     c = c - float(c @ np.array([0.0, 0.0, 1.0])) * np.array([0.0, 0.0, 1.0])
+    after = [centre(r) for r in rollers]  # with the wheel turned
     radii = []
-    for roller in rollers:
+    for roller, at in zip(rollers, after, strict=True):
         shapes = shapes_of[roller.name]
         if shapes:
-            offset = centre(roller) - origin
-            distance = float(np.linalg.norm(offset - float(offset @ axis) * axis))
+            offset = at - origin
+            distance = norm(offset - float(offset @ axis) * axis)
             radii.append(distance + (shapes[0][1].radius or 0.0))
     info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
                    round(max(radii), 12) if radii else None)
     return info, np.asarray(
-        origin + axis * float(np.mean([float((centre(r) - origin) @ axis) for r in rollers])))
+        origin + axis * float(np.mean([float((at - origin) @ axis) for at in after])))
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],
@@ -339,8 +371,9 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     origin = ev.point(joint.child, (0.0, 0.0, 0.0))
     rollers = _roller_joints(facts, joint.child, motors)
     roller_info: Rollers | None = None
-    shapes = round_shapes(facts, joint.child, np.asarray(joint.axis))
     problems: list[tuple[str, str]] = []
+    # the hub's own round shapes count only without modelled rollers
+    shapes = [] if rollers else round_shapes(facts, joint.child, np.asarray(joint.axis))
     if rollers:
         roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, meshes)
         radius, source = roller_info.radius, "modelled rollers"
@@ -357,7 +390,7 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
             ev, joint, rollers, origin, axis, center, roller_info, meshes, problems)
     up = _up(axis)
     contact = center - up * (radius if radius is not None else 0.0)
-    rolling = np.cross(axis, up)
+    rolling = cross(axis, up)
     return WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling), radius,
                          source if radius is not None else "none", roller_info, _vec(up),
                          tuple(problems), fallback)
@@ -380,7 +413,7 @@ def _no_roller_shape(ev: _Evaluator, rollers: list[JointFact], origin: np.ndarra
         for shape in ev.facts.links[roller.child].shapes:
             if shape.kind == "cylinder" and shape.radius is not None:
                 offset = ev.point(roller.child, shape.xyz) - origin
-                loose.append(float(np.linalg.norm(offset - float(offset @ axis) * axis))
+                loose.append(norm(offset - float(offset @ axis) * axis)
                              + shape.radius)
     fix = "fix the roller joint axes or shapes, or declare wheels.radius"
     if not loose:
@@ -446,6 +479,22 @@ def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
                               ev) for wheel in robot.wheels.wheels]
 
 
+def free_flyer(fixed: Any) -> Any:
+    """The model `pin.buildModelFromXML(xml, pin.JointModelFreeFlyer())` builds, made from
+    the fixed-base model of the same `xml` without parsing it again: a free-flyer joint
+    `root_joint` at the universe, its frame, and `fixed` appended below it. Joints, frames,
+    placements and inertias are the same numbers in the same order (only the nbodies counter
+    differs, which no algorithm reads); `fixed` is not changed."""
+    import pinocchio as pin
+
+    base = pin.Model()
+    joint = base.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root_joint")
+    frame = base.addJointFrame(joint, 0)
+    model = pin.appendModel(base, fixed, frame, pin.SE3.Identity())
+    model.name = fixed.name
+    return model
+
+
 class SlipProbe:
     """Pinocchio's own velocity of wheel contact material points, on a free-flyer model of the
     robot built once: the base moves with a planar twist (vx, vy, wz in base_link), the wheels
@@ -457,8 +506,7 @@ class SlipProbe:
         import pinocchio as pin
 
         self.pin = pin
-        self.model = pin.buildModelFromXML(robot.facts.kinematic_xml(robot.urdf.base_link),
-                                            pin.JointModelFreeFlyer())
+        self.model = free_flyer(pinocchio_model(robot.facts.kinematic_xml(robot.urdf.base_link)))
         self.base_id = self.model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
         self.ids = []
         for joint in wheel_joints:
@@ -509,15 +557,17 @@ class SlipProbe:
                                            pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
             rows.append(np.asarray(direction) @ (base.rotation.T @ jac[:3]))
         errors: list[float] = []
+        columns = [self.model.joints[jid].idx_v for jid, _ in self.ids]  # each wheel's rate
+        nv = self.model.nv
         for twist, rates in motions:
             # The free-flyer velocity is the root link's, in its own frame (the world at q
             # neutral): express the base twist there.
             v_base = pin.Motion(np.array([twist[0], twist[1], 0.0]),
                                 np.array([0.0, 0.0, twist[2]]))
-            v = np.zeros(self.model.nv)
+            v = np.zeros(nv)
             v[:6] = base.act(v_base).vector
-            for (jid, _), rate in zip(self.ids, rates, strict=True):
-                v[self.model.joints[jid].idx_v] = rate
+            for column, rate in zip(columns, rates, strict=True):
+                v[column] = rate
             errors.extend(float(row @ v) for row in rows)
         return errors
 

@@ -17,7 +17,7 @@ kinematics of wheels on legs.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from functools import cache
+from functools import cache, lru_cache
 from typing import Any
 
 import casadi as ca
@@ -43,6 +43,41 @@ def no_slip_rate(px: Scalar, py: Scalar, radius: Scalar, rolling: Sequence[Scala
         radius * (roller[0] * rolling[0] + roller[1] * rolling[1]))
 
 
+def no_slip_rates(px: Sequence[float], py: Sequence[float], radius: Sequence[float],
+                  rolling: Sequence[Sequence[float]], roller: Sequence[Sequence[float]] | None,
+                  twist: Sequence[ca.SX]) -> ca.SX:
+    """The column of `no_slip_rate` of each wheel at numeric geometry (a number per wheel in
+    each argument; `roller` None: no contact rollers), every wheel's expression the one
+    `no_slip_rate` builds for it: `_rates(n)` called with the numbers and the twist symbols
+    replays its operations on them one by one, which simplifies zeros and ones and folds
+    numbers as building the expression directly does; the denominators are computed in
+    Python floats there as here. One CasADi call instead of a few operations per wheel."""
+    if not px:
+        return ca.SX(0, 1)
+    if roller is None:
+        direction, scale = rolling, [float(r) for r in radius]
+    else:
+        direction = roller
+        scale = [r * (c[0] * d[0] + c[1] * d[1])
+                 for r, d, c in zip(radius, rolling, roller, strict=True)]
+    geometry = np.array([[float(x), float(y), float(d[0]), float(d[1]), float(k)]
+                         for x, y, d, k in zip(px, py, direction, scale, strict=True)])
+    return _rates(len(geometry))(ca.SX(geometry), *twist)
+
+
+@lru_cache(maxsize=16)
+def _rates(n: int) -> ca.Function:
+    """The no-slip rates of n wheels from their geometry (n x 5: px, py, the direction that
+    must not slip, the denominator: r, or r (c . d) with rollers) and the twist, in
+    `no_slip_rate`'s operations and order (a few sizes of robots: bounded)."""
+    geometry = ca.SX.sym("g", n, 5)
+    vx, vy, wz = (ca.SX.sym(name) for name in ("vx", "vy", "wz"))
+    px, py, dx, dy, scale = (geometry[:, i] for i in range(5))
+    vcx, vcy = contact_velocity(px, py, vx, vy, wz)
+    return ca.Function("no_slip_rates", [geometry, vx, vy, wz],
+                       [(dx * vcx + dy * vcy) / scale])
+
+
 def row_sensitivity(px: float, py: float, radius: float, rolling: Sequence[float],
                     roller: Sequence[float] | None) -> np.ndarray:
     """|d row / d g| (3 x 5): how the Jacobian row (d rate / d (vx, vy, wz)) of a wheel moves
@@ -52,6 +87,22 @@ def row_sensitivity(px: float, py: float, radius: float, rolling: Sequence[float
     gamma = float(np.arctan2(roller[1], roller[0])) if roller is not None else 0.0
     value = _sensitivity(roller is not None)(px, py, radius, beta, gamma)
     return np.asarray(np.abs(np.array(value, dtype=float)))
+
+
+def row_sensitivities(px: Sequence[float], py: Sequence[float], radius: Sequence[float],
+                      rolling: Sequence[Sequence[float]],
+                      roller: Sequence[Sequence[float]] | None) -> list[np.ndarray]:
+    """`row_sensitivity` of each wheel (a number per wheel in each argument; `roller` None: no
+    contact rollers) from one call of the function: given a column per wheel, CasADi
+    evaluates it once per column, as a call per wheel would."""
+    if not px:
+        return []
+    beta = [float(np.arctan2(d[1], d[0])) for d in rolling]
+    gamma = [float(np.arctan2(c[1], c[0])) for c in roller] if roller is not None else \
+        [0.0] * len(beta)
+    columns = (ca.DM([[float(v) for v in values]]) for values in (px, py, radius, beta, gamma))
+    value = np.array(_sensitivity(roller is not None)(*columns), dtype=float)  # 3 x 5n
+    return [np.abs(value[:, 5 * i:5 * i + 5]) for i in range(len(beta))]
 
 
 @cache
