@@ -1,8 +1,10 @@
 """The URDF XML with the source position of every element, and problems located in it.
 
 ElementTree keeps no line numbers, so the tree is built from expat's events, recording where
-each element starts. Attribute columns are found in the text only when a problem is reported
-(the line index is built once, on the first one), so a large valid URDF costs one pass.
+each element starts as expat's byte offset into the UTF-8 text; a line and column are worked
+out of it only for an element that is marked (the line index is built once, on the first
+one), so a large valid URDF costs one pass. Attribute columns are found in the text only when
+a problem is reported.
 """
 
 from __future__ import annotations
@@ -36,16 +38,26 @@ class XmlSyntaxError(MulinexError):
         self.mark = mark
 
 
+# Where expat starts a new line (its line numbers count each of these as one break).
+_BREAK = re.compile(rb"\r\n|\r|\n")
+
+
 @dataclass
 class UrdfXml:
     text: str
     root: ET.Element
-    marks: dict[ET.Element, Mark]
+    # Where each element's start tag begins: a byte offset into `data` (expat's
+    # CurrentByteIndex).
+    offsets: dict[ET.Element, int]
+    data: bytes  # `text` in UTF-8, the bytes expat read
+    dtd: bool = False  # the text has a document type declaration (<!DOCTYPE ...>)
     _lines: list[int] = field(default_factory=list, repr=False)
+    _breaks: list[int] = field(default_factory=list, repr=False)
 
     def mark(self, elem: ET.Element, attribute: str | None = None) -> Mark:
         """Where `elem` starts, or where its `attribute` is written."""
-        at = self.marks.get(elem, Mark(1, 1))
+        offset = self.offsets.get(elem)
+        at = Mark(1, 1) if offset is None else self._position(offset)
         if attribute is None:
             return at
         if not self._lines:
@@ -60,19 +72,33 @@ class UrdfXml:
         line = bisect.bisect_right(self._lines, offset)
         return Mark(line, offset - self._lines[line - 1] + 1)
 
+    def _position(self, offset: int) -> Mark:
+        """The line and column expat reports at byte `offset` (the column counts characters)."""
+        if not self._breaks:
+            self._breaks = [0, *(m.end() for m in _BREAK.finditer(self.data))]
+        line = bisect.bisect_right(self._breaks, offset)
+        start = self._breaks[line - 1]
+        column = offset - start if len(self.data) == len(self.text) else \
+            len(self.data[start:offset].decode("utf-8"))
+        return Mark(line, column + 1)
+
 
 def parse(text: str) -> UrdfXml:
     """The element tree of `text`; XmlSyntaxError at expat's position when not well-formed.
     Comments and processing instructions are dropped (they are not the model)."""
     builder = ET.TreeBuilder()
-    marks: dict[ET.Element, Mark] = {}
+    offsets: dict[ET.Element, int] = {}
     parser = expat.ParserCreate()
     parser.buffer_text = True
     parser.ordered_attributes = False
+    begin = builder.start
+    dtd = []
 
     def start(tag: str, attrs: dict[str, str]) -> None:
-        elem = builder.start(tag, attrs)
-        marks[elem] = Mark(parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+        offsets[begin(tag, attrs)] = parser.CurrentByteIndex
+
+    def doctype(*_: object) -> None:
+        dtd.append(True)
 
     def refuse_entity(*_: object) -> None:
         raise XmlSyntaxError(Mark(parser.CurrentLineNumber, parser.CurrentColumnNumber + 1),
@@ -82,9 +108,11 @@ def parse(text: str) -> UrdfXml:
     parser.EndElementHandler = builder.end
     parser.CharacterDataHandler = builder.data
     parser.EntityDeclHandler = refuse_entity
+    parser.StartDoctypeDeclHandler = doctype
     try:
         parser.Parse(text, True)
     except expat.ExpatError as exc:
         message = expat.ErrorString(exc.code) if exc.code is not None else str(exc)
         raise XmlSyntaxError(Mark(exc.lineno, exc.offset + 1), message) from exc
-    return UrdfXml(text, builder.close(), marks)
+    root = builder.close()
+    return UrdfXml(text, root, offsets, text.encode("utf-8"), bool(dtd))
