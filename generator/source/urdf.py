@@ -23,7 +23,7 @@ from typing import Any, TypeVar
 
 from generator.base.diagnostics import Diagnostic, Mark, Severity
 from generator.base.errors import MulinexError
-from generator.source import urdf_prune, urdf_values, urdf_xml
+from generator.source import urdf_canonical, urdf_prune, urdf_values, urdf_xml
 from generator.source.load import paused_gc
 from generator.source.urdf_location import UrdfSource
 from generator.source.urdf_values import MOVABLE
@@ -291,11 +291,9 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
                        "a URDF is a <robot name=...> element")
     # Comments (xacro's banner names the input path) and whitespace are not the model: the
     # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
-    # One space: each top-level element starts a line at "\n <", where it is cut. Written
-    # before the numbers are checked (the check reads no text) so that each element's text
-    # can key what is known of it.
-    ET.indent(root, space=" ")
-    pieces = urdf_prune.serialised(root)
+    # Written before the numbers are checked (the check reads no text) so that each element's
+    # text can key what is known of it.
+    pieces = urdf_canonical.canonical(doc)
     problems = urdf_values.check(doc, pieces.parts)
     if problems:
         raise UrdfParseError(problems)

@@ -180,7 +180,8 @@ def chunks(root: ET.Element, dropped: frozenset[str], pieces: Serialised) -> Ite
 
 
 def _held(joint: ET.Element, inside: set[str], text: dict[int, str]) -> str:
-    """`joint`, hung on the stand-in root when its parent link is in another chunk."""
+    """`joint`, hung on the stand-in root when its parent link is in another chunk (written
+    as a part is: the tree itself need not be indented)."""
     parent = joint.find("parent")
     if parent is not None and parent.get("link", "") in inside:
         return text[id(joint)]
@@ -188,4 +189,6 @@ def _held(joint: ET.Element, inside: set[str], text: dict[int, str]) -> str:
     moved_parent = moved.find("parent")
     assert moved_parent is not None  # _tree checked every joint has one
     moved_parent.set("link", STAND_IN)
-    return ET.tostring(moved, encoding="unicode")
+    ET.indent(moved, space=" ", level=1)
+    moved.tail = None
+    return "\n " + ET.tostring(moved, encoding="unicode")
