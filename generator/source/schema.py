@@ -22,6 +22,7 @@ import jsonschema
 
 from generator.base.diagnostics import Diagnostic, Mark
 from generator.base.resources import resource
+from generator.source import schema_verdicts
 from generator.source.load import PathKey, SourceDoc, dotted
 
 SCHEMA_FILE = resource("schemas") / "robot.schema.json"
@@ -108,12 +109,16 @@ def _unique_items(validator: Any, unique: bool, instance: Any, _schema: Any) \
 
 _Validator = jsonschema.validators.extend(  # type: ignore[no-untyped-call]
     jsonschema.Draft202012Validator, {"pattern": _pattern, "uniqueItems": _unique_items})
+# The same, keeping the verdicts of the values found valid (schema_verdicts).
+_KeepingValidator = jsonschema.validators.extend(  # type: ignore[no-untyped-call]
+    _Validator, {"properties": schema_verdicts.properties})
 
 
 @cache
 def _validator() -> Any:
     jsonschema.Draft202012Validator.check_schema(schema())
-    return _Validator(schema())
+    keeping = schema_verdicts.applies(schema())
+    return (_KeepingValidator if keeping else _Validator)(schema())
 
 
 def warm() -> None:
