@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import difflib
 import functools
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 from generator.base.diagnostics import Diagnostic
@@ -18,19 +20,28 @@ from generator.model import hardware as hw
 from generator.model.robot import hardware_motors
 from generator.source.load import PathKey, SourceDoc
 from generator.source.urdf import UrdfFacts
-from generator.validate.checks import Check, Context, joint_paths
+from generator.validate.checks import Context, joint_paths
 
 SECTION = ("hardware",)
 
 
-def _motors(ctx: Context) -> tuple[hw.Motor, ...]:
-    """The motor joints (those missing from the URDF are reported by checks.py already)."""
-    return tuple(m for m in hardware_motors(ctx.data) if m.name in ctx.facts.joints)
+@dataclass(frozen=True)
+class HardwareContext(Context):
+    """The context of the hardware checks, with the motors and the motor table that several
+    of them read, each worked out once."""
+
+    @cached_property
+    def motors(self) -> tuple[hw.Motor, ...]:
+        """The motor joints (those missing from the URDF are reported by checks.py already)."""
+        return tuple(m for m in hardware_motors(self.data) if m.name in self.facts.joints)
+
+    @cached_property
+    def table(self) -> hw.Table:
+        return hw.table(self.data["hardware"], self.motors, tuple(self.data["distributors"]),
+                        self.facts.joints)
 
 
-def _table(ctx: Context) -> hw.Table:
-    return hw.table(ctx.data["hardware"], _motors(ctx), tuple(ctx.data["distributors"]),
-                    ctx.facts.joints)
+HardwareCheck = Callable[[HardwareContext], Iterator[Diagnostic]]
 
 
 def _profile(ctx: Context) -> hw.Profile:
@@ -55,11 +66,11 @@ def _at(ctx: Context, *paths: PathKey) -> tuple[PathKey, bool]:
     return first[:1], False
 
 
-def _plugin_rule(check: Check) -> Check:
+def _plugin_rule(check: HardwareCheck) -> HardwareCheck:
     """A rule of the plugin that reads the motor table: run only for a profile whose tag
     carries it (a mock or Gazebo description never hears of the pi3hat plugin)."""
     @functools.wraps(check)
-    def run(ctx: Context) -> Iterator[Diagnostic]:
+    def run(ctx: HardwareContext) -> Iterator[Diagnostic]:
         if _profile(ctx).motor_table:
             yield from check(ctx)
     return run
@@ -78,7 +89,7 @@ def _names(items: list[str], most: int = 6) -> str:
 
 # --- the profile ---------------------------------------------------------------------------
 
-def check_profile(ctx: Context) -> Iterator[Diagnostic]:
+def check_profile(ctx: HardwareContext) -> Iterator[Diagnostic]:
     h, profile = ctx.data["hardware"], _profile(ctx)
     iset = hw.interface_set(h)
     where, _ = _at(ctx, ("hardware", "interfaces"), ("hardware", "profile"))
@@ -89,7 +100,7 @@ def check_profile(ctx: Context) -> Iterator[Diagnostic]:
     if iset.name in profile.refuses:
         yield ctx.error(where, f"the {profile.name} profile cannot drive the {iset.name} "
                         f"interface set: {profile.refuses[iset.name]}")
-    missing = hw.unprovided(profile, hw.claims(iset, _motors(ctx),
+    missing = hw.unprovided(profile, hw.claims(iset, ctx.motors,
                                                tuple(ctx.data["distributors"])))
     if missing:
         names = [c.full for c in missing]
@@ -99,7 +110,7 @@ def check_profile(ctx: Context) -> Iterator[Diagnostic]:
                         "commands and states of joints); use `interfaces: sim`")
 
 
-def check_mock_dynamics(ctx: Context) -> Iterator[Diagnostic]:
+def check_mock_dynamics(ctx: HardwareContext) -> Iterator[Diagnostic]:
     """mock_components/GenericSystem::prepare_command_mode_switch with calculate_dynamics:
     each joint needs exactly one of its position/velocity/acceleration commands."""
     if not ctx.data["hardware"]["mock"]["calculate_dynamics"]:
@@ -107,7 +118,7 @@ def check_mock_dynamics(ctx: Context) -> Iterator[Diagnostic]:
     iset = hw.interface_set(ctx.data["hardware"])
     at: PathKey = ("hardware", "mock", "calculate_dynamics")
     modes = ("position", "velocity", "acceleration")
-    for motor in _motors(ctx):
+    for motor in ctx.motors:
         commands = iset.wheel_commands if motor.wheel else iset.joint_commands
         count = sum(c in modes for c in commands)
         if count > 1:
@@ -123,7 +134,7 @@ def check_mock_dynamics(ctx: Context) -> Iterator[Diagnostic]:
             return
 
 
-def check_sim_set_drops(ctx: Context) -> Iterator[Diagnostic]:
+def check_sim_set_drops(ctx: HardwareContext) -> Iterator[Diagnostic]:
     if not hw.interface_set(ctx.data["hardware"]).sim:
         return
     for key, what in (("second_encoder_joints", "second-encoder"),
@@ -136,8 +147,8 @@ def check_sim_set_drops(ctx: Context) -> Iterator[Diagnostic]:
 
 # --- the motor table -----------------------------------------------------------------------
 
-def check_table_keys(ctx: Context) -> Iterator[Diagnostic]:
-    motors = [m.name for m in _motors(ctx)]
+def check_table_keys(ctx: HardwareContext) -> Iterator[Diagnostic]:
+    motors = [m.name for m in ctx.motors]
     listed = {name for _, name, _ in joint_paths(ctx)}
     for name in ctx.data["hardware"]["motors"]:
         if name not in listed:
@@ -156,9 +167,9 @@ def check_table_keys(ctx: Context) -> Iterator[Diagnostic]:
                         "id into each hardware.motors.<joint>", key=True)
 
 
-def check_table_complete(ctx: Context) -> Iterator[Diagnostic]:
+def check_table_complete(ctx: HardwareContext) -> Iterator[Diagnostic]:
     """The pi3hat profile writes every motor's params: each must be known."""
-    table = _table(ctx)
+    table = ctx.table
     absent = [m.joint for m in table.motors if not _given(ctx, ("hardware", "motors", m.joint))]
     if absent:
         at, key = _at(ctx, ("hardware", "motors"), ("hardware", "profile"))
@@ -191,14 +202,14 @@ def check_table_complete(ctx: Context) -> Iterator[Diagnostic]:
                             "ships with id 32)", key=True)
 
 
-def check_ids(ctx: Context) -> Iterator[Diagnostic]:
+def check_ids(ctx: HardwareContext) -> Iterator[Diagnostic]:
     """The plugin maps id -> bus for every <joint> and throws for a repeated id (on any bus:
     replies are matched by id alone)."""
     seen: dict[int, str] = {}
     owners: list[tuple[str, Any, PathKey]] = []
-    for m in _table(ctx).motors:
+    for m in ctx.table.motors:
         owners.append((f"motor {m.joint}", m.id, _value_at(ctx, m.joint, "id")))
-    for d in _table(ctx).distributors:
+    for d in ctx.table.distributors:
         owners.append((f"distributor {d.name}", d.id, ("hardware", "distributors", d.name, "id")))
     for owner, ident, path in owners:
         if ident is None:
@@ -210,17 +221,17 @@ def check_ids(ctx: Context) -> Iterator[Diagnostic]:
             seen[ident] = owner
 
 
-def check_distributor_bus(ctx: Context) -> Iterator[Diagnostic]:
-    for d in _table(ctx).distributors:
+def check_distributor_bus(ctx: HardwareContext) -> Iterator[Diagnostic]:
+    for d in ctx.table.distributors:
         if d.bus != hw.DISTRIBUTOR_BUS:
             yield ctx.error(("hardware", "distributors", d.name, "bus"), f"distributors must be "
                             f"on bus {hw.DISTRIBUTOR_BUS} (the plugin throws \"The distributor "
                             f"have to stay on bus 5\"); got {d.bus}")
 
 
-def check_transmissions(ctx: Context) -> Iterator[Diagnostic]:
+def check_transmissions(ctx: HardwareContext) -> Iterator[Diagnostic]:
     reported: set[PathKey] = set()
-    for m in _table(ctx).motors:
+    for m in ctx.table.motors:
         if m.values["transmission"] == 0.0:
             path = _value_at(ctx, m.joint, "transmission")
             if path not in reported:
@@ -230,7 +241,7 @@ def check_transmissions(ctx: Context) -> Iterator[Diagnostic]:
                                 "e.g. 9.0")
 
 
-def check_second_encoder_settings(ctx: Context) -> Iterator[Diagnostic]:
+def check_second_encoder_settings(ctx: HardwareContext) -> Iterator[Diagnostic]:
     h = ctx.data["hardware"]
     second = set(ctx.data["second_encoder_joints"])
     for name, entry in h["motors"].items():
@@ -256,9 +267,9 @@ def check_second_encoder_settings(ctx: Context) -> Iterator[Diagnostic]:
                             "transmission: encoder turns per joint turn}")
 
 
-def check_limits(ctx: Context) -> Iterator[Diagnostic]:
+def check_limits(ctx: HardwareContext) -> Iterator[Diagnostic]:
     """Driver limits are the last safety net: never looser than the URDF's."""
-    for m in _table(ctx).motors:
+    for m in ctx.table.motors:
         fact = ctx.facts.joints.get(m.joint)
         lim = fact.limits if fact else None
         if fact is None:
@@ -293,11 +304,11 @@ def check_limits(ctx: Context) -> Iterator[Diagnostic]:
                                   key=at_key)
 
 
-def check_resolutions(ctx: Context) -> Iterator[Diagnostic]:
+def check_resolutions(ctx: HardwareContext) -> Iterator[Diagnostic]:
     """Never a claimed interface with resolution 0: the plugin would not export it and the
     controller's activation would fail."""
-    table = _table(ctx)
-    claimed = hw.claims(table.iset, _motors(ctx), tuple(ctx.data["distributors"]))
+    table = ctx.table
+    claimed = hw.claims(table.iset, ctx.motors, tuple(ctx.data["distributors"]))
     wanted = {(c.component, c.interface) for c in claimed if not c.command}
     for m in table.motors:
         for rows, component in ((hw.MOTOR_RESOLUTIONS, m.joint),
@@ -316,7 +327,7 @@ def check_resolutions(ctx: Context) -> Iterator[Diagnostic]:
                                 "exports only with a non-zero resolution; use 8, 16, 32 or 64")
 
 
-def check_distributor_joints(ctx: Context) -> Iterator[Diagnostic]:
+def check_distributor_joints(ctx: HardwareContext) -> Iterator[Diagnostic]:
     """On Jazzy every <joint> of the tag must be a URDF joint that is not fixed: the
     generated macro adds a continuous joint for a distributor the URDF does not have."""
     for i, name in enumerate(ctx.data["distributors"]):
@@ -332,7 +343,7 @@ def check_distributor_joints(ctx: Context) -> Iterator[Diagnostic]:
                             "rename the link or add the joint to the URDF yourself")
 
 
-CHECKS: tuple[Check, ...] = (
+CHECKS: tuple[HardwareCheck, ...] = (
     check_profile,
     check_mock_dynamics,
     check_sim_set_drops,
@@ -349,5 +360,5 @@ CHECKS: tuple[Check, ...] = (
 
 
 def check(doc: SourceDoc, data: dict[str, Any], facts: UrdfFacts) -> list[Diagnostic]:
-    ctx = Context(doc, data, facts)
+    ctx = HardwareContext(doc, data, facts)
     return [d for c in CHECKS for d in c(ctx)]
