@@ -15,6 +15,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from xml.parsers import expat
 
+import numpy as np
+
 from generator.base.diagnostics import Mark, Severity
 from generator.base.errors import MulinexError
 
@@ -38,8 +40,6 @@ class XmlSyntaxError(MulinexError):
         self.mark = mark
 
 
-# Where expat starts a new line (its line numbers count each of these as one break).
-_BREAK = re.compile(rb"\r\n|\r|\n")
 
 
 @dataclass
@@ -75,12 +75,22 @@ class UrdfXml:
     def _position(self, offset: int) -> Mark:
         """The line and column expat reports at byte `offset` (the column counts characters)."""
         if not self._breaks:
-            self._breaks = [0, *(m.end() for m in _BREAK.finditer(self.data))]
+            self._breaks = _line_starts(self.data)
         line = bisect.bisect_right(self._breaks, offset)
         start = self._breaks[line - 1]
         column = offset - start if len(self.data) == len(self.text) else \
             len(self.data[start:offset].decode("utf-8"))
         return Mark(line, column + 1)
+
+
+def _line_starts(data: bytes) -> list[int]:
+    """The offset of every line of `data` as expat counts lines: "\r\n", "\r" and "\n" each
+    end one (found by numpy: a URDF has thousands of lines)."""
+    byte = np.frombuffer(data, dtype=np.uint8)
+    ends = byte == ord("\n")
+    lone_cr = byte == ord("\r")
+    lone_cr[:-1] &= ~ends[1:]
+    return [0, *(np.flatnonzero(ends | lone_cr) + 1).tolist()]
 
 
 def parse(text: str) -> UrdfXml:
