@@ -23,7 +23,7 @@ from typing import Any, TypeVar
 
 from generator.base.diagnostics import Diagnostic, Mark, Severity
 from generator.base.errors import MulinexError
-from generator.source import urdf_canonical, urdf_prune, urdf_values, urdf_xml
+from generator.source import urdf_canonical, urdf_elements, urdf_prune, urdf_values, urdf_xml
 from generator.source.load import paused_gc
 from generator.source.urdf_location import UrdfSource
 from generator.source.urdf_values import MOVABLE
@@ -281,7 +281,7 @@ def parse_urdf(xml: str, source: UrdfSource | None = None) -> UrdfFacts:
 
 def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     try:
-        doc = urdf_xml.parse(xml)
+        doc = urdf_elements.parse(xml)
     except urdf_xml.XmlSyntaxError as exc:
         raise UrdfParseError([UrdfProblem(exc.mark, "", f"the URDF is not well-formed XML: "
                                           f"{exc}; fix the XML")]) from exc

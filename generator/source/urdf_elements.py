@@ -1,0 +1,109 @@
+"""Top-level URDF elements kept across documents by their source bytes: a URDF that shares
+most of its elements with one parsed before (a fleet's variants) is parsed where it differs.
+
+The slice of a top-level element — from its start tag to the next element's — parses to the
+same subtree in any document without a document type declaration (no default attributes;
+urdf_xml refuses entity declarations and expat reads no namespaces). Slices are looked for
+where xacro's layout starts the top-level elements (a line indented by two spaces). The text
+with each slice kept before replaced by a placeholder element is parsed (the shell): when
+every placeholder is a child of the root, the document is the shell with the kept elements in
+their places, and well-formed as the shell is. Anything else — no slice kept, a placeholder
+elsewhere, a shell that is not well-formed, a DTD — is parsed whole, as urdf_xml does.
+
+Kept: the slices of the documents parsed whole (but the last element's, which the root's end
+tag follows) whose element is followed by whitespace only, each with its subtree and where its
+elements start in it; least recently used first, at most _MAX_KEPT. A kept subtree is shared
+by the trees it is put in: nothing changes it but its whitespace (ET.indent, writing the
+canonical text, gives the same text whatever the whitespace was).
+"""
+
+from __future__ import annotations
+
+import bisect
+import itertools
+import re
+import xml.etree.ElementTree as ET
+
+from generator.source import urdf_xml
+from generator.source.urdf_xml import UrdfXml
+
+_Kept = tuple[ET.Element, tuple[tuple[ET.Element, int], ...]]  # subtree, (element, offset)
+_KEPT: dict[bytes, _Kept] = {}
+_MAX_KEPT = 1024
+_PLACEHOLDER = "mulinex_gen_kept_element"
+_HOLDER = f"<{_PLACEHOLDER}/>".encode()
+_TOP_LEVEL = re.compile(rb"\n  <(?![/!?])")  # where xacro starts a top-level element
+
+
+def parse(text: str) -> UrdfXml:
+    """urdf_xml.parse(text), with the elements kept before taken as they are."""
+    data = text.encode("utf-8")
+    doc = _reuse(text, data)
+    if doc is None:
+        doc = urdf_xml.parse(text)
+        _keep(doc)
+    return doc
+
+
+def _reuse(text: str, data: bytes) -> UrdfXml | None:
+    """`text` parsed as the shell around the slices kept before; None when that cannot be."""
+    if not _KEPT or data.count(b"\n  <") > 4 * _MAX_KEPT:
+        return None  # nothing to find, or a URDF larger than what is kept (a payload)
+    starts = [m.start() + 3 for m in _TOP_LEVEL.finditer(data)]
+    pieces = [data[:starts[0]]] if starts else []
+    holders: list[tuple[int, int, int, _Kept]] = []  # shell offset, offset, length, kept
+    at = len(pieces[0]) if pieces else 0
+    for a, b in itertools.pairwise(starts):
+        source = data[a:b]
+        kept = _KEPT.pop(source, None)
+        if kept is None:
+            pieces.append(source)
+            at += len(source)
+            continue
+        _KEPT[source] = kept
+        holders.append((at, a, len(source), kept))
+        pieces.append(_HOLDER)
+        at += len(_HOLDER)
+    if not holders:
+        return None
+    pieces.append(data[starts[-1]:])
+    shell = b"".join(pieces)
+    try:
+        doc = urdf_xml.parse(shell.decode("utf-8"))
+    except urdf_xml.XmlSyntaxError:
+        return None
+    root = doc.root
+    places = [i for i, elem in enumerate(root) if elem.tag == _PLACEHOLDER]
+    if doc.dtd or len(places) != len(holders) or \
+            sum(1 for _ in root.iter(_PLACEHOLDER)) != len(holders):
+        return None
+    # Shell offsets to offsets in `data`: past each placeholder, its slice's length counts.
+    ends = [shell_at + len(_HOLDER) for shell_at, _, _, _ in holders]
+    shift = [0]
+    for _, _, length, _ in holders:
+        shift.append(shift[-1] + length - len(_HOLDER))
+    offsets = {elem: offset + shift[bisect.bisect_right(ends, offset)]
+               for elem, offset in doc.offsets.items() if elem.tag != _PLACEHOLDER}
+    for place, (_, start, _, (subtree, inside)) in zip(places, holders, strict=True):
+        root[place] = subtree
+        offsets.update((elem, start + offset) for elem, offset in inside)
+    return UrdfXml(text, root, offsets, data)
+
+
+def _keep(doc: UrdfXml) -> None:
+    """Keep the slices of `doc`'s top-level elements that are followed by whitespace only."""
+    root = doc.root
+    if doc.dtd or not 1 < len(root) <= _MAX_KEPT:
+        return
+    children = list(root)
+    data = doc.data
+    for elem, after in itertools.pairwise(children):
+        start, end = doc.offsets[elem], doc.offsets[after]
+        if (elem.tail or "").strip() or data[start - 3:start] != b"\n  " \
+                or data[end - 3:end] != b"\n  ":
+            continue  # not text between two places _reuse looks at
+        inside = tuple((e, doc.offsets[e] - start) for e in elem.iter())
+        source = data[start:end]
+        if _KEPT.pop(source, None) is None and len(_KEPT) >= _MAX_KEPT:
+            del _KEPT[next(iter(_KEPT))]
+        _KEPT[source] = (elem, inside)
