@@ -53,14 +53,17 @@ def _reuse(text: str, data: bytes) -> UrdfXml | None:
     pieces = [data[:starts[0]]] if starts else []
     holders: list[tuple[int, int, int, _Kept]] = []  # shell offset, offset, length, kept
     at = len(pieces[0]) if pieces else 0
+    taken: set[bytes] = set()
     for a, b in itertools.pairwise(starts):
         source = data[a:b]
-        kept = _KEPT.pop(source, None)
+        # A slice written twice is taken once: a subtree has one place (and offset) per tree.
+        kept = _KEPT.pop(source, None) if source not in taken else None
         if kept is None:
             pieces.append(source)
             at += len(source)
             continue
         _KEPT[source] = kept
+        taken.add(source)
         holders.append((at, a, len(source), kept))
         pieces.append(_HOLDER)
         at += len(_HOLDER)

@@ -4,6 +4,7 @@ and whatever could change the meaning of a kept slice is parsed whole."""
 
 from __future__ import annotations
 
+import random
 import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -80,6 +81,16 @@ def test_what_changes_the_meaning_of_a_kept_slice_is_parsed_whole(text: str) -> 
     assert seen(urdf_elements.parse(text)) == seen(urdf_xml.parse(text))
 
 
+def test_an_element_written_twice_is_two_elements() -> None:
+    urdf_elements.parse(OMNICAR)
+    twice = MOVED.replace(SLICE, SLICE + SLICE, 1)
+    doc = urdf_elements.parse(twice)
+    assert seen(doc) == seen(urdf_xml.parse(twice))
+    first, second = doc.root.findall("link[@name='LF_WHEEL']")
+    assert first is not second
+    assert doc.mark(second).line == doc.mark(first).line + SLICE.count("\n")
+
+
 def test_a_dtd_default_reaches_the_elements_like_kept_ones() -> None:
     urdf_elements.parse(OMNICAR)
     text = OMNICAR.replace("<robot ", '<!DOCTYPE robot [<!ATTLIST link kind CDATA "x">]>\n'
@@ -125,3 +136,48 @@ def test_kept_elements_stay_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
     assert len(urdf_elements._KEPT) == 7
     urdf_elements.parse(text.replace("l", "n"))
     assert len(urdf_elements._KEPT) == 10
+
+
+def _mutated(text: str, rng: random.Random) -> str:
+    """`text` with one random edit: lines commented out, wrapped in CDATA, dropped, indented,
+    doubled, edited; or a top-level element doubled."""
+    lines = text.split("\n")
+    k = rng.randrange(2, len(lines) - 2)
+    edit = rng.randrange(8)
+    if edit == 0:
+        lines[k:k + 2] = ["  <!--", *lines[k:k + 2], "  -->"]
+    elif edit == 1:
+        lines[k:k + 2] = ["  <![CDATA[", *lines[k:k + 2], "  ]]>"]
+    elif edit == 2:
+        del lines[k]
+    elif edit == 3:
+        lines[k] = "  " + lines[k]
+    elif edit == 4:
+        lines.insert(k, lines[k])
+    elif edit == 5:
+        lines[k] = lines[k].replace("0", "1").replace('"', "'", 1)
+    elif edit == 6:
+        lines[k] += "\r x"
+    else:
+        tops = [m.start() for m in re.finditer(r"\n  <(?![/!?])", text)]
+        i = rng.randrange(len(tops) - 1)
+        return text[:tops[i + 1]] + text[tops[i]:tops[i + 1]] + text[tops[i + 1]:]
+    return "\n".join(lines)
+
+
+def test_edited_variants_parse_as_when_parsed_whole() -> None:
+    rng = random.Random(25)
+    outcomes = {"reused": 0, "whole": 0, "refused": 0}
+    for _ in range(150):
+        text = _mutated(rng.choice([OMNICAR, MOVED]), rng)
+        try:
+            whole = urdf_xml.parse(text)
+        except urdf_xml.XmlSyntaxError as exc:
+            with pytest.raises(urdf_xml.XmlSyntaxError) as again:
+                urdf_elements.parse(text)
+            assert (again.value.mark, str(again.value)) == (exc.mark, str(exc))
+            outcomes["refused"] += 1
+            continue
+        outcomes["reused" if reused(text) else "whole"] += 1
+        assert seen(urdf_elements.parse(text)) == seen(whole)
+    assert outcomes["reused"] > 50 and outcomes["refused"] > 10  # both ways were taken
