@@ -7,7 +7,7 @@ resource (a single `$id`) without dynamic references: then no subschema means so
 where it is reached from. `applies` checks that of the schema. Only verdicts without errors are
 kept (an error carries its path, and is reported anyway); a value is keyed with its exact
 types (1, 1.0 and true are three keys, a mapping's key order counts), least recently used
-first, at most _MAX_KEPT.
+first, at most _KEPT.limit.
 """
 
 from __future__ import annotations
@@ -17,8 +17,10 @@ from typing import Any
 
 import jsonschema
 
-_KEPT: dict[tuple[int, Hashable], object] = {}  # -> the subschema (so its id stays its own)
-_MAX_KEPT = 1024
+from generator.base.recent import Recent
+
+# -> the subschema (so its id stays its own)
+_KEPT: Recent[tuple[int, Hashable], object] = Recent(1024)
 _DYNAMIC = frozenset({"$dynamicRef", "$dynamicAnchor", "$recursiveRef", "$recursiveAnchor"})
 
 
@@ -58,14 +60,11 @@ def properties(validator: Any, properties: dict[str, Any], instance: Any, _schem
         if name not in instance:
             continue
         key = (id(subschema), exact(instance[name]))
-        if _KEPT.pop(key, None) is not None:
-            _KEPT[key] = subschema
+        if _KEPT.get(key) is not None:
             continue
         errors = list(validator.descend(instance[name], subschema, path=name,
                                         schema_path=name))
         if errors:
             yield from errors
             continue
-        if len(_KEPT) >= _MAX_KEPT:
-            del _KEPT[next(iter(_KEPT))]
-        _KEPT[key] = subschema
+        _KEPT.put(key, subschema)

@@ -7,18 +7,18 @@ layout. It is cut where its top-level elements start (urdf_prune.Serialised): ea
 alone, since expat reads no namespaces, urdf_xml refuses entity declarations, and without a
 document type declaration no attribute has a default. So the parts of the elements a fleet's
 URDFs have in common are written once: kept by the element's source bytes (from its start tag
-to the next element's), least recently used first, at most _MAX_PARTS.
+to the next element's), least recently used first, at most _PARTS.limit.
 """
 
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
+from generator.base.recent import Recent
 from generator.source import urdf_prune
 from generator.source.urdf_xml import UrdfXml
 
-_PARTS: dict[bytes, str] = {}
-_MAX_PARTS = 1024
+_PARTS: Recent[bytes, str] = Recent(1024)
 
 
 def canonical(doc: UrdfXml) -> urdf_prune.Serialised:
@@ -36,12 +36,11 @@ def canonical(doc: UrdfXml) -> urdf_prune.Serialised:
             return urdf_prune.serialised(root)  # text between the elements: written apart
         if sources is not None:
             for source, part in zip(sources, cut.parts, strict=True):
-                _keep(source, part)
+                _PARTS.put(source, part)
         return cut
     parts = []
     for elem, source, known in zip(root, sources, kept, strict=True):
-        part = _written(elem) if known is None else known
-        _keep(source, part)
+        part = _PARTS.put(source, _written(elem)) if known is None else known
         parts.append(part)
     shell = ET.tostring(ET.Element(root.tag, root.attrib), encoding="unicode",
                         short_empty_elements=False)
@@ -53,10 +52,10 @@ def _sources(doc: UrdfXml) -> list[bytes] | None:
     """The source bytes of each top-level element (the last one's run to the end of the
     text); None when its part is not a function of them alone, or need not be kept: a
     document type declaration (default attributes), text between the elements (it stays in
-    the canonical text), no elements, or more than _MAX_PARTS (which would push each other
+    the canonical text), no elements, or more than _PARTS holds (which would push each other
     out before the next URDF)."""
     root = doc.root
-    if doc.dtd or not 0 < len(root) <= _MAX_PARTS or (root.text or "").strip() \
+    if doc.dtd or not 0 < len(root) <= _PARTS.limit or (root.text or "").strip() \
             or any((elem.tail or "").strip() for elem in root):
         return None
     starts = [doc.offsets[elem] for elem in root]
@@ -64,11 +63,6 @@ def _sources(doc: UrdfXml) -> list[bytes] | None:
     return [data[a:b] for a, b in zip(starts, [*starts[1:], len(data)], strict=True)]
 
 
-def _keep(source: bytes, part: str) -> None:
-    """Keep `part` as the most recently used, forgetting the least recently used one."""
-    if _PARTS.pop(source, None) is None and len(_PARTS) >= _MAX_PARTS:
-        del _PARTS[next(iter(_PARTS))]
-    _PARTS[source] = part
 
 
 def _written(elem: ET.Element) -> str:

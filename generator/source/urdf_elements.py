@@ -12,7 +12,7 @@ elsewhere, a shell that is not well-formed, a DTD — is parsed whole, as urdf_x
 
 Kept: the slices of the documents parsed whole (but the last element's, which the root's end
 tag follows) whose element is followed by whitespace only, each with its subtree and where its
-elements start in it; least recently used first, at most _MAX_KEPT. A kept subtree is shared
+elements start in it; least recently used first, at most _KEPT.limit. A kept subtree is shared
 by the trees it is put in: nothing changes it but its whitespace (ET.indent, writing the
 canonical text, gives the same text whatever the whitespace was).
 """
@@ -24,12 +24,12 @@ import itertools
 import re
 import xml.etree.ElementTree as ET
 
+from generator.base.recent import Recent
 from generator.source import urdf_xml
 from generator.source.urdf_xml import UrdfXml
 
 _Kept = tuple[ET.Element, tuple[tuple[ET.Element, int], ...]]  # subtree, (element, offset)
-_KEPT: dict[bytes, _Kept] = {}
-_MAX_KEPT = 1024
+_KEPT: Recent[bytes, _Kept] = Recent(1024)
 _PLACEHOLDER = "mulinex_gen_kept_element"
 _HOLDER = f"<{_PLACEHOLDER}/>".encode()
 _TOP_LEVEL = re.compile(rb"\n  <(?![/!?])")  # where xacro starts a top-level element
@@ -47,7 +47,7 @@ def parse(text: str) -> UrdfXml:
 
 def _reuse(text: str, data: bytes) -> UrdfXml | None:
     """`text` parsed as the shell around the slices kept before; None when that cannot be."""
-    if not _KEPT or data.count(b"\n  <") > 4 * _MAX_KEPT:
+    if not _KEPT or data.count(b"\n  <") > 4 * _KEPT.limit:
         return None  # nothing to find, or a URDF larger than what is kept (a payload)
     starts = [m.start() + 3 for m in _TOP_LEVEL.finditer(data)]
     pieces = [data[:starts[0]]] if starts else []
@@ -57,12 +57,11 @@ def _reuse(text: str, data: bytes) -> UrdfXml | None:
     for a, b in itertools.pairwise(starts):
         source = data[a:b]
         # A slice written twice is taken once: a subtree has one place (and offset) per tree.
-        kept = _KEPT.pop(source, None) if source not in taken else None
+        kept = _KEPT.get(source) if source not in taken else None
         if kept is None:
             pieces.append(source)
             at += len(source)
             continue
-        _KEPT[source] = kept
         taken.add(source)
         holders.append((at, a, len(source), kept))
         pieces.append(_HOLDER)
@@ -96,7 +95,7 @@ def _reuse(text: str, data: bytes) -> UrdfXml | None:
 def _keep(doc: UrdfXml) -> None:
     """Keep the slices of `doc`'s top-level elements that are followed by whitespace only."""
     root = doc.root
-    if doc.dtd or not 1 < len(root) <= _MAX_KEPT:
+    if doc.dtd or not 1 < len(root) <= _KEPT.limit:
         return
     children = list(root)
     data = doc.data
@@ -107,6 +106,4 @@ def _keep(doc: UrdfXml) -> None:
             continue  # not text between two places _reuse looks at
         inside = tuple((e, doc.offsets[e] - start) for e in elem.iter())
         source = data[start:end]
-        if _KEPT.pop(source, None) is None and len(_KEPT) >= _MAX_KEPT:
-            del _KEPT[next(iter(_KEPT))]
-        _KEPT[source] = (elem, inside)
+        _KEPT.put(source, (elem, inside))

@@ -66,7 +66,7 @@ def test_a_kept_verdict_gives_the_diagnostics_of_a_fresh_one() -> None:
 
 
 def test_verdicts_stay_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(schema_verdicts, "_MAX_KEPT", 5)
+    monkeypatch.setattr(schema_verdicts._KEPT, "limit", 5)
     for k in range(4):
         assert validate(OMNICAR.replace("radius: 0.05", f"radius: 0.0{k + 1}")) == []
         assert len(schema_verdicts._KEPT) <= 5

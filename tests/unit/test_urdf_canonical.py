@@ -94,7 +94,7 @@ def test_the_default_attribute_of_a_dtd_is_in_the_text() -> None:
 
 
 def test_parts_stay_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(urdf_canonical, "_MAX_PARTS", 4)
+    monkeypatch.setattr(urdf_canonical._PARTS, "limit", 4)
     for k in range(3):
         text = f'<robot name="r">\n <link name="a{k}"/>\n <link name="b{k}"/>\n</robot>'
         assert urdf_canonical.canonical(urdf_xml.parse(text)).text == written(text)
@@ -102,4 +102,5 @@ def test_parts_stay_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
     # More elements than can be kept: written whole, none kept.
     many = '<robot name="r">' + "".join(f'\n <link name="c{k}"/>' for k in range(5)) + "\n</robot>"
     assert urdf_canonical.canonical(urdf_xml.parse(many)).text == written(many)
-    assert not any(b"c0" in source for source in urdf_canonical._PARTS)
+    assert len(urdf_canonical._PARTS) == 4
+    assert b'<link name="c0"/>\n ' not in urdf_canonical._PARTS

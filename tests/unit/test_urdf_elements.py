@@ -126,7 +126,7 @@ def test_kept_elements_keep_their_meaning_after_the_canonical_text_is_written() 
 
 
 def test_kept_elements_stay_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(urdf_elements, "_MAX_KEPT", 10)
+    monkeypatch.setattr(urdf_elements._KEPT, "limit", 10)
     urdf_elements.parse(OMNICAR)  # more elements than can be kept: none kept
     assert not urdf_elements._KEPT
     text = '<robot name="r">\n' + "".join(f'  <link name="l{k}"/>\n' for k in range(8)) + \
