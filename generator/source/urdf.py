@@ -23,6 +23,7 @@ from typing import Any, TypeVar
 
 from generator.base.diagnostics import Diagnostic, Mark, Severity
 from generator.base.errors import MulinexError
+from generator.base.recent import Recent
 from generator.source import urdf_canonical, urdf_elements, urdf_prune, urdf_values, urdf_xml
 from generator.source.load import paused_gc
 from generator.source.urdf_location import UrdfSource
@@ -231,24 +232,15 @@ def _link(elem: ET.Element) -> LinkFact:
 
 
 # The facts of top-level elements by their text (urdf_prune.serialised): a function of that
-# text alone, so a fleet's URDFs share those of the elements they have in common; least
-# recently used first, at most _MAX_FACTS.
-_FACTS: dict[tuple[str, str], Any] = {}
-_MAX_FACTS = 1024
+# text alone, so a fleet's URDFs share those of the elements they have in common.
+_FACTS: Recent[tuple[str, str], Any] = Recent(1024)
 
 
 def _fact(text: str | None, elem: ET.Element, read: Callable[[ET.Element], _F]) -> _F:
     """`read(elem)`, kept by `elem`'s text when it is a top-level element (`text` not None)."""
     if text is None:
         return read(elem)
-    key = (read.__name__, text)
-    fact = _FACTS.pop(key, None)
-    if fact is None:
-        fact = read(elem)
-        if len(_FACTS) >= _MAX_FACTS:
-            del _FACTS[next(iter(_FACTS))]
-    _FACTS[key] = fact
-    return fact  # type: ignore[no-any-return]
+    return _FACTS.kept((read.__name__, text), lambda: read(elem))  # type: ignore[no-any-return]
 
 
 def _problem(doc: UrdfXml, elem: ET.Element, message: str) -> UrdfParseError:

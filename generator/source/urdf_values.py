@@ -16,6 +16,7 @@ from collections.abc import Callable, Iterator, Sequence
 
 import numpy as np
 
+from generator.base.recent import Recent
 from generator.source.load import printable
 from generator.source.urdf_xml import UrdfProblem, UrdfXml
 
@@ -119,9 +120,8 @@ class _Checker:
 
 
 # The texts of top-level elements found without a problem (the check of an element reads
-# its own subtree only, which its text writes out in full), least recently seen first.
-_CLEAN: dict[str, None] = {}
-_MAX_CLEAN = 1024
+# its own subtree only, which its text writes out in full); the 1,024 most recently seen.
+_CLEAN: Recent[str, bool] = Recent(1024)
 
 
 def check(doc: UrdfXml, texts: Sequence[str] = ()) -> list[UrdfProblem]:
@@ -132,9 +132,7 @@ def check(doc: UrdfXml, texts: Sequence[str] = ()) -> list[UrdfProblem]:
     assert not texts or len(texts) == len(doc.root)
     for k, elem in enumerate(doc.root):
         text = texts[k] if texts else None
-        if text is not None and text in _CLEAN:
-            del _CLEAN[text]
-            _CLEAN[text] = None
+        if text is not None and _CLEAN.get(text):
             continue
         found = len(c.problems)
         name = elem.get("name", "")
@@ -144,9 +142,7 @@ def check(doc: UrdfXml, texts: Sequence[str] = ()) -> list[UrdfProblem]:
         elif elem.tag == "joint":
             _joint(c, elem, f"joint[{name}]")
         if text is not None and len(c.problems) == found:
-            if len(_CLEAN) >= _MAX_CLEAN:
-                del _CLEAN[next(iter(_CLEAN))]
-            _CLEAN[text] = None
+            _CLEAN.put(text, True)
     return c.problems
 
 
