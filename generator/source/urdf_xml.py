@@ -15,8 +15,6 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from xml.parsers import expat
 
-import numpy as np
-
 from generator.base.diagnostics import Mark, Severity
 from generator.base.errors import MulinexError
 
@@ -86,6 +84,8 @@ class UrdfXml:
 def _line_starts(data: bytes) -> list[int]:
     """The offset of every line of `data` as expat counts lines: "\r\n", "\r" and "\n" each
     end one (found by numpy: a URDF has thousands of lines)."""
+    import numpy as np  # here: the CLI imports this module, a check of unchanged robots never
+
     byte = np.frombuffer(data, dtype=np.uint8)
     ends = byte == ord("\n")
     lone_cr = byte == ord("\r")

@@ -183,9 +183,10 @@ def test_a_missing_or_edited_output_describes_and_reports_it(
     assert "omnicar/omnicar_controller/README.md (on disk)" in out
 
 
-def test_a_check_of_unchanged_robots_imports_neither_casadi_nor_pinocchio(repo: Path) -> None:
+def test_a_check_of_unchanged_robots_imports_none_of_the_heavy_modules(repo: Path) -> None:
     code = ("import sys\nfrom generator.cli import main\ncode = main.main(['check'])\n"
-            "heavy = sorted(m for m in ('casadi', 'pinocchio', 'jinja2', 'trimesh') "
+            "heavy = sorted(m for m in ('casadi', 'pinocchio', 'jinja2', 'trimesh', 'numpy', "
+            "'jsonschema', 'xacro', 'matplotlib') "
             "if m in sys.modules)\nprint(code, heavy)\n")
     done = subprocess.run([sys.executable, "-c", code], cwd=repo, capture_output=True,
                           text=True, check=True)
