@@ -278,6 +278,9 @@ def _syncs_per_robot(work: Path) -> float:
     return count[0] / 1.0
 
 
+CHECK_PAIRS = 15  # no-change check / start-up pairs of the targets run
+
+
 def targets(work: Path, n: int, repeat: int, probe_xacro_ms: float | None) -> dict[str, Any]:
     """The issue-25 ratios: per variant vs one xacro expansion (of the same variants, timed
     just before and after the run), `-j 2` vs `-j 1`, peak RSS of 10 vs n variants, a
@@ -300,8 +303,11 @@ def targets(work: Path, n: int, repeat: int, probe_xacro_ms: float | None) -> di
                  for _ in range(repeat)]
     fleet_out = work / "t_fleet"
     timed_process(["generate", "--out", str(fleet_out)], ROOT)
-    check = [timed_process(["check", "--out", str(fleet_out)], ROOT)[0] for _ in range(repeat)]
-    startup = [timed_process(["--version"], ROOT)[0] for _ in range(repeat)]
+    # A check and a start-up back to back, CHECK_PAIRS times: a shift of the machine's load
+    # (other jobs on shared cores move a fresh process by +-50 ms) then hits both of a pair.
+    pairs = [(timed_process(["check", "--out", str(fleet_out)], ROOT)[0],
+              timed_process(["--version"], ROOT)[0]) for _ in range(max(repeat, CHECK_PAIRS))]
+    check, startup = [c for c, _ in pairs], [s for _, s in pairs]
     per_ms = t_big / n * 1000
     found: dict[str, Any] = {
         "variants": n, "per_variant_ms": per_ms, "per_variant_10_ms": t_small / 10 * 1000,
@@ -311,7 +317,8 @@ def targets(work: Path, n: int, repeat: int, probe_xacro_ms: float | None) -> di
         "peak_rss_10_mb": rss_small, f"peak_rss_{n}_mb": rss_big,
         "peak_rss_ratio": rss_big / rss_small,
         "fleet_check_s": statistics.median(check), "cli_startup_s": statistics.median(startup),
-        "check_over_startup": statistics.median(check) / statistics.median(startup),
+        "check_over_startup": statistics.median(c / s for c, s in pairs),
+        "check_startup_pairs": len(pairs),
         "check_growth_ms_per_robot": (statistics.median(check_big) - statistics.median(
             check_small)) / (n - 10) * 1000,
         "syncs_per_robot_write": _syncs_per_robot(work),
