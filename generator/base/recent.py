@@ -1,8 +1,9 @@
 """A bounded map that forgets its least recently used entry first.
 
 What a run over a fleet keeps of what its variants share (the checks and facts of URDF
-elements, the kinematics functions and views of a row structure) must not grow with the
-fleet: each such cache is one `Recent` with the number of entries it may hold.
+elements, the kinematics functions and views of a row structure, the Pinocchio Data lent to
+models of one structure) must not grow with the fleet: each such cache is one `Recent` with
+the number of entries it may hold.
 """
 
 from __future__ import annotations
@@ -39,10 +40,19 @@ class Recent(Generic[K, V]):
         self._entries[key] = value
         return value
 
+    def take(self, key: K) -> V | None:
+        """The entry of `key`, removed (a pool lends it out: nobody else may get it)."""
+        value = self._entries.pop(key, _MISSING)
+        return None if value is _MISSING else value  # type: ignore[return-value]
+
     def kept(self, key: K, make: Callable[[], V]) -> V:
         """The entry of `key`, made (and kept) when there is none."""
         found = self.get(key)
         return self.put(key, make()) if found is None else found
+
+    def values(self) -> list[V]:
+        """The entries, least recently used first."""
+        return list(self._entries.values())
 
     def __len__(self) -> int:
         return len(self._entries)

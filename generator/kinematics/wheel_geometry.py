@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from generator.base.errors import MulinexError
+from generator.base.recent import Recent
 from generator.kinematics.wheel_extent import MeshPart, mesh_extent, mesh_parts, roller_centre
 from generator.model.robot import Robot, Wheel
 from generator.source.meshes import MeshFiles
@@ -148,7 +149,7 @@ def set_joint(model: Any, q: np.ndarray, joint: str, value: float) -> None:
 # --------------------------------------------------------------------------- Pinocchio Data
 
 DATA_KEPT = 4  # Data kept between robots, by model structure
-_free_data: dict[tuple[Any, ...], Any] = {}
+_free_data: Recent[tuple[Any, ...], Any] = Recent(DATA_KEPT)
 
 
 def _structure(model: Any) -> tuple[Any, ...] | None:
@@ -169,7 +170,7 @@ def take_data(model: Any) -> tuple[Any, tuple[Any, ...] | None]:
     a model of the same structure is taken again. It is scratch: forward kinematics, frame
     placements and frame Jacobians rewrite everything they read from q and the model."""
     key = _structure(model)
-    data = _free_data.pop(key, None) if key is not None else None
+    data = _free_data.take(key) if key is not None else None
     if data is None or not model.check(data):
         data = model.createData()
     return data, key
@@ -177,12 +178,8 @@ def take_data(model: Any) -> tuple[Any, tuple[Any, ...] | None]:
 
 def give_data(key: tuple[Any, ...] | None, data: Any) -> None:
     """`data` (from take_data) free for the next model of its structure; nobody may use it."""
-    if key is None:
-        return
-    _free_data.pop(key, None)
-    _free_data[key] = data
-    while len(_free_data) > DATA_KEPT:
-        del _free_data[next(iter(_free_data))]
+    if key is not None:
+        _free_data.put(key, data)
 
 
 class _Evaluator:

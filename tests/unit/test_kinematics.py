@@ -402,7 +402,7 @@ def test_pinocchio_data_kept_between_robots_gives_what_a_new_one_gives(tmp_path:
     wg._free_data.clear()
     alone = describe(second).kinematics  # a miss: no Data of this structure kept
     assert alone is not None and len(wg._free_data) == 2  # the fixed and the free-flyer one
-    kept = dict(wg._free_data)
+    kept = wg._free_data.values()
     wg._free_data.clear()
     before = describe(first).kinematics
     assert before is not None
@@ -410,7 +410,7 @@ def test_pinocchio_data_kept_between_robots_gives_what_a_new_one_gives(tmp_path:
     after = describe(second).kinematics  # hits: the Data first's models left
     assert after is not None
     assert [id(d) for d in wg._free_data.values()] == [id(d) for d in reused]
-    assert all(id(d) not in map(id, kept.values()) for d in reused)
+    assert all(id(d) not in map(id, kept) for d in reused)
     assert after.geometry == alone.geometry and after.checks == alone.checks
     assert after.ik == alone.ik and after.physical_ik == alone.physical_ik
     # a changed number changes the output

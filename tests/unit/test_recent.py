@@ -34,3 +34,14 @@ def test_kept_makes_an_entry_only_when_there_is_none() -> None:
     assert kept.kept("a", lambda: make("a")) == "A" and made == ["a", "b", "c", "a"]
     kept.clear()
     assert len(kept) == 0 and kept.get("a") is None
+
+
+def test_take_lends_an_entry_out_until_it_is_put_back() -> None:
+    pool: Recent[str, list[int]] = Recent(2)
+    lent = [1]
+    pool.put("a", lent)
+    assert pool.take("a") is lent and pool.take("a") is None and len(pool) == 0
+    pool.put("a", lent)
+    pool.put("b", [2])
+    pool.put("c", [3])  # a full pool forgets its least recently used entry
+    assert pool.values() == [[2], [3]] and pool.take("a") is None
