@@ -84,8 +84,7 @@ def move_root_inertia(root: ET.Element, root_link: str, name: str | None = None)
 
 def _body(root: ET.Element) -> str:
     """The top-level elements of `root` written as the mock URDF's body."""
-    ET.indent(root, space="  ", level=0)
-    return "\n".join("  " + ET.tostring(child, encoding="unicode").rstrip() for child in root)
+    return "\n".join(written(child) for child in root)
 
 
 def bringup_view(robot: Robot, controller_type: str, root: ET.Element) -> BringupView:
@@ -190,5 +189,3 @@ def _moved_inertia(text: str, portable: Mapping[str, str], root_link: str,
     robot.append(_with_meshes(ET.fromstring(text), portable))
     move_root_inertia(robot, root_link, name)
     return [written(child) for child in robot]
-
-

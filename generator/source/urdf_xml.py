@@ -38,8 +38,6 @@ class XmlSyntaxError(MulinexError):
         self.mark = mark
 
 
-
-
 @dataclass
 class UrdfXml:
     text: str
