@@ -27,7 +27,9 @@ RACY_NS = 100_000_000  # far above a kernel's timestamp tick (1-10 ms)
 RACY_COARSE_NS = 2_000_000_000  # FAT stamps in 2 s steps
 RECORDS = 4096  # record files kept (one per output folder, one for the tool)
 _FORMAT = 1
-_NOFOLLOW = getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0)
+# O_NONBLOCK: a FIFO opens without waiting for a writer (and is then refused as not regular)
+_OPEN = os.O_RDONLY | getattr(os, "O_CLOEXEC", 0) | getattr(os, "O_NONBLOCK", 0)
+_NOFOLLOW = getattr(os, "O_NOFOLLOW", 0)
 
 
 def _now() -> int:
@@ -45,10 +47,12 @@ def _settled(st: os.stat_result, now_ns: int) -> bool:
     return latest < now_ns - (RACY_COARSE_NS if coarse else RACY_NS)
 
 
-def _read(path: str, follow: bool) -> tuple[os.stat_result, bytes] | None:
-    """(stat, bytes) of the regular file `path` from one open, None for anything else."""
+def read_regular(path: str | os.PathLike[str], follow: bool = False) \
+        -> tuple[os.stat_result, bytes] | None:
+    """(stat, bytes) of the regular file `path` (not through a symbolic link at its end
+    unless `follow`) from one open, None for anything else or when it cannot be read."""
     try:
-        fd = os.open(path, os.O_RDONLY | (os.O_CLOEXEC if follow else _NOFOLLOW))
+        fd = os.open(path, _OPEN | (0 if follow else _NOFOLLOW))
     except OSError:
         return None
     try:
@@ -102,7 +106,7 @@ class HashMemo:
                 isinstance(known[5], str):
             self._seen[path] = known
             return known[5]
-        found = _read(path, follow)
+        found = read_regular(path, follow)
         if found is None:
             return None
         st, content = found

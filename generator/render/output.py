@@ -34,6 +34,7 @@ from typing import Any
 
 from generator import __version__
 from generator.base.errors import MulinexError
+from generator.base.hash_memo import read_regular
 
 MANIFEST = ".mulinex-gen-manifest.json"
 
@@ -340,13 +341,10 @@ def sha256(content: bytes) -> str:
 
 
 def _current(path: str | Path) -> bytes | None:
-    try:
-        if not os.path.isfile(path) or os.path.islink(path):
-            return None
-        with open(path, "rb") as f:
-            return f.read()
-    except OSError:
-        return None
+    """The bytes of the regular file at `path`, None for anything else (absent, a symbolic
+    link, a directory, a FIFO)."""
+    found = read_regular(path)
+    return None if found is None else found[1]
 
 
 def atomic_write(path: str | Path, content: bytes, sync: bool = True) -> None:

@@ -32,7 +32,7 @@ def never_read(monkeypatch: pytest.MonkeyPatch) -> None:
     def refuse(path: str, follow: bool) -> None:
         raise AssertionError(f"read {path}")
 
-    monkeypatch.setattr(hash_memo, "_read", refuse)
+    monkeypatch.setattr(hash_memo, "read_regular", refuse)
 
 
 def remembered(file: Path) -> HashMemo:
@@ -107,6 +107,11 @@ def test_links_directories_and_missing_files(tmp_path: Path) -> None:
     assert memo.digest(str(link)) == hashlib.sha256(b"bytes").hexdigest()
     assert memo.digest(str(tmp_path)) is None
     assert memo.digest(str(tmp_path / "missing")) is None
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)  # opened without waiting for a writer, then refused
+    assert memo.digest(str(fifo)) is None and hash_memo.read_regular(fifo, follow=True) is None
+    assert hash_memo.read_regular(link) is None
+    assert hash_memo.read_regular(link, follow=True) is not None
 
 
 def test_the_record_keeps_only_the_files_looked_up_in_the_last_run(tmp_path: Path) -> None:
@@ -142,12 +147,12 @@ def test_records_are_per_name(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -
     file.write_bytes(b"content")
     remembered(file)
     reads: list[str] = []
-    real = hash_memo._read
+    real = hash_memo.read_regular
 
     def counting(path: str, follow: bool) -> tuple[os.stat_result, bytes] | None:
         reads.append(path)
         return real(path, follow)
 
-    monkeypatch.setattr(hash_memo, "_read", counting)
+    monkeypatch.setattr(hash_memo, "read_regular", counting)
     HashMemo("folder y").digest(str(file))
     assert reads == [str(file)]
