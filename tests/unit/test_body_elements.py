@@ -14,6 +14,17 @@ from generator.base.recent import Recent
 from generator.render import body_elements
 from generator.render.body_elements import Element
 
+# Edits of omnicar's canonical URDF after which it cannot be cut exactly into its elements
+# (test_bringup_view.py writes the bring-up body of each from the whole tree).
+UNCUT_EDITS = [
+    ('<robot name="omnicar">', '<robot xmlns:x="urn:x" name="omnicar">'),  # a namespace
+    ("</robot>", " <!-- a comment -->\n</robot>"),
+    ("</robot>", " text\n</robot>"),  # text between the elements
+    ("</robot>", " <a />text\n</robot>"),  # text after an element
+    ('<robot name="omnicar">', '<robot name="omnicar">text'),  # text before the first one
+    ("</robot>", " <?pi x?>\n</robot>"),  # a processing instruction
+]
+
 
 @pytest.fixture(autouse=True)
 def _no_element_kept(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -60,12 +71,7 @@ def test_the_elements_kept_are_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 @pytest.mark.parametrize("change", [
-    ('<robot name="omnicar">', '<robot xmlns:x="urn:x" name="omnicar">'),  # a namespace
-    ("</robot>", " <!-- a comment -->\n</robot>"),
-    ("</robot>", " text\n</robot>"),  # text between the elements
-    ("</robot>", " <a />text\n</robot>"),  # text after an element
-    ('<robot name="omnicar">', '<robot name="omnicar">text'),  # text before the first one
-    ("</robot>", " <?pi x?>\n</robot>"),  # a processing instruction
+    *UNCUT_EDITS,
     ('<robot name="omnicar">', '<?xml version="1.0"?><robot name="omnicar">'),
     ("\n</robot>", "\n</robot>\n<robot />"),  # more after the document
 ])

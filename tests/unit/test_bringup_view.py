@@ -9,6 +9,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 from examples import EXAMPLES, robot
+from test_body_elements import UNCUT_EDITS
 
 from generator.base.recent import Recent
 from generator.model.robot import Robot
@@ -101,14 +102,7 @@ def test_the_elements_kept_are_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
     assert bringup.bringup(model, "t") == _from_tree(model)
 
 
-@pytest.mark.parametrize("change", [
-    ('<robot name="omnicar">', '<robot xmlns:x="urn:x" name="omnicar">'),  # a namespace
-    ("</robot>", " <!-- a comment -->\n</robot>"),
-    ("</robot>", " text\n</robot>"),  # text between the elements
-    ("</robot>", " <a />text\n</robot>"),  # text after an element
-    ('<robot name="omnicar">', '<robot name="omnicar">text'),  # text before the first one
-    ("</robot>", " <?pi x?>\n</robot>"),  # a processing instruction
-])
+@pytest.mark.parametrize("change", UNCUT_EDITS)
 def test_texts_that_cannot_be_cut_exactly_are_written_from_the_tree(
         change: tuple[str, str]) -> None:
     model = robot("omnicar")
