@@ -37,6 +37,7 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -218,20 +219,40 @@ def variants(counts: list[int], work: Path) -> dict[str, Any]:
 
 # ---- issue 25 targets: ratios measured in this run ------------------------------------------
 
+# The CLI's main in a fresh process, its xacro expansions timed where the pipeline calls
+# them (in this process only: with -j 2 they run in the workers).
 _CLI_RSS = ("import resource, sys, time\n"
+            "from generator import pipeline\n"
             "from generator.cli.main import main\n"
+            "spent, calls, expand = [0.0], [0], pipeline.expand\n"
+            "def timed(*args):\n"
+            "    t = time.perf_counter()\n"
+            "    try:\n"
+            "        return expand(*args)\n"
+            "    finally:\n"
+            "        spent[0] += time.perf_counter() - t; calls[0] += 1\n"
+            "pipeline.expand = timed\n"
             "t = time.perf_counter(); code = main(sys.argv[1:]); t = time.perf_counter() - t\n"
-            "print(code, t, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)\n")
+            "print(code, t, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,\n"
+            "      spent[0], calls[0])\n")
 
 
-def _cli_run(args: list[str]) -> tuple[float, float]:
-    """(seconds inside main, peak RSS [MB]) of the CLI in a fresh process."""
+@dataclass(frozen=True)
+class CliRun:
+    seconds: float  # inside main
+    rss_mb: float  # peak
+    xacro_s: float  # inside the pipeline's xacro expansions (this process's)
+    expansions: int
+
+
+def _cli_run(args: list[str]) -> CliRun:
+    """The CLI in a fresh process."""
     proc = subprocess.run([sys.executable, "-c", _CLI_RSS, *args], cwd=ROOT, check=True,
                           capture_output=True, text=True)
-    code, seconds, rss = proc.stdout.splitlines()[-1].split()
+    code, seconds, rss, xacro_s, expansions = proc.stdout.splitlines()[-1].split()
     if code != "0":
         sys.exit(f"generation.py: mulinex-gen {' '.join(args[:2])} exited {code}")
-    return float(seconds), float(rss)
+    return CliRun(float(seconds), float(rss), float(xacro_s), int(expansions))
 
 
 _XACRO_ONLY = ("import sys, time\n"
@@ -288,19 +309,19 @@ def targets(work: Path, n: int, repeat: int, probe_xacro_ms: float | None) -> di
     small = make_variants(work / "t_small", 10, 200000)
     big = make_variants(work / "t_big", n, 210000)
     big_j = make_variants(work / "t_big_j", n, 220000)  # new names and geometry: no cache
-    t_small, rss_small = _cli_run(["generate", "-q", "--out", str(work / "t_small_out"),
-                                   *map(str, small)])
+    run_small = _cli_run(["generate", "-q", "--out", str(work / "t_small_out"),
+                          *map(str, small)])
     sample = big[::max(1, n // 50)]  # xacro timed before and after, on the same load
     xacro_before = _xacro_ms(sample)
-    t_big, rss_big = _cli_run(["generate", "-q", "--out", str(work / "t_big_out"),
-                               *map(str, big)])
+    run_big = _cli_run(["generate", "-q", "--out", str(work / "t_big_out"), *map(str, big)])
     xacro_ms = (xacro_before + _xacro_ms(sample)) / 2
-    t_big_j, _ = _cli_run(["generate", "-q", "-j", "2", "--out", str(work / "t_big_j_out"),
-                           *map(str, big_j)])
-    check_small = [_cli_run(["check", "--out", str(work / "t_small_out"), *map(str, small)])[0]
-                   for _ in range(repeat)]
-    check_big = [_cli_run(["check", "--out", str(work / "t_big_out"), *map(str, big)])[0]
-                 for _ in range(repeat)]
+    t_big, rss_small, rss_big = run_big.seconds, run_small.rss_mb, run_big.rss_mb
+    t_big_j = _cli_run(["generate", "-q", "-j", "2", "--out", str(work / "t_big_j_out"),
+                        *map(str, big_j)]).seconds
+    check_small = [_cli_run(["check", "--out", str(work / "t_small_out"),
+                             *map(str, small)]).seconds for _ in range(repeat)]
+    check_big = [_cli_run(["check", "--out", str(work / "t_big_out"),
+                           *map(str, big)]).seconds for _ in range(repeat)]
     fleet_out = work / "t_fleet"
     timed_process(["generate", "--out", str(fleet_out)], ROOT)
     # A check and a start-up back to back, CHECK_PAIRS times: a shift of the machine's load
@@ -310,9 +331,12 @@ def targets(work: Path, n: int, repeat: int, probe_xacro_ms: float | None) -> di
     check, startup = [c for c, _ in pairs], [s for _, s in pairs]
     per_ms = t_big / n * 1000
     found: dict[str, Any] = {
-        "variants": n, "per_variant_ms": per_ms, "per_variant_10_ms": t_small / 10 * 1000,
+        "variants": n, "per_variant_ms": per_ms, "per_variant_10_ms": run_small.seconds / 10 * 1000,
         "xacro_expand_ms": xacro_ms, "xacro_expand_probe_ms": probe_xacro_ms,
         "per_variant_over_xacro": per_ms / xacro_ms,
+        # the same expansions timed inside the run they are part of: the same load on both
+        "xacro_in_run_ms": run_big.xacro_s / run_big.expansions * 1000,
+        "per_variant_over_xacro_in_run": t_big / run_big.xacro_s * run_big.expansions / n,
         "generate_j1_s": t_big, "generate_j2_s": t_big_j, "j2_speedup": t_big / t_big_j,
         "peak_rss_10_mb": rss_small, f"peak_rss_{n}_mb": rss_big,
         "peak_rss_ratio": rss_big / rss_small,

@@ -360,7 +360,7 @@ def profile_control_loop(binary: Path, names: list[str], cycles: int) -> dict[st
             result["instructions_per_cycle"][name] = total / cycles
             if name.endswith("/generated") or name.endswith("/minimal"):
                 costs = line_costs(out)
-                groups: dict[str, float] = collections.Counter()
+                groups: dict[str, float] = collections.defaultdict(float)
                 for (file, _), ir in costs.items():
                     groups[_group(file)] += ir / cycles
                 top = sorted(costs.items(), key=lambda kv: -kv[1])[:25]
@@ -404,7 +404,8 @@ def control_entries(loop: dict[str, Any], prof: dict[str, Any]) -> dict[str, Any
         scenarios: dict[str, Any] = {}
         for scenario in ("active", "homing"):  # (a posture twin's "moving": _posture_twin)
             def get(variant: str, sc: str = scenario, r: str = robot) -> dict[str, Any] | None:
-                return bench.get(f"{r}/{sc}/{variant}")
+                found: dict[str, Any] | None = bench.get(f"{r}/{sc}/{variant}")
+                return found
             gen, gnr, mini = get("generated"), get("generic"), get("minimal")
             if gen is None or gnr is None:
                 continue
@@ -570,6 +571,10 @@ def _print_targets(t: dict[str, Any]) -> None:
     say(f"  per variant ({n}, one process): {t['per_variant_ms']:.0f} ms = "
         f"{over or float('nan'):.2f}x one xacro expansion  target <= 1.5: "
         f"{verdict(over is not None and over <= 1.5)}")
+    in_run = t.get("per_variant_over_xacro_in_run")
+    if in_run is not None:
+        say(f"    ... = {in_run:.2f}x the run's own expansions ({t['xacro_in_run_ms']:.0f} ms "
+            f"each)  target <= 1.5: {verdict(in_run <= 1.5)}")
     say(f"  generate -j 2 vs -j 1 ({n} variants): {t['j2_speedup']:.2f}x faster  target >= 1.5: "
         f"{verdict(t['j2_speedup'] >= 1.5)}")
     say(f"  peak RSS 10 vs {n} variants: {t['peak_rss_10_mb']:.0f} / "
