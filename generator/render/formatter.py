@@ -70,18 +70,43 @@ def masked(text: str) -> str:
 
 
 def masked_texts(texts: list[str]) -> list[str]:
-    """masked() of each text, in one pass over all of them: they are joined by newlines, and
-    a newline continues no number, so each text starts as it would alone."""
-    import numpy as np  # loaded by the stages before rendering anyway
+    """masked() of each text, in one pass over all of them."""
+    return _masking(texts)[0]
 
-    # UTF-16 code units (digits are ASCII: no unit of another character is one), which
-    # CPython encodes and decodes about as fast as it copies
-    raw = np.frombuffer("\n".join(texts).encode("utf-16-le"), dtype="<u2")
-    kept = raw == ord("0")
-    kept[1:] &= ~continues_number(raw[:-1])
-    one = _digits(raw) & ~kept
-    out = raw - (raw - np.uint16(ord("1"))) * one  # "1" where `one`, else unchanged
-    return _split(out.tobytes().decode("utf-16-le"), texts)  # every character stays
+
+class _Units:
+    """Texts joined by newlines as UTF-16 code units (digits are ASCII: no unit of another
+    character is one, and CPython encodes and decodes UTF-16 about as fast as it copies),
+    with where each text ends and where the digits are."""
+
+    __slots__ = ("digits", "ends", "units")
+
+    def __init__(self, texts: list[str]) -> None:
+        import numpy as np  # loaded by the stages before rendering anyway
+
+        encoded = [text.encode("utf-16-le") for text in texts]
+        self.units = np.frombuffer(b"\n\0".join(encoded), dtype="<u2")
+        self.ends = np.cumsum([len(e) // 2 + 1 for e in encoded])  # past each newline
+        self.digits = np.flatnonzero(_digits(self.units))
+
+    def digits_per_text(self) -> Any:
+        import numpy as np
+
+        return np.diff(np.searchsorted(self.digits, self.ends), prepend=0)
+
+
+def _masking(texts: list[str]) -> tuple[list[str], _Units]:
+    """masked() of each text, and the texts' units: they are joined by newlines, and a
+    newline continues no number, so each text starts as it would alone."""
+    source = _Units(texts)
+    raw, digits = source.units, source.digits
+    out = raw.copy()
+    out[digits] = ord("1")
+    zeros = digits[raw[digits] == ord("0")]
+    # a zero at the start, or after a unit that continues no number, starts one (raw[-1],
+    # read for a zero at 0, does not matter)
+    out[zeros[(zeros == 0) | ~continues_number(raw[zeros - 1])]] = ord("0")
+    return _split(out.tobytes().decode("utf-16-le"), texts), source  # every character stays
 
 
 def _digits(units: Any) -> Any:
@@ -100,7 +125,7 @@ def continues_number(units: Any) -> Any:
 
 def _split(joined: str, texts: list[str]) -> list[str]:
     """`joined` ("\\n".join of texts of the lengths of `texts`) cut back into its texts."""
-    pieces = []
+    pieces: list[str] = []
     at = 0
     for text in texts:
         pieces.append(joined[at:at + len(text)])
@@ -117,32 +142,19 @@ def unmasked(formatted: str, original: str) -> str:
 
 def unmasked_texts(layouts: list[str], originals: list[str]) -> list[str]:
     """unmasked() of each pair, in one pass over all of them."""
+    return _unmasked(layouts, _Units(originals))
+
+
+def _unmasked(layouts: list[str], source: _Units) -> list[str]:
+    """unmasked() of each layout and the text of `source` at its place."""
     import numpy as np
 
-    encoded = [text.encode("utf-16-le") for text in layouts]
-    sources = [text.encode("utf-16-le") for text in originals]
-    layout = np.frombuffer(b"\n\0".join(encoded), dtype="<u2").copy()
-    source = np.frombuffer(b"\n\0".join(sources), dtype="<u2")
-    at = _digits(layout)
-    from_source = _digits(source)
-    if _digits_per_text(at, encoded) != _digits_per_text(from_source, sources):
+    layout = _Units(layouts)
+    if not np.array_equal(layout.digits_per_text(), source.digits_per_text()):
         raise ValueError("a layout and its text have different digits")
-    layout[at] = source[from_source]
-    return _split(layout.tobytes().decode("utf-16-le"), layouts)
-
-
-def _digits_per_text(digits: Any, texts: list[bytes]) -> list[int]:
-    """How many of `digits` (one flag per code unit of the newline-joined UTF-16 `texts`)
-    each text has."""
-    import numpy as np
-
-    counts = []
-    at = 0
-    for text in texts:
-        units = len(text) // 2
-        counts.append(int(np.count_nonzero(digits[at:at + units])))
-        at += units + 1
-    return counts
+    units = layout.units.copy()
+    units[layout.digits] = source.units[source.digits]
+    return _split(units.tobytes().decode("utf-16-le"), layouts)
 
 
 def only_layout_changed(before: str, after: str) -> bool:
@@ -156,29 +168,63 @@ def _tokens(text: str) -> bytes:
 
 
 _OFF = "// clang-format off"
-# A disabled region: its marker lines and what lies between them (whole lines).
+_ON = "// clang-format on"
+# A disabled region: its marker lines and what lies between them (whole lines); _spans finds
+# the same with str.find (the pattern is tried at every position of the text).
 _REGION = re.compile(r"^[ \t]*// clang-format off\b[^\n]*\n(.*?)^[ \t]*// clang-format on\b",
                      re.M | re.S)
-# A number literal with its sign, not part of a name: `-19.999999999999996`, `1e-05`, `0`.
-_NUMBER = re.compile(r"(?<![\w.])[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?(?![\w.])")
+# A number literal with its sign, not part of a name: `-19.999999999999996`, `1e-05`, `0`
+# (the lookahead first: only where one can start is the rest tried).
+_NUMBER = re.compile(r"(?=[-+.0-9])(?<![\w.])[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)"
+                     r"(?:[eE][-+]?[0-9]+)?(?![\w.])")
+_PREPROCESSOR = re.compile(r"^[ \t]*#", re.M)
+
+
+def _marker(text: str, marker: str, at: int) -> int:
+    """Where the first `marker` from `at` on starts that only spaces and tabs precede on its
+    line and no word character follows (`^[ \\t]*marker\\b`), or -1."""
+    while (found := text.find(marker, at)) >= 0:
+        end = found + len(marker)
+        if not text[text.rfind("\n", 0, found) + 1:found].strip(" \t") and \
+                (end == len(text) or not (text[end].isalnum() or text[end] == "_")):
+            return found
+        at = found + 1
+    return -1
+
+
+def _spans(text: str) -> list[tuple[int, int, int]]:
+    """The matches of _REGION in `text`, in order: (start, body start, body end) of each; the
+    body is _REGION's group 1 and the `on` marker ends the match."""
+    spans = []
+    at = 0
+    while (off := _marker(text, _OFF, at)) >= 0:
+        newline = text.find("\n", off + len(_OFF))
+        on = -1 if newline < 0 else _marker(text, _ON, newline + 1)
+        if on < 0:  # then no later `off` has an `on` after it either
+            break
+        spans.append((text.rfind("\n", 0, off) + 1, newline + 1, text.rfind("\n", 0, on) + 1))
+        at = on + len(_ON)
+    return spans
 
 
 def _regions(text: str) -> list[str]:
-    return [m.group(1) for m in _REGION.finditer(text)] if _OFF in text else []
+    return [text[body:end] for _, body, end in _spans(text)] if _OFF in text else []
 
 
 def collapsed(text: str) -> str:
     """`text` with every number of a disabled region (its sign too) written as `1` (regions
     with a preprocessor line are kept: `#if 0` would read as `#if 1`)."""
-    def collapse(m: re.Match[str]) -> str:
-        body = m.group(1)
-        if re.search(r"^[ \t]*#", body, re.M):
-            return m.group(0)
-        start = m.start(1) - m.start(0)
-        head, tail = m.group(0)[:start], m.group(0)[start + len(body):]
-        return head + _NUMBER.sub("1", body) + tail
-
-    return _REGION.sub(collapse, text) if _OFF in text else text
+    if _OFF not in text:
+        return text
+    pieces: list[str] = []
+    at = 0
+    for _, body, end in _spans(text):
+        region = text[body:end]
+        if not _PREPROCESSOR.search(region):
+            pieces += (text[at:body], _NUMBER.sub("1", region))
+            at = end
+    pieces.append(text[at:])
+    return "".join(pieces)
 
 
 def restored(layout: str, original: str, plain: str | None = None) -> str | None:
@@ -186,15 +232,17 @@ def restored(layout: str, original: str, plain: str | None = None) -> str | None
     (None when clang-format did not leave every region as it was)."""
     if _OFF not in original:
         return layout
-    if _regions(layout) != _regions(collapsed(original) if plain is None else plain):
+    spans = _spans(layout)
+    if [layout[body:end] for _, body, end in spans] != \
+            _regions(collapsed(original) if plain is None else plain):
         return None
-    regions = iter(_regions(original))
-
-    def put_back(m: re.Match[str]) -> str:
-        start, end = m.start(1) - m.start(0), m.end(1) - m.start(0)
-        return m.group(0)[:start] + next(regions) + m.group(0)[end:]
-
-    return _REGION.sub(put_back, layout)
+    pieces: list[str] = []
+    at = 0
+    for (_, body, end), region in zip(spans, _regions(original), strict=True):
+        pieces += (layout[at:body], region)
+        at = end
+    pieces.append(layout[at:])
+    return "".join(pieces)
 
 
 # masked text -> a layout of it that only_layout_changed accepts and whose regions came back:
@@ -208,7 +256,8 @@ def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
     whose layout the cache does not know."""
     targets = {p: t for p, t in files.items() if p.endswith(CPP_SUFFIXES)}
     plain = {p: collapsed(t) for p, t in targets.items()}  # what clang-format sees
-    keys = dict(zip(plain, masked_texts(list(plain.values())), strict=True))
+    masks, source = _masking(list(plain.values()))
+    keys = dict(zip(plain, masks, strict=True))
     directory = cache_dir("clang-format")
     known: dict[str, str] = {}
     for path, key in keys.items():
@@ -218,7 +267,8 @@ def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
             if layout is None or not only_layout_changed(key, layout):  # none, or damaged
                 continue
         known[path] = layout
-    done = _put_back(known, plain, targets)
+    # every layout known (most robots of a run): the digits found while masking are put back
+    done = _put_back(known, plain, targets, source if len(known) == len(plain) else None)
     for path in done:
         _LAYOUTS.put(keys[path], known[path])
     todo = {p: keys[p] for p in targets if p not in done}
@@ -237,11 +287,13 @@ def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
 
 
 def _put_back(layouts: Mapping[str, str], plain: Mapping[str, str],
-              targets: Mapping[str, str]) -> dict[str, str]:
+              targets: Mapping[str, str], source: _Units | None = None) -> dict[str, str]:
     """Each layout (of the masked plain text) with its text's digits and regions put back;
-    a layout whose regions clang-format changed is left out."""
+    a layout whose regions clang-format changed is left out. `source`: the units of the
+    plain texts of `layouts`, in their order, when already known."""
     paths = list(layouts)
-    texts = unmasked_texts([layouts[p] for p in paths], [plain[p] for p in paths])
+    texts = _unmasked([layouts[p] for p in paths],
+                      source or _Units([plain[p] for p in paths]))
     done = {}
     for path, text in zip(paths, texts, strict=True):
         whole = restored(text, targets[path], plain[path])

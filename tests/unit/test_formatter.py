@@ -273,3 +273,21 @@ def test_a_zero_after_any_other_character_starts_a_number() -> None:
     text = "\U0001f6000 é0 x0 _0 .0 -0 \u20000"
     assert formatter.masked(text) == "\U0001f6000 é0 x1 _1 .1 -0 \u20000"
     assert formatter.unmasked(" " + formatter.masked(text), text) == " " + text
+
+
+def test_the_regions_found_with_find_are_the_matches_of_the_pattern() -> None:
+    """formatter._spans (str.find) against the _REGION pattern it stands for, on texts made of
+    markers that count and markers that do not (a word character after them, text before
+    them on their line, no line after them, no `on` after an `off`)."""
+    words = ["// clang-format off", "// clang-format on", "// clang-format offx",
+             "// clang-format on_", "// clang-format oné", "x // clang-format on", " ", "\t",
+             "\n", "\n", "-1.5", "#if 0", "a1", "\n// clang-format off\n",
+             "\n  // clang-format on\n"]
+    rnd = random.Random(7)
+    found = 0
+    for _ in range(3000):
+        text = "".join(rnd.choice(words) for _ in range(rnd.randint(0, 16)))
+        matches = [(m.start(), m.start(1), m.end(1)) for m in formatter._REGION.finditer(text)]
+        assert formatter._spans(text) == matches, text
+        found += len(matches)
+    assert found > 300  # the texts do hold regions
