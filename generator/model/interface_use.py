@@ -30,11 +30,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cache
 
+from generator.base.recent import Recent
 from generator.model import endpoints, hardware
 from generator.model.features import Features, features
 from generator.model.robot import Robot
 
 CORE = "core"  # the core reads or writes it in every cycle
+# The claims and the README's rows of a robot follow from its interface set, motor rows,
+# distributors and features alone (USES and the sets are constants): a fleet's variants share
+# them, kept under exactly those (base/recent.py).
+KEPT = 64
 FEATURE_TEXT = {"safety": "the safety supervisor"}  # a feature user, as the README names it
 
 
@@ -153,10 +158,22 @@ def keep(f: Features) -> hardware.Keep:
     return claimed
 
 
+Key = tuple[str, tuple[hardware.Motor, ...], tuple[str, ...], Features]
+
+
+def _key(robot: Robot) -> Key:
+    """All that claims() and table() read of `robot`."""
+    return (robot.hardware.interfaces, motor_rows(robot), robot.distributors, features(robot))
+
+
+_CLAIMS: Recent[Key, tuple[hardware.Claim, ...]] = Recent(KEPT)
+
+
 def claims(robot: Robot) -> tuple[hardware.Claim, ...]:
     """What the controller of `robot` claims, in the adapter's order."""
-    return hardware.claims(hardware.INTERFACE_SETS[robot.hardware.interfaces],
-                           motor_rows(robot), robot.distributors, keep(features(robot)))
+    interfaces, motors, distributors, f = key = _key(robot)
+    return _CLAIMS.kept(key, lambda: hardware.claims(hardware.INTERFACE_SETS[interfaces],
+                                                     motors, distributors, keep(f)))
 
 
 def motor_rows(robot: Robot) -> tuple[hardware.Motor, ...]:
@@ -185,13 +202,22 @@ def _pattern(c: hardware.Claim, wheel: bool) -> str:
     return c.full
 
 
-def table(robot: Robot) -> tuple[tuple[UseRow, ...], tuple[UseRow, ...]]:
+Rows = tuple[tuple[UseRow, ...], tuple[UseRow, ...]]
+_TABLES: Recent[Key, Rows] = Recent(KEPT)
+
+
+def table(robot: Robot) -> Rows:
     """(claimed, left unclaimed) rows of the README: every interface the set lists, grouped
     by kind of component, with its users and why."""
-    f = features(robot)
-    iset = hardware.INTERFACE_SETS[robot.hardware.interfaces]
-    every = hardware.claims(iset, motor_rows(robot), robot.distributors)
-    wheels = {m.name for m in robot.motors if m.role == "wheel"}
+    key = _key(robot)
+    return _TABLES.kept(key, lambda: _table(*key))
+
+
+def _table(interfaces: str, motors: tuple[hardware.Motor, ...], distributors: tuple[str, ...],
+           f: Features) -> Rows:
+    iset = hardware.INTERFACE_SETS[interfaces]
+    every = hardware.claims(iset, motors, distributors)
+    wheels = {m.name for m in motors if m.wheel}
     rows: dict[tuple[str, bool], tuple[list[str], Use, bool]] = {}
     for c in every:
         wheel = c.joint in wheels

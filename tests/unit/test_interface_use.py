@@ -8,6 +8,7 @@ import dataclasses
 import pytest
 from examples import EXAMPLES, robot, view
 
+from generator.base.recent import Recent
 from generator.model import endpoints
 from generator.model import hardware as hw
 from generator.model import interface_use as iu
@@ -100,3 +101,27 @@ def test_the_readme_table_lists_each_claim_once(name: str) -> None:
         assert [len(u.components) for u in effort] == [wheels]
     else:
         assert effort == []
+
+
+def test_claims_and_rows_kept_for_the_next_robot_are_those_it_would_get(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """A variant with the same set, motors, distributors and features takes the kept claims
+    and README rows (equal to what is computed without the memory); a changed one of them
+    gets its own."""
+    monkeypatch.setattr(iu, "_CLAIMS", Recent(iu.KEPT))
+    monkeypatch.setattr(iu, "_TABLES", Recent(iu.KEPT))
+    r = robot("omnicar")
+    iset = hw.INTERFACE_SETS[r.hardware.interfaces]
+    direct = hw.claims(iset, iu.motor_rows(r), r.distributors, iu.keep(features(r)))
+    first, rows = iu.claims(r), iu.table(r)
+    assert first == direct and len(iu._CLAIMS) == len(iu._TABLES) == 1
+    variant = dataclasses.replace(r, name="omnicar_v1")  # shares all that claims read
+    assert iu.claims(variant) is first and iu.table(variant) is rows
+    quiet = dataclasses.replace(r, publish=dataclasses.replace(r.publish, performance=False))
+    assert iu.claims(quiet) == hw.claims(iset, iu.motor_rows(r), r.distributors,
+                                         iu.keep(features(quiet))) != first
+    assert iu.table(quiet) != rows
+    fewer = dataclasses.replace(r, distributors=r.distributors[:-1])
+    assert iu.claims(fewer) == hw.claims(iset, iu.motor_rows(r), r.distributors[:-1],
+                                         iu.keep(features(r))) != first
+    assert len(iu._CLAIMS) == 3
