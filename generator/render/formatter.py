@@ -220,7 +220,7 @@ def collapsed(text: str) -> str:
     at = 0
     for _, body, end in _spans(text):
         region = text[body:end]
-        if not _PREPROCESSOR.search(region):
+        if "#" not in region or not _PREPROCESSOR.search(region):
             pieces += (text[at:body], _NUMBER.sub("1", region))
             at = end
     pieces.append(text[at:])
