@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from collections.abc import MutableMapping
 from functools import cache
 from typing import Any
 
@@ -203,10 +204,20 @@ def yaml_bool(value: bool) -> str:
     return "true" if value else "false"
 
 
+class _Environment(jinja2.Environment):
+    """A template's globals as one dict, not Jinja's ChainMap over the environment's: every
+    render copies them into its context and lists their names, which a ChainMap does in
+    Python (about a tenth of a robot's rendering). The environment's globals are never
+    changed once it is made, so the copy cannot go stale."""
+
+    def make_globals(self, d: MutableMapping[str, Any] | None) -> MutableMapping[str, Any]:
+        return {**self.globals, **(d or {})}
+
+
 @cache
 def environment() -> jinja2.Environment:
     bytecode = cache_dir("jinja")
-    env = jinja2.Environment(
+    env = _Environment(
         loader=jinja2.FileSystemLoader(str(TEMPLATES)),
         # compiled templates are cached per user (keyed by template source by Jinja itself)
         bytecode_cache=jinja2.FileSystemBytecodeCache(str(bytecode)) if bytecode else None,
