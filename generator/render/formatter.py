@@ -47,7 +47,8 @@ from generator.base.resources import cache_dir, resource, room_made
 CLANG_FORMAT_STYLE = resource("templates") / "style.clang-format"
 CPP_SUFFIXES = (".hpp", ".cpp", ".h")
 CACHE_ENTRIES = 4000  # about 200 MB at most; when full, the older half is removed
-LAYOUTS_KEPT = 256  # in memory: the C++ files of 8 robots (key and layout), at most about 8 MB
+LAYOUTS_KEPT = 256  # in memory: the C++ files of 8 robots (key, layout and its code units and
+# digits' places), at most about 12 MB
 
 # Characters that continue a number or a name: a zero after one of them is masked
 # (continues_number).
@@ -142,19 +143,41 @@ def unmasked(formatted: str, original: str) -> str:
 
 def unmasked_texts(layouts: list[str], originals: list[str]) -> list[str]:
     """unmasked() of each pair, in one pass over all of them."""
-    return _unmasked(layouts, _Units(originals))
+    return _unmasked([_Layout(text) for text in layouts], _Units(originals))
 
 
-def _unmasked(layouts: list[str], source: _Units) -> list[str]:
+class _Layout:
+    """A layout (of a masked text) as its UTF-16 code units and where its digits are: what
+    putting a text's digits back needs of it, found once per layout of a run."""
+
+    __slots__ = ("digits", "text", "units")
+
+    def __init__(self, text: str) -> None:
+        import numpy as np
+
+        self.text = text
+        self.units = np.frombuffer(text.encode("utf-16-le"), dtype="<u2")
+        self.digits = np.flatnonzero(_digits(self.units))
+
+
+_NEWLINE = "\n".encode("utf-16-le")
+
+
+def _unmasked(layouts: list[_Layout], source: _Units) -> list[str]:
     """unmasked() of each layout and the text of `source` at its place."""
     import numpy as np
 
-    layout = _Units(layouts)
-    if not np.array_equal(layout.digits_per_text(), source.digits_per_text()):
+    if not layouts:
+        return []
+    if [len(layout.digits) for layout in layouts] != source.digits_per_text().tolist():
         raise ValueError("a layout and its text have different digits")
-    units = layout.units.copy()
-    units[layout.digits] = source.units[source.digits]
-    return _split(units.tobytes().decode("utf-16-le"), layouts)
+    newline = np.frombuffer(_NEWLINE, dtype="<u2")
+    units = np.concatenate([part for layout in layouts for part in (layout.units, newline)])
+    starts = np.cumsum([0] + [len(layout.units) + 1 for layout in layouts[:-1]])
+    at = np.concatenate([layout.digits + start for layout, start in zip(layouts, starts,
+                                                                         strict=True)])
+    units[at] = source.units[source.digits]
+    return _split(units[:-1].tobytes().decode("utf-16-le"), [x.text for x in layouts])
 
 
 def only_layout_changed(before: str, after: str) -> bool:
@@ -248,7 +271,7 @@ def restored(layout: str, original: str, plain: str | None = None) -> str | None
 # masked text -> a layout of it that only_layout_changed accepts and whose regions came back:
 # the entries of this run, without reading the cache folder again (the style and the
 # formatter's version cannot change within a process: _format_key is computed once).
-_LAYOUTS: Recent[str, str] = Recent(LAYOUTS_KEPT)
+_LAYOUTS: Recent[str, _Layout] = Recent(LAYOUTS_KEPT)
 
 
 def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
@@ -259,13 +282,14 @@ def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
     masks, source = _masking(list(plain.values()))
     keys = dict(zip(plain, masks, strict=True))
     directory = cache_dir("clang-format")
-    known: dict[str, str] = {}
+    known: dict[str, _Layout] = {}
     for path, key in keys.items():
         layout = _LAYOUTS.get(key)
         if layout is None:
-            layout = _cached(directory, key)
-            if layout is None or not only_layout_changed(key, layout):  # none, or damaged
+            text = _cached(directory, key)
+            if text is None or not only_layout_changed(key, text):  # none, or damaged
                 continue
+            layout = _Layout(text)
         known[path] = layout
     # every layout known (most robots of a run): the digits found while masking are put back
     done = _put_back(known, plain, targets, source if len(known) == len(plain) else None)
@@ -274,11 +298,11 @@ def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
     todo = {p: keys[p] for p in targets if p not in done}
     if todo:
         layouts = run_clang_format(todo)
-        intact = {p: layout for p, layout in layouts.items()
+        intact = {p: _Layout(layout) for p, layout in layouts.items()
                   if only_layout_changed(todo[p], layout)}
         formatted = _put_back(intact, plain, targets)
         for path in formatted:
-            _remember(directory, todo[path], intact[path])
+            _remember(directory, todo[path], intact[path].text)
             _LAYOUTS.put(todo[path], intact[path])
         done.update(formatted)
         direct = {p: targets[p] for p in layouts if p not in formatted}
@@ -286,7 +310,7 @@ def format_cpp(files: Mapping[str, str]) -> dict[str, str]:
     return {p: done.get(p, t) for p, t in files.items()}
 
 
-def _put_back(layouts: Mapping[str, str], plain: Mapping[str, str],
+def _put_back(layouts: Mapping[str, _Layout], plain: Mapping[str, str],
               targets: Mapping[str, str], source: _Units | None = None) -> dict[str, str]:
     """Each layout (of the masked plain text) with its text's digits and regions put back;
     a layout whose regions clang-format changed is left out. `source`: the units of the
