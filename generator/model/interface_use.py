@@ -28,7 +28,7 @@ not from this table: none of the rows that a feature can switch off has a resolu
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, lru_cache
 
 from generator.base.recent import Recent
 from generator.model import endpoints, hardware
@@ -156,6 +156,20 @@ def keep(f: Features) -> hardware.Keep:
         return any(enabled_user(f, u) for u in use(kind, command, interface, wheel).users)
 
     return claimed
+
+
+@lru_cache(maxsize=KEPT)
+def states(interfaces: str, f: Features, kind: str) -> tuple[hardware.Field, ...]:
+    """The state interfaces of one component of `kind` that `f` claims in the set
+    `interfaces` (hardware.InterfaceSet.states; kept for the next robots of the run)."""
+    return hardware.INTERFACE_SETS[interfaces].states(kind, keep(f))
+
+
+@lru_cache(maxsize=KEPT)
+def commands(interfaces: str, f: Features, wheel: bool) -> tuple[hardware.Field, ...]:
+    """The command interfaces of a wheel or joint motor that `f` claims in the set
+    `interfaces` (hardware.InterfaceSet.commands; kept for the next robots of the run)."""
+    return hardware.INTERFACE_SETS[interfaces].commands(wheel, keep(f))
 
 
 Key = tuple[str, tuple[hardware.Motor, ...], tuple[str, ...], Features]

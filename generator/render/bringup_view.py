@@ -158,7 +158,7 @@ def bringup(robot: Robot, controller_type: str) -> BringupView:
     links: list[str] = []
     body: list[str] = []
     for text, e in elements:
-        portable = {f: portable_path(f, robot) for f in e.meshes}
+        portable = {f: portable_path(f, robot) for f in e.meshes} if e.meshes else {}
         if e is moved and inertia:
             body.extend(_moved_inertia(text, portable, root_link, inertia))
             moved = None  # the first link of that name only, as move_root_inertia
@@ -166,7 +166,7 @@ def bringup(robot: Robot, controller_type: str) -> BringupView:
             continue
         if e.tag == "link":
             links.append(e.name)
-        if any(f != p for f, p in portable.items()):
+        if portable and any(f != p for f, p in portable.items()):
             body.append(written(_with_meshes(ET.fromstring(text), portable)))
         else:
             body.append(e.written)

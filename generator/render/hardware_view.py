@@ -137,29 +137,28 @@ STATE_BLOCKS = {"joint": ("kMotorStateBase", "kNumMotors"),
 
 def state_groups(robot: Robot, legs_checked: bool) -> tuple[InterfaceGroup, ...]:
     """The state interfaces in claim order (hw.claims), one block per component kind."""
-    iset = hw.INTERFACE_SETS[robot.hardware.interfaces]
-    keep = interface_use.keep(features(robot))
+    interfaces, f = robot.hardware.interfaces, features(robot)
     sizes = {"joint": len(robot.motors),
              "second_encoder": sum(m.second_encoder for m in robot.motors),
              "distributor": len(robot.distributors), "system": 1}
     blocks = []
     for kind in hw.STATE_KINDS:
         base, count = STATE_BLOCKS[kind]
-        fields = tuple(FieldView(f.member, k, legs_checked and kind == "joint" and
-                                 f.interface == "position")
-                       for k, f in enumerate(iset.states(kind, keep)))
+        fields = tuple(FieldView(x.member, k, legs_checked and kind == "joint" and
+                                 x.interface == "position")
+                       for k, x in enumerate(interface_use.states(interfaces, f, kind)))
         blocks.append((base, count, sizes[kind], "i", fields))
     return _groups(blocks)
 
 
 def command_groups(robot: Robot) -> tuple[InterfaceGroup, ...]:
     """The command interfaces in claim order: the wheels' block, then the joints'."""
-    iset = hw.INTERFACE_SETS[robot.hardware.interfaces]
-    keep = interface_use.keep(features(robot))
+    interfaces, f = robot.hardware.interfaces, features(robot)
     wheels = sum(m.role == "wheel" for m in robot.motors)
 
     def fields(wheel: bool) -> tuple[FieldView, ...]:
-        return tuple(FieldView(f.member, k) for k, f in enumerate(iset.commands(wheel, keep)))
+        return tuple(FieldView(x.member, k)
+                     for k, x in enumerate(interface_use.commands(interfaces, f, wheel)))
 
     return _groups([("kWheelCommandBase", "kNumWheels", wheels, "i", fields(True)),
                     ("kJointCommandBase", "kNumJoints", len(robot.motors) - wheels,

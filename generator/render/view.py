@@ -515,8 +515,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
     p = kin.params
     postures, max_segments = postures_view(robot)
     f = features(robot)
-    iset = hardware.INTERFACE_SETS[robot.hardware.interfaces]
-    keep = interface_use.keep(f)
+    interfaces = robot.hardware.interfaces
     uses = interface_use.table(robot)
     safety = safety_view(robot, f)
     rows = parameters(robot, p, postures, safety)
@@ -558,12 +557,13 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         distributors=robot.distributors,
         command_interfaces=commands,
         state_interfaces=states,
-        motor_state_names=tuple(x.interface for x in iset.states("joint", keep)),
+        motor_state_names=tuple(x.interface
+                                for x in interface_use.states(interfaces, f, "joint")),
         state_members=tuple(x.member for kind in hardware.STATE_KINDS
-                            for x in iset.states(kind, keep)
+                            for x in interface_use.states(interfaces, f, kind)
                             if kind != "second_encoder" or robot.second_encoder_joints),
         command_layout="; ".join(
-            f"{who}: {', '.join(x.interface for x in iset.commands(wheel, keep))}"
+            f"{who}: {', '.join(x.interface for x in interface_use.commands(interfaces, f, wheel))}"
             for who, wheel in (("wheels", True), ("joints", False))
             if any((m.role == "wheel") == wheel for m in robot.motors)),
         claimed_uses=uses[0], unclaimed_uses=uses[1],

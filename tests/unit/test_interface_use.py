@@ -125,3 +125,15 @@ def test_claims_and_rows_kept_for_the_next_robot_are_those_it_would_get(
     assert iu.claims(fewer) == hw.claims(iset, iu.motor_rows(r), r.distributors[:-1],
                                          iu.keep(features(r))) != first
     assert len(iu._CLAIMS) == 3
+
+
+def test_the_kept_states_and_commands_are_those_of_the_set() -> None:
+    f = features(robot("omnicar"))
+    quiet = dataclasses.replace(f, performance=False, distributor_states=False)
+    for interfaces, iset in hw.INTERFACE_SETS.items():
+        for g in (f, quiet, f):  # the third from the memory
+            for kind in hw.STATE_KINDS:
+                assert iu.states(interfaces, g, kind) == iset.states(kind, iu.keep(g))
+            for wheel in (True, False):
+                assert iu.commands(interfaces, g, wheel) == iset.commands(wheel, iu.keep(g))
+    assert iu.states("pi3hat", quiet, "system") != iu.states("pi3hat", f, "system")
