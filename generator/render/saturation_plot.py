@@ -95,8 +95,9 @@ def saturation_svg(robot: Robot, case: SaturationCase) -> str:
     middle = ((max(xs) + min(xs)) / 2, (max(ys) + min(ys)) / 2)
     canvas = Canvas(scale, origin=(WIDTH / 2 - middle[0] * scale,
                                    (HEIGHT - 30) / 2 + middle[1] * scale))
+    (ox, oy), k = canvas.origin, canvas.scale  # canvas.px of every point, inline
     for path, color, width in ((scaled, BLUE, 3.0), (clamped, ORANGE, 2.0)):
-        points = " ".join(f"{x:.2f},{y:.2f}" for x, y in (canvas.px(*p) for p in path))
+        points = " ".join([f"{ox + x * k:.2f},{oy - y * k:.2f}" for x, y in path])
         canvas.items.append(f'<polyline points="{points}" fill="none" stroke="{color}" '
                             f'stroke-width="{width:g}"/>')
     canvas.dot((0.0, 0.0), 4)
