@@ -27,7 +27,6 @@ the generated controller evaluates, and the checks that prove they agree.
 from __future__ import annotations
 
 import dataclasses
-import operator
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -335,15 +334,23 @@ def _twists(robot: Robot, n: int, seed: int, disabled: float = 0.0) -> list[Twis
 
 def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
     """matrix @ vector summed left to right in Python floats (reproducible bit for bit)."""
-    return _dot_rows(np.asarray(matrix, dtype=float).tolist(), vector)
+    return tuple(_dot_each(matrix, [vector])[0].tolist())
 
 
-def _dot_rows(rows: Sequence[Sequence[float]], vector: Sequence[float]) -> tuple[float, ...]:
-    """`_dot` of a matrix given as its rows of Python floats (made once for many vectors)."""
-    v = [float(b) for b in vector]
-    if any(len(row) != len(v) for row in rows):
-        raise ValueError(f"a row of the matrix does not have the vector's {len(v)} entries")
-    return tuple(sum(map(operator.mul, row, v), 0.0) for row in rows)
+def _dot_each(matrix: np.ndarray, vectors: Sequence[Sequence[float]]) -> np.ndarray:
+    """Row k: matrix @ vectors[k], each entry its products summed left to right from 0.0, as
+    `sum(map(operator.mul, row, vector), 0.0)` in Python floats sums them: elementwise
+    IEEE products and sums are the same numbers in numpy, one array operation per column
+    instead of a Python loop per entry (reproducible bit for bit, no BLAS)."""
+    rows = np.asarray(matrix, dtype=float)
+    # a vector of another length cannot take the matrix's shape: ValueError
+    v = np.array([[float(b) for b in vector] for vector in vectors],
+                 dtype=float).reshape(len(vectors), rows.shape[1])
+    products = v[:, None, :] * rows[None, :, :]  # [k, i, j] = vectors[k][j] * matrix[i, j]
+    total = np.zeros((len(vectors), rows.shape[0]))
+    for j in range(rows.shape[1]):
+        total = total + products[:, :, j]
+    return total
 
 
 def _worst(errors: np.ndarray, bounds: np.ndarray) -> tuple[bool, float, float]:
@@ -367,10 +374,9 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
                            "|J_closed - J_URDF| per entry, within the effect of the geometry "
                            "and angle tolerances", derived=True))
     samples = _twists(robot, 20, seed=1, disabled=1.0)
-    ik_rows, phys_rows = ik.tolist(), phys.tolist()
-    sampled = [np.asarray(_dot_rows(ik_rows, t)) for t in samples]  # the IK's rates
-    errors = np.array([rates - np.asarray(_dot_rows(phys_rows, t))
-                       for rates, t in zip(sampled, samples, strict=True)])
+    at_samples = _dot_each(ik, samples)  # the IK's rates, a row per twist
+    errors = at_samples - _dot_each(phys, samples)
+    sampled = [np.array(rates) for rates in at_samples]
     bounds = np.array([tol @ np.abs(np.asarray(t)) for t in samples])
     ok, err, bound = _worst(errors, bounds)
     out.append(CheckResult("closed_form_equals_physical_20_twists", ok, err, bound,
@@ -381,7 +387,7 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
     # one call for the 5 twists: a column each, every one evaluated as a call of its own
     at_twists = np.array(phys_fn(*(ca.DM([[t[i] for t in twists]]) for i in range(3))))
     physical = [(t, [float(x) for x in at_twists[:, k]]) for k, t in enumerate(twists)]
-    closed = [(t, [float(x) for x in _dot_rows(ik_rows, t)]) for t in twists]
+    closed = list(zip(twists, _dot_each(ik, twists).tolist(), strict=True))
     # one Pinocchio model for both: the URDF physics' rates, then the IK's
     both = np.array(contact_slip(robot, list(geometry), directions, physical + closed))
     slip, closed_slip = both[:both.size // 2], both[both.size // 2:]
@@ -406,8 +412,10 @@ def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: 
     pinv_err = float(np.max(np.abs(fk - pinv)))
     out.append(CheckResult("fk_is_least_squares_pseudo_inverse", pinv_err <= 1e-9, pinv_err,
                            1e-9, "closed-form FK vs numpy pinv of the closed-form IK"))
-    trip = max(float(np.max(np.abs(fk @ rates - target @ np.asarray(t))))
-               for rates, t in zip(sampled, samples, strict=True))
+    # target @ t is t on the observable columns and a zero elsewhere (products with 1 and 0
+    # are exact): the masked twists, whose zeros may differ only in sign, which abs drops
+    observed = np.array(samples, dtype=float) * np.diag(target)
+    trip = float(np.max(np.abs(np.array([fk @ rates for rates in sampled]) - observed)))
     out.append(CheckResult("round_trip_twist_rates_twist", trip <= ROUND_TRIP, trip, ROUND_TRIP,
                            "twist -> rates -> twist over 20 random twists"))
     return out
@@ -449,15 +457,13 @@ def _vectors(robot: Robot, ik: np.ndarray, fk: np.ndarray) -> tuple[list[Vector]
     twists: list[Twist] = [(0.0, 0.0, 0.0), (lim.x, 0.0, 0.0), (0.0, vy, 0.0), (0.0, 0.0, lim.z),
                            (-0.5 * lim.x, 0.0, 0.5 * lim.z)]
     twists += [(x, y if lateral else 0.0, z) for x, y, z in _twists(robot, 5, seed=3)]
-    ik_rows, fk_rows = np.asarray(ik, dtype=float).tolist(), np.asarray(fk, dtype=float).tolist()
-    ik_vectors = [Vector(t, _dot_rows(ik_rows, t)) for t in twists]
+    ik_vectors = [Vector(t, tuple(rates))
+                  for t, rates in zip(twists, _dot_each(ik, twists).tolist(), strict=True)]
     n = ik.shape[0]
     unit_rates = [tuple(1.0 if j == i else 0.0 for j in range(n)) for i in range(n)]
     rates = [*unit_rates, *(v.rates for v in ik_vectors[1:6])]
-    fk_vectors = []
-    for r in rates:
-        vx, vy, wz = _dot_rows(fk_rows, r)
-        fk_vectors.append(Vector((vx, vy, wz), tuple(r)))
+    fk_vectors = [Vector((vx, vy, wz), tuple(r))
+                  for r, (vx, vy, wz) in zip(rates, _dot_each(fk, rates).tolist(), strict=True)]
     return ik_vectors, fk_vectors
 
 

@@ -372,6 +372,38 @@ def test_norm_is_numpys_bit_for_bit() -> None:
     assert norm((3.0, 4.0, 0.0)) == 5.0
 
 
+def test_dot_each_sums_left_to_right_as_python_floats_bit_for_bit() -> None:
+    # derive._dot_each replaces a Python sum per entry for the checks' and the test
+    # vectors' matrix products: the same numbers, signed zeros included, and a vector of
+    # another length is refused
+    import random
+
+    from generator.kinematics.derive import _dot, _dot_each
+
+    def left_to_right(row: list[float], vector: list[float]) -> float:
+        total = 0.0
+        for a, b in zip(row, vector, strict=True):
+            total += a * b
+        return total
+
+    rng = random.Random(5)
+    special = (0.0, -0.0, 1.0, -1.0, 1e-300, 1e150)
+    for shape in ((4, 3), (3, 4), (6, 3), (3, 1), (1, 3)):
+        for _ in range(300):
+            matrix = np.array([[rng.choice(special) if rng.random() < 0.25 else
+                                rng.uniform(-30, 30) for _ in range(shape[1])]
+                               for _ in range(shape[0])])
+            vectors = [[rng.choice(special) if rng.random() < 0.25 else rng.uniform(-3, 3)
+                        for _ in range(shape[1])] for _ in range(rng.randint(1, 5))]
+            expected = [[left_to_right(row, v) for row in matrix.tolist()] for v in vectors]
+            got = _dot_each(matrix, vectors)
+            assert got.tobytes() == np.array(expected).tobytes()
+            assert _dot(matrix, vectors[0]) == tuple(expected[0])
+    assert _dot_each(np.ones((2, 3)), []).shape == (0, 2)
+    with pytest.raises(ValueError):
+        _dot_each(np.ones((2, 3)), [(1.0, 2.0)])
+
+
 def _omnicar_scaled(tmp_path: Path, scale: float) -> Path:
     """omnicar with its wheels moved (the URDF's wheel_x, wheel_y and the declared driveshaft
     scaled alike): a model of the same structure with other numbers."""
