@@ -150,6 +150,9 @@ def set_joint(model: Any, q: np.ndarray, joint: str, value: float) -> None:
 
 DATA_KEPT = 4  # Data kept between robots, by model structure
 _free_data: Recent[tuple[Any, ...], Any] = Recent(DATA_KEPT)
+STRUCTURES_KEPT = 8  # the structure keys of the last models looked at (as many as models kept)
+_structures: Recent[int, tuple[Any, tuple[Any, ...]]] = Recent(STRUCTURES_KEPT)
+_UNKNOWN: Any = object()
 
 
 def _structure(model: Any) -> tuple[Any, ...] | None:
@@ -163,13 +166,34 @@ def _structure(model: Any) -> tuple[Any, ...] | None:
             tuple(model.gravity.vector.tolist()), tuple(model.armature.tolist()))
 
 
-def take_data(model: Any) -> tuple[Any, tuple[Any, ...] | None]:
+def _sizes(model: Any) -> tuple[int, int, int, int]:
+    """The sizes every joint or frame added to a model changes."""
+    return model.nq, model.nv, model.njoints, model.nframes
+
+
+def structure(model: Any) -> tuple[Any, ...] | None:
+    """`_structure(model)`, remembered for this very model object (the fixed-base model of a
+    URDF is measured, then its free flyer is made from it): reading every joint through the
+    bindings costs more than the forward kinematics. Kept with the model, an entry is used
+    only for the same object whose sizes (`_sizes`, the key's first four) are unchanged."""
+    found = _structures.get(id(model))
+    if found is not None and found[0] is model and found[1][:4] == _sizes(model):
+        return found[1]
+    key = _structure(model)
+    if key is not None:
+        _structures.put(id(model), (model, key))
+    return key
+
+
+def take_data(model: Any, key: Any = _UNKNOWN) -> tuple[Any, tuple[Any, ...] | None]:
     """(a Data for `model`, its key for `give_data`). Making a Data costs more than the
     forward kinematics that use it (its second-order tensors are nv^3: megabytes, page
     faults), and variants of one robot have models of one structure: a Data given back for
     a model of the same structure is taken again. It is scratch: forward kinematics, frame
-    placements and frame Jacobians rewrite everything they read from q and the model."""
-    key = _structure(model)
+    placements and frame Jacobians rewrite everything they read from q and the model.
+    `key`: the model's structure when known without reading it (`free_flyer_structure`)."""
+    if key is _UNKNOWN:
+        key = structure(model)
     data = _free_data.take(key) if key is not None else None
     if data is None or not model.check(data):
         data = model.createData()
@@ -492,6 +516,15 @@ def free_flyer(fixed: Any) -> Any:
     return model
 
 
+def free_flyer_structure(fixed: Any, model: Any) -> tuple[Any, ...] | None:
+    """The structure key of `model`, `free_flyer(fixed)` with frames added, from `fixed`'s:
+    free_flyer builds the same layout from every fixed-base model of one structure (a root
+    free-flyer joint, then the fixed model's joints and frames in order), and frames added
+    after it change only its sizes, which the key holds. None where `fixed` is not shared."""
+    key = structure(fixed)
+    return None if key is None else ("free flyer", *_sizes(model), key)
+
+
 class SlipProbe:
     """Pinocchio's own velocity of wheel contact material points, on a free-flyer model of the
     robot built once: the base moves with a planar twist (vx, vy, wz in base_link), the wheels
@@ -503,14 +536,15 @@ class SlipProbe:
         import pinocchio as pin
 
         self.pin = pin
-        self.model = free_flyer(pinocchio_model(robot.facts.kinematic_xml(robot.urdf.base_link)))
+        fixed = pinocchio_model(robot.facts.kinematic_xml(robot.urdf.base_link))
+        self.model = free_flyer(fixed)
         self.base_id = self.model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
         self.ids = []
         for joint in wheel_joints:
             jid = self.model.getJointId(joint)
             self.ids.append((jid, self.model.addFrame(pin.Frame(
                 f"{joint}_contact", jid, pin.SE3.Identity(), pin.FrameType.OP_FRAME))))
-        self.data, self._key = take_data(self.model)
+        self.data, self._key = take_data(self.model, free_flyer_structure(fixed, self.model))
 
     def __enter__(self) -> SlipProbe:
         return self

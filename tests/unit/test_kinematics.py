@@ -372,6 +372,45 @@ def test_norm_is_numpys_bit_for_bit() -> None:
     assert norm((3.0, 4.0, 0.0)) == 5.0
 
 
+def test_a_free_flyer_structure_from_the_fixed_models_tells_what_reading_it_tells(
+        tmp_path: Path) -> None:
+    # the slip probe keys its Data by the fixed-base model's structure and its own sizes
+    # (wheel_geometry.free_flyer_structure) instead of reading every joint of the free
+    # flyer: two probes' keys are equal exactly when the structures read are, and the
+    # structure remembered for a model is the one read, read again once the model grows
+    import pinocchio as pin
+
+    from generator.kinematics import wheel_geometry as wg
+    from generator.source.urdf import pinocchio_model
+
+    folders = [ROBOTS / name for name in sorted(p.name for p in ROBOTS.iterdir()
+                                                if (p / "robot.yaml").exists())]
+    folders += [_omnicar_scaled(tmp_path, 0.9), _omnicar_scaled(tmp_path, 1.1)]
+    derived, read = [], []
+    for folder in folders:
+        r = describe(folder).robot
+        assert r is not None
+        fixed = pinocchio_model(r.facts.kinematic_xml(r.urdf.base_link))
+        for extra in range(3):
+            model = wg.free_flyer(fixed)
+            for i in range(extra):
+                model.addFrame(pin.Frame(f"extra_{i}", 1, pin.SE3.Identity(),
+                                         pin.FrameType.OP_FRAME))
+            derived.append(wg.free_flyer_structure(fixed, model))
+            read.append(wg._structure(model))
+    assert len(set(read)) == 3 * (len(folders) - 2)  # the scaled omnicars share omnicar's
+    assert all((a == b) == (c == d) for a, c in zip(derived, read, strict=True)
+               for b, d in zip(derived, read, strict=True))
+    r = describe(ROBOTS / "omnicar").robot
+    assert r is not None
+    model = pin.Model(pinocchio_model(r.facts.kinematic_xml(r.urdf.base_link)))
+    miss = wg.structure(model)
+    assert wg.structure(model) is miss == wg._structure(model)  # a hit: the key read
+    model.addFrame(pin.Frame("grown", 0, pin.SE3.Identity(), pin.FrameType.OP_FRAME))
+    grown = wg.structure(model)
+    assert grown == wg._structure(model) != miss
+
+
 def test_dot_each_sums_left_to_right_as_python_floats_bit_for_bit() -> None:
     # derive._dot_each replaces a Python sum per entry for the checks' and the test
     # vectors' matrix products: the same numbers, signed zeros included, and a vector of
