@@ -425,11 +425,13 @@ def _slip_bounds(geometry: Sequence[WheelGeometry], directions: Sequence[Vec3], 
                  twist: Twist, drive: str, radius: float) -> np.ndarray:
     """Slip speed [m/s] a rate error of tol . |twist| causes: r (c . d) per wheel."""
     out = []
+    rollers = kinematics(drive).model.rollers
+    size = np.abs(np.asarray(twist))
     for g, c, row in zip(geometry, directions, tol, strict=True):
         r = g.radius if g.radius is not None else radius
         d = g.rolling
-        gain = r * abs(c[0] * d[0] + c[1] * d[1]) if kinematics(drive).model.rollers else r
-        out.append(gain * float(row @ np.abs(np.asarray(twist))))
+        gain = r * abs(c[0] * d[0] + c[1] * d[1]) if rollers else r
+        out.append(gain * float(row.dot(size)))  # row @ size: the same dot function
     return np.array(out)
 
 

@@ -295,7 +295,7 @@ def round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tu
             if shape.radius is None or shape.radius <= 0:
                 continue
             coaxial = shape.kind == "cylinder" and name == link and \
-                abs(float(_shape_axis(shape) @ axis_local)) > ALIGNED
+                abs(float(_shape_axis(shape).dot(axis_local))) > ALIGNED
             if shape.kind == "sphere" or coaxial:
                 found.append((name, shape))
     found.sort(key=lambda item: (item[1].role != "collision", -(item[1].radius or 0.0)))
@@ -325,10 +325,17 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
+# Dot products of two vectors here are `a.dot(b)`: numpy's `a @ b` of 1-d arrays calls the
+# same dot function (the same numbers: test_kinematics), without matmul's dispatch, which
+# costs twice the product of 3-vectors.
+_Z = np.array([0.0, 0.0, 1.0])
+_Z.flags.writeable = False
+
+
 def _up(axis: np.ndarray) -> np.ndarray:
     """The base's up direction made perpendicular to the spin axis."""
-    z = np.array([0.0, 0.0, 1.0])
-    perpendicular = z - float(z @ axis) * axis
+    z = _Z
+    perpendicular = z - float(z.dot(axis)) * axis
     if norm(perpendicular) < 0.1:
         raise GeometryError("the wheel axis is (almost) vertical in base_link")
     return _unit(perpendicular)
@@ -351,27 +358,27 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
 
     down = -_up(axis)
     before = [centre(r) for r in rollers]
-    first = max(range(len(rollers)), key=lambda i: float(before[i] @ down))  # the first lowest
+    first = max(range(len(rollers)), key=lambda i: float(before[i].dot(down)))  # the first lowest
     lowest = rollers[first]
     u = before[first] - origin
-    u = u - float(u @ axis) * axis
-    angle = math.atan2(float(cross(down, u) @ axis), float(down @ u))
+    u = u - float(u.dot(axis)) * axis
+    angle = math.atan2(float(cross(down, u).dot(axis)), float(down.dot(u)))
     ev.set(joint.name, -angle)
     ev.update()
     c = ev.direction(lowest.child, lowest.axis)
-    c = c - float(c @ np.array([0.0, 0.0, 1.0])) * np.array([0.0, 0.0, 1.0])
+    c = c - float(c.dot(_Z)) * _Z
     after = [centre(r) for r in rollers]  # with the wheel turned
     radii = []
     for roller, at in zip(rollers, after, strict=True):
         shapes = shapes_of[roller.name]
         if shapes:
             offset = at - origin
-            distance = norm(offset - float(offset @ axis) * axis)
+            distance = norm(offset - float(offset.dot(axis)) * axis)
             radii.append(distance + (shapes[0][1].radius or 0.0))
     info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
                    round(max(radii), 12) if radii else None)
     return info, np.asarray(
-        origin + axis * float(np.mean([float((at - origin) @ axis) for at in after])))
+        origin + axis * float(np.mean([float((at - origin).dot(axis)) for at in after])))
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],
@@ -401,7 +408,7 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     elif shapes:
         link, shape = shapes[0]
         c = ev.point(link, shape.xyz)
-        center = origin + axis * float((c - origin) @ axis)
+        center = origin + axis * float((c - origin).dot(axis))
         radius, source = shape.radius, f"{shape.kind} {shape.role}"
     else:
         center, radius, source = origin, None, "none"
@@ -434,7 +441,7 @@ def _no_roller_shape(ev: _Evaluator, rollers: list[JointFact], origin: np.ndarra
         for shape in ev.facts.links[roller.child].shapes:
             if shape.kind == "cylinder" and shape.radius is not None:
                 offset = ev.point(roller.child, shape.xyz) - origin
-                loose.append(norm(offset - float(offset @ axis) * axis)
+                loose.append(norm(offset - float(offset.dot(axis)) * axis)
                              + shape.radius)
     fix = "fix the roller joint axes or shapes, or declare wheels.radius"
     if not loose:
@@ -599,7 +606,7 @@ class SlipProbe:
             v[:6] = base.act(v_base).vector
             for column, rate in zip(columns, rates, strict=True):
                 v[column] = rate
-            errors.extend(float(row @ v) for row in rows)
+            errors.extend(float(row.dot(v)) for row in rows)
         return errors
 
 

@@ -443,6 +443,20 @@ def test_dot_each_sums_left_to_right_as_python_floats_bit_for_bit() -> None:
         _dot_each(np.ones((2, 3)), [(1.0, 2.0)])
 
 
+def test_dot_of_two_vectors_is_matmuls_bit_for_bit() -> None:
+    # wheel_geometry and the slip bounds take a.dot(b) for a @ b of two 1-d arrays: the
+    # same numbers, signed zeros included, for 3-vectors and the probe's velocity rows
+    import random
+
+    rng = random.Random(6)
+    special = (0.0, -0.0, 1.0, -1.0, 1e-300, 1e150)
+    for n in (3, 3, 3, 12, 42):
+        for _ in range(2000):
+            a, b = (np.array([rng.choice(special) if rng.random() < 0.25 else
+                              rng.uniform(-3, 3) for _ in range(n)]) for _ in range(2))
+            assert np.float64(a.dot(b)).tobytes() == np.float64(a @ b).tobytes()
+
+
 def _omnicar_scaled(tmp_path: Path, scale: float) -> Path:
     """omnicar with its wheels moved (the URDF's wheel_x, wheel_y and the declared driveshaft
     scaled alike): a model of the same structure with other numbers."""
