@@ -30,7 +30,7 @@ import dataclasses
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -327,9 +327,17 @@ def _twists(robot: Robot, n: int, seed: int, disabled: float = 0.0) -> list[Twis
     """`n` random twists within the limits; an axis disabled by a limit of 0 is sampled
     within `disabled` instead (the checks exercise every column of the kinematics)."""
     lim = robot.wheels.twist_limits
-    x, y, z = (v if v > 0 else disabled for v in (lim.x, lim.y, lim.z))
+    return list(_twist_samples(lim.x, lim.y, lim.z, n, seed, disabled))
+
+
+@lru_cache(maxsize=64)
+def _twist_samples(lim_x: float, lim_y: float, lim_z: float, n: int, seed: int,
+                   disabled: float) -> tuple[Twist, ...]:
+    """`_twists` of these limits: a function of its numbers alone, kept (variants of a fleet
+    share their limits; a few seeds and counts per set)."""
+    x, y, z = (v if v > 0 else disabled for v in (lim_x, lim_y, lim_z))
     rng = random.Random(seed)
-    return [(rng.uniform(-x, x), rng.uniform(-y, y), rng.uniform(-z, z)) for _ in range(n)]
+    return tuple((rng.uniform(-x, x), rng.uniform(-y, y), rng.uniform(-z, z)) for _ in range(n))
 
 
 def _dot(matrix: np.ndarray, vector: Sequence[float]) -> tuple[float, ...]:
@@ -355,11 +363,12 @@ def _dot_each(matrix: np.ndarray, vectors: Sequence[Sequence[float]]) -> np.ndar
 
 def _worst(errors: np.ndarray, bounds: np.ndarray) -> tuple[bool, float, float]:
     """(all within their bounds, the error and the bound where error / bound is largest)."""
-    ratio = np.abs(errors) / np.maximum(bounds, 1e-300)
-    i = np.unravel_index(int(np.argmax(ratio)), ratio.shape) if ratio.size else None
-    if i is None:
+    assert np.shape(errors) == np.shape(bounds)
+    if not errors.size:
         return True, 0.0, 0.0
-    return bool(np.all(np.abs(errors) <= bounds)), float(abs(errors[i])), float(bounds[i])
+    size = np.abs(errors)
+    i = int(np.argmax(size / np.maximum(bounds, 1e-300)))  # the first largest, flat
+    return bool(np.all(size <= bounds)), float(size.flat[i]), float(np.asarray(bounds).flat[i])
 
 
 def _checks(robot: Robot, geometry: Sequence[WheelGeometry], radius: float, ik: np.ndarray,

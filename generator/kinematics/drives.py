@@ -587,4 +587,4 @@ def evaluate(drive: FixedDrive, rows: Sequence[WheelRow],
     """(IK n x 3, FK 3 x n) of the fixed function at `params`: what the controller computes."""
     v = values(drive, params)
     ik, fk = fixed_function(drive, rows)([v[r.member] for r in drive.runtime])
-    return np.array(ik, dtype=float), np.array(fk, dtype=float)
+    return ik.full(), fk.full()  # what np.array(DM, dtype=float) returns, without its protocol

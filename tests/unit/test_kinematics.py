@@ -477,6 +477,36 @@ def test_dot_each_sums_left_to_right_as_python_floats_bit_for_bit() -> None:
         _dot_each(np.ones((2, 3)), [(1.0, 2.0)])
 
 
+def test_random_twists_kept_per_limits_are_the_drawn_ones() -> None:
+    # derive keeps the checks' random twists by the limits, count, seed and fallback: a hit
+    # is what drawing them gives, another limit other twists
+    import random
+
+    from generator.kinematics.derive import _twist_samples
+
+    def drawn(x: float, y: float, z: float, n: int, seed: int) -> list[tuple[float, ...]]:
+        rng = random.Random(seed)
+        return [(rng.uniform(-x, x), rng.uniform(-y, y), rng.uniform(-z, z)) for _ in range(n)]
+
+    _twist_samples.cache_clear()
+    miss = _twist_samples(1.5, 0.0, 2.0, 20, 1, 1.0)
+    hit = _twist_samples(1.5, 0.0, 2.0, 20, 1, 1.0)
+    assert _twist_samples.cache_info().hits == 1
+    assert list(miss) == list(hit) == drawn(1.5, 1.0, 2.0, 20, 1)  # y disabled: within 1
+    assert list(_twist_samples(1.6, 0.0, 2.0, 20, 1, 1.0)) == drawn(1.6, 1.0, 2.0, 20, 1) \
+        != list(miss)
+
+
+def test_worst_is_the_entry_farthest_beyond_its_bound() -> None:
+    from generator.kinematics.derive import _worst
+
+    errors = np.array([[0.1, -0.4], [0.3, 0.0]])
+    bounds = np.array([[1.0, 0.5], [0.2, 0.1]])
+    assert _worst(errors, bounds) == (False, 0.3, 0.2)  # 1.5 of its bound
+    assert _worst(errors, bounds * 10) == (True, 0.3, 2.0)
+    assert _worst(np.zeros((0, 3)), np.zeros((0, 3))) == (True, 0.0, 0.0)
+
+
 def test_dot_of_two_vectors_is_matmuls_bit_for_bit() -> None:
     # wheel_geometry and the slip bounds take a.dot(b) for a @ b of two 1-d arrays: the
     # same numbers, signed zeros included, for 3-vectors and the probe's velocity rows
