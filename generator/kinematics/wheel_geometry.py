@@ -25,7 +25,7 @@ from generator.base.recent import Recent
 from generator.kinematics.wheel_extent import MeshPart, mesh_extent, mesh_parts, roller_centre
 from generator.model.robot import Robot, Wheel
 from generator.source.meshes import MeshFiles
-from generator.source.urdf import JointFact, LinkFact, Shape, UrdfFacts, pinocchio_model
+from generator.source.urdf import JointFact, Shape, UrdfFacts, pinocchio_model
 
 Vec3 = tuple[float, float, float]
 ALIGNED = 0.99  # |cos| above which a cylinder counts as coaxial with a joint axis
@@ -286,38 +286,15 @@ def _rpy_z(rpy: Vec3) -> np.ndarray:
     return z
 
 
-ROUND_SHAPES_KEPT = 512  # links' round shapes kept (the rollers and wheels of a few robots)
-_round: Recent[tuple[Any, ...], tuple[tuple[LinkFact, ...], tuple[tuple[str, Shape], ...]]] = \
-    Recent(ROUND_SHAPES_KEPT)
-
-
-def round_shapes(facts: UrdfFacts, link: str, axis_local: Any) -> list[tuple[str, Shape]]:
+def round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tuple[str, Shape]]:
     """(link, shape) of spheres and cylinders coaxial with `axis_local` on `link` and on links
-    fixed to it; collision shapes before visual ones.
-
-    What it depends on — the names of the links, their facts and the axis — keys the answer
-    kept between robots: a variant's unchanged links are the same fact objects (the URDF
-    stage keeps them by their text), frozen, and an entry is used only for those very
-    objects, which it holds."""
-    names = (link, *(j.child for j in _fixed_descendants(facts, link)))
-    links = tuple(facts.links[name] for name in names)
-    key = (names, tuple(map(id, links)), tuple(np.asarray(axis_local, dtype=float).tolist()))
-    kept = _round.get(key)
-    if kept is not None and all(a is b for a, b in zip(kept[0], links, strict=True)):
-        return list(kept[1])
-    found = _round_shapes(names, links, axis_local)
-    _round.put(key, (links, tuple(found)))
-    return found
-
-
-def _round_shapes(names: Sequence[str], links: Sequence[LinkFact],
-                  axis_local: Any) -> list[tuple[str, Shape]]:
+    fixed to it; collision shapes before visual ones."""
     found: list[tuple[str, Shape]] = []
-    for name, fact in zip(names, links, strict=True):
-        for shape in fact.shapes:
+    for name in [link, *(j.child for j in _fixed_descendants(facts, link))]:
+        for shape in facts.links[name].shapes:
             if shape.radius is None or shape.radius <= 0:
                 continue
-            coaxial = shape.kind == "cylinder" and name == names[0] and \
+            coaxial = shape.kind == "cylinder" and name == link and \
                 abs(float(_shape_axis(shape).dot(axis_local))) > ALIGNED
             if shape.kind == "sphere" or coaxial:
                 found.append((name, shape))

@@ -341,40 +341,6 @@ def test_a_shape_axis_kept_per_rpy_is_the_computed_one_and_follows_the_angles() 
         hit[0] = 2.0
 
 
-def test_round_shapes_kept_between_robots_are_the_computed_ones(tmp_path: Path) -> None:
-    # wheel_geometry keeps a link's round shapes by its names, fact objects and axis: a
-    # variant's unchanged rollers hit with the miss's answer, a changed shape or axis is
-    # computed again
-    import dataclasses
-
-    from generator.kinematics import wheel_geometry as wg
-
-    first, second = (describe(_omnicar_scaled(tmp_path, s)).robot for s in (0.9, 1.1))
-    assert first is not None and second is not None
-    rollers = [j for j in first.facts.joints.values() if "ROLLER" in j.name]
-    wg._round.clear()
-    misses = [wg.round_shapes(first.facts, j.child, np.asarray(j.axis)) for j in rollers]
-    assert len(wg._round) == len(rollers)
-    computed = [wg._round_shapes((j.child,), (first.facts.links[j.child],), np.asarray(j.axis))
-                for j in rollers]
-    assert misses == computed and all(misses)
-    hits = [wg.round_shapes(second.facts, j.child, np.asarray(j.axis)) for j in rollers]
-    assert hits == misses and len(wg._round) == len(rollers)  # the same facts: no new entry
-    j = rollers[0]
-    link = first.facts.links[j.child]
-    thinner = dataclasses.replace(link, shapes=tuple(
-        dataclasses.replace(shape, radius=0.5 * (shape.radius or 0.0)) for shape in link.shapes))
-    facts = dataclasses.replace(first.facts, links={**first.facts.links, j.child: thinner})
-    changed = wg.round_shapes(facts, j.child, np.asarray(j.axis))
-    assert [shape.radius for _, shape in changed] == \
-        [0.5 * (shape.radius or 0.0) for _, shape in misses[0]] != \
-        [shape.radius for _, shape in misses[0]]
-    across = np.cross(np.asarray(j.axis), (0.0, 0.0, 1.0)) + 0.0
-    across = across / np.linalg.norm(across)
-    assert wg.round_shapes(first.facts, j.child, across) == \
-        wg._round_shapes((j.child,), (link,), across) != misses[0]
-
-
 def test_cross_is_numpys_bit_for_bit() -> None:
     # wheel_geometry.cross replaces np.cross for the wheel directions: the same numbers,
     # signed zeros included
