@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -343,7 +343,7 @@ def _up(axis: np.ndarray) -> np.ndarray:
 
 def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
                      origin: np.ndarray, axis: np.ndarray,
-                     meshes: MeshFiles | None) -> tuple[Rollers, np.ndarray]:
+                     meshes: Meshes) -> tuple[Rollers, np.ndarray]:
     """Turn the wheel so that its lowest roller is straight below the axis, then read it."""
     # each roller's shapes, once (they are the URDF's: turning the wheel does not move them)
     shapes_of = {r.name: round_shapes(ev.facts, r.child, np.asarray(r.axis)) for r in rollers}
@@ -353,7 +353,8 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
         if shapes:
             return ev.point(shapes[0][0], shapes[0][1].xyz)
         at = ev.point(r.child, (0.0, 0.0, 0.0))
-        parts = ev.mesh_parts(r.child, meshes)[0] if meshes is not None else []
+        files = _files(meshes)
+        parts = ev.mesh_parts(r.child, files)[0] if files is not None else []
         return roller_centre(parts, at, _unit(ev.direction(r.child, r.axis)))
 
     down = -_up(axis)
@@ -382,7 +383,7 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],
-                  motors: set[str], meshes: MeshFiles | None = None,
+                  motors: set[str], meshes: Meshes = None,
                   evaluator: _Evaluator | None = None) -> WheelGeometry:
     """Geometry of one wheel joint in `base_link` at `posture`; joints in `motors` are never
     taken for rollers. Primitive shapes (a coaxial cylinder or sphere, roller cylinders)
@@ -413,9 +414,10 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     else:
         center, radius, source = origin, None, "none"
     fallback = ""
-    if radius is None and meshes is not None:
+    files = _files(meshes) if radius is None else None
+    if files is not None:
         radius, source, center, roller_info, fallback = _from_meshes(
-            ev, joint, rollers, origin, axis, center, roller_info, meshes, problems)
+            ev, joint, rollers, origin, axis, center, roller_info, files, problems)
     up = _up(axis)
     contact = center - up * (radius if radius is not None else 0.0)
     rolling = cross(axis, up)
@@ -489,6 +491,30 @@ def _from_meshes(ev: _Evaluator, joint: JointFact, rollers: list[JointFact], ori
     return extent.radius, extent.source, center, roller_info, fallback
 
 
+# Where a wheel's meshes are looked up: the files, a maker of them (called when a mesh is
+# first needed), or None (primitive shapes only).
+Meshes = MeshFiles | Callable[[], MeshFiles] | None
+
+
+def _files(meshes: Meshes) -> MeshFiles | None:
+    return meshes() if callable(meshes) else meshes
+
+
+class _MeshFilesOf:
+    """`mesh_files(robot)`, made when a wheel first needs a mesh: resolving the URDF's and
+    the packages' paths asks the file system, and wheels with primitive shapes never need
+    them."""
+
+    def __init__(self, robot: Robot) -> None:
+        self.robot = robot
+        self.files: MeshFiles | None = None
+
+    def __call__(self) -> MeshFiles:
+        if self.files is None:
+            self.files = mesh_files(self.robot)
+        return self.files
+
+
 def mesh_files(robot: Robot) -> MeshFiles:
     """Where `robot`'s URDF meshes are looked up: its packages, paths relative to its URDF."""
     return MeshFiles(robot.urdf.file.resolve().parent,
@@ -499,7 +525,7 @@ def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
     """Geometry of every wheel of `robot`, in its description order."""
     posture = nominal_posture(robot)
     motors = {m.name for m in robot.motors}
-    meshes = mesh_files(robot)
+    meshes = _MeshFilesOf(robot)
     if not robot.wheels.wheels:
         return []
     with _Evaluator(robot.facts, robot.urdf.base_link, posture) as ev:

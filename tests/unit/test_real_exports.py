@@ -323,3 +323,30 @@ def test_the_fixture_rollers_reach_farthest_on_their_radial_line() -> None:
         placed = points @ (ry @ rx).T + np.array([x, 0.0, z])
         reach = float(np.max(np.hypot(placed[:, 0], placed[:, 2])))
         assert reach == pytest.approx(math.hypot(x, z) + E.roller_radius, abs=1e-10)
+
+
+def test_mesh_files_are_resolved_only_for_a_robot_whose_wheels_need_a_mesh(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    # wheel_geometry resolves the URDF's and packages' paths when a wheel first needs a
+    # mesh, once per robot: never for wheels of primitive shapes, once for mesh rollers,
+    # with the same geometry as resolved beforehand
+    from generator.kinematics import wheel_geometry as wg
+
+    made: list[MeshFiles] = []
+    real = wg.mesh_files
+
+    def counted(robot: object) -> MeshFiles:
+        made.append(real(robot))  # type: ignore[arg-type]
+        return made[-1]
+
+    primitive = describe(Path(__file__).resolve().parents[2] / "robots" / "omnicar").robot
+    meshed = describe(mecanum_export(tmp_path)).robot
+    assert primitive is not None and meshed is not None
+    monkeypatch.setattr(wg, "mesh_files", counted)
+    assert wg.wheel_geometry(primitive) and made == []
+    lazily = wg.wheel_geometry(meshed)
+    assert len(made) == 1
+    ev = wg._Evaluator(meshed.facts, meshed.urdf.base_link, meshed.nominal_posture)
+    assert lazily == [wg.measure_wheel(meshed.facts, meshed.urdf.base_link, w,
+                                       meshed.nominal_posture, {m.name for m in meshed.motors},
+                                       real(meshed), ev) for w in meshed.wheels.wheels]
