@@ -332,6 +332,17 @@ _Z = np.array([0.0, 0.0, 1.0])
 _Z.flags.writeable = False
 
 
+def _dot3(a: Sequence[float], b: Sequence[float]) -> float:
+    """a.dot(b) of two 3-vectors in Python floats: numpy's dot of 1-d arrays adds the
+    products to 0.0 left to right, each rounded (no fused multiply-add), so this is the
+    same number (test_kinematics), without an array per operand."""
+    return 0.0 + a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _floats(vectors: Sequence[np.ndarray]) -> list[list[float]]:
+    return [v.tolist() for v in vectors]
+
+
 def _up(axis: np.ndarray) -> np.ndarray:
     """The base's up direction made perpendicular to the spin axis."""
     z = _Z
@@ -359,7 +370,9 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
 
     down = -_up(axis)
     before = [centre(r) for r in rollers]
-    first = max(range(len(rollers)), key=lambda i: float(before[i].dot(down)))  # the first lowest
+    d = down.tolist()
+    below = [_dot3(at, d) for at in _floats(before)]
+    first = max(range(len(rollers)), key=below.__getitem__)  # the first lowest
     lowest = rollers[first]
     u = before[first] - origin
     u = u - float(u.dot(axis)) * axis
@@ -368,18 +381,20 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
     ev.update()
     c = ev.direction(lowest.child, lowest.axis)
     c = c - float(c.dot(_Z)) * _Z
-    after = [centre(r) for r in rollers]  # with the wheel turned
+    after = _floats([centre(r) for r in rollers])  # with the wheel turned
+    o, x = _floats([origin, axis])
+    # in Python floats: each difference and product is numpy's, each dot _dot3
+    offsets = [(at[0] - o[0], at[1] - o[1], at[2] - o[2]) for at in after]
+    along = [_dot3(offset, x) for offset in offsets]  # each roller centre along the axis
     radii = []
-    for roller, at in zip(rollers, after, strict=True):
+    for roller, offset, s in zip(rollers, offsets, along, strict=True):
         shapes = shapes_of[roller.name]
         if shapes:
-            offset = at - origin
-            distance = norm(offset - float(offset.dot(axis)) * axis)
-            radii.append(distance + (shapes[0][1].radius or 0.0))
+            radial = (offset[0] - s * x[0], offset[1] - s * x[1], offset[2] - s * x[2])
+            radii.append(math.sqrt(_dot3(radial, radial)) + (shapes[0][1].radius or 0.0))
     info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
                    round(max(radii), 12) if radii else None)
-    return info, np.asarray(
-        origin + axis * float(np.mean([float((at - origin).dot(axis)) for at in after])))
+    return info, np.asarray(origin + axis * float(np.mean(along)))
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],

@@ -443,6 +443,23 @@ def test_dot_each_sums_left_to_right_as_python_floats_bit_for_bit() -> None:
         _dot_each(np.ones((2, 3)), [(1.0, 2.0)])
 
 
+def test_dot3_is_numpys_bit_for_bit() -> None:
+    # wheel_geometry._dot3 replaces a.dot(b) of two 3-vectors for the roller centres: the
+    # same numbers, signed zeros included (numpy adds the products to 0.0 left to right)
+    import random
+
+    from generator.kinematics.wheel_geometry import _dot3
+
+    rng = random.Random(8)
+    special = (0.0, -0.0, 1.0, -1.0, 1e-300, -1e-300, 1e150)
+    for _ in range(20000):
+        a, b = ([rng.choice(special) if rng.random() < 0.3 else rng.uniform(-3, 3)
+                 for _ in range(3)] for _ in range(2))
+        assert np.float64(_dot3(a, b)).tobytes() == np.array(a).dot(np.array(b)).tobytes()
+    assert np.float64(_dot3((-0.0, 0.0, -0.0), (1.0, -1.0, 1.0))).tobytes() == \
+        np.float64(0.0).tobytes()
+
+
 def test_random_twists_kept_per_limits_are_the_drawn_ones() -> None:
     # derive keeps the checks' random twists by the limits, count, seed and fallback: a hit
     # is what drawing them gives, another limit other twists
