@@ -339,6 +339,12 @@ def _dot3(a: Sequence[float], b: Sequence[float]) -> float:
     return 0.0 + a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
+def _np_mean(values: Sequence[float]) -> float:
+    """float(np.mean(values)) of a list of floats: the sum np.mean takes (np.add.reduce, its
+    pairwise summation) divided by the count, without np.mean's argument handling."""
+    return float(np.add.reduce(np.array(values, dtype=float))) / len(values)
+
+
 def _floats(vectors: Sequence[np.ndarray]) -> list[list[float]]:
     return [v.tolist() for v in vectors]
 
@@ -394,7 +400,7 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
             radii.append(math.sqrt(_dot3(radial, radial)) + (shapes[0][1].radius or 0.0))
     info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
                    round(max(radii), 12) if radii else None)
-    return info, np.asarray(origin + axis * float(np.mean(along)))
+    return info, np.asarray(origin + axis * _np_mean(along))
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],

@@ -460,6 +460,20 @@ def test_dot3_is_numpys_bit_for_bit() -> None:
         np.float64(0.0).tobytes()
 
 
+def test_mean_is_numpys_bit_for_bit() -> None:
+    # wheel_geometry._np_mean replaces np.mean for the roller centres along the axis: the same
+    # numbers, for the lengths of roller rings and beyond numpy's pairwise blocks
+    import random
+
+    from generator.kinematics.wheel_geometry import _np_mean as mean
+
+    rng = random.Random(9)
+    for n in [*range(1, 40), 127, 128, 129, 300]:
+        for _ in range(50):
+            values = [rng.uniform(-3, 3) * 10 ** rng.randint(-8, 8) for _ in range(n)]
+            assert np.float64(mean(values)).tobytes() == np.float64(np.mean(values)).tobytes()
+
+
 def test_random_twists_kept_per_limits_are_the_drawn_ones() -> None:
     # derive keeps the checks' random twists by the limits, count, seed and fallback: a hit
     # is what drawing them gives, another limit other twists
