@@ -159,8 +159,8 @@ AXIS_NAMES = ("vx", "vy", "wz")
 def conditioning(ik: np.ndarray, columns: Sequence[int]) -> float:
     """det N / prod diag N of N = J^T J on the observable columns: 1 for orthogonal columns,
     0 when they are dependent; the posture kinematics' measure, scale-free per column."""
-    n = ik[:, list(columns)].T @ ik[:, list(columns)]
-    diagonal = float(np.prod(np.diag(n)))
+    n = ik[:, list(columns)].T @ ik[:, list(columns)]  # two copies: gemm, not syrk of one
+    diagonal = float(np.multiply.reduce(np.diagonal(n)))  # np.prod(np.diag(n))
     return float(np.linalg.det(n)) / diagonal if diagonal > 0.0 else 0.0
 
 
@@ -352,8 +352,7 @@ def _dot_each(matrix: np.ndarray, vectors: Sequence[Sequence[float]]) -> np.ndar
     instead of a Python loop per entry (reproducible bit for bit, no BLAS)."""
     rows = np.asarray(matrix, dtype=float)
     # a vector of another length cannot take the matrix's shape: ValueError
-    v = np.array([[float(b) for b in vector] for vector in vectors],
-                 dtype=float).reshape(len(vectors), rows.shape[1])
+    v = np.array(vectors, dtype=float).reshape(len(vectors), rows.shape[1])
     products = v[:, None, :] * rows[None, :, :]  # [k, i, j] = vectors[k][j] * matrix[i, j]
     total = np.zeros((len(vectors), rows.shape[0]))
     for j in range(rows.shape[1]):
@@ -630,7 +629,7 @@ def _judge_deviations(robot: Robot, geometry: Sequence[WheelGeometry], rows: Seq
 
 def _axis_name(axis: Vec3) -> str:
     names = ("x", "y", "z")
-    i = int(np.argmax(np.abs(axis)))
+    i = max(range(3), key=lambda k: abs(axis[k]))  # np.argmax(np.abs(axis)): the first largest
     if abs(abs(axis[i]) - 1.0) < 1e-9:
         return ("-" if axis[i] < 0 else "+") + names[i]
     return f"({axis[0]:.3f}, {axis[1]:.3f}, {axis[2]:.3f})"
