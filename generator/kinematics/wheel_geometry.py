@@ -359,7 +359,7 @@ def _up(axis: np.ndarray) -> np.ndarray:
 
 
 def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
-                     origin: np.ndarray, axis: np.ndarray,
+                     origin: np.ndarray, axis: np.ndarray, up: np.ndarray,
                      meshes: Meshes) -> tuple[Rollers, np.ndarray]:
     """Turn the wheel so that its lowest roller is straight below the axis, then read it."""
     # each roller's shapes, once (they are the URDF's: turning the wheel does not move them)
@@ -374,7 +374,7 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
         parts = ev.mesh_parts(r.child, files)[0] if files is not None else []
         return roller_centre(parts, at, _unit(ev.direction(r.child, r.axis)))
 
-    down = -_up(axis)
+    down = -up
     before = [centre(r) for r in rollers]
     d = down.tolist()
     below = [_dot3(at, d) for at in _floats(before)]
@@ -424,8 +424,10 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     problems: list[tuple[str, str]] = []
     # the hub's own round shapes count only without modelled rollers
     shapes = [] if rollers else round_shapes(facts, joint.child, np.asarray(joint.axis))
+    up: np.ndarray | None = None  # measured once: the rollers' down, the contact's up
     if rollers:
-        roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, meshes)
+        up = _up(axis)
+        roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, up, meshes)
         radius, source = roller_info.radius, "modelled rollers"
     elif shapes:
         link, shape = shapes[0]
@@ -439,7 +441,7 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     if files is not None:
         radius, source, center, roller_info, fallback = _from_meshes(
             ev, joint, rollers, origin, axis, center, roller_info, files, problems)
-    up = _up(axis)
+    up = _up(axis) if up is None else up
     contact = center - up * (radius if radius is not None else 0.0)
     rolling = cross(axis, up)
     return WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling), radius,
