@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -150,6 +150,9 @@ def set_joint(model: Any, q: np.ndarray, joint: str, value: float) -> None:
 
 DATA_KEPT = 4  # Data kept between robots, by model structure
 _free_data: Recent[tuple[Any, ...], Any] = Recent(DATA_KEPT)
+STRUCTURES_KEPT = 8  # the structure keys of the last models looked at (as many as models kept)
+_structures: Recent[int, tuple[Any, tuple[Any, ...]]] = Recent(STRUCTURES_KEPT)
+_UNKNOWN: Any = object()
 
 
 def _structure(model: Any) -> tuple[Any, ...] | None:
@@ -163,13 +166,34 @@ def _structure(model: Any) -> tuple[Any, ...] | None:
             tuple(model.gravity.vector.tolist()), tuple(model.armature.tolist()))
 
 
-def take_data(model: Any) -> tuple[Any, tuple[Any, ...] | None]:
+def _sizes(model: Any) -> tuple[int, int, int, int]:
+    """The sizes every joint or frame added to a model changes."""
+    return model.nq, model.nv, model.njoints, model.nframes
+
+
+def structure(model: Any) -> tuple[Any, ...] | None:
+    """`_structure(model)`, remembered for this very model object (the fixed-base model of a
+    URDF is measured, then its free flyer is made from it): reading every joint through the
+    bindings costs more than the forward kinematics. Kept with the model, an entry is used
+    only for the same object whose sizes (`_sizes`, the key's first four) are unchanged."""
+    found = _structures.get(id(model))
+    if found is not None and found[0] is model and found[1][:4] == _sizes(model):
+        return found[1]
+    key = _structure(model)
+    if key is not None:
+        _structures.put(id(model), (model, key))
+    return key
+
+
+def take_data(model: Any, key: Any = _UNKNOWN) -> tuple[Any, tuple[Any, ...] | None]:
     """(a Data for `model`, its key for `give_data`). Making a Data costs more than the
     forward kinematics that use it (its second-order tensors are nv^3: megabytes, page
     faults), and variants of one robot have models of one structure: a Data given back for
     a model of the same structure is taken again. It is scratch: forward kinematics, frame
-    placements and frame Jacobians rewrite everything they read from q and the model."""
-    key = _structure(model)
+    placements and frame Jacobians rewrite everything they read from q and the model.
+    `key`: the model's structure when known without reading it (`free_flyer_structure`)."""
+    if key is _UNKNOWN:
+        key = structure(model)
     data = _free_data.take(key) if key is not None else None
     if data is None or not model.check(data):
         data = model.createData()
@@ -271,7 +295,7 @@ def round_shapes(facts: UrdfFacts, link: str, axis_local: np.ndarray) -> list[tu
             if shape.radius is None or shape.radius <= 0:
                 continue
             coaxial = shape.kind == "cylinder" and name == link and \
-                abs(float(_shape_axis(shape) @ axis_local)) > ALIGNED
+                abs(float(_shape_axis(shape).dot(axis_local))) > ALIGNED
             if shape.kind == "sphere" or coaxial:
                 found.append((name, shape))
     found.sort(key=lambda item: (item[1].role != "collision", -(item[1].radius or 0.0)))
@@ -301,18 +325,42 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
+# Dot products of two vectors here are `a.dot(b)`: numpy's `a @ b` of 1-d arrays calls the
+# same dot function (the same numbers: test_kinematics), without matmul's dispatch, which
+# costs twice the product of 3-vectors.
+_Z = np.array([0.0, 0.0, 1.0])
+_Z.flags.writeable = False
+
+
+def _dot3(a: Sequence[float], b: Sequence[float]) -> float:
+    """a.dot(b) of two 3-vectors in Python floats: numpy's dot of 1-d arrays adds the
+    products to 0.0 left to right, each rounded (no fused multiply-add), so this is the
+    same number (test_kinematics), without an array per operand."""
+    return 0.0 + a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _np_mean(values: Sequence[float]) -> float:
+    """float(np.mean(values)) of a list of floats: the sum np.mean takes (np.add.reduce, its
+    pairwise summation) divided by the count, without np.mean's argument handling."""
+    return float(np.add.reduce(np.array(values, dtype=float))) / len(values)
+
+
+def _floats(vectors: Sequence[np.ndarray]) -> list[list[float]]:
+    return [v.tolist() for v in vectors]
+
+
 def _up(axis: np.ndarray) -> np.ndarray:
     """The base's up direction made perpendicular to the spin axis."""
-    z = np.array([0.0, 0.0, 1.0])
-    perpendicular = z - float(z @ axis) * axis
+    z = _Z
+    perpendicular = z - float(z.dot(axis)) * axis
     if norm(perpendicular) < 0.1:
         raise GeometryError("the wheel axis is (almost) vertical in base_link")
     return _unit(perpendicular)
 
 
 def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
-                     origin: np.ndarray, axis: np.ndarray,
-                     meshes: MeshFiles | None) -> tuple[Rollers, np.ndarray]:
+                     origin: np.ndarray, axis: np.ndarray, up: np.ndarray,
+                     meshes: Meshes) -> tuple[Rollers, np.ndarray]:
     """Turn the wheel so that its lowest roller is straight below the axis, then read it."""
     # each roller's shapes, once (they are the URDF's: turning the wheel does not move them)
     shapes_of = {r.name: round_shapes(ev.facts, r.child, np.asarray(r.axis)) for r in rollers}
@@ -322,36 +370,41 @@ def _roller_geometry(ev: _Evaluator, joint: JointFact, rollers: list[JointFact],
         if shapes:
             return ev.point(shapes[0][0], shapes[0][1].xyz)
         at = ev.point(r.child, (0.0, 0.0, 0.0))
-        parts = ev.mesh_parts(r.child, meshes)[0] if meshes is not None else []
+        files = _files(meshes)
+        parts = ev.mesh_parts(r.child, files)[0] if files is not None else []
         return roller_centre(parts, at, _unit(ev.direction(r.child, r.axis)))
 
-    down = -_up(axis)
+    down = -up
     before = [centre(r) for r in rollers]
-    first = max(range(len(rollers)), key=lambda i: float(before[i] @ down))  # the first lowest
+    d = down.tolist()
+    below = [_dot3(at, d) for at in _floats(before)]
+    first = max(range(len(rollers)), key=below.__getitem__)  # the first lowest
     lowest = rollers[first]
     u = before[first] - origin
-    u = u - float(u @ axis) * axis
-    angle = math.atan2(float(cross(down, u) @ axis), float(down @ u))
+    u = u - float(u.dot(axis)) * axis
+    angle = math.atan2(float(cross(down, u).dot(axis)), float(down.dot(u)))
     ev.set(joint.name, -angle)
     ev.update()
     c = ev.direction(lowest.child, lowest.axis)
-    c = c - float(c @ np.array([0.0, 0.0, 1.0])) * np.array([0.0, 0.0, 1.0])
-    after = [centre(r) for r in rollers]  # with the wheel turned
+    c = c - float(c.dot(_Z)) * _Z
+    after = _floats([centre(r) for r in rollers])  # with the wheel turned
+    o, x = _floats([origin, axis])
+    # in Python floats: each difference and product is numpy's, each dot _dot3
+    offsets = [(at[0] - o[0], at[1] - o[1], at[2] - o[2]) for at in after]
+    along = [_dot3(offset, x) for offset in offsets]  # each roller centre along the axis
     radii = []
-    for roller, at in zip(rollers, after, strict=True):
+    for roller, offset, s in zip(rollers, offsets, along, strict=True):
         shapes = shapes_of[roller.name]
         if shapes:
-            offset = at - origin
-            distance = norm(offset - float(offset @ axis) * axis)
-            radii.append(distance + (shapes[0][1].radius or 0.0))
+            radial = (offset[0] - s * x[0], offset[1] - s * x[1], offset[2] - s * x[2])
+            radii.append(math.sqrt(_dot3(radial, radial)) + (shapes[0][1].radius or 0.0))
     info = Rollers(len(rollers), lowest.name, _vec(_unit(c)),
                    round(max(radii), 12) if radii else None)
-    return info, np.asarray(
-        origin + axis * float(np.mean([float((at - origin) @ axis) for at in after])))
+    return info, np.asarray(origin + axis * _np_mean(along))
 
 
 def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mapping[str, float],
-                  motors: set[str], meshes: MeshFiles | None = None,
+                  motors: set[str], meshes: Meshes = None,
                   evaluator: _Evaluator | None = None) -> WheelGeometry:
     """Geometry of one wheel joint in `base_link` at `posture`; joints in `motors` are never
     taken for rollers. Primitive shapes (a coaxial cylinder or sphere, roller cylinders)
@@ -371,21 +424,24 @@ def measure_wheel(facts: UrdfFacts, base_link: str, wheel: Wheel, posture: Mappi
     problems: list[tuple[str, str]] = []
     # the hub's own round shapes count only without modelled rollers
     shapes = [] if rollers else round_shapes(facts, joint.child, np.asarray(joint.axis))
+    up: np.ndarray | None = None  # measured once: the rollers' down, the contact's up
     if rollers:
-        roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, meshes)
+        up = _up(axis)
+        roller_info, center = _roller_geometry(ev, joint, rollers, origin, axis, up, meshes)
         radius, source = roller_info.radius, "modelled rollers"
     elif shapes:
         link, shape = shapes[0]
         c = ev.point(link, shape.xyz)
-        center = origin + axis * float((c - origin) @ axis)
+        center = origin + axis * float((c - origin).dot(axis))
         radius, source = shape.radius, f"{shape.kind} {shape.role}"
     else:
         center, radius, source = origin, None, "none"
     fallback = ""
-    if radius is None and meshes is not None:
+    files = _files(meshes) if radius is None else None
+    if files is not None:
         radius, source, center, roller_info, fallback = _from_meshes(
-            ev, joint, rollers, origin, axis, center, roller_info, meshes, problems)
-    up = _up(axis)
+            ev, joint, rollers, origin, axis, center, roller_info, files, problems)
+    up = _up(axis) if up is None else up
     contact = center - up * (radius if radius is not None else 0.0)
     rolling = cross(axis, up)
     return WheelGeometry(wheel, _vec(center), _vec(contact), _vec(axis), _vec(rolling), radius,
@@ -410,7 +466,7 @@ def _no_roller_shape(ev: _Evaluator, rollers: list[JointFact], origin: np.ndarra
         for shape in ev.facts.links[roller.child].shapes:
             if shape.kind == "cylinder" and shape.radius is not None:
                 offset = ev.point(roller.child, shape.xyz) - origin
-                loose.append(norm(offset - float(offset @ axis) * axis)
+                loose.append(norm(offset - float(offset.dot(axis)) * axis)
                              + shape.radius)
     fix = "fix the roller joint axes or shapes, or declare wheels.radius"
     if not loose:
@@ -458,6 +514,30 @@ def _from_meshes(ev: _Evaluator, joint: JointFact, rollers: list[JointFact], ori
     return extent.radius, extent.source, center, roller_info, fallback
 
 
+# Where a wheel's meshes are looked up: the files, a maker of them (called when a mesh is
+# first needed), or None (primitive shapes only).
+Meshes = MeshFiles | Callable[[], MeshFiles] | None
+
+
+def _files(meshes: Meshes) -> MeshFiles | None:
+    return meshes() if callable(meshes) else meshes
+
+
+class _MeshFilesOf:
+    """`mesh_files(robot)`, made when a wheel first needs a mesh: resolving the URDF's and
+    the packages' paths asks the file system, and wheels with primitive shapes never need
+    them."""
+
+    def __init__(self, robot: Robot) -> None:
+        self.robot = robot
+        self.files: MeshFiles | None = None
+
+    def __call__(self) -> MeshFiles:
+        if self.files is None:
+            self.files = mesh_files(self.robot)
+        return self.files
+
+
 def mesh_files(robot: Robot) -> MeshFiles:
     """Where `robot`'s URDF meshes are looked up: its packages, paths relative to its URDF."""
     return MeshFiles(robot.urdf.file.resolve().parent,
@@ -468,7 +548,7 @@ def wheel_geometry(robot: Robot) -> list[WheelGeometry]:
     """Geometry of every wheel of `robot`, in its description order."""
     posture = nominal_posture(robot)
     motors = {m.name for m in robot.motors}
-    meshes = mesh_files(robot)
+    meshes = _MeshFilesOf(robot)
     if not robot.wheels.wheels:
         return []
     with _Evaluator(robot.facts, robot.urdf.base_link, posture) as ev:
@@ -492,6 +572,15 @@ def free_flyer(fixed: Any) -> Any:
     return model
 
 
+def free_flyer_structure(fixed: Any, model: Any) -> tuple[Any, ...] | None:
+    """The structure key of `model`, `free_flyer(fixed)` with frames added, from `fixed`'s:
+    free_flyer builds the same layout from every fixed-base model of one structure (a root
+    free-flyer joint, then the fixed model's joints and frames in order), and frames added
+    after it change only its sizes, which the key holds. None where `fixed` is not shared."""
+    key = structure(fixed)
+    return None if key is None else ("free flyer", *_sizes(model), key)
+
+
 class SlipProbe:
     """Pinocchio's own velocity of wheel contact material points, on a free-flyer model of the
     robot built once: the base moves with a planar twist (vx, vy, wz in base_link), the wheels
@@ -503,14 +592,15 @@ class SlipProbe:
         import pinocchio as pin
 
         self.pin = pin
-        self.model = free_flyer(pinocchio_model(robot.facts.kinematic_xml(robot.urdf.base_link)))
+        fixed = pinocchio_model(robot.facts.kinematic_xml(robot.urdf.base_link))
+        self.model = free_flyer(fixed)
         self.base_id = self.model.getFrameId(robot.urdf.base_link, pin.FrameType.BODY)
         self.ids = []
         for joint in wheel_joints:
             jid = self.model.getJointId(joint)
             self.ids.append((jid, self.model.addFrame(pin.Frame(
                 f"{joint}_contact", jid, pin.SE3.Identity(), pin.FrameType.OP_FRAME))))
-        self.data, self._key = take_data(self.model)
+        self.data, self._key = take_data(self.model, free_flyer_structure(fixed, self.model))
 
     def __enter__(self) -> SlipProbe:
         return self
@@ -565,7 +655,7 @@ class SlipProbe:
             v[:6] = base.act(v_base).vector
             for column, rate in zip(columns, rates, strict=True):
                 v[column] = rate
-            errors.extend(float(row @ v) for row in rows)
+            errors.extend(float(row.dot(v)) for row in rows)
         return errors
 
 

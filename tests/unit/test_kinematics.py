@@ -372,6 +372,152 @@ def test_norm_is_numpys_bit_for_bit() -> None:
     assert norm((3.0, 4.0, 0.0)) == 5.0
 
 
+def test_a_free_flyer_structure_from_the_fixed_models_tells_what_reading_it_tells(
+        tmp_path: Path) -> None:
+    # the slip probe keys its Data by the fixed-base model's structure and its own sizes
+    # (wheel_geometry.free_flyer_structure) instead of reading every joint of the free
+    # flyer: two probes' keys are equal exactly when the structures read are, and the
+    # structure remembered for a model is the one read, read again once the model grows
+    import pinocchio as pin
+
+    from generator.kinematics import wheel_geometry as wg
+    from generator.source.urdf import pinocchio_model
+
+    folders = [ROBOTS / name for name in sorted(p.name for p in ROBOTS.iterdir()
+                                                if (p / "robot.yaml").exists())]
+    folders += [_omnicar_scaled(tmp_path, 0.9), _omnicar_scaled(tmp_path, 1.1)]
+    derived, read = [], []
+    for folder in folders:
+        r = describe(folder).robot
+        assert r is not None
+        fixed = pinocchio_model(r.facts.kinematic_xml(r.urdf.base_link))
+        for extra in range(3):
+            model = wg.free_flyer(fixed)
+            for i in range(extra):
+                model.addFrame(pin.Frame(f"extra_{i}", 1, pin.SE3.Identity(),
+                                         pin.FrameType.OP_FRAME))
+            derived.append(wg.free_flyer_structure(fixed, model))
+            read.append(wg._structure(model))
+    assert len(set(read)) == 3 * (len(folders) - 2)  # the scaled omnicars share omnicar's
+    assert all((a == b) == (c == d) for a, c in zip(derived, read, strict=True)
+               for b, d in zip(derived, read, strict=True))
+    r = describe(ROBOTS / "omnicar").robot
+    assert r is not None
+    model = pin.Model(pinocchio_model(r.facts.kinematic_xml(r.urdf.base_link)))
+    miss = wg.structure(model)
+    assert wg.structure(model) is miss == wg._structure(model)  # a hit: the key read
+    model.addFrame(pin.Frame("grown", 0, pin.SE3.Identity(), pin.FrameType.OP_FRAME))
+    grown = wg.structure(model)
+    assert grown == wg._structure(model) != miss
+
+
+def test_dot_each_sums_left_to_right_as_python_floats_bit_for_bit() -> None:
+    # derive._dot_each replaces a Python sum per entry for the checks' and the test
+    # vectors' matrix products: the same numbers, signed zeros included, and a vector of
+    # another length is refused
+    import random
+
+    from generator.kinematics.derive import _dot, _dot_each
+
+    def left_to_right(row: list[float], vector: list[float]) -> float:
+        total = 0.0
+        for a, b in zip(row, vector, strict=True):
+            total += a * b
+        return total
+
+    rng = random.Random(5)
+    special = (0.0, -0.0, 1.0, -1.0, 1e-300, 1e150)
+    for shape in ((4, 3), (3, 4), (6, 3), (3, 1), (1, 3)):
+        for _ in range(300):
+            matrix = np.array([[rng.choice(special) if rng.random() < 0.25 else
+                                rng.uniform(-30, 30) for _ in range(shape[1])]
+                               for _ in range(shape[0])])
+            vectors = [[rng.choice(special) if rng.random() < 0.25 else rng.uniform(-3, 3)
+                        for _ in range(shape[1])] for _ in range(rng.randint(1, 5))]
+            expected = [[left_to_right(row, v) for row in matrix.tolist()] for v in vectors]
+            got = _dot_each(matrix, vectors)
+            assert got.tobytes() == np.array(expected).tobytes()
+            assert _dot(matrix, vectors[0]) == tuple(expected[0])
+    assert _dot_each(np.ones((2, 3)), []).shape == (0, 2)
+    with pytest.raises(ValueError):
+        _dot_each(np.ones((2, 3)), [(1.0, 2.0)])
+
+
+def test_dot3_is_numpys_bit_for_bit() -> None:
+    # wheel_geometry._dot3 replaces a.dot(b) of two 3-vectors for the roller centres: the
+    # same numbers, signed zeros included (numpy adds the products to 0.0 left to right)
+    import random
+
+    from generator.kinematics.wheel_geometry import _dot3
+
+    rng = random.Random(8)
+    special = (0.0, -0.0, 1.0, -1.0, 1e-300, -1e-300, 1e150)
+    for _ in range(20000):
+        a, b = ([rng.choice(special) if rng.random() < 0.3 else rng.uniform(-3, 3)
+                 for _ in range(3)] for _ in range(2))
+        assert np.float64(_dot3(a, b)).tobytes() == np.array(a).dot(np.array(b)).tobytes()
+    assert np.float64(_dot3((-0.0, 0.0, -0.0), (1.0, -1.0, 1.0))).tobytes() == \
+        np.float64(0.0).tobytes()
+
+
+def test_mean_is_numpys_bit_for_bit() -> None:
+    # wheel_geometry._np_mean replaces np.mean for the roller centres along the axis: the same
+    # numbers, for the lengths of roller rings and beyond numpy's pairwise blocks
+    import random
+
+    from generator.kinematics.wheel_geometry import _np_mean as mean
+
+    rng = random.Random(9)
+    for n in [*range(1, 40), 127, 128, 129, 300]:
+        for _ in range(50):
+            values = [rng.uniform(-3, 3) * 10 ** rng.randint(-8, 8) for _ in range(n)]
+            assert np.float64(mean(values)).tobytes() == np.float64(np.mean(values)).tobytes()
+
+
+def test_random_twists_kept_per_limits_are_the_drawn_ones() -> None:
+    # derive keeps the checks' random twists by the limits, count, seed and fallback: a hit
+    # is what drawing them gives, another limit other twists
+    import random
+
+    from generator.kinematics.derive import _twist_samples
+
+    def drawn(x: float, y: float, z: float, n: int, seed: int) -> list[tuple[float, ...]]:
+        rng = random.Random(seed)
+        return [(rng.uniform(-x, x), rng.uniform(-y, y), rng.uniform(-z, z)) for _ in range(n)]
+
+    _twist_samples.cache_clear()
+    miss = _twist_samples(1.5, 0.0, 2.0, 20, 1, 1.0)
+    hit = _twist_samples(1.5, 0.0, 2.0, 20, 1, 1.0)
+    assert _twist_samples.cache_info().hits == 1
+    assert list(miss) == list(hit) == drawn(1.5, 1.0, 2.0, 20, 1)  # y disabled: within 1
+    assert list(_twist_samples(1.6, 0.0, 2.0, 20, 1, 1.0)) == drawn(1.6, 1.0, 2.0, 20, 1) \
+        != list(miss)
+
+
+def test_worst_is_the_entry_farthest_beyond_its_bound() -> None:
+    from generator.kinematics.derive import _worst
+
+    errors = np.array([[0.1, -0.4], [0.3, 0.0]])
+    bounds = np.array([[1.0, 0.5], [0.2, 0.1]])
+    assert _worst(errors, bounds) == (False, 0.3, 0.2)  # 1.5 of its bound
+    assert _worst(errors, bounds * 10) == (True, 0.3, 2.0)
+    assert _worst(np.zeros((0, 3)), np.zeros((0, 3))) == (True, 0.0, 0.0)
+
+
+def test_dot_of_two_vectors_is_matmuls_bit_for_bit() -> None:
+    # wheel_geometry and the slip bounds take a.dot(b) for a @ b of two 1-d arrays: the
+    # same numbers, signed zeros included, for 3-vectors and the probe's velocity rows
+    import random
+
+    rng = random.Random(6)
+    special = (0.0, -0.0, 1.0, -1.0, 1e-300, 1e150)
+    for n in (3, 3, 3, 12, 42):
+        for _ in range(2000):
+            a, b = (np.array([rng.choice(special) if rng.random() < 0.25 else
+                              rng.uniform(-3, 3) for _ in range(n)]) for _ in range(2))
+            assert np.float64(a.dot(b)).tobytes() == np.float64(a @ b).tobytes()
+
+
 def _omnicar_scaled(tmp_path: Path, scale: float) -> Path:
     """omnicar with its wheels moved (the URDF's wheel_x, wheel_y and the declared driveshaft
     scaled alike): a model of the same structure with other numbers."""
