@@ -224,7 +224,7 @@ def _generate(con: Console, args: argparse.Namespace, spool: output.Spool) -> in
     if sets is None:
         con.problem("mulinex-gen: nothing written (fix the errors above)")
         return EXIT_INVALID
-    result = output.write(args.out, sets)
+    result = output.write(args.out, sets, consume=True)  # the spool is not read again
     for path in result.kept:
         con.problem(f"kept: {args.out / path} (no longer generated, but modified by hand)")
     for path in result.cleaned:

@@ -52,11 +52,12 @@ class SpooledFiles(Mapping[str, bytes]):
     dictionary of their names, only one compressed listing per robot (memory stays flat, and
     a worker process hands back a few hundred bytes)."""
 
-    def __init__(self, rows: list[Row]) -> None:
+    def __init__(self, rows: list[Row], spool: str | None = None) -> None:
         # offset -1: the whole file; a sha256 is given for files read where another program
         # may change them
         self._listing = zlib.compress(json.dumps(rows).encode(), 1)
         self._count = len(rows)
+        self._spool = spool  # the spool file holding all of them (`spooled`)
 
     @classmethod
     def of_files(cls, names: Mapping[str, str], digests: Mapping[str, str]) -> SpooledFiles:
@@ -84,6 +85,14 @@ class SpooledFiles(Mapping[str, bytes]):
 
     def __iter__(self) -> Iterator[str]:
         return iter([row[0] for row in self._rows()])
+
+    def release(self) -> None:
+        """Remove the spool file of a spooled set (its contents can no longer be read, its
+        names still can); a set read from an output folder is left as it is."""
+        if self._spool is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(self._spool)
+            self._spool = None
 
     def __len__(self) -> int:
         return self._count
@@ -144,7 +153,7 @@ def spooled(root: Path, output: OutputSet) -> OutputSet:
             f.write(content)
             rows.append((rel, name, "", offset, len(content)))
             offset += len(content)
-    return OutputSet(output.folder, SpooledFiles(rows), output.inputs, output.verified)
+    return OutputSet(output.folder, SpooledFiles(rows, name), output.inputs, output.verified)
 
 
 @dataclass(frozen=True)
@@ -223,12 +232,14 @@ def safe_folder(out: Path, folder: str) -> Path:
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out} is not a directory")
     target = out / folder
+    link = target.is_symlink()
     try:
         root = out.resolve()
-        inside = target.resolve().is_relative_to(root)
+        # a plain name that is no link resolves to `root / folder`: only a link is followed
+        inside = not link or target.resolve().is_relative_to(root)
     except (OSError, RuntimeError) as exc:  # a loop of symbolic links
         raise OutputError(f"cannot resolve {target}: {exc}") from exc
-    if target.is_symlink() or not inside:
+    if link or not inside:
         raise OutputError(f"{target} leads outside {out}; remove the link")
     if target.exists() and not target.is_dir():
         raise OutputError(f"{target} is not a directory; move it away")
@@ -244,9 +255,7 @@ def safe_file(folder: Path, rel: str, checked: set[str] | None = None) -> Path:
 def safe_path(folder: str, rel: str, checked: set[str] | None = None) -> str:
     """safe_file on strings (a check of a fleet looks up every file it lists: pathlib's
     parsing of each name costs more than reading the file)."""
-    parts = [part for part in rel.split("/") if part not in ("", ".")]
-    if rel.startswith("/") or ".." in parts or not parts or "\0" in rel:
-        raise OutputError(f"unsafe generated path {rel!r}")
+    parts = _parts(rel)
     probe = folder
     for part in parts[:-1]:
         probe = f"{probe}/{part}"
@@ -264,6 +273,14 @@ def safe_path(folder: str, rel: str, checked: set[str] | None = None) -> str:
         if checked is not None:
             checked.add(probe)
     return f"{folder}/{'/'.join(parts)}"
+
+
+def _parts(rel: str) -> list[str]:
+    """The components of the generated path `rel`, refused when it could leave its folder."""
+    parts = [part for part in rel.split("/") if part not in ("", ".")]
+    if rel.startswith("/") or ".." in parts or not parts or "\0" in rel:
+        raise OutputError(f"unsafe generated path {rel!r}")
+    return parts
 
 
 def read_manifest(folder: Path) -> dict[str, str]:
@@ -421,12 +438,13 @@ class _Folder:
 
 def _prepare(out: Path, output: OutputSet) -> _Folder:
     folder = safe_folder(out, output.folder)
+    base = os.fspath(folder)
+    if not folder.exists():  # a new folder: nothing in the way, no directory to look at
+        paths = {rel: f"{base}/{'/'.join(_parts(rel))}" for rel in [*output.files, MANIFEST]}
+        return _Folder(output.folder, folder, output.files, paths, {}, output.inputs, True)
     old = read_manifest(folder)
     checked: set[str] = set()
-    base = os.fspath(folder)
     paths = {rel: safe_path(base, rel, checked) for rel in [*output.files, MANIFEST]}
-    if not folder.exists():  # a new folder: nothing in the way (safe_path checked the rest)
-        return _Folder(output.folder, folder, output.files, paths, old, output.inputs, True)
     for rel, path in paths.items():
         if os.path.islink(path):
             raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
@@ -445,8 +463,10 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
 BATCH = 64  # output folders staged, then flushed by one sync, then renamed into place
 
 
-def write(out: Path, sets: list[OutputSet]) -> Report:
-    """Write every output set below `out`.
+def write(out: Path, sets: list[OutputSet], consume: bool = False) -> Report:
+    """Write every output set below `out`; with `consume`, the spool file of a spooled set is
+    removed as soon as its folder is staged (before the batch's sync: a file removed before it
+    reaches the disk costs no write there), and the set can no longer be read.
 
     Every target is checked first (folders and paths inside `out`, no symbolic link on the
     way, no file in the way that the tool did not generate), so a refused location writes
@@ -469,7 +489,8 @@ def write(out: Path, sets: list[OutputSet]) -> Report:
     try:
         _remove_stale_folders(out, set(folders), report)
         for start in range(0, len(sets), BATCH):
-            _write_batch([_prepare(out, s) for s in sets[start:start + BATCH]], report)
+            _write_batch([_prepare(out, s) for s in sets[start:start + BATCH]], report,
+                         consume)
     except OSError as exc:
         raise OutputError(f"cannot write {exc.filename or out}: {exc.strerror or exc}") from exc
     return report
@@ -486,12 +507,14 @@ class _Staged:
     whole: str | None = None  # a new folder's temporary sibling holding all of it
 
 
-def _write_batch(items: list[_Folder], report: Report) -> None:
+def _write_batch(items: list[_Folder], report: Report, consume: bool = False) -> None:
     staged: list[_Staged] = []
     try:
         for item in items:
             staged.append(_Staged(item, [], None, False))  # before staging: discarded on error
             _stage_folder(staged[-1], report)
+            if consume and isinstance(item.files, SpooledFiles):
+                item.files.release()
         if any(s.changed for s in staged):
             # One flush of every staged file, then the renames: on a power loss a renamed
             # file never has empty contents, at one sync per batch instead of one per file.
@@ -551,22 +574,28 @@ def _stage_new_folder(staged: _Staged, contents: dict[str, bytes], report: Repor
             continue
         staged.whole = whole
     made = {whole}
-    checked: set[str] = set()
+    cut = len(os.fspath(item.folder))  # item.paths: below the folder, checked by _prepare
     files = {**contents,
              MANIFEST: manifest_bytes({rel: sha256(c) for rel, c in contents.items()},
                                       item.inputs)}
     for rel, content in sorted(files.items()):
-        path = safe_path(whole, rel, checked)
-        head = os.path.dirname(path)
-        if head not in made:
-            os.makedirs(head, exist_ok=True)
-            made.add(head)
+        path = whole + item.paths[rel][cut:]
+        _make_dirs(os.path.dirname(path), made)
         fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0),
                      0o600)
         _write_fd(fd, content)
     report.written.add(item.name, sorted(contents))
     report.unchanged.add(item.name, [])
     staged.changed = True
+
+
+def _make_dirs(directory: str, made: set[str]) -> None:
+    """`directory` and its missing parents below a folder in `made`, each made once (one
+    mkdir each: one that exists already is not the tool's, and fails)."""
+    if directory not in made:
+        _make_dirs(os.path.dirname(directory), made)
+        os.mkdir(directory)  # the mode of any folder the tool makes (umask)
+        made.add(directory)
 
 
 def _remove_stale_folders(out: Path, names: set[str], report: Report) -> None:

@@ -56,3 +56,30 @@ def test_a_spooled_set_is_written_as_the_set_in_memory(tmp_path: Path) -> None:
                 for p in sorted(root.rglob("*")) if p.is_file()}
 
     assert tree(tmp_path / "spooled") == tree(tmp_path / "memory")
+
+
+def test_a_consuming_write_removes_each_spool_file_and_nothing_else(tmp_path: Path) -> None:
+    spool = tmp_path / "spool"
+    spool.mkdir()
+    sets = [OutputSet(f"robot{i}", {**FILES, "a.txt": f"{i}\n".encode()}, {"tool": "t"})
+            for i in range(3)]
+    output.write(tmp_path / "memory", sets)
+    spooled = [output.spooled(spool, s) for s in sets]
+    assert len(list(spool.iterdir())) == 3
+    output.write(tmp_path / "out", spooled[:2])
+    on_disk = output.SpooledFiles.of_files(
+        {rel: str(tmp_path / "out" / "robot0" / rel) for rel in FILES},
+        {rel: output.sha256((tmp_path / "out" / "robot0" / rel).read_bytes()) for rel in FILES})
+    again = [OutputSet("robot0", on_disk, {"tool": "t"}), *spooled[1:]]
+    output.write(tmp_path / "out", again, consume=True)
+    assert len(list(spool.iterdir())) == 1  # robot1's (written twice) and robot2's gone
+    assert dict(spooled[0].files.items()) == {**FILES, "a.txt": b"0\n"}  # not written
+    assert [len(s.files) for s in again] == [4, 4, 4] and list(again[2].files) == list(FILES)
+    for name in ("memory", "out"):  # robot0's files, which its set was read from, are kept
+        assert sorted(p.relative_to(tmp_path / name).as_posix()
+                      for p in (tmp_path / name).rglob("*") if p.is_file()) == sorted(
+            f"robot{i}/{rel}" for i in range(3) for rel in [*FILES, output.MANIFEST])
+    assert all((tmp_path / "out" / p.relative_to(tmp_path / "memory")).read_bytes()
+               == p.read_bytes() for p in (tmp_path / "memory").rglob("*") if p.is_file())
+    with pytest.raises(FileNotFoundError):
+        dict(spooled[1].files.items())
