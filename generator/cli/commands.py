@@ -236,8 +236,9 @@ def _generate(con: Console, args: argparse.Namespace, spool: output.Spool) -> in
                 f"{removed.get(s.folder, 0)} removed"] for s in sets])
     con.say(f"{args.out}: {len(result.written)} written, {len(result.unchanged)} unchanged, "
             f"{len(result.removed)} removed")
-    for path in result.written:
-        con.detail(f"  wrote {args.out / path}")
+    if con.verbose:  # not a path made per written file otherwise
+        for path in result.written:
+            con.detail(f"  wrote {args.out / path}")
     return EXIT_OK
 
 

@@ -148,12 +148,31 @@ def spooled(root: Path, output: OutputSet) -> OutputSet:
     fd, name = tempfile.mkstemp(dir=root)  # a string: pathlib would intern every unique name
     rows: list[Row] = []
     offset = 0
-    with os.fdopen(fd, "wb") as f:
+    try:
         for rel, content in output.files.items():
-            f.write(content)
             rows.append((rel, name, "", offset, len(content)))
             offset += len(content)
+        _write_all(fd, list(output.files.values()))
+    finally:
+        os.close(fd)
     return OutputSet(output.folder, SpooledFiles(rows, name), output.inputs, output.verified)
+
+
+_IOV = max(16, min(os.sysconf("SC_IOV_MAX"), 1024))  # buffers per writev (POSIX: 16 or more)
+
+
+def _write_all(fd: int, chunks: list[bytes]) -> None:
+    """`chunks` one after the other into `fd`, in a few system calls for all of them (written
+    one by one through a buffer they cost three times as much)."""
+    views = [memoryview(c) for c in chunks if c]
+    start = 0
+    while start < len(views):
+        done = os.writev(fd, views[start:start + _IOV])
+        while start < len(views) and done >= len(views[start]):
+            done -= len(views[start])
+            start += 1
+        if done:  # a part of one buffer written
+            views[start] = views[start][done:]
 
 
 @dataclass(frozen=True)
@@ -324,9 +343,11 @@ def json_pretty(value: object, pad: str = "") -> str:
     """json.dumps(value, indent=2, sort_keys=True), written with the C encoder for every
     leaf: with `indent`, json encodes in Python, and a check of a fleet renders each folder's
     manifest to compare it with the file (tests/unit/test_output.py compares the two)."""
+    if type(value) is str:  # most leaves: what the encoder does with a str, called directly
+        return _JSON_STR(value)
     if isinstance(value, dict) and value and all(isinstance(k, str) for k in value):
         inner = pad + "  "
-        items = ",\n".join(f"{inner}{_JSON_LEAF(k)}: {json_pretty(v, inner)}"
+        items = ",\n".join(f"{inner}{_JSON_STR(k)}: {json_pretty(v, inner)}"
                            for k, v in sorted(value.items()))
         return f"{{\n{items}\n{pad}}}"
     if isinstance(value, list | tuple) and value:
@@ -339,6 +360,7 @@ def json_pretty(value: object, pad: str = "") -> str:
 
 
 _JSON_LEAF = json.JSONEncoder(sort_keys=True).encode
+_JSON_STR = json.encoder.encode_basestring_ascii  # _JSON_LEAF of a str (ensure_ascii)
 
 
 def _without_inputs(manifest: bytes) -> object:

@@ -5,6 +5,7 @@ reads the spool file once, not once per file."""
 from __future__ import annotations
 
 import builtins
+import os
 from pathlib import Path
 from typing import Any
 
@@ -83,3 +84,23 @@ def test_a_consuming_write_removes_each_spool_file_and_nothing_else(tmp_path: Pa
                == p.read_bytes() for p in (tmp_path / "memory").rglob("*") if p.is_file())
     with pytest.raises(FileNotFoundError):
         dict(spooled[1].files.items())
+
+
+def test_a_spool_file_is_whole_when_written_in_parts(tmp_path: Path,
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    real = os.writev
+    calls: list[int] = []
+
+    def short(fd: int, buffers: list[Any]) -> int:  # at most 2 buffers, 7 bytes per call
+        calls.append(len(buffers))
+        taken, left = [], 7
+        for b in buffers[:2]:
+            taken.append(b[:left])
+            left -= len(taken[-1])
+        return real(fd, taken)
+
+    monkeypatch.setattr(output, "_IOV", 3)
+    monkeypatch.setattr(os, "writev", short)
+    made = output.spooled(tmp_path, OutputSet("robot0", FILES))
+    assert dict(made.files.items()) == FILES
+    assert max(calls) == 3 and len(calls) == -(-sum(map(len, FILES.values())) // 7)
