@@ -156,10 +156,11 @@ def _robot_name(description: Path) -> str | None:
     return name if isinstance(name, str) else None
 
 
-def _on_disk(out: Path, folder_name: str, memo: HashMemo | None = None) \
-        -> tuple[dict[str, Any], SpooledFiles] | None:
+def _on_disk(out: Path, folder_name: str) \
+        -> tuple[dict[str, Any], SpooledFiles, HashMemo] | None:
     """A folder's manifest and its files (read when needed), when every file is still a
-    regular file with the listed bytes and the manifest is exactly what the tool writes."""
+    regular file with the listed bytes and the manifest is exactly what the tool writes; with
+    the folder's hash record (read only once there is a manifest: a new robot has none)."""
     try:
         folder = safe_folder(out, folder_name)
         data = read_manifest_data(folder)
@@ -173,7 +174,7 @@ def _on_disk(out: Path, folder_name: str, memo: HashMemo | None = None) \
         names: dict[str, str] = {}
         checked: set[str] = set()
         base = os.fspath(folder)
-        memo = memo or HashMemo(_record(folder))
+        memo = HashMemo(_record(folder))
         for rel, digest in listed.items():
             path = safe_path(base, rel, checked)
             if memo.digest(path, follow=False) != digest:
@@ -183,7 +184,7 @@ def _on_disk(out: Path, folder_name: str, memo: HashMemo | None = None) \
             return None
     except (OutputError, OSError, ValueError, TypeError):
         return None
-    return inputs, SpooledFiles.of_files(names, listed)
+    return inputs, SpooledFiles.of_files(names, listed), memo
 
 
 def fresh_robot(out: Path, description: Path) -> OutputSet | None:
@@ -193,11 +194,10 @@ def fresh_robot(out: Path, description: Path) -> OutputSet | None:
     name = _robot_name(source)
     if name is None:
         return None
-    memo = HashMemo(_record(out / name))
-    found = _on_disk(out, name, memo)
+    found = _on_disk(out, name)
     if found is None:
         return None
-    inputs, files = found
+    inputs, files, memo = found
     recorded = inputs.get("files")
     if inputs.get("description") != source.name or not isinstance(recorded, dict) or \
             not isinstance(inputs.get("messages_package"), str) or source.name not in recorded:
@@ -219,11 +219,10 @@ def _record(folder: Path) -> str:
 
 def fresh_messages(out: Path, package: str) -> OutputSet | None:
     """A message package's folder as on disk, when this tool generated exactly it."""
-    memo = HashMemo(_record(out / package))
-    found = _on_disk(out, package, memo)
+    found = _on_disk(out, package)
     if found is None or found[0] != messages_inputs(package):
         return None
-    memo.save()
+    found[2].save()
     return OutputSet(package, found[1], found[0], verified=True)
 
 

@@ -27,6 +27,7 @@ import shutil
 import stat
 import tempfile
 import zlib
+from collections import Counter
 from collections.abc import ItemsView, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -496,23 +497,26 @@ def write(out: Path, sets: list[OutputSet], consume: bool = False) -> Report:
     files this run adds (a run killed half-way leaves no file the next run does not know),
     stale temporary files of killed runs removed, every changed file staged next to its
     target; one sync for the whole batch; then per folder the renames, obsolete files removed,
-    the final manifest. Only a batch's folders are held in memory at a time (checked again
-    just before they are written). Runs writing into the same folder at the same time are not
-    supported.
+    the final manifest. Only a batch's folders are held in memory at a time (the first as
+    checked, the others checked again just before they are written). Runs writing into the
+    same folder at the same time are not supported.
     """
     folders = [output.folder for output in sets]
-    twice = sorted({f for f in folders if folders.count(f) > 1})
+    twice = sorted(f for f, n in Counter(folders).items() if n > 1)
     if twice:
         raise OutputError(f"several descriptions generate {', '.join(twice)} below {out} "
                           "(robots with the same name); give each robot its own name")
-    for output in sets:
+    # the first batch as checked here (nothing is written in between), the others again
+    first = [_prepare(out, output) for output in sets[:BATCH]]
+    for output in sets[BATCH:]:
         _prepare(out, output)
     report = Report()
     try:
         _remove_stale_folders(out, set(folders), report)
         for start in range(0, len(sets), BATCH):
-            _write_batch([_prepare(out, s) for s in sets[start:start + BATCH]], report,
-                         consume)
+            items = first if start == 0 else [_prepare(out, s) for s in sets[start:start + BATCH]]
+            first = []
+            _write_batch(items, report, consume)
     except OSError as exc:
         raise OutputError(f"cannot write {exc.filename or out}: {exc.strerror or exc}") from exc
     return report
