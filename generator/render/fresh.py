@@ -100,9 +100,10 @@ def _installed(names: Iterable[str]) -> list[str]:
     return found
 
 
-def file_hash(path: Path) -> str:
+def file_hash(path: str | Path) -> str:
     try:
-        return sha256(path.read_bytes())
+        with open(path, "rb") as f:
+            return sha256(f.read())
     except FileNotFoundError:
         return ABSENT
     except (OSError, ValueError):
@@ -113,9 +114,9 @@ def robot_inputs(description: Path, files: Iterable[Path], packages: Mapping[str
                  messages_package: str) -> dict[str, object]:
     """The manifest's record of one robot's inputs; paths relative to the description's
     folder, so the record does not depend on where the repository is checked out."""
-    base = description.parent
-    rel = {os.path.relpath(os.path.abspath(f), base): file_hash(Path(os.path.abspath(f)))
-           for f in (description, *files)}
+    base = os.path.abspath(description.parent)
+    paths = [os.path.abspath(f) for f in (description, *files)]
+    rel = {os.path.relpath(path, base): file_hash(path) for path in paths}
     return {"tool": tool_fingerprint(), "description": os.path.relpath(description, base),
             "files": dict(sorted(rel.items())), "messages_package": messages_package,
             "packages": {k: os.path.relpath(v, base) for k, v in sorted(packages.items())}}
@@ -161,6 +162,8 @@ def _on_disk(out: Path, folder_name: str) \
     """A folder's manifest and its files (read when needed), when every file is still a
     regular file with the listed bytes and the manifest is exactly what the tool writes; with
     the folder's hash record (read only once there is a manifest: a new robot has none)."""
+    if not os.path.isfile(os.path.join(out, folder_name, MANIFEST)):
+        return None  # a new robot: one stat (a miss only; a manifest found is checked below)
     try:
         folder = safe_folder(out, folder_name)
         data = read_manifest_data(folder)
@@ -206,7 +209,7 @@ def fresh_robot(out: Path, description: Path) -> OutputSet | None:
         if not isinstance(rel, str):
             return None
         path = os.path.abspath(source.parent / rel)
-        if (memo.digest(path) or file_hash(Path(path))) != digest:
+        if (memo.digest(path) or file_hash(path)) != digest:
             return None
     memo.save()
     return OutputSet(name, files, inputs, verified=True)
