@@ -423,17 +423,32 @@ def _stage(path: str | Path, content: bytes, sync: bool = False) -> str:
     return tmp
 
 
-def _write_fd(fd: int, content: bytes, sync: bool = False) -> None:
-    """`content` into the new file `fd`, mode 0644 whatever the umask, then closed."""
+def _write_fd(fd: int, content: bytes, sync: bool = False, chmod: bool = True) -> None:
+    """`content` into the new file `fd`, mode 0644 whatever the umask (`chmod` False: it was
+    created so), then closed."""
     try:
         view = memoryview(content)
         while view:
             view = view[os.write(fd, view):]
         if sync:
             os.fsync(fd)
-        os.fchmod(fd, 0o644)
+        if chmod:
+            os.fchmod(fd, 0o644)
     finally:
         os.close(fd)
+
+
+def _creates_0644(directory: str) -> bool:
+    """True when a file created with mode 0644 in `directory` (a folder the tool has just
+    made, as every folder below it) gets exactly 0644: the umask clears none of its bits and
+    the folder has no default ACL (which would stand in for the umask). Anything unknown
+    (no /proc, no extended attributes) means False: each file is then chmod-ed."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as f:
+            umask = next(int(line.split()[1], 8) for line in f if line.startswith("Umask:"))
+        return not umask & 0o644 and "system.posix_acl_default" not in os.listxattr(directory)
+    except (OSError, ValueError, IndexError, StopIteration, AttributeError):
+        return False
 
 
 def _discard(staged: list[tuple[str, str]]) -> None:
@@ -600,6 +615,7 @@ def _stage_new_folder(staged: _Staged, contents: dict[str, bytes], report: Repor
             continue
         staged.whole = whole
     made = {whole}
+    exact = _creates_0644(whole)  # then no chmod per file
     cut = len(os.fspath(item.folder))  # item.paths: below the folder, checked by _prepare
     files = {**contents,
              MANIFEST: manifest_bytes({rel: sha256(c) for rel, c in contents.items()},
@@ -608,8 +624,8 @@ def _stage_new_folder(staged: _Staged, contents: dict[str, bytes], report: Repor
         path = whole + item.paths[rel][cut:]
         _make_dirs(os.path.dirname(path), made)
         fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0),
-                     0o600)
-        _write_fd(fd, content)
+                     0o644 if exact else 0o600)
+        _write_fd(fd, content, chmod=not exact)
     report.written.add(item.name, sorted(contents))
     report.unchanged.add(item.name, [])
     staged.changed = True

@@ -59,16 +59,47 @@ def test_a_killed_run_s_sibling_is_removed_by_the_next_run(tmp_path: Path) -> No
 
 def test_a_failure_while_writing_a_new_folder_leaves_nothing(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    real = os.fchmod
+    real = os.write
     calls = [0]
 
-    def failing(fd: int, mode: int) -> None:
+    def failing(fd: int, data: bytes) -> int:
         calls[0] += 1
         if calls[0] == 2:
             raise OSError(28, "No space left on device")
-        real(fd, mode)
+        return real(fd, data)
 
-    monkeypatch.setattr(os, "fchmod", failing)
+    monkeypatch.setattr(os, "write", failing)
     with pytest.raises(output.OutputError, match="No space left"):
         output.write(tmp_path, [robot("robot0"), robot("robot1")])
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(("umask", "acl", "chmods"), [
+    (0o022, False, 0),  # created 0644: nothing to change
+    (0o002, False, 0),
+    (0o077, False, 3),  # the umask clears bits of 0644: each file (and the manifest) chmod-ed
+    (0o022, True, 3),  # a default ACL stands in for the umask
+])
+def test_every_file_of_a_new_folder_is_0644(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                            umask: int, acl: bool, chmods: int) -> None:
+    real_chmod, real_listxattr = os.fchmod, os.listxattr
+    modes: list[int] = []
+
+    def fchmod(fd: int, mode: int) -> None:
+        modes.append(mode)
+        real_chmod(fd, mode)
+
+    def listxattr(path: str) -> list[str]:
+        return [*real_listxattr(path), *(["system.posix_acl_default"] if acl else [])]
+
+    monkeypatch.setattr(os, "fchmod", fchmod)
+    monkeypatch.setattr(os, "listxattr", listxattr)
+    old = os.umask(umask)
+    try:
+        output.write(tmp_path, [robot()])
+    finally:
+        os.umask(old)
+    assert modes == [0o644] * chmods
+    assert [stat.S_IMODE(p.stat().st_mode) for p in sorted((tmp_path / "robot0").rglob("*"))
+            if p.is_file()] == [0o644] * 3
+    assert stat.S_IMODE((tmp_path / "robot0" / "sub").stat().st_mode) == 0o777 & ~umask
