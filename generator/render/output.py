@@ -54,11 +54,19 @@ class SpooledFiles(Mapping[str, bytes]):
     a worker process hands back a few hundred bytes)."""
 
     def __init__(self, rows: list[Row], spool: str | None = None) -> None:
-        # offset -1: the whole file; a sha256 is given for files read where another program
-        # may change them
-        self._listing = zlib.compress(json.dumps(rows).encode(), 1)
+        """`rows` (offset -1: the whole file; a sha256 is given for files read where another
+        program may change them); with `spool`, rows that are the parts of that one file, one
+        after the other from its start, with no sha256 (`spooled`): listed as names and
+        lengths only, which costs a fifth of JSON rows to write and to read."""
         self._count = len(rows)
-        self._spool = spool  # the spool file holding all of them (`spooled`)
+        self._spool = spool
+        self._kept = spool is not None  # the spool file is there (until `release`)
+        self._packed = spool is not None and all("\0" not in row[0] for row in rows)
+        if self._packed:
+            text = "\0".join(f"{row[0]}\0{row[4]}" for row in rows)
+            self._listing = zlib.compress(text.encode("utf-8", "surrogatepass"), 1)
+        else:
+            self._listing = zlib.compress(json.dumps(rows).encode(), 1)
 
     @classmethod
     def of_files(cls, names: Mapping[str, str], digests: Mapping[str, str]) -> SpooledFiles:
@@ -66,7 +74,16 @@ class SpooledFiles(Mapping[str, bytes]):
         return cls([(rel, name, digests[rel], -1, -1) for rel, name in names.items()])
 
     def _rows(self) -> list[Row]:
-        return [tuple(row) for row in json.loads(zlib.decompress(self._listing))]
+        if not self._packed:
+            return [tuple(row) for row in json.loads(zlib.decompress(self._listing))]
+        name = self._spool or ""
+        parts = zlib.decompress(self._listing).decode("utf-8", "surrogatepass").split("\0")
+        rows: list[Row] = []
+        offset = 0
+        for rel, size in zip(parts[0::2], parts[1::2], strict=False):  # "" for no file
+            rows.append((rel, name, "", offset, int(size)))
+            offset += int(size)
+        return rows
 
     @staticmethod
     def _read(rel: str, name: str, digest: str, offset: int, length: int) -> bytes:
@@ -90,10 +107,10 @@ class SpooledFiles(Mapping[str, bytes]):
     def release(self) -> None:
         """Remove the spool file of a spooled set (its contents can no longer be read, its
         names still can); a set read from an output folder is left as it is."""
-        if self._spool is not None:
+        if self._spool is not None and self._kept:
             with contextlib.suppress(OSError):
                 os.unlink(self._spool)
-            self._spool = None
+            self._kept = False
 
     def __len__(self) -> int:
         return self._count

@@ -18,11 +18,16 @@ FILES = {"a.txt": b"first\n", "empty": b"", "sub/b.hpp": b"#pragma once\n" * 50,
          "sub/deep/c.bin": bytes(range(256))}
 
 
-def test_a_spooled_set_gives_back_its_files(tmp_path: Path) -> None:
-    made = output.spooled(tmp_path, OutputSet("robot0", FILES, {"tool": "t"}))
-    assert list(made.files) == list(FILES)
-    assert dict(made.files.items()) == FILES
-    assert {rel: made.files[rel] for rel in FILES} == FILES
+@pytest.mark.parametrize("files", [
+    FILES, {}, {"only": b""},
+    {"é/ü \udc80.txt": b"x\0y"},
+    {"é/ü \udc80.txt": b"x\0y", "a\0b": b"y"},  # a NUL in a name: the JSON listing
+], ids=["files", "none", "empty", "odd name", "NUL in a name"])
+def test_a_spooled_set_gives_back_its_files(tmp_path: Path, files: dict[str, bytes]) -> None:
+    made = output.spooled(tmp_path, OutputSet("robot0", files, {"tool": "t"}))
+    assert list(made.files) == list(files) and len(made.files) == len(files)
+    assert dict(made.files.items()) == files
+    assert {rel: made.files[rel] for rel in files} == files
     with pytest.raises(KeyError):
         made.files["missing"]
 
