@@ -312,6 +312,15 @@ def safe_path(folder: str, rel: str, checked: set[str] | None = None) -> str:
     return f"{folder}/{'/'.join(parts)}"
 
 
+def _below(folder: str, rel: str) -> str:
+    """`folder/rel` for a folder that does not exist (nothing to look up on the way): what
+    safe_path gives then, at the cost of a few substring tests for a plain path."""
+    probe = f"/{rel}/"
+    if "\0" in rel or "//" in probe or "/./" in probe or "/../" in probe:
+        return f"{folder}/{'/'.join(_parts(rel))}"  # refused, or to be normalised
+    return f"{folder}/{rel}"
+
+
 def _parts(rel: str) -> list[str]:
     """The components of the generated path `rel`, refused when it could leave its folder."""
     parts = [part for part in rel.split("/") if part not in ("", ".")]
@@ -495,7 +504,7 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
     folder = safe_folder(out, output.folder)
     base = os.fspath(folder)
     if not folder.exists():  # a new folder: nothing in the way, no directory to look at
-        paths = {rel: f"{base}/{'/'.join(_parts(rel))}" for rel in [*output.files, MANIFEST]}
+        paths = {rel: _below(base, rel) for rel in [*output.files, MANIFEST]}
         return _Folder(output.folder, folder, output.files, paths, {}, output.inputs, True)
     old = read_manifest(folder)
     checked: set[str] = set()

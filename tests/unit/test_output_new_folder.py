@@ -103,3 +103,19 @@ def test_every_file_of_a_new_folder_is_0644(tmp_path: Path, monkeypatch: pytest.
     assert [stat.S_IMODE(p.stat().st_mode) for p in sorted((tmp_path / "robot0").rglob("*"))
             if p.is_file()] == [0o644] * 3
     assert stat.S_IMODE((tmp_path / "robot0" / "sub").stat().st_mode) == 0o777 & ~umask
+
+
+@pytest.mark.parametrize("rel", [
+    "a", "a/b.txt", ".hidden/x", "...", "a/.../b", "a..b/c", "a//b", "./a", "a/./b", "a/",
+    "/a", "..", "a/../b", "a/..", "", ".", "a/.", "a\0b", "é/ü",
+])
+def test_a_new_folder_s_paths_are_what_safe_path_gives(rel: str) -> None:
+    try:
+        expected: str | None = output.safe_path("/out/robot0", rel)
+    except output.OutputError:
+        expected = None
+    try:
+        found: str | None = output._below("/out/robot0", rel)
+    except output.OutputError:
+        found = None
+    assert found == expected
