@@ -224,7 +224,7 @@ def _generate(con: Console, args: argparse.Namespace, spool: output.Spool) -> in
     if sets is None:
         con.problem("mulinex-gen: nothing written (fix the errors above)")
         return EXIT_INVALID
-    result = output.write(args.out, sets)
+    result = output.write(args.out, sets, consume=True)  # the spool is not read again
     for path in result.kept:
         con.problem(f"kept: {args.out / path} (no longer generated, but modified by hand)")
     for path in result.cleaned:
@@ -236,8 +236,9 @@ def _generate(con: Console, args: argparse.Namespace, spool: output.Spool) -> in
                 f"{removed.get(s.folder, 0)} removed"] for s in sets])
     con.say(f"{args.out}: {len(result.written)} written, {len(result.unchanged)} unchanged, "
             f"{len(result.removed)} removed")
-    for path in result.written:
-        con.detail(f"  wrote {args.out / path}")
+    if con.verbose:  # not a path made per written file otherwise
+        for path in result.written:
+            con.detail(f"  wrote {args.out / path}")
     return EXIT_OK
 
 

@@ -27,6 +27,7 @@ import shutil
 import stat
 import tempfile
 import zlib
+from collections import Counter
 from collections.abc import ItemsView, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -52,11 +53,20 @@ class SpooledFiles(Mapping[str, bytes]):
     dictionary of their names, only one compressed listing per robot (memory stays flat, and
     a worker process hands back a few hundred bytes)."""
 
-    def __init__(self, rows: list[Row]) -> None:
-        # offset -1: the whole file; a sha256 is given for files read where another program
-        # may change them
-        self._listing = zlib.compress(json.dumps(rows).encode(), 1)
+    def __init__(self, rows: list[Row], spool: str | None = None) -> None:
+        """`rows` (offset -1: the whole file; a sha256 is given for files read where another
+        program may change them); with `spool`, rows that are the parts of that one file, one
+        after the other from its start, with no sha256 (`spooled`): listed as names and
+        lengths only, which costs a fifth of JSON rows to write and to read."""
         self._count = len(rows)
+        self._spool = spool
+        self._kept = spool is not None  # the spool file is there (until `release`)
+        self._packed = spool is not None and all("\0" not in row[0] for row in rows)
+        if self._packed:
+            text = "\0".join(f"{row[0]}\0{row[4]}" for row in rows)
+            self._listing = zlib.compress(text.encode("utf-8", "surrogatepass"), 1)
+        else:
+            self._listing = zlib.compress(json.dumps(rows).encode(), 1)
 
     @classmethod
     def of_files(cls, names: Mapping[str, str], digests: Mapping[str, str]) -> SpooledFiles:
@@ -64,7 +74,16 @@ class SpooledFiles(Mapping[str, bytes]):
         return cls([(rel, name, digests[rel], -1, -1) for rel, name in names.items()])
 
     def _rows(self) -> list[Row]:
-        return [tuple(row) for row in json.loads(zlib.decompress(self._listing))]
+        if not self._packed:
+            return [tuple(row) for row in json.loads(zlib.decompress(self._listing))]
+        name = self._spool or ""
+        parts = zlib.decompress(self._listing).decode("utf-8", "surrogatepass").split("\0")
+        rows: list[Row] = []
+        offset = 0
+        for rel, size in zip(parts[0::2], parts[1::2], strict=False):  # "" for no file
+            rows.append((rel, name, "", offset, int(size)))
+            offset += int(size)
+        return rows
 
     @staticmethod
     def _read(rel: str, name: str, digest: str, offset: int, length: int) -> bytes:
@@ -84,6 +103,14 @@ class SpooledFiles(Mapping[str, bytes]):
 
     def __iter__(self) -> Iterator[str]:
         return iter([row[0] for row in self._rows()])
+
+    def release(self) -> None:
+        """Remove the spool file of a spooled set (its contents can no longer be read, its
+        names still can); a set read from an output folder is left as it is."""
+        if self._spool is not None and self._kept:
+            with contextlib.suppress(OSError):
+                os.unlink(self._spool)
+            self._kept = False
 
     def __len__(self) -> int:
         return self._count
@@ -139,12 +166,31 @@ def spooled(root: Path, output: OutputSet) -> OutputSet:
     fd, name = tempfile.mkstemp(dir=root)  # a string: pathlib would intern every unique name
     rows: list[Row] = []
     offset = 0
-    with os.fdopen(fd, "wb") as f:
+    try:
         for rel, content in output.files.items():
-            f.write(content)
             rows.append((rel, name, "", offset, len(content)))
             offset += len(content)
-    return OutputSet(output.folder, SpooledFiles(rows), output.inputs, output.verified)
+        _write_all(fd, list(output.files.values()))
+    finally:
+        os.close(fd)
+    return OutputSet(output.folder, SpooledFiles(rows, name), output.inputs, output.verified)
+
+
+_IOV = max(16, min(os.sysconf("SC_IOV_MAX"), 1024))  # buffers per writev (POSIX: 16 or more)
+
+
+def _write_all(fd: int, chunks: list[bytes]) -> None:
+    """`chunks` one after the other into `fd`, in a few system calls for all of them (written
+    one by one through a buffer they cost three times as much)."""
+    views = [memoryview(c) for c in chunks if c]
+    start = 0
+    while start < len(views):
+        done = os.writev(fd, views[start:start + _IOV])
+        while start < len(views) and done >= len(views[start]):
+            done -= len(views[start])
+            start += 1
+        if done:  # a part of one buffer written
+            views[start] = views[start][done:]
 
 
 @dataclass(frozen=True)
@@ -223,12 +269,14 @@ def safe_folder(out: Path, folder: str) -> Path:
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out} is not a directory")
     target = out / folder
+    link = target.is_symlink()
     try:
         root = out.resolve()
-        inside = target.resolve().is_relative_to(root)
+        # a plain name that is no link resolves to `root / folder`: only a link is followed
+        inside = not link or target.resolve().is_relative_to(root)
     except (OSError, RuntimeError) as exc:  # a loop of symbolic links
         raise OutputError(f"cannot resolve {target}: {exc}") from exc
-    if target.is_symlink() or not inside:
+    if link or not inside:
         raise OutputError(f"{target} leads outside {out}; remove the link")
     if target.exists() and not target.is_dir():
         raise OutputError(f"{target} is not a directory; move it away")
@@ -244,9 +292,7 @@ def safe_file(folder: Path, rel: str, checked: set[str] | None = None) -> Path:
 def safe_path(folder: str, rel: str, checked: set[str] | None = None) -> str:
     """safe_file on strings (a check of a fleet looks up every file it lists: pathlib's
     parsing of each name costs more than reading the file)."""
-    parts = [part for part in rel.split("/") if part not in ("", ".")]
-    if rel.startswith("/") or ".." in parts or not parts or "\0" in rel:
-        raise OutputError(f"unsafe generated path {rel!r}")
+    parts = _parts(rel)
     probe = folder
     for part in parts[:-1]:
         probe = f"{probe}/{part}"
@@ -264,6 +310,23 @@ def safe_path(folder: str, rel: str, checked: set[str] | None = None) -> str:
         if checked is not None:
             checked.add(probe)
     return f"{folder}/{'/'.join(parts)}"
+
+
+def _below(folder: str, rel: str) -> str:
+    """`folder/rel` for a folder that does not exist (nothing to look up on the way): what
+    safe_path gives then, at the cost of a few substring tests for a plain path."""
+    probe = f"/{rel}/"
+    if "\0" in rel or "//" in probe or "/./" in probe or "/../" in probe:
+        return f"{folder}/{'/'.join(_parts(rel))}"  # refused, or to be normalised
+    return f"{folder}/{rel}"
+
+
+def _parts(rel: str) -> list[str]:
+    """The components of the generated path `rel`, refused when it could leave its folder."""
+    parts = [part for part in rel.split("/") if part not in ("", ".")]
+    if rel.startswith("/") or ".." in parts or not parts or "\0" in rel:
+        raise OutputError(f"unsafe generated path {rel!r}")
+    return parts
 
 
 def read_manifest(folder: Path) -> dict[str, str]:
@@ -307,9 +370,11 @@ def json_pretty(value: object, pad: str = "") -> str:
     """json.dumps(value, indent=2, sort_keys=True), written with the C encoder for every
     leaf: with `indent`, json encodes in Python, and a check of a fleet renders each folder's
     manifest to compare it with the file (tests/unit/test_output.py compares the two)."""
+    if type(value) is str:  # most leaves: what the encoder does with a str, called directly
+        return _JSON_STR(value)
     if isinstance(value, dict) and value and all(isinstance(k, str) for k in value):
         inner = pad + "  "
-        items = ",\n".join(f"{inner}{_JSON_LEAF(k)}: {json_pretty(v, inner)}"
+        items = ",\n".join(f"{inner}{_JSON_STR(k)}: {json_pretty(v, inner)}"
                            for k, v in sorted(value.items()))
         return f"{{\n{items}\n{pad}}}"
     if isinstance(value, list | tuple) and value:
@@ -322,6 +387,7 @@ def json_pretty(value: object, pad: str = "") -> str:
 
 
 _JSON_LEAF = json.JSONEncoder(sort_keys=True).encode
+_JSON_STR = json.encoder.encode_basestring_ascii  # _JSON_LEAF of a str (ensure_ascii)
 
 
 def _without_inputs(manifest: bytes) -> object:
@@ -383,17 +449,32 @@ def _stage(path: str | Path, content: bytes, sync: bool = False) -> str:
     return tmp
 
 
-def _write_fd(fd: int, content: bytes, sync: bool = False) -> None:
-    """`content` into the new file `fd`, mode 0644 whatever the umask, then closed."""
+def _write_fd(fd: int, content: bytes, sync: bool = False, chmod: bool = True) -> None:
+    """`content` into the new file `fd`, mode 0644 whatever the umask (`chmod` False: it was
+    created so), then closed."""
     try:
         view = memoryview(content)
         while view:
             view = view[os.write(fd, view):]
         if sync:
             os.fsync(fd)
-        os.fchmod(fd, 0o644)
+        if chmod:
+            os.fchmod(fd, 0o644)
     finally:
         os.close(fd)
+
+
+def _creates_0644(directory: str) -> bool:
+    """True when a file created with mode 0644 in `directory` (a folder the tool has just
+    made, as every folder below it) gets exactly 0644: the umask clears none of its bits and
+    the folder has no default ACL (which would stand in for the umask). Anything unknown
+    (no /proc, no extended attributes) means False: each file is then chmod-ed."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as f:
+            umask = next(int(line.split()[1], 8) for line in f if line.startswith("Umask:"))
+        return not umask & 0o644 and "system.posix_acl_default" not in os.listxattr(directory)
+    except (OSError, ValueError, IndexError, StopIteration, AttributeError):
+        return False
 
 
 def _discard(staged: list[tuple[str, str]]) -> None:
@@ -421,12 +502,13 @@ class _Folder:
 
 def _prepare(out: Path, output: OutputSet) -> _Folder:
     folder = safe_folder(out, output.folder)
+    base = os.fspath(folder)
+    if not folder.exists():  # a new folder: nothing in the way, no directory to look at
+        paths = {rel: _below(base, rel) for rel in [*output.files, MANIFEST]}
+        return _Folder(output.folder, folder, output.files, paths, {}, output.inputs, True)
     old = read_manifest(folder)
     checked: set[str] = set()
-    base = os.fspath(folder)
     paths = {rel: safe_path(base, rel, checked) for rel in [*output.files, MANIFEST]}
-    if not folder.exists():  # a new folder: nothing in the way (safe_path checked the rest)
-        return _Folder(output.folder, folder, output.files, paths, old, output.inputs, True)
     for rel, path in paths.items():
         if os.path.islink(path):
             raise OutputError(f"{path} is a symbolic link; mulinex-gen does not write "
@@ -445,8 +527,10 @@ def _prepare(out: Path, output: OutputSet) -> _Folder:
 BATCH = 64  # output folders staged, then flushed by one sync, then renamed into place
 
 
-def write(out: Path, sets: list[OutputSet]) -> Report:
-    """Write every output set below `out`.
+def write(out: Path, sets: list[OutputSet], consume: bool = False) -> Report:
+    """Write every output set below `out`; with `consume`, the spool file of a spooled set is
+    removed as soon as its folder is staged (before the batch's sync: a file removed before it
+    reaches the disk costs no write there), and the set can no longer be read.
 
     Every target is checked first (folders and paths inside `out`, no symbolic link on the
     way, no file in the way that the tool did not generate), so a refused location writes
@@ -454,22 +538,26 @@ def write(out: Path, sets: list[OutputSet]) -> Report:
     files this run adds (a run killed half-way leaves no file the next run does not know),
     stale temporary files of killed runs removed, every changed file staged next to its
     target; one sync for the whole batch; then per folder the renames, obsolete files removed,
-    the final manifest. Only a batch's folders are held in memory at a time (checked again
-    just before they are written). Runs writing into the same folder at the same time are not
-    supported.
+    the final manifest. Only a batch's folders are held in memory at a time (the first as
+    checked, the others checked again just before they are written). Runs writing into the
+    same folder at the same time are not supported.
     """
     folders = [output.folder for output in sets]
-    twice = sorted({f for f in folders if folders.count(f) > 1})
+    twice = sorted(f for f, n in Counter(folders).items() if n > 1)
     if twice:
         raise OutputError(f"several descriptions generate {', '.join(twice)} below {out} "
                           "(robots with the same name); give each robot its own name")
-    for output in sets:
+    # the first batch as checked here (nothing is written in between), the others again
+    first = [_prepare(out, output) for output in sets[:BATCH]]
+    for output in sets[BATCH:]:
         _prepare(out, output)
     report = Report()
     try:
         _remove_stale_folders(out, set(folders), report)
         for start in range(0, len(sets), BATCH):
-            _write_batch([_prepare(out, s) for s in sets[start:start + BATCH]], report)
+            items = first if start == 0 else [_prepare(out, s) for s in sets[start:start + BATCH]]
+            first = []
+            _write_batch(items, report, consume)
     except OSError as exc:
         raise OutputError(f"cannot write {exc.filename or out}: {exc.strerror or exc}") from exc
     return report
@@ -486,12 +574,14 @@ class _Staged:
     whole: str | None = None  # a new folder's temporary sibling holding all of it
 
 
-def _write_batch(items: list[_Folder], report: Report) -> None:
+def _write_batch(items: list[_Folder], report: Report, consume: bool = False) -> None:
     staged: list[_Staged] = []
     try:
         for item in items:
             staged.append(_Staged(item, [], None, False))  # before staging: discarded on error
             _stage_folder(staged[-1], report)
+            if consume and isinstance(item.files, SpooledFiles):
+                item.files.release()
         if any(s.changed for s in staged):
             # One flush of every staged file, then the renames: on a power loss a renamed
             # file never has empty contents, at one sync per batch instead of one per file.
@@ -551,22 +641,29 @@ def _stage_new_folder(staged: _Staged, contents: dict[str, bytes], report: Repor
             continue
         staged.whole = whole
     made = {whole}
-    checked: set[str] = set()
+    exact = _creates_0644(whole)  # then no chmod per file
+    cut = len(os.fspath(item.folder))  # item.paths: below the folder, checked by _prepare
     files = {**contents,
              MANIFEST: manifest_bytes({rel: sha256(c) for rel, c in contents.items()},
                                       item.inputs)}
     for rel, content in sorted(files.items()):
-        path = safe_path(whole, rel, checked)
-        head = os.path.dirname(path)
-        if head not in made:
-            os.makedirs(head, exist_ok=True)
-            made.add(head)
+        path = whole + item.paths[rel][cut:]
+        _make_dirs(os.path.dirname(path), made)
         fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0),
-                     0o600)
-        _write_fd(fd, content)
+                     0o644 if exact else 0o600)
+        _write_fd(fd, content, chmod=not exact)
     report.written.add(item.name, sorted(contents))
     report.unchanged.add(item.name, [])
     staged.changed = True
+
+
+def _make_dirs(directory: str, made: set[str]) -> None:
+    """`directory` and its missing parents below a folder in `made`, each made once (one
+    mkdir each: one that exists already is not the tool's, and fails)."""
+    if directory not in made:
+        _make_dirs(os.path.dirname(directory), made)
+        os.mkdir(directory)  # the mode of any folder the tool makes (umask)
+        made.add(directory)
 
 
 def _remove_stale_folders(out: Path, names: set[str], report: Report) -> None:
