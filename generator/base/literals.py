@@ -10,7 +10,8 @@ import re
 def yaml_double(x: float) -> str:
     """A YAML (and Python) float literal: `1` would be an int, which rclcpp rejects."""
     text = repr(float(x))
-    return text if any(c in text for c in ".en") else text + ".0"
+    # repr writes a point or an exponent, or inf/nan; three tests, not a generator per call
+    return text if "." in text or "e" in text or "n" in text else text + ".0"
 
 
 def cpp_double(x: float) -> str:
