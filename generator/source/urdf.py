@@ -289,7 +289,7 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     problems = urdf_values.check(doc, pieces.parts)
     if problems:
         raise UrdfParseError(problems)
-    marks = {key: doc.mark(elem) for key, elem in urdf_values.elements(doc)}
+    marks = urdf_xml.Marks(doc, urdf_values.elements(doc))
     canonical = pieces.text
     dropped = urdf_prune.left_out(root)
     kinematic = urdf_prune.kinematic_text(root, dropped, pieces) if dropped else canonical

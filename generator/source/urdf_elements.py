@@ -86,10 +86,12 @@ def _reuse(text: str, data: bytes) -> UrdfXml | None:
         shift.append(shift[-1] + length - len(_HOLDER))
     offsets = {elem: offset + shift[bisect.bisect_right(ends, offset)]
                for elem, offset in doc.offsets.items() if elem.tag != _PLACEHOLDER}
+    pending = []
     for place, (_, start, _, (subtree, inside)) in zip(places, holders, strict=True):
         root[place] = subtree
-        offsets.update((elem, start + offset) for elem, offset in inside)
-    return UrdfXml(text, root, offsets, data)
+        offsets[subtree] = start  # the rest when a mark asks (UrdfXml.pending)
+        pending.append((start, inside))
+    return UrdfXml(text, root, offsets, data, pending=pending)
 
 
 def _keep(doc: UrdfXml) -> None:

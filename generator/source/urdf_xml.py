@@ -12,6 +12,7 @@ from __future__ import annotations
 import bisect
 import re
 import xml.etree.ElementTree as ET
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from xml.parsers import expat
 
@@ -47,12 +48,21 @@ class UrdfXml:
     offsets: dict[ET.Element, int]
     data: bytes  # `text` in UTF-8, the bytes expat read
     dtd: bool = False  # the text has a document type declaration (<!DOCTYPE ...>)
+    # Offsets not yet in `offsets`: (start, ((element, offset from start), ...)) of subtrees
+    # put in the tree whole (urdf_elements); added on the first mark that misses.
+    pending: list[tuple[int, tuple[tuple[ET.Element, int], ...]]] = \
+        field(default_factory=list, repr=False)
     _lines: list[int] = field(default_factory=list, repr=False)
     _breaks: list[int] = field(default_factory=list, repr=False)
 
     def mark(self, elem: ET.Element, attribute: str | None = None) -> Mark:
         """Where `elem` starts, or where its `attribute` is written."""
         offset = self.offsets.get(elem)
+        if offset is None and self.pending:
+            for start, inside in self.pending:
+                self.offsets.update((e, start + at) for e, at in inside)
+            self.pending.clear()
+            offset = self.offsets.get(elem)
         at = Mark(1, 1) if offset is None else self._position(offset)
         if attribute is None:
             return at
@@ -77,6 +87,35 @@ class UrdfXml:
         column = offset - start if len(self.data) == len(self.text) else \
             len(self.data[start:offset].decode("utf-8"))
         return Mark(line, column + 1)
+
+
+class Marks(Mapping[str, Mark]):
+    """`{key: doc.mark(elem)}` of (key, element) pairs (a later pair of a key wins), each
+    mark worked out when it is first asked for: a valid URDF's are rarely read."""
+
+    def __init__(self, doc: UrdfXml, pairs: Iterator[tuple[str, ET.Element]]) -> None:
+        self._doc = doc
+        self._pairs: Iterator[tuple[str, ET.Element]] | None = pairs
+        self._elements: dict[str, ET.Element] = {}
+        self._marks: dict[str, Mark] = {}
+
+    def _all(self) -> dict[str, ET.Element]:
+        if self._pairs is not None:
+            self._elements = dict(self._pairs)
+            self._pairs = None
+        return self._elements
+
+    def __getitem__(self, key: str) -> Mark:
+        found = self._marks.get(key)
+        if found is None:
+            found = self._marks[key] = self._doc.mark(self._all()[key])
+        return found
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._all())
+
+    def __len__(self) -> int:
+        return len(self._all())
 
 
 def _line_starts(data: bytes) -> list[int]:

@@ -12,6 +12,7 @@ from typing import Any
 
 import pytest
 
+from generator.base.diagnostics import Mark
 from generator.source import urdf_elements, urdf_xml
 from generator.source.load import expand_urdf
 from generator.source.urdf import parse_urdf
@@ -181,3 +182,15 @@ def test_edited_variants_parse_as_when_parsed_whole() -> None:
         outcomes["reused" if reused(text) else "whole"] += 1
         assert seen(urdf_elements.parse(text)) == seen(whole)
     assert outcomes["reused"] > 50 and outcomes["refused"] > 10  # both ways were taken
+
+
+def test_the_offsets_inside_kept_subtrees_are_added_when_first_marked() -> None:
+    urdf_elements.parse(OMNICAR)
+    doc = urdf_elements.parse(MOVED)
+    assert doc.pending  # the kept subtrees' inner elements: not yet in `offsets`
+    inner = doc.root.find("link[@name='LF_WHEEL']/visual/geometry/cylinder")
+    assert inner is not None and inner not in doc.offsets
+    whole = urdf_xml.parse(MOVED)
+    same = whole.root.find("link[@name='LF_WHEEL']/visual/geometry/cylinder")
+    assert same is not None and doc.mark(inner) == whole.mark(same) != Mark(1, 1)
+    assert not doc.pending and inner in doc.offsets

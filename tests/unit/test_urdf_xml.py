@@ -61,3 +61,15 @@ def test_an_attribute_is_marked_where_it_is_written() -> None:
 def test_a_document_type_declaration_is_noticed() -> None:
     assert urdf_xml.parse('<!DOCTYPE robot>\n<robot name="r"/>').dtd
     assert not urdf_xml.parse('<robot name="r"/>').dtd
+
+
+def test_lazy_marks_are_the_marks_of_their_elements_and_a_later_key_wins() -> None:
+    text = TEXTS["omnicar"]
+    doc = urdf_xml.parse(text)
+    pairs = [(f"{e.tag} {e.get('name', '')}", e) for e in doc.root]
+    pairs.append(("link base_link", doc.root[-1]))  # a key given twice: the later element
+    marks = urdf_xml.Marks(doc, iter(pairs))
+    expected = {key: doc.mark(elem) for key, elem in pairs}
+    assert marks["link base_link"] == doc.mark(doc.root[-1]) != doc.mark(doc.root.find("link"))
+    assert dict(marks) == expected and len(marks) == len(expected)
+    assert marks.get("link absent") is None
