@@ -23,7 +23,6 @@ from typing import Any, TypeVar
 
 from generator.base.diagnostics import Diagnostic, Mark, Severity
 from generator.base.errors import MulinexError
-from generator.base.recent import Recent
 from generator.source import urdf_canonical, urdf_elements, urdf_prune, urdf_values, urdf_xml
 from generator.source.load import paused_gc
 from generator.source.urdf_location import UrdfSource
@@ -231,16 +230,16 @@ def _link(elem: ET.Element) -> LinkFact:
     return LinkFact(elem.get("name", ""), _shapes(elem))
 
 
-# The facts of top-level elements by their text (urdf_prune.serialised): a function of that
-# text alone, so a fleet's URDFs share those of the elements they have in common.
-_FACTS: Recent[tuple[str, str], Any] = Recent(1024)
-
-
-def _fact(text: str | None, elem: ET.Element, read: Callable[[ET.Element], _F]) -> _F:
-    """`read(elem)`, kept by `elem`'s text when it is a top-level element (`text` not None)."""
-    if text is None:
+def _fact(record: urdf_canonical.Part | None, elem: ET.Element,
+          read: Callable[[ET.Element], _F]) -> _F:
+    """`read(elem)`, kept in the record of `elem` when it is a top-level element that has one
+    (a function of its source bytes: a fleet's URDFs share those of the elements they have in
+    common). A record is of one element, so of one tag: one `read` ever asks it."""
+    if record is None:
         return read(elem)
-    return _FACTS.kept((read.__name__, text), lambda: read(elem))  # type: ignore[no-any-return]
+    if record.fact is None:
+        record.fact = read(elem)
+    return record.fact  # type: ignore[return-value]
 
 
 def _problem(doc: UrdfXml, elem: ET.Element, message: str) -> UrdfParseError:
@@ -285,8 +284,8 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     # canonical text is what is hashed and given to Pinocchio, so equal models compare equal.
     # Written before the numbers are checked (the check reads no text) so that each element's
     # text can key what is known of it.
-    pieces = urdf_canonical.canonical(doc)
-    problems = urdf_values.check(doc, pieces.parts)
+    pieces, known = urdf_canonical.canonical(doc)
+    problems = urdf_values.check(doc, known)
     if problems:
         raise UrdfParseError(problems)
     marks = urdf_xml.Marks(doc, urdf_values.elements(doc))
@@ -301,9 +300,9 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     if refused or model is None:
         raise UrdfParseError(refused or [UrdfProblem(doc.mark(root), "robot", "Pinocchio "
                                                      "cannot load the URDF")])
-    text = dict(zip(root, pieces.parts, strict=True))
-    links = {e.get("name", ""): _fact(text.get(e), e, _link) for e in root.iter("link")}
-    joints = {j.name: j for j in (_fact(text[e], e, _joint) for e in root.findall("joint"))}
+    record = dict(zip(root, known, strict=True)) if known is not None else {}
+    links = {e.get("name", ""): _fact(record.get(e), e, _link) for e in root.iter("link")}
+    joints = {j.name: j for j in (_fact(record.get(e), e, _joint) for e in root.findall("joint"))}
     root_link = _single_root(doc, links, joints)
     inertia = any(e.get("name") == root_link and e.find("inertial") is not None
                   for e in root.findall("link"))

@@ -7,22 +7,38 @@ layout. It is cut where its top-level elements start (urdf_prune.Serialised): ea
 alone, since expat reads no namespaces, urdf_xml refuses entity declarations, and without a
 document type declaration no attribute has a default. So the parts of the elements a fleet's
 URDFs have in common are written once: kept by the element's source bytes (from its start tag
-to the next element's), least recently used first, at most _PARTS.limit.
+to the next element's), least recently used first, at most _PARTS.limit. Each kept part is
+the record of its element: what later stages find of the element alone, a function of the same
+bytes, is kept in it too (its numbers found clean by urdf_values, its facts read by urdf), so
+a variant looks each element up once.
 """
 
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from dataclasses import dataclass
 
 from generator.base.recent import Recent
 from generator.source import urdf_prune
 from generator.source.urdf_xml import UrdfXml
 
-_PARTS: Recent[bytes, str] = Recent(1024)
+
+@dataclass(eq=False)
+class Part:
+    """A top-level element's part, and what was found of the element from it alone."""
+
+    text: str
+    clean: bool = False  # urdf_values.check found no problem in its numbers
+    fact: object = None  # urdf's LinkFact / JointFact of it, once read
 
 
-def canonical(doc: UrdfXml) -> urdf_prune.Serialised:
-    """`doc`'s canonical text, cut at its top-level elements. The elements whose part was
+_PARTS: Recent[bytes, Part] = Recent(1024)
+Known = tuple[Part, ...] | None  # one record per top-level element; None: not kept
+
+
+def canonical(doc: UrdfXml) -> tuple[urdf_prune.Serialised, Known]:
+    """`doc`'s canonical text, cut at its top-level elements, and the record of each element
+    (None when its part is not a function of its source bytes). The elements whose part was
     kept are left as parsed (not indented): the tree is not the text."""
     root = doc.root
     sources = _sources(doc)
@@ -33,19 +49,19 @@ def canonical(doc: UrdfXml) -> urdf_prune.Serialised:
         text = ET.tostring(root, encoding="unicode")
         cut = urdf_prune.top_level(text, len(root))
         if cut is None:
-            return urdf_prune.serialised(root)  # text between the elements: written apart
-        if sources is not None:
-            for source, part in zip(sources, cut.parts, strict=True):
-                _PARTS.put(source, part)
-        return cut
-    parts = []
-    for elem, source, known in zip(root, sources, kept, strict=True):
-        part = _PARTS.put(source, _written(elem)) if known is None else known
-        parts.append(part)
+            return urdf_prune.serialised(root), None  # text between the elements
+        if sources is None:
+            return cut, None
+        # A record kept before has this very text (the part is a function of the source).
+        return cut, tuple(_PARTS.put(source, Part(part)) if known is None else known
+                          for source, part, known in zip(sources, cut.parts, kept, strict=True))
+    records = tuple(_PARTS.put(source, Part(_written(elem))) if known is None else known
+                    for elem, source, known in zip(root, sources, kept, strict=True))
     shell = ET.tostring(ET.Element(root.tag, root.attrib), encoding="unicode",
                         short_empty_elements=False)
     close = f"</{root.tag}>"
-    return urdf_prune.Serialised(shell.removesuffix(close), tuple(parts), "\n" + close)
+    return urdf_prune.Serialised(shell.removesuffix(close), tuple(r.text for r in records),
+                                 "\n" + close), records
 
 
 def _sources(doc: UrdfXml) -> list[bytes] | None:
@@ -61,8 +77,6 @@ def _sources(doc: UrdfXml) -> list[bytes] | None:
     starts = [doc.offsets[elem] for elem in root]
     data = doc.data
     return [data[a:b] for a, b in zip(starts, [*starts[1:], len(data)], strict=True)]
-
-
 
 
 def _written(elem: ET.Element) -> str:

@@ -12,12 +12,12 @@ from __future__ import annotations
 import math
 import re
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator
 
 import numpy as np
 
-from generator.base.recent import Recent
 from generator.source.load import printable
+from generator.source.urdf_canonical import Known
 from generator.source.urdf_xml import UrdfProblem, UrdfXml
 
 # No part of a ros2_control robot is a kilometre from its parent link; beyond this, forward
@@ -119,20 +119,16 @@ class _Checker:
             self.numbers(origin, "rpy", f"{path}.origin", (3,))
 
 
-# The texts of top-level elements found without a problem (the check of an element reads
-# its own subtree only, which its text writes out in full); the 1,024 most recently seen.
-_CLEAN: Recent[str, bool] = Recent(1024)
-
-
-def check(doc: UrdfXml, texts: Sequence[str] = ()) -> list[UrdfProblem]:
+def check(doc: UrdfXml, known: Known = None) -> list[UrdfProblem]:
     """The problems of every number in `doc`'s links and joints, in document order.
-    `texts`: each top-level element written out (urdf_prune.serialised), so an element whose
-    text was already found clean (in this or an earlier URDF) is not checked again."""
+    `known`: the record of each top-level element (urdf_canonical), so an element found clean
+    before (in this or an earlier URDF: the check of an element reads its own subtree only)
+    is not checked again; only clean ones are marked so (a problem carries its position)."""
     c = _Checker(doc)
-    assert not texts or len(texts) == len(doc.root)
+    assert known is None or len(known) == len(doc.root)
     for k, elem in enumerate(doc.root):
-        text = texts[k] if texts else None
-        if text is not None and _CLEAN.get(text):
+        record = known[k] if known is not None else None
+        if record is not None and record.clean:
             continue
         found = len(c.problems)
         name = elem.get("name", "")
@@ -141,8 +137,8 @@ def check(doc: UrdfXml, texts: Sequence[str] = ()) -> list[UrdfProblem]:
             _link(c, elem, f"link[{name}]")
         elif elem.tag == "joint":
             _joint(c, elem, f"joint[{name}]")
-        if text is not None and len(c.problems) == found:
-            _CLEAN.put(text, True)
+        if record is not None and len(c.problems) == found:
+            record.clean = True
     return c.problems
 
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from xacro import substitution_args
 
-from generator.source import urdf, urdf_values
+from generator.source import urdf_canonical
 from generator.source.load import UrdfLoadError, expand_urdf
 from generator.source.urdf import JointFact, Limits, UrdfFacts, UrdfParseError, parse_urdf
 
@@ -211,21 +211,22 @@ def test_refused_urdf(xml: str, message: str) -> None:
         parse_urdf(xml)
 
 
-# ---- what is kept by each top-level element's text (urdf_values._CLEAN, urdf._FACTS) ----
+# ---- what is kept in each top-level element's record (urdf_canonical.Part: clean, fact) ----
 
 def _omnicar_text() -> str:
     return expand_urdf(ROBOTS / "omnicar" / "urdf" / "omnicar.urdf.xacro", {}, {})
 
 
 def _forget() -> None:
-    urdf_values._CLEAN.clear()
-    urdf._FACTS.clear()
+    urdf_canonical._PARTS.clear()
 
 
 def test_facts_kept_by_element_text_are_the_facts_read_again() -> None:
     _forget()
     missed = parse_urdf(_omnicar_text())
-    assert len(urdf._FACTS) == len(missed.joints) + len(missed.links)
+    facts = [r.fact for r in urdf_canonical._PARTS.values() if r.fact is not None]
+    assert len(facts) == len(missed.joints) + len(missed.links)
+    assert all(r.clean for r in urdf_canonical._PARTS.values())
     hit = parse_urdf(_omnicar_text())
     assert hit.joints["LF_WHEEL_JNT"] is missed.joints["LF_WHEEL_JNT"]  # taken, not read
     _forget()
