@@ -223,7 +223,10 @@ class _Converter:
         """The pairs of `node` with YAML merge keys (`<<: *defaults`) expanded, recursively
         as PyYAML does: explicit keys win over merged ones, earlier sources over later ones.
         `inside` holds the mappings being expanded, so a mapping merging itself stops."""
-        merge = f"{_TAG}merge"
+        merge = _MERGE
+        if not any(k.tag == merge for k, _ in node.value):
+            pairs: list[tuple[yaml.Node, yaml.Node]] = node.value
+            return pairs  # no merge key (most mappings): the pairs as written
         explicit = [(k, v) for k, v in node.value if k.tag != merge]
         names = {k.value for k, _ in explicit if isinstance(k, yaml.ScalarNode)}
         merged: list[tuple[yaml.Node, yaml.Node]] = []
@@ -279,8 +282,9 @@ class _Converter:
         if node.tag.endswith(("str", "timestamp")):
             return text
         try:
-            value = _CONSTRUCTOR.construct_object(node)
-            _CONSTRUCTOR.constructed_objects.clear()
+            # The safe constructor's function of the tag (what construct_object calls for a
+            # scalar, without its bookkeeping of the objects made).
+            value = _CONSTRUCTOR.yaml_constructors[node.tag](_CONSTRUCTOR, node)
         except (yaml.YAMLError, ValueError, OverflowError):
             return text
         if isinstance(value, int) and not isinstance(value, bool):
@@ -314,6 +318,7 @@ def _encodable(text: str) -> bool:
 
 
 _CONSTRUCTOR = yaml.SafeLoader("")
+_MERGE = f"{_TAG}merge"
 _EXPONENT = re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)[eE][-+]?[0-9]+$")
 
 

@@ -9,7 +9,6 @@ says how to rewrite it.
 
 from __future__ import annotations
 
-import copy
 import difflib
 import json
 import math
@@ -384,15 +383,26 @@ def _first_duplicate(items: list[Any]) -> int:
 
 def with_defaults(data: dict[str, Any]) -> dict[str, Any]:
     """A copy of schema-valid `data` with every schema default filled in (recursively)."""
-    out = copy.deepcopy(data)
+    out: dict[str, Any] = _copied(data)
     _fill(out, schema())
     return out
+
+
+def _copied(value: Any) -> Any:
+    """A deep copy of loaded YAML or JSON (mappings, lists and immutable scalars; load_yaml
+    and json build each value anew, so none is shared): copy.deepcopy's result, without its
+    memo and dispatch."""
+    if isinstance(value, dict):
+        return {k: _copied(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_copied(v) for v in value]
+    return value
 
 
 def _fill(node: dict[str, Any], subschema: dict[str, Any]) -> None:
     for key, prop in subschema.get("properties", {}).items():
         if key not in node and "default" in prop:
-            node[key] = copy.deepcopy(prop["default"])
+            node[key] = _copied(prop["default"])
         if isinstance(node.get(key), dict) and prop.get("type") == "object":
             _fill(node[key], prop)
     extra = subschema.get("additionalProperties")

@@ -124,6 +124,28 @@ def test_defaults_keep_given_values_and_fill_beside_them() -> None:
                                       "profile": "cosine", "lock_wheels": False}}
 
 
+def test_defaults_share_nothing_with_the_description_or_the_schema() -> None:
+    examples = sorted((ROOT / "robots").glob("*/robot.yaml"))
+    assert examples
+    for path in examples:
+        doc, problems = parse_yaml(path.read_bytes(), path)
+        assert problems == []
+        full = schema.with_defaults(doc.data)
+        mutable = {id(v) for v in _containers(doc.data)} | \
+            {id(v) for v in _containers(schema.schema())}
+        assert not mutable & {id(v) for v in _containers(full)}, path
+        before = json.dumps(doc.data, sort_keys=True)
+        full["hardware"]["added"] = {}  # changing the copy changes neither
+        assert json.dumps(doc.data, sort_keys=True) == before
+
+
+def _containers(value: Any) -> Iterator[Any]:
+    if isinstance(value, dict | list):
+        yield value
+        for item in value.values() if isinstance(value, dict) else value:
+            yield from _containers(item)
+
+
 def validate(text: str) -> list[str]:
     doc, problems = parse_yaml(text.encode(), Path("robot.yaml"))
     assert problems == []
