@@ -291,7 +291,9 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     marks = urdf_xml.Marks(doc, urdf_values.elements(doc))
     canonical = pieces.text
     dropped = urdf_prune.left_out(root)
-    kinematic = urdf_prune.kinematic_text(root, dropped, pieces) if dropped else canonical
+    bare = _bare(pieces, known)
+    kinematic = urdf_prune.kinematic_text(root, dropped, bare) \
+        if dropped or bare is not pieces else canonical
     model, printed = _load_model(kinematic)
     for chunk in urdf_prune.chunks(root, dropped, pieces):
         part, lines = _build(chunk)
@@ -300,6 +302,11 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     if refused or model is None:
         raise UrdfParseError(refused or [UrdfProblem(doc.mark(root), "robot", "Pinocchio "
                                                      "cannot load the URDF")])
+    # No refusal: urdfdom printed no error line, having read every part (the kinematic text
+    # or a chunk) that is not yet bare in full.
+    for part in known or ():
+        if part.bare is None:
+            part.bare = urdf_prune.without_collisions(part.text)
     record = dict(zip(root, known, strict=True)) if known is not None else {}
     links = {e.get("name", ""): _fact(record.get(e), e, _link) for e in root.iter("link")}
     joints = {j.name: j for j in (_fact(record.get(e), e, _joint) for e in root.findall("joint"))}
@@ -309,6 +316,17 @@ def _parse_urdf(xml: str, source: UrdfSource | None) -> UrdfFacts:
     return UrdfFacts(root.get("name", ""), root_link, joints, links,
                      hashlib.sha256(canonical.encode()).hexdigest(), canonical, marks,
                      source or UrdfSource(Path("robot.urdf")), inertia, kinematic, dropped)
+
+
+def _bare(pieces: urdf_prune.Serialised, known: urdf_canonical.Known) -> urdf_prune.Serialised:
+    """`pieces` with each part that urdfdom accepted before without its collisions
+    (urdf_prune.without_collisions); `pieces` itself when that changes no part."""
+    if known is None:
+        return pieces
+    parts = tuple(r.text if r.bare is None else r.bare for r in known)
+    if all(a is b for a, b in zip(parts, pieces.parts, strict=True)):
+        return pieces
+    return urdf_prune.Serialised(pieces.start, parts, pieces.end)
 
 
 _NAMED = re.compile(r"\b(link|joint)\s*\[([^\]]*)\]", re.IGNORECASE)

@@ -9,8 +9,9 @@ document type declaration no attribute has a default. So the parts of the elemen
 URDFs have in common are written once: kept by the element's source bytes (from its start tag
 to the next element's), least recently used first, at most _PARTS.limit. Each kept part is
 the record of its element: what later stages find of the element alone, a function of the same
-bytes, is kept in it too (its numbers found clean by urdf_values, its facts read by urdf), so
-a variant looks each element up once.
+bytes, is kept in it too (its numbers found clean by urdf_values, its facts read by urdf, the
+part urdf gives Pinocchio once urdfdom accepted the whole), so a variant looks each element up
+once.
 """
 
 from __future__ import annotations
@@ -30,6 +31,9 @@ class Part:
     text: str
     clean: bool = False  # urdf_values.check found no problem in its numbers
     fact: object = None  # urdf's LinkFact / JointFact of it, once read
+    # The part without what Pinocchio's model does not read (urdf_prune.without_collisions),
+    # once urdfdom read the whole part without an error.
+    bare: str | None = None
 
 
 _PARTS: Recent[bytes, Part] = Recent(1024)

@@ -8,6 +8,13 @@ kinematic model. urdfdom still reads every element: the links left out are parse
 of CHUNK links on a stand-in root, so each chunk costs O(CHUNK^2) and all of them O(n).
 Pruning is done only on a well-formed tree (unique names, one parent per link, one root):
 anything else goes to urdfdom whole, which reports it.
+
+A link's <collision> elements are not read by Pinocchio's model either (its URDF model
+builder reads the links' names and inertials and the joints; collision geometry is
+buildGeomFromUrdf's), and urdfdom reads each one by itself (parseCollision: its origin and
+geometry, nothing of the document around it). So a part urdfdom has read without an error
+once is given to Pinocchio without them (without_collisions): the same model, and the same
+errors, since a collision read without an error before prints none again.
 """
 
 from __future__ import annotations
@@ -146,6 +153,23 @@ def top_level(text: str, count: int) -> Serialised | None:
         return None
     parts = tuple(text[a:b] for a, b in zip(starts, [*starts[1:], end], strict=True))
     return Serialised(text[:starts[0]], parts, text[end:])
+
+
+def without_collisions(part: str) -> str:
+    """A top-level element's part (urdf_canonical: "\\n " and the element written at depth 1)
+    without the <collision> children of a <link>, written the same way; the part itself when
+    it has none."""
+    if "<collision" not in part:
+        return part
+    elem = ET.fromstring(part)
+    gone = elem.findall("collision") if elem.tag == "link" else []
+    if not gone:
+        return part
+    for collision in gone:
+        elem.remove(collision)
+    ET.indent(elem, space=" ", level=1)
+    elem.tail = None
+    return "\n " + ET.tostring(elem, encoding="unicode")
 
 
 def kinematic_text(root: ET.Element, dropped: frozenset[str],

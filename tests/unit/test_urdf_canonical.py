@@ -11,7 +11,7 @@ import pytest
 
 from generator.source import urdf_canonical, urdf_xml
 from generator.source.load import expand_urdf
-from generator.source.urdf import parse_urdf
+from generator.source.urdf import parse_urdf, pinocchio_model
 
 ROOT = Path(__file__).resolve().parents[2]
 OMNICAR = ROOT / "robots" / "omnicar" / "urdf" / "omnicar.urdf.xacro"
@@ -54,8 +54,12 @@ def test_a_hit_gives_the_facts_of_a_miss() -> None:
     hit = parse_urdf(moved)
     urdf_canonical._PARTS.clear()
     missed = parse_urdf(moved)
-    assert (hit.xml, hit.xml_sha256, hit.pruned_xml, dict(hit.marks)) == \
-        (missed.xml, missed.xml_sha256, missed.pruned_xml, dict(missed.marks))
+    assert (hit.xml, hit.xml_sha256, dict(hit.marks)) == \
+        (missed.xml, missed.xml_sha256, dict(missed.marks))
+    # Pinocchio is given the parts urdfdom accepted before without their collisions: the
+    # same model as from the whole text.
+    assert "<collision" in missed.pruned_xml and "<collision" not in hit.pruned_xml
+    assert pinocchio_model(hit.kinematic_xml()) == pinocchio_model(missed.kinematic_xml())
     assert hit.joints["LF_WHEEL_JNT"].xyz == (0.235, 0.25, -0.03)
 
 

@@ -11,8 +11,9 @@ from pathlib import Path
 import pytest
 
 from generator.pipeline import describe
-from generator.source import urdf_prune
-from generator.source.urdf import UrdfParseError, parse_urdf
+from generator.source import urdf, urdf_canonical, urdf_prune
+from generator.source.load import expand_urdf
+from generator.source.urdf import UrdfFacts, UrdfParseError, parse_urdf, pinocchio_model
 
 ROOT = Path(__file__).resolve().parents[2]
 _SPEC = importlib.util.spec_from_file_location("large_urdf", ROOT / "benchmarks" / "large_urdf.py")
@@ -111,3 +112,77 @@ def test_text_between_elements_is_written_element_by_element() -> None:
     pieces = urdf_prune.serialised(root)
     assert pieces.parts == ('<link name="a" />\n ', '<link name="b" />x')
     assert pieces.text == ET.tostring(root, encoding="unicode")
+
+
+# ---- collisions left out of what Pinocchio parses once urdfdom accepted them ----
+
+OMNICAR = expand_urdf(ROOT / "robots" / "omnicar" / "urdf" / "omnicar.urdf.xacro", {}, {})
+LF_COLLISION = ('<collision>\n      <origin rpy="1.5707963267948966 0 0" xyz="0 0 0"/>\n'
+                '      <geometry>\n        <cylinder length="0.01" radius="0.03"/>')
+assert OMNICAR.count(LF_COLLISION) == 4  # the four wheels' (the LF wheel's first)
+
+
+def _cold() -> None:
+    urdf_canonical._PARTS.clear()
+    urdf._load_model.cache_clear()
+
+
+def test_without_collisions_is_the_part_written_without_them() -> None:
+    part = '\n <link name="a">\n  <collision>\n   <geometry>\n    <box size="1 1 1" />\n' \
+           '   </geometry>\n  </collision>\n  <inertial>\n   <mass value="1" />\n' \
+           '  </inertial>\n  <collision />\n </link>'
+    assert urdf_prune.without_collisions(part) == \
+        '\n <link name="a">\n  <inertial>\n   <mass value="1" />\n  </inertial>\n </link>'
+    joint = '\n <gazebo>\n  <collision />\n </gazebo>'  # not a link's: kept
+    assert urdf_prune.without_collisions(joint) is joint
+
+
+@pytest.mark.parametrize("name", ["omnicar", "omniquad", "skidsteer", "kiwi", "octocar",
+                                  "hexacar", "quadruped"])
+def test_the_model_without_the_collisions_is_the_model_with_them(name: str) -> None:
+    described = describe(ROOT / "robots" / name).robot
+    assert described is not None
+    text = described.facts.xml  # the canonical text, with every collision
+    _cold()
+    cold = parse_urdf(text)
+    warm = parse_urdf(text.replace("<robot ", "<robot  ", 1))  # other bytes, same parts
+    assert "<collision" in cold.pruned_xml and "<collision" not in warm.pruned_xml
+    assert (warm.xml, warm.xml_sha256, dict(warm.joints), dict(warm.links)) == \
+        (cold.xml, cold.xml_sha256, dict(cold.joints), dict(cold.links))
+    assert pinocchio_model(warm.kinematic_xml()) == pinocchio_model(cold.kinematic_xml())
+
+
+@pytest.mark.parametrize(("old", "new"), [
+    ('type="continuous"', 'type="spinning"'),  # the first joint's type
+    ('<child link="LF_WHEEL"/>', '<child link="NOWHERE"/>'),
+    ('<material name="orange"/>', '<material name="undefined_colour"/>'),
+    (LF_COLLISION, LF_COLLISION.replace(' radius="0.03"', "")),  # a collision refused
+    (LF_COLLISION, LF_COLLISION.replace('<cylinder length="0.01" radius="0.03"/>', "")),
+    ('<limit effort="10.0" velocity="30.0"/>', ""),  # none is needed by a continuous joint
+])
+def test_urdfdom_reports_the_same_when_parts_it_accepted_are_bare(
+        old: str, new: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    bad = OMNICAR.replace(old, new, 1)
+    assert bad != OMNICAR
+    built: list[str] = []
+    build = urdf._build
+    monkeypatch.setattr(urdf, "_build", lambda xml: (built.append(xml), build(xml))[1])
+
+    def outcome() -> object:
+        try:
+            return parse_urdf(bad)
+        except UrdfParseError as exc:
+            return exc.problems
+
+    _cold()
+    cold = outcome()
+    parse_urdf(OMNICAR)  # every part accepted: the next text is given mostly bare
+    warm = outcome()
+    assert built[-1].count("<collision") < built[0].count("<collision")
+    if isinstance(cold, tuple):
+        assert warm == cold and cold
+    else:
+        assert isinstance(warm, UrdfFacts) and isinstance(cold, UrdfFacts)
+        assert (warm.xml, dict(warm.joints), dict(warm.links)) == \
+            (cold.xml, dict(cold.joints), dict(cold.links))
+        assert pinocchio_model(warm.kinematic_xml()) == pinocchio_model(cold.kinematic_xml())
