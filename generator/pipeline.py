@@ -82,11 +82,11 @@ def describe(path: Path, hardware_errors_stop: bool = True) -> Described:
     if facts is None:
         return Described(source, None, tuple(found))
     found += checks.check(doc, data, facts)
-    hardware = hardware_checks.check(doc, data, facts)
+    hardware, table = hardware_checks.checked(doc, data, facts)
     if has_errors(found) or (hardware_errors_stop and has_errors(hardware)):
         return Described(source, None, tuple(found + hardware))
     found += hardware
-    robot = build(data, doc, facts, source)
+    robot = build(data, doc, facts, source, table)
     kinematics = derive(robot)
     found += kinematics.diagnostics
     deferred = tuple(d for d in hardware if d.is_error)

@@ -288,8 +288,11 @@ def hardware_motors(data: Mapping[str, Any]) -> tuple[hardware.Motor, ...]:
                  for name in names)
 
 
-def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Path) -> Robot:
-    """The model of schema-valid, defaulted, semantically checked `data`."""
+def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Path,
+          table: tuple[tuple[hardware.Motor, ...], hardware.Table] | None = None) -> Robot:
+    """The model of schema-valid, defaulted, semantically checked `data`. `table`: the
+    motor table the checks made of these `data` and `facts`, with the motors it is of (taken
+    when they are the motors of the model)."""
     base = source.parent
     u, r, h, w = data["urdf"], data["ros"], data["hardware"], data["wheels"]
     joints = tuple(data["joints"])
@@ -311,7 +314,7 @@ def build(data: Mapping[str, Any], doc: SourceDoc, facts: UrdfFacts, source: Pat
         ros=Ros(r["distro"], r["controller_name"], int(r["update_rate"]),
                 r["messages"]["package"]),
         hardware=_hardware(h, r["distro"], hardware_motors(data), tuple(data["distributors"]),
-                           facts),
+                           facts, table),
         wheels=Wheels(
             drive=w["drive"],
             wheels=wheels,
@@ -398,9 +401,11 @@ def _nearest_zero(facts: UrdfFacts, joint: str) -> float:
 
 
 def _hardware(h: Mapping[str, Any], distro: str, motors: tuple[hardware.Motor, ...],
-              distributors: tuple[str, ...], facts: UrdfFacts) -> Hardware:
+              distributors: tuple[str, ...], facts: UrdfFacts,
+              made: tuple[tuple[hardware.Motor, ...], hardware.Table] | None) -> Hardware:
     profile = hardware.PROFILES[h["profile"]]
-    table = hardware.table(h, motors, distributors, facts.joints)
+    table = made[1] if made is not None and made[0] == motors else \
+        hardware.table(h, motors, distributors, facts.joints)
     return Hardware(profile.name, table.iset.name, h["system_name"],
                     profile.plugin(distro, h["custom"].get("plugin", "")),
                     profile.params(h), hardware.mock_params(h), table.motors,

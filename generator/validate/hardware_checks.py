@@ -360,5 +360,14 @@ CHECKS: tuple[HardwareCheck, ...] = (
 
 
 def check(doc: SourceDoc, data: dict[str, Any], facts: UrdfFacts) -> list[Diagnostic]:
+    return checked(doc, data, facts)[0]
+
+
+def checked(doc: SourceDoc, data: dict[str, Any], facts: UrdfFacts) \
+        -> tuple[list[Diagnostic], tuple[tuple[hw.Motor, ...], hw.Table] | None]:
+    """`check`'s diagnostics, and the motor table with the motors it is of when a check made
+    it (robot.build takes it instead of making it again)."""
     ctx = HardwareContext(doc, data, facts)
-    return [d for c in CHECKS for d in c(ctx)]
+    found = [d for c in CHECKS for d in c(ctx)]
+    made = ctx.__dict__.get("table")  # a cached_property, set once read
+    return found, (ctx.motors, made) if made is not None else None

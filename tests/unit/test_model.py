@@ -254,3 +254,39 @@ def test_skidsteer() -> None:
     facts = r.facts.joints
     assert all(facts[j].axis == (0.0, 1.0, 0.0) for j in w.joints)
     assert facts["right_rear_wheel_joint"].xyz == (-0.235, -0.175, -0.04)
+
+
+@pytest.mark.parametrize("name", EXAMPLES)
+def test_the_motor_table_of_the_checks_gives_the_model_made_without_it(name: str) -> None:
+    from generator.model.robot import build, hardware_motors
+    from generator.source import schema
+    from generator.source.load import load_yaml
+    from generator.validate import hardware_checks
+
+    robot = model(name)
+    doc, _ = load_yaml(robot.source)
+    data = schema.with_defaults(doc.data)
+    found, table = hardware_checks.checked(doc, data, robot.facts)
+    assert not [d for d in found if d.is_error]
+    fresh = build(data, doc, robot.facts, robot.source)
+    assert build(data, doc, robot.facts, robot.source, table) == fresh == robot
+    if table is not None:  # the profile's checks read the table: it is the model's
+        assert table[0] == hardware_motors(data)
+        assert build(data, doc, robot.facts, robot.source, table).hardware.motors \
+            is table[1].motors
+        other = (table[0][:-1], table[1])  # of other motors: not taken
+        assert build(data, doc, robot.facts, robot.source, other) == fresh
+
+
+def test_some_example_makes_its_motor_table_in_the_checks() -> None:
+    from generator.source import schema
+    from generator.source.load import load_yaml
+    from generator.validate import hardware_checks
+
+    made = []
+    for name in EXAMPLES:
+        robot = model(name)
+        doc, _ = load_yaml(robot.source)
+        made.append(hardware_checks.checked(doc, schema.with_defaults(doc.data),
+                                            robot.facts)[1] is not None)
+    assert any(made)
