@@ -342,11 +342,13 @@ def parse_yaml(raw: bytes, file: Path) -> tuple[SourceDoc, list[Diagnostic]]:
         col = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
         return _fail(file, Mark(line, col), "the file is not valid UTF-8 text; save it as UTF-8")
     try:
-        deep = _too_deep(text)
+        node = _composed(text)
+        deep = _too_deep(text) if node is _UNKNOWN else _deepest(node)
         if deep is not None:
             return _fail(file, deep, f"nesting is deeper than {MAX_DEPTH} levels; a robot "
                          "description is never this deep")
-        node = yaml.compose(text, Loader=_Loader)
+        if node is _UNKNOWN:
+            node = yaml.compose(text, Loader=_Loader)
     except yaml.MarkedYAMLError as exc:
         where, message = _syntax_error(exc, text)
         return _fail(file, where, f"YAML syntax error: {message}")
@@ -365,6 +367,45 @@ def parse_yaml(raw: bytes, file: Path) -> tuple[SourceDoc, list[Diagnostic]]:
     converter = _Converter(file)
     data = converter.convert(node, (), 0)
     return SourceDoc(file, data, converter.marks, converter.key_marks), converter.diagnostics
+
+
+# Every collection starts at one of these characters (a block sequence's "-", a mapping's
+# first ":" or "?", a flow "[" or "{"), so their count bounds the nesting: a text with at
+# most _COMPOSABLE of them is composed at once, the C composer cannot recurse deeply.
+_INDICATORS = "-:?[{"
+_COMPOSABLE = 16 * MAX_DEPTH
+_UNKNOWN = object()
+
+
+def _composed(text: str) -> Any:
+    """The node of `text`, composed at once when that is safe (few indicators) and gives
+    what measuring the nesting first gives (no error, whose report could depend on the order:
+    then _UNKNOWN, and the text is measured, then composed)."""
+    if sum(text.count(c) for c in _INDICATORS) > _COMPOSABLE:
+        return _UNKNOWN
+    try:
+        return yaml.compose(text, Loader=_Loader)
+    except Exception:  # whatever it is, measuring first reports it as before
+        return _UNKNOWN
+
+
+def _deepest(node: yaml.Node | None) -> Mark | None:
+    """_too_deep of the text `node` was composed from: where the first collection in document
+    order nested deeper than MAX_DEPTH starts. Depth first, in document order; a node met
+    again is an alias, where no collection starts."""
+    seen: set[int] = set()
+    stack: list[tuple[yaml.Node, int]] = [] if node is None else [(node, 1)]
+    while stack:
+        item, depth = stack.pop()
+        if id(item) in seen or isinstance(item, yaml.ScalarNode):
+            continue
+        seen.add(id(item))
+        if depth > MAX_DEPTH:
+            return Mark(item.start_mark.line + 1, item.start_mark.column + 1)
+        inside = [n for pair in item.value for n in pair] \
+            if isinstance(item, yaml.MappingNode) else item.value
+        stack.extend((n, depth + 1) for n in reversed(inside))
+    return None
 
 
 def _too_deep(text: str) -> Mark | None:

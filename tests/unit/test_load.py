@@ -356,3 +356,46 @@ def test_kept_expansions_stay_bounded(monkeypatch: pytest.MonkeyPatch, tmp_path:
     assert kept is not None and kept.read_text(encoding="utf-8") == "<robot/>"
     assert sorted(p.name for p in folder.iterdir()) == sorted(["old3.urdf", "old4.urdf",
                                                                 kept.name])
+
+
+# ---- a text with few indicators is composed at once; the same as measuring its nesting first
+
+ROOT = Path(__file__).resolve().parents[2]
+_BLOCK_DEEP = "".join(f"{' ' * i}k{i}:\n" for i in range(MAX_DEPTH + 3)) + f"{' ' * 70}v\n"
+_FLOW_DEEP = "a: " + "[" * (MAX_DEPTH + 1) + "]" * (MAX_DEPTH + 1) + "\n"
+COMPOSED_AT_ONCE = {
+    "an example": (ROOT / "robots" / "omnicar" / "robot.yaml").read_text(encoding="utf-8"),
+    "nested by indentation past the bound": _BLOCK_DEEP,
+    "nested in flow past the bound": _FLOW_DEEP,
+    "sequences in sequences": "".join(f"{'  ' * i}- \n" for i in range(MAX_DEPTH + 2)) + "x\n",
+    "past the bound, then a syntax error": _FLOW_DEEP + "b: [\n",
+    "a syntax error, then past the bound": "b: [\n" + _FLOW_DEEP,
+    "an undefined alias before a syntax error": "a: *nowhere\nb: [1\n",
+    "an undefined alias": "a: *nowhere\n",
+    "two documents": "a: 1\n---\nb: 2\n",
+    "an alias of a deep anchor": "x: &a " + "[" * 40 + "]" * 40 + "\ny: [[*a]]\n",
+    "empty": "",
+}
+
+
+@pytest.mark.parametrize("text", COMPOSED_AT_ONCE.values(), ids=COMPOSED_AT_ONCE.keys())
+def test_composing_at_once_reports_what_measuring_first_does(
+        text: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    file = Path("robot.yaml")
+    at_once = parse_yaml(text.encode(), file)
+    monkeypatch.setattr(loader, "_composed", lambda _: loader._UNKNOWN)
+    measured = parse_yaml(text.encode(), file)
+    assert (at_once[0].data, dict(at_once[0].marks), at_once[1]) == \
+        (measured[0].data, dict(measured[0].marks), measured[1])
+
+
+@pytest.mark.parametrize(("text", "deep"), [
+    (_BLOCK_DEEP, True), (_FLOW_DEEP, True),
+    ("a: [" + "{b: [" * 31 + "]}" * 31 + "]\n", False),  # 64 levels: at the bound
+    ("a: [" + "{b: [" * 31 + "[]" + "]}" * 31 + "]\n", True),
+])
+def test_the_deepest_node_is_where_the_events_nest_too_deep(text: str, deep: bool) -> None:
+    node = loader._composed(text)
+    assert node is not loader._UNKNOWN
+    assert loader._deepest(node) == loader._too_deep(text)
+    assert (loader._too_deep(text) is not None) == deep
