@@ -5,10 +5,13 @@ The slice of a top-level element — from its start tag to the next element's �
 same subtree in any document without a document type declaration (no default attributes;
 urdf_xml refuses entity declarations and expat reads no namespaces). Slices are looked for
 where xacro's layout starts the top-level elements (a line indented by two spaces). The text
-with each slice kept before replaced by a placeholder element is parsed (the shell): when
-every placeholder is a child of the root, the document is the shell with the kept elements in
-their places, and well-formed as the shell is. Anything else — no slice kept, a placeholder
-elsewhere, a shell that is not well-formed, a DTD — is parsed whole, as urdf_xml does.
+without the slices kept before is parsed (the shell): when each slice left in it starts a child
+of the root, and no other child is there, every place a kept slice was cut from lies between
+two children of the root (or after its start tag), where an element followed by whitespace
+is well-formed as in the document it was kept from; so the document is the shell with the
+kept elements in their places, and well-formed as the shell is. Anything else — no slice
+kept, a slice left that does not start a child of the root, a shell that is not well-formed,
+a DTD — is parsed whole, as urdf_xml does.
 
 Kept: the slices of the documents parsed whole (but the last element's, which the root's end
 tag follows) whose element is followed by whitespace only, each with its subtree and where its
@@ -30,8 +33,6 @@ from generator.source.urdf_xml import UrdfXml
 
 _Kept = tuple[ET.Element, tuple[tuple[ET.Element, int], ...]]  # subtree, (element, offset)
 _KEPT: Recent[bytes, _Kept] = Recent(1024)
-_PLACEHOLDER = "mulinex_gen_kept_element"
-_HOLDER = f"<{_PLACEHOLDER}/>".encode()
 _TOP_LEVEL = re.compile(rb"\n  <(?![/!?])")  # where xacro starts a top-level element
 
 
@@ -50,47 +51,53 @@ def _reuse(text: str, data: bytes) -> UrdfXml | None:
     if not _KEPT or data.count(b"\n  <") > 4 * _KEPT.limit:
         return None  # nothing to find, or a URDF larger than what is kept (a payload)
     starts = [m.start() + 3 for m in _TOP_LEVEL.finditer(data)]
-    pieces = [data[:starts[0]]] if starts else []
-    holders: list[tuple[int, int, int, _Kept]] = []  # shell offset, offset, length, kept
-    at = len(pieces[0]) if pieces else 0
+    if not starts:
+        return None
+    pieces = [data[:starts[0]]]
+    left: list[tuple[int, int]] = []  # (shell offset, offset) of each slice left in the shell
+    holders: list[tuple[int, int, _Kept]] = []  # (place among the root's children, offset, kept)
+    at = len(pieces[0])
     taken: set[bytes] = set()
-    for a, b in itertools.pairwise(starts):
+    for place, (a, b) in enumerate(itertools.pairwise(starts)):
         source = data[a:b]
         # A slice written twice is taken once: a subtree has one place (and offset) per tree.
         kept = _KEPT.get(source) if source not in taken else None
         if kept is None:
             pieces.append(source)
+            left.append((at, a))
             at += len(source)
-            continue
-        taken.add(source)
-        holders.append((at, a, len(source), kept))
-        pieces.append(_HOLDER)
-        at += len(_HOLDER)
+        else:
+            taken.add(source)
+            holders.append((place, a, kept))
     if not holders:
         return None
     pieces.append(data[starts[-1]:])
-    shell = b"".join(pieces)
+    left.append((at, starts[-1]))
     try:
-        doc = urdf_xml.parse(shell.decode("utf-8"))
+        doc = urdf_xml.parse(b"".join(pieces).decode("utf-8"))
     except urdf_xml.XmlSyntaxError:
         return None
     root = doc.root
-    places = [i for i, elem in enumerate(root) if elem.tag == _PLACEHOLDER]
-    if doc.dtd or len(places) != len(holders) or \
-            sum(1 for _ in root.iter(_PLACEHOLDER)) != len(holders):
+    children = list(root)
+    if doc.dtd or [doc.offsets[elem] for elem in children] != [s for s, _ in left]:
         return None
-    # Shell offsets to offsets in `data`: past each placeholder, its slice's length counts.
-    ends = [shell_at + len(_HOLDER) for shell_at, _, _, _ in holders]
-    shift = [0]
-    for _, _, length, _ in holders:
-        shift.append(shift[-1] + length - len(_HOLDER))
-    offsets = {elem: offset + shift[bisect.bisect_right(ends, offset)]
-               for elem, offset in doc.offsets.items() if elem.tag != _PLACEHOLDER}
+    # Shell offsets to offsets in `data`: the prolog's are the same, a left slice's moved.
+    begins = [s for s, _ in left]
+    moved = [a - s for s, a in left]
+    offsets = {}
+    for elem, offset in doc.offsets.items():
+        k = bisect.bisect_right(begins, offset)
+        offsets[elem] = offset + (moved[k - 1] if k else 0)
+    placed: list[ET.Element] = []
     pending = []
-    for place, (_, start, _, (subtree, inside)) in zip(places, holders, strict=True):
-        root[place] = subtree
+    parsed = iter(children)
+    for place, start, (subtree, inside) in holders:
+        placed.extend(itertools.islice(parsed, place - len(placed)))
+        placed.append(subtree)
         offsets[subtree] = start  # the rest when a mark asks (UrdfXml.pending)
         pending.append((start, inside))
+    placed.extend(parsed)
+    root[:] = placed
     return UrdfXml(text, root, offsets, data, pending=pending)
 
 
