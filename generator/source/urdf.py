@@ -110,7 +110,9 @@ class UrdfFacts:
     source: UrdfSource = field(default=UrdfSource(Path("robot.urdf")), repr=False,
                                compare=False)
     root_has_inertia: bool = False  # the root link has an <inertial> (KDL ignores it)
-    # `xml` without the links no kinematics needs (urdf_prune), and those links.
+    # `xml` without the links no kinematics needs (urdf_prune) and without the collisions
+    # urdfdom accepted before (urdf_prune.without_collisions): what Pinocchio is given; and
+    # the links left out.
     pruned_xml: str = field(default="", repr=False, compare=False)
     pruned: frozenset[str] = field(default=frozenset(), repr=False, compare=False)
 
