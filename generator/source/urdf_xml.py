@@ -14,6 +14,7 @@ import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
+from typing import Any
 from xml.parsers import expat
 
 from generator.base.diagnostics import Mark, Severity
@@ -57,12 +58,7 @@ class UrdfXml:
 
     def mark(self, elem: ET.Element, attribute: str | None = None) -> Mark:
         """Where `elem` starts, or where its `attribute` is written."""
-        offset = self.offsets.get(elem)
-        if offset is None and self.pending:
-            for start, inside in self.pending:
-                self.offsets.update((e, start + at) for e, at in inside)
-            self.pending.clear()
-            offset = self.offsets.get(elem)
+        offset = self.offset(elem)
         at = Mark(1, 1) if offset is None else self._position(offset)
         if attribute is None:
             return at
@@ -78,56 +74,81 @@ class UrdfXml:
         line = bisect.bisect_right(self._lines, offset)
         return Mark(line, offset - self._lines[line - 1] + 1)
 
+    def offset(self, elem: ET.Element) -> int | None:
+        """Where `elem`'s start tag begins in `data` (None for an element not of the tree)."""
+        offset = self.offsets.get(elem)
+        if offset is None and self.pending:
+            for start, inside in self.pending:
+                self.offsets.update((e, start + at) for e, at in inside)
+            self.pending.clear()
+            offset = self.offsets.get(elem)
+        return offset
+
     def _position(self, offset: int) -> Mark:
-        """The line and column expat reports at byte `offset` (the column counts characters)."""
         if not self._breaks:
             self._breaks = _line_starts(self.data)
-        line = bisect.bisect_right(self._breaks, offset)
-        start = self._breaks[line - 1]
-        column = offset - start if len(self.data) == len(self.text) else \
-            len(self.data[start:offset].decode("utf-8"))
-        return Mark(line, column + 1)
+        return _position(self.data, self._breaks, len(self.data) == len(self.text), offset)
+
+
+def _position(data: bytes, breaks: list[int], ascii: bool, offset: int) -> Mark:
+    """The line and column expat reports at byte `offset` of `data`, whose lines start at
+    `breaks` (the column counts characters; `ascii`: each is one byte)."""
+    line = bisect.bisect_right(breaks, offset)
+    start = breaks[line - 1]
+    column = offset - start if ascii else len(data[start:offset].decode("utf-8"))
+    return Mark(line, column + 1)
 
 
 class Marks(Mapping[str, Mark]):
-    """`{key: doc.mark(elem)}` of (key, element) pairs (a later pair of a key wins), each
-    mark worked out when it is first asked for: a valid URDF's are rarely read."""
+    """`{key: doc.mark(elem)}` of (key, element) pairs (a later pair of a key wins): where
+    each element starts is taken now, its line and column worked out when first asked for (a
+    valid URDF's are rarely read). It keeps neither the tree nor the text: the line starts as
+    a numpy array (and the bytes only when a character is longer than one)."""
 
     def __init__(self, doc: UrdfXml, pairs: Iterator[tuple[str, ET.Element]]) -> None:
-        self._doc = doc
-        self._pairs: Iterator[tuple[str, ET.Element]] | None = pairs
-        self._elements: dict[str, ET.Element] = {}
+        self._offsets = {key: doc.offset(elem) for key, elem in pairs}
+        self._ascii = len(doc.data) == len(doc.text)
+        self._data = b"" if self._ascii else doc.data
+        self._breaks = _line_array(doc.data)
         self._marks: dict[str, Mark] = {}
-
-    def _all(self) -> dict[str, ET.Element]:
-        if self._pairs is not None:
-            self._elements = dict(self._pairs)
-            self._pairs = None
-        return self._elements
 
     def __getitem__(self, key: str) -> Mark:
         found = self._marks.get(key)
         if found is None:
-            found = self._marks[key] = self._doc.mark(self._all()[key])
+            offset = self._offsets[key]
+            if offset is None:
+                found = Mark(1, 1)
+            else:
+                line = int(self._breaks.searchsorted(offset, side="right"))
+                start = int(self._breaks[line - 1])
+                column = offset - start if self._ascii else \
+                    len(self._data[start:offset].decode("utf-8"))
+                found = Mark(line, column + 1)
+            self._marks[key] = found
         return found
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self._all())
+        return iter(self._offsets)
 
     def __len__(self) -> int:
-        return len(self._all())
+        return len(self._offsets)
 
 
-def _line_starts(data: bytes) -> list[int]:
+def _line_array(data: bytes) -> Any:
     """The offset of every line of `data` as expat counts lines: "\r\n", "\r" and "\n" each
-    end one (found by numpy: a URDF has thousands of lines)."""
+    end one (a numpy array, found by numpy: a URDF has thousands of lines)."""
     import numpy as np  # here: the CLI imports this module, a check of unchanged robots never
 
     byte = np.frombuffer(data, dtype=np.uint8)
     ends = byte == ord("\n")
     lone_cr = byte == ord("\r")
     lone_cr[:-1] &= ~ends[1:]
-    return [0, *(np.flatnonzero(ends | lone_cr) + 1).tolist()]
+    return np.concatenate(([0], np.flatnonzero(ends | lone_cr) + 1))
+
+
+def _line_starts(data: bytes) -> list[int]:
+    """_line_array as a list."""
+    return [int(x) for x in _line_array(data).tolist()]
 
 
 def parse(text: str) -> UrdfXml:

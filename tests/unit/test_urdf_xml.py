@@ -73,3 +73,17 @@ def test_lazy_marks_are_the_marks_of_their_elements_and_a_later_key_wins() -> No
     assert marks["link base_link"] == doc.mark(doc.root[-1]) != doc.mark(doc.root.find("link"))
     assert dict(marks) == expected and len(marks) == len(expected)
     assert marks.get("link absent") is None
+
+
+def test_lazy_marks_keep_neither_the_tree_nor_the_text() -> None:
+    import gc
+    import weakref
+
+    doc = urdf_xml.parse(TEXTS["characters of two, three and four bytes"])
+    expected = {f"{e.tag} {e.get('name', '')}": doc.mark(e) for e in doc.root}
+    marks = urdf_xml.Marks(doc, ((f"{e.tag} {e.get('name', '')}", e) for e in doc.root))
+    root = weakref.ref(doc.root)
+    del doc
+    gc.collect()
+    assert root() is None  # the tree is gone, the marks are still known
+    assert dict(marks) == expected
