@@ -47,12 +47,18 @@ def test_one_pass_reads_the_spool_file_once(tmp_path: Path,
     assert len(opened) == 1
 
 
-def test_a_spooled_set_is_written_as_the_set_in_memory(tmp_path: Path) -> None:
+def _three_robots(tmp_path: Path) -> tuple[Path, list[OutputSet]]:
+    """An empty spool folder, and three robots' sets, written from memory to tmp/memory."""
     spool = tmp_path / "spool"
     spool.mkdir()
     sets = [OutputSet(f"robot{i}", {**FILES, "a.txt": f"{i}\n".encode()}, {"tool": "t"})
             for i in range(3)]
     output.write(tmp_path / "memory", sets)
+    return spool, sets
+
+
+def test_a_spooled_set_is_written_as_the_set_in_memory(tmp_path: Path) -> None:
+    spool, sets = _three_robots(tmp_path)
     output.write(tmp_path / "spooled", [output.spooled(spool, s) for s in sets])
     (tmp_path / "spooled" / "robot1" / "a.txt").write_bytes(b"edited\n")  # rewritten below
     output.write(tmp_path / "spooled", [output.spooled(spool, s) for s in sets])
@@ -65,11 +71,7 @@ def test_a_spooled_set_is_written_as_the_set_in_memory(tmp_path: Path) -> None:
 
 
 def test_a_consuming_write_removes_each_spool_file_and_nothing_else(tmp_path: Path) -> None:
-    spool = tmp_path / "spool"
-    spool.mkdir()
-    sets = [OutputSet(f"robot{i}", {**FILES, "a.txt": f"{i}\n".encode()}, {"tool": "t"})
-            for i in range(3)]
-    output.write(tmp_path / "memory", sets)
+    spool, sets = _three_robots(tmp_path)
     spooled = [output.spooled(spool, s) for s in sets]
     assert len(list(spool.iterdir())) == 3
     output.write(tmp_path / "out", spooled[:2])
