@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import keyword
 import re
+from functools import lru_cache
 
 IDENTIFIER = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 SNAKE = re.compile(r"^[a-z][a-z0-9]*(_[a-z0-9]+)*$")
@@ -67,6 +68,7 @@ def header_guard(package: str, file: str) -> str:
     return f"{package}__{stem}_".upper()
 
 
+@lru_cache(maxsize=128)  # a run asks for the same few message names for every robot
 def message_header(message: str) -> str:
     """rosidl's C++ header name of a message: `JointsStates` -> `joints_states.hpp`, `UInt8` ->
     `u_int8.hpp`, `TFMessage` -> `tf_message.hpp` (rosidl_pycommon's

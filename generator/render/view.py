@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property, lru_cache
+from functools import cached_property
 from typing import Any
 
 from generator import __version__
@@ -158,12 +158,6 @@ class EndpointView:
         return {"subscription": "sub", "publisher": "pub"}.get(self.direction, "srv")
 
 
-@lru_cache(maxsize=128)  # the message names of the endpoint table and MESSAGES: constants
-def message_header(message: str) -> str:
-    """naming.message_header, once per message name in a run."""
-    return naming.message_header(message)
-
-
 def endpoint_view(e: endpoints.Endpoint, messages_package: str, macro: str) -> EndpointView:
     package = messages_package if e.package == endpoints.MESSAGES else e.package
     kind = "srv" if e.direction == "service" else "msg"
@@ -171,7 +165,7 @@ def endpoint_view(e: endpoints.Endpoint, messages_package: str, macro: str) -> E
     aliased = package == messages_package or e.direction == "service"
     return EndpointView(e.key, e.name, e.direction, package, e.message, cpp,
                         e.message if aliased else cpp, f"{package}/{e.message}",
-                        f"{package}/{kind}/{message_header(e.message)}", e.qos,
+                        f"{package}/{kind}/{naming.message_header(e.message)}", e.qos,
                         e.stamped, e.switch, e.carries, e.name_from, e.since,
                         f"{macro}_HAS_{e.key.upper()}" if e.since else "", e.rate_parameter)
 
@@ -535,7 +529,7 @@ def controller_view(robot: Robot, kin: Kinematics) -> ControllerView:
         controller_name=robot.ros.controller_name,
         update_rate=robot.ros.update_rate,
         messages_package=robot.ros.messages_package,
-        message_headers={m: message_header(m) for m in MESSAGES},
+        message_headers={m: naming.message_header(m) for m in MESSAGES},
         system_name=robot.hardware.system_name,
         hardware=hardware_view(robot, package, f.posture_kinematics),
         drive=w.drive,
